@@ -1,0 +1,18 @@
+# Each module's tests live in tests/<module>/ with their own CMakeLists.txt.
+# Helper for a cmocka test executable registered with ctest.
+function(pitchx_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} PkgConfig::CMOCKA)
+  target_compile_definitions(${name} PRIVATE
+    PITCHX_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    PITCHX_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "CMOCKA_MESSAGE_OUTPUT=stdout")
+endfunction()
+
+file(GLOB children RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)
+foreach(child ${children})
+  get_filename_component(d ${child} DIRECTORY)
+  add_subdirectory(${d})
+endforeach()
