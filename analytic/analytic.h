@@ -1,0 +1,124 @@
+/* pitchx analytic: the paper's nonlinear two-degree-of-freedom station model.
+ *
+ * Generalized coordinates q = (theta, phi): sprung pitch about the hinge O and arm rotation
+ * relative to the body, both from the rebound configuration. beta = alpha + phi + theta.
+ *
+ *   x1 = Lt sin(beta) - Lt sin(alpha) + d sin(theta) - L (1 - cos(theta))        eq. (2)
+ *   z1 = Lt cos(alpha) - Lt cos(beta) + d (1 - cos(theta)) + L sin(theta)        eq. (3)
+ *
+ *   I th'' + m1 z1'' A + m1 x1'' B + kt (z1 - Y) A + m1 g A + m g (L/2) cos th = 0  eq. (1)
+ *   m1 z1'' Lt sin b + m1 x1'' Lt cos b + kt (z1 - Y) Lt sin b + m1 g Lt sin b
+ *       + k phi + ct phi' = 0                                                     eq. (4)
+ *
+ * with A = Lt sin(beta) + L cos(theta) + d sin(theta) = dz1/dtheta and
+ * B = -L sin(theta) + d cos(theta) + Lt cos(beta) = dx1/dtheta. Writing x1'' and z1'' through
+ * the Jacobian gives M(q) q'' = f(q, q', Y) with M = diag(I, 0) + m1 J^T J (symmetric positive
+ * definite). The tyre force F = kt (Y - z1) is bilateral as in the paper, or max(0, F).
+ *
+ * This module never includes mbd/: the two models share only config.h and terrain.h.
+ */
+#ifndef PITCHX_ANALYTIC_H
+#define PITCHX_ANALYTIC_H
+
+#include "config.h"
+#include "terrain.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* ---------------------------------------------------------------- the model (model.c) */
+
+/* Wheel-centre displacement from rebound, eq. (2) and (3). */
+void analytic_wheel(const cfg_station *s, const double q[2], double *x1, double *z1);
+
+/* Tyre force, N, positive in compression: kt (Y - z1), or max(0, kt (Y - z1)) when the
+ * contact is unilateral. */
+double analytic_tire_force(const cfg_station *s, double z1, double Y);
+
+/* Mass matrix M(q), row-major 2x2, from the inertia terms of eq. (1) and (4). */
+void analytic_mass_matrix(const cfg_station *s, const double q[2], double M[4]);
+
+/* Right-hand side f(q, q', Y) of M q'' = f: every term of eq. (1) and (4) that is not
+ * multiplied by an acceleration, moved to the right. */
+void analytic_forces(const cfg_station *s, const double q[2], const double qd[2], double Y,
+                     double f[2]);
+
+/* q'' from eq. (1) and (4): solves the 2x2 system. */
+void analytic_accel(const cfg_station *s, const double q[2], const double qd[2], double Y,
+                    double qdd[2]);
+
+/* Energies of NOTES.md: T = I th'^2/2 + m1 |W'|^2/2,
+ * V = m g (L/2) sin th + m1 g z1 + k phi^2/2 + kt (z1 - Y)^2/2 (the tyre term only while in
+ * compression when unilateral). Returns T + V; T and V may be NULL. */
+double analytic_energy(const cfg_station *s, const double q[2], const double qd[2], double Y,
+                       double *T, double *V);
+
+/* Power balance of the same: d(T+V)/dt = -ct phi'^2 + F (Y') where F = kt (Y - z1) is the tyre
+ * force actually acting. Returns the right-hand side. */
+double analytic_power(const cfg_station *s, const double q[2], const double qd[2], double Y,
+                      double Ydot);
+
+/* One output row (trace_columns) from time, terrain and state x = (theta, phi, th', phi'). */
+void analytic_row(const cfg_station *s, double t, double Y, const double x[4],
+                  double row[TR_NCOL]);
+
+/* ---------------------------------------------------------------- static settlement */
+
+typedef struct analytic_equilibrium {
+  double theta, phi;      /* rad, from rebound */
+  double Y0;              /* terrain height it was solved for, m */
+  double residual_Nm;     /* max |generalized force| at the solution, N m */
+  double residual_rel;    /* residual_Nm over the gravity moment m g L/2 + m1 g L */
+  int iterations;         /* Newton iterations used */
+  int stable;             /* 1 when every eigenvalue of the linearized state matrix has a
+                             negative real part (or zero damping with real frequencies) */
+  int implausible;        /* 1 when the arm sits past a plausible travel (|phi| > 60 deg or
+                             the arm above the horizontal) */
+  char note[512];         /* plain warning when implausible, with the likely unit slip */
+} analytic_equilibrium;
+
+/* Equilibrium under gravity with Y held at Y0, from the rebound configuration, by KINSOL
+ * (Newton with line search) with a check that it is the stable one the station comes to rest
+ * in. PX_ERUN when no stable equilibrium is found. */
+int analytic_equilibrium_solve(const cfg_station *s, double Y0, analytic_equilibrium *eq,
+                               px_err *err);
+
+/* ---------------------------------------------------------------- linearized modes */
+
+typedef struct analytic_mode {
+  int oscillatory;  /* 1: a complex pair; 0: a real (overdamped) eigenvalue */
+  double re, im;    /* the eigenvalue, 1/s (im >= 0 for a pair) */
+  double fn_hz;     /* |lambda| / 2 pi */
+  double zeta;      /* -re / |lambda| */
+  double fd_hz;     /* im / 2 pi (0 for a real eigenvalue) */
+  double tau_s;     /* -1 / re for a real eigenvalue, 0 for a pair */
+  double shape[2];  /* |theta|, |phi| parts of the eigenvector, normalized to max 1 */
+} analytic_mode;
+
+typedef struct analytic_modes {
+  int n;                   /* modes listed (pairs count once), <= 4 */
+  analytic_mode mode[4];   /* sorted by fn_hz */
+  double A[16];            /* 4x4 state matrix, row-major, x = (theta, phi, th', phi') */
+  double eig_re[4], eig_im[4];
+  int stable;
+} analytic_modes;
+
+/* Eigenvalues of the state matrix linearized about eq (LAPACKE dgeev). */
+int analytic_modes_compute(const cfg_station *s, const analytic_equilibrium *eq,
+                           analytic_modes *md, px_err *err);
+
+/* ---------------------------------------------------------------- integration */
+
+/* Integrates from x0 = (theta, phi, th', phi') at t = 0 over [0, run.duration_s] with the
+ * integrator of c->analytic, emitting one row per output time k / output_hz through sink
+ * (the first row is x0 at t = 0). Terrain kinks are honoured as stop times; unilateral
+ * contact changes are located as roots. PX_ERUN with time, state and a hint when the solver
+ * fails. */
+int analytic_simulate(const cfg_config *c, const terrain *tr, const double x0[4],
+                      trace_sink sink, run_stats *st, px_err *err);
+
+#ifdef __cplusplus
+}
+#endif
+#endif
