@@ -55,6 +55,31 @@ int px_errorf(px_err *e, int code, const char *fmt, ...)
 /* pitchx version string, e.g. "0.1.0 (git abc123)". */
 const char *px_version(void);
 
+/* ---------------------------------------------------------------- atomic output */
+
+/* A file written under a temporary sibling name (PATH.tmp.PID) and renamed into place by
+ * px_out_commit, so that an error never leaves half a file behind. Any write error (ENOSPC,
+ * EFBIG, EIO) is remembered and reported by commit. */
+typedef struct px_out {
+  FILE *f;
+  char path[4096];
+  char tmp[4200];
+} px_out;
+int px_out_open(px_out *o, const char *path, px_err *err);   /* PX_ERUN when it cannot */
+int px_out_commit(px_out *o, px_err *err); /* flush, fsync, check, rename; PX_ERUN on failure */
+void px_out_abort(px_out *o);              /* close and remove the temporary */
+
+/* A whole output directory built under a temporary sibling (DIR.tmp.PID) and swapped into
+ * place by px_outdir_commit (an old DIR is removed only after the new one is complete), so a
+ * reader never sees a mix of old and new files. */
+typedef struct px_outdir {
+  char path[4096]; /* final directory */
+  char tmp[4200];  /* where files are written meanwhile; join file names to this */
+} px_outdir;
+int px_outdir_begin(px_outdir *d, const char *path, px_err *err);
+int px_outdir_commit(px_outdir *d, px_err *err);
+void px_outdir_abort(px_outdir *d); /* removes the temporary tree */
+
 /* ---------------------------------------------------------------- parameter set */
 
 typedef enum cfg_tire {
