@@ -55,6 +55,37 @@ double terrain_next_kink(const terrain *tr, double t, size_t *hint);
  * wavelengths); base_m <= 0 leaves the table as it is. */
 int terrain_envelope(terrain *tr, double base_m, px_err *err);
 
+/* ---------------------------------------------------------------- csv profiles */
+
+/* The csv format (docs/terrain.md): header exactly x_m,z_m, then rows "x,z" of two decimal
+ * numbers, x strictly increasing, at least two rows. CRLF accepted, final newline optional,
+ * a UTF-8 byte-order mark accepted, spaces and tabs around a field ignored; blank lines,
+ * extra columns, hex, NaN and Inf rejected. */
+#define TERRAIN_CSV_MAX_LINE 4096                    /* bytes per line, without the newline */
+#define TERRAIN_CSV_MAX_BYTES (256ull * 1024 * 1024) /* bytes per file, checked before reading */
+
+/* Parses len bytes of csv text (need not be NUL-terminated). name is the file name used in
+ * messages ("FILE:LINE:COLUMN: ..."). On PX_OK *x and *z are malloc'd arrays of *n >= 2
+ * samples that the caller frees; on error they are NULL and err says what and where. */
+int terrain_parse_csv_buffer(const char *name, const char *data, size_t len, double **x, double **z,
+                             size_t *n, px_err *err);
+
+/* The same for a file: refuses directories and files larger than TERRAIN_CSV_MAX_BYTES
+ * (by stat, before reading). */
+int terrain_read_csv(const char *path, double **x, double **z, size_t *n, px_err *err);
+
+/* ---------------------------------------------------------------- iso 8608 */
+
+/* G_d(n0) of ISO 8608 class cls ('A'..'H', either case), m^3 (16e-6 for A, x4 per class);
+ * NAN for any other character. */
+double terrain_iso8608_gd0(char cls);
+
+/* Number of sinusoids the iso8608 profile uses over a table of length_m on the band
+ * [n_min, n_max] cycles/m: max(1000, ceil((n_max - n_min) length_m)), at most 65536, so that
+ * the line spacing dn = (n_max - n_min) / N does not make the profile repeat (period 1/dn)
+ * within the run. Component i sits at n_i = n_min + (i + 1/2) dn. */
+size_t terrain_iso8608_components(double n_min, double n_max, double length_m);
+
 #ifdef __cplusplus
 }
 #endif
