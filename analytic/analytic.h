@@ -76,6 +76,12 @@ typedef struct analytic_equilibrium {
   int implausible;        /* 1 when the arm sits past a plausible travel (|phi| > 60 deg or
                              the arm above the horizontal) */
   char note[512];         /* plain warning when implausible, with the likely unit slip */
+  /* added by equilibrium.c: how the branch was chosen */
+  double newton_theta, newton_phi; /* where plain KINSOL from rebound converged, rad (NaN when
+                                      it did not converge) */
+  int newton_stable;      /* 1 when that Newton-from-rebound state was stable and is the one
+                             returned; 0 when the damped release decided the branch */
+  double settle_s;        /* simulated time of the damped release from rebound, s */
 } analytic_equilibrium;
 
 /* Equilibrium under gravity with Y held at Y0, from the rebound configuration, by KINSOL
