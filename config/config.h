@@ -63,7 +63,9 @@ const char *px_version(void);
 typedef struct px_out {
   FILE *f;
   char path[4096];
-  char tmp[4200];
+  char tmp[4200]; /* "" when path is an existing non-regular file (/dev/stdout, a FIFO,
+                     /dev/full), which is written in place */
+  void *priv;     /* the writer behind f, which remembers the first write error */
 } px_out;
 int px_out_open(px_out *o, const char *path, px_err *err);   /* PX_ERUN when it cannot */
 int px_out_commit(px_out *o, px_err *err); /* flush, fsync, check, rename; PX_ERUN on failure */
@@ -203,6 +205,9 @@ typedef struct cfg_compare {
   double welch_segment_s; /* Welch segment length, s (default 4) */
 } cfg_compare;
 
+/* Slots in cfg_config.given: at least the number of config keys. */
+#define CFG_MAX_KEYS 96
+
 /* The whole resolved configuration. */
 typedef struct cfg_config {
   char name[256];     /* preset name, or the file's base name without ".ini" */
@@ -216,6 +221,8 @@ typedef struct cfg_config {
   cfg_compare compare;
   int nwarnings;
   char warnings[16][512]; /* notes every output repeats (assumed inertia, printed k, ...) */
+  unsigned char given[CFG_MAX_KEYS]; /* per key of the key table (cfg_visit order): 1 when the
+                                        source or a --set gave it, 0 for a default */
 } cfg_config;
 
 /* Fills every field with its documented default; station fields that are required are
@@ -232,6 +239,17 @@ int cfg_preset(const char *name, cfg_config *c, px_err *err);
  * defaults (I = m L^2/3). On error fills err with one line naming file, line, key, what was
  * read and what is accepted, and returns PX_EINPUT. */
 int cfg_load(const char *arg, const char *const *sets, int nsets, cfg_config *c, px_err *err);
+
+/* As cfg_load for an INI text held in memory (data[0..len), no NUL needed): name stands for
+ * the file in messages, gives c->name (its base name without ".ini") and the folder that
+ * relative paths resolve against. The same strict reader and limits as for a file. */
+int cfg_load_buffer(const char *name, const char *data, size_t len, const char *const *sets,
+                    int nsets, cfg_config *c, px_err *err);
+
+/* Reader limits (docs/config.md): a line holds at most CFG_LINE_MAX bytes without its line
+ * end; a file at most CFG_FILE_MAX bytes. */
+#define CFG_LINE_MAX 4096
+#define CFG_FILE_MAX (1024 * 1024)
 
 /* Adds a warning line to c->warnings (dropped silently past 16). */
 void cfg_warn(cfg_config *c, const char *fmt, ...)

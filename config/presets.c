@@ -1,5 +1,5 @@
 /* Defaults and the built-in presets: Section 5 of the paper. */
-#include "config.h"
+#include "ini_internal.h"
 
 #include <math.h>
 #include <string.h>
@@ -64,45 +64,43 @@ void cfg_defaults(cfg_config *c) {
 
 /* Section 5: m = 2000 kg, m1 = 250 kg, alpha = 42 deg, k = 10.05 "Nm/rad", ct = 1000 N m s/rad,
  * kt = 8000 kN/m, L = 3 m, Lt = 0.35 m, d = 0.25 m; 20 km/h over APG for 30 s. I is not given:
- * I = m L^2/3 (a uniform body about its end) is assumed and said so. */
-static void paper_station(cfg_config *c, double k) {
-  cfg_station *s = &c->station;
-  s->m = 2000.0;
-  s->m1 = 250.0;
-  s->alpha = 42.0 * M_PI / 180.0;
-  s->k = k;
-  s->ct = 1000.0;
-  s->kt = 8000e3;
-  s->L = 3.0;
-  s->Lt = 0.35;
-  s->d = 0.25;
-  s->I = s->m * s->L * s->L / 3.0;
-  s->I_assumed = 1;
-  c->terrain.profile = CFG_PROF_APG;
-  c->terrain.speed_kmh = 20.0;
-  c->run.duration_s = 30.0;
+ * I = m L^2/3 (a uniform body about its end) is assumed and said so. The presets are INI text
+ * read by the same strict reader as a file, so a preset and a file saying the same thing give
+ * the same config. */
+#define PAPER_STATION(k)                                                                           \
+  "[station]\n"                                                                                    \
+  "sprung_mass_kg = 2000\n"                                                                        \
+  "unsprung_mass_kg = 250\n"                                                                       \
+  "# pitch_inertia_kgm2: not in the paper; m L^2/3 is assumed\n"                                   \
+  "tire_stiffness_N_per_m = 8000e3\n"                                                              \
+  "torsion_stiffness_Nm_per_rad = " k "\n"                                                         \
+  "torsion_damping_Nms_per_rad = 1000\n"                                                           \
+  "hinge_to_station_m = 3\n"                                                                       \
+  "arm_length_m = 0.35\n"                                                                          \
+  "rebound_angle_deg = 42\n"                                                                       \
+  "pivot_drop_m = 0.25\n"                                                                          \
+  "[run]\n"                                                                                        \
+  "duration_s = 30\n"                                                                              \
+  "[terrain]\n"                                                                                    \
+  "profile = apg\n"                                                                                \
+  "speed_kmh = 20\n"
+
+static const struct {
+  const char *name;
+  const char *ini;
+} presets[] = {
+    {"paper", PAPER_STATION("10.05") "# as printed in the paper: N m/rad\n"},
+    {"paper-knm", PAPER_STATION("10.05e3") "# the likely reading: kN m/rad\n"},
+};
+
+const char *cfg_preset_ini(const char *name) {
+  if (!name) return NULL;
+  for (size_t i = 0; i < sizeof presets / sizeof presets[0]; i++)
+    if (strcmp(presets[i].name, name) == 0) return presets[i].ini;
+  return NULL;
 }
 
 int cfg_preset(const char *name, cfg_config *c, px_err *err) {
-  cfg_defaults(c);
-  if (strcmp(name, "paper") == 0) {
-    paper_station(c, 10.05);
-  } else if (strcmp(name, "paper-knm") == 0) {
-    paper_station(c, 10.05e3);
-  } else {
-    return px_errorf(err, PX_EINPUT,
-                     "config '%s': no such preset and not a file (a file path contains '/' or "
-                     "ends in '.ini'); accepted presets: paper, paper-knm",
-                     name);
-  }
-  snprintf(c->name, sizeof c->name, "%s", name);
-  snprintf(c->source, sizeof c->source, "preset %s", name);
-  if (c->station.I_assumed)
-    cfg_warn(c, "pitch_inertia_kgm2 not given: assumed I = m L^2/3 = %.6g kg m^2 (uniform body "
-                "about its end)", c->station.I);
-  if (c->station.k < 1000.0)
-    cfg_warn(c, "torsion_stiffness_Nm_per_rad = %.6g as printed in the paper cannot hold the "
-                "station up; the likely reading is %.6g N m/rad (preset paper-knm)",
-             c->station.k, c->station.k * 1e3);
-  return PX_OK;
+  if (!c) return px_errorf(err, PX_EINPUT, "cfg_preset: no config to fill");
+  return cfg_load_preset(name ? name : "", NULL, 0, c, err);
 }

@@ -1,0 +1,397 @@
+/* The key table: every config key once, with its field, unit, bounds and default. It drives
+ * parsing, validation, cfg_visit and every message that says what a key accepts. */
+#include "ini_internal.h"
+
+#include <ctype.h>
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define OFF(field) offsetof(cfg_config, field)
+#define NONE_LO (-INFINITY)
+#define NONE_HI (INFINITY)
+
+static const char *const tire_names[] = {"bilateral", "unilateral"};
+static const char *const stepper_names[] = {"world", "quick"};
+
+const char *const cfg_sections[] = {"station", "run", "analytic", "mbd", "terrain", "compare"};
+const int cfg_nsections = (int)(sizeof cfg_sections / sizeof cfg_sections[0]);
+
+/* number with bounds: lo, hi, lo_open, hi_open */
+#define NUM(sec, key, field, unit, lo, hi, lo_open, hi_open, req, def, doc)                        \
+  { sec, key, CFG_K_NUM, OFF(field), unit, lo, hi, lo_open, hi_open, req, NULL, 0, def, doc }
+#define POS(sec, key, field, unit, def, doc)                                                       \
+  NUM(sec, key, field, unit, 0, NONE_HI, 1, 0, 0, def, doc)
+#define NONNEG(sec, key, field, unit, def, doc)                                                    \
+  NUM(sec, key, field, unit, 0, NONE_HI, 0, 0, 0, def, doc)
+#define ANY(sec, key, field, unit, def, doc)                                                       \
+  NUM(sec, key, field, unit, NONE_LO, NONE_HI, 0, 0, 0, def, doc)
+#define ENUM(sec, key, field, names, def, doc)                                                     \
+  {                                                                                                \
+    sec, key, CFG_K_ENUM, OFF(field), "", NONE_LO, NONE_HI, 0, 0, 0, names,                        \
+        (int)(sizeof names / sizeof names[0]), def, doc                                            \
+  }
+
+const cfg_key cfg_keys[] = {
+    /* [station]: Section 5 of the paper; all required except I, g and the tyre law */
+    NUM("station", "sprung_mass_kg", station.m, "kg", 0, NONE_HI, 1, 0, 1, "", "sprung mass m"),
+    NUM("station", "unsprung_mass_kg", station.m1, "kg", 0, NONE_HI, 1, 0, 1, "",
+        "unsprung mass m1, a point mass at the wheel centre"),
+    NUM("station", "pitch_inertia_kgm2", station.I, "kg m^2", 0, NONE_HI, 1, 0, 0, "",
+        "sprung pitch inertia about the hinge O; > m (L/2)^2; omitted: m L^2/3 assumed"),
+    NUM("station", "tire_stiffness_N_per_m", station.kt, "N/m", 0, NONE_HI, 1, 0, 1, "",
+        "tyre vertical stiffness kt"),
+    NUM("station", "torsion_stiffness_Nm_per_rad", station.k, "N m/rad", 0, NONE_HI, 1, 0, 1, "",
+        "torsion bar stiffness k"),
+    NUM("station", "torsion_damping_Nms_per_rad", station.ct, "N m s/rad", 0, NONE_HI, 0, 0, 1, "",
+        "torsion bar viscous damping ct"),
+    NUM("station", "hinge_to_station_m", station.L, "m", 0, NONE_HI, 1, 0, 1, "",
+        "hinge O to the arm pivot along the body, L"),
+    NUM("station", "arm_length_m", station.Lt, "m", 0, NONE_HI, 1, 0, 1, "", "road arm length Lt"),
+    {"station", "rebound_angle_deg", CFG_K_DEG, OFF(station.alpha), "deg", 0, 90, 1, 1, 1, NULL, 0,
+     "", "rebound angle alpha of the arm from the vertical (stored in radians)"},
+    NUM("station", "pivot_drop_m", station.d, "m", 0, NONE_HI, 0, 0, 1, "",
+        "arm pivot drop d below the body line"),
+    POS("station", "gravity_m_per_s2", station.g, "m/s^2", "9.80665", "gravity g"),
+    ENUM("station", "tire_contact", station.tire, tire_names, "bilateral",
+         "bilateral: the paper's linear spring; unilateral: the tyre only pushes"),
+
+    /* [run] */
+    NUM("run", "duration_s", run.duration_s, "s", 0, 1e6, 1, 0, 0, "30",
+        "simulated time after settlement"),
+    NUM("run", "output_hz", run.output_hz, "Hz", 0, 1e6, 1, 0, 0, "1000",
+        "output grid rate; t_k = k / output_hz"),
+
+    /* [analytic] */
+    ENUM("analytic", "integrator", analytic.integrator, cfg_integrator_names, "cvode-bdf",
+         "SUNDIALS method, or a fixed-step rk4"),
+    NUM("analytic", "rtol", analytic.rtol, "", 0, 1, 1, 1, 0, "1e-8", "relative tolerance"),
+    POS("analytic", "atol", analytic.atol, "", "1e-10", "absolute tolerance"),
+    POS("analytic", "max_step_s", analytic.max_step_s, "s", "1e-3",
+        "largest step of the adaptive methods; the step of rk4"),
+
+    /* [mbd] */
+    POS("mbd", "step_s", mbd.step_s, "s", "5e-5",
+        "fixed ODE step; 1/output_hz must be an integer multiple of it"),
+    ENUM("mbd", "stepper", mbd.stepper, stepper_names, "world",
+         "world: dWorldStep (direct); quick: dWorldQuickStep (iterative)"),
+    {"mbd", "quick_iterations", CFG_K_INT, OFF(mbd.quick_iterations), "", 1, 1e9, 0, 0, 0, NULL, 0,
+     "100", "dWorldQuickStep iterations"},
+    NUM("mbd", "quick_sor", mbd.quick_sor, "", 0, 2, 1, 1, 0, "1.3",
+        "dWorldQuickStep over-relaxation"),
+    NUM("mbd", "erp", mbd.erp, "", 0, 1, 0, 0, 0, "0.2", "error reduction parameter"),
+    NONNEG("mbd", "cfm", mbd.cfm, "", "1e-10", "constraint force mixing"),
+    POS("mbd", "settle_tol_rad", mbd.settle_tol_rad, "rad", "1e-10",
+        "settling stops when the angles move less than this per step"),
+    POS("mbd", "settle_max_s", mbd.settle_max_s, "s", "30",
+        "settling gives up after this much relaxation time"),
+    POS("mbd", "arm_inertia_kgm2", mbd.arm_inertia_kgm2, "kg m^2", "1e-3",
+        "rotary inertia of the arm+wheel body about its centre of mass"),
+
+    /* [terrain] */
+    ENUM("terrain", "profile", terrain.profile, cfg_profile_names, "apg", "base excitation"),
+    POS("terrain", "speed_kmh", terrain.speed_kmh, "km/h", "20", "forward speed"),
+    ANY("terrain", "start_m", terrain.start_m, "m", "0", "course position at t = 0"),
+    NONNEG("terrain", "envelope_m", terrain.envelope_m, "m", "0",
+           "moving-average base length (0: point contact)"),
+    {"terrain", "file", CFG_K_PATH, OFF(terrain.file), "", NONE_LO, NONE_HI, 0, 0, 0, NULL, 0, "",
+     "profile = csv: CSV file with header x_m,z_m, relative to the config file's folder"},
+    {"terrain", "iso_class", CFG_K_CLASS, OFF(terrain.iso_class), "", NONE_LO, NONE_HI, 0, 0, 0,
+     NULL, 0, "C", "ISO 8608 road class"},
+    {"terrain", "seed", CFG_K_ULONG, OFF(terrain.seed), "", NONE_LO, NONE_HI, 0, 0, 0, NULL, 0, "1",
+     "random seed of the iso8608 phases"},
+    POS("terrain", "iso_dx_m", terrain.iso_dx_m, "m", "0.05", "iso8608 sample spacing"),
+    POS("terrain", "iso_n_min_cpm", terrain.iso_n_min_cpm, "cycles/m", "0.011",
+        "iso8608 lowest spatial frequency"),
+    POS("terrain", "iso_n_max_cpm", terrain.iso_n_max_cpm, "cycles/m", "2.83",
+        "iso8608 highest spatial frequency; > iso_n_min_cpm"),
+    ANY("terrain", "bump_height_m", terrain.bump_height_m, "m", "0.05", "(1 - cos) bump height"),
+    POS("terrain", "bump_length_m", terrain.bump_length_m, "m", "0.5", "bump length"),
+    ANY("terrain", "bump_at_m", terrain.bump_at_m, "m", "2", "where the bump starts"),
+    ANY("terrain", "sine_amplitude_m", terrain.sine_amplitude_m, "m", "0.02", "sine amplitude"),
+    POS("terrain", "sine_wavelength_m", terrain.sine_wavelength_m, "m", "5", "sine wavelength"),
+    ANY("terrain", "step_height_m", terrain.step_height_m, "m", "0.05", "step height"),
+    ANY("terrain", "step_at_m", terrain.step_at_m, "m", "2", "where the step's ramp starts"),
+    POS("terrain", "step_ramp_m", terrain.step_ramp_m, "m", "0.01",
+        "length of the ramp that keeps the step continuous"),
+
+    /* [compare] */
+    NONNEG("compare", "start_s", compare.start_s, "s", "0", "comparison window start"),
+    NONNEG("compare", "end_s", compare.end_s, "s", "0",
+           "comparison window end (0: the end of the common window)"),
+    NONNEG("compare", "peak_tol_rel", compare.peak_tol_rel, "", "0.0045",
+           "relative tolerance on peak |theta_ddot|"),
+    NONNEG("compare", "rms_tol_rel", compare.rms_tol_rel, "", "0.0033",
+           "relative tolerance on RMS theta_ddot"),
+    NONNEG("compare", "tube_abs", compare.tube_abs, "channel unit", "0",
+           "tube half-width, absolute"),
+    NONNEG("compare", "tube_rel", compare.tube_rel, "", "0.05",
+           "tube half-width relative to the reference's range"),
+    NONNEG("compare", "tube_shift_s", compare.tube_shift_s, "s", "0.002",
+           "tube half-width in time"),
+    NONNEG("compare", "abs_floor", compare.abs_floor, "channel unit", "1e-9",
+           "differences below this are noise"),
+    POS("compare", "welch_segment_s", compare.welch_segment_s, "s", "4", "Welch segment length"),
+};
+const int cfg_nkeys = (int)(sizeof cfg_keys / sizeof cfg_keys[0]);
+
+_Static_assert(sizeof cfg_keys / sizeof cfg_keys[0] <= CFG_MAX_KEYS,
+               "cfg_config.given must have a slot per key");
+
+int cfg_key_find(const char *section, const char *key) {
+  for (int i = 0; i < cfg_nkeys; i++)
+    if (strcmp(cfg_keys[i].section, section) == 0 && strcmp(cfg_keys[i].key, key) == 0) return i;
+  return -1;
+}
+
+// ---------------------------------------------------------------- what a key accepts
+
+static void append(char *buf, size_t n, const char *fmt, const char *s) {
+  size_t used = strlen(buf);
+  if (used < n) snprintf(buf + used, n - used, fmt, s);
+}
+
+void cfg_key_accepted(const cfg_key *k, char *buf, size_t n) {
+  char lo[32], hi[32];
+  snprintf(lo, sizeof lo, "%g", k->lo);
+  snprintf(hi, sizeof hi, "%g", k->hi);
+  buf[0] = '\0';
+  switch (k->type) {
+  case CFG_K_NUM:
+  case CFG_K_DEG:
+  case CFG_K_INT: {
+    const char *what = k->type == CFG_K_INT ? "an integer" : "a finite number";
+    int has_lo = isfinite(k->lo), has_hi = isfinite(k->hi);
+    if (k->type == CFG_K_INT && has_hi && k->hi >= 1e9) has_hi = 0;
+    if (has_lo && has_hi)
+      snprintf(buf, n, "%s in %s%s, %s%s", what, k->lo_open ? "(" : "[", lo, hi,
+               k->hi_open ? ")" : "]");
+    else if (has_lo)
+      snprintf(buf, n, "%s %s %s", what, k->lo_open ? ">" : ">=", lo);
+    else if (has_hi)
+      snprintf(buf, n, "%s %s %s", what, k->hi_open ? "<" : "<=", hi);
+    else
+      snprintf(buf, n, "%s", what);
+    if (k->unit[0]) {
+      append(buf, n, " (%s)", k->unit);
+    }
+    break;
+  }
+  case CFG_K_ULONG:
+    snprintf(buf, n, "an unsigned decimal integer (0 to %lu)", (unsigned long)-1);
+    break;
+  case CFG_K_ENUM:
+    snprintf(buf, n, "one of ");
+    for (int i = 0; i < k->nnames; i++)
+      append(buf, n, i ? ", %s" : "%s", k->names[i]);
+    break;
+  case CFG_K_CLASS:
+    snprintf(buf, n, "one letter A to H (ISO 8608 class, case-insensitive)");
+    break;
+  case CFG_K_PATH:
+    snprintf(buf, n, "a file path of at most %d bytes", 4095);
+    break;
+  }
+}
+
+// ---------------------------------------------------------------- parsing values
+
+/* strtod with a full-consumption check; rejects nan and inf and overflow. */
+static int parse_double(const char *text, double *out, char *why, size_t nwhy) {
+  if (!text[0]) {
+    snprintf(why, nwhy, "empty value");
+    return PX_EINPUT;
+  }
+  char *end = NULL;
+  errno = 0;
+  double v = strtod(text, &end);
+  if (end == text) {
+    snprintf(why, nwhy, "not a number");
+    return PX_EINPUT;
+  }
+  if (*end) {
+    snprintf(why, nwhy, "trailing text '%.40s' after the number", end);
+    return PX_EINPUT;
+  }
+  if (!isfinite(v)) {
+    snprintf(why, nwhy, "%s", errno == ERANGE ? "out of the range of a double" : "not finite");
+    return PX_EINPUT;
+  }
+  *out = v;
+  return PX_OK;
+}
+
+static int in_bounds(const cfg_key *k, double v) {
+  if (k->lo_open ? !(v > k->lo) : !(v >= k->lo)) return 0;
+  if (k->hi_open ? !(v < k->hi) : !(v <= k->hi)) return 0;
+  return 1;
+}
+
+static int all_digits(const char *s) {
+  if (!*s) return 0;
+  for (; *s; s++)
+    if (!isdigit((unsigned char)*s)) return 0;
+  return 1;
+}
+
+int cfg_key_set(const cfg_key *k, const char *text, const char *dir, cfg_config *c, char *why,
+                size_t nwhy) {
+  char *field = (char *)c + k->off;
+  why[0] = '\0';
+  switch (k->type) {
+  case CFG_K_NUM:
+  case CFG_K_DEG: {
+    double v;
+    if (parse_double(text, &v, why, nwhy)) return PX_EINPUT;
+    if (!in_bounds(k, v)) return PX_EINPUT;
+    /* same expression as the paper preset had: deg * M_PI / 180 */
+    *(double *)field = k->type == CFG_K_DEG ? v * M_PI / 180.0 : v;
+    return PX_OK;
+  }
+  case CFG_K_INT: {
+    if (!text[0]) {
+      snprintf(why, nwhy, "empty value");
+      return PX_EINPUT;
+    }
+    const char *p = text[0] == '-' || text[0] == '+' ? text + 1 : text;
+    if (!all_digits(p)) {
+      snprintf(why, nwhy, "not a decimal integer");
+      return PX_EINPUT;
+    }
+    errno = 0;
+    long v = strtol(text, NULL, 10);
+    if (errno == ERANGE || !in_bounds(k, (double)v)) return PX_EINPUT;
+    *(int *)field = (int)v;
+    return PX_OK;
+  }
+  case CFG_K_ULONG: {
+    if (!text[0]) {
+      snprintf(why, nwhy, "empty value");
+      return PX_EINPUT;
+    }
+    if (!all_digits(text)) {
+      snprintf(why, nwhy, "not an unsigned decimal integer");
+      return PX_EINPUT;
+    }
+    errno = 0;
+    unsigned long v = strtoul(text, NULL, 10);
+    if (errno == ERANGE) {
+      snprintf(why, nwhy, "too large");
+      return PX_EINPUT;
+    }
+    *(unsigned long *)field = v;
+    return PX_OK;
+  }
+  case CFG_K_ENUM:
+    for (int i = 0; i < k->nnames; i++) {
+      if (strcmp(text, k->names[i]) == 0) {
+        /* every enum field of cfg_config is an int-sized enum */
+        *(int *)field = i;
+        return PX_OK;
+      }
+    }
+    if (!text[0]) snprintf(why, nwhy, "empty value");
+    return PX_EINPUT;
+  case CFG_K_CLASS: {
+    char ch = (char)toupper((unsigned char)text[0]);
+    if (!text[0] || text[1] || ch < 'A' || ch > 'H') {
+      if (!text[0]) snprintf(why, nwhy, "empty value");
+      return PX_EINPUT;
+    }
+    *field = ch;
+    return PX_OK;
+  }
+  case CFG_K_PATH: {
+    if (!text[0]) {
+      snprintf(why, nwhy, "empty value");
+      return PX_EINPUT;
+    }
+    const size_t cap = sizeof c->terrain.file;
+    if (strlen(text) >= cap) {
+      snprintf(why, nwhy, "path too long");
+      return PX_EINPUT;
+    }
+    char resolved[sizeof c->terrain.file];
+    int n;
+    if (text[0] == '/' || !dir || !dir[0] || strcmp(dir, ".") == 0)
+      n = snprintf(resolved, sizeof resolved, "%s", text);
+    else
+      n = snprintf(resolved, sizeof resolved, "%s/%s", dir, text);
+    if (n < 0 || (size_t)n >= sizeof resolved) {
+      snprintf(why, nwhy, "path too long once joined to the config's folder '%.60s'", dir);
+      return PX_EINPUT;
+    }
+    memcpy(field, resolved, (size_t)n + 1);
+    /* the only path key is terrain.file; keep what was written beside it */
+    if (k->off == OFF(terrain.file)) snprintf(c->terrain.file_as_read, cap, "%s", text);
+    return PX_OK;
+  }
+  }
+  return PX_EINPUT;
+}
+
+// ---------------------------------------------------------------- formatting values
+
+void cfg_key_format(const cfg_key *k, const cfg_config *c, char *buf, size_t n) {
+  const char *field = (const char *)c + k->off;
+  switch (k->type) {
+  case CFG_K_NUM:
+    snprintf(buf, n, "%.17g", *(const double *)field);
+    break;
+  case CFG_K_DEG: {
+    double rad = *(const double *)field;
+    snprintf(buf, n, "%.17g", rad * 180.0 / M_PI);
+    /* the shortest decimal that reads back to exactly these radians */
+    for (int prec = 1; prec <= 17; prec++) {
+      char t[64];
+      snprintf(t, sizeof t, "%.*g", prec, rad * 180.0 / M_PI);
+      if (strtod(t, NULL) * M_PI / 180.0 == rad) {
+        snprintf(buf, n, "%s", t);
+        break;
+      }
+    }
+    break;
+  }
+  case CFG_K_INT:
+    snprintf(buf, n, "%d", *(const int *)field);
+    break;
+  case CFG_K_ULONG:
+    snprintf(buf, n, "%lu", *(const unsigned long *)field);
+    break;
+  case CFG_K_ENUM: {
+    int i = *(const int *)field;
+    snprintf(buf, n, "%s", i >= 0 && i < k->nnames ? k->names[i] : "?");
+    break;
+  }
+  case CFG_K_CLASS:
+    snprintf(buf, n, "%c", *field);
+    break;
+  case CFG_K_PATH:
+    snprintf(buf, n, "%s", field);
+    break;
+  }
+}
+
+// ---------------------------------------------------------------- suggestions
+
+int cfg_edit_distance(const char *a, const char *b) {
+  size_t na = strlen(a), nb = strlen(b);
+  if (na > 254 || nb > 254) return 255;
+  unsigned char row[256];
+  for (size_t j = 0; j <= nb; j++)
+    row[j] = (unsigned char)j;
+  for (size_t i = 1; i <= na; i++) {
+    unsigned char diag = row[0];
+    row[0] = (unsigned char)i;
+    for (size_t j = 1; j <= nb; j++) {
+      unsigned char up = row[j];
+      int best = diag + (tolower((unsigned char)a[i - 1]) != tolower((unsigned char)b[j - 1]));
+      if (up + 1 < best) best = up + 1;
+      if (row[j - 1] + 1 < best) best = row[j - 1] + 1;
+      row[j] = (unsigned char)(best > 255 ? 255 : best);
+      diag = up;
+    }
+  }
+  return row[nb];
+}

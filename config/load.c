@@ -1,0 +1,558 @@
+/* cfg_load: preset or INI file, then --set overrides, then validation and derived values.
+ *
+ * Every rejection is one line: "FILE:LINE: [section] key: read 'VALUE'; accepted: WHAT", with
+ * "--set #N" in place of FILE:LINE for the N-th override.
+ */
+#include "ini_internal.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+/* where a key was last given */
+enum { FROM_NONE = 0, FROM_FILE, FROM_SET };
+
+typedef struct loader {
+  cfg_config *c;
+  const char *name;            /* the file (or "preset NAME") in messages */
+  int section;                 /* index into cfg_sections, -1 before the first header */
+  int from[CFG_MAX_KEYS];      /* FROM_* */
+  int at[CFG_MAX_KEYS];        /* line number or --set index */
+  char text[CFG_MAX_KEYS][72]; /* the value as read, shortened for messages */
+} loader;
+
+static void shorten(char *dst, size_t n, const char *src) {
+  size_t len = strlen(src);
+  if (len < n) {
+    memcpy(dst, src, len + 1);
+  } else {
+    memcpy(dst, src, n - 4);
+    memcpy(dst + n - 4, "...", 4);
+  }
+}
+
+static void where(const loader *L, int from, int at, char *buf, size_t n) {
+  if (from == FROM_FILE)
+    snprintf(buf, n, "%s:%d", L->name, at);
+  else if (from == FROM_SET)
+    snprintf(buf, n, "--set #%d", at);
+  else
+    snprintf(buf, n, "%s", L->name);
+}
+
+static void key_where(const loader *L, int i, char *buf, size_t n) {
+  where(L, L->from[i], L->at[i], buf, n);
+}
+
+static int section_index(const char *name) {
+  for (int s = 0; s < cfg_nsections; s++)
+    if (strcmp(cfg_sections[s], name) == 0) return s;
+  return -1;
+}
+
+/* the keys of one section, ", "-joined */
+static void list_keys(const char *section, char *buf, size_t n) {
+  buf[0] = '\0';
+  for (int i = 0; i < cfg_nkeys; i++) {
+    if (strcmp(cfg_keys[i].section, section) != 0) continue;
+    size_t used = strlen(buf);
+    snprintf(buf + used, n - used, "%s%s", used ? ", " : "", cfg_keys[i].key);
+  }
+}
+
+static void list_required(char *buf, size_t n) {
+  buf[0] = '\0';
+  for (int i = 0; i < cfg_nkeys; i++) {
+    if (!cfg_keys[i].required) continue;
+    size_t used = strlen(buf);
+    snprintf(buf + used, n - used, "%s%s", used ? ", " : "", cfg_keys[i].key);
+  }
+}
+
+static int close_enough(const char *typed, const char *known, int d) {
+  size_t n = strlen(typed) > strlen(known) ? strlen(typed) : strlen(known);
+  int limit = (int)(n / 3) > 2 ? (int)(n / 3) : 2;
+  return d <= limit;
+}
+
+// ---------------------------------------------------------------- unknown names
+
+static int unknown_section(const char *loc, const char *name, px_err *err) {
+  int best = -1, bestd = 1 << 20;
+  for (int s = 0; s < cfg_nsections; s++) {
+    int d = cfg_edit_distance(name, cfg_sections[s]);
+    if (d < bestd) best = s, bestd = d;
+  }
+  char hint[160] = "";
+  if (best >= 0 && close_enough(name, cfg_sections[best], bestd))
+    snprintf(hint, sizeof hint, " did you mean [%s]?", cfg_sections[best]);
+  char acc[256] = "";
+  for (int s = 0; s < cfg_nsections; s++) {
+    size_t used = strlen(acc);
+    snprintf(acc + used, sizeof acc - used, "%s[%s]", s ? ", " : "", cfg_sections[s]);
+  }
+  char shown[72];
+  shorten(shown, sizeof shown, name);
+  return px_errorf(err, PX_EINPUT, "%s: unknown section [%s];%s accepted: %s", loc, shown, hint,
+                   acc);
+}
+
+static int unknown_key(const char *loc, const char *section, const char *key, px_err *err) {
+  char shown[72], keys[768];
+  shorten(shown, sizeof shown, key);
+  list_keys(section, keys, sizeof keys);
+  /* the exact key, in another section */
+  for (int i = 0; i < cfg_nkeys; i++) {
+    if (strcmp(cfg_keys[i].key, key) == 0)
+      return px_errorf(err, PX_EINPUT,
+                       "%s: [%s] %s: this key belongs in [%s]; accepted in [%s]: %s", loc, section,
+                       shown, cfg_keys[i].section, section, keys);
+  }
+  /* the nearest key: this section first, then the others */
+  int best = -1, bestd = 1 << 20, best_other = -1, bestd_other = 1 << 20;
+  for (int i = 0; i < cfg_nkeys; i++) {
+    int d = cfg_edit_distance(key, cfg_keys[i].key);
+    if (strcmp(cfg_keys[i].section, section) == 0) {
+      if (d < bestd) best = i, bestd = d;
+    } else if (d < bestd_other) {
+      best_other = i, bestd_other = d;
+    }
+  }
+  char hint[200] = "";
+  if (best >= 0 && close_enough(key, cfg_keys[best].key, bestd))
+    snprintf(hint, sizeof hint, " did you mean '%s'?", cfg_keys[best].key);
+  else if (best_other >= 0 && close_enough(key, cfg_keys[best_other].key, bestd_other))
+    snprintf(hint, sizeof hint, " did you mean '%s' in [%s]?", cfg_keys[best_other].key,
+             cfg_keys[best_other].section);
+  return px_errorf(err, PX_EINPUT, "%s: [%s] %s: unknown key;%s accepted in [%s]: %s", loc, section,
+                   shown, hint, section, keys);
+}
+
+// ---------------------------------------------------------------- one key = value
+
+static int bad_value(const char *loc, const cfg_key *k, const char *text, const char *why,
+                     px_err *err) {
+  char shown[72], acc[256];
+  shorten(shown, sizeof shown, text);
+  cfg_key_accepted(k, acc, sizeof acc);
+  return px_errorf(err, PX_EINPUT, "%s: [%s] %s: read '%s'%s%s%s; accepted: %s", loc, k->section,
+                   k->key, shown, why[0] ? " (" : "", why, why[0] ? ")" : "", acc);
+}
+
+static int set_key(loader *L, int from, int at, const char *section, const char *key,
+                   const char *value, px_err *err) {
+  char loc[4200];
+  where(L, from, at, loc, sizeof loc);
+  int i = cfg_key_find(section, key);
+  if (i < 0) return unknown_key(loc, section, key, err);
+  const cfg_key *k = &cfg_keys[i];
+  if (from == FROM_FILE && L->from[i] == FROM_FILE) {
+    char shown[72];
+    shorten(shown, sizeof shown, value);
+    return px_errorf(err, PX_EINPUT,
+                     "%s: [%s] %s: read '%s'; accepted: each key once, it was already given at "
+                     "line %d",
+                     loc, section, key, shown, L->at[i]);
+  }
+  char why[128];
+  if (cfg_key_set(k, value, L->c->dir, L->c, why, sizeof why)) {
+    if (k->type == CFG_K_PATH && why[0] && value[0]) {
+      char shown[72];
+      shorten(shown, sizeof shown, value);
+      return px_errorf(err, PX_EINPUT,
+                       "%s: [%s] %s: read '%s' (%s); accepted: a path of at most "
+                       "4095 bytes, once joined to the config's folder",
+                       loc, section, key, shown, why);
+    }
+    return bad_value(loc, k, value, why, err);
+  }
+  L->from[i] = from;
+  L->at[i] = at;
+  shorten(L->text[i], sizeof L->text[i], value);
+  L->c->given[i] = 1;
+  return PX_OK;
+}
+
+static int on_section(void *user, const char *name, int line, int col, px_err *err) {
+  loader *L = user;
+  int s = section_index(name);
+  if (s < 0) {
+    char loc[4200];
+    snprintf(loc, sizeof loc, "%s:%d:%d", L->name, line, col);
+    return unknown_section(loc, name, err);
+  }
+  L->section = s; /* a section may reopen; its keys still may not repeat */
+  return PX_OK;
+}
+
+static int on_pair(void *user, const char *key, const char *value, int line, px_err *err) {
+  loader *L = user;
+  if (L->section < 0) {
+    char shown[72];
+    shorten(shown, sizeof shown, key);
+    return px_errorf(err, PX_EINPUT,
+                     "%s:%d: %s: key before any section header; accepted: a [section] line "
+                     "first (station, run, analytic, mbd, terrain, compare)",
+                     L->name, line, shown);
+  }
+  return set_key(L, FROM_FILE, line, cfg_sections[L->section], key, value, err);
+}
+
+// ---------------------------------------------------------------- --set section.key=value
+
+static int apply_set(loader *L, int n, const char *arg, px_err *err) {
+  char shown[72];
+  shorten(shown, sizeof shown, arg ? arg : "");
+  const char *eq = arg ? strchr(arg, '=') : NULL;
+  const char *dot = eq ? memchr(arg, '.', (size_t)(eq - arg)) : NULL;
+  if (!eq || !dot || dot == arg || dot + 1 == eq)
+    return px_errorf(err, PX_EINPUT,
+                     "--set #%d: read '%s'; accepted: section.key=value, e.g. "
+                     "station.sprung_mass_kg=2000",
+                     n, shown);
+  char section[CFG_INI_MAX_NAME + 1], key[CFG_INI_MAX_NAME + 1];
+  size_t ns = (size_t)(dot - arg), nk = (size_t)(eq - dot - 1);
+  if (ns > CFG_INI_MAX_NAME || nk > CFG_INI_MAX_NAME)
+    return px_errorf(err, PX_EINPUT,
+                     "--set #%d: read '%s'; accepted: section.key=value with names of at most "
+                     "%d bytes",
+                     n, shown, CFG_INI_MAX_NAME);
+  memcpy(section, arg, ns);
+  section[ns] = '\0';
+  memcpy(key, dot + 1, nk);
+  key[nk] = '\0';
+  /* blanks around the names and the value are as harmless as in the file */
+  char *sb = section, *kb = key;
+  while (*sb == ' ' || *sb == '\t')
+    sb++;
+  while (*kb == ' ' || *kb == '\t')
+    kb++;
+  for (char *p = sb + strlen(sb); p > sb && (p[-1] == ' ' || p[-1] == '\t');)
+    *--p = '\0';
+  for (char *p = kb + strlen(kb); p > kb && (p[-1] == ' ' || p[-1] == '\t');)
+    *--p = '\0';
+  char value[CFG_INI_MAX_LINE + 1];
+  const char *vb = eq + 1;
+  while (*vb == ' ' || *vb == '\t')
+    vb++;
+  size_t nv = strlen(vb);
+  while (nv > 0 && (vb[nv - 1] == ' ' || vb[nv - 1] == '\t'))
+    nv--;
+  if (nv > CFG_INI_MAX_LINE)
+    return px_errorf(err, PX_EINPUT, "--set #%d: value is %zu bytes long; accepted: at most %d", n,
+                     nv, CFG_INI_MAX_LINE);
+  memcpy(value, vb, nv);
+  value[nv] = '\0';
+  if (section_index(sb) < 0) {
+    char loc[32];
+    snprintf(loc, sizeof loc, "--set #%d", n);
+    return unknown_section(loc, sb, err);
+  }
+  return set_key(L, FROM_SET, n, sb, kb, value, err);
+}
+
+// ---------------------------------------------------------------- after all keys are in
+
+static int key_index(const char *section, const char *key) {
+  int i = cfg_key_find(section, key);
+  return i < 0 ? 0 : i; /* the table has every key named below */
+}
+
+/* 1/output_hz must hold a whole number of mbd steps */
+static int check_step(loader *L, px_err *err) {
+  const cfg_config *c = L->c;
+  double period = 1.0 / c->run.output_hz, h = c->mbd.step_s;
+  double r = period / h, n = round(r);
+  if (n >= 1 && fabs(r - n) <= 1e-9 * r) return PX_OK;
+  int ih = key_index("mbd", "step_s"), ihz = key_index("run", "output_hz");
+  int i = L->from[ih] != FROM_NONE ? ih : ihz;
+  char loc[4200], near[256];
+  key_where(L, i, loc, sizeof loc);
+  double lo = floor(r), hi = ceil(r);
+  if (lo < 1) lo = 1;
+  if (hi < 1) hi = 1;
+  if (lo == hi)
+    snprintf(near, sizeof near, "%.17g (%.0f steps)", period / lo, lo);
+  else
+    snprintf(near, sizeof near, "%.17g (%.0f steps) or %.17g (%.0f steps)", period / hi, hi,
+             period / lo, lo);
+  char stext[80];
+  snprintf(stext, sizeof stext, "%.17g", h);
+  return px_errorf(err, PX_EINPUT,
+                   "%s: [mbd] step_s: read '%s' with [run] output_hz = %.17g; accepted: a step "
+                   "that divides 1/output_hz = %.17g s into a whole number of steps (within 1e-9 "
+                   "relative), e.g. %s",
+                   loc, L->from[ih] != FROM_NONE ? L->text[ih] : stext, c->run.output_hz, period,
+                   near);
+}
+
+static int finish(loader *L, px_err *err) {
+  cfg_config *c = L->c;
+  cfg_station *s = &c->station;
+
+  char missing[768] = "";
+  for (int i = 0; i < cfg_nkeys; i++) {
+    if (!cfg_keys[i].required || L->from[i] != FROM_NONE) continue;
+    size_t used = strlen(missing);
+    snprintf(missing + used, sizeof missing - used, "%s%s", used ? ", " : "", cfg_keys[i].key);
+  }
+  if (missing[0]) {
+    char req[768];
+    list_required(req, sizeof req);
+    return px_errorf(err, PX_EINPUT,
+                     "%s: [station] required keys missing: %s; accepted: a [station] section "
+                     "that gives all of %s",
+                     L->name, missing, req);
+  }
+
+  /* I about the hinge must exceed m (L/2)^2: the body's inertia about its own centre of
+   * gravity, at L/2, stays positive (parallel axes) */
+  int iI = key_index("station", "pitch_inertia_kgm2");
+  if (L->from[iI] == FROM_NONE) {
+    s->I = s->m * s->L * s->L / 3.0;
+    s->I_assumed = 1;
+  } else {
+    double bound = s->m * (s->L / 2) * (s->L / 2);
+    s->I_assumed = 0;
+    if (!(s->I > bound)) {
+      char loc[4200];
+      key_where(L, iI, loc, sizeof loc);
+      return px_errorf(err, PX_EINPUT,
+                       "%s: [station] pitch_inertia_kgm2: read '%s'; accepted: a finite number > "
+                       "m (L/2)^2 = %.17g kg m^2 (the centre of gravity is at L/2, so the "
+                       "inertia about it must stay positive)",
+                       loc, L->text[iI], bound);
+    }
+  }
+
+  int iprof = key_index("terrain", "profile"), ifile = key_index("terrain", "file");
+  if (c->terrain.profile == CFG_PROF_CSV && L->from[ifile] == FROM_NONE) {
+    char loc[4200];
+    key_where(L, iprof, loc, sizeof loc);
+    return px_errorf(err, PX_EINPUT,
+                     "%s: [terrain] file: missing; accepted: a CSV file path (header x_m,z_m), "
+                     "required when profile = csv",
+                     loc);
+  }
+
+  int imin = key_index("terrain", "iso_n_min_cpm"), imax = key_index("terrain", "iso_n_max_cpm");
+  if (!(c->terrain.iso_n_max_cpm > c->terrain.iso_n_min_cpm)) {
+    int i = L->from[imax] != FROM_NONE ? imax : imin;
+    char loc[4200], shown[80];
+    key_where(L, i, loc, sizeof loc);
+    snprintf(shown, sizeof shown, "%.17g", c->terrain.iso_n_max_cpm);
+    return px_errorf(err, PX_EINPUT,
+                     "%s: [terrain] iso_n_max_cpm: read '%s'; accepted: a finite number > "
+                     "iso_n_min_cpm = %.17g (cycles/m)",
+                     loc, L->from[imax] != FROM_NONE ? L->text[imax] : shown,
+                     c->terrain.iso_n_min_cpm);
+  }
+
+  int iend = key_index("compare", "end_s");
+  if (c->compare.end_s > 0 && !(c->compare.end_s > c->compare.start_s)) {
+    char loc[4200];
+    key_where(L, iend, loc, sizeof loc);
+    return px_errorf(err, PX_EINPUT,
+                     "%s: [compare] end_s: read '%s'; accepted: 0 (the end) or a number > "
+                     "start_s = %.17g (s)",
+                     loc, L->text[iend], c->compare.start_s);
+  }
+
+  if (check_step(L, err)) return PX_EINPUT;
+
+  if (s->I_assumed)
+    cfg_warn(c,
+             "pitch_inertia_kgm2 not given: assumed I = m L^2/3 = %.6g kg m^2 (uniform body "
+             "about its end)",
+             s->I);
+  if (s->k < 1000.0)
+    cfg_warn(c,
+             "torsion_stiffness_Nm_per_rad = %.6g as printed in the paper (10.05) cannot hold "
+             "the station up; the likely reading is %.6g N m/rad (preset paper-knm)",
+             s->k, s->k * 1e3);
+  return PX_OK;
+}
+
+// ---------------------------------------------------------------- entry points
+
+static void init_loader(loader *L, cfg_config *c, const char *name) {
+  memset(L, 0, sizeof *L);
+  L->c = c;
+  L->name = name;
+  L->section = -1;
+}
+
+static int apply_sets(loader *L, const char *const *sets, int nsets, px_err *err) {
+  for (int j = 0; j < nsets; j++) {
+    int rc = apply_set(L, j + 1, sets ? sets[j] : NULL, err);
+    if (rc) return rc;
+  }
+  return PX_OK;
+}
+
+/* name, source and dir for a file path */
+static void name_file(cfg_config *c, const char *path) {
+  snprintf(c->source, sizeof c->source, "%s", path);
+  const char *slash = strrchr(path, '/');
+  const char *base = slash ? slash + 1 : path;
+  size_t nb = strlen(base);
+  if (nb > 4 && strcmp(base + nb - 4, ".ini") == 0) nb -= 4;
+  if (nb >= sizeof c->name) nb = sizeof c->name - 1;
+  memcpy(c->name, base, nb);
+  c->name[nb] = '\0';
+  if (!slash) {
+    strcpy(c->dir, ".");
+  } else if (slash == path) {
+    strcpy(c->dir, "/");
+  } else {
+    size_t nd = (size_t)(slash - path);
+    if (nd >= sizeof c->dir) nd = sizeof c->dir - 1;
+    memcpy(c->dir, path, nd);
+    c->dir[nd] = '\0';
+  }
+}
+
+static int load_text(const char *name, const char *data, size_t len, const char *const *sets,
+                     int nsets, cfg_config *c, px_err *err) {
+  loader *L = malloc(sizeof *L);
+  if (!L) return px_errorf(err, PX_ERUN, "%s: out of memory", name);
+  init_loader(L, c, name);
+  cfg_ini_handler h = {on_section, on_pair, L};
+  int npairs = 0;
+  int rc = cfg_ini_parse(name, data, len, &h, &npairs, err);
+  if (rc) goto cleanup;
+  if (npairs == 0) {
+    char req[768];
+    list_required(req, sizeof req);
+    int blank = 1;
+    for (size_t i = 0; i < len; i++)
+      if (data[i] != ' ' && data[i] != '\t' && data[i] != '\r' && data[i] != '\n') blank = 0;
+    rc = px_errorf(err, PX_EINPUT,
+                   "%s: %s; accepted: an INI file whose [station] section gives at least %s", name,
+                   blank ? "the file is empty"
+                         : "the file sets no keys (only comments, blank lines and headers)",
+                   req);
+    goto cleanup;
+  }
+  rc = apply_sets(L, sets, nsets, err);
+  if (rc) goto cleanup;
+  rc = finish(L, err);
+cleanup:
+  free(L);
+  return rc;
+}
+
+int cfg_load_buffer(const char *name, const char *data, size_t len, const char *const *sets,
+                    int nsets, cfg_config *c, px_err *err) {
+  if (!c) return px_errorf(err, PX_EINPUT, "cfg_load_buffer: no config to fill");
+  if (!name) name = "(buffer)";
+  cfg_defaults(c);
+  name_file(c, name);
+  if (len > CFG_INI_MAX_FILE)
+    return px_errorf(err, PX_EINPUT, "%s: %zu bytes; accepted: a file of at most %d bytes (1 MiB)",
+                     name, len, CFG_INI_MAX_FILE);
+  return load_text(name, data, len, sets, nsets, c, err);
+}
+
+/* Reads a whole file of at most CFG_INI_MAX_FILE bytes; a larger regular file is refused by
+ * its size before a byte is read. */
+static int read_file(const char *path, char **out, size_t *len, px_err *err) {
+  struct stat st;
+  *out = NULL;
+  *len = 0;
+  if (stat(path, &st) != 0)
+    return px_errorf(err, PX_EINPUT, "%s: cannot open: %s; accepted: a readable INI file", path,
+                     strerror(errno));
+  if (S_ISDIR(st.st_mode))
+    return px_errorf(err, PX_EINPUT, "%s: is a directory; accepted: an INI file", path);
+  if (S_ISREG(st.st_mode) && st.st_size > CFG_INI_MAX_FILE)
+    return px_errorf(err, PX_EINPUT,
+                     "%s: file is %lld bytes; accepted: an INI file of at most %d bytes (1 MiB)",
+                     path, (long long)st.st_size, CFG_INI_MAX_FILE);
+  FILE *f = fopen(path, "rb");
+  if (!f)
+    return px_errorf(err, PX_EINPUT, "%s: cannot open: %s; accepted: a readable INI file", path,
+                     strerror(errno));
+  int rc = PX_OK;
+  char *buf = malloc(CFG_INI_MAX_FILE + 1);
+  if (!buf) {
+    rc = px_errorf(err, PX_ERUN, "%s: out of memory", path);
+    goto cleanup;
+  }
+  size_t n = fread(buf, 1, CFG_INI_MAX_FILE + 1, f);
+  if (ferror(f)) {
+    rc = px_errorf(err, PX_EINPUT, "%s: cannot read: %s; accepted: a readable INI file", path,
+                   strerror(errno));
+    goto cleanup;
+  }
+  if (n > CFG_INI_MAX_FILE) {
+    rc = px_errorf(err, PX_EINPUT,
+                   "%s: more than %d bytes; accepted: an INI file of at most %d bytes (1 MiB)",
+                   path, CFG_INI_MAX_FILE, CFG_INI_MAX_FILE);
+    goto cleanup;
+  }
+  *out = buf;
+  *len = n;
+  buf = NULL;
+cleanup:
+  free(buf);
+  fclose(f);
+  return rc;
+}
+
+static int is_file_arg(const char *arg) {
+  size_t n = strlen(arg);
+  return strchr(arg, '/') != NULL || (n >= 4 && strcmp(arg + n - 4, ".ini") == 0);
+}
+
+int cfg_load_preset(const char *name, const char *const *sets, int nsets, cfg_config *c,
+                    px_err *err) {
+  const char *text = cfg_preset_ini(name);
+  if (!text) {
+    cfg_defaults(c);
+    return px_errorf(err, PX_EINPUT,
+                     "config '%s': no such preset and not a file (a file path contains '/' or "
+                     "ends in '.ini'); accepted presets: paper, paper-knm",
+                     name);
+  }
+  char label[300];
+  snprintf(label, sizeof label, "preset %s", name);
+  cfg_defaults(c);
+  int rc = load_text(label, text, strlen(text), sets, nsets, c, err);
+  /* name/source after load_text, which leaves them as set here */
+  snprintf(c->name, sizeof c->name, "%s", name);
+  snprintf(c->source, sizeof c->source, "preset %s", name);
+  return rc;
+}
+
+int cfg_load(const char *arg, const char *const *sets, int nsets, cfg_config *c, px_err *err) {
+  if (!c) return px_errorf(err, PX_EINPUT, "cfg_load: no config to fill");
+  if (!arg || !arg[0]) {
+    cfg_defaults(c);
+    return px_errorf(err, PX_EINPUT,
+                     "config: empty argument; accepted: a preset (paper, paper-knm) or an INI "
+                     "file path");
+  }
+  if (nsets < 0) nsets = 0;
+  if (!is_file_arg(arg)) return cfg_load_preset(arg, sets, nsets, c, err);
+  cfg_defaults(c);
+  char *buf = NULL;
+  size_t len = 0;
+  int rc = read_file(arg, &buf, &len, err);
+  if (rc) return rc;
+  name_file(c, arg);
+  rc = load_text(arg, buf, len, sets, nsets, c, err);
+  free(buf);
+  return rc;
+}
+
+void cfg_visit(const cfg_config *c, cfg_visit_fn fn, void *user) {
+  if (!c || !fn) return;
+  char value[4200];
+  for (int i = 0; i < cfg_nkeys && i < CFG_MAX_KEYS; i++) {
+    cfg_key_format(&cfg_keys[i], c, value, sizeof value);
+    fn(user, cfg_keys[i].section, cfg_keys[i].key, value, !c->given[i]);
+  }
+}
