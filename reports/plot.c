@@ -1,0 +1,392 @@
+/* Line figures with PLplot's svg device, returned as SVG text for inline HTML.
+ *
+ * PLplot only writes to files, so each figure is drawn on its own stream into a mkstemp file
+ * in the system temp directory, read back and unlinked. The colour map is set in full (the
+ * default colour 15 is white, colour 0 black-on-white only by accident of the device), and
+ * long series are min/max decimated to two points per pixel column first. */
+#include "report.h"
+
+#include <errno.h>
+#include <math.h>
+#include <plplot.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+const unsigned report_palette[REPORT_PLOT_MAX_SERIES] = {
+    0x0072B2, /* blue */
+    0xD55E00, /* vermillion */
+    0x009E73, /* bluish green */
+    0xCC79A7, /* reddish purple */
+    0xE69F00, /* orange */
+    0x56B4E9  /* sky blue */
+};
+
+/* cmap0 slots */
+enum { COL_BG = 0, COL_AXIS = 1, COL_GRID = 2, COL_SERIES = 3 };
+
+// ---------------------------------------------------------------- small helpers
+
+static char abort_msg[256];
+
+/* plabort() would print to stderr: keep the message instead, for err. */
+static void on_abort(PLCHAR_VECTOR msg) {
+  snprintf(abort_msg, sizeof abort_msg, "%s", msg ? msg : "");
+}
+
+/* '#' starts a PLplot text escape; a label is plain text, so double it. */
+static void pl_text(char *out, size_t n, const char *s) {
+  size_t k = 0;
+  for (; s && *s && k + 2 < n; s++) {
+    if (*s == '#') out[k++] = '#';
+    out[k++] = *s;
+  }
+  out[k] = '\0';
+}
+
+static void set_rgb(int slot, unsigned rgb) {
+  plscol0(slot, (PLINT)((rgb >> 16) & 255), (PLINT)((rgb >> 8) & 255), (PLINT)(rgb & 255));
+}
+
+/* Replaces every occurrence of `from` by `to` in a malloc'd string; NULL when out of memory
+ * (s is freed either way). */
+static char *replace_all(char *s, const char *from, const char *to) {
+  size_t nf = strlen(from), nt = strlen(to), count = 0;
+  for (const char *p = s; (p = strstr(p, from)); p += nf)
+    count++;
+  if (count == 0) return s;
+  char *out = malloc(strlen(s) + count * (nt > nf ? nt - nf : 0) + 1);
+  if (!out) {
+    free(s);
+    return NULL;
+  }
+  char *o = out;
+  const char *p = s, *q;
+  while ((q = strstr(p, from))) {
+    memcpy(o, p, (size_t)(q - p));
+    o += q - p;
+    memcpy(o, to, nt);
+    o += nt;
+    p = q + nf;
+  }
+  strcpy(o, p);
+  free(s);
+  return out;
+}
+
+static char *read_all(const char *path, px_err *err) {
+  FILE *f = fopen(path, "rb");
+  char *buf = NULL;
+  if (!f) {
+    px_errorf(err, PX_ERUN, "plot: cannot read back %s: %s", path, strerror(errno));
+    return NULL;
+  }
+  if (fseek(f, 0, SEEK_END) != 0) goto fail;
+  long len = ftell(f);
+  if (len <= 0 || fseek(f, 0, SEEK_SET) != 0) goto fail;
+  buf = malloc((size_t)len + 1);
+  if (!buf || fread(buf, 1, (size_t)len, f) != (size_t)len) goto fail;
+  buf[len] = '\0';
+  fclose(f);
+  return buf;
+fail:
+  px_errorf(err, PX_ERUN, "plot: cannot read back %s (%s)", path,
+            errno ? strerror(errno) : "empty");
+  free(buf);
+  fclose(f);
+  return NULL;
+}
+
+// ---------------------------------------------------------------- data preparation
+
+typedef struct prepared {
+  double *x, *y;
+  size_t n;
+} prepared;
+
+/* Keeps the finite points (positive where the axis is logarithmic), in plot coordinates
+ * (log10 on log axes). */
+static size_t transform(const report_series *s, int logx, int logy, double *x, double *y) {
+  size_t m = 0;
+  for (size_t i = 0; i < s->n; i++) {
+    double a = s->x[i], b = s->y[i];
+    if (!isfinite(a) || !isfinite(b) || (logx && a <= 0) || (logy && b <= 0)) continue;
+    x[m] = logx ? log10(a) : a;
+    y[m] = logy ? log10(b) : b;
+    m++;
+  }
+  return m;
+}
+
+static int nondecreasing(const double *x, size_t n) {
+  for (size_t i = 1; i < n; i++)
+    if (x[i] < x[i - 1]) return 0;
+  return 1;
+}
+
+/* A range with some air around it; a degenerate range is widened. */
+static void pad_range(double *lo, double *hi, int is_log, double frac) {
+  if (*hi <= *lo) {
+    double w = is_log ? 0.5 : (fabs(*lo) > 0 ? 0.1 * fabs(*lo) : 1.0);
+    *lo -= w, *hi += w;
+    return;
+  }
+  double d = frac * (*hi - *lo);
+  *lo -= d, *hi += d;
+}
+
+// ---------------------------------------------------------------- SVG post-processing
+
+/* Inline-ready: drop the prolog and DOCTYPE, size in px instead of pt (PLplot writes the
+ * page size as points, 4/3 larger on screen), add a class and an accessible name, and make
+ * the clip-path ids unique on the page. */
+static char *finish_svg(char *svg, int w, int h, const char *title, const char *id, px_err *err) {
+  char *start = strstr(svg, "<svg");
+  if (!start) {
+    free(svg);
+    px_errorf(err, PX_ERUN, "plot: PLplot output has no <svg> element");
+    return NULL;
+  }
+  memmove(svg, start, strlen(start) + 1);
+
+  char from[64], to[64];
+  snprintf(from, sizeof from, "width=\"%dpt\"", w);
+  snprintf(to, sizeof to, "width=\"%d\"", w);
+  if (!(svg = replace_all(svg, from, to))) goto oom;
+  snprintf(from, sizeof from, "height=\"%dpt\"", h);
+  snprintf(to, sizeof to, "height=\"%d\"", h);
+  if (!(svg = replace_all(svg, from, to))) goto oom;
+
+  char clip[80];
+  snprintf(clip, sizeof clip, "%s-clip", id);
+  if (!(svg = replace_all(svg, "text-clipping", clip))) goto oom;
+
+  /* attributes after "<svg": class, role, aria-label (title escaped for an attribute) */
+  char attrs[600];
+  size_t k = (size_t)snprintf(attrs, sizeof attrs, " class=\"pxplot\" role=\"img\" aria-label=\"");
+  for (const char *p = title ? title : ""; *p && k + 8 < sizeof attrs; p++) {
+    const char *e = *p == '&' ? "&amp;" : *p == '<' ? "&lt;" : *p == '"' ? "&quot;" : NULL;
+    if (e) {
+      memcpy(attrs + k, e, strlen(e));
+      k += strlen(e);
+    } else if ((unsigned char)*p >= 0x20) {
+      attrs[k++] = *p;
+    }
+  }
+  attrs[k++] = '"';
+  attrs[k] = '\0';
+  char *out = malloc(strlen(svg) + k + 1);
+  if (!out) goto oom;
+  memcpy(out, "<svg", 4);
+  memcpy(out + 4, attrs, k);
+  strcpy(out + 4 + k, svg + 4);
+  free(svg);
+  return out;
+oom:
+  free(svg);
+  px_errorf(err, PX_ERUN, "plot: out of memory");
+  return NULL;
+}
+
+// ---------------------------------------------------------------- figure
+
+int report_plot_lines(const report_plot *p, char **svg_out, px_err *err) {
+  static unsigned long counter = 0;
+  prepared ser[REPORT_PLOT_MAX_SERIES] = {{0}};
+  char tmp[4096] = "";
+  char *svg = NULL;
+  int status = PX_OK, stream_open = 0;
+  PLINT old_stream = 0;
+
+  if (!p || !svg_out) return px_errorf(err, PX_EINPUT, "report_plot_lines: NULL plot or output");
+  *svg_out = NULL;
+  if (p->nseries < 1 || p->nseries > REPORT_PLOT_MAX_SERIES)
+    return px_errorf(err, PX_EINPUT, "plot '%s': %d series; accepted: 1..%d",
+                     p->title ? p->title : "", p->nseries, REPORT_PLOT_MAX_SERIES);
+  if (!p->xlabel || !p->ylabel || !*p->xlabel || !*p->ylabel)
+    return px_errorf(err, PX_EINPUT, "plot '%s': axis labels (with units) are required",
+                     p->title ? p->title : "");
+  int w = p->width_px > 0 ? p->width_px : 900, h = p->height_px > 0 ? p->height_px : 300;
+  if (w < 200 || h < 120 || w > 4000 || h > 4000)
+    return px_errorf(err, PX_EINPUT, "plot '%s': size %dx%d px; accepted: 200..4000 x 120..4000",
+                     p->title ? p->title : "", w, h);
+
+  /* layout in pixels: room for tick labels and axis labels left and below, the title above */
+  const double left = 78, right = 16, top = p->title && *p->title ? 34 : 14, bottom = 50;
+  size_t columns = (size_t)(w - left - right);
+
+  /* transform, then find the data ranges */
+  double xlo = INFINITY, xhi = -INFINITY, ylo = INFINITY, yhi = -INFINITY;
+  for (int s = 0; s < p->nseries; s++) {
+    const report_series *rs = &p->series[s];
+    if (rs->n && (!rs->x || !rs->y)) {
+      status = px_errorf(err, PX_EINPUT, "plot '%s': series %d has no data arrays",
+                         p->title ? p->title : "", s);
+      goto cleanup;
+    }
+    ser[s].x = malloc((rs->n + 1) * sizeof(double));
+    ser[s].y = malloc((rs->n + 1) * sizeof(double));
+    if (!ser[s].x || !ser[s].y) {
+      status = px_errorf(err, PX_ERUN, "plot: out of memory for %zu points", rs->n);
+      goto cleanup;
+    }
+    ser[s].n = transform(rs, p->logx, p->logy, ser[s].x, ser[s].y);
+    for (size_t i = 0; i < ser[s].n; i++) {
+      xlo = fmin(xlo, ser[s].x[i]), xhi = fmax(xhi, ser[s].x[i]);
+      ylo = fmin(ylo, ser[s].y[i]), yhi = fmax(yhi, ser[s].y[i]);
+    }
+  }
+  if (!(xlo <= xhi)) {
+    status = px_errorf(err, PX_EINPUT, "plot '%s': no finite point to draw%s",
+                       p->title ? p->title : "", p->logx || p->logy ? " on the log axis" : "");
+    goto cleanup;
+  }
+  if (xhi <= xlo) pad_range(&xlo, &xhi, p->logx, 0);
+  pad_range(&ylo, &yhi, p->logy, 0.05);
+
+  /* decimate in place: the output never outgrows the input */
+  for (int s = 0; s < p->nseries; s++) {
+    if (ser[s].n <= 2 * columns || !nondecreasing(ser[s].x, ser[s].n)) continue;
+    double *xo = malloc(2 * columns * sizeof(double)), *yo = malloc(2 * columns * sizeof(double));
+    if (!xo || !yo) {
+      free(xo), free(yo);
+      status = px_errorf(err, PX_ERUN, "plot: out of memory");
+      goto cleanup;
+    }
+    ser[s].n = report_decimate_minmax(ser[s].x, ser[s].y, ser[s].n, xlo, xhi, columns, xo, yo);
+    free(ser[s].x), free(ser[s].y);
+    ser[s].x = xo, ser[s].y = yo;
+  }
+
+  /* the temporary file PLplot writes to */
+  const char *dir = getenv("TMPDIR");
+  if (!dir || !*dir) dir = "/tmp";
+  snprintf(tmp, sizeof tmp, "%s/pitchx-plot-XXXXXX", dir);
+  int fd = mkstemp(tmp);
+  if (fd < 0) {
+    status = px_errorf(err, PX_ERUN, "plot: cannot create a temporary file in %s: %s", dir,
+                       strerror(errno));
+    tmp[0] = '\0';
+    goto cleanup;
+  }
+  close(fd);
+
+  /* a fresh stream per figure, so figures never share state */
+  plgstrm(&old_stream);
+  PLINT strm;
+  plmkstrm(&strm);
+  stream_open = 1;
+  abort_msg[0] = '\0';
+  plsabort(on_abort);
+  plsdev("svg");
+  plsfnam(tmp);
+  plspage(0, 0, w, h, 0, 0);
+  plscmap0n(16);
+  set_rgb(COL_BG, 0xFFFFFF);
+  set_rgb(COL_AXIS, 0x1F2328);
+  set_rgb(COL_GRID, 0xDADDE2);
+  for (int s = 0; s < REPORT_PLOT_MAX_SERIES; s++)
+    set_rgb(COL_SERIES + s, p->series[s].rgb ? p->series[s].rgb : report_palette[s]);
+  for (int c = COL_SERIES + REPORT_PLOT_MAX_SERIES; c < 16; c++)
+    set_rgb(c, 0x1F2328);
+  plinit();
+  if (abort_msg[0]) {
+    status = px_errorf(err, PX_ERUN, "plot: PLplot could not start the svg device: %s", abort_msg);
+    goto cleanup;
+  }
+  pladv(0);
+  plschr(0, 0.9);
+  plvpor(left / w, 1 - right / w, bottom / h, 1 - top / h);
+  plwind(xlo, xhi, ylo, yhi);
+
+  /* grid under everything, then the frame and ticks */
+  char xopt[16], yopt[16];
+  snprintf(xopt, sizeof xopt, "g%s", p->logx ? "l" : "");
+  snprintf(yopt, sizeof yopt, "g%s", p->logy ? "l" : "");
+  plcol0(COL_GRID);
+  plwidth(0.6);
+  plbox(xopt, 0, 0, yopt, 0, 0);
+  snprintf(xopt, sizeof xopt, "bcnst%s", p->logx ? "l" : "");
+  snprintf(yopt, sizeof yopt, "bcnstv%s", p->logy ? "l" : "");
+  plcol0(COL_AXIS);
+  plwidth(1.0);
+  plbox(xopt, 0, 0, yopt, 0, 0);
+
+  char xl[512], yl[512], tl[512];
+  pl_text(xl, sizeof xl, p->xlabel);
+  pl_text(yl, sizeof yl, p->ylabel);
+  pl_text(tl, sizeof tl, p->title);
+  plmtex("b", 3.0, 0.5, 0.5, xl);
+  plmtex("l", 4.6, 0.5, 0.5, yl);
+  if (tl[0]) {
+    plschr(0, 1.05);
+    plmtex("t", 1.0, 0.0, 0.0, tl);
+    plschr(0, 0.9);
+  }
+
+  PLINT mark = 3000, space = 2000;
+  for (int s = 0; s < p->nseries; s++) {
+    if (ser[s].n == 0) continue;
+    plcol0(COL_SERIES + s);
+    plwidth(1.4);
+    if (p->series[s].dashed) plstyl(1, &mark, &space);
+    plline((PLINT)ser[s].n, ser[s].x, ser[s].y);
+    plstyl(0, NULL, NULL);
+  }
+
+  /* legend, inside the top-right corner, for the series that have a label */
+  PLINT opt[REPORT_PLOT_MAX_SERIES], tcol[REPORT_PLOT_MAX_SERIES], lcol[REPORT_PLOT_MAX_SERIES];
+  PLINT lsty[REPORT_PLOT_MAX_SERIES], zero[REPORT_PLOT_MAX_SERIES];
+  PLFLT lwid[REPORT_PLOT_MAX_SERIES], fzero[REPORT_PLOT_MAX_SERIES];
+  char labels[REPORT_PLOT_MAX_SERIES][256];
+  const char *texts[REPORT_PLOT_MAX_SERIES], *syms[REPORT_PLOT_MAX_SERIES];
+  PLINT nleg = 0;
+  for (int s = 0; s < p->nseries; s++) {
+    if (!p->series[s].label || !*p->series[s].label) continue;
+    pl_text(labels[nleg], sizeof labels[nleg], p->series[s].label);
+    opt[nleg] = PL_LEGEND_LINE;
+    tcol[nleg] = COL_AXIS;
+    lcol[nleg] = COL_SERIES + s;
+    lsty[nleg] = p->series[s].dashed ? 2 : 1;
+    lwid[nleg] = 1.4;
+    zero[nleg] = 0;
+    fzero[nleg] = 0;
+    texts[nleg] = labels[nleg];
+    syms[nleg] = "";
+    nleg++;
+  }
+  if (nleg) {
+    PLFLT lw, lh;
+    plschr(0, 0.8);
+    pllegend(&lw, &lh, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
+             PL_POSITION_TOP | PL_POSITION_RIGHT | PL_POSITION_INSIDE, 0.01, 0.02, 0.05, COL_BG,
+             COL_GRID, 1, 0, 0, nleg, opt, 0.6, 0.9, 1.8, 0.0, tcol, texts, zero, zero, fzero,
+             fzero, lcol, lsty, lwid, zero, fzero, zero, syms);
+  }
+  plend1();
+  stream_open = 0;
+  plsstrm(old_stream);
+
+  if (!(svg = read_all(tmp, err))) {
+    status = PX_ERUN;
+    goto cleanup;
+  }
+  char idbuf[64];
+  if (!p->id) snprintf(idbuf, sizeof idbuf, "pxplot%lu", ++counter);
+  svg = finish_svg(svg, w, h, p->title, p->id ? p->id : idbuf, err);
+  if (!svg) {
+    status = PX_ERUN;
+    goto cleanup;
+  }
+  *svg_out = svg;
+
+cleanup:
+  if (stream_open) {
+    plend1();
+    plsstrm(old_stream);
+  }
+  if (tmp[0]) unlink(tmp);
+  for (int s = 0; s < REPORT_PLOT_MAX_SERIES; s++)
+    free(ser[s].x), free(ser[s].y);
+  return status;
+}

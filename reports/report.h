@@ -1,0 +1,212 @@
+/* pitchx reports: the writers behind report.json, junit.xml, report.md, report.html and the
+ * CSV traces. They know nothing about where the numbers come from (compare/, the models): the
+ * CLI feeds them strings, numbers, tables and series.
+ *
+ * Every writer is deterministic: the same calls give the same bytes (no clock, no host name,
+ * no addresses in the output; JUnit times and timestamps are zeroed in deterministic mode).
+ * Functions that write to a FILE* report a failed write (ferror, ENOSPC) as PX_ERUN; files
+ * named by a path are written atomically through px_out (config.h).
+ */
+#ifndef PITCHX_REPORT_H
+#define PITCHX_REPORT_H
+
+#include <stddef.h>
+#include <stdio.h>
+#include <time.h>
+
+#include "config.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* ---------------------------------------------------------------- JSON writer */
+
+/* A streaming, pretty-printed JSON writer (2-space indent, one member per line, keys in the
+ * order they are written). Strings are escaped per RFC 8259 (", \, and every control char
+ * below 0x20); valid UTF-8 passes through unchanged, invalid bytes become U+FFFD so that the
+ * output is always valid UTF-8 JSON. Numbers are printed with %.17g (round trip exact);
+ * NaN and +-Inf are written as null and counted in nonfinite. Misuse (a value where a key is
+ * due, unbalanced ends, nesting past REPORT_JSON_MAX_DEPTH) is recorded and reported by
+ * report_json_finish. */
+#define REPORT_JSON_MAX_DEPTH 32
+typedef struct report_json {
+  FILE *f;
+  int depth;                        /* open containers */
+  char kind[REPORT_JSON_MAX_DEPTH]; /* 'o' object or 'a' array per level */
+  int count[REPORT_JSON_MAX_DEPTH]; /* members written so far per level */
+  int want_value;                   /* 1 after a key, until its value */
+  int done;                         /* the top-level value is complete */
+  long nonfinite;                   /* numbers written as null because not finite */
+  char misuse[160];                 /* first misuse, "" when none */
+} report_json;
+
+void report_json_init(report_json *j, FILE *f);
+void report_json_begin_object(report_json *j);
+void report_json_end_object(report_json *j);
+void report_json_begin_array(report_json *j);
+void report_json_end_array(report_json *j);
+void report_json_key(report_json *j, const char *key);  /* inside an object, before a value */
+void report_json_string(report_json *j, const char *s); /* NULL writes null */
+void report_json_number(report_json *j, double v);      /* %.17g, non-finite -> null */
+void report_json_int(report_json *j, long long v);
+void report_json_bool(report_json *j, int b);
+void report_json_null(report_json *j);
+/* key + value shorthands. report_json_kv_number also writes a sibling member
+ * "<key>_nonfinite": "nan" | "inf" | "-inf" when v is not finite, so a reader can tell a
+ * missing number from an overflowed one. */
+void report_json_kv_string(report_json *j, const char *key, const char *s);
+void report_json_kv_number(report_json *j, const char *key, double v);
+void report_json_kv_int(report_json *j, const char *key, long long v);
+void report_json_kv_bool(report_json *j, const char *key, int b);
+/* Ends the document with a newline and checks it: PX_EINPUT on misuse or an unfinished
+ * document, PX_ERUN when the stream had a write error. */
+int report_json_finish(report_json *j, px_err *err);
+
+/* ---------------------------------------------------------------- JUnit XML */
+
+/* One criterion as a JUnit test case. A failure carries "measured X UNIT against tolerance
+ * Y UNIT" in its message attribute and body; a pass carries the same line in system-out. */
+typedef struct report_case {
+  const char *classname; /* e.g. "pitchx.paper.ode_vs_analytic"; NULL -> suite name */
+  const char *name;      /* criterion name, e.g. "peak_theta_ddot_rel" (required) */
+  int passed;            /* 1 pass, 0 fail */
+  double measured;       /* measured value, in unit */
+  double tolerance;      /* the tolerance it was held to, in unit */
+  const char *unit;      /* unit of measured and tolerance, e.g. "1" or "rad/s^2"; NULL -> "" */
+  const char *message;   /* optional extra line (criterion description), NULL for none */
+  double time_s;         /* time spent on this case, s (written 0 when deterministic) */
+} report_case;
+
+typedef struct report_kv {
+  const char *key;
+  const char *value;
+} report_kv;
+
+/* One reading (one testsuite). */
+typedef struct report_suite {
+  const char *name; /* required */
+  const report_case *cases;
+  size_t ncases;
+  const report_kv *props; /* optional <properties>, e.g. config name, versions */
+  size_t nprops;
+} report_suite;
+
+/* Writes <testsuites name=...> holding one <testsuite> per suite (for `pitchx paper`, one per
+ * reading). timestamp is written as ISO 8601 UTC (1970-01-01T00:00:00 when deterministic);
+ * case and suite times are 0 when deterministic. Valid against reports/junit/jenkins-junit.xsd.
+ * PX_EINPUT for a missing name, PX_ERUN on a write error. */
+int report_junit_write_suites(FILE *f, const char *name, const report_suite *suites, size_t nsuites,
+                              time_t timestamp, int deterministic, px_err *err);
+/* One suite: the same document with a single <testsuite>. */
+int report_junit_write(FILE *f, const char *suite, const report_case *cases, size_t n,
+                       time_t timestamp, int deterministic, px_err *err);
+
+/* ---------------------------------------------------------------- figures (PLplot SVG) */
+
+#define REPORT_PLOT_MAX_SERIES 6
+typedef struct report_series {
+  const double *x, *y; /* n points; non-finite points (and <= 0 on a log axis) are skipped */
+  size_t n;
+  unsigned rgb;      /* colour 0xRRGGBB; 0 picks the palette colour of the series index */
+  const char *label; /* legend label; NULL or "" for no legend entry */
+  int dashed;        /* 1 draws a dashed line */
+} report_series;
+
+typedef struct report_plot {
+  const char *title;  /* may be NULL */
+  const char *xlabel; /* with unit, e.g. "time t (s)" (required) */
+  const char *ylabel; /* with unit, e.g. "pitch acceleration (rad/s^2)" (required) */
+  report_series series[REPORT_PLOT_MAX_SERIES];
+  int nseries;    /* 1 .. REPORT_PLOT_MAX_SERIES */
+  int logx, logy; /* 1 for a log10 axis (PSDs) */
+  int width_px;   /* 0 -> 900 */
+  int height_px;  /* 0 -> 300 */
+  const char *id; /* prefix for ids inside the SVG, unique per page; NULL -> "pxplotN"
+                     with N counting calls in this process */
+} report_plot;
+
+/* The default palette (colour-blind safe, Okabe-Ito), used when a series' rgb is 0. */
+extern const unsigned report_palette[REPORT_PLOT_MAX_SERIES];
+
+/* Draws p with PLplot's svg device into a temporary file, reads it back and returns the SVG
+ * element as a malloc'd string (free() it) ready for inline HTML: no XML prolog, no DOCTYPE,
+ * width/height in px, class="pxplot". Series longer than 2 points per pixel column are
+ * decimated with report_decimate_minmax. PX_EINPUT for a bad plot (no series, no labels,
+ * no finite point), PX_ERUN when PLplot or the temporary file fails. */
+int report_plot_lines(const report_plot *p, char **svg_out, px_err *err);
+
+/* Min/max decimation: splits [x0, x1] into `columns` equal bins and keeps, per bin, the
+ * points with the smallest and the largest y (in their original order; one point if they
+ * coincide). Points outside [x0, x1] or with non-finite x or y are dropped. x must be
+ * non-decreasing. Writes at most 2 * columns points to xo, yo and returns how many. Every
+ * local extreme that is the extreme of its bin survives, so peaks are never lost. */
+size_t report_decimate_minmax(const double *x, const double *y, size_t n, double x0, double x1,
+                              size_t columns, double *xo, double *yo);
+
+/* ---------------------------------------------------------------- HTML page */
+
+/* One self-contained HTML5 page streamed to a FILE*: inline CSS, inline SVG, no scripts and
+ * no external fetch. Text is HTML-escaped; invalid UTF-8 becomes U+FFFD. Table cells that
+ * parse entirely as a number are right-aligned; cells "pass"/"fail" (any case) are coloured. */
+typedef struct report_html {
+  FILE *f;
+  int figures; /* figures written, numbers the captions */
+  int tables;
+} report_html;
+
+void report_html_begin(report_html *h, FILE *f, const char *title);
+void report_html_heading(report_html *h, int level, const char *text); /* level 1..4 */
+void report_html_paragraph(report_html *h, const char *text);
+/* A verdict banner: "PASS" in green or "FAIL" in red, followed by text. */
+void report_html_verdict(report_html *h, int passed, const char *text);
+void report_html_kv_table(report_html *h, const char *caption, const report_kv *kv, size_t n);
+/* ncols header cells, then nrows rows of ncols cells, row-major (cells[r * ncols + c]);
+ * a NULL cell is written empty. caption may be NULL. */
+void report_html_table(report_html *h, const char *caption, size_t ncols, const char *const *header,
+                       const char *const *cells, size_t nrows);
+/* svg as returned by report_plot_lines (inserted verbatim), caption escaped. */
+void report_html_figure(report_html *h, const char *svg, const char *caption);
+void report_html_preformatted(report_html *h, const char *text);
+/* Closes the page; PX_ERUN when the stream had a write error. */
+int report_html_end(report_html *h, px_err *err);
+
+/* ---------------------------------------------------------------- Markdown */
+
+/* A GitHub-flavoured table: header row, delimiter row (---: for columns whose every cell is
+ * a number), rows. '|' is escaped, newlines become spaces. PX_ERUN on a write error. */
+int report_md_table(FILE *f, size_t ncols, const char *const *header, const char *const *cells,
+                    size_t nrows, px_err *err);
+
+/* ---------------------------------------------------------------- CSV traces */
+
+/* Writes tr as CSV: the header trace_columns joined by ',', then one row per sample with
+ * %.17g numbers (nan, inf as printed by C). Atomic (px_out): on any failure the target is
+ * untouched and the temporary removed. PX_ERUN with the path and strerror on failure. */
+int report_write_trace_csv(const char *path, const trace *tr, px_err *err);
+
+/* Streaming CSV: a trace_sink that writes each row as it arrives. */
+typedef struct report_csv_sink {
+  px_out out;      /* the atomic file (unused when streaming to a caller's FILE*) */
+  FILE *f;         /* where rows go */
+  int own;         /* 1 when f is out.f (opened by report_csv_sink_open) */
+  char name[4096]; /* path (or the caller's name for the stream) for messages */
+  size_t rows;     /* rows written */
+  px_err err;      /* first write error; err.code PX_OK while none */
+} report_csv_sink;
+
+/* Opens path atomically, writes the header and fills *sink (fn returns PX_ERUN on a write
+ * error, which stops the model run). */
+int report_csv_sink_open(report_csv_sink *s, const char *path, trace_sink *sink, px_err *err);
+/* The same on a FILE* the caller owns (stdout for example); name is used in messages. */
+int report_csv_sink_stream(report_csv_sink *s, FILE *f, const char *name, trace_sink *sink,
+                           px_err *err);
+/* commit = 1: flush and (for a path) rename into place; a write error seen earlier or now
+ * returns PX_ERUN naming the path with strerror, and the temporary is removed.
+ * commit = 0: abort, the temporary is removed. */
+int report_csv_sink_close(report_csv_sink *s, int commit, px_err *err);
+
+#ifdef __cplusplus
+}
+#endif
+#endif
