@@ -1,0 +1,358 @@
+/* Strict CSV trace reader: a header naming the columns (time first, in s), then rows of
+ * decimal numbers. Every refusal names FILE:LINE:COLUMN, what was read and what is accepted. */
+#include "compare.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+#include <sys/stat.h>
+
+#define EXCERPT 40  /* bytes of the offending text quoted in a message */
+#define NUM_MAX 400 /* bytes of one number field */
+
+typedef struct parser {
+  const char *name; /* file name or label for messages */
+  cmp_table *t;
+  size_t cap;  /* rows allocated per column */
+  double *row; /* ncol values of the row being read */
+  px_err *err;
+} parser;
+
+/* the text of [s, s+len) made printable and short, for quoting in messages */
+static const char *excerpt(const char *s, size_t len, char out[4 * EXCERPT + 8]) {
+  size_t o = 0;
+  for (size_t i = 0; i < len && i < EXCERPT; i++) {
+    unsigned char c = (unsigned char)s[i];
+    if (c >= 0x20 && c < 0x7f && c != '\'')
+      out[o++] = (char)c;
+    else
+      o += (size_t)snprintf(out + o, 5, "\\x%02x", c);
+  }
+  if (len > EXCERPT) {
+    memcpy(out + o, "...", 3);
+    o += 3;
+  }
+  out[o] = 0;
+  return out;
+}
+
+static int is_blank(char c) {
+  return c == ' ' || c == '\t';
+}
+
+static void trim(const char **s, const char **e) {
+  while (*s < *e && is_blank(**s))
+    (*s)++;
+  while (*e > *s && is_blank((*e)[-1]))
+    (*e)--;
+}
+
+/* a decimal number: [+-] (digits [. digits] | . digits) [(e|E) [+-] digits] */
+static int is_decimal(const char *s, const char *e) {
+  if (s < e && (*s == '+' || *s == '-')) s++;
+  size_t nd = 0;
+  while (s < e && *s >= '0' && *s <= '9')
+    s++, nd++;
+  if (s < e && *s == '.') {
+    s++;
+    while (s < e && *s >= '0' && *s <= '9')
+      s++, nd++;
+  }
+  if (nd == 0) return 0;
+  if (s < e && (*s == 'e' || *s == 'E')) {
+    s++;
+    if (s < e && (*s == '+' || *s == '-')) s++;
+    size_t ne = 0;
+    while (s < e && *s >= '0' && *s <= '9')
+      s++, ne++;
+    if (ne == 0) return 0;
+  }
+  return s == e;
+}
+
+static int looks_nonfinite(const char *s, const char *e) {
+  if (s < e && (*s == '+' || *s == '-')) s++;
+  size_t len = (size_t)(e - s);
+  return len >= 3 && (strncasecmp(s, "nan", 3) == 0 || strncasecmp(s, "inf", 3) == 0);
+}
+
+static int is_time_name(const char *n) {
+  size_t len = strlen(n);
+  return strcasecmp(n, "t") == 0 || strcasecmp(n, "time") == 0 ||
+         (len >= 2 && strcmp(n + len - 2, "_s") == 0);
+}
+
+static int grow(parser *p) {
+  size_t cap = p->cap ? 2 * p->cap : 1024;
+  for (size_t j = 0; j < p->t->ncol; j++) {
+    double *c = realloc(p->t->col[j], cap * sizeof *c);
+    if (!c) return px_errorf(p->err, PX_ERUN, "%s: out of memory at %zu rows", p->name, p->t->n);
+    p->t->col[j] = c;
+  }
+  p->cap = cap;
+  return PX_OK;
+}
+
+/* header: names separated by ',', blanks and one pair of double quotes stripped */
+static int parse_header(parser *p, const char *ls, const char *le, size_t line) {
+  char q[4 * EXCERPT + 8];
+  size_t nf = 1;
+  for (const char *c = ls; c < le; c++)
+    nf += *c == ',';
+  if (nf > CMP_MAX_COLS)
+    return px_errorf(p->err, PX_EINPUT, "%s:%zu:1: header of %zu columns; accepted: at most %d",
+                     p->name, line, nf, CMP_MAX_COLS);
+  cmp_table *t = p->t;
+  t->name = calloc(nf, sizeof *t->name);
+  t->col = calloc(nf, sizeof *t->col);
+  p->row = calloc(nf, sizeof *p->row);
+  if (!t->name || !t->col || !p->row)
+    return px_errorf(p->err, PX_ERUN, "%s: out of memory for %zu columns", p->name, nf);
+  t->ncol = nf;
+  const char *fs = ls;
+  for (size_t j = 0; j < nf; j++) {
+    const char *fe = fs;
+    while (fe < le && *fe != ',')
+      fe++;
+    const char *s = fs, *e = fe;
+    trim(&s, &e);
+    size_t col = (size_t)(s - ls) + 1;
+    if (j == 0 && is_decimal(s, e))
+      return px_errorf(p->err, PX_EINPUT,
+                       "%s:%zu:%zu: missing header: read the number '%s'; accepted: a first line "
+                       "naming the columns, the first t, time or a name ending in _s",
+                       p->name, line, col, excerpt(s, (size_t)(e - s), q));
+    if (e - s >= 2 && *s == '"' && e[-1] == '"') s++, e--;
+    size_t len = (size_t)(e - s);
+    if (len == 0)
+      return px_errorf(p->err, PX_EINPUT,
+                       "%s:%zu:%zu: header column %zu has no name; accepted: "
+                       "a non-empty name for every column",
+                       p->name, line, col, j + 1);
+    if (len >= CMP_NAME_MAX)
+      return px_errorf(p->err, PX_EINPUT,
+                       "%s:%zu:%zu: header name of %zu bytes '%s'; accepted: "
+                       "at most %d",
+                       p->name, line, col, len, excerpt(s, len, q), CMP_NAME_MAX - 1);
+    for (const char *c = s; c < e; c++)
+      if ((unsigned char)*c < 0x20 || *c == 0x7f || *c == '"')
+        return px_errorf(p->err, PX_EINPUT,
+                         "%s:%zu:%zu: header name '%s' has a control character "
+                         "or quote; accepted: printable names",
+                         p->name, line, (size_t)(c - ls) + 1, excerpt(s, len, q));
+    t->name[j] = malloc(len + 1);
+    if (!t->name[j]) return px_errorf(p->err, PX_ERUN, "%s: out of memory", p->name);
+    memcpy(t->name[j], s, len);
+    t->name[j][len] = 0;
+    for (size_t i = 0; i < j; i++)
+      if (strcmp(t->name[i], t->name[j]) == 0)
+        return px_errorf(p->err, PX_EINPUT,
+                         "%s:%zu:%zu: duplicate column name '%s' (also column "
+                         "%zu); accepted: unique names",
+                         p->name, line, col, t->name[j], i + 1);
+    if (j == 0 && !is_time_name(t->name[0]))
+      return px_errorf(p->err, PX_EINPUT,
+                       "%s:%zu:%zu: first column '%s' is not time; accepted: "
+                       "t, time or a name ending in _s, in seconds",
+                       p->name, line, col, t->name[0]);
+    fs = fe + 1;
+  }
+  if (nf < 2)
+    return px_errorf(p->err, PX_EINPUT,
+                     "%s:%zu:1: header names only '%s'; accepted: time and "
+                     "at least one more column",
+                     p->name, line, t->name[0]);
+  return PX_OK;
+}
+
+static int parse_row(parser *p, const char *ls, const char *le, size_t line) {
+  char q[4 * EXCERPT + 8], num[NUM_MAX + 1];
+  cmp_table *t = p->t;
+  const char *fs = ls;
+  size_t j = 0;
+  for (;;) {
+    const char *fe = fs;
+    while (fe < le && *fe != ',')
+      fe++;
+    if (j == t->ncol)
+      return px_errorf(p->err, PX_EINPUT,
+                       "%s:%zu:%zu: more than the header's %zu fields; "
+                       "accepted: exactly %zu fields per row",
+                       p->name, line, (size_t)(fs - ls) + 1, t->ncol, t->ncol);
+    const char *s = fs, *e = fe;
+    trim(&s, &e);
+    size_t col = (size_t)(s - ls) + 1, len = (size_t)(e - s);
+    if (len == 0)
+      return px_errorf(p->err, PX_EINPUT,
+                       "%s:%zu:%zu: empty field for '%s'; accepted: a "
+                       "decimal number",
+                       p->name, line, col, t->name[j]);
+    if (looks_nonfinite(s, e))
+      return px_errorf(p->err, PX_EINPUT,
+                       "%s:%zu:%zu: '%s' for '%s'; accepted: finite decimal "
+                       "numbers (no NaN or Inf)",
+                       p->name, line, col, excerpt(s, len, q), t->name[j]);
+    if (len > NUM_MAX || !is_decimal(s, e))
+      return px_errorf(p->err, PX_EINPUT,
+                       "%s:%zu:%zu: '%s' for '%s' is not a number; accepted: "
+                       "a decimal number like -1.5e-3 with nothing after it",
+                       p->name, line, col, excerpt(s, len, q), t->name[j]);
+    memcpy(num, s, len);
+    num[len] = 0;
+    errno = 0;
+    double v = strtod(num, NULL);
+    if (!isfinite(v))
+      return px_errorf(p->err, PX_EINPUT,
+                       "%s:%zu:%zu: '%s' for '%s' overflows a double; "
+                       "accepted: finite numbers, |x| < 1.8e308",
+                       p->name, line, col, excerpt(s, len, q), t->name[j]);
+    p->row[j++] = v;
+    if (fe == le) break;
+    fs = fe + 1;
+  }
+  if (j < t->ncol)
+    return px_errorf(p->err, PX_EINPUT,
+                     "%s:%zu:%zu: %zu fields; accepted: exactly the header's "
+                     "%zu (%s ... %s)",
+                     p->name, line, (size_t)(le - ls) + 1, j, t->ncol, t->name[0],
+                     t->name[t->ncol - 1]);
+  if (t->n > 0 && !(p->row[0] > t->col[0][t->n - 1]))
+    return px_errorf(p->err, PX_EINPUT,
+                     "%s:%zu:1: time %.17g s after %.17g s on the row "
+                     "before; accepted: strictly increasing time",
+                     p->name, line, p->row[0], t->col[0][t->n - 1]);
+  if (t->n == p->cap && grow(p)) return PX_ERUN;
+  for (j = 0; j < t->ncol; j++)
+    t->col[j][t->n] = p->row[j];
+  t->n++;
+  return PX_OK;
+}
+
+int cmp_parse_csv(const char *data, size_t len, const char *name, cmp_table *t, px_err *err) {
+  if (!t) return px_errorf(err, PX_EINPUT, "cmp_parse_csv: no table");
+  cmp_table_init(t);
+  if (!name) name = "<memory>";
+  snprintf(t->source, sizeof t->source, "%s", name);
+  if (!data) len = 0;
+  parser p = {name, t, 0, NULL, err};
+  int st = PX_OK, header = 0;
+  size_t line = 0, blank_line = 0, pos = 0;
+  const char *accept_rows = "accepted: a header line naming the columns, then at least 2 rows";
+  if (len == 0) {
+    st = px_errorf(err, PX_EINPUT, "%s: empty file; %s", name, accept_rows);
+    goto cleanup;
+  }
+  while (pos < len) {
+    const char *ls = data + pos;
+    const char *nl = memchr(ls, '\n', len - pos);
+    const char *le = nl ? nl : data + len;
+    pos = (size_t)(le - data) + (nl ? 1 : 0);
+    line++;
+    if ((size_t)(le - ls) > CMP_LINE_MAX) {
+      st = px_errorf(err, PX_EINPUT, "%s:%zu:1: line of %zu bytes; accepted: at most %d bytes",
+                     name, line, (size_t)(le - ls), CMP_LINE_MAX);
+      goto cleanup;
+    }
+    if (le > ls && le[-1] == '\r') le--;
+    const char *s = ls, *e = le;
+    trim(&s, &e);
+    if (!header) {
+      if (s == e || *s == '#') continue;
+      if ((st = parse_header(&p, ls, le, line))) goto cleanup;
+      header = 1;
+      continue;
+    }
+    if (s == e) {
+      if (!blank_line) blank_line = line;
+      continue;
+    }
+    if (blank_line) {
+      st = px_errorf(err, PX_EINPUT,
+                     "%s:%zu:1: empty line inside the data (row follows on line "
+                     "%zu); accepted: empty lines only at the end",
+                     name, blank_line, line);
+      goto cleanup;
+    }
+    if ((st = parse_row(&p, ls, le, line))) goto cleanup;
+  }
+  if (!header) {
+    st = px_errorf(err, PX_EINPUT, "%s:%zu:1: no header, only comments or empty lines; %s", name,
+                   line, accept_rows);
+    goto cleanup;
+  }
+  if (t->n < 2) {
+    st = px_errorf(err, PX_EINPUT, "%s:%zu:1: %zu data row%s; accepted: at least 2 rows", name,
+                   line, t->n, t->n == 1 ? "" : "s");
+    goto cleanup;
+  }
+cleanup:
+  free(p.row);
+  if (st) cmp_table_free(t);
+  if (t->ncol == 0) snprintf(t->source, sizeof t->source, "%s", name);
+  return st;
+}
+
+int cmp_read_csv(const char *path, cmp_table *t, px_err *err) {
+  if (!t) return px_errorf(err, PX_EINPUT, "cmp_read_csv: no table");
+  cmp_table_init(t);
+  if (!path || !*path) return px_errorf(err, PX_EINPUT, "cmp_read_csv: empty path");
+  FILE *f = NULL;
+  char *buf = NULL;
+  size_t len = 0, cap = 0;
+  int st = PX_OK;
+  struct stat sb;
+  if (stat(path, &sb) != 0) {
+    st = px_errorf(err, PX_EINPUT, "%s: cannot open: %s; accepted: a readable CSV file", path,
+                   strerror(errno));
+    goto cleanup;
+  }
+  if (S_ISDIR(sb.st_mode)) {
+    st = px_errorf(err, PX_EINPUT, "%s: is a directory; accepted: a CSV file", path);
+    goto cleanup;
+  }
+  if (S_ISREG(sb.st_mode) && (unsigned long long)sb.st_size > CMP_FILE_MAX) {
+    st = px_errorf(err, PX_EINPUT, "%s: %lld bytes; accepted: at most %llu bytes (%llu MiB)", path,
+                   (long long)sb.st_size, CMP_FILE_MAX, CMP_FILE_MAX >> 20);
+    goto cleanup;
+  }
+  f = fopen(path, "rb");
+  if (!f) {
+    st = px_errorf(err, PX_EINPUT, "%s: cannot open: %s; accepted: a readable CSV file", path,
+                   strerror(errno));
+    goto cleanup;
+  }
+  /* read it all, bounded: pipes and devices have no size to stat */
+  cap = S_ISREG(sb.st_mode) ? (size_t)sb.st_size + 1 : 65536;
+  for (;;) {
+    if (len == cap || !buf) {
+      if (buf) cap *= 2;
+      if (cap > CMP_FILE_MAX + 1) cap = CMP_FILE_MAX + 1;
+      char *nb = realloc(buf, cap);
+      if (!nb) {
+        st = px_errorf(err, PX_ERUN, "%s: out of memory reading %zu bytes", path, cap);
+        goto cleanup;
+      }
+      buf = nb;
+    }
+    size_t got = fread(buf + len, 1, cap - len, f);
+    len += got;
+    if (len > CMP_FILE_MAX) {
+      st = px_errorf(err, PX_EINPUT, "%s: more than %llu bytes; accepted: at most %llu MiB", path,
+                     CMP_FILE_MAX, CMP_FILE_MAX >> 20);
+      goto cleanup;
+    }
+    if (got == 0) break;
+  }
+  if (ferror(f)) {
+    st = px_errorf(err, PX_EINPUT, "%s: read error: %s; accepted: a readable CSV file", path,
+                   strerror(errno));
+    goto cleanup;
+  }
+  st = cmp_parse_csv(buf, len, path, t, err);
+cleanup:
+  if (f) fclose(f);
+  free(buf);
+  return st;
+}

@@ -1,0 +1,161 @@
+/* Time-domain metrics of one channel on the common grid.
+ *
+ *   peak = max_i |x_i|,  rms = sqrt(1/n sum x_i^2),  rel(a, b) = (b - a) / |a|
+ *   e_i = test_i - ref_i:  max |e_i|,  rms_err = sqrt(1/n sum e_i^2),
+ *   nrmse = rms_err / (max ref - min ref)
+ *   corr = sum (r_i - rbar)(s_i - sbar) / sqrt(sum (r_i - rbar)^2 sum (s_i - sbar)^2)
+ *   lag: argmax_k of R[k] = sum_i (r_i - rbar)(s_{i+k} - sbar), by FFT; the integer maximum of
+ *   the biased R[k] (which prefers the period nearest zero), then climbed and refined by a
+ *   parabola on the unbiased R[k] / (n - |k|), which has no triangular taper.
+ */
+#include "compare_internal.h"
+
+#include <fftw3.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+double cmp_parabolic(double ym, double y0, double yp) {
+  double den = ym - 2.0 * y0 + yp;
+  if (!(den < 0.0)) return 0.0;
+  double d = 0.5 * (ym - yp) / den;
+  return d > 1.0 ? 1.0 : d < -1.0 ? -1.0 : d;
+}
+
+static double rel(double ref, double test) {
+  return (test - ref) / fabs(ref);
+}
+
+int cmp_xcorr_lag(const double *x, const double *y, size_t n, size_t maxlag, double *lag,
+                  double *peak) {
+  *lag = NAN;
+  *peak = NAN;
+  if (n < 2) return PX_OK;
+  double mx = 0, my = 0, sxx = 0, syy = 0;
+  for (size_t i = 0; i < n; i++)
+    mx += x[i], my += y[i];
+  mx /= (double)n;
+  my /= (double)n;
+  for (size_t i = 0; i < n; i++)
+    sxx += (x[i] - mx) * (x[i] - mx), syy += (y[i] - my) * (y[i] - my);
+  if (!(sxx > 0) || !(syy > 0)) return PX_OK;
+  double sx = sqrt(sxx / (double)n), sy = sqrt(syy / (double)n);
+
+  size_t m = 1;
+  while (m < 2 * n)
+    m <<= 1;
+  int st = PX_OK;
+  double *a = fftw_malloc(m * sizeof *a), *b = fftw_malloc(m * sizeof *b);
+  fftw_complex *A = fftw_malloc((m / 2 + 1) * sizeof *A), *B = fftw_malloc((m / 2 + 1) * sizeof *B);
+  fftw_plan pa = NULL, pb = NULL, pr = NULL;
+  if (!a || !b || !A || !B) {
+    st = PX_ERUN;
+    goto cleanup;
+  }
+  pa = fftw_plan_dft_r2c_1d((int)m, a, A, FFTW_ESTIMATE);
+  pb = fftw_plan_dft_r2c_1d((int)m, b, B, FFTW_ESTIMATE);
+  pr = fftw_plan_dft_c2r_1d((int)m, A, a, FFTW_ESTIMATE);
+  if (!pa || !pb || !pr) {
+    st = PX_ERUN;
+    goto cleanup;
+  }
+  memset(a, 0, m * sizeof *a);
+  memset(b, 0, m * sizeof *b);
+  for (size_t i = 0; i < n; i++)
+    a[i] = x[i] - mx, b[i] = y[i] - my;
+  fftw_execute(pa);
+  fftw_execute(pb);
+  for (size_t k = 0; k <= m / 2; k++) {
+    /* conj(A) B */
+    double re = A[k][0] * B[k][0] + A[k][1] * B[k][1];
+    double im = A[k][0] * B[k][1] - A[k][1] * B[k][0];
+    A[k][0] = re / (double)m;
+    A[k][1] = im / (double)m;
+  }
+  fftw_execute(pr); /* a[k] = R[k], a[m - k] = R[-k] */
+
+  long K = (long)(maxlag < n / 2 ? maxlag : n / 2);
+#define R(k) (a[(k) >= 0 ? (size_t)(k) : m - (size_t)(-(k))])
+#define U(k) (R(k) / (double)(n - (size_t)labs(k)))
+  long kb = 0;
+  for (long k = -K; k <= K; k++)
+    if (R(k) > R(kb)) kb = k;
+  while (kb + 1 <= K && U(kb + 1) > U(kb))
+    kb++;
+  while (kb - 1 >= -K && U(kb - 1) > U(kb))
+    kb--;
+  double d = 0, u0 = U(kb), up = u0;
+  if (kb > -K && kb < K) {
+    double um = U(kb - 1), upp = U(kb + 1);
+    d = cmp_parabolic(um, u0, upp);
+    up = u0 - 0.25 * (um - upp) * d;
+  }
+#undef U
+#undef R
+  *lag = (double)kb + d;
+  double p = up / (sx * sy);
+  *peak = p > 1 ? 1 : p < -1 ? -1 : p;
+cleanup:
+  if (pa) fftw_destroy_plan(pa);
+  if (pb) fftw_destroy_plan(pb);
+  if (pr) fftw_destroy_plan(pr);
+  fftw_free(a);
+  fftw_free(b);
+  fftw_free(A);
+  fftw_free(B);
+  return st;
+}
+
+int cmp_time_metrics(const double *t, const double *ref, const double *test, size_t n, double dt,
+                     size_t maxlag, cmp_channel *c) {
+  double sr = 0, ss = 0, srr = 0, sss = 0, see = 0;
+  size_t ipr = 0, ips = 0, ie = 0;
+  c->ref_min = c->ref_max = ref[0];
+  c->max_abs_err = -1;
+  for (size_t i = 0; i < n; i++) {
+    double e = test[i] - ref[i];
+    sr += ref[i];
+    ss += test[i];
+    srr += ref[i] * ref[i];
+    sss += test[i] * test[i];
+    see += e * e;
+    if (fabs(ref[i]) > fabs(ref[ipr])) ipr = i;
+    if (fabs(test[i]) > fabs(test[ips])) ips = i;
+    if (fabs(e) > c->max_abs_err) c->max_abs_err = fabs(e), ie = i;
+    if (ref[i] < c->ref_min) c->ref_min = ref[i];
+    if (ref[i] > c->ref_max) c->ref_max = ref[i];
+  }
+  double dn = (double)n;
+  c->ref_mean = sr / dn;
+  c->test_mean = ss / dn;
+  c->ref_peak_abs = fabs(ref[ipr]);
+  c->test_peak_abs = fabs(test[ips]);
+  c->t_ref_peak_s = t[ipr];
+  c->t_test_peak_s = t[ips];
+  c->peak_rel = rel(c->ref_peak_abs, c->test_peak_abs);
+  c->ref_rms = sqrt(srr / dn);
+  c->test_rms = sqrt(sss / dn);
+  c->rms_rel = rel(c->ref_rms, c->test_rms);
+  c->t_max_abs_err_s = t[ie];
+  c->rms_err = sqrt(see / dn);
+  c->nrmse = c->rms_err / (c->ref_max - c->ref_min);
+  if (c->rms_err == 0) c->nrmse = 0;
+
+  /* Pearson, two-pass for accuracy */
+  double cov = 0, vr = 0, vs = 0;
+  for (size_t i = 0; i < n; i++) {
+    double a = ref[i] - c->ref_mean, b = test[i] - c->test_mean;
+    cov += a * b;
+    vr += a * a;
+    vs += b * b;
+  }
+  c->corr = (vr > 0 && vs > 0) ? cov / sqrt(vr * vs) : NAN;
+  if (c->corr > 1) c->corr = 1;
+  if (c->corr < -1) c->corr = -1;
+
+  double lag = NAN, peak = NAN;
+  int st = cmp_xcorr_lag(ref, test, n, maxlag, &lag, &peak);
+  c->lag_s = lag * dt;
+  c->xcorr_peak = peak;
+  return st;
+}
