@@ -369,8 +369,9 @@ static int finish(loader *L, px_err *err) {
              s->I);
   if (s->k < 1000.0)
     cfg_warn(c,
-             "torsion_stiffness_Nm_per_rad = %.6g as printed in the paper (10.05) cannot hold "
-             "the station up; the likely reading is %.6g N m/rad (preset paper-knm)",
+             "torsion_stiffness_Nm_per_rad = %.6g N m/rad, like the 10.05 printed in the paper, "
+             "cannot hold the station up; the likely reading is %.6g N m/rad (kN m/rad; preset "
+             "paper-knm)",
              s->k, s->k * 1e3);
   return PX_OK;
 }

@@ -1,0 +1,213 @@
+/* The shared option parser and printing helpers of the pitchx subcommands. */
+#include "args.h"
+
+#include <errno.h>
+#include <string.h>
+
+static const char *const default_exits = "  0  success\n"
+                                         "  2  bad input or usage (one line on stderr)\n"
+                                         "  3  the run could not complete (I/O error, full "
+                                         "disk)\n";
+
+/* "--set section.key=value, --out FILE, --model NAME, -h, --help" */
+static void accepted_options(const cli_spec *spec, char *buf, size_t n) {
+  snprintf(buf, n, "--set section.key=value");
+  size_t used = strlen(buf);
+  if (spec->out_metavar && used < n)
+    used += (size_t)snprintf(buf + used, n - used, ", --out %s", spec->out_metavar);
+  for (int i = 0; i < spec->noptions && used < n; i++)
+    used += (size_t)snprintf(buf + used, n - used, ", %s%s%s", spec->options[i].name,
+                             spec->options[i].metavar ? " " : "",
+                             spec->options[i].metavar ? spec->options[i].metavar : "");
+  if (used < n) snprintf(buf + used, n - used, ", -h, --help");
+}
+
+/* Matches "--name" or "--name=value"; *inline_value points past '=' or is NULL. */
+static int match(const char *arg, const char *name, const char **inline_value) {
+  size_t n = strlen(name);
+  if (strncmp(arg, name, n) != 0) return 0;
+  if (arg[n] == '\0') {
+    *inline_value = NULL;
+    return 1;
+  }
+  if (arg[n] == '=') {
+    *inline_value = arg + n + 1;
+    return 1;
+  }
+  return 0;
+}
+
+/* the value of an option: inline after '=' or the next argument */
+static int take_value(int argc, char **argv, int *i, const char *inline_value, const char *name,
+                      const char *metavar, const char **out, px_err *err) {
+  if (inline_value) {
+    *out = inline_value;
+    return PX_OK;
+  }
+  if (*i + 1 >= argc)
+    return px_errorf(err, PX_EINPUT, "option '%s' needs a value; accepted: %s %s", name, name,
+                     metavar);
+  *out = argv[++*i];
+  return PX_OK;
+}
+
+int cli_parse(const cli_spec *spec, int argc, char **argv, cli_args *a, px_err *err) {
+  memset(a, 0, sizeof *a);
+  char acc[768];
+  accepted_options(spec, acc, sizeof acc);
+  /* help wins over every other complaint */
+  for (int i = 1; i < argc; i++) {
+    if (strcmp(argv[i], "--") == 0) break;
+    if (strcmp(argv[i], "-h") == 0 || strcmp(argv[i], "--help") == 0) {
+      a->help = 1;
+      return PX_OK;
+    }
+  }
+  int only_operands = 0;
+  for (int i = 1; i < argc; i++) {
+    const char *arg = argv[i], *iv = NULL;
+    if (only_operands || arg[0] != '-' || strcmp(arg, "-") == 0) {
+      if (a->noperands >= spec->max_operands || a->noperands >= CLI_MAX_OPERANDS)
+        return px_errorf(err, PX_EINPUT, "unexpected operand '%.200s'; accepted: %s%s%s", arg,
+                         spec->operands && spec->operands[0] ? spec->operands : "no operands",
+                         spec->operands && spec->operands[0] ? " and options " : ", options ", acc);
+      a->operands[a->noperands++] = arg;
+      continue;
+    }
+    if (strcmp(arg, "--") == 0) {
+      only_operands = 1;
+      continue;
+    }
+    if (match(arg, "--set", &iv)) {
+      const char *v = NULL;
+      if (take_value(argc, argv, &i, iv, "--set", "section.key=value", &v, err)) return PX_EINPUT;
+      if (a->nsets >= CLI_MAX_SETS)
+        return px_errorf(err, PX_EINPUT, "more than %d --set options; accepted: at most %d",
+                         CLI_MAX_SETS, CLI_MAX_SETS);
+      a->sets[a->nsets++] = v;
+      continue;
+    }
+    if (spec->out_metavar && match(arg, "--out", &iv)) {
+      if (a->out)
+        return px_errorf(err, PX_EINPUT, "option '--out' given twice; accepted: one --out %s",
+                         spec->out_metavar);
+      if (take_value(argc, argv, &i, iv, "--out", spec->out_metavar, &a->out, err))
+        return PX_EINPUT;
+      if (!a->out[0])
+        return px_errorf(err, PX_EINPUT, "option '--out' has an empty value; accepted: --out %s",
+                         spec->out_metavar);
+      continue;
+    }
+    int found = 0;
+    for (int j = 0; j < spec->noptions && j < CLI_MAX_OPTIONS; j++) {
+      const cli_option *o = &spec->options[j];
+      if (!match(arg, o->name, &iv)) continue;
+      found = 1;
+      if (!o->metavar) {
+        if (iv)
+          return px_errorf(err, PX_EINPUT, "option '%s' takes no value; read '%.200s'", o->name,
+                           arg);
+        a->values[j] = "";
+      } else if (take_value(argc, argv, &i, iv, o->name, o->metavar, &a->values[j], err)) {
+        return PX_EINPUT;
+      }
+      break;
+    }
+    if (!found) return px_errorf(err, PX_EINPUT, "unknown option '%.200s'; accepted: %s", arg, acc);
+  }
+  if (a->noperands < spec->min_operands)
+    return px_errorf(err, PX_EINPUT, "missing operand; accepted: pitchx %s %s [options]",
+                     spec->name, spec->operands ? spec->operands : "");
+  return PX_OK;
+}
+
+void cli_usage(const cli_spec *spec, FILE *f) {
+  fprintf(f, "usage: pitchx %s%s%s [--set section.key=value]...", spec->name,
+          spec->operands && spec->operands[0] ? " " : "", spec->operands ? spec->operands : "");
+  if (spec->out_metavar) fprintf(f, " [--out %s]", spec->out_metavar);
+  for (int i = 0; i < spec->noptions; i++)
+    fprintf(f, " [%s%s%s]", spec->options[i].name, spec->options[i].metavar ? " " : "",
+            spec->options[i].metavar ? spec->options[i].metavar : "");
+  fprintf(f, "\n\n%s\n", spec->summary ? spec->summary : "");
+  if (spec->details) fprintf(f, "\n%s", spec->details);
+  fprintf(f, "\noptions:\n");
+  fprintf(f, "  %-28s %s\n", "--set section.key=value",
+          "override one config key after the config is read (repeatable, in order)");
+  if (spec->out_metavar) {
+    char o[64];
+    snprintf(o, sizeof o, "--out %s", spec->out_metavar);
+    fprintf(f, "  %-28s %s\n", o, spec->out_help ? spec->out_help : "write here atomically");
+  }
+  for (int i = 0; i < spec->noptions; i++) {
+    char o[96];
+    snprintf(o, sizeof o, "%s%s%s", spec->options[i].name, spec->options[i].metavar ? " " : "",
+             spec->options[i].metavar ? spec->options[i].metavar : "");
+    fprintf(f, "  %-28s %s\n", o, spec->options[i].help);
+  }
+  fprintf(f, "  %-28s %s\n", "-h, --help", "print this help and exit");
+  fprintf(f, "\nexit status:\n%s", spec->exits ? spec->exits : default_exits);
+}
+
+/* one line: newlines in a message would split it */
+static void print_line(const char *prefix, const char *msg, const char *suffix) {
+  fputs(prefix, stderr);
+  for (const char *p = msg; *p; p++)
+    fputc(*p == '\n' || *p == '\r' ? ' ' : *p, stderr);
+  fputs(suffix, stderr);
+  fputc('\n', stderr);
+}
+
+int cli_fail(const px_err *e) {
+  print_line("pitchx: ", e && e->msg[0] ? e->msg : "failed", "");
+  return e && e->code ? e->code : PX_ERUN;
+}
+
+int cli_usage_fail(const cli_spec *spec, const px_err *e) {
+  char prefix[160], suffix[160];
+  snprintf(prefix, sizeof prefix, "pitchx %s: ", spec->name);
+  snprintf(suffix, sizeof suffix, " (see 'pitchx %s --help')", spec->name);
+  print_line(prefix, e && e->msg[0] ? e->msg : "bad usage", suffix);
+  return PX_EINPUT;
+}
+
+int cli_load_config(const cli_args *a, int i, cfg_config *c) {
+  px_err err = {0};
+  const char *arg = i >= 0 && i < a->noperands ? a->operands[i] : NULL;
+  int rc = cfg_load(arg, a->sets, a->nsets, c, &err);
+  if (rc) return cli_fail(&err);
+  for (int w = 0; w < c->nwarnings; w++)
+    print_line("pitchx: note: ", c->warnings[w], "");
+  return PX_OK;
+}
+
+// ---------------------------------------------------------------- output
+
+int cli_out_open(cli_out *o, const char *path, px_err *err) {
+  memset(o, 0, sizeof *o);
+  if (!path || strcmp(path, "-") == 0) {
+    o->f = stdout;
+    return PX_OK;
+  }
+  int rc = px_out_open(&o->o, path, err);
+  if (rc) return rc;
+  o->atomic = 1;
+  o->f = o->o.f;
+  return PX_OK;
+}
+
+int cli_out_commit(cli_out *o, px_err *err) {
+  if (o->atomic) {
+    o->f = NULL;
+    return px_out_commit(&o->o, err);
+  }
+  errno = 0;
+  if (fflush(stdout) != 0 || ferror(stdout))
+    return px_errorf(err, PX_ERUN, "stdout: cannot write: %s",
+                     errno ? strerror(errno) : "write error");
+  return PX_OK;
+}
+
+void cli_out_abort(cli_out *o) {
+  if (o->atomic) px_out_abort(&o->o);
+  o->f = NULL;
+}

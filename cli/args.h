@@ -1,0 +1,84 @@
+/* pitchx CLI: the option parser every subcommand shares, and the helpers that print.
+ *
+ * A subcommand is `int cmd_NAME(int argc, char **argv)` (argv[0] is the subcommand's name)
+ * that describes itself with a cli_spec, calls cli_parse, and returns an enum px_status that
+ * becomes the exit status. Shared options, accepted anywhere after the subcommand:
+ *   --set section.key=value   (also --set=section.key=value; repeatable, applied in order)
+ *   --out FILE|DIR            (when the spec accepts it)
+ *   -h, --help
+ * Errors are one line on stderr: usage errors as "pitchx CMD: ...", everything else as
+ * "pitchx: ...".
+ */
+#ifndef PITCHX_CLI_ARGS_H
+#define PITCHX_CLI_ARGS_H
+
+#include "config.h"
+
+#include <stdio.h>
+
+#define CLI_MAX_OPERANDS 16
+#define CLI_MAX_SETS 256
+#define CLI_MAX_OPTIONS 16
+
+/* A subcommand's own option, beyond the shared ones. */
+typedef struct cli_option {
+  const char *name;    /* long form with dashes, "--model" */
+  const char *metavar; /* "NAME" when it takes a value, NULL for a flag */
+  const char *help;    /* one line */
+} cli_option;
+
+typedef struct cli_spec {
+  const char *name;     /* "terrain" */
+  const char *operands; /* operands in the usage line, "CONFIG" */
+  const char *summary;  /* one line: what the command does */
+  int min_operands, max_operands;
+  const char *out_metavar;   /* "FILE" or "DIR" when --out is accepted, NULL when not */
+  const char *out_help;      /* one line for --out */
+  const cli_option *options; /* may be NULL */
+  int noptions;              /* <= CLI_MAX_OPTIONS */
+  const char *details;       /* further help paragraphs, may be NULL */
+  const char *exits;         /* the exit-status lines; NULL: 0, 2 and 3 as in px_status */
+} cli_spec;
+
+typedef struct cli_args {
+  const char *operands[CLI_MAX_OPERANDS];
+  int noperands;
+  const char *sets[CLI_MAX_SETS]; /* "section.key=value", in the order given */
+  int nsets;
+  const char *out;                     /* --out, NULL when absent */
+  int help;                            /* -h or --help was given */
+  const char *values[CLI_MAX_OPTIONS]; /* per spec option: its value, "" for a flag that was
+                                          given, NULL when absent */
+} cli_args;
+
+/* Parses argv[1..argc). PX_OK (also when help was asked for: check a->help first), or
+ * PX_EINPUT with a one-line err.msg such as "unknown option '--x'; accepted: ...". */
+int cli_parse(const cli_spec *spec, int argc, char **argv, cli_args *a, px_err *err);
+
+/* The subcommand's help: usage line, summary, options and exit statuses. */
+void cli_usage(const cli_spec *spec, FILE *f);
+
+/* Prints "pitchx: MSG" as one line on stderr; returns e->code (PX_ERUN when e is NULL or
+ * has no code). */
+int cli_fail(const px_err *e);
+
+/* Prints "pitchx CMD: MSG (see 'pitchx CMD --help')" as one line on stderr; returns
+ * PX_EINPUT. */
+int cli_usage_fail(const cli_spec *spec, const px_err *e);
+
+/* Loads the config named by operand a->operands[i] with a's --set overrides, and prints its
+ * warnings on stderr as "pitchx: note: ..." lines. On failure prints the error (cli_fail)
+ * and returns its status. */
+int cli_load_config(const cli_args *a, int i, cfg_config *c);
+
+/* Output to stdout (path NULL or "-") or atomically to a file through px_out. */
+typedef struct cli_out {
+  FILE *f; /* write here */
+  int atomic;
+  px_out o;
+} cli_out;
+int cli_out_open(cli_out *o, const char *path, px_err *err);
+int cli_out_commit(cli_out *o, px_err *err); /* PX_ERUN when any write failed */
+void cli_out_abort(cli_out *o);
+
+#endif

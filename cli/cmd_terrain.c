@@ -1,0 +1,57 @@
+/* pitchx terrain: the base excitation the wheel sees, on the output grid.
+ *
+ *   t_k = k / output_hz, k = 0 .. round(duration_s output_hz);  x_k = start_m + v t_k;
+ *   Y(t_k) = z(x_k) from terrain_build's table (linear interpolation).
+ */
+#include "args.h"
+#include "commands.h"
+#include "terrain.h"
+
+#include <math.h>
+
+static const cli_spec spec = {
+    .name = "terrain",
+    .operands = "CONFIG",
+    .summary = "Write the terrain under the wheel on the output grid t_k = k/output_hz as CSV "
+               "t_s,x_m,terrain_m (%.17g).",
+    .min_operands = 1,
+    .max_operands = 1,
+    .out_metavar = "FILE",
+    .out_help = "write the CSV atomically to FILE (default: stdout)",
+    .details = "CONFIG is a preset (paper, paper-knm) or an INI file: an argument that contains "
+               "'/' or ends in .ini.\nThe rows cover [0, duration_s] of [run]; the profile is "
+               "[terrain]'s.\n",
+};
+
+int cmd_terrain(int argc, char **argv) {
+  cli_args a;
+  px_err err = {0};
+  if (cli_parse(&spec, argc, argv, &a, &err)) return cli_usage_fail(&spec, &err);
+  if (a.help) {
+    cli_usage(&spec, stdout);
+    return fflush(stdout) == 0 ? PX_OK : PX_ERUN;
+  }
+  static cfg_config c;
+  int rc = cli_load_config(&a, 0, &c);
+  if (rc) return rc;
+  terrain tr = {0};
+  cli_out out = {0};
+  rc = terrain_build(&c.terrain, c.run.duration_s, &tr, &err);
+  if (rc) goto cleanup;
+  rc = cli_out_open(&out, a.out, &err);
+  if (rc) goto cleanup;
+  long long n = llround(c.run.duration_s * c.run.output_hz);
+  size_t hint = 0;
+  int bad = fprintf(out.f, "t_s,x_m,terrain_m\n") < 0;
+  for (long long k = 0; k <= n && !bad; k++) {
+    double t = (double)k / c.run.output_hz, Y;
+    terrain_eval(&tr, t, &Y, NULL, &hint);
+    bad = fprintf(out.f, "%.17g,%.17g,%.17g\n", t, tr.start_m + tr.v * t, Y) < 0;
+  }
+  /* a failed write is remembered by the stream; commit reports it with its errno */
+  rc = cli_out_commit(&out, &err);
+cleanup:
+  if (rc) cli_out_abort(&out);
+  terrain_free(&tr);
+  return rc ? cli_fail(&err) : PX_OK;
+}

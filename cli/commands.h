@@ -1,0 +1,9 @@
+/* pitchx subcommands: one `int cmd_NAME(int argc, char **argv)` per file cli/cmd_NAME.c,
+ * registered by one line in the table of cli/main.c. argv[0] is the subcommand's name; the
+ * return value is an enum px_status and becomes the exit status. */
+#ifndef PITCHX_CLI_COMMANDS_H
+#define PITCHX_CLI_COMMANDS_H
+
+int cmd_terrain(int argc, char **argv); /* cli/cmd_terrain.c */
+
+#endif

@@ -1,0 +1,63 @@
+/* pitchx: the command line. Parses the subcommand and dispatches through one table. */
+#include "commands.h"
+#include "config.h"
+
+#include <stdio.h>
+#include <string.h>
+
+typedef struct command {
+  const char *name;
+  int (*run)(int argc, char **argv);
+  const char *summary;
+} command;
+
+/* one line per subcommand; declare cmd_NAME in commands.h and write it in cmd_NAME.c */
+static const command commands[] = {
+    {"terrain", cmd_terrain, "write the base excitation Y(t) on the output grid as CSV"},
+};
+static const int ncommands = (int)(sizeof commands / sizeof commands[0]);
+
+static void usage(FILE *f) {
+  fprintf(f, "usage: pitchx COMMAND [options]   (pitchx COMMAND --help for each)\n"
+             "       pitchx --version | --help\n\n"
+             "commands:\n");
+  for (int i = 0; i < ncommands; i++)
+    fprintf(f, "  %-12s %s\n", commands[i].name, commands[i].summary);
+  fprintf(f, "\nexit status: 0 success, 1 verification failed, 2 bad input or usage, "
+             "3 the run could not complete\n");
+}
+
+static void command_list(char *buf, size_t n) {
+  buf[0] = '\0';
+  for (int i = 0; i < ncommands; i++) {
+    size_t used = strlen(buf);
+    snprintf(buf + used, n - used, "%s%s", i ? ", " : "", commands[i].name);
+  }
+}
+
+int main(int argc, char **argv) {
+  char list[512];
+  command_list(list, sizeof list);
+  if (argc < 2) {
+    fprintf(stderr, "pitchx: no command given; accepted: %s, --version, --help\n", list);
+    return PX_EINPUT;
+  }
+  const char *name = argv[1];
+  if (strcmp(name, "--version") == 0) {
+    printf("pitchx %s\n", px_version());
+    return fflush(stdout) == 0 ? PX_OK : PX_ERUN;
+  }
+  if (strcmp(name, "--help") == 0 || strcmp(name, "-h") == 0) {
+    usage(stdout);
+    return fflush(stdout) == 0 ? PX_OK : PX_ERUN;
+  }
+  for (int i = 0; i < ncommands; i++)
+    if (strcmp(name, commands[i].name) == 0) return commands[i].run(argc - 1, argv + 1);
+  if (name[0] == '-')
+    fprintf(stderr,
+            "pitchx: unknown option '%.200s'; accepted: --version, --help, or a command: %s\n",
+            name, list);
+  else
+    fprintf(stderr, "pitchx: unknown command '%.200s'; accepted: %s\n", name, list);
+  return PX_EINPUT;
+}
