@@ -60,7 +60,7 @@ static int covers(const char *what, const double *x, size_t n, const cfg_terrain
                      "[%g, %g)",
                      what, lo, x[0], x[n - 1], x[0], x[n - 1]);
   if (hi > x[n - 1] + tol) {
-    double tmax = floor((x[n - 1] - lo) / v * 1e3) / 1e3;
+    double tmax = floor((x[n - 1] - lo) / v * 1e3 + 1e-6) / 1e3; /* ms, never above */
     return px_errorf(err, PX_EINPUT,
                      "%s: the profile covers %g m (from start_m %g m to %g m) but %g s at %g km/h "
                      "needs %g m; the longest duration it covers at this speed is %.3f s",

@@ -1,0 +1,162 @@
+/* ISO 8608 by sum of sinusoids: over an ensemble of seeds, the RMS is the analytic one and
+ * the periodogram falls as n^-2; the same seed gives the same bytes. */
+#include "terrain.h"
+
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <cmocka.h>
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define SEEDS 20
+
+static cfg_terrain iso(unsigned long seed, char cls) {
+  cfg_config c;
+  cfg_defaults(&c); /* class C, band [0.011, 2.83] cycles/m, dx 0.05 m */
+  c.terrain.profile = CFG_PROF_ISO8608;
+  c.terrain.speed_kmh = 36; /* 10 m/s: 35 s is 350 m */
+  c.terrain.seed = seed;
+  c.terrain.iso_class = cls;
+  return c.terrain;
+}
+
+static void terrain_iso8608_class_constants(void **state) {
+  (void)state;
+  const char *cls = "ABCDEFGH";
+  const double want[] = {16, 64, 256, 1024, 4096, 16384, 65536, 262144};
+  for (int k = 0; k < 8; k++) {
+    assert_true(fabs(terrain_iso8608_gd0(cls[k]) - want[k] * 1e-6) < 1e-18 * want[k]);
+    assert_true(terrain_iso8608_gd0((char)(cls[k] + 32)) == terrain_iso8608_gd0(cls[k]));
+  }
+  assert_true(isnan(terrain_iso8608_gd0('I')));
+  assert_int_equal(terrain_iso8608_components(0.011, 2.83, 100), 1000);
+  assert_int_equal(terrain_iso8608_components(0.011, 2.83, 3548), 10002);
+  assert_int_equal(terrain_iso8608_components(0.011, 2.83, 1e7), 65536);
+}
+
+/* Welch-style periodogram (Hann, segments of M samples, half overlap) at bin k, accumulated */
+#define M 2048
+static void periodogram(const double *z, size_t n, const int *bins, int nb, double *acc,
+                        int *segs) {
+  static double w[M];
+  double wss = 0;
+  for (int j = 0; j < M; j++) {
+    w[j] = 0.5 - 0.5 * cos(2 * M_PI * j / M);
+    wss += w[j] * w[j];
+  }
+  for (size_t s0 = 0; s0 + M <= n; s0 += M / 2) {
+    double mean = 0;
+    for (int j = 0; j < M; j++)
+      mean += z[s0 + j] / M;
+    for (int b = 0; b < nb; b++) {
+      double re = 0, im = 0;
+      for (int j = 0; j < M; j++) {
+        double a = 2 * M_PI * bins[b] * j / M, v = (z[s0 + j] - mean) * w[j];
+        re += v * cos(a);
+        im -= v * sin(a);
+      }
+      acc[b] += (re * re + im * im) / wss;
+    }
+    (*segs)++;
+  }
+}
+
+static void terrain_iso8608_ensemble_rms_and_slope(void **state) {
+  (void)state;
+  const double dx = 0.05, nmin = 0.011, nmax = 2.83, g0 = 256e-6, n0 = 0.1;
+  int bins[32], nb = 0;
+  for (double k = 6; k <= 230; k *= 1.19)
+    bins[nb++] = (int)lround(k);
+  double acc[32] = {0}, ms_sum = 0, sum_gdn = 0;
+  int segs = 0;
+  size_t ncomp = 0;
+  for (unsigned long seed = 1; seed <= SEEDS; seed++) {
+    cfg_terrain t = iso(seed, 'C');
+    terrain tr;
+    px_err e = {0};
+    if (terrain_build(&t, 35, &tr, &e)) fail_msg("%s", e.msg);
+    for (size_t i = 1; i < tr.n; i++)
+      assert_true(fabs(tr.x[i] - tr.x[i - 1] - dx) < 1e-9);
+    double ms = 0;
+    for (size_t i = 0; i < tr.n; i++)
+      ms += tr.z[i] * tr.z[i];
+    ms_sum += ms / (double)tr.n;
+    periodogram(tr.z, tr.n, bins, nb, acc, &segs);
+    ncomp = terrain_iso8608_components(nmin, nmax, tr.x[tr.n - 1] - tr.x[0]);
+    terrain_free(&tr);
+  }
+  /* analytic mean square: the lines' sum, and the integral of the class's PSD over the band */
+  double dn = (nmax - nmin) / (double)ncomp;
+  for (size_t i = 0; i < ncomp; i++) {
+    double ni = nmin + (i + 0.5) * dn;
+    sum_gdn += g0 * pow(ni / n0, -2) * dn;
+  }
+  double integral = g0 * n0 * n0 * (1 / nmin - 1 / nmax);
+  double rms = sqrt(ms_sum / SEEDS), rms_lines = sqrt(sum_gdn), rms_int = sqrt(integral);
+  printf("# iso8608 C: ensemble RMS %.3f mm, lines %.3f mm, integral %.3f mm (%zu lines)\n",
+         1e3 * rms, 1e3 * rms_lines, 1e3 * rms_int, ncomp);
+  assert_true(fabs(rms / rms_lines - 1) < 0.03);
+  assert_true(fabs(rms / rms_int - 1) < 0.03);
+
+  /* log-log least squares of the averaged periodogram against n */
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (int b = 0; b < nb; b++) {
+    double lx = log(bins[b] / (M * dx)), ly = log(acc[b] / segs);
+    sx += lx, sy += ly, sxx += lx * lx, sxy += lx * ly;
+  }
+  double slope = (nb * sxy - sx * sy) / (nb * sxx - sx * sx);
+  printf("# iso8608 C: periodogram slope %.4f over %d bins [%.3f, %.3f] cycles/m, %d segments\n",
+         slope, nb, bins[0] / (M * dx), bins[nb - 1] / (M * dx), segs);
+  assert_true(fabs(slope + 2) < 0.06);
+}
+
+static void terrain_iso8608_same_seed_same_bytes_other_seed_differs(void **state) {
+  (void)state;
+  cfg_terrain t = iso(7, 'C');
+  terrain a, b, c, d;
+  px_err e = {0};
+  assert_int_equal(terrain_build(&t, 20, &a, &e), PX_OK);
+  assert_int_equal(terrain_build(&t, 20, &b, &e), PX_OK);
+  assert_int_equal(a.n, b.n);
+  assert_memory_equal(a.x, b.x, a.n * sizeof *a.x);
+  assert_memory_equal(a.z, b.z, a.n * sizeof *a.z);
+  t.seed = 8;
+  assert_int_equal(terrain_build(&t, 20, &c, &e), PX_OK);
+  size_t same = 0;
+  for (size_t i = 0; i < a.n; i++)
+    same += a.z[i] == c.z[i];
+  assert_true(same < a.n / 100);
+  /* class D has twice the amplitudes of class C (G_d x 4), same phases */
+  t = iso(7, 'D');
+  assert_int_equal(terrain_build(&t, 20, &d, &e), PX_OK);
+  for (size_t i = 0; i < a.n; i++)
+    assert_true(fabs(d.z[i] - 2 * a.z[i]) <= 1e-15 * fabs(d.z[i]));
+  assert_non_null(strstr(a.description, "class C"));
+  assert_non_null(strstr(a.description, "seed 7"));
+  /* the profile depends on x, not on where the run starts */
+  t = iso(7, 'C');
+  t.start_m = 50;
+  terrain s;
+  assert_int_equal(terrain_build(&t, 10, &s, &e), PX_OK);
+  for (size_t i = 0; i < s.n; i += 97)
+    assert_true(fabs(terrain_height(&s, s.x[i]) - terrain_height(&a, s.x[i])) < 1e-12);
+  terrain_free(&a);
+  terrain_free(&b);
+  terrain_free(&c);
+  terrain_free(&d);
+  terrain_free(&s);
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(terrain_iso8608_class_constants),
+      cmocka_unit_test(terrain_iso8608_ensemble_rms_and_slope),
+      cmocka_unit_test(terrain_iso8608_same_seed_same_bytes_other_seed_differs),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}
