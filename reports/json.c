@@ -169,7 +169,8 @@ void report_json_number(report_json *j, double v) {
   if (!before_value(j)) return;
   if (isfinite(v)) {
     char buf[40];
-    snprintf(buf, sizeof buf, "%.17g", v);
+    /* "-0" would read back as the integer 0 in most parsers: keep the sign */
+    snprintf(buf, sizeof buf, v == 0 && signbit(v) ? "-0.0" : "%.17g", v);
     fputs(buf, j->f);
   } else {
     fputs("null", j->f);

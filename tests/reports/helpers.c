@@ -1,0 +1,96 @@
+/* Test helpers for tests/reports. */
+#define _XOPEN_SOURCE 700 /* nftw */
+#include "helpers.h"
+
+#include <dirent.h>
+#include <ftw.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+int th_tmpdir(char *dir) {
+  const char *base = getenv("TMPDIR");
+  snprintf(dir, 4096, "%s/pitchx-test-XXXXXX", base && *base ? base : "/tmp");
+  return mkdtemp(dir) ? 0 : -1;
+}
+
+static int rm_entry(const char *path, const struct stat *st, int type, struct FTW *ftw) {
+  (void)st, (void)ftw;
+  return type == FTW_DP ? rmdir(path) : unlink(path);
+}
+
+void th_rmtree(const char *dir) {
+  nftw(dir, rm_entry, 8, FTW_DEPTH | FTW_PHYS);
+}
+
+int th_run(const char *cmd, const char *out_path) {
+  char buf[8192];
+  if (out_path)
+    snprintf(buf, sizeof buf, "%s >'%s' 2>&1", cmd, out_path);
+  else
+    snprintf(buf, sizeof buf, "%s >/dev/null 2>&1", cmd);
+  int st = system(buf);
+  if (st == -1 || !WIFEXITED(st)) return -1;
+  return WEXITSTATUS(st);
+}
+
+int th_have(const char *name) {
+  char cmd[512];
+  snprintf(cmd, sizeof cmd, "command -v '%s'", name);
+  return th_run(cmd, NULL) == 0;
+}
+
+int th_have_python(const char *modules) {
+  if (!th_have("python3")) return 0;
+  char cmd[1024], list[512];
+  snprintf(list, sizeof list, "%s", modules);
+  for (char *p = list; *p; p++)
+    if (*p == ' ') *p = ',';
+  snprintf(cmd, sizeof cmd, "python3 -c 'import %s'", list);
+  return th_run(cmd, NULL) == 0;
+}
+
+char *th_slurp(const char *path, size_t *len) {
+  FILE *f = fopen(path, "rb");
+  if (!f) return NULL;
+  size_t cap = 4096, n = 0;
+  char *buf = malloc(cap);
+  size_t k;
+  while (buf && (k = fread(buf + n, 1, cap - n - 1, f)) > 0) {
+    n += k;
+    if (cap - n - 1 == 0) {
+      char *nb = realloc(buf, cap * 2);
+      if (!nb) {
+        free(buf);
+        buf = NULL;
+        break;
+      }
+      buf = nb, cap *= 2;
+    }
+  }
+  fclose(f);
+  if (!buf) return NULL;
+  buf[n] = '\0';
+  if (len) *len = n;
+  return buf;
+}
+
+int th_count_entries(const char *dir) {
+  DIR *d = opendir(dir);
+  if (!d) return -1;
+  int n = 0;
+  struct dirent *e;
+  while ((e = readdir(d)))
+    if (strcmp(e->d_name, ".") && strcmp(e->d_name, "..")) n++;
+  closedir(d);
+  return n;
+}
+
+size_t th_count(const char *s, const char *needle) {
+  size_t n = 0, k = strlen(needle);
+  for (const char *p = s; (p = strstr(p, needle)); p += k)
+    n++;
+  return n;
+}
