@@ -4,9 +4,12 @@
  *   e_i = test_i - ref_i:  max |e_i|,  rms_err = sqrt(1/n sum e_i^2),
  *   nrmse = rms_err / (max ref - min ref)
  *   corr = sum (r_i - rbar)(s_i - sbar) / sqrt(sum (r_i - rbar)^2 sum (s_i - sbar)^2)
- *   lag: argmax_k of R[k] = sum_i (r_i - rbar)(s_{i+k} - sbar), by FFT; the integer maximum of
- *   the biased R[k] (which prefers the period nearest zero), then climbed and refined by a
- *   parabola on the unbiased R[k] / (n - |k|), which has no triangular taper.
+ *   lag: R[k] = sum_i (r_i - rbar)(s_{i+k} - sbar) by FFT; the integer maximum of R[k] within
+ *   |k| <= maxlag (its triangular taper prefers the period nearest zero for periodic signals),
+ *   then climbed to the maximum of rho[k], the Pearson correlation of the overlapping parts
+ *   r[0..n-k-1] and s[k..n-1], and refined by a parabola through rho[k-1], rho[k], rho[k+1].
+ *   rho is 1 exactly when s is r delayed by k samples, so neither the taper of R nor the
+ *   1/(n-|k|) tilt of the unbiased estimate biases the sub-sample lag.
  */
 #include "compare_internal.h"
 
@@ -26,6 +29,19 @@ static double rel(double ref, double test) {
   return (test - ref) / fabs(ref);
 }
 
+/* Pearson correlation of the overlap a[0..n-k-1], b[k..n-1] (k >= 0; k < 0 mirrored) from
+ * the raw sum r = sum a_i b_{i+k} and prefix sums of a, a^2, b, b^2 */
+static double overlap_corr(double r, long k, size_t n, const double *a1, const double *a2,
+                           const double *b1, const double *b2) {
+  size_t ak = (size_t)labs(k), len = n - ak;
+  size_t as = k >= 0 ? 0 : ak, bs = k >= 0 ? ak : 0; /* overlap starts */
+  double sa = a1[as + len] - a1[as], saa = a2[as + len] - a2[as];
+  double sb = b1[bs + len] - b1[bs], sbb = b2[bs + len] - b2[bs];
+  double dl = (double)len;
+  double cov = r - sa * sb / dl, va = saa - sa * sa / dl, vb = sbb - sb * sb / dl;
+  return va > 0 && vb > 0 ? cov / sqrt(va * vb) : -INFINITY;
+}
+
 int cmp_xcorr_lag(const double *x, const double *y, size_t n, size_t maxlag, double *lag,
                   double *peak) {
   *lag = NAN;
@@ -39,7 +55,6 @@ int cmp_xcorr_lag(const double *x, const double *y, size_t n, size_t maxlag, dou
   for (size_t i = 0; i < n; i++)
     sxx += (x[i] - mx) * (x[i] - mx), syy += (y[i] - my) * (y[i] - my);
   if (!(sxx > 0) || !(syy > 0)) return PX_OK;
-  double sx = sqrt(sxx / (double)n), sy = sqrt(syy / (double)n);
 
   size_t m = 1;
   while (m < 2 * n)
@@ -48,6 +63,7 @@ int cmp_xcorr_lag(const double *x, const double *y, size_t n, size_t maxlag, dou
   double *a = fftw_malloc(m * sizeof *a), *b = fftw_malloc(m * sizeof *b);
   fftw_complex *A = fftw_malloc((m / 2 + 1) * sizeof *A), *B = fftw_malloc((m / 2 + 1) * sizeof *B);
   fftw_plan pa = NULL, pb = NULL, pr = NULL;
+  double *pre = NULL;
   if (!a || !b || !A || !B) {
     st = PX_ERUN;
     goto cleanup;
@@ -74,27 +90,40 @@ int cmp_xcorr_lag(const double *x, const double *y, size_t n, size_t maxlag, dou
   }
   fftw_execute(pr); /* a[k] = R[k], a[m - k] = R[-k] */
 
+  /* prefix sums for the overlap means and norms: a[0..n-k-1] against b[k..n-1] (k >= 0) */
   long K = (long)(maxlag < n / 2 ? maxlag : n / 2);
+  pre = malloc(4 * (n + 1) * sizeof *pre);
+  if (!pre) {
+    st = PX_ERUN;
+    goto cleanup;
+  }
+  double *pa1 = pre, *pa2 = pre + (n + 1), *pb1 = pre + 2 * (n + 1), *pb2 = pre + 3 * (n + 1);
+  pa1[0] = pa2[0] = pb1[0] = pb2[0] = 0;
+  for (size_t i = 0; i < n; i++) {
+    double u = x[i] - mx, v = y[i] - my;
+    pa1[i + 1] = pa1[i] + u, pa2[i + 1] = pa2[i] + u * u;
+    pb1[i + 1] = pb1[i] + v, pb2[i + 1] = pb2[i] + v * v;
+  }
 #define R(k) (a[(k) >= 0 ? (size_t)(k) : m - (size_t)(-(k))])
-#define U(k) (R(k) / (double)(n - (size_t)labs(k)))
   long kb = 0;
   for (long k = -K; k <= K; k++)
     if (R(k) > R(kb)) kb = k;
-  while (kb + 1 <= K && U(kb + 1) > U(kb))
+  while (kb + 1 <= K && overlap_corr(R(kb + 1), kb + 1, n, pa1, pa2, pb1, pb2) >
+                            overlap_corr(R(kb), kb, n, pa1, pa2, pb1, pb2))
     kb++;
-  while (kb - 1 >= -K && U(kb - 1) > U(kb))
+  while (kb - 1 >= -K && overlap_corr(R(kb - 1), kb - 1, n, pa1, pa2, pb1, pb2) >
+                             overlap_corr(R(kb), kb, n, pa1, pa2, pb1, pb2))
     kb--;
-  double d = 0, u0 = U(kb), up = u0;
+  double d = 0, r0 = overlap_corr(R(kb), kb, n, pa1, pa2, pb1, pb2), rp = r0;
   if (kb > -K && kb < K) {
-    double um = U(kb - 1), upp = U(kb + 1);
-    d = cmp_parabolic(um, u0, upp);
-    up = u0 - 0.25 * (um - upp) * d;
+    double rm = overlap_corr(R(kb - 1), kb - 1, n, pa1, pa2, pb1, pb2);
+    double rq = overlap_corr(R(kb + 1), kb + 1, n, pa1, pa2, pb1, pb2);
+    d = cmp_parabolic(rm, r0, rq);
+    rp = r0 - 0.25 * (rm - rq) * d;
   }
-#undef U
 #undef R
   *lag = (double)kb + d;
-  double p = up / (sx * sy);
-  *peak = p > 1 ? 1 : p < -1 ? -1 : p;
+  *peak = rp > 1 ? 1 : rp < -1 ? -1 : rp;
 cleanup:
   if (pa) fftw_destroy_plan(pa);
   if (pb) fftw_destroy_plan(pb);
@@ -103,6 +132,7 @@ cleanup:
   fftw_free(b);
   fftw_free(A);
   fftw_free(B);
+  free(pre);
   return st;
 }
 
