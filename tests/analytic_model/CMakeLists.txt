@@ -1,0 +1,6 @@
+# Oracles for the analytic model: Lagrange's equations, energy balance, static settlement and
+# linearized modes against independent test-local integrators and spectra.
+pitchx_test(analytic_model_model SOURCES test_model.c LIBS pitchx_analytic)
+pitchx_test(analytic_model_equilibrium SOURCES test_equilibrium.c LIBS pitchx_analytic)
+pitchx_test(analytic_model_modes SOURCES test_modes.c
+  LIBS pitchx_analytic ${LAPACKE_LIB} PkgConfig::FFTW)
