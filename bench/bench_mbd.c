@@ -1,0 +1,112 @@
+/* Benchmark of the mbd model against the engine's floor.
+ *
+ *   model: mbd_simulate of the preset paper-knm, 30 s over the built-in 1.5-inch course (apg)
+ *          at the default step, rows into a memory trace
+ *   floor: a bare loop of dWorldStep on two bodies and two hinges, the same masses and step,
+ *          with no forces, no terrain and no output
+ * Prints the median wall time over the repeats and the steps per second of both.
+ * Usage: bench_mbd [repeats (default 5)] [duration_s (default 30)]
+ */
+#include "mbd.h"
+
+#include <ode/ode.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+static int cmp_double(const void *a, const void *b) {
+  double x = *(const double *)a, y = *(const double *)b;
+  return (x > y) - (x < y);
+}
+
+static double bare_loop(const cfg_config *c, long steps) {
+  const cfg_station *p = &c->station;
+  dInitODE2(0);
+  dWorldID w = dWorldCreate();
+  dWorldSetGravity(w, 0, 0, -p->g);
+  dWorldSetERP(w, c->mbd.erp);
+  dWorldSetCFM(w, c->mbd.cfm);
+  dBodyID b1 = dBodyCreate(w), b2 = dBodyCreate(w);
+  dMass m;
+  double ic = p->I - 0.25 * p->m * p->L * p->L, ia = c->mbd.arm_inertia_kgm2;
+  dMassSetParameters(&m, p->m, 0, 0, 0, 0.25 * ic, ic, ic, 0, 0, 0);
+  dBodySetMass(b1, &m);
+  dBodySetPosition(b1, 0.5 * p->L, 0, 0);
+  dMassSetParameters(&m, p->m1, 0, 0, 0, ia, ia, ia, 0, 0, 0);
+  dBodySetMass(b2, &m);
+  dBodySetPosition(b2, p->L + 0.2, 0, -0.5);
+  dJointID j1 = dJointCreateHinge(w, 0), j2 = dJointCreateHinge(w, 0);
+  dJointAttach(j1, b1, 0);
+  dJointSetHingeAnchor(j1, 0, 0, 0);
+  dJointSetHingeAxis(j1, 0, -1, 0);
+  dJointAttach(j2, b2, b1);
+  dJointSetHingeAnchor(j2, p->L, 0, -p->d);
+  dJointSetHingeAxis(j2, 0, -1, 0);
+  double t0 = px_now();
+  for (long i = 0; i < steps; i++)
+    dWorldStep(w, c->mbd.step_s);
+  double dt = px_now() - t0;
+  dWorldDestroy(w);
+  dCloseODE();
+  return dt;
+}
+
+int main(int argc, char **argv) {
+  int reps = argc > 1 ? atoi(argv[1]) : 5;
+  double dur = argc > 2 ? atof(argv[2]) : 30.0;
+  if (reps < 1 || reps > 100 || !(dur > 0)) {
+    fprintf(stderr, "usage: bench_mbd [repeats 1..100] [duration_s > 0]\n");
+    return PX_EINPUT;
+  }
+  cfg_config c;
+  px_err err = {0};
+  terrain tr = {0};
+  trace out;
+  trace_init(&out);
+  int rc = cfg_preset("paper-knm", &c, &err);
+  if (rc == PX_OK) {
+    c.run.duration_s = dur;
+    rc = terrain_build(&c.terrain, dur, &tr, &err);
+  }
+  if (rc != PX_OK) {
+    fprintf(stderr, "bench_mbd: %s\n", err.msg);
+    return rc;
+  }
+  double tm[100], ts[100], tb[100];
+  long steps = 0;
+  for (int r = 0; r < reps; r++) {
+    /* settling alone, to take it out of the run's figure */
+    mbd_station *s = NULL;
+    double t0 = px_now();
+    rc = mbd_create(&c, &tr, &s, &err);
+    if (rc == PX_OK) rc = mbd_settle(s, NULL, &err);
+    ts[r] = px_now() - t0;
+    mbd_free(s);
+    run_stats st;
+    out.n = 0;
+    if (rc == PX_OK) rc = mbd_simulate(&c, &tr, trace_sink_memory(&out), &st, NULL, &err);
+    if (rc != PX_OK) {
+      fprintf(stderr, "bench_mbd: %s\n", err.msg);
+      break;
+    }
+    steps = st.steps;
+    tm[r] = st.wall_s - ts[r];
+    tb[r] = bare_loop(&c, steps);
+  }
+  if (rc == PX_OK) {
+    qsort(tm, (size_t)reps, sizeof tm[0], cmp_double);
+    qsort(ts, (size_t)reps, sizeof ts[0], cmp_double);
+    qsort(tb, (size_t)reps, sizeof tb[0], cmp_double);
+    double m = tm[reps / 2], b = tb[reps / 2];
+    printf("bench_mbd: paper-knm, %g s over apg at step_s = %g s, %d repeats, medians\n", dur,
+           c.mbd.step_s, reps);
+    printf("  settling             %8.3f s wall\n", ts[reps / 2]);
+    printf("  model run            %8.3f s wall, %ld steps, %.3f M steps/s\n", m, steps,
+           1e-6 * (double)steps / m);
+    printf("  bare dWorldStep loop %8.3f s wall, %ld steps, %.3f M steps/s\n", b, steps,
+           1e-6 * (double)steps / b);
+    printf("  model / bare         %8.3f of the floor's steps/s\n", b / m);
+  }
+  trace_free(&out);
+  terrain_free(&tr);
+  return rc;
+}

@@ -1,0 +1,105 @@
+/* pitchx mbd: the station as two hinged rigid bodies in ODE, the Open Dynamics Engine.
+ *
+ * Nothing here uses the analytic model's equations: the station is assembled from bodies,
+ * joints and forces, the way a multibody user builds it, and ODE integrates it.
+ *
+ *   world frame: x along the body away from the hinge O, z up, y = the pitch axis's line;
+ *   both hinge axes are (0, -1, 0), so a positive hinge angle is counter-clockwise in the
+ *   x-z plane (x right, z up): positive theta raises the far end, positive phi lifts the wheel.
+ *   gravity (0, 0, -g).
+ *
+ *   body 1 "hull":  mass m, centre of mass at (L/2, 0, 0), pitch inertia about its centre of
+ *                   mass I - m (L/2)^2 (parallel axes), hinged to the world at O = origin.
+ *   body 2 "arm":   mass m1 at the wheel centre W = P + Lt (sin alpha, 0, -cos alpha) with the
+ *                   arm pivot P = (L, 0, -d), inertia arm_inertia_kgm2 about W, hinged to the
+ *                   hull at P. Both built in the rebound pose, where both angles read zero.
+ *   torsion bar:    dJointAddHingeTorque(arm hinge, -(k phi + ct phi')) before every step.
+ *   tyre:           vertical force kt (Y - z1) at W, z1 = W_z - W_z(rebound), Y read at the
+ *                   step's start time (max(0, .) when the contact is unilateral).
+ *
+ * ODE steps with first-order symplectic (semi-implicit) Euler: v+ = v + h M^-1 (f(x, t) +
+ * J^T lambda), x+ = x + h v+. The accelerations reported at t_k are (v(t_k + h) - v(t_k)) / h,
+ * which is exactly the acceleration the engine applied from the state at t_k.
+ */
+#ifndef PITCHX_MBD_H
+#define PITCHX_MBD_H
+
+#include "config.h"
+#include "terrain.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* The static settlement found by dynamic relaxation (mbd_settle). */
+typedef struct mbd_equilibrium {
+  double theta, phi;      /* settled angles from rebound, rad (phi unwrapped) */
+  double Y0;              /* terrain height held while settling, m (Y at t = 0) */
+  long steps;             /* engine steps spent settling */
+  double settle_s;        /* simulated settling time, s */
+  long resets;            /* kinetic-damping velocity resets */
+  double residual_rad;    /* max |dtheta|, |dphi| over one undamped step released from rest at
+                             the settled pose, rad (h^2 times the residual acceleration) */
+  double residual_rad_s2; /* the same as an acceleration: max |theta''|, |phi''|, rad/s^2 */
+} mbd_equilibrium;
+
+/* The state of one rigid body in world coordinates (for energy checks and plots). */
+typedef struct mbd_body {
+  double mass_kg;
+  double inertia_kgm2[9]; /* inertia about the centre of mass in world axes, row-major */
+  double pos_m[3];        /* centre of mass */
+  double vel_m_s[3];
+  double omega_rad_s[3];
+} mbd_body;
+
+/* An assembled station: world, two bodies, two hinges, the forces' parameters, the time. */
+typedef struct mbd_station mbd_station;
+
+/* Validates c->station and c->mbd (PX_EINPUT naming the key) and assembles the station in the
+ * rebound pose at t = 0. The terrain is borrowed and must outlive the station. Initializes ODE
+ * (dInitODE2, reference counted) and installs ODE error, debug and message handlers that
+ * return here instead of exiting or aborting. */
+int mbd_create(const cfg_config *c, const terrain *tr, mbd_station **out, px_err *err);
+
+/* Destroys the world and closes ODE (the last station restores the previous handlers). NULL
+ * is accepted. */
+void mbd_free(mbd_station *s);
+
+/* Settles under gravity with Y held at Y(t) of the current time by kinetic dynamic relaxation
+ * (all velocities zeroed whenever the kinetic energy passes a peak) until one whole release
+ * cycle moves theta and phi by less than settle_tol_rad, then leaves the station at rest at
+ * t = 0. PX_ERUN when settle_max_s of simulated time runs out or the engine fails. eq may be
+ * NULL. */
+int mbd_settle(mbd_station *s, mbd_equilibrium *eq, px_err *err);
+
+/* One engine step from the current time t: forces from the state at t and Y(t), then
+ * dWorldStep or dWorldQuickStep. PX_ERUN with time, state and a hint when the engine reports
+ * an error or the state is not finite or runs away. */
+int mbd_step(mbd_station *s, px_err *err);
+
+/* Current time, s, and generalized state x = (theta, phi, theta', phi') read from the hinges
+ * (angles unwrapped and continuous through any number of turns). */
+double mbd_time(const mbd_station *s);
+void mbd_coords(const mbd_station *s, double x[4]);
+
+/* Wheel-centre displacement from rebound (x1, z1), m, read from the arm body. */
+void mbd_wheel(const mbd_station *s, double *x1, double *z1);
+
+/* Both bodies' states: b[0] the hull, b[1] the arm with the wheel. */
+void mbd_bodies(const mbd_station *s, mbd_body b[2]);
+
+/* Places the bodies rigidly at x = (theta, phi, theta', phi') (hull rotated by theta about O,
+ * arm by theta + phi about the moved pivot) and sets the time. PX_EINPUT when not finite. */
+int mbd_set_state(mbd_station *s, double t, const double x[4], px_err *err);
+
+/* Builds, settles and runs c->run.duration_s, emitting rows on t_k = k / output_hz (row 0 is
+ * the settled state at t = 0) with the 12 trace_columns. step_s must divide 1 / output_hz
+ * (PX_EINPUT otherwise). st (steps after settling, wall_s, settle_s as simulated settle time,
+ * tire summary of the bilateral kt (Y - z1)) and eq_out may be NULL. */
+int mbd_simulate(const cfg_config *c, const terrain *tr, trace_sink sink, run_stats *st,
+                 mbd_equilibrium *eq_out, px_err *err);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

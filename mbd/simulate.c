@@ -1,0 +1,112 @@
+/* A run: build, settle, then step on the output grid t_k = k / output_hz.
+ *
+ * Row k holds the state (x_k, v_k) at t_k read from the hinges and bodies, and the
+ * accelerations
+ *   theta''_k = (theta'(t_k + h) - theta'(t_k)) / h,  phi''_k likewise,
+ * the forward difference over the step that starts at t_k. With ODE's symplectic Euler
+ * (v+ = v + h a(x_k, v_k, t_k)) that difference is exactly the acceleration the engine applied
+ * from the state at t_k: it belongs to t_k, and to the row's other columns. The last row takes
+ * one extra step for it.
+ */
+#include "mbd_internal.h"
+
+#include <math.h>
+#include <string.h>
+
+typedef struct run_arg {
+  const cfg_config *c;
+  trace_sink sink;
+  run_stats *st;
+  long nper, nrows;
+  px_err *err;
+} run_arg;
+
+static int run_fn(mbd_station *s, void *argp) {
+  run_arg *a = argp;
+  const cfg_station *p = &s->p;
+  double h = s->e.step_s, hz = a->c->run.output_hz;
+  size_t hint = 0;
+  for (long k = 0; k < a->nrows; k++) {
+    double x[4], x1, z1, Y, row[TR_NCOL];
+    double t = (double)k / hz;
+    mbd_coords(s, x);
+    mbd_wheel(s, &x1, &z1);
+    terrain_eval(s->tr, t, &Y, NULL, &hint);
+    int rc = mbd__step(s, a->err);
+    if (rc != PX_OK) return rc;
+    double rate_th = dJointGetHingeAngleRate(s->hinge_o);
+    double rate_ph = dJointGetHingeAngleRate(s->hinge_p);
+    double F = p->kt * (Y - z1);
+    row[TR_T] = t;
+    row[TR_Y] = Y;
+    row[TR_THETA] = x[0];
+    row[TR_PHI] = x[1];
+    row[TR_THETA_D] = x[2];
+    row[TR_PHI_D] = x[3];
+    row[TR_THETA_DD] = (rate_th - x[2]) / h;
+    row[TR_PHI_DD] = (rate_ph - x[3]) / h;
+    row[TR_X1] = x1;
+    row[TR_Z1] = z1;
+    row[TR_FT] = (p->tire == CFG_TIRE_UNILATERAL && F < 0.0) ? 0.0 : F;
+    row[TR_TQ] = -(p->k * x[1] + p->ct * x[3]);
+    if (a->st) tire_summary_add(&a->st->tire, F);
+    if (a->sink.fn) {
+      rc = a->sink.fn(a->sink.user, row);
+      if (rc != 0)
+        return px_errorf(a->err, rc, "mbd: the trace sink stopped the run at t = %g s", t);
+    }
+    if (k + 1 == a->nrows) break;
+    for (long j = 1; j < a->nper; j++) {
+      rc = mbd__step(s, a->err);
+      if (rc != PX_OK) return rc;
+    }
+  }
+  if (a->st) a->st->steps = s->n;
+  return PX_OK;
+}
+
+int mbd_simulate(const cfg_config *c, const terrain *tr, trace_sink sink, run_stats *st,
+                 mbd_equilibrium *eq_out, px_err *err) {
+  double w0 = px_now();
+  mbd_station *s = NULL;
+  mbd_equilibrium eq;
+  memset(&eq, 0, sizeof eq);
+  int rc = PX_OK;
+  if (!c || !tr) return px_errorf(err, PX_EINPUT, "mbd_simulate: config or terrain is NULL");
+  if (st) {
+    run_stats_init(st);
+    st->rhs_evals = st->jac_evals = st->err_fails = st->conv_fails = -1;
+    st->root_events = st->restarts = -1;
+  }
+  double hz = c->run.output_hz, dur = c->run.duration_s, h = c->mbd.step_s;
+  if (!(isfinite(hz) && hz > 0))
+    return px_errorf(err, PX_EINPUT, "mbd: [run] output_hz: read %.17g; accepted: > 0", hz);
+  if (!(isfinite(dur) && dur > 0))
+    return px_errorf(err, PX_EINPUT, "mbd: [run] duration_s: read %.17g; accepted: > 0", dur);
+  if (!(isfinite(h) && h > 0))
+    return px_errorf(err, PX_EINPUT, "mbd: [mbd] step_s: read %.17g; accepted: > 0", h);
+  double per = 1.0 / (hz * h);
+  long nper = lround(per);
+  if (nper < 1 || fabs(per - (double)nper) > 1e-9 * per)
+    return px_errorf(err, PX_EINPUT,
+                     "mbd: [mbd] step_s: read %.17g; accepted: a whole fraction of the output "
+                     "interval 1/output_hz = %.17g s (for example %.17g)",
+                     h, 1.0 / hz, 1.0 / (hz * (double)(nper < 1 ? 1 : nper)));
+  long nrows = (long)floor(dur * hz + 1e-9) + 1;
+
+  rc = mbd_create(c, tr, &s, err);
+  if (rc != PX_OK) goto cleanup;
+  rc = mbd_settle(s, &eq, err);
+  if (rc != PX_OK) goto cleanup;
+  run_arg a = {c, sink, st, nper, nrows, err};
+  rc = mbd__guard(s, run_fn, &a, err);
+
+cleanup:
+  if (eq_out) *eq_out = eq;
+  if (st) {
+    st->settle_s = eq.settle_s;
+    st->wall_s = px_now() - w0;
+  }
+  mbd_free(s);
+  return rc;
+}

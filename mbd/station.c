@@ -1,0 +1,418 @@
+/* The station assembled in ODE: two bodies, two hinges, gravity, the torsion bar and the tyre.
+ *
+ *   hull: mass m at (L/2, 0, 0), I_cm,y = I - m (L/2)^2, hinge to the world at O, axis -y
+ *   arm:  mass m1 at W = (L + Lt sin alpha, 0, -d - Lt cos alpha), hinge to the hull at
+ *         P = (L, 0, -d), axis -y
+ *   forces before every step n (time t_n = t0 + n h, state x_n):
+ *     arm hinge torque  -(k phi_n + ct phi'_n)             (dJointAddHingeTorque)
+ *     tyre force at W   kt (Y(t_n) - z1_n) e_z, z1 = W_z - W_z,rebound (max(0, .) if unilateral)
+ *     gravity           (0, 0, -g) per unit mass            (dWorldSetGravity)
+ *
+ * ODE's dError exits and its dDebug aborts after calling the installed handler, so the
+ * handlers installed here never return: they record ODE's message and siglongjmp back into
+ * mbd__guard, which marks the station failed and returns PX_ERUN.
+ */
+#include "mbd_internal.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+// ---------------------------------------------------------------- ODE handlers
+
+typedef struct guard_ctx {
+  sigjmp_buf env;
+  char msg[512];
+} guard_ctx;
+
+static _Thread_local guard_ctx *g_guard;  /* innermost active guard of this thread */
+static _Thread_local char g_lastmsg[512]; /* last dMessage (warnings) */
+static int g_refs;                        /* live stations; handlers installed while > 0 */
+static dMessageFunction *g_old_err, *g_old_dbg, *g_old_msg;
+
+static void on_fatal(int num, const char *msg, va_list ap) {
+  char buf[400];
+  vsnprintf(buf, sizeof buf, msg, ap);
+  if (g_guard) {
+    snprintf(g_guard->msg, sizeof g_guard->msg, "ODE error %d: %s", num, buf);
+    siglongjmp(g_guard->env, 1);
+  }
+  /* outside a guard there is nothing to return to; remember it (ODE will exit) */
+  snprintf(g_lastmsg, sizeof g_lastmsg, "ODE error %d outside a guard: %s", num, buf);
+}
+
+static void on_message(int num, const char *msg, va_list ap) {
+  char buf[400];
+  vsnprintf(buf, sizeof buf, msg, ap);
+  snprintf(g_lastmsg, sizeof g_lastmsg, "ODE message %d: %s", num, buf);
+}
+
+int mbd__guard(mbd_station *s, int (*fn)(mbd_station *, void *), void *arg, px_err *err) {
+  if (s->failed)
+    return px_errorf(err, PX_ERUN, "mbd: the station is unusable after an engine error: %s",
+                     s->odemsg);
+  guard_ctx ctx;
+  guard_ctx *prev = g_guard;
+  ctx.msg[0] = '\0';
+  if (sigsetjmp(ctx.env, 0) != 0) {
+    g_guard = prev;
+    s->failed = 1;
+    snprintf(s->odemsg, sizeof s->odemsg, "%s", ctx.msg);
+    double x[4];
+    mbd_coords(s, x);
+    return px_errorf(err, PX_ERUN,
+                     "mbd: the engine failed at t = %.9g s (theta = %.6g rad, phi = %.6g rad, "
+                     "theta_dot = %.6g rad/s, phi_dot = %.6g rad/s): %s; reduce step_s (now %g "
+                     "s) or use stepper = world",
+                     mbd_time(s), x[0], x[1], x[2], x[3], ctx.msg, s->e.step_s);
+  }
+  g_guard = &ctx;
+  int rc = fn(s, arg);
+  g_guard = prev;
+  return rc;
+}
+
+// ---------------------------------------------------------------- assembly
+
+static int check_input(const cfg_config *c, px_err *err) {
+  const cfg_station *p = &c->station;
+  const cfg_mbd *e = &c->mbd;
+#define REQ(cond, sec, key, val, acc)                                                              \
+  if (!(cond))                                                                                     \
+  return px_errorf(err, PX_EINPUT, "mbd: [%s] %s: read %.17g; accepted: %s", sec, key,             \
+                   (double)(val), acc)
+  REQ(isfinite(p->m) && p->m > 0, "station", "sprung_mass_kg", p->m, "> 0");
+  REQ(isfinite(p->m1) && p->m1 > 0, "station", "unsprung_mass_kg", p->m1, "> 0");
+  REQ(isfinite(p->L) && p->L > 0, "station", "hinge_to_station_m", p->L, "> 0");
+  REQ(isfinite(p->I) && p->I > p->m * 0.25 * p->L * p->L, "station", "pitch_inertia_kgm2", p->I,
+      "> m (L/2)^2 (the hull needs a positive inertia about its centre of mass)");
+  REQ(isfinite(p->kt) && p->kt > 0, "station", "tire_stiffness_N_per_m", p->kt, "> 0");
+  REQ(isfinite(p->k) && p->k > 0, "station", "torsion_stiffness_Nm_per_rad", p->k, "> 0");
+  REQ(isfinite(p->ct) && p->ct >= 0, "station", "torsion_damping_Nms_per_rad", p->ct, ">= 0");
+  REQ(isfinite(p->Lt) && p->Lt > 0, "station", "arm_length_m", p->Lt, "> 0");
+  REQ(isfinite(p->alpha) && p->alpha > 0 && p->alpha < 0.5 * M_PI, "station", "rebound_angle_deg",
+      p->alpha * 180.0 / M_PI, "in (0, 90)");
+  REQ(isfinite(p->d) && p->d >= 0, "station", "pivot_drop_m", p->d, ">= 0");
+  REQ(isfinite(p->g) && p->g > 0, "station", "gravity_m_per_s2", p->g, "> 0");
+  REQ(isfinite(e->step_s) && e->step_s > 0 && e->step_s < 1.0, "mbd", "step_s", e->step_s,
+      "in (0, 1)");
+  REQ(e->quick_iterations >= 1, "mbd", "quick_iterations", e->quick_iterations, ">= 1");
+  REQ(isfinite(e->quick_sor) && e->quick_sor > 0 && e->quick_sor < 2, "mbd", "quick_sor",
+      e->quick_sor, "in (0, 2)");
+  REQ(isfinite(e->erp) && e->erp >= 0 && e->erp <= 1, "mbd", "erp", e->erp, "in [0, 1]");
+  REQ(isfinite(e->cfm) && e->cfm >= 0, "mbd", "cfm", e->cfm, ">= 0");
+  REQ(isfinite(e->settle_tol_rad) && e->settle_tol_rad > 0, "mbd", "settle_tol_rad",
+      e->settle_tol_rad, "> 0");
+  REQ(isfinite(e->settle_max_s) && e->settle_max_s > 0, "mbd", "settle_max_s", e->settle_max_s,
+      "> 0");
+  REQ(isfinite(e->arm_inertia_kgm2) && e->arm_inertia_kgm2 > 0, "mbd", "arm_inertia_kgm2",
+      e->arm_inertia_kgm2, "> 0");
+  REQ(e->stepper == CFG_STEPPER_WORLD || e->stepper == CFG_STEPPER_QUICK, "mbd", "stepper",
+      e->stepper, "world, quick");
+#undef REQ
+  return PX_OK;
+}
+
+static int assemble(mbd_station *s, void *arg) {
+  (void)arg;
+  const cfg_station *p = &s->p;
+  s->world = dWorldCreate();
+  dWorldSetGravity(s->world, 0, 0, -p->g);
+  dWorldSetERP(s->world, s->e.erp);
+  dWorldSetCFM(s->world, s->e.cfm);
+  dWorldSetQuickStepNumIterations(s->world, s->e.quick_iterations);
+  dWorldSetQuickStepW(s->world, s->e.quick_sor);
+
+  /* hull: pitch inertia about its own centre of mass by parallel axes; a box-like hull has
+   * about the same inertia in yaw and a quarter of it in roll (never excited: it stays planar) */
+  dMass mh;
+  double ic = p->I - p->m * 0.25 * p->L * p->L;
+  dMassSetParameters(&mh, p->m, 0, 0, 0, 0.25 * ic, ic, ic, 0, 0, 0);
+  s->hull = dBodyCreate(s->world);
+  dBodySetMass(s->hull, &mh);
+  dBodySetPosition(s->hull, 0.5 * p->L, 0, 0);
+
+  /* arm + wheel: the unsprung mass at the wheel centre with a small rotary inertia */
+  dMass ma;
+  double ia = s->e.arm_inertia_kgm2;
+  dMassSetParameters(&ma, p->m1, 0, 0, 0, ia, ia, ia, 0, 0, 0);
+  s->w_reb[0] = p->L + p->Lt * sin(p->alpha);
+  s->w_reb[1] = 0.0;
+  s->w_reb[2] = -p->d - p->Lt * cos(p->alpha);
+  s->arm = dBodyCreate(s->world);
+  dBodySetMass(s->arm, &ma);
+  dBodySetPosition(s->arm, s->w_reb[0], s->w_reb[1], s->w_reb[2]);
+
+  /* axis -y: counter-clockwise in x-z (z up) is positive, as theta and phi are */
+  s->hinge_o = dJointCreateHinge(s->world, 0);
+  dJointAttach(s->hinge_o, s->hull, 0);
+  dJointSetHingeAnchor(s->hinge_o, 0, 0, 0);
+  dJointSetHingeAxis(s->hinge_o, 0, -1, 0);
+  s->hinge_p = dJointCreateHinge(s->world, 0);
+  dJointAttach(s->hinge_p, s->arm, s->hull); /* angle and torque: arm relative to hull */
+  dJointSetHingeAnchor(s->hinge_p, p->L, 0, -p->d);
+  dJointSetHingeAxis(s->hinge_p, 0, -1, 0);
+
+  s->theta = s->phi = s->raw_theta = s->raw_phi = 0.0;
+  return PX_OK;
+}
+
+int mbd_create(const cfg_config *c, const terrain *tr, mbd_station **out, px_err *err) {
+  if (!out) return px_errorf(err, PX_EINPUT, "mbd_create: out is NULL");
+  *out = NULL;
+  if (!c || !tr) return px_errorf(err, PX_EINPUT, "mbd_create: config or terrain is NULL");
+  if (!tr->x || !tr->z || tr->n < 2)
+    return px_errorf(err, PX_EINPUT, "mbd_create: terrain has %zu samples; accepted: >= 2", tr->n);
+  int rc = check_input(c, err);
+  if (rc != PX_OK) return rc;
+
+  mbd_station *s = calloc(1, sizeof *s);
+  if (!s) return px_errorf(err, PX_ERUN, "mbd_create: out of memory");
+  s->p = c->station;
+  s->e = c->mbd;
+  s->tr = tr;
+  if (!dInitODE2(0)) {
+    free(s);
+    return px_errorf(err, PX_ERUN, "mbd_create: dInitODE2 failed");
+  }
+  if (g_refs++ == 0) {
+    g_old_err = dGetErrorHandler();
+    g_old_dbg = dGetDebugHandler();
+    g_old_msg = dGetMessageHandler();
+    dSetErrorHandler(on_fatal);
+    dSetDebugHandler(on_fatal);
+    dSetMessageHandler(on_message);
+  }
+  rc = mbd__guard(s, assemble, NULL, err);
+  if (rc != PX_OK) {
+    mbd_free(s);
+    return rc;
+  }
+  *out = s;
+  return PX_OK;
+}
+
+void mbd_free(mbd_station *s) {
+  if (!s) return;
+  if (s->world) dWorldDestroy(s->world); /* destroys the bodies and joints with it */
+  if (--g_refs == 0) {
+    dSetErrorHandler(g_old_err);
+    dSetDebugHandler(g_old_dbg);
+    dSetMessageHandler(g_old_msg);
+  }
+  dCloseODE();
+  free(s);
+}
+
+// ---------------------------------------------------------------- stepping
+
+static double wrap_pi(double a) {
+  while (a > M_PI)
+    a -= 2.0 * M_PI;
+  while (a < -M_PI)
+    a += 2.0 * M_PI;
+  return a;
+}
+
+/* The motion is planar about y, so each body's rotation is R = [[c 0 -s] [0 1 0] [s 0 c]] with
+ * a its angle counter-clockwise in x-z: a = atan2(R20, R00). This reads the same angles as
+ * dJointGetHingeAngle at a third of the cost (checked every 64 steps in joint_check). */
+static double planar_angle(dBodyID b) {
+  const dReal *R = dBodyGetRotation(b);
+  return atan2(R[8], R[0]);
+}
+
+void mbd__update_angles(mbd_station *s) {
+  double a = planar_angle(s->hull), b = wrap_pi(planar_angle(s->arm) - a);
+  s->theta += wrap_pi(a - s->raw_theta);
+  s->phi += wrap_pi(b - s->raw_phi);
+  s->raw_theta = a;
+  s->raw_phi = b;
+}
+
+static int runaway(const mbd_station *s) {
+  const dReal *v[4] = {dBodyGetPosition(s->hull), dBodyGetPosition(s->arm),
+                       dBodyGetAngularVel(s->hull), dBodyGetAngularVel(s->arm)};
+  for (int i = 0; i < 4; i++) {
+    double a2 = v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2];
+    /* positions within 1 km, spin below 1e4 rad/s; NaN fails the comparison */
+    if (!(a2 < (i < 2 ? 1e6 : 1e8))) return 1;
+  }
+  if (!(fabs(s->theta) < 2.0 * M_PI) || !isfinite(s->phi)) return 1;
+  return 0;
+}
+
+/* every 64 steps: the pivot still joined (1 cm) and the motion still planar (the joints'
+ * own angles agree with the planar readings to 1e-6 rad) */
+static int joint_check(const mbd_station *s) {
+  dVector3 a, b;
+  dJointGetHingeAnchor(s->hinge_p, a);
+  dJointGetHingeAnchor2(s->hinge_p, b);
+  double d2 =
+      (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]);
+  if (!(d2 < 1e-4)) return 1;
+  double e1 = wrap_pi(dJointGetHingeAngle(s->hinge_o) - s->raw_theta);
+  double e2 = wrap_pi(dJointGetHingeAngle(s->hinge_p) - s->raw_phi);
+  return !(fabs(e1) < 1e-6 && fabs(e2) < 1e-6);
+}
+
+int mbd__step(mbd_station *s, px_err *err) {
+  double h = s->e.step_s, t = s->t0 + (double)s->n * h, Y;
+  if (s->hold_y)
+    Y = s->y0;
+  else
+    terrain_eval(s->tr, t, &Y, NULL, &s->hint);
+
+  /* torsion bar and damper on the arm (reaction on the hull), from the state at t */
+  double phid = dJointGetHingeAngleRate(s->hinge_p);
+  dJointAddHingeTorque(s->hinge_p, -(s->p.k * s->phi + (s->p.ct + s->relax_c[1]) * phid));
+  if (s->relax_c[0] > 0)
+    dJointAddHingeTorque(s->hinge_o, -s->relax_c[0] * dJointGetHingeAngleRate(s->hinge_o));
+
+  /* tyre: vertical spring between the wheel centre and the ground under it */
+  double F = s->p.kt * (Y - (dBodyGetPosition(s->arm)[2] - s->w_reb[2]));
+  if (s->p.tire == CFG_TIRE_UNILATERAL && F < 0.0) F = 0.0;
+  dBodyAddForce(s->arm, 0, 0, F);
+
+  int ok =
+      s->e.stepper == CFG_STEPPER_QUICK ? dWorldQuickStep(s->world, h) : dWorldStep(s->world, h);
+  s->n++;
+  if (!ok) {
+    s->failed = 1;
+    snprintf(s->odemsg, sizeof s->odemsg, "the step could not allocate its memory");
+    return px_errorf(err, PX_ERUN, "mbd: the engine step failed at t = %.9g s (out of memory)", t);
+  }
+  mbd__update_angles(s);
+  if (runaway(s) || ((s->n & 63) == 0 && joint_check(s))) {
+    double x[4];
+    mbd_coords(s, x);
+    return px_errorf(err, PX_ERUN,
+                     "mbd: the state ran away at t = %.9g s (theta = %.6g rad, phi = %.6g rad, "
+                     "theta_dot = %.6g rad/s, phi_dot = %.6g rad/s): reduce step_s (now %g s)",
+                     mbd_time(s), x[0], x[1], x[2], x[3], h);
+  }
+  return PX_OK;
+}
+
+static int step_fn(mbd_station *s, void *arg) {
+  return mbd__step(s, (px_err *)arg);
+}
+
+int mbd_step(mbd_station *s, px_err *err) {
+  if (!s) return px_errorf(err, PX_EINPUT, "mbd_step: station is NULL");
+  return mbd__guard(s, step_fn, err, err);
+}
+
+// ---------------------------------------------------------------- state
+
+double mbd_time(const mbd_station *s) {
+  return s->t0 + (double)s->n * s->e.step_s;
+}
+
+void mbd_coords(const mbd_station *s, double x[4]) {
+  x[0] = s->theta;
+  x[1] = s->phi;
+  x[2] = dJointGetHingeAngleRate(s->hinge_o);
+  x[3] = dJointGetHingeAngleRate(s->hinge_p);
+}
+
+void mbd_wheel(const mbd_station *s, double *x1, double *z1) {
+  const dReal *w = dBodyGetPosition(s->arm);
+  if (x1) *x1 = w[0] - s->w_reb[0];
+  if (z1) *z1 = w[2] - s->w_reb[2];
+}
+
+static void body_state(dBodyID b, mbd_body *o) {
+  dMass m;
+  dBodyGetMass(b, &m);
+  const dReal *R = dBodyGetRotation(b), *p = dBodyGetPosition(b), *v = dBodyGetLinearVel(b),
+              *w = dBodyGetAngularVel(b);
+  o->mass_kg = m.mass;
+  for (int i = 0; i < 3; i++) {
+    o->pos_m[i] = p[i];
+    o->vel_m_s[i] = v[i];
+    o->omega_rad_s[i] = w[i];
+  }
+  /* world inertia R I R^T (ODE stores 3x3 matrices as rows of 4) */
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++) {
+      double a = 0.0;
+      for (int k = 0; k < 3; k++)
+        for (int l = 0; l < 3; l++)
+          a += R[4 * i + k] * m.I[4 * k + l] * R[4 * j + l];
+      o->inertia_kgm2[3 * i + j] = a;
+    }
+}
+
+void mbd_bodies(const mbd_station *s, mbd_body b[2]) {
+  body_state(s->hull, &b[0]);
+  body_state(s->arm, &b[1]);
+}
+
+double mbd__kinetic(const mbd_station *s) {
+  mbd_body b[2];
+  mbd_bodies(s, b);
+  double T = 0.0;
+  for (int k = 0; k < 2; k++) {
+    const double *v = b[k].vel_m_s, *w = b[k].omega_rad_s, *I = b[k].inertia_kgm2;
+    T += 0.5 * b[k].mass_kg * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    for (int i = 0; i < 3; i++)
+      for (int j = 0; j < 3; j++)
+        T += 0.5 * w[i] * I[3 * i + j] * w[j];
+  }
+  return T;
+}
+
+void mbd__zero_velocities(mbd_station *s) {
+  dBodySetLinearVel(s->hull, 0, 0, 0);
+  dBodySetAngularVel(s->hull, 0, 0, 0);
+  dBodySetLinearVel(s->arm, 0, 0, 0);
+  dBodySetAngularVel(s->arm, 0, 0, 0);
+}
+
+/* rotation by a counter-clockwise in x-z (about -y) of the point (x, z) */
+static void rot_xz(double a, double x, double z, double *xo, double *zo) {
+  double c = cos(a), sn = sin(a);
+  *xo = c * x - sn * z;
+  *zo = sn * x + c * z;
+}
+
+int mbd_set_state(mbd_station *s, double t, const double x[4], px_err *err) {
+  if (!s || !x) return px_errorf(err, PX_EINPUT, "mbd_set_state: NULL argument");
+  for (int i = 0; i < 4; i++)
+    if (!isfinite(x[i]))
+      return px_errorf(err, PX_EINPUT, "mbd_set_state: x[%d] = %g; accepted: finite", i, x[i]);
+  if (!isfinite(t)) return px_errorf(err, PX_EINPUT, "mbd_set_state: t = %g; accepted: finite", t);
+  const cfg_station *p = &s->p;
+  double th = x[0], be = x[0] + x[1], wt = x[2], wb = x[2] + x[3];
+  dMatrix3 R;
+  /* hull: rotate about O */
+  double cx, cz;
+  rot_xz(th, 0.5 * p->L, 0.0, &cx, &cz);
+  dRFromAxisAndAngle(R, 0, -1, 0, th);
+  dBodySetRotation(s->hull, R);
+  dBodySetPosition(s->hull, cx, 0, cz);
+  /* v = omega x r with omega = (0, -w, 0): v = (-w r_z, 0, w r_x) */
+  dBodySetLinearVel(s->hull, -wt * cz, 0, wt * cx);
+  dBodySetAngularVel(s->hull, 0, -wt, 0);
+  /* arm: the pivot moves with the hull, the arm turns by theta + phi about it */
+  double px, pz, ax, az;
+  rot_xz(th, p->L, -p->d, &px, &pz);
+  rot_xz(be, s->w_reb[0] - p->L, s->w_reb[2] + p->d, &ax, &az);
+  dRFromAxisAndAngle(R, 0, -1, 0, be);
+  dBodySetRotation(s->arm, R);
+  dBodySetPosition(s->arm, px + ax, 0, pz + az);
+  dBodySetLinearVel(s->arm, -wt * pz - wb * az, 0, wt * px + wb * ax);
+  dBodySetAngularVel(s->arm, 0, -wb, 0);
+
+  s->raw_theta = planar_angle(s->hull);
+  s->raw_phi = wrap_pi(planar_angle(s->arm) - s->raw_theta);
+  s->theta = th;
+  s->phi = x[1];
+  s->t0 = t;
+  s->n = 0;
+  s->hint = 0;
+  return PX_OK;
+}
