@@ -1,0 +1,198 @@
+/* PLplot SVG figures: inline-ready SVG (no prolog, px size, unique ids), a spike in a long
+ * series survives decimation into the drawn polyline at the height the axis mapping puts it,
+ * the drawn point count is bounded, nothing is printed and no temporary is left behind. */
+#include <stdarg.h>
+#include <stddef.h>
+#include <setjmp.h>
+#include <stdint.h>
+#include <cmocka.h>
+
+#include <fcntl.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "helpers.h"
+#include "report.h"
+
+/* Points of every <polyline> drawn with stroke colour `hex`: count, and the range of the
+ * second coordinate (SVG user units, y measured up from the bottom in PLplot's frame). */
+static size_t polyline_points(const char *svg, const char *hex, double *ymin, double *ymax) {
+  char want[32];
+  snprintf(want, sizeof want, "stroke=\"%s\"", hex);
+  size_t n = 0;
+  *ymin = INFINITY, *ymax = -INFINITY;
+  for (const char *p = svg; (p = strstr(p, "<polyline")); p++) {
+    const char *end = strstr(p, "/>");
+    const char *st = strstr(p, want), *pts = strstr(p, "points=\"");
+    if (!end || !st || st > end || !pts || pts > end) continue;
+    pts += 8;
+    while (*pts && *pts != '"') {
+      char *e1, *e2;
+      strtod(pts, &e1);
+      if (*e1 != ',') break;
+      double y = strtod(e1 + 1, &e2);
+      n++;
+      *ymin = fmin(*ymin, y), *ymax = fmax(*ymax, y);
+      pts = e2;
+      while (*pts == ' ')
+        pts++;
+    }
+  }
+  return n;
+}
+
+static void test_long_series(void **state) {
+  (void)state;
+  const size_t n = 200000;
+  double *t = malloc(n * sizeof *t), *a = malloc(n * sizeof *a), *b = malloc(n * sizeof *b);
+  assert_true(t && a && b);
+  uint64_t s = 7;
+  for (size_t i = 0; i < n; i++) {
+    s = s * 6364136223846793005ULL + 1442695040888963407ULL;
+    t[i] = (double)i * 1e-4;
+    a[i] = (double)(s >> 11) / 9007199254740992.0 * 2 - 1; /* noise in [-1, 1) */
+    b[i] = 0.5 * sin(t[i]);
+  }
+  a[123456] = 5.0; /* data maximum */
+  a[4321] = -3.0;  /* data minimum */
+  report_plot p = {.title = "Noise with a spike",
+                   .xlabel = "time t (s)",
+                   .ylabel = "pitch acceleration (rad/s^2)",
+                   .nseries = 2,
+                   .id = "figA"};
+  p.series[0] = (report_series){t, a, n, 0, "noisy", 0};
+  p.series[1] = (report_series){t, b, n, 0x112233, "sine # label", 0};
+
+  char dir[4096];
+  assert_int_equal(th_tmpdir(dir), 0);
+  const char *old = getenv("TMPDIR");
+  char *saved = old ? strdup(old) : NULL;
+  setenv("TMPDIR", dir, 1);
+
+  /* capture anything PLplot would print */
+  char cap[4200];
+  snprintf(cap, sizeof cap, "%s.out", dir);
+  fflush(stdout), fflush(stderr);
+  int o1 = dup(1), o2 = dup(2), fd = open(cap, O_WRONLY | O_CREAT | O_TRUNC, 0600);
+  assert_true(o1 >= 0 && o2 >= 0 && fd >= 0);
+  dup2(fd, 1), dup2(fd, 2);
+  char *svg = NULL;
+  px_err e = {0, ""};
+  int rc = report_plot_lines(&p, &svg, &e);
+  fflush(stdout), fflush(stderr);
+  dup2(o1, 1), dup2(o2, 2);
+  close(o1), close(o2), close(fd);
+  if (saved) {
+    setenv("TMPDIR", saved, 1);
+    free(saved);
+  } else {
+    unsetenv("TMPDIR");
+  }
+  assert_int_equal(rc, PX_OK);
+  assert_int_equal(th_count_entries(dir), 0); /* temporary unlinked */
+  th_rmtree(dir);
+  size_t noise_len = 0;
+  char *noise_out = th_slurp(cap, &noise_len);
+  unlink(cap);
+  if (noise_len) print_error("PLplot printed: %s\n", noise_out);
+  assert_int_equal(noise_len, 0);
+  free(noise_out);
+
+  /* inline-ready */
+  assert_non_null(svg);
+  assert_true(strncmp(svg, "<svg class=\"pxplot\"", 19) == 0);
+  assert_null(strstr(svg, "<?xml"));
+  assert_null(strstr(svg, "<!DOCTYPE"));
+  assert_non_null(strstr(svg, "width=\"900\""));
+  assert_non_null(strstr(svg, "height=\"300\""));
+  assert_non_null(strstr(svg, "aria-label=\"Noise with a spike\""));
+  assert_null(strstr(svg, "text-clipping"));
+  assert_non_null(strstr(svg, "figA-clip"));
+  assert_non_null(strstr(svg, "</svg>"));
+
+  /* layout (plot.c): 900 x 300, plot box from y = 50 to y = 300 - 34, y range padded by 5% of
+   * the data range on each side, so the data max sits at 50 + 216 * 1.05/1.1 and the data
+   * min at 50 + 216 * 0.05/1.1 */
+  double ylo, yhi;
+  size_t pts = polyline_points(svg, "#0072B2", &ylo, &yhi);
+  assert_true(pts > 100);
+  assert_true(pts <= 2 * 900 + 8); /* decimated: at most 2 per pixel column (+ line joins) */
+  assert_true(fabs(yhi - (50 + 216 * 1.05 / 1.1)) < 1.5);
+  assert_true(fabs(ylo - (50 + 216 * 0.05 / 1.1)) < 1.5);
+  /* the explicit colour of the second series is used */
+  assert_true(polyline_points(svg, "#112233", &ylo, &yhi) > 100);
+  free(svg);
+  free(t), free(a), free(b);
+}
+
+static void test_log_axes_and_ids(void **state) {
+  (void)state;
+  enum { N = 500 };
+  static double f[N], psd[N];
+  for (int i = 0; i < N; i++) {
+    f[i] = i * 0.1; /* f = 0 cannot go on a log axis: skipped */
+    psd[i] = i % 50 == 7 ? -1.0 : 1.0 / (1 + pow((f[i] - 1.3) / 0.1, 2)) + 1e-6;
+  }
+  report_plot p = {.title = "PSD",
+                   .xlabel = "frequency f (Hz)",
+                   .ylabel = "PSD ((rad/s^2)^2/Hz)",
+                   .nseries = 1,
+                   .logx = 1,
+                   .logy = 1};
+  p.series[0] = (report_series){f, psd, N, 0, "analytic", 1};
+  char *s1 = NULL, *s2 = NULL;
+  px_err e = {0, ""};
+  assert_int_equal(report_plot_lines(&p, &s1, &e), PX_OK);
+  assert_int_equal(report_plot_lines(&p, &s2, &e), PX_OK);
+  /* default ids differ between figures, so two can share a page */
+  assert_null(strstr(s1, "text-clipping"));
+  char id1[64] = "", id2[64] = "";
+  sscanf(strstr(s1, "id=\"") + 4, "%63[^\"]", id1);
+  sscanf(strstr(s2, "id=\"") + 4, "%63[^\"]", id2);
+  assert_string_not_equal(id1, id2);
+  free(s1), free(s2);
+}
+
+static void test_bad_input(void **state) {
+  (void)state;
+  double x[3] = {0, 1, 2}, y[3] = {1, 2, 3}, nan3[3] = {NAN, NAN, NAN}, neg[3] = {-1, -2, 0};
+  report_plot p = {.xlabel = "t (s)", .ylabel = "y (m)", .nseries = 1};
+  p.series[0] = (report_series){x, y, 3, 0, NULL, 0};
+  char *svg = NULL;
+  px_err e = {0, ""};
+  report_plot q = p;
+  q.nseries = 0;
+  assert_int_equal(report_plot_lines(&q, &svg, &e), PX_EINPUT);
+  q = p;
+  q.ylabel = NULL;
+  assert_int_equal(report_plot_lines(&q, &svg, &e), PX_EINPUT);
+  q = p;
+  q.series[0].y = nan3;
+  assert_int_equal(report_plot_lines(&q, &svg, &e), PX_EINPUT);
+  q = p;
+  q.series[0].y = neg;
+  q.logy = 1;
+  assert_int_equal(report_plot_lines(&q, &svg, &e), PX_EINPUT);
+  assert_non_null(strstr(e.msg, "log"));
+  q = p;
+  q.width_px = 50;
+  assert_int_equal(report_plot_lines(&q, &svg, &e), PX_EINPUT);
+  assert_null(svg);
+  /* a single point (degenerate ranges) still draws */
+  q = p;
+  q.series[0].n = 1;
+  assert_int_equal(report_plot_lines(&q, &svg, &e), PX_OK);
+  free(svg);
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_long_series),
+      cmocka_unit_test(test_log_axes_and_ids),
+      cmocka_unit_test(test_bad_input),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}
