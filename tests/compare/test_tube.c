@@ -1,3 +1,127 @@
+/* The tube: a spike shifted beyond tube_shift_s fails, one within it passes. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <cmocka.h>
+
+#include <stdio.h>
+
+#include "helpers.h"
+
+static const char *const NM[] = {"theta_ddot_rad_s2"};
+
+static double spike(double t, double at) {
+  double s = 2e-3;
+  return 10 * exp(-0.5 * (t - at) * (t - at) / (s * s));
+}
+
+static void run(double shift_s, double tube_shift_s, cmp_result *r) {
+  cmp_table a, b;
+  make_table(&a, 2001, 0, 1e-3, 1, NM, "a");
+  make_table(&b, 2001, 0, 1e-3, 1, NM, "b");
+  for (size_t i = 0; i < a.n; i++) {
+    a.col[1][i] = spike(a.col[0][i], 1.0);
+    b.col[1][i] = spike(a.col[0][i], 1.0 + shift_s);
+  }
+  cmp_options o;
+  cmp_options_init(&o, NULL);
+  o.cfg.tube_rel = 0.02; /* 0.2 of a 10 high spike */
+  o.cfg.tube_abs = 0;
+  o.cfg.tube_shift_s = tube_shift_s;
+  o.cfg.peak_tol_rel = o.cfg.rms_tol_rel = 1; /* only the tube decides */
+  px_err e = {0};
+  int st = cmp_compare(&a, &b, &o, r, &e);
+  assert_int_equal(st, r->status);
+  cmp_table_free(&a);
+  cmp_table_free(&b);
+}
+
+static const cmp_criterion *tube(const cmp_result *r) {
+  for (size_t i = 0; i < r->ncrit; i++)
+    if (!strcmp(r->crit[i].name, "tube_inside_frac")) return &r->crit[i];
+  fail();
+  return NULL;
+}
+
+static void test_shifted_spike(void **state) {
+  (void)state;
+  cmp_result r;
+  run(3e-3, 5e-3, &r); /* within the shift */
+  assert_int_equal(r.status, PX_OK);
+  assert_true(fabs(r.chan[0].tube_width - 0.2) < 1e-12);
+  assert_int_equal(r.chan[0].tube_outside, 0);
+  assert_true(tube(&r)->pass && tube(&r)->value == 1.0);
+  printf("%s\n", tube(&r)->message);
+  cmp_result_free(&r);
+
+  run(12e-3, 5e-3, &r); /* beyond it */
+  assert_int_equal(r.status, PX_FAIL);
+  const cmp_channel *c = &r.chan[0];
+  /* the worst point is the test's peak at 1.012 s; the reference's largest value within
+   * +-5 ms of it is at 1.007 s */
+  double worst = 10 - 0.2 - spike(1.007, 1.0);
+  printf("%s\n", tube(&r)->message);
+  assert_true(fabs(c->t_tube_worst_s - 1.012) < 1e-9);
+  assert_true(fabs(c->tube_worst - worst) < 1e-9);
+  assert_true(c->tube_outside > 0 && c->tube_outside < 30);
+  assert_true(fabs(c->tube_inside_frac - (1.0 - (double)c->tube_outside / 2001)) < 1e-15);
+  assert_false(tube(&r)->pass);
+  assert_non_null(strstr(tube(&r)->message, "outside the tube"));
+  assert_non_null(strstr(tube(&r)->message, "t = 1.012 s"));
+  cmp_result_free(&r);
+
+  run(3e-3, 0, &r); /* no shift allowed: a value tube, which a 3 ms shift leaves */
+  assert_int_equal(r.status, PX_FAIL);
+  cmp_result_free(&r);
+}
+
+/* the tube checks the test's own samples, so a spike between reference samples is caught */
+static void test_between_samples(void **state) {
+  (void)state;
+  cmp_table a, b;
+  make_table(&a, 2001, 0, 1e-3, 1, NM, "a");
+  make_table(&b, 20001, 0, 1e-4, 1, NM, "b");
+  for (size_t i = 0; i < a.n; i++)
+    a.col[1][i] = sin(2 * M_PI * a.col[0][i]);
+  for (size_t i = 0; i < b.n; i++)
+    b.col[1][i] = sin(2 * M_PI * b.col[0][i]);
+  b.col[1][10005] -= 3; /* at 1.0005 s, between two reference samples */
+  cmp_options o;
+  cmp_options_init(&o, NULL);
+  o.cfg.tube_shift_s = 0;
+  o.cfg.peak_tol_rel = o.cfg.rms_tol_rel = 1;
+  cmp_result r;
+  px_err e = {0};
+  assert_int_equal(cmp_compare(&a, &b, &o, &r, &e), PX_FAIL);
+  const cmp_channel *c = &r.chan[0];
+  assert_int_equal(r.resampled, CMP_RESAMPLE_TEST);
+  assert_true(c->max_abs_err < 1e-4); /* invisible on the reference's grid */
+  assert_int_equal(c->tube_points, 20001);
+  assert_int_equal(c->tube_outside, 1);
+  assert_true(fabs(c->t_tube_worst_s - 1.0005) < 1e-12);
+  /* below the tube: 3 minus the half-width, less the interpolation gap of the sine */
+  assert_true(fabs(c->tube_worst - (3 - 0.05 * 2)) < 1e-3);
+  cmp_result_free(&r);
+
+  /* tube_abs and abs_floor widen it */
+  o.cfg.tube_abs = 3.5;
+  assert_int_equal(cmp_compare(&a, &b, &o, &r, &e), PX_OK);
+  assert_true(r.chan[0].tube_width == 3.5);
+  cmp_result_free(&r);
+  o.cfg.tube_abs = 0;
+  o.cfg.abs_floor = 4;
+  assert_int_equal(cmp_compare(&a, &b, &o, &r, &e), PX_OK);
+  assert_true(r.chan[0].tube_width == 4);
+  cmp_result_free(&r);
+  cmp_table_free(&a);
+  cmp_table_free(&b);
+}
+
 int main(void) {
-  return 0;
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_shifted_spike),
+      cmocka_unit_test(test_between_samples),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
 }
