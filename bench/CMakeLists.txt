@@ -1,0 +1,20 @@
+# Benchmarks: `cmake --build <dir> --target bench` builds every benchmark and runs each in turn.
+# Add a benchmark with one line: pitchx_bench(<name> SOURCES <file.c> LIBS <libraries>).
+function(pitchx_bench name)
+  cmake_parse_arguments(B "" "" "SOURCES;LIBS;ARGS" ${ARGN})
+  add_executable(${name} ${B_SOURCES})
+  target_link_libraries(${name} PRIVATE ${B_LIBS})
+  set_property(GLOBAL APPEND PROPERTY PITCHX_BENCHES ${name})
+  set_property(GLOBAL PROPERTY PITCHX_BENCH_ARGS_${name} "${B_ARGS}")
+endfunction()
+
+pitchx_bench(bench_analytic SOURCES bench_analytic.c LIBS pitchx_analytic pitchx_terrain pitchx_config)
+
+get_property(benches GLOBAL PROPERTY PITCHX_BENCHES)
+set(commands "")
+foreach(b ${benches})
+  get_property(args GLOBAL PROPERTY PITCHX_BENCH_ARGS_${b})
+  list(APPEND commands COMMAND $<TARGET_FILE:${b}> ${args})
+endforeach()
+add_custom_target(bench ${commands} DEPENDS ${benches} USES_TERMINAL
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR} COMMENT "running the benchmarks: ${benches}")
