@@ -1,0 +1,7 @@
+if(TARGET pitchx)
+  pitchx_test(cli_pitchx SOURCES test_cli.c LIBS pitchx_config)
+  target_compile_definitions(cli_pitchx PRIVATE PITCHX_EXE="$<TARGET_FILE:pitchx>")
+  add_dependencies(cli_pitchx pitchx)
+  pitchx_test(cli_args SOURCES test_args.c ${CMAKE_SOURCE_DIR}/cli/args.c LIBS pitchx_config)
+  target_include_directories(cli_args PRIVATE ${CMAKE_SOURCE_DIR}/cli)
+endif()
