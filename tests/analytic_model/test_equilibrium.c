@@ -162,6 +162,31 @@ static void analytic_model_equilibrium_release(void **state) {
   }
 }
 
+/* and where the physical station comes to rest: released at rebound with only the bar's own
+ * damper ct, no artificial damping */
+static void analytic_model_equilibrium_physical_release(void **state) {
+  (void)state;
+  const char *names[2] = {"paper-knm", "paper"};
+  const double T[2] = {15.0, 60.0};
+  for (int p = 0; p < 2; p++) {
+    cfg_station s = amt_preset(names[p]);
+    analytic_equilibrium eq;
+    px_err err = {0, ""};
+    assert_int_equal(analytic_equilibrium_solve(&s, 0.0, &eq, &err), PX_OK);
+    damped d = {&s, 0.0, {0.0, 0.0}};
+    double x[4] = {0.0, 0.0, 0.0, 0.0}, h = 5e-4, phimax = 0.0;
+    for (double t = 0.0; t < T[p]; t += h) {
+      amt_rk4(damped_rhs, &d, t, h, x);
+      phimax = fmax(phimax, x[1]);
+    }
+    double dq = fmax(fabs(x[0] - eq.theta), fabs(x[1] - eq.phi));
+    printf("%s: released with ct only, after %.0f s at theta %.5f, phi %.5f deg (largest phi "
+           "%.2f deg); solver differs by %.1e rad\n",
+           names[p], T[p], x[0] / DEG, x[1] / DEG, phimax / DEG, dq);
+    assert_true(dq < 1e-7);
+  }
+}
+
 /* the printed reading's saddle: a plain Newton finds it, the modes call it unstable and the
  * solver steps past it */
 static void analytic_model_equilibrium_saddle(void **state) {
@@ -231,6 +256,7 @@ int main(void) {
       cmocka_unit_test(analytic_model_equilibrium_residuals),
       cmocka_unit_test(analytic_model_equilibrium_presets),
       cmocka_unit_test(analytic_model_equilibrium_release),
+      cmocka_unit_test(analytic_model_equilibrium_physical_release),
       cmocka_unit_test(analytic_model_equilibrium_saddle),
       cmocka_unit_test(analytic_model_equilibrium_errors),
   };
