@@ -79,23 +79,36 @@ int terrain_iso8608_fill(const cfg_terrain *cfg, size_t ncomp, long long k0, dou
     z[j] = 0.0;
   }
 
+  /* four components at a time: independent phasor chains, so the rotations overlap */
   const double n0 = 0.1, g0 = terrain_iso8608_gd0(cfg->iso_class);
   const double dn = (cfg->iso_n_max_cpm - cfg->iso_n_min_cpm) / (double)ncomp;
-  for (size_t i = 0; i < ncomp; i++) {
-    double ni = cfg->iso_n_min_cpm + ((double)i + 0.5) * dn;
-    double gd = g0 * (n0 / ni) * (n0 / ni);
-    double a = sqrt(2.0 * gd * dn);
-    double w = 2.0 * M_PI * ni;
-    double cr = cos(w * dx), sr = sin(w * dx);
+  for (size_t i0 = 0; i0 < ncomp; i0 += 4) {
+    double a[4] = {0, 0, 0, 0}, w[4] = {0, 0, 0, 0}, p[4] = {0, 0, 0, 0};
+    double cr[4], sr[4];
+    for (size_t q = 0; q < 4 && i0 + q < ncomp; q++) {
+      double ni = cfg->iso_n_min_cpm + ((double)(i0 + q) + 0.5) * dn;
+      double gd = g0 * (n0 / ni) * (n0 / ni);
+      a[q] = sqrt(2.0 * gd * dn);
+      w[q] = 2.0 * M_PI * ni;
+      p[q] = ph[i0 + q];
+    }
+    for (int q = 0; q < 4; q++)
+      cr[q] = cos(w[q] * dx), sr[q] = sin(w[q] * dx);
     for (size_t j0 = 0; j0 < n; j0 += BLOCK) {
-      double th = w * x[j0] + ph[i];
-      double c = cos(th), s = sin(th);
+      double c[4], s[4];
+      for (int q = 0; q < 4; q++) {
+        double th = w[q] * x[j0] + p[q];
+        c[q] = cos(th);
+        s[q] = sin(th);
+      }
       size_t j1 = j0 + BLOCK < n ? j0 + BLOCK : n;
       for (size_t j = j0; j < j1; j++) {
-        z[j] += a * s;
-        double cn = c * cr - s * sr;
-        s = s * cr + c * sr;
-        c = cn;
+        z[j] += (a[0] * s[0] + a[1] * s[1]) + (a[2] * s[2] + a[3] * s[3]);
+        for (int q = 0; q < 4; q++) {
+          double cn = c[q] * cr[q] - s[q] * sr[q];
+          s[q] = s[q] * cr[q] + c[q] * sr[q];
+          c[q] = cn;
+        }
       }
     }
   }

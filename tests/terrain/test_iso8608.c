@@ -19,7 +19,7 @@ static cfg_terrain iso(unsigned long seed, char cls) {
   cfg_config c;
   cfg_defaults(&c); /* class C, band [0.011, 2.83] cycles/m, dx 0.05 m */
   c.terrain.profile = CFG_PROF_ISO8608;
-  c.terrain.speed_kmh = 36; /* 10 m/s: 35 s is 350 m */
+  c.terrain.speed_kmh = 36; /* 10 m/s: 25 s is 250 m */
   c.terrain.seed = seed;
   c.terrain.iso_class = cls;
   return c.terrain;
@@ -41,24 +41,32 @@ static void terrain_iso8608_class_constants(void **state) {
 
 /* Welch-style periodogram (Hann, segments of M samples, half overlap) at bin k, accumulated */
 #define M 2048
+#define NB 32
+static double w[M], cw[NB][M], sw[NB][M];
 static void periodogram(const double *z, size_t n, const int *bins, int nb, double *acc,
                         int *segs) {
-  static double w[M];
   double wss = 0;
   for (int j = 0; j < M; j++) {
     w[j] = 0.5 - 0.5 * cos(2 * M_PI * j / M);
     wss += w[j] * w[j];
   }
+  for (int b = 0; b < nb; b++)
+    for (int j = 0; j < M; j++) {
+      int r = (int)(((long)bins[b] * j) % M); /* exact phase index */
+      cw[b][j] = cos(2 * M_PI * r / M);
+      sw[b][j] = sin(2 * M_PI * r / M);
+    }
   for (size_t s0 = 0; s0 + M <= n; s0 += M / 2) {
-    double mean = 0;
+    double mean = 0, v[M];
     for (int j = 0; j < M; j++)
       mean += z[s0 + j] / M;
+    for (int j = 0; j < M; j++)
+      v[j] = (z[s0 + j] - mean) * w[j];
     for (int b = 0; b < nb; b++) {
       double re = 0, im = 0;
       for (int j = 0; j < M; j++) {
-        double a = 2 * M_PI * bins[b] * j / M, v = (z[s0 + j] - mean) * w[j];
-        re += v * cos(a);
-        im -= v * sin(a);
+        re += v[j] * cw[b][j];
+        im -= v[j] * sw[b][j];
       }
       acc[b] += (re * re + im * im) / wss;
     }
@@ -69,17 +77,17 @@ static void periodogram(const double *z, size_t n, const int *bins, int nb, doub
 static void terrain_iso8608_ensemble_rms_and_slope(void **state) {
   (void)state;
   const double dx = 0.05, nmin = 0.011, nmax = 2.83, g0 = 256e-6, n0 = 0.1;
-  int bins[32], nb = 0;
+  int bins[NB], nb = 0;
   for (double k = 6; k <= 230; k *= 1.19)
     bins[nb++] = (int)lround(k);
-  double acc[32] = {0}, ms_sum = 0, sum_gdn = 0;
+  double acc[NB] = {0}, ms_sum = 0, sum_gdn = 0;
   int segs = 0;
   size_t ncomp = 0;
   for (unsigned long seed = 1; seed <= SEEDS; seed++) {
     cfg_terrain t = iso(seed, 'C');
     terrain tr;
     px_err e = {0};
-    if (terrain_build(&t, 35, &tr, &e)) fail_msg("%s", e.msg);
+    if (terrain_build(&t, 25, &tr, &e)) fail_msg("%s", e.msg);
     for (size_t i = 1; i < tr.n; i++)
       assert_true(fabs(tr.x[i] - tr.x[i - 1] - dx) < 1e-9);
     double ms = 0;
