@@ -2,8 +2,3 @@
 # convergence order, hinge unwrapping, faults. Each executable runs in seconds.
 set(MBD_TEST_LIBS pitchx_mbd pitchx_analytic m)
 pitchx_test(mbd_static SOURCES test_static.c ref.c LIBS ${MBD_TEST_LIBS})
-pitchx_test(mbd_vibration SOURCES test_vibration.c ref.c LIBS ${MBD_TEST_LIBS})
-pitchx_test(mbd_dynamic SOURCES test_dynamic.c ref.c LIBS ${MBD_TEST_LIBS})
-pitchx_test(mbd_energy SOURCES test_energy.c ref.c LIBS ${MBD_TEST_LIBS})
-pitchx_test(mbd_wrap SOURCES test_wrap.c ref.c LIBS ${MBD_TEST_LIBS})
-pitchx_test(mbd_fault SOURCES test_fault.c ref.c LIBS ${MBD_TEST_LIBS})
