@@ -25,7 +25,7 @@ typedef struct analytic_sim_opts {
   long max_num_steps;  /* SUNDIALS steps allowed between two stops (default 1e8) */
   int adams_newton;    /* cvode-adams: 0 (default) fixed-point iteration; 1 dense Newton */
   int dirk_table;      /* arkode-dirk Butcher table, an ARKODE_DIRKTableID
-                          (default ARKODE_SDIRK_5_3_4) */
+                          (default ARKODE_ARK436L2SA_DIRK_6_3_4) */
   int erk_table;       /* arkode-erk Butcher table, an ARKODE_ERKTableID
                           (default ARKODE_DORMAND_PRINCE_7_4_5) */
 } analytic_sim_opts;

@@ -1,6 +1,7 @@
 /* The adaptive integrators: CVODE (BDF with dense Newton, Adams with fixed-point iteration)
- * and ARKODE (ERKStep with Dormand-Prince 5(4), ARKStep fully implicit with SDIRK 5-stage
- * order 4 and dense Newton), for
+ * and ARKODE (ERKStep with Dormand-Prince 7-stage 5(4), ARKStep fully implicit with the
+ * ARK4(3)6L[2]SA ESDIRK, 6 stages, order 4, stiffly accurate, and dense Newton: a third of
+ * the cost of the default SDIRK 5-3-4 here, measured in docs/analytic-integrators.md), for
  *
  *   x = (theta, phi, th', phi'),  x' = (th', phi', q''(q, q', Y(t)))   eq. (1) and (4)
  *

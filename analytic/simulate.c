@@ -20,7 +20,7 @@ void analytic_sim_opts_default(analytic_sim_opts *o) {
   o->stop_at_outputs = 0;
   o->max_num_steps = 100000000L;
   o->adams_newton = 0;
-  o->dirk_table = ARKODE_SDIRK_5_3_4;
+  o->dirk_table = ARKODE_ARK436L2SA_DIRK_6_3_4;
   o->erk_table = ARKODE_DORMAND_PRINCE_7_4_5;
 }
 

@@ -217,8 +217,8 @@ int main(int argc, char **argv) {
       {"arkode-dirk rtol 1e-6", CFG_INT_ARKODE_DIRK, 1e-6, 1e-3, 1, 0, 0, 0},
       {"arkode-dirk rtol 1e-8", CFG_INT_ARKODE_DIRK, 1e-8, 1e-3, 1, 0, 0, 0},
       {"arkode-dirk rtol 1e-8, no kink stops", CFG_INT_ARKODE_DIRK, 1e-8, 1e-3, 0, 0, 0, 0},
-      {"arkode-dirk rtol 1e-8, ARK436L2SA_DIRK_6_3_4", CFG_INT_ARKODE_DIRK, 1e-8, 1e-3, 1, 0, 0,
-       ARKODE_ARK436L2SA_DIRK_6_3_4},
+      {"arkode-dirk rtol 1e-8, SDIRK_5_3_4", CFG_INT_ARKODE_DIRK, 1e-8, 1e-3, 1, 0, 0,
+       ARKODE_SDIRK_5_3_4},
   };
   for (size_t i = 0; i < sizeof cases / sizeof *cases; i++) {
     const bcase *b = &cases[i];
