@@ -1,3 +1,5 @@
-foreach(t json junit schema decimate plot html csv)
+foreach(t json junit schema decimate plot html csv render)
   pitchx_test(reports_${t} SOURCES test_${t}.c helpers.c LIBS pitchx_reports)
 endforeach()
+# starts headless Chromium twice (about 2 s of CPU); skips when chromium is missing
+set_tests_properties(reports_render PROPERTIES LABELS "chromium" TIMEOUT 240)

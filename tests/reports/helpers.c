@@ -36,6 +36,14 @@ int th_run(const char *cmd, const char *out_path) {
   return WEXITSTATUS(st);
 }
 
+int th_run2(const char *cmd, const char *out_path, const char *err_path) {
+  char buf[8192];
+  snprintf(buf, sizeof buf, "%s >'%s' 2>'%s'", cmd, out_path, err_path);
+  int st = system(buf);
+  if (st == -1 || !WIFEXITED(st)) return -1;
+  return WEXITSTATUS(st);
+}
+
 int th_have(const char *name) {
   char cmd[512];
   snprintf(cmd, sizeof cmd, "command -v '%s'", name);

@@ -15,6 +15,8 @@ int th_have_python(const char *modules);
 /* Runs a shell command; its stdout and stderr go to out_path when given. Returns the exit
  * status, or -1 when it did not exit normally. */
 int th_run(const char *cmd, const char *out_path);
+/* The same with stdout and stderr to separate files. */
+int th_run2(const char *cmd, const char *out_path, const char *err_path);
 /* The whole file, malloc'd and NUL-terminated; NULL when unreadable. */
 char *th_slurp(const char *path, size_t *len);
 /* Number of directory entries (other than . and ..) in dir. */
