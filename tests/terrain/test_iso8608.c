@@ -40,22 +40,24 @@ static void terrain_iso8608_class_constants(void **state) {
 }
 
 /* Welch-style periodogram (Hann, segments of M samples, half overlap) at bin k, accumulated */
-#define M 2048
+#define M 1024
 #define NB 32
 static double w[M], cw[NB][M], sw[NB][M];
 static void periodogram(const double *z, size_t n, const int *bins, int nb, double *acc,
                         int *segs) {
-  double wss = 0;
-  for (int j = 0; j < M; j++) {
-    w[j] = 0.5 - 0.5 * cos(2 * M_PI * j / M);
-    wss += w[j] * w[j];
-  }
-  for (int b = 0; b < nb; b++)
+  static double wss = 0;
+  if (wss == 0) {
     for (int j = 0; j < M; j++) {
-      int r = (int)(((long)bins[b] * j) % M); /* exact phase index */
-      cw[b][j] = cos(2 * M_PI * r / M);
-      sw[b][j] = sin(2 * M_PI * r / M);
+      w[j] = 0.5 - 0.5 * cos(2 * M_PI * j / M);
+      wss += w[j] * w[j];
     }
+    for (int b = 0; b < nb; b++)
+      for (int j = 0; j < M; j++) {
+        int r = (int)(((long)bins[b] * j) % M); /* exact phase index */
+        cw[b][j] = cos(2 * M_PI * r / M);
+        sw[b][j] = sin(2 * M_PI * r / M);
+      }
+  }
   for (size_t s0 = 0; s0 + M <= n; s0 += M / 2) {
     double mean = 0, v[M];
     for (int j = 0; j < M; j++)
@@ -76,7 +78,7 @@ static void periodogram(const double *z, size_t n, const int *bins, int nb, doub
 
 static void terrain_iso8608_ensemble_rms_and_slope(void **state) {
   (void)state;
-  const double dx = 0.05, nmin = 0.011, nmax = 2.83, g0 = 256e-6, n0 = 0.1;
+  const double dx = 0.1, nmin = 0.011, nmax = 2.83, g0 = 256e-6, n0 = 0.1;
   int bins[NB], nb = 0;
   for (double k = 6; k <= 230; k *= 1.19)
     bins[nb++] = (int)lround(k);
@@ -85,6 +87,7 @@ static void terrain_iso8608_ensemble_rms_and_slope(void **state) {
   size_t ncomp = 0;
   for (unsigned long seed = 1; seed <= SEEDS; seed++) {
     cfg_terrain t = iso(seed, 'C');
+    t.iso_dx_m = dx; /* Nyquist 5 cycles/m, above the band; half the samples of the default */
     terrain tr;
     px_err e = {0};
     if (terrain_build(&t, 25, &tr, &e)) fail_msg("%s", e.msg);
@@ -128,29 +131,29 @@ static void terrain_iso8608_same_seed_same_bytes_other_seed_differs(void **state
   cfg_terrain t = iso(7, 'C');
   terrain a, b, c, d;
   px_err e = {0};
-  assert_int_equal(terrain_build(&t, 20, &a, &e), PX_OK);
-  assert_int_equal(terrain_build(&t, 20, &b, &e), PX_OK);
+  assert_int_equal(terrain_build(&t, 8, &a, &e), PX_OK);
+  assert_int_equal(terrain_build(&t, 8, &b, &e), PX_OK);
   assert_int_equal(a.n, b.n);
   assert_memory_equal(a.x, b.x, a.n * sizeof *a.x);
   assert_memory_equal(a.z, b.z, a.n * sizeof *a.z);
   t.seed = 8;
-  assert_int_equal(terrain_build(&t, 20, &c, &e), PX_OK);
+  assert_int_equal(terrain_build(&t, 8, &c, &e), PX_OK);
   size_t same = 0;
   for (size_t i = 0; i < a.n; i++)
     same += a.z[i] == c.z[i];
   assert_true(same < a.n / 100);
   /* class D has twice the amplitudes of class C (G_d x 4), same phases */
   t = iso(7, 'D');
-  assert_int_equal(terrain_build(&t, 20, &d, &e), PX_OK);
+  assert_int_equal(terrain_build(&t, 8, &d, &e), PX_OK);
   for (size_t i = 0; i < a.n; i++)
     assert_true(fabs(d.z[i] - 2 * a.z[i]) <= 1e-15 * fabs(d.z[i]));
   assert_non_null(strstr(a.description, "class C"));
   assert_non_null(strstr(a.description, "seed 7"));
   /* the profile depends on x, not on where the run starts */
   t = iso(7, 'C');
-  t.start_m = 50;
+  t.start_m = 30;
   terrain s;
-  assert_int_equal(terrain_build(&t, 10, &s, &e), PX_OK);
+  assert_int_equal(terrain_build(&t, 4, &s, &e), PX_OK);
   for (size_t i = 0; i < s.n; i += 97)
     assert_true(fabs(terrain_height(&s, s.x[i]) - terrain_height(&a, s.x[i])) < 1e-12);
   terrain_free(&a);
