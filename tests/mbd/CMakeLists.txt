@@ -2,3 +2,7 @@
 # convergence order, hinge unwrapping, faults. Each executable runs in seconds.
 set(MBD_TEST_LIBS pitchx_mbd pitchx_analytic m)
 pitchx_test(mbd_static SOURCES test_static.c ref.c LIBS ${MBD_TEST_LIBS})
+pitchx_test(mbd_dynamic SOURCES test_dynamic.c ref.c LIBS ${MBD_TEST_LIBS})
+pitchx_test(mbd_convergence SOURCES test_convergence.c ref.c LIBS ${MBD_TEST_LIBS})
+pitchx_test(mbd_energy SOURCES test_energy.c ref.c LIBS ${MBD_TEST_LIBS})
+pitchx_test(mbd_wrap SOURCES test_wrap.c ref.c LIBS ${MBD_TEST_LIBS})
