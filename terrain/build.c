@@ -40,6 +40,11 @@ static int grid(const char *what, double lo, double hi, double dx, long long *k0
                 px_err *err) {
   double a = floor(lo / dx), b = ceil(hi / dx);
   double cnt = b - a + 1;
+  if (!(fabs(a) < 0x1p52 && fabs(b) < 0x1p52) || cnt < 2)
+    return px_errorf(err, PX_EINPUT,
+                     "terrain %s: spacing %g m over [%g, %g] m is not representable; accepted: a "
+                     "spacing doubles resolve over the run",
+                     what, dx, lo, hi);
   if (!(cnt <= (double)TERRAIN_MAX_SAMPLES))
     return px_errorf(err, PX_EINPUT,
                      "terrain %s: %.0f samples of %g m needed over [%g, %g] m; accepted: at most "
@@ -236,6 +241,11 @@ int terrain_build(const cfg_terrain *cfg, double duration_s, terrain *out, px_er
                      cfg->envelope_m);
 
   double lo = cfg->start_m, hi = cfg->start_m + v * duration_s;
+  if (!(fabs(lo) <= 1e9 && fabs(hi) <= 1e9))
+    return px_errorf(err, PX_EINPUT,
+                     "terrain: the run spans [%g, %g] m; accepted: course positions within "
+                     "+-1e9 m",
+                     lo, hi);
   double pad = 1.0 + cfg->envelope_m;
   int rc;
   switch (cfg->profile) {
@@ -266,6 +276,16 @@ int terrain_build(const cfg_terrain *cfg, double duration_s, terrain *out, px_er
                    "step, flat",
                    (int)cfg->profile);
   }
+  /* settings at the edge of double precision (a 1e-300 m bump) must not give a bad table */
+  if (!rc && out->n < 2)
+    rc = px_errorf(err, PX_EINPUT, "terrain %s: the settings give %zu samples; accepted: >= 2",
+                   cfg_profile_names[cfg->profile], out->n);
+  for (size_t i = 0; !rc && i < out->n; i++)
+    if (!isfinite(out->x[i]) || !isfinite(out->z[i]) || (i && !(out->x[i] > out->x[i - 1])))
+      rc = px_errorf(err, PX_EINPUT,
+                     "terrain %s: the settings give a degenerate table (sample %zu at x %g m); "
+                     "accepted: lengths and positions that doubles resolve",
+                     cfg_profile_names[cfg->profile], i, out->x[i]);
   if (!rc) {
     out->v = v;
     out->start_m = cfg->start_m;

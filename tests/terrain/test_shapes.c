@@ -149,6 +149,18 @@ static void terrain_bad_settings_are_refused(void **state) {
   t.iso_n_max_cpm = 11; /* Nyquist of 0.05 m is 10 cycles/m */
   assert_int_equal(terrain_build(&t, 1, &tr, &e), PX_EINPUT);
   assert_non_null(strstr(e.msg, "Nyquist"));
+  t = base(CFG_PROF_BUMP);
+  t.bump_length_m = 1e-300; /* collapses in double precision */
+  assert_int_equal(terrain_build(&t, 1, &tr, &e), PX_EINPUT);
+  assert_non_null(strstr(e.msg, "degenerate"));
+  assert_null(tr.x);
+  t = base(CFG_PROF_SINE);
+  t.sine_wavelength_m = 1e-300;
+  assert_int_equal(terrain_build(&t, 1, &tr, &e), PX_EINPUT);
+  t = base(CFG_PROF_FLAT);
+  t.start_m = 1e300;
+  assert_int_equal(terrain_build(&t, 1, &tr, &e), PX_EINPUT);
+  assert_non_null(strstr(e.msg, "1e9"));
   t = base(CFG_PROF_FLAT);
   t.speed_kmh = 0;
   assert_int_equal(terrain_build(&t, 1, &tr, &e), PX_EINPUT);
