@@ -10,3 +10,8 @@ foreach(lib pitchx_reports pitchx_compare pitchx_mbd pitchx_analytic pitchx_terr
   endif()
 endforeach()
 target_link_libraries(pitchx PRIVATE m)
+target_compile_definitions(pitchx PRIVATE PITCHX_ODE_VERSION="${ODE_VERSION}")
+# the binary at the top of the build tree, as the README runs it: build/pitchx
+set_target_properties(pitchx PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+# display strings are cut on purpose where they would not fit a table cell
+target_compile_options(pitchx PRIVATE $<$<C_COMPILER_ID:GNU>:-Wno-format-truncation>)

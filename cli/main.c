@@ -14,6 +14,11 @@ typedef struct command {
 /* one line per subcommand; declare cmd_NAME in commands.h and write it in cmd_NAME.c */
 static const command commands[] = {
     {"terrain", cmd_terrain, "write the base excitation Y(t) on the output grid as CSV"},
+    {"equilibrium", cmd_equilibrium, "static settlement under gravity, as JSON"},
+    {"modes", cmd_modes, "linearized modes about the equilibrium, as JSON"},
+    {"simulate", cmd_simulate, "run one model (analytic or ode) and write its trace as CSV"},
+    {"run", cmd_run, "run both models, compare them and write every report"},
+    {"paper", cmd_paper, "reproduce the paper's validation (both readings, both models)"},
 };
 static const int ncommands = (int)(sizeof commands / sizeof commands[0]);
 

@@ -16,3 +16,4 @@ endif()
 
 # the terrain csv parser (owned by terrain/)
 include(${CMAKE_CURRENT_SOURCE_DIR}/terrain.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/trace.cmake OPTIONAL)

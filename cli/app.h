@@ -1,0 +1,66 @@
+/* pitchx CLI: the steps several commands share (terrain, settlement, both model runs, the
+ * comparison) and the report assembly of `pitchx run` and `pitchx paper`. Private to cli/. */
+#ifndef PITCHX_CLI_APP_H
+#define PITCHX_CLI_APP_H
+
+#include "analytic.h"
+#include "compare.h"
+#include "config.h"
+#include "mbd.h"
+#include "terrain.h"
+
+#include <stdio.h>
+
+/* Builds the terrain and settles the analytic station on Y(0). */
+int app_settle(const cfg_config *c, terrain *tr, analytic_equilibrium *eq, px_err *err);
+
+/* Prints the lift-off summary and solver statistics of one model run on stderr. */
+void app_print_stats(FILE *f, const char *model, const cfg_config *c, const run_stats *st);
+
+/* Everything one `pitchx run` produces for one config. */
+typedef struct app_run {
+  cfg_config cfg;
+  terrain tr;
+  analytic_equilibrium eq;
+  analytic_modes modes;
+  mbd_equilibrium meq;
+  trace analytic, ode;
+  run_stats st_analytic, st_ode;
+  cmp_result cmp;
+  int verdict;          /* PX_OK or PX_FAIL (cmp.status) */
+  double t_settle_s;    /* wall time per stage, s */
+  double t_analytic_s;
+  double t_ode_s;
+  double t_compare_s;
+  double t_report_s;
+  /* the ODE engine process while it runs (app_run_begin .. app_run_end) */
+  int ode_pid;
+  void *ode_shared;
+  size_t ode_bytes;
+  double t_begin;
+} app_run;
+
+/* Settles, runs both models on the same terrain samples and compares them (reference: the
+ * analytic model). Returns PX_OK/PX_FAIL (the verdict) or PX_EINPUT/PX_ERUN. r must be
+ * released with app_run_free in every case. */
+int app_run_both(const cfg_config *c, app_run *r, px_err *err);
+
+/* The same in two halves, so that several configs' engine processes run at once:
+ * begin settles and starts the ODE model in its own process; end runs the analytic model,
+ * collects the ODE trace and compares. Call app_run_end (or app_run_free) after a begin. */
+int app_run_begin(const cfg_config *c, app_run *r, px_err *err);
+int app_run_end(app_run *r, px_err *err);
+void app_run_free(app_run *r);
+
+/* Writes analytic.csv, ode.csv, terrain.csv, report.json, junit.xml, report.md and
+ * report.html for r into the folder dir (which exists). */
+int app_write_run(const app_run *r, const char *dir, int deterministic, px_err *err);
+
+/* The combined report of `pitchx paper` (both readings side by side) into dir. */
+int app_write_paper(const app_run *printed, const app_run *knm, const char *dir,
+                    int deterministic, px_err *err);
+
+/* Joins dir and name into buf (PX_EINPUT when it does not fit). */
+int app_path(char *buf, size_t n, const char *dir, const char *name, px_err *err);
+
+#endif

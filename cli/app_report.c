@@ -1,0 +1,651 @@
+/* The reports of `pitchx run`: traces, report.json (schema pitchx-report/1, see
+ * reports/schema/report.schema.json), junit.xml, report.md and report.html with the paper's
+ * figures reproduced (Fig. 5, 6a, 6b, 6c/d) and the model difference against time. */
+#include "app.h"
+#include "app_report.h"
+#include "report.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sundials/sundials_config.h>
+
+#ifndef PITCHX_ODE_VERSION
+#define PITCHX_ODE_VERSION "unknown"
+#endif
+
+const char *app_sundials_version(void) {
+  return SUNDIALS_VERSION;
+}
+const char *app_ode_version(void) {
+  return PITCHX_ODE_VERSION;
+}
+
+const cmp_channel *app_channel(const app_run *r, const char *name) {
+  for (size_t i = 0; i < r->cmp.nchan; i++)
+    if (strcmp(r->cmp.chan[i].name, name) == 0) return &r->cmp.chan[i];
+  return NULL;
+}
+
+// ---------------------------------------------------------------- report.json
+
+typedef struct visit_ctx {
+  report_json *j;
+  char section[32];
+  int open;
+} visit_ctx;
+
+static void visit_resolved(void *user, const char *section, const char *key, const char *value,
+                           int is_default) {
+  (void)is_default;
+  visit_ctx *v = user;
+  if (!v->open || strcmp(v->section, section) != 0) {
+    if (v->open) report_json_end_object(v->j);
+    report_json_key(v->j, section);
+    report_json_begin_object(v->j);
+    snprintf(v->section, sizeof v->section, "%s", section);
+    v->open = 1;
+  }
+  report_json_kv_string(v->j, key, value);
+}
+
+static void json_stats(report_json *j, const char *method, const run_stats *st, size_t rows,
+                       int det) {
+  report_json_begin_object(j);
+  report_json_kv_string(j, "method", method);
+  report_json_kv_int(j, "steps", st->steps);
+  report_json_kv_int(j, "rhs_evals", st->rhs_evals);
+  report_json_kv_int(j, "jac_evals", st->jac_evals);
+  report_json_kv_int(j, "err_fails", st->err_fails);
+  report_json_kv_int(j, "conv_fails", st->conv_fails);
+  report_json_kv_int(j, "root_events", st->root_events);
+  report_json_kv_int(j, "restarts", st->restarts);
+  report_json_kv_number(j, "settle_s", st->settle_s);
+  report_json_kv_number(j, "wall_s", det ? 0.0 : st->wall_s);
+  report_json_kv_int(j, "rows", (long long)rows);
+  report_json_kv_number(j, "tire_tensile_fraction", tire_summary_fraction(&st->tire));
+  report_json_kv_number(j, "min_tire_force_N", st->tire.min_force_N);
+  report_json_kv_number(j, "max_tire_force_N", st->tire.max_force_N);
+  report_json_end_object(j);
+}
+
+void app_json_comparison(report_json *j, const cmp_result *c) {
+  report_json_begin_object(j);
+  report_json_key(j, "window");
+  report_json_begin_object(j);
+  report_json_kv_number(j, "start_s", c->t0_s);
+  report_json_kv_number(j, "end_s", c->t1_s);
+  report_json_kv_int(j, "samples", (long long)c->n);
+  report_json_kv_number(j, "dt_s", c->dt_s);
+  report_json_kv_string(j, "resampled", c->resampled == CMP_RESAMPLE_NONE ? "no"
+                                        : c->resampled == CMP_RESAMPLE_TEST
+                                            ? "test interpolated linearly onto the reference grid"
+                                            : "both interpolated onto a uniform grid");
+  report_json_kv_number(j, "welch_segment_s", c->welch_seg_s);
+  report_json_kv_int(j, "welch_segments", (long long)c->welch_nseg);
+  report_json_kv_number(j, "psd_resolution_Hz", c->df_Hz);
+  report_json_end_object(j);
+  report_json_key(j, "left_out");
+  report_json_begin_array(j);
+  for (size_t i = 0; i < c->nleft; i++) {
+    report_json_begin_object(j);
+    report_json_kv_string(j, "name", c->left[i].name);
+    report_json_kv_string(j, "only_in", c->left[i].side == CMP_SIDE_REF ? "reference" : "test");
+    report_json_end_object(j);
+  }
+  report_json_end_array(j);
+  report_json_key(j, "channels");
+  report_json_begin_array(j);
+  for (size_t i = 0; i < c->nchan; i++) {
+    const cmp_channel *h = &c->chan[i];
+    report_json_begin_object(j);
+    report_json_kv_string(j, "name", h->name);
+    report_json_kv_string(j, "test_name", h->test_name);
+    report_json_kv_number(j, "scale", h->scale);
+    report_json_kv_number(j, "peak_ref", h->ref_peak_abs);
+    report_json_kv_number(j, "peak_test", h->test_peak_abs);
+    report_json_kv_number(j, "peak_rel_diff", h->peak_rel);
+    report_json_kv_number(j, "t_peak_ref_s", h->t_ref_peak_s);
+    report_json_kv_number(j, "t_peak_test_s", h->t_test_peak_s);
+    report_json_kv_number(j, "rms_ref", h->ref_rms);
+    report_json_kv_number(j, "rms_test", h->test_rms);
+    report_json_kv_number(j, "rms_rel_diff", h->rms_rel);
+    report_json_kv_number(j, "max_abs_err", h->max_abs_err);
+    report_json_kv_number(j, "t_max_abs_err_s", h->t_max_abs_err_s);
+    report_json_kv_number(j, "rms_err", h->rms_err);
+    report_json_kv_number(j, "nrmse", h->nrmse);
+    report_json_kv_number(j, "correlation", h->corr);
+    report_json_kv_number(j, "lag_s", h->lag_s);
+    report_json_kv_number(j, "coherence_weighted", h->coherence_weighted);
+    report_json_kv_number(j, "tube_width", h->tube_width);
+    report_json_kv_number(j, "tube_inside_frac", h->tube_inside_frac);
+    report_json_kv_number(j, "tube_worst", h->tube_worst);
+    report_json_key(j, "psd_peaks");
+    report_json_begin_array(j);
+    for (int k = 0; k < h->nref_peaks; k++) {
+      report_json_begin_object(j);
+      report_json_kv_number(j, "ref_Hz", h->ref_peak_Hz[k]);
+      report_json_kv_number(j, "test_Hz", h->peak_match_Hz[k]);
+      report_json_kv_number(j, "freq_rel_diff", h->peak_freq_rel[k]);
+      report_json_kv_number(j, "ref_psd", h->ref_peak_psd[k]);
+      report_json_end_object(j);
+    }
+    report_json_end_array(j);
+    report_json_key(j, "third_octave_bands");
+    report_json_begin_array(j);
+    for (size_t k = 0; k < c->nband && h->ref_band_rms; k++) {
+      report_json_begin_object(j);
+      report_json_kv_number(j, "centre_Hz", c->band_centre_Hz[k]);
+      report_json_kv_number(j, "rms_ref", h->ref_band_rms[k]);
+      report_json_kv_number(j, "rms_test", h->test_band_rms[k]);
+      report_json_kv_number(j, "rel_diff", h->band_rel[k]);
+      report_json_end_object(j);
+    }
+    report_json_end_array(j);
+    report_json_end_object(j);
+  }
+  report_json_end_array(j);
+  report_json_key(j, "criteria");
+  report_json_begin_array(j);
+  for (size_t i = 0; i < c->ncrit; i++) {
+    const cmp_criterion *k = &c->crit[i];
+    report_json_begin_object(j);
+    report_json_kv_string(j, "name", k->name);
+    report_json_kv_string(j, "channel", k->channel);
+    report_json_kv_number(j, "measured", k->value);
+    report_json_kv_number(j, "tolerance", k->tolerance);
+    report_json_kv_string(j, "unit", "1");
+    report_json_kv_bool(j, "passed", k->pass);
+    report_json_kv_string(j, "message", k->message);
+    report_json_end_object(j);
+  }
+  report_json_end_array(j);
+  report_json_kv_string(j, "verdict", c->status == PX_OK ? "pass" : "fail");
+  report_json_end_object(j);
+}
+
+void app_json_equilibrium(report_json *j, const analytic_equilibrium *eq);
+void app_json_modes(report_json *j, const analytic_modes *md);
+
+void app_json_header(report_json *j, const char *command, int det) {
+  report_json_kv_string(j, "schema_version", "pitchx-report/1");
+  report_json_kv_string(j, "pitchx_version", px_version());
+  report_json_kv_string(j, "sundials_version", app_sundials_version());
+  report_json_kv_string(j, "ode_version", app_ode_version());
+  report_json_kv_bool(j, "deterministic", det);
+  report_json_kv_string(j, "command", command);
+}
+
+/* the members of one reading's report, inside an open object */
+void app_json_run_members(report_json *j, const app_run *r, int det) {
+  const cfg_config *c = &r->cfg;
+  report_json_key(j, "config");
+  report_json_begin_object(j);
+  report_json_kv_string(j, "name", c->name);
+  report_json_kv_string(j, "source", c->source);
+  report_json_key(j, "resolved");
+  report_json_begin_object(j);
+  visit_ctx v = {j, "", 0};
+  cfg_visit(c, visit_resolved, &v);
+  if (v.open) report_json_end_object(j);
+  report_json_end_object(j);
+  report_json_key(j, "assumptions");
+  report_json_begin_array(j);
+  char line[512];
+  if (c->station.I_assumed) {
+    snprintf(line, sizeof line,
+             "pitch_inertia_kgm2 not given: I = m L^2/3 = %.6g kg m^2 assumed (uniform body "
+             "about its end)", c->station.I);
+    report_json_string(j, line);
+  }
+  report_json_string(j, c->station.tire == CFG_TIRE_BILATERAL
+                            ? "tyre: bilateral linear spring as in the paper (it can pull)"
+                            : "tyre: unilateral spring (it only pushes)");
+  if (c->terrain.profile == CFG_PROF_APG)
+    report_json_string(j, "the paper's APG profile is not published: apg is a stand-in, the "
+                          "measured KRC 1.5-inch RMS course");
+  snprintf(line, sizeof line, "ode model: arm body rotary inertia %.6g kg m^2 about the wheel "
+                              "centre (the analytic model has a point mass)",
+           c->mbd.arm_inertia_kgm2);
+  report_json_string(j, line);
+  report_json_end_array(j);
+  report_json_key(j, "warnings");
+  report_json_begin_array(j);
+  for (int i = 0; i < c->nwarnings; i++) report_json_string(j, c->warnings[i]);
+  if (r->eq.implausible) report_json_string(j, r->eq.note);
+  report_json_end_array(j);
+  report_json_end_object(j);
+
+  report_json_key(j, "terrain");
+  report_json_begin_object(j);
+  report_json_kv_string(j, "description", r->tr.description);
+  report_json_kv_int(j, "samples", (long long)r->tr.n);
+  report_json_kv_number(j, "speed_m_s", r->tr.v);
+  report_json_kv_number(j, "start_m", r->tr.start_m);
+  report_json_end_object(j);
+
+  report_json_key(j, "equilibrium");
+  report_json_begin_object(j);
+  report_json_key(j, "analytic");
+  app_json_equilibrium(j, &r->eq);
+  report_json_key(j, "ode");
+  report_json_begin_object(j);
+  report_json_kv_number(j, "theta_rad", r->meq.theta);
+  report_json_kv_number(j, "theta_deg", r->meq.theta * 180 / M_PI);
+  report_json_kv_number(j, "phi_rad", r->meq.phi);
+  report_json_kv_number(j, "phi_deg", r->meq.phi * 180 / M_PI);
+  report_json_kv_number(j, "residual_rad_s2", r->meq.residual_rad_s2);
+  report_json_kv_int(j, "settle_steps", r->meq.steps);
+  report_json_kv_number(j, "settle_simulated_s", r->meq.settle_s);
+  report_json_end_object(j);
+  report_json_key(j, "difference");
+  report_json_begin_object(j);
+  report_json_kv_number(j, "theta_rad", r->meq.theta - r->eq.theta);
+  report_json_kv_number(j, "phi_rad", r->meq.phi - r->eq.phi);
+  report_json_kv_number(j, "theta_deg", (r->meq.theta - r->eq.theta) * 180 / M_PI);
+  report_json_kv_number(j, "phi_deg", (r->meq.phi - r->eq.phi) * 180 / M_PI);
+  report_json_end_object(j);
+  report_json_end_object(j);
+
+  report_json_kv_bool(j, "modes_stable", r->modes.stable);
+  report_json_key(j, "modes");
+  app_json_modes(j, &r->modes);
+
+  report_json_key(j, "runs");
+  report_json_begin_object(j);
+  report_json_key(j, "analytic");
+  json_stats(j, cfg_integrator_names[c->analytic.integrator], &r->st_analytic, r->analytic.n,
+             det);
+  report_json_key(j, "ode");
+  json_stats(j, c->mbd.stepper == CFG_STEPPER_WORLD ? "world" : "quick", &r->st_ode, r->ode.n,
+             det);
+  report_json_end_object(j);
+
+  report_json_key(j, "comparison");
+  app_json_comparison(j, &r->cmp);
+
+  report_json_key(j, "timing");
+  report_json_begin_object(j);
+  report_json_kv_number(j, "settle_s", det ? 0 : r->t_settle_s);
+  report_json_kv_number(j, "analytic_run_s", det ? 0 : r->t_analytic_s);
+  report_json_kv_number(j, "ode_run_s", det ? 0 : r->t_ode_s);
+  report_json_kv_number(j, "compare_s", det ? 0 : r->t_compare_s);
+  report_json_end_object(j);
+}
+
+static int write_json(const app_run *r, const char *path, int det, px_err *err) {
+  px_out o;
+  int rc = px_out_open(&o, path, err);
+  if (rc) return rc;
+  report_json j;
+  report_json_init(&j, o.f);
+  report_json_begin_object(&j);
+  app_json_header(&j, "run", det);
+  app_json_run_members(&j, r, det);
+  report_json_end_object(&j);
+  rc = report_json_finish(&j, err);
+  if (rc) {
+    px_out_abort(&o);
+    return rc;
+  }
+  return px_out_commit(&o, err);
+}
+
+// ---------------------------------------------------------------- junit.xml
+
+/* cases for one reading; strings live in store (n * 2 entries of 256 bytes) */
+size_t app_junit_cases(const app_run *r, report_case *cases, size_t max, char (*store)[256],
+                       int det) {
+  size_t n = 0;
+  for (size_t i = 0; i < r->cmp.ncrit && n < max; i++) {
+    const cmp_criterion *k = &r->cmp.crit[i];
+    snprintf(store[2 * n], 256, "pitchx.%s.ode_vs_analytic", r->cfg.name);
+    snprintf(store[2 * n + 1], 256, "%s.%s", k->channel, k->name);
+    cases[n] = (report_case){store[2 * n], store[2 * n + 1], k->pass,  k->value,
+                             k->tolerance, "1",            k->message, det ? 0 : r->t_compare_s};
+    n++;
+  }
+  return n;
+}
+
+static int write_junit(const app_run *r, const char *path, int det, px_err *err) {
+  report_case cases[64];
+  static char store[128][256];
+  size_t n = app_junit_cases(r, cases, 64, store, det);
+  report_kv props[] = {{"config", r->cfg.name},
+                       {"source", r->cfg.source},
+                       {"pitchx_version", px_version()},
+                       {"sundials_version", app_sundials_version()},
+                       {"ode_version", app_ode_version()}};
+  report_suite s = {r->cfg.name, cases, n, props, 5};
+  px_out o;
+  int rc = px_out_open(&o, path, err);
+  if (rc) return rc;
+  rc = report_junit_write_suites(o.f, "pitchx", &s, 1, det ? 0 : time(NULL), det, err);
+  if (rc) {
+    px_out_abort(&o);
+    return rc;
+  }
+  return px_out_commit(&o, err);
+}
+
+// ---------------------------------------------------------------- figures
+
+static char *plot(report_plot *p, px_err *err) {
+  char *svg = NULL;
+  if (report_plot_lines(p, &svg, err)) return NULL;
+  return svg;
+}
+
+int app_figures(const app_run *r, app_figs *f, px_err *err) {
+  memset(f, 0, sizeof *f);
+  const trace *a = &r->analytic, *o = &r->ode;
+  size_t n = a->n < o->n ? a->n : o->n;
+  char title[512];
+  const char *cn = r->cfg.name;
+
+  snprintf(title, sizeof title, "Fig. 5: base excitation at the wheel (%s)", cn);
+  report_plot p = {.title = title, .xlabel = "time t (s)", .ylabel = "terrain Y (m)",
+                   .nseries = 1};
+  p.series[0] = (report_series){a->col[TR_T], a->col[TR_Y], a->n, 0, "terrain Y(t)", 0};
+  if (!(f->svg[0] = plot(&p, err))) goto fail;
+
+  snprintf(title, sizeof title, "Fig. 6a: sprung mass pitch angle (%s)", cn);
+  p = (report_plot){.title = title, .xlabel = "time t (s)", .ylabel = "pitch theta (rad)",
+                    .nseries = 2};
+  p.series[0] = (report_series){a->col[TR_T], a->col[TR_THETA], n, 0, "analytic (SUNDIALS)", 0};
+  p.series[1] = (report_series){o->col[TR_T], o->col[TR_THETA], n, 0, "ode (rigid bodies)", 1};
+  if (!(f->svg[1] = plot(&p, err))) goto fail;
+
+  snprintf(title, sizeof title, "Fig. 6b: sprung mass pitch acceleration (%s)", cn);
+  p = (report_plot){.title = title, .xlabel = "time t (s)",
+                    .ylabel = "pitch acceleration (rad/s^2)", .nseries = 2};
+  p.series[0] =
+      (report_series){a->col[TR_T], a->col[TR_THETA_DD], n, 0, "analytic (SUNDIALS)", 0};
+  p.series[1] = (report_series){o->col[TR_T], o->col[TR_THETA_DD], n, 0, "ode (rigid bodies)", 1};
+  if (!(f->svg[2] = plot(&p, err))) goto fail;
+
+  const cmp_channel *h = app_channel(r, "theta_ddot_rad_s2");
+  if (h && r->cmp.npsd > 1) {
+    snprintf(title, sizeof title,
+             "Fig. 6c/d: PSD of pitch acceleration, Welch %.3g s Hann segments (%s)",
+             r->cmp.welch_seg_s, cn);
+    p = (report_plot){.title = title, .xlabel = "frequency f (Hz)",
+                      .ylabel = "PSD ((rad/s^2)^2/Hz)", .nseries = 2, .logy = 1};
+    /* skip the DC bin on the log axis */
+    p.series[0] = (report_series){r->cmp.freq_Hz + 1, h->ref_psd + 1, r->cmp.npsd - 1, 0,
+                                  "analytic (Fig. 6c)", 0};
+    p.series[1] = (report_series){r->cmp.freq_Hz + 1, h->test_psd + 1, r->cmp.npsd - 1, 0,
+                                  "ode (Fig. 6d)", 1};
+    if (!(f->svg[3] = plot(&p, err))) goto fail;
+  }
+
+  f->diff = malloc((n ? n : 1) * sizeof *f->diff);
+  if (!f->diff) {
+    px_errorf(err, PX_ERUN, "report: out of memory");
+    goto fail;
+  }
+  for (size_t i = 0; i < n; i++) f->diff[i] = o->col[TR_THETA_DD][i] - a->col[TR_THETA_DD][i];
+  snprintf(title, sizeof title, "Difference of the models: ode - analytic (%s)", cn);
+  p = (report_plot){.title = title, .xlabel = "time t (s)",
+                    .ylabel = "pitch acceleration difference (rad/s^2)", .nseries = 1};
+  p.series[0] = (report_series){a->col[TR_T], f->diff, n, 0, "theta_ddot ode - analytic", 0};
+  if (!(f->svg[4] = plot(&p, err))) goto fail;
+  return PX_OK;
+fail:
+  app_figs_free(f);
+  return err->code ? err->code : PX_ERUN;
+}
+
+void app_figs_free(app_figs *f) {
+  for (int i = 0; i < APP_NFIG; i++) free(f->svg[i]);
+  free(f->diff);
+  memset(f, 0, sizeof *f);
+}
+
+const char *const app_fig_captions[APP_NFIG] = {
+    "Terrain input at the wheel against time (the paper's Fig. 5).",
+    "Pitch angle of both models overlaid (the paper's Fig. 6a).",
+    "Pitch acceleration of both models overlaid (the paper's Fig. 6b).",
+    "Spectrum of pitch acceleration of each model, overlaid, log scale (the paper's Fig. 6c "
+    "and 6d).",
+    "Difference between the models' pitch acceleration against time."};
+
+// ---------------------------------------------------------------- tables shared by md/html
+
+static void fmt(char *b, size_t n, const char *f, double v) {
+  if (!isfinite(v)) snprintf(b, n, "n/a");
+  else snprintf(b, n, f, v);
+}
+
+/* rows: quantity, analytic, ode, deviation; cells out[nrows][4][64] */
+size_t app_summary_rows(const app_run *r, char (*cell)[64], size_t maxrows) {
+  const cmp_channel *h = app_channel(r, "theta_ddot_rad_s2");
+  size_t n = 0;
+  if (!h || maxrows < 2) return 0;
+  snprintf(cell[0], 64, "peak |theta_ddot| (rad/s^2)");
+  fmt(cell[1], 64, "%.4f", h->ref_peak_abs);
+  fmt(cell[2], 64, "%.4f", h->test_peak_abs);
+  fmt(cell[3], 64, "%+.4f %%", 100 * h->peak_rel);
+  n++;
+  snprintf(cell[4], 64, "RMS theta_ddot (rad/s^2)");
+  fmt(cell[5], 64, "%.4f", h->ref_rms);
+  fmt(cell[6], 64, "%.4f", h->test_rms);
+  fmt(cell[7], 64, "%+.4f %%", 100 * h->rms_rel);
+  n++;
+  return n;
+}
+
+// ---------------------------------------------------------------- report.md
+
+static int write_md(const app_run *r, const char *path, px_err *err) {
+  px_out o;
+  int rc = px_out_open(&o, path, err);
+  if (rc) return rc;
+  FILE *f = o.f;
+  fprintf(f, "## pitchx run `%s`: %s\n\n", r->cfg.name, r->verdict == PX_OK ? "PASS" : "FAIL");
+  fprintf(f, "ODE rigid-body model (test) against the paper's equations on SUNDIALS "
+             "(reference), %g s at %g km/h; pitchx %s, SUNDIALS %s, ODE %s; config `%s`.\n\n",
+          r->cfg.run.duration_s, r->cfg.terrain.speed_kmh, px_version(), app_sundials_version(),
+          app_ode_version(), r->cfg.source);
+  char cell[8][64];
+  size_t nr = app_summary_rows(r, cell, 2);
+  const char *hdr[4] = {"quantity", "analytic", "ode", "deviation"};
+  const char *cells[8];
+  for (int i = 0; i < 8; i++) cells[i] = cell[i];
+  rc = report_md_table(f, 4, hdr, cells, nr, err);
+  if (rc) goto fail;
+  fprintf(f, "\n");
+  const char *ch[4] = {"criterion", "measured", "tolerance", "verdict"};
+  size_t nc = r->cmp.ncrit;
+  char (*cc)[64] = calloc(nc ? 4 * nc : 1, 64);
+  const char **cp = calloc(nc ? 4 * nc : 1, sizeof *cp);
+  if (!cc || !cp) {
+    free(cc);
+    free(cp);
+    rc = px_errorf(err, PX_ERUN, "report: out of memory");
+    goto fail;
+  }
+  for (size_t i = 0; i < nc; i++) {
+    const cmp_criterion *k = &r->cmp.crit[i];
+    snprintf(cc[4 * i], 64, "%s %s", k->channel, k->name);
+    fmt(cc[4 * i + 1], 64, "%.4g", k->value);
+    fmt(cc[4 * i + 2], 64, "%.4g", k->tolerance);
+    snprintf(cc[4 * i + 3], 64, "%s", k->pass ? "pass" : "fail");
+    for (int c = 0; c < 4; c++) cp[4 * i + c] = cc[4 * i + c];
+  }
+  rc = report_md_table(f, 4, ch, cp, nc, err);
+  free(cc);
+  free(cp);
+  if (rc) goto fail;
+  for (int i = 0; i < r->cfg.nwarnings; i++) fprintf(f, "\n- note: %s", r->cfg.warnings[i]);
+  fprintf(f, "\n");
+  return px_out_commit(&o, err);
+fail:
+  px_out_abort(&o);
+  return rc;
+}
+
+// ---------------------------------------------------------------- report.html
+
+void app_html_reading(report_html *h, const app_run *r, const app_figs *figs, int level) {
+  char buf[1024];
+  const cfg_config *c = &r->cfg;
+  snprintf(buf, sizeof buf,
+           "%s: ODE against the analytic model, peak %+.4f %% and RMS %+.4f %% in pitch "
+           "acceleration (tolerances %.2f %% and %.2f %%).",
+           r->verdict == PX_OK ? "all criteria pass" : "a criterion fails",
+           app_channel(r, "theta_ddot_rad_s2") ? 100 * app_channel(r, "theta_ddot_rad_s2")->peak_rel
+                                               : NAN,
+           app_channel(r, "theta_ddot_rad_s2") ? 100 * app_channel(r, "theta_ddot_rad_s2")->rms_rel
+                                               : NAN,
+           100 * c->compare.peak_tol_rel, 100 * c->compare.rms_tol_rel);
+  report_html_verdict(h, r->verdict == PX_OK, buf);
+  for (int i = 0; i < c->nwarnings; i++) report_html_paragraph(h, c->warnings[i]);
+  if (r->eq.implausible) report_html_paragraph(h, r->eq.note);
+
+  char cell[8][64];
+  size_t nr = app_summary_rows(r, cell, 2);
+  const char *hdr[4] = {"quantity", "analytic (reference)", "ode (test)", "deviation"};
+  const char *cells[8];
+  for (int i = 0; i < 8; i++) cells[i] = cell[i];
+  report_html_table(h, "Pitch acceleration, the paper's two figures of merit", 4, hdr, cells, nr);
+
+  char eqc[3][4][64];
+  const char *eh[4] = {"equilibrium", "theta (deg)", "phi (deg)", "note"};
+  snprintf(eqc[0][0], 64, "analytic (KINSOL)");
+  fmt(eqc[0][1], 64, "%.6f", r->eq.theta * 180 / M_PI);
+  fmt(eqc[0][2], 64, "%.6f", r->eq.phi * 180 / M_PI);
+  snprintf(eqc[0][3], 64, "residual %.2g of gravity moment", r->eq.residual_rel);
+  snprintf(eqc[1][0], 64, "ode (relaxation)");
+  fmt(eqc[1][1], 64, "%.6f", r->meq.theta * 180 / M_PI);
+  fmt(eqc[1][2], 64, "%.6f", r->meq.phi * 180 / M_PI);
+  snprintf(eqc[1][3], 64, "residual %.2g rad/s^2", r->meq.residual_rad_s2);
+  snprintf(eqc[2][0], 64, "difference");
+  fmt(eqc[2][1], 64, "%.3g", (r->meq.theta - r->eq.theta) * 180 / M_PI);
+  fmt(eqc[2][2], 64, "%.3g", (r->meq.phi - r->eq.phi) * 180 / M_PI);
+  snprintf(eqc[2][3], 64, "ode - analytic");
+  const char *ec[12];
+  for (int i = 0; i < 12; i++) ec[i] = eqc[i / 4][i % 4];
+  report_html_table(h, "Static settlement", 4, eh, ec, 3);
+
+  char mc[4][5][64];
+  const char *mh[5] = {"mode", "natural frequency (Hz)", "damping ratio", "damped frequency (Hz)",
+                       "time constant (s)"};
+  const char *mcp[20];
+  for (int i = 0; i < r->modes.n; i++) {
+    const analytic_mode *m = &r->modes.mode[i];
+    snprintf(mc[i][0], 64, "%d (%s)", i + 1, m->oscillatory ? "oscillatory" : "overdamped");
+    fmt(mc[i][1], 64, "%.4f", m->fn_hz);
+    fmt(mc[i][2], 64, "%.4f", m->zeta);
+    fmt(mc[i][3], 64, "%.4f", m->oscillatory ? m->fd_hz : NAN);
+    fmt(mc[i][4], 64, "%.4g", m->oscillatory ? NAN : m->tau_s);
+    for (int k = 0; k < 5; k++) mcp[5 * i + k] = mc[i][k];
+  }
+  report_html_table(h, "Linearized modes about the analytic equilibrium", 5, mh, mcp,
+                    (size_t)r->modes.n);
+
+  size_t nc = r->cmp.ncrit;
+  char (*cc)[64] = calloc(nc ? 4 * nc : 1, 64);
+  const char **cp = calloc(nc ? 4 * nc : 1, sizeof *cp);
+  if (cc && cp) {
+    const char *ch[4] = {"criterion", "measured", "tolerance", "verdict"};
+    for (size_t i = 0; i < nc; i++) {
+      const cmp_criterion *k = &r->cmp.crit[i];
+      snprintf(cc[4 * i], 64, "%s %s", k->channel, k->name);
+      fmt(cc[4 * i + 1], 64, "%.4g", k->value);
+      fmt(cc[4 * i + 2], 64, "%.4g", k->tolerance);
+      snprintf(cc[4 * i + 3], 64, "%s", k->pass ? "pass" : "fail");
+      for (int c2 = 0; c2 < 4; c2++) cp[4 * i + c2] = cc[4 * i + c2];
+    }
+    report_html_table(h, "Criteria", 4, ch, cp, nc);
+  }
+  free(cc);
+  free(cp);
+
+  char tcell[4][2][96];
+  const char *th[2] = {"model run", "figures"};
+  snprintf(tcell[0][0], 96, "analytic: %s", cfg_integrator_names[c->analytic.integrator]);
+  snprintf(tcell[0][1], 96, "%ld steps, %ld rhs evaluations", r->st_analytic.steps,
+           r->st_analytic.rhs_evals);
+  snprintf(tcell[1][0], 96, "ode: %s, step %.3g s", c->mbd.stepper ? "quick" : "world",
+           c->mbd.step_s);
+  snprintf(tcell[1][1], 96, "%ld steps", r->st_ode.steps);
+  snprintf(tcell[2][0], 96, "tyre in tension (lift-off)");
+  snprintf(tcell[2][1], 96, "%.2f %% of the time, most tensile %.4g N",
+           100 * tire_summary_fraction(&r->st_analytic.tire), r->st_analytic.tire.min_force_N);
+  snprintf(tcell[3][0], 96, "terrain");
+  snprintf(tcell[3][1], 96, "%zu samples at %.4g m/s", r->tr.n, r->tr.v);
+  const char *tcp[8];
+  for (int i = 0; i < 8; i++) tcp[i] = tcell[i / 2][i % 2];
+  report_html_table(h, "Runs", 2, th, tcp, 4);
+  report_html_paragraph(h, r->tr.description);
+
+  for (int i = 0; i < APP_NFIG; i++) {
+    if (!figs->svg[i]) continue;
+    char cap[1024];
+    snprintf(cap, sizeof cap, "%s Config %s (%s), pitchx %s, SUNDIALS %s, ODE %s.",
+             app_fig_captions[i], c->name, c->source, px_version(), app_sundials_version(),
+             app_ode_version());
+    report_html_figure(h, figs->svg[i], cap);
+  }
+  (void)level;
+}
+
+static int write_html(const app_run *r, const app_figs *figs, const char *path, px_err *err) {
+  px_out o;
+  int rc = px_out_open(&o, path, err);
+  if (rc) return rc;
+  report_html h;
+  char title[512];
+  snprintf(title, sizeof title, "pitchx run %s", r->cfg.name);
+  report_html_begin(&h, o.f, title);
+  report_html_heading(&h, 1, title);
+  app_html_reading(&h, r, figs, 2);
+  rc = report_html_end(&h, err);
+  if (rc) {
+    px_out_abort(&o);
+    return rc;
+  }
+  return px_out_commit(&o, err);
+}
+
+// ---------------------------------------------------------------- terrain.csv and all files
+
+int app_write_terrain_csv(const app_run *r, const char *path, px_err *err) {
+  px_out o;
+  int rc = px_out_open(&o, path, err);
+  if (rc) return rc;
+  fprintf(o.f, "t_s,x_m,terrain_m\n");
+  const trace *a = &r->analytic;
+  for (size_t i = 0; i < a->n; i++)
+    fprintf(o.f, "%.17g,%.17g,%.17g\n", a->col[TR_T][i], r->tr.start_m + r->tr.v * a->col[TR_T][i],
+            a->col[TR_Y][i]);
+  return px_out_commit(&o, err);
+}
+
+int app_write_run(const app_run *r, const char *dir, int det, px_err *err) {
+  char path[4400];
+  app_figs figs;
+  int rc;
+#define PATH(name)                                                                                 \
+  if ((rc = app_path(path, sizeof path, dir, name, err))) return rc
+  PATH("analytic.csv");
+  if ((rc = report_write_trace_csv(path, &r->analytic, err))) return rc;
+  PATH("ode.csv");
+  if ((rc = report_write_trace_csv(path, &r->ode, err))) return rc;
+  PATH("terrain.csv");
+  if ((rc = app_write_terrain_csv(r, path, err))) return rc;
+  PATH("report.json");
+  if ((rc = write_json(r, path, det, err))) return rc;
+  PATH("junit.xml");
+  if ((rc = write_junit(r, path, det, err))) return rc;
+  PATH("report.md");
+  if ((rc = write_md(r, path, err))) return rc;
+  if ((rc = app_figures(r, &figs, err))) return rc;
+  PATH("report.html");
+  rc = write_html(r, &figs, path, err);
+  app_figs_free(&figs);
+#undef PATH
+  return rc;
+}

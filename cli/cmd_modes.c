@@ -1,0 +1,89 @@
+/* pitchx modes: eigenvalues of the 4x4 state matrix linearized about the equilibrium.
+ *
+ *   x' = A x,  x = (theta, phi, theta', phi');  pair: fn = |lambda|/2pi, zeta = -Re/|lambda|,
+ *   fd = Im/2pi;  real eigenvalue: overdamped, tau = -1/lambda
+ */
+#include "app.h"
+#include "args.h"
+#include "commands.h"
+#include "report.h"
+
+#include <math.h>
+
+void app_json_equilibrium(report_json *j, const analytic_equilibrium *eq);
+void app_json_modes(report_json *j, const analytic_modes *md);
+
+static const cli_spec spec = {
+    .name = "modes",
+    .operands = "CONFIG",
+    .summary = "Linearize about the static equilibrium and print the modes as JSON: natural "
+               "frequency, damping ratio and damped frequency of each complex pair, the time "
+               "constant of each real (overdamped) eigenvalue, and stability.",
+    .min_operands = 1,
+    .max_operands = 1,
+    .out_metavar = "FILE",
+    .out_help = "write the JSON atomically to FILE (default: stdout)",
+};
+
+void app_json_modes(report_json *j, const analytic_modes *md) {
+  report_json_begin_array(j);
+  for (int i = 0; i < md->n; i++) {
+    const analytic_mode *m = &md->mode[i];
+    report_json_begin_object(j);
+    report_json_kv_string(j, "kind", m->oscillatory ? "oscillatory" : "overdamped");
+    report_json_kv_number(j, "eigenvalue_re_1_per_s", m->re);
+    report_json_kv_number(j, "eigenvalue_im_rad_per_s", m->im);
+    report_json_kv_number(j, "natural_frequency_Hz", m->fn_hz);
+    report_json_kv_number(j, "damping_ratio", m->zeta);
+    report_json_kv_number(j, "damped_frequency_Hz", m->fd_hz);
+    report_json_kv_number(j, "time_constant_s", m->oscillatory ? NAN : m->tau_s);
+    report_json_kv_number(j, "shape_theta", m->shape[0]);
+    report_json_kv_number(j, "shape_phi", m->shape[1]);
+    report_json_end_object(j);
+  }
+  report_json_end_array(j);
+}
+
+int cmd_modes(int argc, char **argv) {
+  cli_args a;
+  px_err err = {0};
+  if (cli_parse(&spec, argc, argv, &a, &err)) return cli_usage_fail(&spec, &err);
+  if (a.help) {
+    cli_usage(&spec, stdout);
+    return fflush(stdout) == 0 ? PX_OK : PX_ERUN;
+  }
+  static cfg_config c;
+  int rc = cli_load_config(&a, 0, &c);
+  if (rc) return rc;
+  terrain tr = {0};
+  analytic_equilibrium eq;
+  analytic_modes md;
+  cli_out out = {0};
+  rc = app_settle(&c, &tr, &eq, &err);
+  if (!rc) rc = analytic_modes_compute(&c.station, &eq, &md, &err);
+  if (rc) goto cleanup;
+  if (eq.implausible) fprintf(stderr, "pitchx: warning: %s\n", eq.note);
+  rc = cli_out_open(&out, a.out, &err);
+  if (rc) goto cleanup;
+  report_json j;
+  report_json_init(&j, out.f);
+  report_json_begin_object(&j);
+  report_json_kv_string(&j, "pitchx_version", px_version());
+  report_json_kv_string(&j, "config", c.name);
+  report_json_key(&j, "equilibrium");
+  app_json_equilibrium(&j, &eq);
+  report_json_kv_bool(&j, "stable", md.stable);
+  report_json_key(&j, "modes");
+  app_json_modes(&j, &md);
+  report_json_key(&j, "warnings");
+  report_json_begin_array(&j);
+  for (int i = 0; i < c.nwarnings; i++) report_json_string(&j, c.warnings[i]);
+  report_json_end_array(&j);
+  report_json_end_object(&j);
+  rc = report_json_finish(&j, &err);
+  if (!rc) rc = cli_out_commit(&out, &err);
+cleanup:
+  if (rc) cli_out_abort(&out);
+  terrain_free(&tr);
+  return rc ? cli_fail(&err) : PX_OK;
+}

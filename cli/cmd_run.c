@@ -1,0 +1,78 @@
+/* pitchx run: both models on the same terrain samples, compared, with every report. */
+#include "app.h"
+#include "args.h"
+#include "commands.h"
+
+#include <string.h>
+#include <sys/stat.h>
+
+static const cli_option options[] = {
+    {"--deterministic", NULL, "write every run time and timestamp as zero, so that two runs "
+                              "give byte-identical JSON, CSV and JUnit files"},
+};
+
+static const cli_spec spec = {
+    .name = "run",
+    .operands = "CONFIG",
+    .summary = "Settle and run the analytic model and the ODE model on the same terrain, compare "
+               "them in time and frequency against [compare] tolerances, and write "
+               "analytic.csv, ode.csv, terrain.csv, report.json, junit.xml, report.md and "
+               "report.html.",
+    .min_operands = 1,
+    .max_operands = 1,
+    .out_metavar = "DIR",
+    .out_help = "output directory (default out/<config name>); replaced as a whole, only "
+                "once every file in it is complete",
+    .options = options,
+    .noptions = 1,
+    .exits = "0 every criterion passed, 1 a criterion failed, 2 bad input or usage, 3 a run "
+             "could not complete (solver failure, full disk)",
+};
+
+int app_mkdir_parents(const char *path, px_err *err);
+
+int cmd_run(int argc, char **argv) {
+  cli_args a;
+  px_err err = {0};
+  if (cli_parse(&spec, argc, argv, &a, &err)) return cli_usage_fail(&spec, &err);
+  if (a.help) {
+    cli_usage(&spec, stdout);
+    return fflush(stdout) == 0 ? PX_OK : PX_ERUN;
+  }
+  int det = a.values[0] != NULL;
+  static cfg_config c;
+  int rc = cli_load_config(&a, 0, &c);
+  if (rc) return rc;
+  char dir[4096];
+  if (a.out)
+    snprintf(dir, sizeof dir, "%s", a.out);
+  else
+    snprintf(dir, sizeof dir, "out/%s", c.name);
+  static app_run r;
+  px_outdir od;
+  int od_open = 0;
+  double t0 = px_now();
+  rc = app_run_both(&c, &r, &err);
+  if (rc != PX_OK && rc != PX_FAIL) goto cleanup;
+  int verdict = rc;
+  if ((rc = app_mkdir_parents(dir, &err))) goto cleanup;
+  if ((rc = px_outdir_begin(&od, dir, &err))) goto cleanup;
+  od_open = 1;
+  double tr0 = px_now();
+  if ((rc = app_write_run(&r, od.tmp, det, &err))) goto cleanup;
+  if ((rc = px_outdir_commit(&od, &err))) goto cleanup;
+  od_open = 0;
+  r.t_report_s = px_now() - tr0;
+  app_print_stats(stderr, "analytic", &c, &r.st_analytic);
+  app_print_stats(stderr, "ode", &c, &r.st_ode);
+  for (size_t i = 0; i < r.cmp.ncrit; i++)
+    fprintf(stderr, "pitchx: %s\n", r.cmp.crit[i].message);
+  fprintf(stderr, "pitchx: %s: %s; reports in %s/ (%.2f s)\n", c.name,
+          verdict == PX_OK ? "PASS" : "FAIL", dir, px_now() - t0);
+  rc = verdict;
+cleanup:
+  if (od_open) px_outdir_abort(&od);
+  app_run_free(&r);
+  if (rc != PX_OK && rc != PX_FAIL) return cli_fail(&err);
+  return rc;
+}
