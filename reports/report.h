@@ -139,8 +139,9 @@ int report_plot_lines(const report_plot *p, char **svg_out, px_err *err);
 /* Min/max decimation: splits [x0, x1] into `columns` equal bins and keeps, per bin, the
  * points with the smallest and the largest y (in their original order; one point if they
  * coincide). Points outside [x0, x1] or with non-finite x or y are dropped. x must be
- * non-decreasing. Writes at most 2 * columns points to xo, yo and returns how many. Every
- * local extreme that is the extreme of its bin survives, so peaks are never lost. */
+ * non-decreasing (if it goes backwards, output stops at the 2 * columns bound, never beyond).
+ * Writes at most 2 * columns points to xo, yo and returns how many. Every local extreme that is the
+ * extreme of its bin survives, so peaks are never lost. */
 size_t report_decimate_minmax(const double *x, const double *y, size_t n, double x0, double x1,
                               size_t columns, double *xo, double *yo);
 
