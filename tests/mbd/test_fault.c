@@ -1,0 +1,134 @@
+/* mbd_fault: runs that cannot complete return PX_ERUN with the time, the state and the hint,
+ * and never reach ODE's exit(1) or abort(): a step far past the tyre's stability limit, an
+ * over-relaxed quick step, an error raised inside ODE itself; and bad input is PX_EINPUT. */
+#include "ref.h"
+#include "mbd_internal.h"
+
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <string.h>
+#include <cmocka.h>
+
+static void preset(cfg_config *c) {
+  px_err e = {0};
+  assert_int_equal(cfg_preset("paper-knm", c, &e), PX_OK);
+}
+
+/* the wheel hop's 2/omega stability bound of explicit springs is ~1e-2 s: 0.05 s diverges */
+static void step_too_large(void **st) {
+  (void)st;
+  cfg_config c;
+  preset(&c);
+  c.mbd.step_s = 0.05;
+  c.run.output_hz = 10.0;
+  c.run.duration_s = 2.0;
+  terrain tr;
+  assert_int_equal(ref_flat(0.0, &tr), PX_OK);
+  px_err e = {0};
+  trace t;
+  trace_init(&t);
+  int rc = mbd_simulate(&c, &tr, trace_sink_memory(&t), NULL, NULL, &e);
+  printf("  %s\n", e.msg);
+  assert_int_equal(rc, PX_ERUN);
+  assert_non_null(strstr(e.msg, "reduce step_s"));
+  assert_non_null(strstr(e.msg, "t = "));
+  trace_free(&t);
+  terrain_free(&tr);
+}
+
+/* dWorldQuickStep with successive over-relaxation 1.9 runs away within 0.1 s on the course */
+static void quick_over_relaxed(void **st) {
+  (void)st;
+  cfg_config c;
+  preset(&c);
+  c.mbd.stepper = CFG_STEPPER_QUICK;
+  c.mbd.quick_iterations = 50;
+  c.mbd.quick_sor = 1.9;
+  c.mbd.step_s = 1e-4;
+  c.run.duration_s = 1.0;
+  terrain tr;
+  px_err e = {0};
+  assert_int_equal(terrain_build(&c.terrain, 1.0, &tr, &e), PX_OK);
+  mbd_station *s = NULL;
+  assert_int_equal(mbd_create(&c, &tr, &s, &e), PX_OK);
+  analytic_equilibrium aeq;
+  assert_int_equal(analytic_equilibrium_solve(&c.station, 0.0, &aeq, &e), PX_OK);
+  double x0[4] = {aeq.theta, aeq.phi, 0, 0};
+  assert_int_equal(mbd_set_state(s, 0.0, x0, &e), PX_OK);
+  int rc = PX_OK;
+  for (long i = 0; i < 10000 && rc == PX_OK; i++)
+    rc = mbd_step(s, &e);
+  printf("  %s\n", e.msg);
+  assert_int_equal(rc, PX_ERUN);
+  assert_non_null(strstr(e.msg, "reduce step_s"));
+  mbd_free(s);
+  terrain_free(&tr);
+}
+
+/* an error raised inside ODE (dError, which exits after its handler) comes back as PX_ERUN and
+ * leaves the station refusing further steps */
+static int raise_ode_error(mbd_station *s, void *arg) {
+  (void)s;
+  (void)arg;
+  dError(42, "injected failure %d", 7);
+  return PX_OK;
+}
+
+static void ode_error_returns(void **st) {
+  (void)st;
+  cfg_config c;
+  preset(&c);
+  terrain tr;
+  assert_int_equal(ref_flat(0.0, &tr), PX_OK);
+  px_err e = {0};
+  mbd_station *s = NULL;
+  assert_int_equal(mbd_create(&c, &tr, &s, &e), PX_OK);
+  assert_int_equal(mbd__guard(s, raise_ode_error, NULL, &e), PX_ERUN);
+  printf("  %s\n", e.msg);
+  assert_non_null(strstr(e.msg, "injected failure 7"));
+  assert_int_equal(mbd_step(s, &e), PX_ERUN);
+  assert_non_null(strstr(e.msg, "unusable"));
+  mbd_free(s);
+  terrain_free(&tr);
+}
+
+static void bad_input(void **st) {
+  (void)st;
+  cfg_config c;
+  terrain tr;
+  assert_int_equal(ref_flat(0.0, &tr), PX_OK);
+  px_err e = {0};
+  preset(&c);
+  c.mbd.step_s = 3e-5; /* does not divide 1 ms */
+  assert_int_equal(mbd_simulate(&c, &tr, trace_sink_memory(NULL), NULL, NULL, &e), PX_EINPUT);
+  assert_non_null(strstr(e.msg, "step_s"));
+  preset(&c);
+  c.station.I = 4000.0; /* below m (L/2)^2 = 4500 */
+  mbd_station *s = NULL;
+  assert_int_equal(mbd_create(&c, &tr, &s, &e), PX_EINPUT);
+  assert_non_null(strstr(e.msg, "pitch_inertia_kgm2"));
+  assert_null(s);
+  preset(&c);
+  c.mbd.quick_sor = 2.5;
+  assert_int_equal(mbd_create(&c, &tr, &s, &e), PX_EINPUT);
+  assert_non_null(strstr(e.msg, "quick_sor"));
+  preset(&c);
+  c.mbd.settle_max_s = 0.01; /* far too short to settle */
+  assert_int_equal(mbd_create(&c, &tr, &s, &e), PX_OK);
+  assert_int_equal(mbd_settle(s, NULL, &e), PX_ERUN);
+  assert_non_null(strstr(e.msg, "settle_max_s"));
+  mbd_free(s);
+  terrain_free(&tr);
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(step_too_large),
+      cmocka_unit_test(quick_over_relaxed),
+      cmocka_unit_test(ode_error_returns),
+      cmocka_unit_test(bad_input),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}
