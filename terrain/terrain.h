@@ -28,9 +28,12 @@ typedef struct terrain {
                             attribution, class and seed, envelope) */
 } terrain;
 
-/* Builds the table for cfg, long enough to cover [0, duration_s] (PX_EINPUT with a message
+/* Builds the table for cfg, long enough to cover [0, duration_s], that is course positions
+ * [start_m, start_m + v duration_s] (generated profiles extend 1 m + envelope_m beyond both
+ * ends), then applies terrain_envelope when cfg->envelope_m > 0 (PX_EINPUT with a message
  * naming the file and what was read when a csv profile is malformed or shorter than the
- * run). out is zeroed first and must be released with terrain_free. */
+ * run, or when the built-in apg course is shorter than the run; docs/terrain.md). out is
+ * zeroed first and must be released with terrain_free (nothing to release on error). */
 int terrain_build(const cfg_terrain *cfg, double duration_s, terrain *out, px_err *err);
 
 /* Builds from given samples (copied). For tests and for callers with their own tables.
@@ -51,8 +54,10 @@ void terrain_eval(const terrain *tr, double t, double *Y, double *Ydot, size_t *
 /* Time of the first sample strictly after t (INFINITY when there is none). */
 double terrain_next_kink(const terrain *tr, double t, size_t *hint);
 
-/* Moving average of z over base length base_m (the wheel and track enveloping short
- * wavelengths); base_m <= 0 leaves the table as it is. */
+/* Centred moving average of z over base length base_m (the wheel and track enveloping short
+ * wavelengths), exact for the piecewise-linear table, sampled at every x_i and x_i +- base_m/2
+ * (terrain/envelope.c); base_m == 0 leaves the table as it is, base_m < 0 or NaN is
+ * PX_EINPUT. Appends to description. */
 int terrain_envelope(terrain *tr, double base_m, px_err *err);
 
 /* ---------------------------------------------------------------- csv profiles */
