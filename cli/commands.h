@@ -10,5 +10,6 @@ int cmd_modes(int argc, char **argv);       /* cli/cmd_modes.c */
 int cmd_simulate(int argc, char **argv);    /* cli/cmd_simulate.c */
 int cmd_run(int argc, char **argv);         /* cli/cmd_run.c */
 int cmd_paper(int argc, char **argv);       /* cli/cmd_paper.c */
+int cmd_compare(int argc, char **argv);     /* cli/cmd_compare.c */
 
 #endif

@@ -18,6 +18,7 @@ static const command commands[] = {
     {"modes", cmd_modes, "linearized modes about the equilibrium, as JSON"},
     {"simulate", cmd_simulate, "run one model (analytic or ode) and write its trace as CSV"},
     {"run", cmd_run, "run both models, compare them and write every report"},
+    {"compare", cmd_compare, "compare any two traces in time and frequency, with a verdict"},
     {"paper", cmd_paper, "reproduce the paper's validation (both readings, both models)"},
 };
 static const int ncommands = (int)(sizeof commands / sizeof commands[0]);

@@ -1,0 +1,284 @@
+/* pitchx compare: any two traces, the first the reference, in time and frequency, against
+ * tolerances, with a verdict and reports. Relative differences are (test - ref)/|ref|; a
+ * positive lag means the test lags. */
+#include "app.h"
+#include "app_report.h"
+#include "args.h"
+#include "commands.h"
+#include "report.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+int app_mkdir_parents(const char *path, px_err *err);
+
+enum { O_MAP, O_SCALE, O_FROM, O_TO, O_PEAK, O_RMS, O_TABS, O_TREL, O_TSHIFT, O_FLOOR, O_SEG,
+       O_KEY, O_CONFIG, O_DET, O_N };
+
+static const cli_option options[O_N] = {
+    {"--map", "OURS=THEIRS", "compare the test trace's column THEIRS as OURS (repeatable)"},
+    {"--scale", "OURS=FACTOR", "multiply the test column OURS (after --map) by FACTOR, e.g. "
+                               "degrees to radians (repeatable)"},
+    {"--from", "S", "window start, s ([compare] start_s)"},
+    {"--to", "S", "window end, s ([compare] end_s; default the end of the common window)"},
+    {"--peak-tol", "REL", "relative tolerance on peak |x| (default 0.0045, the paper's 0.45 %)"},
+    {"--rms-tol", "REL", "relative tolerance on RMS (default 0.0033, the paper's 0.33 %)"},
+    {"--tube-abs", "X", "tube half-width in the channel's unit (default 0)"},
+    {"--tube-rel", "REL", "tube half-width relative to the reference's range (default 0.05)"},
+    {"--tube-shift", "S", "tube half-width in time, s (default 0.002)"},
+    {"--floor", "X", "absolute floor below which a difference is noise (default 1e-9)"},
+    {"--segment", "S", "Welch segment length, s (default 4)"},
+    {"--key", "COLUMN", "channel the criteria apply to (default theta_ddot_rad_s2 when "
+                        "present, else every channel; '*' every channel)"},
+    {"--config", "CONFIG", "take the [compare] section (and nothing else) from CONFIG"},
+    {"--deterministic", NULL, "write run times and timestamps as zero"},
+};
+
+static const cli_spec spec = {
+    .name = "compare",
+    .operands = "REFERENCE.csv TEST.csv",
+    .summary = "Compare two traces (the first the reference) whose first column is time in "
+               "seconds, channel by channel by header name: peak, RMS, errors, correlation, lag, "
+               "Welch PSD peaks, one-third-octave bands, coherence and a tolerance tube, with a "
+               "verdict. Writes report.json, junit.xml, report.md and report.html.",
+    .min_operands = 2,
+    .max_operands = 2,
+    .out_metavar = "DIR",
+    .out_help = "output directory (default out/compare), replaced as a whole",
+    .options = options,
+    .noptions = O_N,
+    .details = "Only the common columns and the common time window are compared; the report "
+               "lists what was left out and whether the test was resampled (linearly) onto the "
+               "reference's grid.\n",
+    .exits = "0 every criterion passed, 1 a criterion failed, 2 bad input or usage, 3 the "
+             "comparison could not complete",
+};
+
+static int number(const char *opt, const char *s, double *v, px_err *err) {
+  char *end;
+  errno = 0;
+  double x = strtod(s, &end);
+  if (end == s || *end || errno || !isfinite(x))
+    return px_errorf(err, PX_EINPUT, "%s: read '%s'; accepted: a finite number", opt, s);
+  if (strcmp(opt, "--from") != 0 && strcmp(opt, "--to") != 0 && x < 0)
+    return px_errorf(err, PX_EINPUT, "%s: read '%s'; accepted: a number >= 0", opt, s);
+  *v = x;
+  return PX_OK;
+}
+
+static int write_reports(const cmp_result *res, const char *dir, int det, px_err *err) {
+  char path[4400];
+  int rc;
+  px_out o;
+  /* report.json */
+  if ((rc = app_path(path, sizeof path, dir, "report.json", err))) return rc;
+  if ((rc = px_out_open(&o, path, err))) return rc;
+  report_json j;
+  report_json_init(&j, o.f);
+  report_json_begin_object(&j);
+  report_json_kv_string(&j, "schema_version", "pitchx-compare/1");
+  report_json_kv_string(&j, "pitchx_version", px_version());
+  report_json_kv_bool(&j, "deterministic", det);
+  report_json_kv_string(&j, "reference", res->ref_source);
+  report_json_kv_string(&j, "test", res->test_source);
+  report_json_key(&j, "comparison");
+  app_json_comparison(&j, res);
+  report_json_end_object(&j);
+  if ((rc = report_json_finish(&j, err))) goto fail;
+  if ((rc = px_out_commit(&o, err))) return rc;
+  /* junit.xml */
+  report_case cases[256];
+  static char names[256][256];
+  size_t n = res->ncrit < 256 ? res->ncrit : 256;
+  for (size_t i = 0; i < n; i++) {
+    const cmp_criterion *k = &res->crit[i];
+    snprintf(names[i], sizeof names[i], "%s.%s", k->channel, k->name);
+    cases[i] = (report_case){"pitchx.compare", names[i], k->pass, k->value, k->tolerance, "1",
+                             k->message, 0};
+  }
+  if ((rc = app_path(path, sizeof path, dir, "junit.xml", err))) return rc;
+  if ((rc = px_out_open(&o, path, err))) return rc;
+  if ((rc = report_junit_write(o.f, "pitchx compare", cases, n, det ? 0 : time(NULL), det, err)))
+    goto fail;
+  if ((rc = px_out_commit(&o, err))) return rc;
+  /* report.md and report.html: one row per channel */
+  size_t nc = res->nchan;
+  char (*cell)[64] = calloc(nc * 8 + 1, 64);
+  const char **cp = calloc(nc * 8 + 1, sizeof *cp);
+  if (!cell || !cp) {
+    free(cell);
+    free(cp);
+    return px_errorf(err, PX_ERUN, "report: out of memory");
+  }
+  for (size_t i = 0; i < nc; i++) {
+    const cmp_channel *h = &res->chan[i];
+    snprintf(cell[8 * i], 64, "%s", h->name);
+    snprintf(cell[8 * i + 1], 64, "%.6g", h->ref_peak_abs);
+    snprintf(cell[8 * i + 2], 64, "%.6g", h->test_peak_abs);
+    snprintf(cell[8 * i + 3], 64, "%+.4f %%", 100 * h->peak_rel);
+    snprintf(cell[8 * i + 4], 64, "%.6g", h->ref_rms);
+    snprintf(cell[8 * i + 5], 64, "%.6g", h->test_rms);
+    snprintf(cell[8 * i + 6], 64, "%+.4f %%", 100 * h->rms_rel);
+    snprintf(cell[8 * i + 7], 64, "%.6f", h->corr);
+    for (int c = 0; c < 8; c++) cp[8 * i + c] = cell[8 * i + c];
+  }
+  const char *hdr[8] = {"channel", "peak ref", "peak test", "peak diff",
+                        "RMS ref", "RMS test", "RMS diff",  "correlation"};
+  if ((rc = app_path(path, sizeof path, dir, "report.md", err))) goto out;
+  if ((rc = px_out_open(&o, path, err))) goto out;
+  fprintf(o.f, "## pitchx compare: %s\n\nreference `%s`, test `%s`, window %.6g to %.6g s%s\n\n",
+          res->status == PX_OK ? "PASS" : "FAIL", res->ref_source, res->test_source, res->t0_s,
+          res->t1_s, res->resampled ? " (test resampled linearly onto the reference grid)" : "");
+  if ((rc = report_md_table(o.f, 8, hdr, cp, nc, err))) {
+    px_out_abort(&o);
+    goto out;
+  }
+  for (size_t i = 0; i < res->ncrit; i++) fprintf(o.f, "\n- %s", res->crit[i].message);
+  fprintf(o.f, "\n");
+  if ((rc = px_out_commit(&o, err))) goto out;
+  if ((rc = app_path(path, sizeof path, dir, "report.html", err))) goto out;
+  if ((rc = px_out_open(&o, path, err))) goto out;
+  report_html h;
+  report_html_begin(&h, o.f, "pitchx compare");
+  report_html_heading(&h, 1, "pitchx compare");
+  report_html_verdict(&h, res->status == PX_OK, res->status == PX_OK ? "every criterion passes"
+                                                                      : "a criterion fails");
+  char line[1400];
+  snprintf(line, sizeof line, "Reference %s, test %s, window %.6g to %.6g s, %zu samples%s. "
+                              "pitchx %s.",
+           res->ref_source, res->test_source, res->t0_s, res->t1_s, res->n,
+           res->resampled ? ", test resampled linearly onto the reference grid" : "",
+           px_version());
+  report_html_paragraph(&h, line);
+  for (size_t i = 0; i < res->nleft; i++) {
+    snprintf(line, sizeof line, "Left out: %s (only in the %s).", res->left[i].name,
+             res->left[i].side == CMP_SIDE_REF ? "reference" : "test");
+    report_html_paragraph(&h, line);
+  }
+  report_html_table(&h, "Channels", 8, hdr, cp, nc);
+  for (size_t i = 0; i < res->ncrit; i++) report_html_paragraph(&h, res->crit[i].message);
+  for (size_t i = 0; i < nc && res->npsd > 1; i++) {
+    const cmp_channel *c = &res->chan[i];
+    if (!c->criteria) continue;
+    char title[256], ylab[256];
+    snprintf(title, sizeof title, "Welch PSD of %s", c->name);
+    snprintf(ylab, sizeof ylab, "PSD of %s (unit^2/Hz)", c->name);
+    report_plot p = {.title = title, .xlabel = "frequency f (Hz)", .ylabel = ylab,
+                     .nseries = 2, .logy = 1};
+    p.series[0] = (report_series){res->freq_Hz + 1, c->ref_psd + 1, res->npsd - 1, 0,
+                                  "reference", 0};
+    p.series[1] = (report_series){res->freq_Hz + 1, c->test_psd + 1, res->npsd - 1, 0, "test", 1};
+    char *svg = NULL;
+    if (report_plot_lines(&p, &svg, err) == PX_OK) {
+      report_html_figure(&h, svg, title);
+      free(svg);
+    }
+  }
+  if ((rc = report_html_end(&h, err))) {
+    px_out_abort(&o);
+    goto out;
+  }
+  rc = px_out_commit(&o, err);
+out:
+  free(cell);
+  free(cp);
+  return rc;
+fail:
+  px_out_abort(&o);
+  return rc;
+}
+
+int cmd_compare(int argc, char **argv) {
+  cli_args a;
+  px_err err = {0};
+  if (cli_parse(&spec, argc, argv, &a, &err)) return cli_usage_fail(&spec, &err);
+  if (a.help) {
+    cli_usage(&spec, stdout);
+    return fflush(stdout) == 0 ? PX_OK : PX_ERUN;
+  }
+  static cfg_config c;
+  cmp_options o;
+  int rc;
+  if (a.values[O_CONFIG]) {
+    cli_args ca = a;
+    ca.operands[0] = a.values[O_CONFIG];
+    if ((rc = cli_load_config(&ca, 0, &c))) return rc;
+  } else {
+    cfg_defaults(&c);
+    if (a.nsets) {
+      px_errorf(&err, PX_EINPUT, "--set needs --config here: the [compare] keys come from a "
+                                 "config; accepted: --config CONFIG --set compare.KEY=VALUE, or "
+                                 "the --from/--to/--*-tol options");
+      return cli_usage_fail(&spec, &err);
+    }
+  }
+  cmp_options_init(&o, &c.compare);
+  /* --map and --scale repeat: collect every occurrence */
+  for (int i = 1; i < argc; i++) {
+    int is_map = strcmp(argv[i], "--map") == 0, is_scale = strcmp(argv[i], "--scale") == 0;
+    const char *v = NULL;
+    if ((is_map || is_scale) && i + 1 < argc) v = argv[++i];
+    else if (strncmp(argv[i], "--map=", 6) == 0) is_map = 1, v = argv[i] + 6;
+    else if (strncmp(argv[i], "--scale=", 8) == 0) is_scale = 1, v = argv[i] + 8;
+    if (!v) continue;
+    rc = is_map ? cmp_options_add_map(&o, v, &err) : cmp_options_add_scale(&o, v, &err);
+    if (rc) return cli_usage_fail(&spec, &err);
+  }
+  struct {
+    int opt;
+    double *dst;
+  } nums[] = {{O_FROM, &o.cfg.start_s},      {O_TO, &o.cfg.end_s},
+              {O_PEAK, &o.cfg.peak_tol_rel}, {O_RMS, &o.cfg.rms_tol_rel},
+              {O_TABS, &o.cfg.tube_abs},     {O_TREL, &o.cfg.tube_rel},
+              {O_TSHIFT, &o.cfg.tube_shift_s}, {O_FLOOR, &o.cfg.abs_floor},
+              {O_SEG, &o.cfg.welch_segment_s}};
+  for (size_t i = 0; i < sizeof nums / sizeof nums[0]; i++)
+    if (a.values[nums[i].opt] &&
+        number(options[nums[i].opt].name, a.values[nums[i].opt], nums[i].dst, &err))
+      return cli_usage_fail(&spec, &err);
+  if (o.cfg.welch_segment_s <= 0) {
+    px_errorf(&err, PX_EINPUT, "--segment: read '%s'; accepted: a number > 0 (s)",
+              a.values[O_SEG]);
+    return cli_usage_fail(&spec, &err);
+  }
+  if (a.values[O_KEY]) snprintf(o.key, sizeof o.key, "%s", a.values[O_KEY]);
+  int det = a.values[O_DET] != NULL;
+  const char *dir = a.out ? a.out : "out/compare";
+
+  cmp_table ref, test;
+  cmp_result res;
+  cmp_table_init(&ref);
+  cmp_table_init(&test);
+  cmp_result_init(&res);
+  px_outdir od;
+  int od_open = 0;
+  if ((rc = cmp_read_csv(a.operands[0], &ref, &err))) goto cleanup;
+  if ((rc = cmp_read_csv(a.operands[1], &test, &err))) goto cleanup;
+  rc = cmp_compare(&ref, &test, &o, &res, &err);
+  if (rc != PX_OK && rc != PX_FAIL) goto cleanup;
+  int verdict = rc;
+  if ((rc = app_mkdir_parents(dir, &err))) goto cleanup;
+  if ((rc = px_outdir_begin(&od, dir, &err))) goto cleanup;
+  od_open = 1;
+  if ((rc = write_reports(&res, od.tmp, det, &err))) goto cleanup;
+  if ((rc = px_outdir_commit(&od, &err))) goto cleanup;
+  od_open = 0;
+  for (size_t i = 0; i < res.nleft; i++)
+    fprintf(stderr, "pitchx: left out: %s (only in the %s)\n", res.left[i].name,
+            res.left[i].side == CMP_SIDE_REF ? "reference" : "test");
+  if (res.resampled)
+    fprintf(stderr, "pitchx: note: the grids differ; the test was resampled linearly\n");
+  for (size_t i = 0; i < res.ncrit; i++) fprintf(stderr, "pitchx: %s\n", res.crit[i].message);
+  fprintf(stderr, "pitchx: compare: %s; reports in %s/\n", verdict == PX_OK ? "PASS" : "FAIL",
+          dir);
+  rc = verdict;
+cleanup:
+  if (od_open) px_outdir_abort(&od);
+  cmp_table_free(&ref);
+  cmp_table_free(&test);
+  cmp_result_free(&res);
+  if (rc != PX_OK && rc != PX_FAIL) return cli_fail(&err);
+  return rc;
+}
