@@ -60,6 +60,11 @@ int app_write_run(const app_run *r, const char *dir, int deterministic, px_err *
 int app_write_paper(const app_run *printed, const app_run *knm, const char *dir,
                     int deterministic, px_err *err);
 
+/* report.json (status "error"), junit.xml (one failing case "run_completed") and report.md
+ * for a run that could not complete, into dir. */
+int app_write_failure(const char *dir, const char *command, const char *name,
+                      const char *source, const px_err *why, int det, px_err *err);
+
 /* Joins dir and name into buf (PX_EINPUT when it does not fit). */
 int app_path(char *buf, size_t n, const char *dir, const char *name, px_err *err);
 

@@ -295,6 +295,17 @@ int cmd_paper(int argc, char **argv) {
   rc = verdict[1];
 cleanup:
   if (od_open) px_outdir_abort(&od);
+  if (rc == PX_ERUN && !od_open) {
+    px_err werr = {0};
+    if (!app_mkdir_parents(dir, &werr) && !px_outdir_begin(&od, dir, &werr)) {
+      if (app_write_failure(od.tmp, "paper", "paper", "presets paper and paper-knm", &err, det,
+                            &werr) ||
+          px_outdir_commit(&od, &werr))
+        px_outdir_abort(&od);
+      else
+        fprintf(stderr, "pitchx: paper: ERROR; the failure is reported in %s/\n", dir);
+    }
+  }
   for (int k = 0; k < begun; k++) app_run_free(&r[k]);
   if (rc != PX_OK && rc != PX_FAIL) return cli_fail(&err);
   return rc;

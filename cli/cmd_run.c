@@ -53,6 +53,18 @@ int cmd_run(int argc, char **argv) {
   int od_open = 0;
   double t0 = px_now();
   rc = app_run_both(&c, &r, &err);
+  if (rc == PX_ERUN) {
+    /* a report that says the run failed: never a half run read as a pass */
+    px_err werr = {0};
+    if (!app_mkdir_parents(dir, &werr) && !px_outdir_begin(&od, dir, &werr)) {
+      if (app_write_failure(od.tmp, "run", c.name, c.source, &err, det, &werr) ||
+          px_outdir_commit(&od, &werr))
+        px_outdir_abort(&od);
+      else
+        fprintf(stderr, "pitchx: %s: ERROR; the failure is reported in %s/\n", c.name, dir);
+    }
+    goto cleanup;
+  }
   if (rc != PX_OK && rc != PX_FAIL) goto cleanup;
   int verdict = rc;
   if ((rc = app_mkdir_parents(dir, &err))) goto cleanup;
