@@ -300,17 +300,38 @@ int report_plot_lines(const report_plot *p, char **svg_out, px_err *err) {
   plwind(xlo, xhi, ylo, yhi);
 
   /* grid under everything, then the frame and ticks */
+  /* PLplot labels every decade of a log axis whatever the tick interval, so past 6 decades
+   * the box is drawn without numbers or minor ticks and every k-th decade is labelled here */
+  int many_x = p->logx && xhi - xlo > 6, many_y = p->logy && yhi - ylo > 6;
+  /* plain numbers up to 6 digits rather than a separate "(x10^-2)" scale note */
+  plsxax(6, 0);
+  plsyax(6, 0);
   char xopt[16], yopt[16];
   snprintf(xopt, sizeof xopt, "g%s", p->logx ? "l" : "");
   snprintf(yopt, sizeof yopt, "g%s", p->logy ? "l" : "");
   plcol0(COL_GRID);
   plwidth(0.6);
   plbox(xopt, 0, 0, yopt, 0, 0);
-  snprintf(xopt, sizeof xopt, "bcnst%s", p->logx ? "l" : "");
-  snprintf(yopt, sizeof yopt, "bcnstv%s", p->logy ? "l" : "");
+  snprintf(xopt, sizeof xopt, "bct%s%s", many_x ? "" : "ns", p->logx ? "l" : "");
+  snprintf(yopt, sizeof yopt, "bct%s%s", many_y ? "" : "nsv", p->logy ? "l" : "");
   plcol0(COL_AXIS);
   plwidth(1.0);
   plbox(xopt, 0, 0, yopt, 0, 0);
+  for (int axis = 0; axis < 2; axis++) {
+    int many = axis ? many_y : many_x;
+    double lo = axis ? ylo : xlo, hi = axis ? yhi : xhi;
+    if (!many) continue;
+    int k = (int)ceil((hi - lo) / 6);
+    for (int d = (int)ceil(lo); d <= (int)floor(hi); d++) {
+      if (d % k != 0) continue;
+      char lab[32];
+      snprintf(lab, sizeof lab, "10#u%d#d", d);
+      if (axis)
+        plmtex("lv", 0.5, (d - lo) / (hi - lo), 1.0, lab);
+      else
+        plmtex("b", 1.6, (d - lo) / (hi - lo), 0.5, lab);
+    }
+  }
 
   char xl[512], yl[512], tl[512];
   pl_text(xl, sizeof xl, p->xlabel);
