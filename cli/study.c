@@ -1,0 +1,567 @@
+/* pitchx study: the runs, the errors against the reference, the order fits and the split.
+ *
+ *   err_X_max = max_k |X(t_k) - X_ref(t_k)|,  err_X_rms = sqrt(1/N sum_k (X - X_ref)^2)
+ *   log10 err = p log10 h + log10 C   (least squares over the step ladder)
+ *   D(h) = (Q_ode(h) - Q_ref) / Q_ref = D0 + C h^p,  D0 = (2^p D(h/2) - D(h)) / (2^p - 1)
+ *
+ * The reference is the analytic model (eq. (1)-(4)) by cvode-bdf at rtol 1e-12; every other
+ * run starts from the same state: the analytic runs from the settled equilibrium
+ * (analytic_equilibrium_solve), the ODE runs from their own settlement (mbd_simulate), except
+ * dWorldQuickStep, which starts from dWorldStep's settled pose (its own kinetic relaxation
+ * does not converge on this station; docs/study.md).
+ */
+#include "study.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* ---------------------------------------------------------------- fit */
+
+int study_fit_loglog(const double *h, const double *err, size_t n, study_fit *fit) {
+  study_fit f = {NAN, NAN, NAN, 0};
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  int m = 0;
+  for (size_t i = 0; h && err && i < n; i++) {
+    if (!(isfinite(h[i]) && h[i] > 0 && isfinite(err[i]) && err[i] > 0)) continue;
+    double x = log10(h[i]), y = log10(err[i]);
+    sx += x;
+    sy += y;
+    m++;
+  }
+  f.n = m;
+  if (m >= 2) {
+    double mx = sx / m, my = sy / m, syy = 0;
+    for (size_t i = 0; i < n; i++) {
+      if (!(isfinite(h[i]) && h[i] > 0 && isfinite(err[i]) && err[i] > 0)) continue;
+      double dx = log10(h[i]) - mx, dy = log10(err[i]) - my;
+      sxx += dx * dx;
+      sxy += dx * dy;
+      syy += dy * dy;
+    }
+    if (sxx > 0) {
+      f.order = sxy / sxx;
+      f.intercept = my - f.order * mx;
+      /* R^2 = 1 - SS_res / SS_tot; SS_res = syy - sxy^2 / sxx */
+      f.r2 = syy > 0 ? 1.0 - (syy - sxy * sxy / sxx) / syy : 1.0;
+      if (f.r2 < 0) f.r2 = 0;
+    }
+  }
+  if (fit) *fit = f;
+  return m;
+}
+
+/* ---------------------------------------------------------------- metrics */
+
+void study_peak_rms(const trace *tr, double *peak, double *rms) {
+  double pk = 0, s = 0;
+  for (size_t i = 0; i < tr->n; i++) {
+    double a = tr->col[TR_THETA_DD][i];
+    if (fabs(a) > pk) pk = fabs(a);
+    s += a * a;
+  }
+  if (peak) *peak = tr->n ? pk : NAN;
+  if (rms) *rms = tr->n ? sqrt(s / (double)tr->n) : NAN;
+}
+
+int study_metrics_compute(const trace *ref, const trace *run, study_metrics *m, px_err *err) {
+  if (!ref || !run || !m) return px_errorf(err, PX_EINPUT, "study: NULL trace");
+  if (ref->n != run->n || ref->n == 0)
+    return px_errorf(err, PX_EINPUT, "study: the run has %zu rows, the reference %zu", run->n,
+                     ref->n);
+  static const int cols[3] = {TR_THETA, TR_PHI, TR_THETA_DD};
+  double mx[3] = {0, 0, 0}, ss[3] = {0, 0, 0};
+  for (size_t i = 0; i < ref->n; i++) {
+    if (fabs(ref->col[TR_T][i] - run->col[TR_T][i]) > 1e-9)
+      return px_errorf(err, PX_EINPUT,
+                       "study: row %zu is at t = %.17g s, the reference's at %.17g s", i,
+                       run->col[TR_T][i], ref->col[TR_T][i]);
+    for (int j = 0; j < 3; j++) {
+      double d = fabs(run->col[cols[j]][i] - ref->col[cols[j]][i]);
+      if (!(d <= mx[j])) mx[j] = d; /* also takes a NaN */
+      ss[j] += d * d;
+    }
+  }
+  double n = (double)ref->n;
+  m->err_theta_max = mx[0];
+  m->err_theta_rms = sqrt(ss[0] / n);
+  m->err_phi_max = mx[1];
+  m->err_phi_rms = sqrt(ss[1] / n);
+  m->err_thdd_max = mx[2];
+  m->err_thdd_rms = sqrt(ss[2] / n);
+  study_peak_rms(run, &m->peak_thdd, &m->rms_thdd);
+  return PX_OK;
+}
+
+static void metrics_nan(study_metrics *m) {
+  m->err_theta_max = m->err_theta_rms = m->err_phi_max = m->err_phi_rms = NAN;
+  m->err_thdd_max = m->err_thdd_rms = m->peak_thdd = m->rms_thdd = NAN;
+}
+
+/* ---------------------------------------------------------------- plan */
+
+void study_plan_default(study_plan *p) {
+  p->tol_hi = 1e-3;
+  p->tol_lo = 1e-10;
+  p->dirk_tol_lo = 1e-10;
+  p->step_hi = 1e-3;
+  p->rk4_rungs = 5;
+  p->world_rungs = 6;
+  p->quick_iterations[0] = 10;
+  p->quick_iterations[1] = 20;
+  p->arm_run = 1;
+}
+
+/* ---------------------------------------------------------------- runs */
+
+typedef struct ctx {
+  const cfg_config *c;
+  cfg_config *w; /* scratch copy a run may change */
+  const terrain *tr;
+  double x0[4];
+  const study_plan *plan;
+  study_progress_fn progress;
+  void *user;
+  study_result *res;
+  trace ref; /* the reference trace */
+  trace run; /* the current run */
+  int nrun;
+} ctx;
+
+static study_row *row_new(ctx *x, const char *method, int role, double rtol, double step_s) {
+  study_result *r = x->res;
+  if (r->nrows >= STUDY_MAX_ROWS) return NULL;
+  study_row *w = &r->rows[r->nrows++];
+  memset(w, 0, sizeof *w);
+  snprintf(w->method, sizeof w->method, "%s", method);
+  w->role = role;
+  w->rtol = rtol;
+  w->step_s = step_s;
+  w->steps = w->rhs_evals = -1;
+  metrics_nan(&w->m);
+  if (x->progress) {
+    char label[160];
+    if (isfinite(rtol))
+      snprintf(label, sizeof label, "%s rtol %.0e", method, rtol);
+    else
+      snprintf(label, sizeof label, "%s step %.6g s", method, step_s);
+    x->progress(x->user, x->nrun, label);
+  }
+  x->nrun++;
+  return w;
+}
+
+static void trace_reset(trace *t) {
+  t->n = 0;
+}
+
+/* the analytic model with one integrator; the trace goes to x->run (or x->ref) */
+static int run_analytic(ctx *x, study_row *w, cfg_integrator integ, double rtol, double atol,
+                        double step_s, trace *into, px_err *err) {
+  *x->w = *x->c;
+  x->w->analytic.integrator = integ;
+  if (isfinite(rtol)) {
+    x->w->analytic.rtol = rtol;
+    x->w->analytic.atol = atol;
+  }
+  if (isfinite(step_s)) x->w->analytic.max_step_s = step_s;
+  run_stats st;
+  run_stats_init(&st);
+  trace_reset(into);
+  double t0 = px_now();
+  int rc = analytic_simulate(x->w, x->tr, x->x0, trace_sink_memory(into), &st, err);
+  w->wall_s = px_now() - t0;
+  if (rc != PX_OK) {
+    snprintf(w->note, sizeof w->note, "%s", err->msg);
+    return rc;
+  }
+  w->ok = 1;
+  w->steps = st.steps;
+  w->rhs_evals = st.rhs_evals;
+  return PX_OK;
+}
+
+/* the ODE model through mbd_simulate: builds, settles, runs */
+static int run_world(ctx *x, study_row *w, double step_s, double arm_kgm2, mbd_equilibrium *eq,
+                     px_err *err) {
+  *x->w = *x->c;
+  x->w->mbd.stepper = CFG_STEPPER_WORLD;
+  x->w->mbd.step_s = step_s;
+  if (isfinite(arm_kgm2)) x->w->mbd.arm_inertia_kgm2 = arm_kgm2;
+  run_stats st;
+  run_stats_init(&st);
+  trace_reset(&x->run);
+  double t0 = px_now();
+  int rc = mbd_simulate(x->w, x->tr, trace_sink_memory(&x->run), &st, eq, err);
+  w->wall_s = px_now() - t0;
+  if (rc != PX_OK) {
+    snprintf(w->note, sizeof w->note, "%s", err->msg);
+    return rc;
+  }
+  w->ok = 1;
+  w->steps = st.steps;
+  return PX_OK;
+}
+
+/* dWorldQuickStep from a given settled pose: the rows of mbd_simulate (theta'' as the
+ * forward difference of the hinge rate over the step from t_k), without its settlement */
+static int quick_rows(ctx *x, study_row *w, double step_s, int iterations, const double pose[2],
+                      px_err *err) {
+  *x->w = *x->c;
+  x->w->mbd.stepper = CFG_STEPPER_QUICK;
+  x->w->mbd.step_s = step_s;
+  x->w->mbd.quick_iterations = iterations;
+  const cfg_station *p = &x->c->station;
+  double hz = x->c->run.output_hz;
+  long nper = lround(1.0 / (hz * step_s));
+  long nrows = (long)floor(x->c->run.duration_s * hz + 1e-9) + 1;
+  mbd_station *s = NULL;
+  size_t hint = 0;
+  long steps = 0;
+  trace_reset(&x->run);
+  double t0 = px_now();
+  int rc = mbd_create(x->w, x->tr, &s, err);
+  if (rc != PX_OK) goto cleanup;
+  double xs[4] = {pose[0], pose[1], 0, 0};
+  rc = mbd_set_state(s, 0.0, xs, err);
+  if (rc != PX_OK) goto cleanup;
+  for (long k = 0; k < nrows; k++) {
+    double q[4], q1[4], x1, z1, Y, row[TR_NCOL];
+    double t = (double)k / hz;
+    mbd_coords(s, q);
+    mbd_wheel(s, &x1, &z1);
+    terrain_eval(x->tr, t, &Y, NULL, &hint);
+    rc = mbd_step(s, err);
+    if (rc != PX_OK) goto cleanup;
+    steps++;
+    mbd_coords(s, q1);
+    double F = p->kt * (Y - z1);
+    row[TR_T] = t;
+    row[TR_Y] = Y;
+    row[TR_THETA] = q[0];
+    row[TR_PHI] = q[1];
+    row[TR_THETA_D] = q[2];
+    row[TR_PHI_D] = q[3];
+    row[TR_THETA_DD] = (q1[2] - q[2]) / step_s;
+    row[TR_PHI_DD] = (q1[3] - q[3]) / step_s;
+    row[TR_X1] = x1;
+    row[TR_Z1] = z1;
+    row[TR_FT] = (p->tire == CFG_TIRE_UNILATERAL && F < 0.0) ? 0.0 : F;
+    row[TR_TQ] = -(p->k * q[1] + p->ct * q[3]);
+    rc = trace_append(&x->run, row);
+    if (rc != PX_OK) {
+      px_errorf(err, rc, "study: no memory for the quick trace");
+      goto cleanup;
+    }
+    if (k + 1 == nrows) break;
+    for (long j = 1; j < nper; j++) {
+      rc = mbd_step(s, err);
+      if (rc != PX_OK) goto cleanup;
+      steps++;
+    }
+  }
+cleanup:
+  w->wall_s = px_now() - t0;
+  w->steps = steps;
+  mbd_free(s);
+  if (rc != PX_OK) {
+    snprintf(w->note, sizeof w->note, "%s", err->msg);
+    return rc;
+  }
+  w->ok = 1;
+  return PX_OK;
+}
+
+static int measure(ctx *x, study_row *w, px_err *err) {
+  return study_metrics_compute(&x->ref, &x->run, &w->m, err);
+}
+
+/* max |theta_a - theta_b| between two theta columns of n values */
+static double theta_diff(const double *a, const double *b, size_t n) {
+  double m = 0;
+  for (size_t i = 0; i < n; i++) {
+    double d = fabs(a[i] - b[i]);
+    if (!(d <= m)) m = d;
+  }
+  return m;
+}
+
+/* fits of one fixed-step method over its rows (role), with the self-convergence values */
+static void fit_method(const study_result *r, int role, const char *method, const double *self_h,
+                       const double *self_e, size_t nself, double floor_rad, study_order *o) {
+  double h[STUDY_MAX_ROWS], e1[STUDY_MAX_ROWS], e2[STUDY_MAX_ROWS];
+  size_t n = 0;
+  for (size_t i = 0; i < r->nrows; i++) {
+    const study_row *w = &r->rows[i];
+    if (w->role != role || !w->ok) continue;
+    h[n] = w->step_s;
+    e1[n] = w->m.err_theta_max > floor_rad ? w->m.err_theta_max : NAN;
+    e2[n] = w->m.err_thdd_rms;
+    n++;
+  }
+  memset(o, 0, sizeof *o);
+  snprintf(o->method, sizeof o->method, "%s", method);
+  o->floor_rad = floor_rad;
+  study_fit_loglog(h, e1, n, &o->theta_max);
+  study_fit_loglog(h, e2, n, &o->thdd_rms);
+  study_fit_loglog(self_h, self_e, nself, &o->self);
+  for (size_t i = 0; i < nself && i < 16; i++) {
+    o->self_h[i] = self_h[i];
+    o->self_e[i] = self_e[i];
+    o->nself = (int)i + 1;
+  }
+}
+
+static const char *const tol_methods[4] = {"cvode-bdf", "cvode-adams", "arkode-erk", "arkode-dirk"};
+static const cfg_integrator tol_integ[4] = {CFG_INT_CVODE_BDF, CFG_INT_CVODE_ADAMS,
+                                            CFG_INT_ARKODE_ERK, CFG_INT_ARKODE_DIRK};
+
+static void split_one(study_split *sp, const char *q, double ref, const double *h,
+                      const double *val, size_t n, size_t user, double p, double arm_val) {
+  sp->quantity = q;
+  sp->ref_value = ref;
+  sp->user_value = val[user];
+  sp->dev_user_rel = (val[user] - ref) / ref;
+  double dh = (val[n - 2] - ref) / ref, dh2 = (val[n - 1] - ref) / ref; /* the two finest */
+  sp->dev_finest_rel = dh2;
+  double rr = pow(h[n - 2] / h[n - 1], p);
+  sp->dev_zero_rel = (rr * dh2 - dh) / (rr - 1.0);
+  sp->model_part_rel = sp->dev_zero_rel;
+  sp->step_part_rel = sp->dev_user_rel - sp->dev_zero_rel;
+  sp->arm_delta_rel = isfinite(arm_val) ? (arm_val - val[user]) / ref : NAN;
+}
+
+int study_run(const cfg_config *c, const study_plan *plan, study_progress_fn progress, void *user,
+              study_result *res, px_err *err) {
+  if (!c || !res) return px_errorf(err, PX_EINPUT, "study_run: NULL argument");
+  study_plan defp;
+  if (!plan) {
+    study_plan_default(&defp);
+    plan = &defp;
+  }
+  double wall0 = px_now();
+  memset(res, 0, sizeof *res);
+  ctx x;
+  memset(&x, 0, sizeof x);
+  x.c = c;
+  x.plan = plan;
+  x.progress = progress;
+  x.user = user;
+  x.res = res;
+  trace_init(&x.ref);
+  trace_init(&x.run);
+  terrain tr = {0};
+  double *prev_theta = NULL;
+  double self_h[2][STUDY_MAX_ROWS], self_e[2][STUDY_MAX_ROWS];
+  size_t nself[2] = {0, 0};
+  int rc = PX_OK;
+  x.w = malloc(sizeof *x.w);
+  if (!x.w) return px_errorf(err, PX_ERUN, "study: no memory");
+
+  snprintf(res->config, sizeof res->config, "%s", c->name);
+  res->duration_s = c->run.duration_s;
+  res->output_hz = c->run.output_hz;
+  res->user_step_s = c->mbd.step_s;
+  res->ref_rtol = 1e-12;
+  res->ref_atol = 1e-14;
+  res->arm_inertia_kgm2 = c->mbd.arm_inertia_kgm2;
+  res->settle_tol_rad = c->mbd.settle_tol_rad;
+  res->ode_eq_theta = res->ode_eq_phi = NAN;
+
+  /* terrain and the settled start shared by every analytic run */
+  rc = terrain_build(&c->terrain, c->run.duration_s, &tr, err);
+  if (rc != PX_OK) goto cleanup;
+  x.tr = &tr;
+  snprintf(res->terrain, sizeof res->terrain, "%s", tr.description);
+  double Y0;
+  terrain_eval(&tr, 0.0, &Y0, NULL, NULL);
+  analytic_equilibrium eq;
+  rc = analytic_equilibrium_solve(&c->station, Y0, &eq, err);
+  if (rc != PX_OK) goto cleanup;
+  res->eq_theta = eq.theta;
+  res->eq_phi = eq.phi;
+  x.x0[0] = eq.theta;
+  x.x0[1] = eq.phi;
+  long nout = (long)llround(c->run.duration_s * c->run.output_hz) + 1;
+  prev_theta = malloc((size_t)nout * sizeof *prev_theta);
+  if (!prev_theta) {
+    rc = px_errorf(err, PX_ERUN, "study: no memory");
+    goto cleanup;
+  }
+
+  /* the reference and its self-check */
+  study_row *w = row_new(&x, "reference-cvode-bdf", STUDY_REFERENCE, res->ref_rtol, NAN);
+  rc = run_analytic(&x, w, CFG_INT_CVODE_BDF, res->ref_rtol, res->ref_atol, NAN, &x.ref, err);
+  if (rc != PX_OK) goto fatal;
+  memset(&w->m, 0, sizeof w->m);
+  study_peak_rms(&x.ref, &w->m.peak_thdd, &w->m.rms_thdd);
+  w = row_new(&x, "check-arkode-erk", STUDY_CHECK, res->ref_rtol, NAN);
+  rc = run_analytic(&x, w, CFG_INT_ARKODE_ERK, res->ref_rtol, res->ref_atol, NAN, &x.run, err);
+  if (rc == PX_OK) rc = measure(&x, w, err);
+  if (rc != PX_OK) goto fatal;
+  res->check = w->m;
+
+  /* adaptive integrators over the tolerance ladder; atol = rtol / 100 as for the reference */
+  for (int i = 0; i < 4; i++) {
+    double lo = tol_integ[i] == CFG_INT_ARKODE_DIRK ? plan->dirk_tol_lo : plan->tol_lo;
+    for (double tol = plan->tol_hi; tol >= lo * 0.999; tol /= 10) {
+      w = row_new(&x, tol_methods[i], STUDY_TOLERANCE, tol, NAN);
+      if (!w) goto full;
+      rc = run_analytic(&x, w, tol_integ[i], tol, tol * 1e-2, NAN, &x.run, err);
+      if (rc == PX_OK) rc = measure(&x, w, err);
+      if (rc != PX_OK) goto fatal;
+    }
+  }
+
+  /* rk4 over the step ladder */
+  for (int k = 0; k < plan->rk4_rungs; k++) {
+    double h = plan->step_hi / ldexp(1.0, k);
+    w = row_new(&x, "rk4", STUDY_RK4, NAN, h);
+    if (!w) goto full;
+    rc = run_analytic(&x, w, CFG_INT_RK4, NAN, NAN, h, &x.run, err);
+    if (rc == PX_OK) rc = measure(&x, w, err);
+    if (rc != PX_OK) goto fatal;
+    if (k > 0) {
+      self_h[0][nself[0]] = 2 * h;
+      self_e[0][nself[0]++] = theta_diff(prev_theta, x.run.col[TR_THETA], x.run.n);
+    }
+    memcpy(prev_theta, x.run.col[TR_THETA], x.run.n * sizeof *prev_theta);
+  }
+
+  /* ODE dWorldStep: the coarsest stable step, then halving */
+  mbd_equilibrium meq, rung_eq;
+  memset(&meq, 0, sizeof meq);
+  memset(&rung_eq, 0, sizeof rung_eq);
+  double h = plan->step_hi;
+  int tries = 0;
+  for (;;) {
+    w = row_new(&x, "ode-world", STUDY_WORLD, NAN, h);
+    if (!w) goto full;
+    rc = run_world(&x, w, h, NAN, &rung_eq, err);
+    if (rc == PX_OK) break;
+    if (rc != PX_ERUN || ++tries >= 8) goto fatal;
+    w->role = STUDY_WORLD_PROBE;
+    h /= 2;
+  }
+  double user_h = c->mbd.step_s;
+  int user_row = -1;
+  for (int k = 0; k < plan->world_rungs; k++) {
+    if (k > 0) {
+      h /= 2;
+      w = row_new(&x, "ode-world", STUDY_WORLD, NAN, h);
+      if (!w) goto full;
+      rc = run_world(&x, w, h, NAN, &rung_eq, err);
+      if (rc != PX_OK) goto fatal;
+    }
+    rc = measure(&x, w, err);
+    if (rc != PX_OK) goto fatal;
+    if (fabs(h - user_h) <= 1e-12 * user_h) {
+      user_row = (int)(w - res->rows);
+      meq = rung_eq;
+    }
+    if (k > 0) {
+      self_h[1][nself[1]] = 2 * h;
+      self_e[1][nself[1]++] = theta_diff(prev_theta, x.run.col[TR_THETA], x.run.n);
+    }
+    memcpy(prev_theta, x.run.col[TR_THETA], x.run.n * sizeof *prev_theta);
+  }
+
+  /* the user's step (its settled pose starts the quick runs) */
+  if (user_row < 0) {
+    w = row_new(&x, "ode-world", STUDY_WORLD_USER, NAN, user_h);
+    if (!w) goto full;
+    user_row = (int)(w - res->rows);
+    rc = run_world(&x, w, user_h, NAN, &meq, err);
+    if (rc == PX_OK) rc = measure(&x, w, err);
+    if (rc != PX_OK) goto fatal;
+  }
+  res->ode_eq_theta = meq.theta;
+  res->ode_eq_phi = meq.phi;
+
+  /* model difference: the arm's own inertia, 1000x smaller */
+  double arm_peak = NAN, arm_rms = NAN;
+  if (plan->arm_run) {
+    w = row_new(&x, "ode-world-arm/1000", STUDY_ARM, NAN, user_h);
+    if (!w) goto full;
+    rc = run_world(&x, w, user_h, c->mbd.arm_inertia_kgm2 * 1e-3, NULL, err);
+    if (rc == PX_OK) rc = measure(&x, w, err);
+    if (rc != PX_OK) goto fatal;
+    arm_peak = w->m.peak_thdd;
+    arm_rms = w->m.rms_thdd;
+  }
+
+  /* dWorldQuickStep at the user's step, from dWorldStep's settled pose */
+  double pose[2] = {meq.theta, meq.phi};
+  for (int i = 0; i < 2; i++) {
+    char name[STUDY_METHOD_MAX];
+    snprintf(name, sizeof name, "ode-quick-it%d", plan->quick_iterations[i]);
+    w = row_new(&x, name, STUDY_QUICK, NAN, user_h);
+    if (!w) goto full;
+    w->quick_iterations = plan->quick_iterations[i];
+    px_err qerr = {0};
+    if (quick_rows(&x, w, user_h, plan->quick_iterations[i], pose, &qerr) == PX_OK &&
+        measure(&x, w, &qerr) == PX_OK)
+      res->quick_works = 1;
+    else {
+      w->ok = 0;
+      snprintf(w->note, sizeof w->note, "%s", qerr.msg);
+      metrics_nan(&w->m);
+    }
+  }
+
+  /* orders: the theta fit leaves out errors within 10x of the reference's own uncertainty */
+  double floor_rad = 10 * res->check.err_theta_max;
+  fit_method(res, STUDY_RK4, "rk4", self_h[0], self_e[0], nself[0], floor_rad, &res->orders[0]);
+  fit_method(res, STUDY_WORLD, "ode-world", self_h[1], self_e[1], nself[1], floor_rad,
+             &res->orders[1]);
+  res->norders = 2;
+
+  /* the split of the ODE deviation in peak and RMS theta'' */
+  {
+    double hh[STUDY_MAX_ROWS], pk[STUDY_MAX_ROWS], rm[STUDY_MAX_ROWS];
+    size_t n = 0, ui = 0;
+    for (size_t i = 0; i < res->nrows; i++) {
+      const study_row *v = &res->rows[i];
+      if (v->role != STUDY_WORLD || !v->ok) continue;
+      hh[n] = v->step_s;
+      pk[n] = v->m.peak_thdd;
+      rm[n] = v->m.rms_thdd;
+      n++;
+    }
+    hh[n] = user_h;
+    pk[n] = res->rows[user_row].m.peak_thdd;
+    rm[n] = res->rows[user_row].m.rms_thdd;
+    ui = n;
+    double p = res->orders[1].thdd_rms.order;
+    if (!isfinite(p) || p <= 0) p = 1.0;
+    const study_row *r0 = &res->rows[0];
+    split_one(&res->split[0], "peak_thdd", r0->m.peak_thdd, hh, pk, n, ui, p, arm_peak);
+    split_one(&res->split[1], "rms_thdd", r0->m.rms_thdd, hh, rm, n, ui, p, arm_rms);
+  }
+  rc = PX_OK;
+  goto cleanup;
+
+full:
+  rc = px_errorf(err, PX_EINPUT, "study: more than %d runs planned", STUDY_MAX_ROWS);
+  goto cleanup;
+fatal:
+  if (res->nrows > 0) {
+    study_row *v = &res->rows[res->nrows - 1];
+    char msg[sizeof err->msg];
+    snprintf(msg, sizeof msg, "%s", err->msg);
+    if (isfinite(v->rtol))
+      px_errorf(err, rc, "study: %s at rtol %.0e did not complete: %s", v->method, v->rtol, msg);
+    else
+      px_errorf(err, rc, "study: %s at step %.6g s did not complete: %s", v->method, v->step_s,
+                msg);
+  }
+cleanup:
+  res->wall_s = px_now() - wall0;
+  free(prev_theta);
+  free(x.w);
+  trace_free(&x.ref);
+  trace_free(&x.run);
+  terrain_free(&tr);
+  return rc;
+}

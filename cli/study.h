@@ -1,0 +1,149 @@
+/* pitchx study: how much of the model-to-model deviation is the integrator, the step, the
+ * model. Private to cli/ (cmd_study.c writes the outputs; tests/study calls these directly).
+ *
+ * Every run is held against one reference, the analytic model integrated by cvode-bdf at
+ * rtol 1e-12 (checked against arkode-erk at the same tolerance), on the output grid
+ * t_k = k / output_hz:
+ *   err_X_max = max_k |X_run(t_k) - X_ref(t_k)|,  err_X_rms = sqrt(mean_k (X_run - X_ref)^2)
+ * for X = theta, phi, theta''. A fixed-step method's observed order p is the least-squares
+ * slope of log err against log h:  log err = p log h + log C.
+ */
+#ifndef PITCHX_CLI_STUDY_H
+#define PITCHX_CLI_STUDY_H
+
+#include "analytic.h"
+#include "config.h"
+#include "mbd.h"
+#include "terrain.h"
+
+#include <stddef.h>
+
+/* ---------------------------------------------------------------- building blocks */
+
+/* Least-squares fit of log10(err) = order log10(h) + intercept over the points with finite
+ * h > 0 and err > 0 (others are skipped). r2 is the coefficient of determination of the fit
+ * in log-log space (1 when the n points lie on a line; NaN with fewer than 2 points or equal
+ * h). Returns the number of points used. */
+typedef struct study_fit {
+  double order;     /* fitted slope p */
+  double intercept; /* log10 C */
+  double r2;        /* in [0, 1], NaN when undefined */
+  int n;            /* points used */
+} study_fit;
+int study_fit_loglog(const double *h, const double *err, size_t n, study_fit *fit);
+
+/* The errors of one run against the reference and its own theta'' peak and RMS. */
+typedef struct study_metrics {
+  double err_theta_max, err_theta_rms; /* rad */
+  double err_phi_max, err_phi_rms;     /* rad */
+  double err_thdd_max, err_thdd_rms;   /* rad/s^2 */
+  double peak_thdd, rms_thdd;          /* max |theta''| and sqrt(mean theta''^2), rad/s^2 */
+} study_metrics;
+
+/* Compares run with ref row by row (both on the output grid). PX_EINPUT when the row counts
+ * differ or a row's time differs by more than 1e-9 s. */
+int study_metrics_compute(const trace *ref, const trace *run, study_metrics *m, px_err *err);
+
+/* max |theta''| and RMS of one trace (no reference). */
+void study_peak_rms(const trace *tr, double *peak, double *rms);
+
+/* ---------------------------------------------------------------- the study */
+
+enum study_role {
+  STUDY_REFERENCE = 0, /* cvode-bdf rtol 1e-12: the reference itself */
+  STUDY_CHECK,         /* arkode-erk rtol 1e-12: the reference's self-check */
+  STUDY_TOLERANCE,     /* an adaptive integrator on the tolerance ladder */
+  STUDY_RK4,           /* rk4 on the step ladder */
+  STUDY_WORLD,         /* ODE dWorldStep on the step ladder */
+  STUDY_WORLD_USER,    /* ODE dWorldStep at the config's step_s */
+  STUDY_WORLD_PROBE,   /* a coarser ODE step tried while looking for the coarsest stable one */
+  STUDY_QUICK,         /* ODE dWorldQuickStep at the config's step_s */
+  STUDY_ARM            /* ODE dWorldStep at step_s with a 1000x smaller arm inertia */
+};
+
+#define STUDY_MAX_ROWS 64
+#define STUDY_METHOD_MAX 32
+
+typedef struct study_row {
+  char method[STUDY_METHOD_MAX]; /* "cvode-bdf", "rk4", "ode-world", "ode-quick-it10", ... */
+  int role;                      /* enum study_role */
+  double rtol;                   /* tolerance (adaptive methods), NaN for fixed steps */
+  double step_s;                 /* step (fixed-step methods), NaN for adaptive methods */
+  int quick_iterations;          /* ODE quick only, else 0 */
+  int ok;                        /* 1 when the run completed */
+  char note[512];                /* why it did not complete, "" otherwise */
+  study_metrics m;               /* NaN when !ok */
+  long steps;                    /* integrator or engine steps (-1 when unknown) */
+  long rhs_evals;                /* RHS evaluations (analytic); -1 for ODE */
+  double wall_s;                 /* wall time, s */
+} study_row;
+
+/* What the step ladder of one fixed-step method found. */
+typedef struct study_order {
+  char method[STUDY_METHOD_MAX];
+  study_fit theta_max; /* err_theta_max_rad against step_s */
+  study_fit thdd_rms;  /* err_thdd_rms_rad_s2 against step_s */
+  study_fit self;      /* max |theta_h - theta_{h/2}| against h: the order without a reference */
+  double floor_rad;    /* points with err_theta_max below this were left out of the theta fit */
+  int nself;           /* self-convergence points: self_e[i] = max_k |theta_h - theta_{h/2}| */
+  double self_h[16], self_e[16]; /* at h = self_h[i], s and rad */
+} study_order;
+
+/* The split of the ODE model's deviation from the reference in one quantity Q (peak or RMS
+ * theta''), D(h) = (Q_ode(h) - Q_ref) / Q_ref:  D(h) = D0 + C h^p, p = the world stepper's
+ * fitted order (thdd_rms fit). D0 is the Richardson extrapolation of the two finest rungs,
+ * D0 = (2^p D(h/2) - D(h)) / (2^p - 1): the part no step can remove (model difference).
+ * At the user's step the deviation D(h_user) splits into step error D(h_user) - D0 and D0. */
+typedef struct study_split {
+  const char *quantity;  /* "peak_thdd" or "rms_thdd" */
+  double ref_value;      /* Q_ref, rad/s^2 */
+  double user_value;     /* Q_ode(h_user), rad/s^2 */
+  double dev_user_rel;   /* D(h_user) */
+  double dev_finest_rel; /* D at the finest rung */
+  double dev_zero_rel;   /* D0, extrapolated to zero step */
+  double step_part_rel;  /* D(h_user) - D0 */
+  double model_part_rel; /* D0 */
+  double arm_delta_rel;  /* D with the small arm inertia minus D at h_user (NaN: not run) */
+} study_split;
+
+typedef struct study_result {
+  char config[256];
+  char terrain[512];
+  double duration_s, output_hz, user_step_s;
+  double ref_rtol, ref_atol;
+  double eq_theta, eq_phi;         /* analytic equilibrium, rad */
+  double ode_eq_theta, ode_eq_phi; /* ODE settled pose at the user's step, rad */
+  double arm_inertia_kgm2, settle_tol_rad;
+  size_t nrows;
+  study_row rows[STUDY_MAX_ROWS];
+  study_metrics check; /* the reference's self-check (arkode-erk against cvode-bdf) */
+  int norders;
+  study_order orders[2]; /* rk4, ode-world */
+  study_split split[2];  /* peak, rms */
+  int quick_works;       /* 1 when at least one quick run completed */
+  double wall_s;         /* the whole study */
+} study_result;
+
+/* Ladder bounds (docs/study.md says why). */
+typedef struct study_plan {
+  double tol_hi, tol_lo;   /* tolerance ladder, decades (1e-3 .. 1e-10) */
+  double dirk_tol_lo;      /* arkode-dirk stops here (it is the slow one) */
+  double step_hi;          /* coarsest step tried, s (1e-3) */
+  int rk4_rungs;           /* rk4 steps step_hi / 2^k, k < rk4_rungs */
+  int world_rungs;         /* ODE world rungs from the coarsest stable step */
+  int quick_iterations[2]; /* the two quick iteration counts */
+  int arm_run;             /* 1: also run the small-arm-inertia variant */
+} study_plan;
+
+void study_plan_default(study_plan *p);
+
+/* Progress callback: called before each run with its index and a one-line label. */
+typedef void (*study_progress_fn)(void *user, int i, const char *label);
+
+/* Runs the whole study for config c. PX_OK; PX_EINPUT (bad config); PX_ERUN when a run the
+ * study needs (reference, ladders, the user's step) could not complete: err names it. Quick
+ * runs and coarse probes may fail: they are recorded, not fatal. */
+int study_run(const cfg_config *c, const study_plan *plan, study_progress_fn progress, void *user,
+              study_result *res, px_err *err);
+
+#endif
