@@ -1,0 +1,142 @@
+/* study_outputs: `pitchx study` on a short bump case writes the documented files.
+ *
+ * study.csv: the documented header (units in the names) and one row per run listed in
+ * study.json; study.json parses (python3's json, skipped without python3) and carries the fitted
+ * orders, which on this problem must be the theory's (rk4 about 4, dWorldStep about 1);
+ * --deterministic makes two runs byte-identical; bad input exits 2.
+ */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmocka.h>
+
+static char dir[512];
+
+static int run(const char *cmd) {
+  int st = system(cmd);
+  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+static char *slurp(const char *path, size_t *n) {
+  FILE *f = fopen(path, "rb");
+  if (!f) return NULL;
+  char *buf = malloc(1 << 20);
+  *n = buf ? fread(buf, 1, (1 << 20) - 1, f) : 0;
+  fclose(f);
+  if (buf) buf[*n] = '\0';
+  return buf;
+}
+
+static int setup(void **state) {
+  (void)state;
+  snprintf(dir, sizeof dir, "%s/study_outputs.%ld", PITCHX_BINARY_DIR, (long)getpid());
+  return 0;
+}
+
+static int teardown(void **state) {
+  (void)state;
+  char cmd[1200];
+  snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
+  return run(cmd) == 0 ? 0 : -1;
+}
+
+static int study(const char *out) {
+  char cmd[2048];
+  snprintf(cmd, sizeof cmd,
+           "'%s' study paper-knm --set terrain.profile=bump --set run.duration_s=1 "
+           "--deterministic --out '%s' > '%s.stdout' 2> '%s.stderr'",
+           PITCHX_EXE, out, out, out);
+  return run(cmd);
+}
+
+static void test_files(void **state) {
+  (void)state;
+  char a[700], b[700], path[800];
+  snprintf(a, sizeof a, "%s/a", dir);
+  snprintf(b, sizeof b, "%s/b", dir);
+  char cmd[1200];
+  snprintf(cmd, sizeof cmd, "mkdir -p '%s'", dir);
+  assert_int_equal(run(cmd), 0);
+  assert_int_equal(study(a), 0);
+
+  /* csv header and rows */
+  size_t n;
+  snprintf(path, sizeof path, "%s/study.csv", a);
+  char *csv = slurp(path, &n);
+  assert_non_null(csv);
+  const char *hdr = "method,rtol,step_s,role,completed,err_theta_max_rad,err_theta_rms_rad,"
+                    "err_phi_max_rad,err_phi_rms_rad,err_thdd_max_rad_s2,err_thdd_rms_rad_s2,"
+                    "peak_thdd_rad_s2,rms_thdd_rad_s2,steps,rhs_evals,wall_s\n";
+  assert_memory_equal(csv, hdr, strlen(hdr));
+  int lines = 0, fields_ok = 1;
+  for (char *p = csv + strlen(hdr); *p;) {
+    char *e = strchr(p, '\n');
+    assert_non_null(e);
+    int commas = 0;
+    for (char *q = p; q < e; q++)
+      commas += *q == ',';
+    fields_ok &= commas == 15;
+    lines++;
+    p = e + 1;
+  }
+  assert_true(fields_ok);
+  /* the planned runs: 2 reference, 4 x 8 tolerances, 5 rk4, >= 5 world, user, arm, 2 quick */
+  assert_true(lines >= 2 + 32 + 5 + 5 + 1 + 2);
+  assert_non_null(strstr(csv, "\nrk4,,0.001,step-ladder,1,"));
+  assert_non_null(strstr(csv, "\node-world,,0.001,step-ladder,1,"));
+
+  /* json: parses, one run per csv row, orders present and as the theory says */
+  snprintf(path, sizeof path, "%s/study.json", a);
+  if (run("command -v python3 > /dev/null 2>&1") != 0) {
+    free(csv);
+    skip();
+  }
+  snprintf(
+      cmd, sizeof cmd,
+      "python3 -c \"import json,sys; d=json.load(open(sys.argv[1])); "
+      "o={x['method']: x for x in d['orders']}; "
+      "assert len(d['runs']) == %d, len(d['runs']); "
+      "p4=o['rk4']['err_theta_max_rad']['order']; p1=o['ode-world']['err_theta_max_rad']['order']; "
+      "print('fitted orders: rk4', p4, 'ode-world', p1); "
+      "assert 3.5 < p4 < 4.5 and 0.8 < p1 < 1.2; "
+      "assert d['reference']['uncertainty']['err_theta_max_rad'] < 1e-9; "
+      "assert 'peak_thdd_rad_s2' in d['split'] and 'rms_thdd_rad_s2' in d['split']\" '%s'",
+      lines, path);
+  assert_int_equal(run(cmd), 0);
+  free(csv);
+
+  /* deterministic: the same bytes again */
+  assert_int_equal(study(b), 0);
+  static const char *const names[] = {"study.csv", "study.json", "study.html"};
+  for (int i = 0; i < 3; i++) {
+    snprintf(cmd, sizeof cmd, "cmp -s '%s/%s' '%s/%s'", a, names[i], b, names[i]);
+    assert_int_equal(run(cmd), 0);
+  }
+}
+
+static void test_bad_input(void **state) {
+  (void)state;
+  char cmd[1200];
+  snprintf(cmd, sizeof cmd, "'%s' study no-such-preset --out '%s/x' > /dev/null 2>&1", PITCHX_EXE,
+           dir);
+  assert_int_equal(run(cmd), 2);
+  snprintf(cmd, sizeof cmd, "'%s' study paper-knm --set run.duration_s=-1 > /dev/null 2>&1",
+           PITCHX_EXE);
+  assert_int_equal(run(cmd), 2);
+  snprintf(cmd, sizeof cmd, "'%s' study > /dev/null 2>&1", PITCHX_EXE);
+  assert_int_equal(run(cmd), 2);
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_files),
+      cmocka_unit_test(test_bad_input),
+  };
+  return cmocka_run_group_tests(tests, setup, teardown);
+}
