@@ -13,6 +13,9 @@ option(PITCHX_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(PITCHX_FUZZ "Build libFuzzer targets (clang only)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# snprintf into fixed buffers truncates on purpose (messages, table cells); gcc's guess at
+# that is not a defect
+add_compile_options($<$<C_COMPILER_ID:GNU>:-Wno-format-truncation>)
 if(PITCHX_WERROR)
   add_compile_options(-Werror)
 endif()

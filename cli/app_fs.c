@@ -23,8 +23,9 @@ int app_mkdir_parents(const char *path, px_err *err) {
           return px_errorf(err, PX_ERUN, "cannot create output folder '%s': %s", buf,
                            strerror(errno));
       } else if (!S_ISDIR(sb.st_mode)) {
-        return px_errorf(err, PX_EINPUT, "output path '%s': '%s' exists and is not a folder",
-                         path, buf);
+        /* an I/O failure like px_outdir_begin's, not bad input: exit status 3 */
+        return px_errorf(err, PX_ERUN, "output path '%s': '%s' exists and is not a folder: %s",
+                         path, buf, strerror(ENOTDIR));
       }
       *p = keep;
       if (keep == '\0') break;

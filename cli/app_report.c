@@ -354,7 +354,7 @@ int app_figures(const app_run *r, app_figs *f, px_err *err) {
   p = (report_plot){.title = title, .xlabel = "time t (s)", .ylabel = "pitch theta (rad)",
                     .nseries = 2};
   p.series[0] = (report_series){a->col[TR_T], a->col[TR_THETA], n, 0, "analytic (SUNDIALS)", 0};
-  p.series[1] = (report_series){o->col[TR_T], o->col[TR_THETA], n, 0, "ode (rigid bodies)", 1};
+  p.series[1] = (report_series){o->col[TR_T], o->col[TR_THETA], n, 0, "ode (rigid bodies)", 0};
   if (!(f->svg[1] = plot(&p, err))) goto fail;
 
   snprintf(title, sizeof title, "Fig. 6b: sprung mass pitch acceleration (%s)", cn);
@@ -362,7 +362,7 @@ int app_figures(const app_run *r, app_figs *f, px_err *err) {
                     .ylabel = "pitch acceleration (rad/s^2)", .nseries = 2};
   p.series[0] =
       (report_series){a->col[TR_T], a->col[TR_THETA_DD], n, 0, "analytic (SUNDIALS)", 0};
-  p.series[1] = (report_series){o->col[TR_T], o->col[TR_THETA_DD], n, 0, "ode (rigid bodies)", 1};
+  p.series[1] = (report_series){o->col[TR_T], o->col[TR_THETA_DD], n, 0, "ode (rigid bodies)", 0};
   if (!(f->svg[2] = plot(&p, err))) goto fail;
 
   const cmp_channel *h = app_channel(r, "theta_ddot_rad_s2");
@@ -376,7 +376,7 @@ int app_figures(const app_run *r, app_figs *f, px_err *err) {
     p.series[0] = (report_series){r->cmp.freq_Hz + 1, h->ref_psd + 1, r->cmp.npsd - 1, 0,
                                   "analytic (Fig. 6c)", 0};
     p.series[1] = (report_series){r->cmp.freq_Hz + 1, h->test_psd + 1, r->cmp.npsd - 1, 0,
-                                  "ode (Fig. 6d)", 1};
+                                  "ode (Fig. 6d)", 0};
     if (!(f->svg[3] = plot(&p, err))) goto fail;
   }
 

@@ -6,6 +6,7 @@
  *    harness down: a child that dies is reported as a run that could not complete.
  */
 #include "app.h"
+#include "signals.h"
 
 #include <errno.h>
 #include <math.h>
@@ -66,6 +67,7 @@ static int ode_start(const cfg_config *c, const terrain *tr, ode_job *job, px_er
     job->sh->rc = mbd_simulate(c, tr, sink, &job->sh->st, &job->sh->eq, &job->sh->err);
     _exit(0);
   }
+  cli_signals_register_child(job->pid); /* killed and reaped on SIGINT */
   return PX_OK;
 }
 
@@ -105,6 +107,7 @@ static int ode_finish(ode_job *job, trace *out, run_stats *st, mbd_equilibrium *
   *st = sh->st;
   *eq = sh->eq;
 cleanup:
+  cli_signals_unregister_child(job->pid); /* reaped, or lost */
   munmap(job->sh, job->bytes);
   job->sh = NULL;
   return rc;

@@ -30,13 +30,14 @@ void app_json_modes(report_json *j, const analytic_modes *md) {
   for (int i = 0; i < md->n; i++) {
     const analytic_mode *m = &md->mode[i];
     report_json_begin_object(j);
-    report_json_kv_string(j, "kind", m->oscillatory ? "oscillatory" : "overdamped");
-    report_json_kv_number(j, "eigenvalue_re_1_per_s", m->re);
+    report_json_kv_bool(j, "oscillatory", m->oscillatory);
+    report_json_kv_number(j, "fn_hz", m->fn_hz);
+    report_json_kv_number(j, "zeta", m->zeta);
+    report_json_kv_number(j, "fd_hz", m->oscillatory ? m->fd_hz : NAN);
+    /* decay time constant 1/(zeta omega_n) = -1/Re(lambda), for pairs and real roots alike */
+    report_json_kv_number(j, "tau_s", m->re < 0 ? -1.0 / m->re : NAN);
+    report_json_kv_number(j, "eigenvalue_re_per_s", m->re);
     report_json_kv_number(j, "eigenvalue_im_rad_per_s", m->im);
-    report_json_kv_number(j, "natural_frequency_Hz", m->fn_hz);
-    report_json_kv_number(j, "damping_ratio", m->zeta);
-    report_json_kv_number(j, "damped_frequency_Hz", m->fd_hz);
-    report_json_kv_number(j, "time_constant_s", m->oscillatory ? NAN : m->tau_s);
     report_json_kv_number(j, "shape_theta", m->shape[0]);
     report_json_kv_number(j, "shape_phi", m->shape[1]);
     report_json_end_object(j);

@@ -287,6 +287,7 @@ static int write_json(const study_result *r, const cfg_config *c, const char *pa
     report_json_kv_number(&j, "deviation_user_rel", s->dev_user_rel);
     report_json_kv_number(&j, "deviation_finest_rel", s->dev_finest_rel);
     report_json_kv_number(&j, "deviation_zero_step_rel", s->dev_zero_rel);
+    report_json_kv_number(&j, "deviation_zero_step_coarser_pair_rel", s->dev_zero_prev_rel);
     report_json_kv_number(&j, "step_part_rel", s->step_part_rel);
     report_json_kv_number(&j, "model_part_rel", s->model_part_rel);
     report_json_kv_number(&j, "arm_inertia_div1000_delta_rel", s->arm_delta_rel);
@@ -450,34 +451,36 @@ static int write_html(const study_result *r, const cfg_config *c, const char *pa
                                      "ODE at step_s (rad/s^2)",
                                      "deviation at step_s",
                                      "deviation at finest step",
-                                     "extrapolated to h = 0",
+                                     "extrapolated to h = 0 (Richardson)",
+                                     "h = 0 (Richardson, next-coarser pair)",
                                      "step part",
                                      "model part",
                                      "arm inertia / 1000 changes by"};
-    char c9[2][9][48];
-    const char *cp[18];
+    enum { NS = 10 };
+    char cs[2][NS][48];
+    const char *cp[2 * NS];
     for (int i = 0; i < 2; i++) {
       const study_split *s = &r->split[i];
-      snprintf(c9[i][0], 48, "%s", i == 0 ? "peak |theta''|" : "RMS theta''");
-      snprintf(c9[i][1], 48, "%.6g", s->ref_value);
-      snprintf(c9[i][2], 48, "%.6g", s->user_value);
-      snprintf(c9[i][3], 48, "%.4f %%", 100 * s->dev_user_rel);
-      snprintf(c9[i][4], 48, "%.4f %%", 100 * s->dev_finest_rel);
-      snprintf(c9[i][5], 48, "%.4f %%", 100 * s->dev_zero_rel);
-      snprintf(c9[i][6], 48, "%.4f %%", 100 * s->step_part_rel);
-      snprintf(c9[i][7], 48, "%.4f %%", 100 * s->model_part_rel);
-      if (isfinite(s->arm_delta_rel))
-        snprintf(c9[i][8], 48, "%.4f %%", 100 * s->arm_delta_rel);
-      else
-        snprintf(c9[i][8], 48, "-");
-      for (int k = 0; k < 9; k++)
-        cp[i * 9 + k] = c9[i][k];
+      snprintf(cs[i][0], 48, "%s", i == 0 ? "peak |theta''|" : "RMS theta''");
+      snprintf(cs[i][1], 48, "%.6g", s->ref_value);
+      snprintf(cs[i][2], 48, "%.6g", s->user_value);
+      const double pct[7] = {s->dev_user_rel,      s->dev_finest_rel, s->dev_zero_rel,
+                             s->dev_zero_prev_rel, s->step_part_rel,  s->model_part_rel,
+                             s->arm_delta_rel};
+      for (int k = 0; k < 7; k++) {
+        if (isfinite(pct[k]))
+          snprintf(cs[i][3 + k], 48, "%.4f %%", 100 * pct[k]);
+        else
+          snprintf(cs[i][3 + k], 48, "-");
+      }
+      for (int k = 0; k < NS; k++)
+        cp[i * NS + k] = cs[i][k];
     }
     snprintf(buf, sizeof buf,
              "the ODE model's deviation from the reference at step_s = %g s, split by "
              "Richardson extrapolation of the two finest rungs with the fitted order %.3g",
              r->user_step_s, r->orders[1].thdd_rms.order);
-    report_html_table(&h, buf, 9, hd, cp, 2);
+    report_html_table(&h, buf, NS, hd, cp, 2);
   }
 
   /* every run */
@@ -597,8 +600,24 @@ static void print_summary(const study_result *r, FILE *f) {
             "(finest step %+.4f %%)\n",
             s->quantity, r->user_step_s, 100 * s->dev_user_rel, 100 * s->step_part_rel,
             100 * s->model_part_rel, 100 * s->dev_finest_rel);
+    fprintf(f,
+            "      %-9s extrapolated to h = 0: Richardson %+.4f %%, least squares over the "
+            "rungs %+.4f %%; arm inertia / 1000 changes it by %+.4f %%\n",
+            "", 100 * s->dev_zero_rel, 100 * s->dev_zero_prev_rel, 100 * s->arm_delta_rel);
   }
-  fprintf(f, "quick stepper: %s\n", r->quick_works ? "completed" : "no setting completed");
+  for (size_t i = 0; i < r->nrows; i++) {
+    const study_row *w = &r->rows[i];
+    if (w->role != STUDY_QUICK) continue;
+    if (w->ok)
+      fprintf(f,
+              "%s (from dWorldStep's settled pose): peak theta'' %+.2f %%, RMS %+.2f %% "
+              "from the reference\n",
+              w->method, 100 * (w->m.peak_thdd / r->split[0].ref_value - 1),
+              100 * (w->m.rms_thdd / r->split[1].ref_value - 1));
+    else
+      fprintf(f, "%s did not complete: %s\n", w->method, w->note);
+  }
+  if (!r->quick_works) fprintf(f, "dWorldQuickStep: no tried setting completed the run\n");
   fprintf(f, "wall time %.1f s\n", r->wall_s);
 }
 

@@ -327,6 +327,13 @@ static void split_one(study_split *sp, const char *q, double ref, const double *
   sp->dev_finest_rel = dh2;
   double rr = pow(h[n - 2] / h[n - 1], p);
   sp->dev_zero_rel = (rr * dh2 - dh) / (rr - 1.0);
+  /* the same from the next-coarser pair: the two agree when the rungs are asymptotic */
+  if (n >= 3) {
+    double d3 = (val[n - 3] - ref) / ref, r3 = pow(h[n - 3] / h[n - 2], p);
+    sp->dev_zero_prev_rel = (r3 * dh - d3) / (r3 - 1.0);
+  } else {
+    sp->dev_zero_prev_rel = NAN;
+  }
   sp->model_part_rel = sp->dev_zero_rel;
   sp->step_part_rel = sp->dev_user_rel - sp->dev_zero_rel;
   sp->arm_delta_rel = isfinite(arm_val) ? (arm_val - val[user]) / ref : NAN;

@@ -95,15 +95,17 @@ typedef struct study_order {
  * D0 = (2^p D(h/2) - D(h)) / (2^p - 1): the part no step can remove (model difference).
  * At the user's step the deviation D(h_user) splits into step error D(h_user) - D0 and D0. */
 typedef struct study_split {
-  const char *quantity;  /* "peak_thdd" or "rms_thdd" */
-  double ref_value;      /* Q_ref, rad/s^2 */
-  double user_value;     /* Q_ode(h_user), rad/s^2 */
-  double dev_user_rel;   /* D(h_user) */
-  double dev_finest_rel; /* D at the finest rung */
-  double dev_zero_rel;   /* D0, extrapolated to zero step */
-  double step_part_rel;  /* D(h_user) - D0 */
-  double model_part_rel; /* D0 */
-  double arm_delta_rel;  /* D with the small arm inertia minus D at h_user (NaN: not run) */
+  const char *quantity;     /* "peak_thdd" or "rms_thdd" */
+  double ref_value;         /* Q_ref, rad/s^2 */
+  double user_value;        /* Q_ode(h_user), rad/s^2 */
+  double dev_user_rel;      /* D(h_user) */
+  double dev_finest_rel;    /* D at the finest rung */
+  double dev_zero_rel;      /* D0, extrapolated to zero step */
+  double dev_zero_prev_rel; /* D0 by Richardson from the next-coarser pair of rungs: how
+                               settled the extrapolation is */
+  double step_part_rel;     /* D(h_user) - D0 */
+  double model_part_rel;    /* D0 */
+  double arm_delta_rel;     /* D with the small arm inertia minus D at h_user (NaN: not run) */
 } study_split;
 
 typedef struct study_result {

@@ -1,0 +1,12 @@
+# End-to-end: the built pitchx as a user runs it, its reports checked by outside validators
+# (python3-jsonschema, xmllint, headless chromium; each check skips cleanly where missing).
+if(TARGET pitchx)
+  foreach(t run paper compare)
+    pitchx_test(e2e_${t} SOURCES test_${t}.c e2e.c ${CMAKE_SOURCE_DIR}/tests/reports/helpers.c
+      LIBS pitchx_config)
+    target_include_directories(e2e_${t} PRIVATE ${CMAKE_SOURCE_DIR}/tests/reports)
+    target_compile_definitions(e2e_${t} PRIVATE PITCHX_EXE="$<TARGET_FILE:pitchx>")
+    add_dependencies(e2e_${t} pitchx)
+  endforeach()
+  set_tests_properties(e2e_paper PROPERTIES TIMEOUT 600)
+endif()

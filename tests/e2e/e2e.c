@@ -1,0 +1,83 @@
+#include "e2e.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+int e2e_pitchx(const char *args, const char *out, const char *err) {
+  char cmd[8192];
+  snprintf(cmd, sizeof cmd, "'%s' %s", PITCHX_EXE, args);
+  return th_run2(cmd, out ? out : "/dev/null", err ? err : "/dev/null");
+}
+
+int e2e_exists(const char *path) {
+  struct stat sb;
+  return stat(path, &sb) == 0;
+}
+
+int e2e_schema(const char *json_path) {
+  if (!th_have_python("jsonschema")) return -1;
+  char cmd[8192];
+  snprintf(cmd, sizeof cmd,
+           "python3 -c 'import json,sys,jsonschema; s=json.load(open(sys.argv[1])); "
+           "jsonschema.validators.validator_for(s)(s).validate(json.load(open(sys.argv[2])))' "
+           "'%s/reports/schema/report.schema.json' '%s'",
+           PITCHX_SOURCE_DIR, json_path);
+  int rc = th_run(cmd, NULL);
+  return rc == 0 ? 0 : 1;
+}
+
+int e2e_junit(const char *xml_path) {
+  if (!th_have("xmllint")) return -1;
+  char cmd[8192];
+  snprintf(cmd, sizeof cmd, "xmllint --noout --schema '%s/reports/junit/jenkins-junit.xsd' '%s'",
+           PITCHX_SOURCE_DIR, xml_path);
+  return th_run(cmd, NULL) == 0 ? 0 : 1;
+}
+
+int e2e_json_true(const char *json_path, const char *expr) {
+  if (!th_have("python3")) return -1;
+  /* the expression goes through a script file: it is full of quotes */
+  char script[4400];
+  snprintf(script, sizeof script, "%s.check.py", json_path);
+  FILE *f = fopen(script, "w");
+  if (!f) return 2;
+  fprintf(f, "import json, sys\nr = json.load(open(sys.argv[1]))\nok = (%s)\n"
+             "print('check:', ok)\nsys.exit(0 if ok else 1)\n",
+          expr);
+  fclose(f);
+  char cmd[9000];
+  snprintf(cmd, sizeof cmd, "python3 '%s' '%s'", script, json_path);
+  int rc = th_run(cmd, NULL);
+  remove(script);
+  return rc;
+}
+
+int e2e_rendered_plots(const char *html_path) {
+  if (!th_have("chromium") || !th_have("python3")) return -1;
+  char dir[4096];
+  if (th_tmpdir(dir)) return -1;
+  char cmd[16384], dom[4200];
+  snprintf(dom, sizeof dom, "%s/dom.html", dir);
+  snprintf(cmd, sizeof cmd,
+           "timeout 120 chromium --headless --no-sandbox --disable-gpu "
+           "--disable-background-networking --disable-component-update --disable-sync "
+           "--no-first-run --user-data-dir='%s/profile' --dump-dom 'file://%s' > '%s' "
+           "2>/dev/null",
+           dir, html_path, dom);
+  int rc = system(cmd);
+  int n = -1;
+  if (rc == 0) {
+    /* count svg elements that contain a drawn path or polyline, in the rendered DOM */
+    snprintf(cmd, sizeof cmd,
+             "python3 -c 'import sys,re; d=open(sys.argv[1]).read(); "
+             "s=re.findall(r\"<svg[\\s\\S]*?</svg>\", d); "
+             "sys.exit(min(100, sum(1 for x in s if re.search(r\"<(path|polyline)[^>]*"
+             "(d|points)=\\\"[^\\\"]{40,}\", x))))' '%s'",
+             dom);
+    n = th_run(cmd, NULL);
+  }
+  th_rmtree(dir);
+  return n;
+}

@@ -1,0 +1,24 @@
+/* End-to-end helpers: run pitchx, validate its reports with outside tools. */
+#ifndef PITCHX_TESTS_E2E_H
+#define PITCHX_TESTS_E2E_H
+
+#include "helpers.h"
+
+/* Runs PITCHX_EXE with args (a shell fragment); stdout to out, stderr to err (may be NULL).
+ * Returns the exit status. */
+int e2e_pitchx(const char *args, const char *out, const char *err);
+/* Validates dir/name against reports/schema/report.schema.json; 0 ok, 1 invalid (message
+ * printed), -1 when python3 or jsonschema is missing. */
+int e2e_schema(const char *json_path);
+/* xmllint against reports/junit/jenkins-junit.xsd; 0 ok, 1 invalid, -1 xmllint missing. */
+int e2e_junit(const char *xml_path);
+/* Number of <svg elements with at least one drawn path in the DOM headless chromium renders
+ * from html_path; -1 when chromium is missing or failed. */
+int e2e_rendered_plots(const char *html_path);
+/* python3 expression evaluated with `r` = json.load(path); returns its exit status (0 when
+ * the expression is true), -1 when python3 is missing. */
+int e2e_json_true(const char *json_path, const char *expr);
+/* 1 when path exists */
+int e2e_exists(const char *path);
+
+#endif

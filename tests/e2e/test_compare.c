@@ -1,0 +1,103 @@
+/* pitchx compare end to end on traces with known answers: identical traces pass with zero
+ * error; a 1 % gain fails a 0.5 % tolerance and passes a 2 % one; a foreign export in
+ * degrees with other column names matches after --map and --scale; bad traces exit 2. */
+#include "e2e.h"
+
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cmocka.h>
+
+static char dir[4096];
+
+static void write_trace(const char *name, const char *header, double gain, double phase,
+                        double scale) {
+  char path[4400];
+  snprintf(path, sizeof path, "%s/%s", dir, name);
+  FILE *f = fopen(path, "w");
+  assert_non_null(f);
+  fprintf(f, "%s\n", header);
+  for (int k = 0; k <= 4000; k++) {
+    double t = k / 1000.0;
+    double a = gain * (30 * sin(2 * M_PI * 2.0 * t + phase) + 8 * sin(2 * M_PI * 23.0 * t));
+    fprintf(f, "%.17g,%.17g,%.17g\n", t, scale * 0.01 * sin(2 * M_PI * 2.0 * t), a);
+  }
+  fclose(f);
+}
+
+static int setup(void **state) {
+  (void)state;
+  if (th_tmpdir(dir)) return 1;
+  write_trace("ref.csv", "t_s,theta_rad,theta_ddot_rad_s2", 1.0, 0.0, 1.0);
+  write_trace("same.csv", "t_s,theta_rad,theta_ddot_rad_s2", 1.0, 0.0, 1.0);
+  write_trace("gain.csv", "t_s,theta_rad,theta_ddot_rad_s2", 1.01, 0.0, 1.0);
+  write_trace("adams.csv", "time,PITCH_DEG,PITCH_ACC", 1.0, 0.0, 180 / M_PI);
+  return 0;
+}
+static int teardown(void **state) {
+  (void)state;
+  th_rmtree(dir);
+  return 0;
+}
+
+static int compare(const char *a, const char *b, const char *extra, const char *sub) {
+  char args[8192];
+  snprintf(args, sizeof args, "compare '%s/%s' '%s/%s' --out '%s/%s' %s", dir, a, dir, b, dir,
+           sub, extra);
+  return e2e_pitchx(args, NULL, NULL);
+}
+
+static void identical_pass(void **state) {
+  (void)state;
+  assert_int_equal(compare("ref.csv", "same.csv", "", "same"), 0);
+  char path[4400];
+  snprintf(path, sizeof path, "%s/same/report.json", dir);
+  int v = e2e_json_true(path, "all(c['max_abs_err']==0 and c['correlation']>0.999999999 and "
+                              "abs(c['lag_s'])<1e-12 for c in r['comparison']['channels'])");
+  if (v >= 0) assert_int_equal(v, 0);
+  snprintf(path, sizeof path, "%s/same/junit.xml", dir);
+  v = e2e_junit(path);
+  if (v >= 0) assert_int_equal(v, 0);
+}
+
+static void gain_fails_tight_passes_loose(void **state) {
+  (void)state;
+  assert_int_equal(compare("ref.csv", "gain.csv", "--peak-tol 0.005 --rms-tol 0.005", "g1"), 1);
+  assert_int_equal(
+      compare("ref.csv", "gain.csv", "--peak-tol 0.02 --rms-tol 0.02 --tube-rel 0.05", "g2"), 0);
+  char path[4400];
+  snprintf(path, sizeof path, "%s/g1/report.json", dir);
+  int v = e2e_json_true(path, "abs([c for c in r['comparison']['channels'] if "
+                              "c['name']=='theta_ddot_rad_s2'][0]['rms_rel_diff']-0.01)<1e-9");
+  if (v >= 0) assert_int_equal(v, 0);
+}
+
+static void foreign_export_mapped(void **state) {
+  (void)state;
+  char extra[512];
+  snprintf(extra, sizeof extra,
+           "--map theta_rad=PITCH_DEG --map theta_ddot_rad_s2=PITCH_ACC --scale "
+           "theta_rad=%.17g",
+           M_PI / 180);
+  assert_int_equal(compare("ref.csv", "adams.csv", extra, "m"), 0);
+  /* without the map nothing matches: refused as bad input */
+  assert_int_equal(compare("ref.csv", "adams.csv", "", "m2"), 2);
+  char path[4400];
+  snprintf(path, sizeof path, "%s/m2", dir);
+  assert_false(e2e_exists(path));
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(identical_pass),
+      cmocka_unit_test(gain_fails_tight_passes_loose),
+      cmocka_unit_test(foreign_export_mapped),
+  };
+  return cmocka_run_group_tests(tests, setup, teardown);
+}

@@ -1,0 +1,82 @@
+/* pitchx paper end to end: both readings side by side, the exit status is paper-knm's
+ * verdict, the combined reports validate, and the paper's figures stand beside ours. */
+#include "e2e.h"
+
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cmocka.h>
+
+static char dir[4096];
+
+static int setup(void **state) {
+  (void)state;
+  return th_tmpdir(dir);
+}
+static int teardown(void **state) {
+  (void)state;
+  th_rmtree(dir);
+  return 0;
+}
+
+static void paper_full(void **state) {
+  (void)state;
+  char args[8192], path[4400];
+  /* the real job: 30 s over the built-in course, both readings */
+  snprintf(args, sizeof args, "paper --out '%s/p'", dir);
+  assert_int_equal(e2e_pitchx(args, NULL, NULL), 0);
+  const char *files[] = {"report.json",         "junit.xml",           "report.md",
+                         "report.html",         "paper/report.json",   "paper/ode.csv",
+                         "paper-knm/report.json", "paper-knm/junit.xml", "paper-knm/report.html"};
+  for (size_t i = 0; i < sizeof files / sizeof files[0]; i++) {
+    snprintf(path, sizeof path, "%s/p/%s", dir, files[i]);
+    assert_true(e2e_exists(path));
+  }
+  snprintf(path, sizeof path, "%s/p/report.json", dir);
+  int v = e2e_schema(path);
+  if (v >= 0) assert_int_equal(v, 0);
+  /* ours beats the paper's own agreement on the gated reading; both readings are there */
+  v = e2e_json_true(path,
+                    "r['config']['name']=='paper-knm' and r['comparison']['verdict']=='pass' and "
+                    "[x['name'] for x in r['readings']]==['paper-knm','paper'] and "
+                    "abs([c for c in r['comparison']['channels'] if "
+                    "c['name']=='theta_ddot_rad_s2'][0]['peak_rel_diff'])<0.0045 and "
+                    "abs([c for c in r['comparison']['channels'] if "
+                    "c['name']=='theta_ddot_rad_s2'][0]['rms_rel_diff'])<0.0033 and "
+                    "r['paper_figures']['peak_theta_ddot_adams_rad_s2']==42.23");
+  if (v >= 0) assert_int_equal(v, 0);
+  /* the printed reading settles with the arm near 149 deg, said plainly */
+  snprintf(path, sizeof path, "%s/p/paper/report.json", dir);
+  v = e2e_json_true(path, "abs(r['equilibrium']['analytic']['phi_deg']-149.4)<0.5 and "
+                          "r['equilibrium']['analytic']['implausible'] and "
+                          "any('kN' in w for w in r['config']['warnings'])");
+  if (v >= 0) assert_int_equal(v, 0);
+  snprintf(path, sizeof path, "%s/p/junit.xml", dir);
+  v = e2e_junit(path);
+  if (v >= 0) assert_int_equal(v, 0);
+  char *x = th_slurp(path, NULL);
+  assert_non_null(x);
+  assert_int_equal(th_count(x, "<testsuite "), 2);
+  free(x);
+  snprintf(path, sizeof path, "%s/p/report.md", dir);
+  char *md = th_slurp(path, NULL);
+  assert_non_null(md);
+  assert_non_null(strstr(md, "42.04"));
+  assert_non_null(strstr(md, "not published"));
+  free(md);
+  snprintf(path, sizeof path, "%s/p/report.html", dir);
+  v = e2e_rendered_plots(path);
+  if (v >= 0) assert_true(v >= 10); /* five figures per reading */
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(paper_full),
+  };
+  return cmocka_run_group_tests(tests, setup, teardown);
+}

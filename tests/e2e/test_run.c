@@ -1,0 +1,122 @@
+/* pitchx run end to end: exit status, every file, the CSV schema, report.json against its
+ * JSON Schema, junit.xml against the Jenkins schema, the page rendered with its plots, and a
+ * run that cannot complete reported as an error. */
+#include "e2e.h"
+
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cmocka.h>
+
+static char dir[4096];
+
+static int setup(void **state) {
+  (void)state;
+  return th_tmpdir(dir);
+}
+static int teardown(void **state) {
+  (void)state;
+  th_rmtree(dir);
+  return 0;
+}
+
+static void run_reports(void **state) {
+  (void)state;
+  char args[8192], path[4400];
+  snprintf(args, sizeof args, "run paper-knm --set run.duration_s=4 --out '%s/r'", dir);
+  assert_int_equal(e2e_pitchx(args, NULL, NULL), 0);
+  const char *files[] = {"analytic.csv", "ode.csv",  "terrain.csv", "report.json",
+                         "junit.xml",    "report.md", "report.html"};
+  for (size_t i = 0; i < sizeof files / sizeof files[0]; i++) {
+    snprintf(path, sizeof path, "%s/r/%s", dir, files[i]);
+    assert_true(e2e_exists(path));
+  }
+  /* both traces carry the exact shared header and the same number of rows */
+  for (int k = 0; k < 2; k++) {
+    snprintf(path, sizeof path, "%s/r/%s", dir, k ? "ode.csv" : "analytic.csv");
+    char *s = th_slurp(path, NULL);
+    assert_non_null(s);
+    assert_true(strncmp(s,
+                        "t_s,terrain_m,theta_rad,phi_rad,theta_dot_rad_s,phi_dot_rad_s,"
+                        "theta_ddot_rad_s2,phi_ddot_rad_s2,x1_m,z1_m,tire_force_N,"
+                        "torsion_torque_Nm\n",
+                        strlen("t_s,terrain_m,")) == 0);
+    assert_int_equal(th_count(s, "\n"), 4001 + 1);
+    free(s);
+  }
+  snprintf(path, sizeof path, "%s/r/report.json", dir);
+  int v = e2e_schema(path);
+  if (v >= 0) assert_int_equal(v, 0);
+  /* the numbers in it are the physics: both equilibria agree, the verdict matches criteria */
+  v = e2e_json_true(path,
+                    "r['comparison']['verdict']=='pass' and "
+                    "all(c['passed'] for c in r['comparison']['criteria']) and "
+                    "abs(r['equilibrium']['difference']['theta_rad'])<1e-6 and "
+                    "abs(r['equilibrium']['difference']['phi_rad'])<1e-6 and "
+                    "r['config']['resolved']['station']['sprung_mass_kg']=='2000' and "
+                    "any('m L^2/3' in a for a in r['config']['assumptions']) and "
+                    "r['sundials_version'].startswith('6.') and r['ode_version'] and "
+                    "1.5 < r['modes'][0]['fn_hz'] < 2.5");
+  if (v >= 0) assert_int_equal(v, 0);
+  snprintf(path, sizeof path, "%s/r/junit.xml", dir);
+  v = e2e_junit(path);
+  if (v >= 0) assert_int_equal(v, 0);
+  snprintf(path, sizeof path, "%s/r/report.html", dir);
+  char *html = th_slurp(path, NULL);
+  assert_non_null(html);
+  /* self-contained: the only URLs are the SVG namespace names, which nothing fetches */
+  assert_int_equal(th_count(html, "http"),
+                   th_count(html, "xmlns=\"http://www.w3.org/2000/svg\"") +
+                       th_count(html, "xmlns:xlink=\"http://www.w3.org/1999/xlink\""));
+  assert_null(strstr(html, " src="));
+  assert_null(strstr(html, "<script"));
+  free(html);
+  v = e2e_rendered_plots(path);
+  if (v < 0) {
+    print_message("chromium missing: render check skipped\n");
+  } else {
+    assert_true(v >= 5); /* Fig. 5, 6a, 6b, 6c/d and the difference */
+  }
+}
+
+static void run_failure_is_reported(void **state) {
+  (void)state;
+  char args[8192], path[4400];
+  /* a step far too large for a stiff tyre: the engine runs away */
+  snprintf(args, sizeof args,
+           "run paper-knm --set run.duration_s=1 --set run.output_hz=20 --set mbd.step_s=0.05 "
+           "--set station.tire_stiffness_N_per_m=8e9 --out '%s/f'",
+           dir);
+  snprintf(path, sizeof path, "%s/f.err", dir);
+  assert_int_equal(e2e_pitchx(args, NULL, path), 3);
+  char *err = th_slurp(path, NULL);
+  assert_non_null(err);
+  assert_non_null(strstr(err, "reduce step_s"));
+  free(err);
+  snprintf(path, sizeof path, "%s/f/report.json", dir);
+  int v = e2e_json_true(path, "r['status']=='error' and r['verdict']=='error' and "
+                              "'reduce step_s' in r['error']['message']");
+  if (v >= 0) assert_int_equal(v, 0);
+  snprintf(path, sizeof path, "%s/f/junit.xml", dir);
+  char *x = th_slurp(path, NULL);
+  assert_non_null(x);
+  assert_non_null(strstr(x, "<failure"));
+  free(x);
+  v = e2e_junit(path);
+  if (v >= 0) assert_int_equal(v, 0);
+  snprintf(path, sizeof path, "%s/f/analytic.csv", dir);
+  assert_false(e2e_exists(path)); /* no half run left to be read as a result */
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(run_reports),
+      cmocka_unit_test(run_failure_is_reported),
+  };
+  return cmocka_run_group_tests(tests, setup, teardown);
+}
