@@ -601,8 +601,8 @@ static void print_summary(const study_result *r, FILE *f) {
             s->quantity, r->user_step_s, 100 * s->dev_user_rel, 100 * s->step_part_rel,
             100 * s->model_part_rel, 100 * s->dev_finest_rel);
     fprintf(f,
-            "      %-9s extrapolated to h = 0: Richardson %+.4f %%, least squares over the "
-            "rungs %+.4f %%; arm inertia / 1000 changes it by %+.4f %%\n",
+            "      %-9s extrapolated to h = 0: Richardson %+.4f %% (from the next-coarser "
+            "pair %+.4f %%); arm inertia / 1000 changes it by %+.4f %%\n",
             "", 100 * s->dev_zero_rel, 100 * s->dev_zero_prev_rel, 100 * s->arm_delta_rel);
   }
   for (size_t i = 0; i < r->nrows; i++) {
