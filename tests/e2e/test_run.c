@@ -72,7 +72,8 @@ static void run_reports(void **state) {
   /* self-contained: the only URLs are the SVG namespace names, which nothing fetches */
   assert_int_equal(th_count(html, "http"),
                    th_count(html, "xmlns=\"http://www.w3.org/2000/svg\"") +
-                       th_count(html, "xmlns:xlink=\"http://www.w3.org/1999/xlink\""));
+                       th_count(html, "xmlns:xlink=\"http://www.w3.org/1999/xlink\"") +
+                       th_count(html, "http-equiv=\"Content-Security-Policy\""));
   assert_null(strstr(html, " src="));
   assert_null(strstr(html, "<script"));
   free(html);
