@@ -40,7 +40,15 @@ static void examples_settle(void **state) {
   char *x = th_slurp(pa, NULL), *y = th_slurp(pb, NULL);
   assert_non_null(x);
   assert_non_null(y);
-  assert_string_equal(strstr(x, "\"equilibrium\""), strstr(y, "\"equilibrium\"") ? strstr(y, "\"equilibrium\"") : "");
+  /* the equilibrium object, up to the warnings (the file states I, the preset assumes it) */
+  char *ex = strstr(x, "\"equilibrium\""), *ey = strstr(y, "\"equilibrium\"");
+  assert_non_null(ex);
+  assert_non_null(ey);
+  char *wx = strstr(ex, "\"warnings\""), *wy = strstr(ey, "\"warnings\"");
+  assert_non_null(wx);
+  assert_non_null(wy);
+  *wx = *wy = '\0';
+  assert_string_equal(ex, ey);
   free(x);
   free(y);
   th_rmtree(dir);
