@@ -152,7 +152,8 @@ int cli_signals_install(void) {
   memset(&sa, 0, sizeof sa);
   sa.sa_handler = on_signal;
   sigemptyset(&sa.sa_mask);
-  for (int i = 0; i < NCAUGHT; i++) sigaddset(&sa.sa_mask, caught[i]);
+  for (int i = 0; i < NCAUGHT; i++)
+    sigaddset(&sa.sa_mask, caught[i]);
   for (int i = 0; i < NCAUGHT; i++) {
     struct sigaction old;
     if (sigaction(caught[i], NULL, &old) != 0) return -1;

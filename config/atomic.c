@@ -10,11 +10,43 @@
 #include <errno.h>
 #include <fcntl.h>
 #include <ftw.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <unistd.h>
+
+// ---------------------------------------------------------------- interrupts
+
+/* cli/signals.c, linked into the pitchx binary, removes the registered temporaries when
+ * SIGINT or SIGTERM arrives. The references are weak so that the library's own tests link
+ * without it (the functions are then null). Creating or renaming a temporary and
+ * (un)registering it happen with those signals blocked, so an interrupt never falls between
+ * the two, nor between the renames of px_outdir_commit. */
+int cli_signals_register_tmp(const char *path) __attribute__((weak));
+void cli_signals_unregister_tmp(const char *path) __attribute__((weak));
+
+static void tmp_register(const char *path) {
+  if (cli_signals_register_tmp) cli_signals_register_tmp(path);
+}
+
+static void tmp_unregister(const char *path) {
+  if (cli_signals_unregister_tmp) cli_signals_unregister_tmp(path);
+}
+
+static void hold_signals(sigset_t *old) {
+  sigset_t s;
+  sigemptyset(&s);
+  sigaddset(&s, SIGINT);
+  sigaddset(&s, SIGTERM);
+  sigaddset(&s, SIGHUP);
+  sigprocmask(SIG_BLOCK, &s, old);
+}
+
+static void release_signals(const sigset_t *old) { sigprocmask(SIG_SETMASK, old, NULL); }
+
+// ---------------------------------------------------------------- files
 
 typedef struct writer {
   int fd;
@@ -62,7 +94,13 @@ int px_out_open(px_out *o, const char *path, px_err *err) {
     fd = open(path, O_WRONLY | O_CLOEXEC);
   } else {
     snprintf(o->tmp, sizeof o->tmp, "%s.tmp.%ld", path, (long)getpid());
+    sigset_t old;
+    hold_signals(&old);
     fd = open(o->tmp, O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+    int e = errno;
+    if (fd >= 0) tmp_register(o->tmp);
+    release_signals(&old);
+    errno = e;
   }
   if (fd < 0)
     return px_errorf(err, PX_ERUN, "%s: cannot create: %s", direct ? path : o->tmp,
@@ -74,7 +112,10 @@ int px_out_open(px_out *o, const char *path, px_err *err) {
     int e = errno;
     close(fd);
     free(w);
-    if (o->tmp[0]) unlink(o->tmp);
+    if (o->tmp[0]) {
+      unlink(o->tmp);
+      tmp_unregister(o->tmp);
+    }
     return px_errorf(err, PX_ERUN, "%s: cannot open a stream: %s", path, strerror(e));
   }
   w->fd = fd;
@@ -98,15 +139,24 @@ int px_out_commit(px_out *o, px_err *err) {
   o->priv = NULL;
   if (e) {
     rc = px_errorf(err, PX_ERUN, "%s: cannot write: %s", o->path, strerror(e));
-    if (o->tmp[0]) unlink(o->tmp);
+    if (o->tmp[0]) {
+      unlink(o->tmp);
+      tmp_unregister(o->tmp);
+    }
     return rc;
   }
-  if (o->tmp[0] && rename(o->tmp, o->path) != 0) {
+  if (!o->tmp[0]) return PX_OK;
+  sigset_t old;
+  hold_signals(&old);
+  if (rename(o->tmp, o->path) != 0) {
     e = errno;
     unlink(o->tmp);
+  }
+  tmp_unregister(o->tmp);
+  release_signals(&old);
+  if (e)
     return px_errorf(err, PX_ERUN, "%s: cannot rename %s into place: %s", o->path, o->tmp,
                      strerror(e));
-  }
   return PX_OK;
 }
 
@@ -116,7 +166,10 @@ void px_out_abort(px_out *o) {
   o->f = NULL;
   free(o->priv);
   o->priv = NULL;
-  if (o->tmp[0]) unlink(o->tmp);
+  if (o->tmp[0]) {
+    unlink(o->tmp);
+    tmp_unregister(o->tmp);
+  }
 }
 
 // ---------------------------------------------------------------- directories
@@ -155,13 +208,18 @@ int px_outdir_begin(px_outdir *d, const char *path, px_err *err) {
   if (stat(d->path, &st) == 0 && !S_ISDIR(st.st_mode))
     return px_errorf(err, PX_ERUN, "%s: exists and is not a directory", d->path);
   snprintf(d->tmp, sizeof d->tmp, "%s.tmp.%ld", d->path, (long)getpid());
+  sigset_t old;
+  hold_signals(&old);
   remove_tree(d->tmp); /* a leftover of an earlier process with our pid */
   if (mkdir(d->tmp, 0777) != 0) {
     int e = errno;
+    release_signals(&old);
     d->tmp[0] = '\0';
     return px_errorf(err, PX_ERUN, "%s: cannot create %s.tmp.%ld: %s", d->path, d->path,
                      (long)getpid(), strerror(e));
   }
+  tmp_register(d->tmp);
+  release_signals(&old);
   return PX_OK;
 }
 
@@ -172,11 +230,15 @@ int px_outdir_commit(px_outdir *d, px_err *err) {
   sync_dir(d->tmp);
   int had_old = 0;
   struct stat st;
+  /* no interrupt between moving the old directory aside and removing it */
+  sigset_t mask;
+  hold_signals(&mask);
   if (lstat(d->path, &st) == 0) {
     remove_tree(old);
     if (rename(d->path, old) != 0) {
       int e = errno;
       px_outdir_abort(d);
+      release_signals(&mask);
       return px_errorf(err, PX_ERUN, "%s: cannot move the old directory aside: %s", d->path,
                        strerror(e));
     }
@@ -186,20 +248,25 @@ int px_outdir_commit(px_outdir *d, px_err *err) {
     int e = errno;
     if (had_old) rename(old, d->path);
     px_outdir_abort(d);
+    release_signals(&mask);
     return px_errorf(err, PX_ERUN, "%s: cannot rename the new directory into place: %s", d->path,
                      strerror(e));
   }
+  tmp_unregister(d->tmp);
   d->tmp[0] = '\0';
+  int rc = PX_OK;
   if (had_old && remove_tree(old) != 0)
-    return px_errorf(err, PX_ERUN,
-                     "%s: new directory in place, but the old one (%s) could not "
-                     "be removed: %s",
-                     d->path, old, strerror(errno));
-  return PX_OK;
+    rc = px_errorf(err, PX_ERUN,
+                   "%s: new directory in place, but the old one (%s) could not "
+                   "be removed: %s",
+                   d->path, old, strerror(errno));
+  release_signals(&mask);
+  return rc;
 }
 
 void px_outdir_abort(px_outdir *d) {
   if (!d || !d->tmp[0]) return;
   remove_tree(d->tmp);
+  tmp_unregister(d->tmp);
   d->tmp[0] = '\0';
 }

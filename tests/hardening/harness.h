@@ -1,0 +1,75 @@
+/* tests/hardening: running the built pitchx binary as a user would, and looking at what it
+ * left on disk. */
+#ifndef PITCHX_TESTS_HARDENING_HARNESS_H
+#define PITCHX_TESTS_HARDENING_HARNESS_H
+
+#include <stddef.h>
+#include <sys/resource.h>
+#include <sys/types.h>
+
+/* One run of the binary. Fill the inputs, call hx_run (or hx_start ... hx_wait). */
+typedef struct hx_proc {
+  /* inputs */
+  const char *argv[64];    /* argv[0] is ignored (PITCHX_EXE is used), NULL-terminated */
+  const char *cwd;         /* working directory of the child, NULL: the test's */
+  const char *stdout_path; /* NULL: a file in the scratch dir (read back into out) */
+  double timeout_s;        /* killed with SIGKILL after this, 0: 120 s */
+  long fsize_limit;        /* > 0: RLIMIT_FSIZE in bytes and SIGXFSZ ignored in the child */
+  /* outputs */
+  pid_t pid;
+  int status;       /* raw wait status */
+  int exited, code; /* WIFEXITED, WEXITSTATUS */
+  int signaled, sig;
+  int timed_out;
+  struct rusage ru; /* of this child alone (wait4) */
+  char out[65536];  /* stdout, cut */
+  char err[65536];  /* stderr, cut */
+  double wall_s;
+  /* private */
+  char store[16384];
+  size_t used;
+  int nargs;
+  char outp[4096], errp[4096];
+  double t0;
+} hx_proc;
+
+/* A scratch directory (mkdtemp under TMPDIR or /tmp) for stdout/stderr capture. */
+const char *hx_scratch(void);
+
+/* Splits a space-separated argument string into p->argv (after argv[0]); the text is copied
+ * into p-owned storage. "{T}" in a token is replaced by dir. Returns the argument count. */
+int hx_args(hx_proc *p, const char *args, const char *dir);
+/* Appends one argument (copied). */
+void hx_arg(hx_proc *p, const char *a);
+
+int hx_start(hx_proc *p); /* 0 or -1 */
+int hx_poll(hx_proc *p);  /* 1 when the child has ended (outputs filled), 0 still running */
+int hx_wait(hx_proc *p);  /* waits (with the timeout); 0 */
+int hx_run(hx_proc *p);   /* hx_start + hx_wait */
+
+/* The lines of p->err that are not "pitchx: note: " lines: count, and the last one (without
+ * its newline) in last[n]. Also checks that every note precedes the last line. Returns the
+ * number of non-note lines, or -1 when a note follows the last non-note line. */
+int hx_error_lines(const hx_proc *p, char *last, size_t n);
+
+/* A listing of the tree under dir: one line "relpath type size mtime_ns" per entry, sorted.
+ * Caller frees. */
+char *hx_snapshot(const char *dir);
+/* Prints the lines that differ between two snapshots; returns the number of them. */
+int hx_snapshot_diff(const char *before, const char *after);
+
+/* Paths under dir whose name contains ".tmp." or ".old." (leftovers of atomic output), one per
+ * line into buf; returns their number. */
+int hx_leftovers(const char *dir, char *buf, size_t n);
+
+/* rm -r */
+void hx_remove_tree(const char *path);
+/* writes len bytes to path; 0 or -1 */
+int hx_write(const char *path, const void *data, size_t len);
+int hx_write_str(const char *path, const char *text);
+/* 1 when path exists (lstat) */
+int hx_exists(const char *path);
+/* reads a whole file into a malloc'd buffer (NUL-terminated); NULL when it cannot */
+char *hx_slurp(const char *path, size_t *len);
+
+#endif
