@@ -145,7 +145,9 @@ void cli_usage(const cli_spec *spec, FILE *f) {
     fprintf(f, "  %-28s %s\n", o, spec->options[i].help);
   }
   fprintf(f, "  %-28s %s\n", "-h, --help", "print this help and exit");
-  fprintf(f, "\nexit status:\n%s", spec->exits ? spec->exits : default_exits);
+  const char *ex = spec->exits ? spec->exits : default_exits;
+  size_t len = strlen(ex);
+  fprintf(f, "\nexit status:\n%s%s", ex, len && ex[len - 1] == '\n' ? "" : "\n");
 }
 
 /* one line: newlines in a message would split it */
