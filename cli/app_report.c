@@ -407,8 +407,8 @@ const char *const app_fig_captions[APP_NFIG] = {
     "Terrain input at the wheel against time (the paper's Fig. 5).",
     "Pitch angle of both models overlaid (the paper's Fig. 6a).",
     "Pitch acceleration of both models overlaid (the paper's Fig. 6b).",
-    "Spectrum of pitch acceleration of each model, overlaid, log scale (the paper's Fig. 6c "
-    "and 6d).",
+    ("Spectrum of pitch acceleration of each model, overlaid, log scale (the paper's Fig. 6c "
+     "and 6d)."),
     "Difference between the models' pitch acceleration against time."};
 
 // ---------------------------------------------------------------- tables shared by md/html
