@@ -1,29 +1,46 @@
 /* The paper's equations (1) to (4), written once: kinematics, mass matrix, forces, energy.
  *
  *   beta = alpha + phi + theta
- *   x1'' = B th'' + Lt cos(beta) phi'' + bx,  bx = -Lt sin(beta) beta'^2 - (d sin th + L cos th) th'^2
- *   z1'' = A th'' + Lt sin(beta) phi'' + bz,  bz =  Lt cos(beta) beta'^2 + (d cos th - L sin th) th'^2
+ *   x1'' = B th'' + Lt cos(beta) phi'' + bx,  bx = -Lt sin(beta) beta'^2 - (d sin th + L cos th)
+ * th'^2 z1'' = A th'' + Lt sin(beta) phi'' + bz,  bz =  Lt cos(beta) beta'^2 + (d cos th - L sin
+ * th) th'^2
  *
  * Substituting into eq. (1) and (4) gives M q'' = f with
  *   M = [ I + m1 (A^2 + B^2)              m1 Lt (A sin b + B cos b) ]
  *       [ m1 Lt (A sin b + B cos b)        m1 Lt^2                   ]
+ *
+ *   x1 = Lt sin(beta) - Lt sin(alpha) + d sin(th) - L (1 - cos(th))                 eq. (2)
+ *   z1 = Lt cos(alpha) - Lt cos(beta) + d (1 - cos(th)) + L sin(th)                 eq. (3)
  */
 #include "analytic.h"
 
 #include <math.h>
 
+/* Everything eq. (1)-(4) need of the configuration, from one sin/cos pair of theta and one of
+ * beta: every public function below starts from it, so that a row (analytic_row) costs two
+ * sincos, not the dozen trigonometric calls of evaluating each function on its own. */
 typedef struct kin {
-  double beta, A, B, sb, cb; /* A = dz1/dtheta, B = dx1/dtheta, sin and cos of beta */
-  double bx, bz;             /* velocity-squared parts of x1'' and z1'' */
+  double st, ct;       /* sin and cos of theta */
+  double beta, sb, cb; /* beta and its sin and cos */
+  double A, B;         /* A = dz1/dtheta, B = dx1/dtheta */
+  double x1, z1;       /* wheel-centre displacement, eq. (2) and (3) */
+  double bx, bz;       /* velocity-squared parts of x1'' and z1'' (0 without qd) */
 } kin;
 
 static void kinematics(const cfg_station *s, const double q[2], const double qd[2], kin *k) {
-  double th = q[0], st = sin(th), ct = cos(th);
+  double th = q[0];
+  k->st = sin(th);
+  k->ct = cos(th);
   k->beta = s->alpha + q[1] + th;
   k->sb = sin(k->beta);
   k->cb = cos(k->beta);
+  double st = k->st, ct = k->ct;
   k->A = s->Lt * k->sb + s->L * ct + s->d * st;  /* eq. (1), moment arm of z1 terms */
   k->B = -s->L * st + s->d * ct + s->Lt * k->cb; /* eq. (1), moment arm of x1 terms */
+  /* eq. (2) */
+  k->x1 = s->Lt * k->sb - s->Lt * sin(s->alpha) + s->d * st - s->L * (1.0 - ct);
+  /* eq. (3) */
+  k->z1 = s->Lt * cos(s->alpha) - s->Lt * k->cb + s->d * (1.0 - ct) + s->L * st;
   if (qd) {
     double bd = qd[0] + qd[1], w2 = qd[0] * qd[0];
     k->bx = -s->Lt * k->sb * bd * bd - (s->d * st + s->L * ct) * w2;
@@ -33,12 +50,39 @@ static void kinematics(const cfg_station *s, const double q[2], const double qd[
   }
 }
 
+/* M(q) from the inertia terms of eq. (1) and (4) */
+static void mass_matrix(const cfg_station *s, const kin *k, double M[4]) {
+  double c = s->m1 * s->Lt * (k->A * k->sb + k->B * k->cb);
+  M[0] = s->I + s->m1 * (k->A * k->A + k->B * k->B);
+  M[1] = c;
+  M[2] = c;
+  M[3] = s->m1 * s->Lt * s->Lt;
+}
+
+/* f(q, q', Y): the terms of eq. (1) and (4) not multiplied by an acceleration, moved right */
+static void forces(const cfg_station *s, const kin *k, const double q[2], const double qd[2],
+                   double Y, double f[2]) {
+  double F = analytic_tire_force(s, k->z1, Y); /* kt (Y - z1) = -kt (z1 - Y) of eq. (1), (4) */
+  /* eq. (1): velocity parts of the m1 inertia moments, tyre, unsprung and sprung weight */
+  f[0] = -s->m1 * (k->bz * k->A + k->bx * k->B) + F * k->A - s->m1 * s->g * k->A -
+         s->m * s->g * 0.5 * s->L * k->ct;
+  /* eq. (4): the same about the arm pivot, plus the torsion bar and its damper */
+  f[1] = -s->m1 * s->Lt * (k->bz * k->sb + k->bx * k->cb) + F * s->Lt * k->sb -
+         s->m1 * s->g * s->Lt * k->sb - s->k * q[1] - s->ct * qd[1];
+}
+
+/* q'' = M^-1 f, the 2x2 system by Cramer's rule */
+static void solve2(const double M[4], const double f[2], double qdd[2]) {
+  double det = M[0] * M[3] - M[1] * M[2];
+  qdd[0] = (M[3] * f[0] - M[1] * f[1]) / det;
+  qdd[1] = (M[0] * f[1] - M[2] * f[0]) / det;
+}
+
 void analytic_wheel(const cfg_station *s, const double q[2], double *x1, double *z1) {
-  double th = q[0], beta = s->alpha + q[1] + th;
-  if (x1) /* eq. (2) */
-    *x1 = s->Lt * sin(beta) - s->Lt * sin(s->alpha) + s->d * sin(th) - s->L * (1.0 - cos(th));
-  if (z1) /* eq. (3) */
-    *z1 = s->Lt * cos(s->alpha) - s->Lt * cos(beta) + s->d * (1.0 - cos(th)) + s->L * sin(th);
+  kin k;
+  kinematics(s, q, NULL, &k);
+  if (x1) *x1 = k.x1; /* eq. (2) */
+  if (z1) *z1 = k.z1; /* eq. (3) */
 }
 
 double analytic_tire_force(const cfg_station *s, double z1, double Y) {
@@ -50,36 +94,24 @@ double analytic_tire_force(const cfg_station *s, double z1, double Y) {
 void analytic_mass_matrix(const cfg_station *s, const double q[2], double M[4]) {
   kin k;
   kinematics(s, q, NULL, &k);
-  double c = s->m1 * s->Lt * (k.A * k.sb + k.B * k.cb);
-  M[0] = s->I + s->m1 * (k.A * k.A + k.B * k.B);
-  M[1] = c;
-  M[2] = c;
-  M[3] = s->m1 * s->Lt * s->Lt;
+  mass_matrix(s, &k, M);
 }
 
 void analytic_forces(const cfg_station *s, const double q[2], const double qd[2], double Y,
                      double f[2]) {
   kin k;
   kinematics(s, q, qd, &k);
-  double z1;
-  analytic_wheel(s, q, NULL, &z1);
-  double F = analytic_tire_force(s, z1, Y); /* kt (Y - z1) = -kt (z1 - Y) of eq. (1), (4) */
-  /* eq. (1): velocity parts of the m1 inertia moments, tyre, unsprung and sprung weight */
-  f[0] = -s->m1 * (k.bz * k.A + k.bx * k.B) + F * k.A - s->m1 * s->g * k.A -
-         s->m * s->g * 0.5 * s->L * cos(q[0]);
-  /* eq. (4): the same about the arm pivot, plus the torsion bar and its damper */
-  f[1] = -s->m1 * s->Lt * (k.bz * k.sb + k.bx * k.cb) + F * s->Lt * k.sb -
-         s->m1 * s->g * s->Lt * k.sb - s->k * q[1] - s->ct * qd[1];
+  forces(s, &k, q, qd, Y, f);
 }
 
 void analytic_accel(const cfg_station *s, const double q[2], const double qd[2], double Y,
                     double qdd[2]) {
+  kin k;
   double M[4], f[2];
-  analytic_mass_matrix(s, q, M);
-  analytic_forces(s, q, qd, Y, f);
-  double det = M[0] * M[3] - M[1] * M[2];
-  qdd[0] = (M[3] * f[0] - M[1] * f[1]) / det;
-  qdd[1] = (M[0] * f[1] - M[2] * f[0]) / det;
+  kinematics(s, q, qd, &k);
+  mass_matrix(s, &k, M);
+  forces(s, &k, q, qd, Y, f);
+  solve2(M, f, qdd);
 }
 
 double analytic_energy(const cfg_station *s, const double q[2], const double qd[2], double Y,
@@ -88,13 +120,11 @@ double analytic_energy(const cfg_station *s, const double q[2], const double qd[
   kinematics(s, q, NULL, &k);
   double x1d = k.B * qd[0] + s->Lt * k.cb * qd[1];
   double z1d = k.A * qd[0] + s->Lt * k.sb * qd[1];
-  double z1;
-  analytic_wheel(s, q, NULL, &z1);
   double t = 0.5 * s->I * qd[0] * qd[0] + 0.5 * s->m1 * (x1d * x1d + z1d * z1d);
-  double stretch = z1 - Y;
+  double stretch = k.z1 - Y;
   if (s->tire == CFG_TIRE_UNILATERAL && stretch > 0.0) stretch = 0.0;
-  double v = s->m * s->g * 0.5 * s->L * sin(q[0]) + s->m1 * s->g * z1 +
-             0.5 * s->k * q[1] * q[1] + 0.5 * s->kt * stretch * stretch;
+  double v = s->m * s->g * 0.5 * s->L * k.st + s->m1 * s->g * k.z1 + 0.5 * s->k * q[1] * q[1] +
+             0.5 * s->kt * stretch * stretch;
   if (T) *T = t;
   if (V) *V = v;
   return t + v;
@@ -109,9 +139,12 @@ double analytic_power(const cfg_station *s, const double q[2], const double qd[2
 
 void analytic_row(const cfg_station *s, double t, double Y, const double x[4],
                   double row[TR_NCOL]) {
-  double qdd[2], x1, z1;
-  analytic_accel(s, x, x + 2, Y, qdd);
-  analytic_wheel(s, x, &x1, &z1);
+  kin k;
+  double M[4], f[2], qdd[2];
+  kinematics(s, x, x + 2, &k); /* once for q'', x1, z1 and the tyre force */
+  mass_matrix(s, &k, M);
+  forces(s, &k, x, x + 2, Y, f);
+  solve2(M, f, qdd);
   row[TR_T] = t;
   row[TR_Y] = Y;
   row[TR_THETA] = x[0];
@@ -120,8 +153,8 @@ void analytic_row(const cfg_station *s, double t, double Y, const double x[4],
   row[TR_PHI_D] = x[3];
   row[TR_THETA_DD] = qdd[0];
   row[TR_PHI_DD] = qdd[1];
-  row[TR_X1] = x1;
-  row[TR_Z1] = z1;
-  row[TR_FT] = analytic_tire_force(s, z1, Y);
+  row[TR_X1] = k.x1;
+  row[TR_Z1] = k.z1;
+  row[TR_FT] = analytic_tire_force(s, k.z1, Y);
   row[TR_TQ] = -(s->k * x[1] + s->ct * x[3]);
 }
