@@ -164,9 +164,6 @@ void app_json_comparison(report_json *j, const cmp_result *c) {
   report_json_end_object(j);
 }
 
-void app_json_equilibrium(report_json *j, const analytic_equilibrium *eq);
-void app_json_modes(report_json *j, const analytic_modes *md);
-
 void app_json_header(report_json *j, const char *command, int det) {
   report_json_kv_string(j, "schema_version", "pitchx-report/1");
   report_json_kv_string(j, "pitchx_version", px_version());

@@ -17,6 +17,9 @@ const char *app_ode_version(void);
 const cmp_channel *app_channel(const app_run *r, const char *name);
 int app_figures(const app_run *r, app_figs *f, px_err *err);
 void app_figs_free(app_figs *f);
+/* the equilibrium object and the modes array (cli/cmd_static.c) */
+void app_json_equilibrium(report_json *j, const analytic_equilibrium *eq);
+void app_json_modes(report_json *j, const analytic_modes *md);
 void app_json_header(report_json *j, const char *command, int det);
 void app_json_run_members(report_json *j, const app_run *r, int det);
 void app_json_comparison(report_json *j, const cmp_result *c);

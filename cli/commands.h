@@ -5,8 +5,8 @@
 #define PITCHX_CLI_COMMANDS_H
 
 int cmd_terrain(int argc, char **argv); /* cli/cmd_terrain.c */
-int cmd_equilibrium(int argc, char **argv); /* cli/cmd_equilibrium.c */
-int cmd_modes(int argc, char **argv);       /* cli/cmd_modes.c */
+int cmd_equilibrium(int argc, char **argv); /* cli/cmd_static.c */
+int cmd_modes(int argc, char **argv);       /* cli/cmd_static.c */
 int cmd_simulate(int argc, char **argv);    /* cli/cmd_simulate.c */
 int cmd_run(int argc, char **argv);         /* cli/cmd_run.c */
 int cmd_paper(int argc, char **argv);       /* cli/cmd_paper.c */
