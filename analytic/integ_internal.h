@@ -15,6 +15,7 @@
 #include "analytic.h"
 
 #include <math.h>
+#include <sundials/sundials_nvector.h>
 
 /* Options the public analytic_simulate fixes at their defaults; the bench and the tests vary
  * them to measure what each costs and saves. */
@@ -27,7 +28,19 @@ typedef struct analytic_sim_opts {
   int dirk_table;      /* arkode-dirk Butcher table, an ARKODE_DIRKTableID
                           (default ARKODE_ARK436L2SA_DIRK_6_3_4) */
   int erk_table;       /* arkode-erk Butcher table, an ARKODE_ERKTableID
-                          (default ARKODE_DORMAND_PRINCE_7_4_5) */
+                          (default ARKODE_CASH_KARP_6_4_5) */
+  int nvec_ops;        /* vector kernels: 0 nvector_serial as installed; 1 the same with its
+                          fused operations (N_VEnableFusedOps_Serial); 2 (default) the
+                          kernels of integ_nvec.c (serial layout, optimized build) */
+  int restart_step;    /* first step after a ReInit: 0 (default) the solver estimates it; 1 the
+                          last step taken (GetLastStep); 2 the step planned next
+                          (GetCurrentStep); 3 the step planned at the last output, before a
+                          stop time cut one short. CVODE restarts at order 1, where 1 to 3
+                          cost it error-test failures (docs/performance.md) */
+  int kink_reinit;     /* one-step methods (arkode-erk, arkode-dirk) at a kink stop: 1 ReInit
+                          there; 0 (default) go on without one. The right-hand side is
+                          continuous across a kink (Y is; only Y' jumps), so the stop alone
+                          keeps every step on one side of it. CVODE always reinitializes. */
 } analytic_sim_opts;
 
 void analytic_sim_opts_default(analytic_sim_opts *o);
@@ -90,6 +103,10 @@ static inline void integ_accel(const integ_station *p, const double x[4], double
   qdd[0] = (M11 * f0 - M01 * f1) / det;
   qdd[1] = (M00 * f1 - M01 * f0) / det;
 }
+
+/* Points the operations of the serial vector v (and of every clone made from it later) at the
+ * kernels of integ_nvec.c, fused and vector-array operations included. */
+void integ_nvec_fast(N_Vector v);
 
 /* ---------------------------------------------------------------- one run */
 

@@ -1,5 +1,5 @@
 /* The adaptive integrators: CVODE (BDF with dense Newton, Adams with fixed-point iteration)
- * and ARKODE (ERKStep with Dormand-Prince 7-stage 5(4), ARKStep fully implicit with the
+ * and ARKODE (ERKStep with the Cash-Karp 6-stage 5(4) table, ARKStep fully implicit with the
  * ARK4(3)6L[2]SA ESDIRK, 6 stages, order 4, stiffly accurate, and dense Newton: a third of
  * the cost of the default SDIRK 5-3-4 here, measured in docs/analytic-integrators.md), for
  *
@@ -7,9 +7,12 @@
  *
  * Output: the solver is asked for each output time in NORMAL mode; it steps past it and
  * interpolates within its last step (CVodeGetDky / ARKODE's dense output), never beyond.
- * Stops: a stop time at every terrain kink (Y' jumps there), where the solver is reinitialized
- * so that no multistep history or step-size guess straddles the jump. Unilateral tyre: the
- * contact changes are the roots of g = Y - z1; the solver is reinitialized at each.
+ * Stops: a stop time at every terrain kink (Y' jumps there), so that no step straddles one.
+ * CVODE is reinitialized there, so that no multistep history straddles the jump; the one-step
+ * methods go on from the stop without a ReInit (f itself is continuous at a kink, only its
+ * time derivative jumps, and a one-step method carries no history across the stop).
+ * Unilateral tyre: the contact changes are the roots of g = Y - z1; every solver is
+ * reinitialized at each. Vectors: nvector_serial with the kernels of integ_nvec.c.
  */
 #include "integ_internal.h"
 
@@ -40,16 +43,18 @@ typedef struct solver {
   size_t hint;
   long nrhs;
   /* counters accumulated over reinits (ReInit resets the solvers' own) */
-  long base[4];  /* steps, error-test fails, convergence fails, Jacobian evaluations */
-  char msg[512]; /* last message of the SUNDIALS error handler */
+  long base[4];     /* steps, error-test fails, convergence fails, Jacobian evaluations */
+  char msg[512];    /* last message of the SUNDIALS error handler */
+  double h_natural; /* the step the controller planned at the last output, before a stop time
+                       cut one short; 0 until known */
 } solver;
 
 /* ---------------------------------------------------------------- callbacks */
 
 static int f_rhs(sunrealtype t, N_Vector y, N_Vector yd, void *user) {
   solver *s = user;
-  const double *x = N_VGetArrayPointer(y);
-  double *xd = N_VGetArrayPointer(yd), Y;
+  const double *x = NV_DATA_S(y); /* serial vectors (the installed accessor is unoptimized) */
+  double *xd = NV_DATA_S(yd), Y;
   terrain_eval(s->tr, t, &Y, NULL, &s->hint);
   xd[0] = x[2];
   xd[1] = x[3];
@@ -63,7 +68,7 @@ static int g_root(sunrealtype t, N_Vector y, sunrealtype *g, void *user) {
   solver *s = user;
   double Y;
   terrain_eval(s->tr, t, &Y, NULL, &s->hint);
-  g[0] = Y - integ_z1(s->p, N_VGetArrayPointer(y));
+  g[0] = Y - integ_z1(s->p, NV_DATA_S(y));
   return 0;
 }
 
@@ -154,6 +159,9 @@ static int solver_create(solver *s, const integ_run *r, const double x0[4], px_e
     return px_errorf(err, PX_ERUN, "analytic: SUNContext_Create failed");
   }
   TRYPTR(s->y, N_VNew_Serial(4, s->sctx));
+  /* clones inherit the operations table */
+  if (r->o.nvec_ops >= 1) TRY(N_VEnableFusedOps_Serial(s->y, SUNTRUE));
+  if (r->o.nvec_ops >= 2) integ_nvec_fast(s->y);
   memcpy(N_VGetArrayPointer(s->y), x0, 4 * sizeof *x0);
   int unilateral = r->p.unilateral;
   if (s->kind == K_CVODE) {
@@ -207,17 +215,47 @@ static int set_stop(solver *s, double tstop) {
   return ARKStepSetStopTime(s->mem, tstop);
 }
 
-/* Restarts at (t, y): the counters the solver resets are carried over. */
-static int reinit(solver *s, double t) {
+/* Restarts at (t, y): the counters the solver resets are carried over. With keep_step the first
+ * step after the restart is the last accepted one, so that the solver neither estimates an
+ * initial step (several right-hand sides) nor ramps up from a tiny one. */
+static int reinit(solver *s, double t, int keep_step) {
   long before[4], after[4];
   counters(s, before);
-  int flag;
+  double h = 0.0;
+  int flag = 0;
+  if (keep_step == 1) {
+    if (s->kind == K_CVODE)
+      flag = CVodeGetLastStep(s->mem, &h);
+    else if (s->kind == K_ERK)
+      flag = ERKStepGetLastStep(s->mem, &h);
+    else
+      flag = ARKStepGetLastStep(s->mem, &h);
+    if (flag < 0) return flag;
+  } else if (keep_step == 3) {
+    h = s->h_natural;
+  } else if (keep_step == 2) {
+    if (s->kind == K_CVODE)
+      flag = CVodeGetCurrentStep(s->mem, &h);
+    else if (s->kind == K_ERK)
+      flag = ERKStepGetCurrentStep(s->mem, &h);
+    else
+      flag = ARKStepGetCurrentStep(s->mem, &h);
+    if (flag < 0) return flag;
+  }
   if (s->kind == K_CVODE)
     flag = CVodeReInit(s->mem, t, s->y);
   else if (s->kind == K_ERK)
     flag = ERKStepReInit(s->mem, f_rhs, t, s->y);
   else
     flag = ARKStepReInit(s->mem, NULL, f_rhs, t, s->y);
+  if (flag >= 0 && h > 0.0) {
+    if (s->kind == K_CVODE)
+      flag = CVodeSetInitStep(s->mem, h);
+    else if (s->kind == K_ERK)
+      flag = ERKStepSetInitStep(s->mem, h);
+    else
+      flag = ARKStepSetInitStep(s->mem, h);
+  }
   counters(s, after);
   for (int i = 0; i < 4; i++)
     s->base[i] += before[i] - after[i];
@@ -325,6 +363,16 @@ int integ_sundials(integ_run *r, const double x0[4], px_err *err) {
       goto cleanup;
     }
     t = tret;
+    if (a == ADV_OUT) {
+      double hc = 0.0;
+      if (s->kind == K_CVODE)
+        CVodeGetCurrentStep(s->mem, &hc);
+      else if (s->kind == K_ERK)
+        ERKStepGetCurrentStep(s->mem, &hc);
+      else
+        ARKStepGetCurrentStep(s->mem, &hc);
+      s->h_natural = hc;
+    }
     int at_out = a == ADV_OUT || fabs(tret - tout) <= INTEG_KINK_EPS_S;
     if (at_out) {
       rc = integ_emit(r, tout, x);
@@ -338,17 +386,21 @@ int integ_sundials(integ_run *r, const double x0[4], px_err *err) {
     int restart = 0;
     if (a == ADV_ROOT) {
       roots++;
-      restart = 1;
+      restart = 2;
     }
     if (a == ADV_TSTOP || tret >= kink - INTEG_KINK_EPS_S) {
       if (tret >= kink - INTEG_KINK_EPS_S) {
         kink = integ_next_kink(r, tret);
-        restart = 1;
+        if (!restart) restart = 1;
       }
       stop = NAN; /* the solvers disable a stop time once it is reached */
     }
-    if (restart && k <= r->N) {
-      int f2 = reinit(s, tret);
+    /* a one-step method needs no ReInit at a kink (f is continuous there); a root and the
+       multistep history always get one */
+    if (restart == 1 && s->kind != K_CVODE && !r->o.kink_reinit) {
+      restarts++;
+    } else if (restart && k <= r->N) {
+      int f2 = reinit(s, tret, r->o.restart_step);
       if (f2 < 0) {
         rc = fail(s, f2, tret, err);
         goto cleanup;

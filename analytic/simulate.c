@@ -21,7 +21,10 @@ void analytic_sim_opts_default(analytic_sim_opts *o) {
   o->max_num_steps = 100000000L;
   o->adams_newton = 0;
   o->dirk_table = ARKODE_ARK436L2SA_DIRK_6_3_4;
-  o->erk_table = ARKODE_DORMAND_PRINCE_7_4_5;
+  o->erk_table = ARKODE_CASH_KARP_6_4_5;
+  o->nvec_ops = 2;
+  o->restart_step = 0;
+  o->kink_reinit = 0;
 }
 
 double integ_next_kink(integ_run *r, double t) {
