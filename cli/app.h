@@ -65,6 +65,9 @@ int app_write_paper(const app_run *printed, const app_run *knm, const char *dir,
 int app_write_failure(const char *dir, const char *command, const char *name,
                       const char *source, const px_err *why, int det, px_err *err);
 
+/* Ends a report file written through px_out after a writer returned rc (cli/app_fs.c). */
+int app_out_finish(px_out *o, int rc, px_err *err);
+
 /* Joins dir and name into buf (PX_EINPUT when it does not fit). */
 int app_path(char *buf, size_t n, const char *dir, const char *name, px_err *err);
 

@@ -28,11 +28,7 @@ static int json(const char *path, const char *command, const char *name, const c
   report_json_kv_string(&j, "verdict", "error");
   report_json_end_object(&j);
   rc = report_json_finish(&j, err);
-  if (rc) {
-    px_out_abort(&o);
-    return rc;
-  }
-  return px_out_commit(&o, err);
+  return app_out_finish(&o, rc, err);
 }
 
 int app_write_failure(const char *dir, const char *command, const char *name,
@@ -49,11 +45,7 @@ int app_write_failure(const char *dir, const char *command, const char *name,
   snprintf(cls, sizeof cls, "pitchx.%s", name);
   report_case c = {cls, "run_completed", 0, 0.0, 1.0, "1", why->msg, 0.0};
   rc = report_junit_write(o.f, name, &c, 1, det ? 0 : time(NULL), det, err);
-  if (rc) {
-    px_out_abort(&o);
-    return rc;
-  }
-  if ((rc = px_out_commit(&o, err))) return rc;
+  if ((rc = app_out_finish(&o, rc, err))) return rc;
 
   if ((rc = app_path(path, sizeof path, dir, "report.md", err))) return rc;
   if ((rc = px_out_open(&o, path, err))) return rc;

@@ -2,6 +2,7 @@
 #include "app.h"
 
 #include <errno.h>
+#include <stdio.h>
 #include <string.h>
 #include <sys/stat.h>
 
@@ -32,4 +33,26 @@ int app_mkdir_parents(const char *path, px_err *err) {
     }
   }
   return PX_OK;
+}
+
+/* Ends a report file: commits it when rc is PX_OK; otherwise removes the temporary and makes
+ * sure the message names the file (a writer's own message knows only the stream), preferring
+ * the system's reason that px_out remembered for a failed write. */
+int app_out_finish(px_out *o, int rc, px_err *err) {
+  if (rc == PX_OK) return px_out_commit(o, err);
+  char path[4096];
+  snprintf(path, sizeof path, "%s", o->path);
+  px_err io = {0};
+  if (rc == PX_ERUN && px_out_commit(o, &io) != PX_OK) {
+    *err = io; /* names the path and the errno text; the temporary is gone */
+    return rc;
+  }
+  if (rc == PX_ERUN) remove(path); /* commit went through after all: do not leave it */
+  else px_out_abort(o);
+  if (!strstr(err->msg, path)) {
+    char msg[sizeof err->msg];
+    snprintf(msg, sizeof msg, "%s: %s", path, err->msg);
+    snprintf(err->msg, sizeof err->msg, "%s", msg);
+  }
+  return rc;
 }

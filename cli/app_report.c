@@ -281,11 +281,7 @@ static int write_json(const app_run *r, const char *path, int det, px_err *err) 
   app_json_run_members(&j, r, det);
   report_json_end_object(&j);
   rc = report_json_finish(&j, err);
-  if (rc) {
-    px_out_abort(&o);
-    return rc;
-  }
-  return px_out_commit(&o, err);
+  return app_out_finish(&o, rc, err);
 }
 
 // ---------------------------------------------------------------- junit.xml
@@ -319,11 +315,7 @@ static int write_junit(const app_run *r, const char *path, int det, px_err *err)
   int rc = px_out_open(&o, path, err);
   if (rc) return rc;
   rc = report_junit_write_suites(o.f, "pitchx", &s, 1, det ? 0 : time(NULL), det, err);
-  if (rc) {
-    px_out_abort(&o);
-    return rc;
-  }
-  return px_out_commit(&o, err);
+  return app_out_finish(&o, rc, err);
 }
 
 // ---------------------------------------------------------------- figures
@@ -479,8 +471,7 @@ static int write_md(const app_run *r, const char *path, px_err *err) {
   fprintf(f, "\n");
   return px_out_commit(&o, err);
 fail:
-  px_out_abort(&o);
-  return rc;
+  return app_out_finish(&o, rc, err);
 }
 
 // ---------------------------------------------------------------- report.html
@@ -600,11 +591,7 @@ static int write_html(const app_run *r, const app_figs *figs, const char *path, 
   report_html_heading(&h, 1, title);
   app_html_reading(&h, r, figs, 2);
   rc = report_html_end(&h, err);
-  if (rc) {
-    px_out_abort(&o);
-    return rc;
-  }
-  return px_out_commit(&o, err);
+  return app_out_finish(&o, rc, err);
 }
 
 // ---------------------------------------------------------------- terrain.csv and all files

@@ -21,6 +21,10 @@ void app_print_stats(FILE *f, const char *model, const cfg_config *c, const run_
           c->station.tire == CFG_TIRE_BILATERAL && frac > 0
               ? "; the bilateral tyre pulls the wheel down there: that is wheel lift-off"
               : "");
+  if (st->rhs_evals < 0) { /* an engine: fixed steps, nothing adaptive to count */
+    fprintf(f, "pitchx: %s: engine steps %ld, wall %.3f s\n", model, st->steps, st->wall_s);
+    return;
+  }
   fprintf(f, "pitchx: %s: steps %ld, rhs evaluations %ld, error-test failures %ld, restarts %ld, "
              "contact events %ld, wall %.3f s\n",
           model, st->steps, st->rhs_evals, st->err_fails, st->restarts, st->root_events,

@@ -132,7 +132,7 @@ static int write_reports(const cmp_result *res, const char *dir, int det, px_err
           res->status == PX_OK ? "PASS" : "FAIL", res->ref_source, res->test_source, res->t0_s,
           res->t1_s, res->resampled ? " (test resampled linearly onto the reference grid)" : "");
   if ((rc = report_md_table(o.f, 8, hdr, cp, nc, err))) {
-    px_out_abort(&o);
+    rc = app_out_finish(&o, rc, err);
     goto out;
   }
   for (size_t i = 0; i < res->ncrit; i++) fprintf(o.f, "\n- %s", res->crit[i].message);
@@ -176,18 +176,13 @@ static int write_reports(const cmp_result *res, const char *dir, int det, px_err
       free(svg);
     }
   }
-  if ((rc = report_html_end(&h, err))) {
-    px_out_abort(&o);
-    goto out;
-  }
-  rc = px_out_commit(&o, err);
+  rc = app_out_finish(&o, report_html_end(&h, err), err);
 out:
   free(cell);
   free(cp);
   return rc;
 fail:
-  px_out_abort(&o);
-  return rc;
+  return app_out_finish(&o, rc, err);
 }
 
 int cmd_compare(int argc, char **argv) {

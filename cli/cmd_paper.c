@@ -114,10 +114,7 @@ static int write_combined(const app_run *r[2], const char *dir, int det, px_err 
   if ((rc = px_out_open(&o, path, err))) return rc;
   fprintf(o.f, "## pitchx paper: %s\n\n%s\n\n", r[1]->verdict == PX_OK ? "PASS" : "FAIL", intro);
   rc = report_md_table(o.f, 7, thead, cells, nrows, err);
-  if (rc) {
-    px_out_abort(&o);
-    return rc;
-  }
+  if (rc) return app_out_finish(&o, rc, err);
   fprintf(o.f, "\npitchx %s, SUNDIALS %s, ODE %s. Per reading: `paper/`, `paper-knm/`.\n",
           px_version(), app_sundials_version(), app_ode_version());
   if ((rc = px_out_commit(&o, err))) return rc;
@@ -143,11 +140,7 @@ static int write_combined(const app_run *r[2], const char *dir, int det, px_err 
   if ((rc = app_path(path, sizeof path, dir, "junit.xml", err))) return rc;
   if ((rc = px_out_open(&o, path, err))) return rc;
   rc = report_junit_write_suites(o.f, "pitchx paper", suites, 2, det ? 0 : time(NULL), det, err);
-  if (rc) {
-    px_out_abort(&o);
-    return rc;
-  }
-  if ((rc = px_out_commit(&o, err))) return rc;
+  if ((rc = app_out_finish(&o, rc, err))) return rc;
 
   /* report.json: paper-knm's report, plus both readings' comparisons */
   if ((rc = app_path(path, sizeof path, dir, "report.json", err))) return rc;
@@ -177,11 +170,7 @@ static int write_combined(const app_run *r[2], const char *dir, int det, px_err 
   report_json_end_object(&j);
   report_json_end_object(&j);
   rc = report_json_finish(&j, err);
-  if (rc) {
-    px_out_abort(&o);
-    return rc;
-  }
-  if ((rc = px_out_commit(&o, err))) return rc;
+  if ((rc = app_out_finish(&o, rc, err))) return rc;
 
   /* report.html */
   if ((rc = app_path(path, sizeof path, dir, "report.html", err))) return rc;
@@ -215,11 +204,7 @@ static int write_combined(const app_run *r[2], const char *dir, int det, px_err 
     app_figs_free(&figs);
   }
   rc = report_html_end(&h, err);
-  if (rc) {
-    px_out_abort(&o);
-    return rc;
-  }
-  return px_out_commit(&o, err);
+  return app_out_finish(&o, rc, err);
 }
 
 int cmd_paper(int argc, char **argv) {
