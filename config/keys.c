@@ -64,7 +64,7 @@ const cfg_key cfg_keys[] = {
         "output grid rate; t_k = k / output_hz"),
 
     /* [analytic] */
-    ENUM("analytic", "integrator", analytic.integrator, cfg_integrator_names, "cvode-bdf",
+    ENUM("analytic", "integrator", analytic.integrator, cfg_integrator_names, "arkode-erk",
          "SUNDIALS method, or a fixed-step rk4"),
     NUM("analytic", "rtol", analytic.rtol, "", 0, 1, 1, 1, 0, "1e-8", "relative tolerance"),
     POS("analytic", "atol", analytic.atol, "", "1e-10", "absolute tolerance"),

@@ -17,7 +17,7 @@ void cfg_defaults(cfg_config *c) {
   c->run.duration_s = 30.0;
   c->run.output_hz = 1000.0;
 
-  c->analytic.integrator = CFG_INT_CVODE_BDF;
+  c->analytic.integrator = CFG_INT_ARKODE_ERK;
   c->analytic.rtol = 1e-8;
   c->analytic.atol = 1e-10;
   c->analytic.max_step_s = 1e-3;
