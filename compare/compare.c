@@ -223,14 +223,14 @@ int cmp_compare(const cmp_table *ref, const cmp_table *test, const cmp_options *
     int jt = cmp_table_find(test, m->theirs), jr = cmp_table_find(ref, m->ours);
     if (jt < 0) {
       st = px_errorf(err, PX_EINPUT,
-                     "map '%s=%s': the test trace %s has no column '%s'; it has: "
+                     "map '%s=%s': the test trace %s has no column '%s'; accepted (its columns): "
                      "%s",
                      m->ours, m->theirs, test->source, m->theirs, name_list(test, lb, 900));
       goto cleanup;
     }
     if (jr < 0) {
       st = px_errorf(err, PX_EINPUT,
-                     "map '%s=%s': the reference %s has no column '%s'; it has: "
+                     "map '%s=%s': the reference %s has no column '%s'; accepted (its columns): "
                      "%s",
                      m->ours, m->theirs, ref->source, m->ours, name_list(ref, lb, 900));
       goto cleanup;
@@ -260,7 +260,7 @@ int cmp_compare(const cmp_table *ref, const cmp_table *test, const cmp_options *
     if (j == test->ncol) {
       st = px_errorf(err, PX_EINPUT,
                      "scale '%s=%g': the test trace %s has no channel '%s' after "
-                     "mapping; it has: %s",
+                     "mapping; accepted (its columns): %s",
                      s->ours, s->factor, test->source, s->ours, name_list(test, lb, 900));
       goto cleanup;
     }

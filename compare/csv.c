@@ -214,7 +214,7 @@ static int parse_row(parser *p, const char *ls, const char *le, size_t line) {
   }
   if (j < t->ncol)
     return px_errorf(p->err, PX_EINPUT,
-                     "%s:%zu:%zu: %zu fields; accepted: exactly the header's "
+                     "%s:%zu:%zu: %zu field(s); accepted: exactly the header's "
                      "%zu (%s ... %s)",
                      p->name, line, (size_t)(le - ls) + 1, j, t->ncol, t->name[0],
                      t->name[t->ncol - 1]);

@@ -268,7 +268,8 @@ int terrain_read_csv(const char *path, double **x, double **z, size_t *n, px_err
   char *buf = NULL;
   struct stat st;
   if (stat(path, &st) != 0)
-    return px_errorf(err, PX_EINPUT, "%s: cannot open: %s", path, strerror(errno));
+    return px_errorf(err, PX_EINPUT, "%s: cannot open: %s; accepted: a readable x_m,z_m CSV file",
+                     path, strerror(errno));
   if (S_ISDIR(st.st_mode))
     return px_errorf(err, PX_EINPUT, "%s: is a directory; accepted: a csv file with header " HEADER,
                      path);
@@ -280,7 +281,9 @@ int terrain_read_csv(const char *path, double **x, double **z, size_t *n, px_err
                      (long long)st.st_size, TERRAIN_CSV_MAX_BYTES);
 
   fd = open(path, O_RDONLY | O_NONBLOCK);
-  if (fd < 0) return px_errorf(err, PX_EINPUT, "%s: cannot open: %s", path, strerror(errno));
+  if (fd < 0)
+    return px_errorf(err, PX_EINPUT, "%s: cannot open: %s; accepted: a readable x_m,z_m CSV file",
+                     path, strerror(errno));
   if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
     rc = px_errorf(err, PX_EINPUT,
                    "%s: not a regular file; accepted: a csv file with header " HEADER, path);
