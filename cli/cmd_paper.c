@@ -228,6 +228,8 @@ int cmd_paper(int argc, char **argv) {
   for (int i = 0; i < c[1].nwarnings; i++) fprintf(stderr, "pitchx: note: %s\n", c[1].warnings[i]);
   fprintf(stderr, "pitchx: note: paper: %s\n", c[0].warnings[c[0].nwarnings - 1]);
   double t0 = px_now();
+  /* a bad --out is said before the runs, not after them */
+  if (app_mkdir_parents(dir, &err)) return cli_fail(&err);
   px_outdir od;
   int od_open = 0, begun = 0, rc;
   int verdict[2] = {PX_ERUN, PX_ERUN};
@@ -243,7 +245,6 @@ int cmd_paper(int argc, char **argv) {
     }
   }
   double t_models = px_now() - t0;
-  if ((rc = app_mkdir_parents(dir, &err))) goto cleanup;
   if ((rc = px_outdir_begin(&od, dir, &err))) goto cleanup;
   od_open = 1;
   for (int k = 0; k < 2; k++) {

@@ -52,6 +52,8 @@ int cmd_run(int argc, char **argv) {
   px_outdir od;
   int od_open = 0;
   double t0 = px_now();
+  /* a bad --out is said before the run, not after it */
+  if ((rc = app_mkdir_parents(dir, &err))) return cli_fail(&err);
   rc = app_run_both(&c, &r, &err);
   if (rc == PX_ERUN) {
     /* a report that says the run failed: never a half run read as a pass */
@@ -67,7 +69,6 @@ int cmd_run(int argc, char **argv) {
   }
   if (rc != PX_OK && rc != PX_FAIL) goto cleanup;
   int verdict = rc;
-  if ((rc = app_mkdir_parents(dir, &err))) goto cleanup;
   if ((rc = px_outdir_begin(&od, dir, &err))) goto cleanup;
   od_open = 1;
   double tr0 = px_now();
