@@ -68,6 +68,9 @@ int app_write_failure(const char *dir, const char *command, const char *name,
 /* Ends a report file written through px_out after a writer returned rc (cli/app_fs.c). */
 int app_out_finish(px_out *o, int rc, px_err *err);
 
+/* Creates the parent folders of an output directory (cli/app_fs.c). */
+int app_mkdir_parents(const char *path, px_err *err);
+
 /* Joins dir and name into buf (PX_EINPUT when it does not fit). */
 int app_path(char *buf, size_t n, const char *dir, const char *name, px_err *err);
 

@@ -12,7 +12,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-int app_mkdir_parents(const char *path, px_err *err);
 
 enum { O_MAP, O_SCALE, O_FROM, O_TO, O_PEAK, O_RMS, O_TABS, O_TREL, O_TSHIFT, O_FLOOR, O_SEG,
        O_KEY, O_CONFIG, O_DET, O_N };

@@ -16,7 +16,6 @@
 #include <errno.h>
 #include <sys/stat.h>
 
-int app_mkdir_parents(const char *path, px_err *err);
 
 static const cli_option options[] = {
     {"--deterministic", NULL, "write every run time and timestamp as zero (byte-identical "

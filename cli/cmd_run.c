@@ -29,7 +29,6 @@ static const cli_spec spec = {
              "could not complete (solver failure, full disk)",
 };
 
-int app_mkdir_parents(const char *path, px_err *err);
 
 int cmd_run(int argc, char **argv) {
   cli_args a;
