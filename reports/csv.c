@@ -1,5 +1,6 @@
 /* CSV traces: the 12 columns of trace_columns (config.h), one row per output sample, numbers
- * in %.17g so that a reader gets the exact doubles back. Whole traces and streamed rows both
+ * in %.17g (formatted by report_fmt_g17, fmt_double.c) so that a reader gets the exact doubles
+ * back. Whole traces and streamed rows both
  * go through px_out, so a failed run never leaves half a file under the final name. */
 #include "report.h"
 
@@ -15,13 +16,21 @@ static int put_header(FILE *f) {
   return 0;
 }
 
-/* %.17g, except that every NaN is spelled "nan" (glibc prints "-nan" for a negative one). */
+/* %.17g (report_fmt_g17, the same bytes without printf), except that every NaN is spelled
+ * "nan" (glibc prints "-nan" for a negative one); one fwrite per row. */
 static int put_row(FILE *f, const double row[TR_NCOL]) {
+  char line[TR_NCOL * 32];
+  size_t n = 0;
   for (int j = 0; j < TR_NCOL; j++) {
-    int r = isnan(row[j]) ? fputs("nan", f) : fprintf(f, "%.17g", row[j]);
-    if (r < 0 || fputc(j + 1 < TR_NCOL ? ',' : '\n', f) == EOF) return -1;
+    if (isnan(row[j])) {
+      memcpy(line + n, "nan", 3);
+      n += 3;
+    } else {
+      n += (size_t)report_fmt_g17(line + n, row[j]);
+    }
+    line[n++] = j + 1 < TR_NCOL ? ',' : '\n';
   }
-  return 0;
+  return fwrite(line, 1, n, f) == n ? 0 : -1;
 }
 
 /* px_out's own message may name the temporary only; make sure the final path is there. */

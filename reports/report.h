@@ -181,6 +181,11 @@ int report_md_table(FILE *f, size_t ncols, const char *const *header, const char
 
 /* ---------------------------------------------------------------- CSV traces */
 
+/* Writes the text snprintf(buf, 32, "%.17g", v) gives, byte for byte, into buf (at least 32
+ * bytes) and returns its length; exact integer arithmetic instead of printf for
+ * 1e-16 <= |v| < 1.7e38 (about 20 times faster), snprintf itself elsewhere. */
+int report_fmt_g17(char *buf, double v);
+
 /* Writes tr as CSV: the header trace_columns joined by ',', then one row per sample with
  * %.17g numbers (nan, inf as printed by C). Atomic (px_out): on any failure the target is
  * untouched and the temporary removed. PX_ERUN with the path and strerror on failure. */
