@@ -37,7 +37,10 @@ typedef struct app_run {
   int ode_pid;
   void *ode_shared;
   size_t ode_bytes;
+  int ode_reaped;       /* 1 when app_run_ode_done has reaped the process; ode_status holds */
+  int ode_status;       /* its wait status */
   double t_begin;
+  double t_ode_end;     /* px_now() when the ODE process was seen to have ended */
 } app_run;
 
 /* Settles, runs both models on the same terrain samples and compares them (reference: the
@@ -50,6 +53,17 @@ int app_run_both(const cfg_config *c, app_run *r, px_err *err);
  * collects the ODE trace and compares. Call app_run_end (or app_run_free) after a begin. */
 int app_run_begin(const cfg_config *c, app_run *r, px_err *err);
 int app_run_end(app_run *r, px_err *err);
+
+/* app_run_end in two halves, so that a caller with several runs can compare (and write) the
+ * first whose engine process has ended while another still runs: app_run_analytic runs the
+ * analytic model (on failure it stops the ODE process); app_run_finish collects the ODE trace
+ * (waiting for the process) and compares. app_run_end is the two in a row. */
+int app_run_analytic(app_run *r, px_err *err);
+int app_run_finish(app_run *r, px_err *err);
+
+/* 1 when r's ODE process has ended (reaped without blocking; app_run_finish then does not
+ * wait), 0 while it runs. */
+int app_run_ode_done(app_run *r);
 void app_run_free(app_run *r);
 
 /* Writes analytic.csv, ode.csv, terrain.csv, report.json, junit.xml, report.md and

@@ -602,9 +602,18 @@ int app_write_terrain_csv(const app_run *r, const char *path, px_err *err) {
   if (rc) return rc;
   fprintf(o.f, "t_s,x_m,terrain_m\n");
   const trace *a = &r->analytic;
-  for (size_t i = 0; i < a->n; i++)
-    fprintf(o.f, "%.17g,%.17g,%.17g\n", a->col[TR_T][i], r->tr.start_m + r->tr.v * a->col[TR_T][i],
-            a->col[TR_Y][i]);
+  for (size_t i = 0; i < a->n; i++) {
+    /* %.17g each (report_fmt_g17 writes the same bytes without printf) */
+    char line[3 * 32];
+    size_t n = 0;
+    const double v[3] = {a->col[TR_T][i], r->tr.start_m + r->tr.v * a->col[TR_T][i],
+                         a->col[TR_Y][i]};
+    for (int k = 0; k < 3; k++) {
+      n += (size_t)report_fmt_g17(line + n, v[k]);
+      line[n++] = k < 2 ? ',' : '\n';
+    }
+    fwrite(line, 1, n, o.f);
+  }
   return px_out_commit(&o, err);
 }
 

@@ -71,15 +71,18 @@ static int ode_start(const cfg_config *c, const terrain *tr, ode_job *job, px_er
   return PX_OK;
 }
 
-static int ode_finish(ode_job *job, trace *out, run_stats *st, mbd_equilibrium *eq,
-                      px_err *err) {
+static int ode_finish(ode_job *job, const int *reaped_status, trace *out, run_stats *st,
+                      mbd_equilibrium *eq, px_err *err) {
   int status = 0, rc = PX_OK;
-  while (waitpid(job->pid, &status, 0) < 0) {
-    if (errno != EINTR) {
-      rc = px_errorf(err, PX_ERUN, "ode: lost the engine process: %s", strerror(errno));
-      goto cleanup;
+  if (reaped_status)
+    status = *reaped_status;
+  else
+    while (waitpid(job->pid, &status, 0) < 0) {
+      if (errno != EINTR) {
+        rc = px_errorf(err, PX_ERUN, "ode: lost the engine process: %s", strerror(errno));
+        goto cleanup;
+      }
     }
-  }
   shared_run *sh = job->sh;
   size_t rows = sh->rows;
   double tlast = rows ? sh->data[(rows - 1) * TR_NCOL + TR_T] : 0.0;
@@ -102,7 +105,8 @@ static int ode_finish(ode_job *job, trace *out, run_stats *st, mbd_equilibrium *
     rc = sh->rc;
     goto cleanup;
   }
-  for (size_t i = 0; i < rows && !rc; i++) rc = trace_append(out, sh->data + i * TR_NCOL);
+  for (size_t i = 0; i < rows && !rc; i++)
+    rc = trace_append(out, sh->data + i * TR_NCOL);
   if (rc) px_errorf(err, PX_ERUN, "ode: out of memory for %zu rows", rows);
   *st = sh->st;
   *eq = sh->eq;
@@ -141,31 +145,47 @@ int app_run_begin(const cfg_config *c, app_run *r, px_err *err) {
 static int collect(app_run *r, int killit, px_err *err) {
   if (!r->ode_shared) return PX_OK;
   ode_job job = {(pid_t)r->ode_pid, r->ode_shared, r->ode_bytes};
-  if (killit) kill(job.pid, SIGKILL);
+  if (killit && !r->ode_reaped) kill(job.pid, SIGKILL);
   r->ode_shared = NULL;
-  return ode_finish(&job, &r->ode, &r->st_ode, &r->meq, err);
+  return ode_finish(&job, r->ode_reaped ? &r->ode_status : NULL, &r->ode, &r->st_ode, &r->meq, err);
 }
 
-int app_run_end(app_run *r, px_err *err) {
-  const cfg_config *c = &r->cfg;
-  cmp_table ta, to;
-  cmp_table_init(&ta);
-  cmp_table_init(&to);
+int app_run_ode_done(app_run *r) {
+  if (!r->ode_shared || r->ode_reaped) return 1;
+  int status = 0;
+  pid_t p = waitpid((pid_t)r->ode_pid, &status, WNOHANG);
+  if (p == 0 || (p < 0 && errno == EINTR)) return 0;
+  if (p < 0) return 1; /* lost: app_run_finish's wait reports it */
+  r->ode_reaped = 1;
+  r->ode_status = status;
+  r->t_ode_end = px_now();
+  return 1;
+}
+
+int app_run_analytic(app_run *r, px_err *err) {
   double x0[4] = {r->eq.theta, r->eq.phi, 0.0, 0.0};
   double t0 = px_now();
-  int rc = analytic_simulate(c, &r->tr, x0, trace_sink_memory(&r->analytic), &r->st_analytic,
-                             err);
+  int rc =
+      analytic_simulate(&r->cfg, &r->tr, x0, trace_sink_memory(&r->analytic), &r->st_analytic, err);
   r->t_analytic_s = px_now() - t0;
   if (rc) {
     px_err ignore;
     collect(r, 1, &ignore);
-    goto cleanup;
   }
-  rc = collect(r, 0, err);
-  r->t_ode_s = px_now() - r->t_begin;
+  return rc;
+}
+
+int app_run_finish(app_run *r, px_err *err) {
+  const cfg_config *c = &r->cfg;
+  cmp_table ta, to;
+  cmp_table_init(&ta);
+  cmp_table_init(&to);
+  int reaped = r->ode_reaped;
+  int rc = collect(r, 0, err);
+  r->t_ode_s = (reaped ? r->t_ode_end : px_now()) - r->t_begin;
   if (rc) goto cleanup;
 
-  t0 = px_now();
+  double t0 = px_now();
   rc = cmp_table_from_trace(&r->analytic, "analytic", &ta, err);
   if (!rc) rc = cmp_table_from_trace(&r->ode, "ode", &to, err);
   if (rc) goto cleanup;
@@ -178,6 +198,11 @@ cleanup:
   cmp_table_free(&ta);
   cmp_table_free(&to);
   return rc;
+}
+
+int app_run_end(app_run *r, px_err *err) {
+  int rc = app_run_analytic(r, err);
+  return rc ? rc : app_run_finish(r, err);
 }
 
 int app_run_both(const cfg_config *c, app_run *r, px_err *err) {

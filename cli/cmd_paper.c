@@ -11,10 +11,17 @@
 #include "args.h"
 #include "commands.h"
 
-#include <math.h>
-#include <string.h>
+#include "signals.h"
+
 #include <errno.h>
+#include <math.h>
+#include <signal.h>
+#include <string.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
 
 
 static const cli_option options[] = {
@@ -206,6 +213,71 @@ static int write_combined(const app_run *r[2], const char *dir, int det, px_err 
   return app_out_finish(&o, rc, err);
 }
 
+/* One reading's folder (dir/name) written in a forked process beside the parent, which goes on
+ * with the combined report: the two are independent, and the machine has a second core. The
+ * child's status and error come back through a shared page. */
+typedef struct writer {
+  pid_t pid;
+  px_err *err; /* shared */
+} writer;
+
+static int reading_dir(const char *dir, const char *name, char *sub, size_t n, px_err *err) {
+  int rc = app_path(sub, n, dir, name, err);
+  if (rc) return rc;
+  if (mkdir(sub, 0777) != 0)
+    return px_errorf(err, PX_ERUN, "cannot create '%s': %s", sub, strerror(errno));
+  return PX_OK;
+}
+
+static int write_reading(const app_run *r, const char *dir, const char *name, int det,
+                         px_err *err) {
+  char sub[4400];
+  int rc = reading_dir(dir, name, sub, sizeof sub, err);
+  return rc ? rc : app_write_run(r, sub, det, err);
+}
+
+static int writer_start(writer *w, const app_run *r, const char *dir, const char *name, int det,
+                        px_err *err) {
+  w->err = mmap(NULL, sizeof *w->err, PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
+  if (w->err == MAP_FAILED) {
+    w->err = NULL;
+    w->pid = -1;
+    return write_reading(r, dir, name, det, err); /* no page: write it here */
+  }
+  memset(w->err, 0, sizeof *w->err);
+  fflush(NULL);
+  w->pid = fork();
+  if (w->pid < 0) {
+    munmap(w->err, sizeof *w->err);
+    w->err = NULL;
+    return write_reading(r, dir, name, det, err);
+  }
+  if (w->pid == 0) _exit(write_reading(r, dir, name, det, w->err));
+  cli_signals_register_child(w->pid);
+  return PX_OK;
+}
+
+static int writer_wait(writer *w, px_err *err) {
+  if (w->pid <= 0) return PX_OK;
+  int status = 0, rc = PX_OK;
+  while (waitpid(w->pid, &status, 0) < 0)
+    if (errno != EINTR) {
+      rc = px_errorf(err, PX_ERUN, "paper: lost the report writer process: %s", strerror(errno));
+      break;
+    }
+  cli_signals_unregister_child(w->pid);
+  if (!rc && WIFEXITED(status) && WEXITSTATUS(status) == 0)
+    rc = PX_OK;
+  else if (!rc && w->err->code)
+    rc = px_errorf(err, w->err->code, "%s", w->err->msg);
+  else if (!rc)
+    rc = px_errorf(err, PX_ERUN, "paper: the report writer process ended with status %d", status);
+  munmap(w->err, sizeof *w->err);
+  w->pid = -1;
+  w->err = NULL;
+  return rc;
+}
+
 int cmd_paper(int argc, char **argv) {
   cli_args a;
   px_err err = {0};
@@ -232,32 +304,67 @@ int cmd_paper(int argc, char **argv) {
   px_outdir od;
   int od_open = 0, begun = 0, rc;
   int verdict[2] = {PX_ERUN, PX_ERUN};
+  writer w = {-1, NULL};
+  int write_failed = 0; /* a report could not be written: no failure report then either */
+  double t_write[2] = {0, 0}, t_combined = 0, t_wait = 0;
   if ((rc = app_run_begin(&c[0], &r[0], &err))) goto cleanup;
   begun = 1;
   if ((rc = app_run_begin(&c[1], &r[1], &err))) goto cleanup;
   begun = 2;
-  for (int k = 0; k < 2; k++) {
-    verdict[k] = app_run_end(&r[k], &err);
+  /* both analytic runs while the engine processes run beside them */
+  for (int k = 0; k < 2; k++)
+    if ((rc = app_run_analytic(&r[k], &err))) goto cleanup;
+  if ((rc = px_outdir_begin(&od, dir, &err))) goto cleanup;
+  od_open = 1;
+  /* each reading is compared as soon as its engine process has ended, so the first one's
+     comparison runs beside the other's engine; paper's folder is then written here and
+     paper-knm's by a second process (beside paper's folder or the combined report). The
+     order of the files written here is fixed, and an error here wins over the writer's, so a
+     failing disk is always reported on the same file. */
+  int done[2] = {0, 0};
+  for (int n = 0; n < 2; n++) {
+    int k = -1;
+    double tw = px_now();
+    while (k < 0) {
+      for (int j = 0; j < 2 && k < 0; j++)
+        if (!done[j] && (n == 1 || app_run_ode_done(&r[j]))) k = j;
+      if (k < 0) nanosleep(&(struct timespec){0, 1000000}, NULL);
+    }
+    t_wait += px_now() - tw;
+    done[k] = 1;
+    verdict[k] = app_run_finish(&r[k], &err);
     if (verdict[k] != PX_OK && verdict[k] != PX_FAIL) {
       rc = verdict[k];
       goto cleanup;
     }
-  }
-  double t_models = px_now() - t0;
-  if ((rc = px_outdir_begin(&od, dir, &err))) goto cleanup;
-  od_open = 1;
-  for (int k = 0; k < 2; k++) {
-    char sub[4400];
-    if ((rc = app_path(sub, sizeof sub, od.tmp, names[k], &err))) goto cleanup;
-    if (mkdir(sub, 0777) != 0) {
-      rc = px_errorf(&err, PX_ERUN, "cannot create '%s': %s", sub, strerror(errno));
+    double t1 = px_now();
+    if (k == 0)
+      rc = write_reading(&r[0], od.tmp, names[0], det, &err);
+    else
+      rc = writer_start(&w, &r[1], od.tmp, names[1], det, &err);
+    t_write[k] = px_now() - t1;
+    if (rc) {
+      write_failed = 1;
       goto cleanup;
     }
-    if ((rc = app_write_run(&r[k], sub, det, &err))) goto cleanup;
   }
+  double t_models = px_now() - t0;
   const app_run *rp[2] = {&r[0], &r[1]};
-  if ((rc = write_combined(rp, od.tmp, det, &err))) goto cleanup;
-  if ((rc = px_outdir_commit(&od, &err))) goto cleanup;
+  double t2 = px_now();
+  rc = write_combined(rp, od.tmp, det, &err);
+  t_combined = px_now() - t2;
+  {
+    px_err werr = {0};
+    int wrc = writer_wait(&w, &werr);
+    if (!rc && wrc) {
+      rc = wrc;
+      err = werr;
+    }
+  }
+  if (rc || (rc = px_outdir_commit(&od, &err))) {
+    write_failed = 1;
+    goto cleanup;
+  }
   od_open = 0;
   for (int k = 1; k >= 0; k--) {
     const cmp_channel *h = app_channel(&r[k], "theta_ddot_rad_s2");
@@ -273,14 +380,24 @@ int cmd_paper(int argc, char **argv) {
                   "RMS 5.99 vs 6.01 rad/s^2 (+0.33 %%)\n");
   double total = px_now() - t0;
   fprintf(stderr,
-          "pitchx: time %.2f s: settle %.3f s, models %.2f s (analytic %.3f + %.3f s beside the "
-          "ODE processes), compare %.3f s, reports %.2f s; reports in %s/\n",
-          total, r[0].t_settle_s + r[1].t_settle_s, t_models, r[0].t_analytic_s,
-          r[1].t_analytic_s, r[0].t_compare_s + r[1].t_compare_s, total - t_models, dir);
+          "pitchx: time %.2f s: settle %.3f s, analytic %.3f s, ode processes %.2f s and %.2f s "
+          "(%.2f s waited for), compare %.3f s, reading reports %.3f s and %.3f s, combined "
+          "report %.3f s, total after the models %.3f s; reports in %s/\n",
+          total, r[0].t_settle_s + r[1].t_settle_s, r[0].t_analytic_s + r[1].t_analytic_s,
+          r[0].t_ode_s, r[1].t_ode_s, t_wait, r[0].t_compare_s + r[1].t_compare_s, t_write[0],
+          t_write[1], t_combined, total - t_models, dir);
   rc = verdict[1];
 cleanup:
-  if (od_open) px_outdir_abort(&od);
-  if (rc == PX_ERUN && !od_open) {
+  if (w.pid > 0) {
+    px_err ignore;
+    kill(w.pid, SIGKILL);
+    writer_wait(&w, &ignore);
+  }
+  if (od_open) {
+    px_outdir_abort(&od);
+    od_open = 0;
+  }
+  if (rc == PX_ERUN && !write_failed) {
     px_err werr = {0};
     if (!app_mkdir_parents(dir, &werr) && !px_outdir_begin(&od, dir, &werr)) {
       if (app_write_failure(od.tmp, "paper", "paper", "presets paper and paper-knm", &err, det,
@@ -291,7 +408,8 @@ cleanup:
         fprintf(stderr, "pitchx: paper: ERROR; the failure is reported in %s/\n", dir);
     }
   }
-  for (int k = 0; k < begun; k++) app_run_free(&r[k]);
+  for (int k = 0; k < begun; k++)
+    app_run_free(&r[k]);
   if (rc != PX_OK && rc != PX_FAIL) return cli_fail(&err);
   return rc;
 }

@@ -11,18 +11,30 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* linear interpolation of column y at time q, clamped to the table's span */
-static double interp(const double *t, const double *y, size_t n, double q) {
+/* linear interpolation of column y at time q, clamped to the table's span. *hint is the
+ * segment found last time: the tube's queries move forward, so the segment is usually it or
+ * one of the next few, and the binary search is only the fallback. Either way the segment is
+ * the one with t[lo] <= q < t[lo + 1], so the value is the same. */
+static double interp(const double *t, const double *y, size_t n, double q, size_t *hint) {
   if (q <= t[0]) return y[0];
   if (q >= t[n - 1]) return y[n - 1];
-  size_t lo = 0, hi = n - 1;
-  while (hi - lo > 1) {
-    size_t mid = lo + (hi - lo) / 2;
-    if (t[mid] <= q)
-      lo = mid;
-    else
-      hi = mid;
+  size_t lo = *hint, hi;
+  if (lo + 1 < n && t[lo] <= q) {
+    for (int k = 0; k < 8 && lo + 2 < n && t[lo + 1] <= q; k++)
+      lo++;
   }
+  if (!(lo + 1 < n && t[lo] <= q && q < t[lo + 1])) {
+    lo = 0, hi = n - 1;
+    while (hi - lo > 1) {
+      size_t mid = lo + (hi - lo) / 2;
+      if (t[mid] <= q)
+        lo = mid;
+      else
+        hi = mid;
+    }
+  }
+  hi = lo + 1;
+  *hint = lo;
   return y[lo] + (y[hi] - y[lo]) * (q - t[lo]) / (t[hi] - t[lo]);
 }
 
@@ -48,12 +60,12 @@ int cmp_tube(const cmp_table *ref, int jr, const cmp_table *test, int jt, double
     free(dmin);
     return PX_ERUN;
   }
-  size_t hmax = 0, tmax = 0, hmin = 0, tmin = 0, next = 0;
+  size_t hmax = 0, tmax = 0, hmin = 0, tmin = 0, next = 0, ha = 0, hb = 0;
   for (size_t i = 0; i < ns; i++) {
     if (ts[i] < t0 - eps || ts[i] > t1 + eps) continue;
     double x = scale * ys[i];
     double a = fmax(ts[i] - sh, tr[0]), b = fmin(ts[i] + sh, tr[nr - 1]);
-    double ya = interp(tr, yr, nr, a), yb = sh > 0 ? interp(tr, yr, nr, b) : ya;
+    double ya = interp(tr, yr, nr, a, &ha), yb = sh > 0 ? interp(tr, yr, nr, b, &hb) : ya;
     double rmin = fmin(ya, yb), rmax = fmax(ya, yb);
     if (sh > 0) {
       while (next < nr && tr[next] < b) {

@@ -170,7 +170,10 @@ void report_json_number(report_json *j, double v) {
   if (isfinite(v)) {
     char buf[40];
     /* "-0" would read back as the integer 0 in most parsers: keep the sign */
-    snprintf(buf, sizeof buf, v == 0 && signbit(v) ? "-0.0" : "%.17g", v);
+    if (v == 0 && signbit(v))
+      snprintf(buf, sizeof buf, "-0.0");
+    else
+      report_fmt_g17(buf, v); /* the bytes of %.17g, without printf */
     fputs(buf, j->f);
   } else {
     fputs("null", j->f);
