@@ -10,6 +10,11 @@ endfunction()
 
 pitchx_bench(bench_analytic SOURCES bench_analytic.c LIBS pitchx_analytic pitchx_terrain pitchx_config)
 pitchx_bench(bench_mbd SOURCES bench_mbd.c LIBS pitchx_mbd PkgConfig::ODE)
+if(TARGET pitchx_app)
+  # the paper pipeline: the pitchx binary end to end, and its stages through pitchx_app
+  pitchx_bench(bench_paper SOURCES bench_paper.c LIBS pitchx_app ARGS $<TARGET_FILE:pitchx> 5)
+  add_dependencies(bench_paper pitchx)
+endif()
 
 get_property(benches GLOBAL PROPERTY PITCHX_BENCHES)
 set(commands "")

@@ -4,7 +4,8 @@
  *          at the default step, rows into a memory trace
  *   floor: a bare loop of dWorldStep on two bodies and two hinges, the same masses and step,
  *          with no forces, no terrain and no output
- * Prints the median wall time over the repeats and the steps per second of both.
+ * Prints the median wall and process CPU time over the repeats and the steps per second of
+ * both (the machine may be shared: CPU time is the steadier figure).
  * Usage: bench_mbd [repeats (default 5)] [duration_s (default 30)]
  */
 #include "mbd.h"
@@ -12,13 +13,20 @@
 #include <ode/ode.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <time.h>
+
+static double cpu_now(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
 
 static int cmp_double(const void *a, const void *b) {
   double x = *(const double *)a, y = *(const double *)b;
   return (x > y) - (x < y);
 }
 
-static double bare_loop(const cfg_config *c, long steps) {
+static double bare_loop(const cfg_config *c, long steps, double *cpu) {
   const cfg_station *p = &c->station;
   dInitODE2(0);
   dWorldID w = dWorldCreate();
@@ -41,10 +49,11 @@ static double bare_loop(const cfg_config *c, long steps) {
   dJointAttach(j2, b2, b1);
   dJointSetHingeAnchor(j2, p->L, 0, -p->d);
   dJointSetHingeAxis(j2, 0, -1, 0);
-  double t0 = px_now();
+  double t0 = px_now(), c0 = cpu_now();
   for (long i = 0; i < steps; i++)
     dWorldStep(w, c->mbd.step_s);
   double dt = px_now() - t0;
+  *cpu = cpu_now() - c0;
   dWorldDestroy(w);
   dCloseODE();
   return dt;
@@ -71,40 +80,45 @@ int main(int argc, char **argv) {
     fprintf(stderr, "bench_mbd: %s\n", err.msg);
     return rc;
   }
-  double tm[100], ts[100], tb[100];
+  double tm[100], ts[100], tb[100], cm[100], cs[100], cb[100];
   long steps = 0;
   for (int r = 0; r < reps; r++) {
     /* settling alone, to take it out of the run's figure */
     mbd_station *s = NULL;
-    double t0 = px_now();
+    double t0 = px_now(), c0 = cpu_now();
     rc = mbd_create(&c, &tr, &s, &err);
     if (rc == PX_OK) rc = mbd_settle(s, NULL, &err);
     ts[r] = px_now() - t0;
+    cs[r] = cpu_now() - c0;
     mbd_free(s);
     run_stats st;
     out.n = 0;
+    c0 = cpu_now();
     if (rc == PX_OK) rc = mbd_simulate(&c, &tr, trace_sink_memory(&out), &st, NULL, &err);
+    cm[r] = cpu_now() - c0 - cs[r];
     if (rc != PX_OK) {
       fprintf(stderr, "bench_mbd: %s\n", err.msg);
       break;
     }
     steps = st.steps;
     tm[r] = st.wall_s - ts[r];
-    tb[r] = bare_loop(&c, steps);
+    tb[r] = bare_loop(&c, steps, &cb[r]);
   }
   if (rc == PX_OK) {
-    qsort(tm, (size_t)reps, sizeof tm[0], cmp_double);
-    qsort(ts, (size_t)reps, sizeof ts[0], cmp_double);
-    qsort(tb, (size_t)reps, sizeof tb[0], cmp_double);
-    double m = tm[reps / 2], b = tb[reps / 2];
-    printf("bench_mbd: paper-knm, %g s over apg at step_s = %g s, %d repeats, medians\n", dur,
-           c.mbd.step_s, reps);
-    printf("  settling             %8.3f s wall\n", ts[reps / 2]);
-    printf("  model run            %8.3f s wall, %ld steps, %.3f M steps/s\n", m, steps,
-           1e-6 * (double)steps / m);
-    printf("  bare dWorldStep loop %8.3f s wall, %ld steps, %.3f M steps/s\n", b, steps,
-           1e-6 * (double)steps / b);
-    printf("  model / bare         %8.3f of the floor's steps/s\n", b / m);
+    double *v[6] = {tm, ts, tb, cm, cs, cb};
+    for (int i = 0; i < 6; i++)
+      qsort(v[i], (size_t)reps, sizeof tm[0], cmp_double);
+    int h = reps / 2;
+    printf("bench_mbd: paper-knm, %g s over apg at step_s = %g s, %d repeats, medians (wall | "
+           "process CPU)\n",
+           dur, c.mbd.step_s, reps);
+    printf("  settling             %8.3f s | %8.3f s\n", ts[h], cs[h]);
+    printf("  model run            %8.3f s | %8.3f s, %ld steps, %.3f | %.3f M steps/s\n", tm[h],
+           cm[h], steps, 1e-6 * (double)steps / tm[h], 1e-6 * (double)steps / cm[h]);
+    printf("  bare dWorldStep loop %8.3f s | %8.3f s, %ld steps, %.3f | %.3f M steps/s\n", tb[h],
+           cb[h], steps, 1e-6 * (double)steps / tb[h], 1e-6 * (double)steps / cb[h]);
+    printf("  model / bare         %8.3f | %8.3f of the floor's steps/s (target >= 0.90)\n",
+           tb[h] / tm[h], cb[h] / cm[h]);
   }
   trace_free(&out);
   terrain_free(&tr);

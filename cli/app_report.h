@@ -27,5 +27,7 @@ size_t app_junit_cases(const app_run *r, report_case *cases, size_t max, char (*
                        int det);
 void app_html_reading(report_html *h, const app_run *r, const app_figs *figs, int level);
 size_t app_summary_rows(const app_run *r, char (*cell)[64], size_t maxrows);
+/* terrain.csv of r (t_s, x_m, terrain_m) at path, atomically. */
+int app_write_terrain_csv(const app_run *r, const char *path, px_err *err);
 
 #endif

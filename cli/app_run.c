@@ -9,6 +9,9 @@
 #include "signals.h"
 
 #include <errno.h>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 #include <math.h>
 #include <signal.h>
 #include <stdlib.h>
@@ -119,7 +122,22 @@ cleanup:
 
 // ---------------------------------------------------------------- both models
 
+/* A run allocates and frees many arrays of a few hundred kB (traces, the comparison's FFT
+ * buffers). glibc serves each from a fresh mmap and unmaps it on free, so every page is
+ * faulted in and zeroed again, which on this kind of virtual machine cost the comparison about
+ * two thirds of its time (docs/performance.md). Keeping them in the heap avoids that. */
+static void keep_large_allocations(void) {
+#ifdef __GLIBC__
+  static int done;
+  if (done) return;
+  done = 1;
+  mallopt(M_MMAP_THRESHOLD, 256 << 20);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+#endif
+}
+
 int app_run_begin(const cfg_config *c, app_run *r, px_err *err) {
+  keep_large_allocations();
   memset(r, 0, sizeof *r);
   r->cfg = *c;
   trace_init(&r->analytic);

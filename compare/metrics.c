@@ -62,16 +62,25 @@ int cmp_xcorr_lag(const double *x, const double *y, size_t n, size_t maxlag, dou
   int st = PX_OK;
   double *a = fftw_malloc(m * sizeof *a), *b = fftw_malloc(m * sizeof *b);
   fftw_complex *A = fftw_malloc((m / 2 + 1) * sizeof *A), *B = fftw_malloc((m / 2 + 1) * sizeof *B);
-  fftw_plan pa = NULL, pb = NULL, pr = NULL;
   double *pre = NULL;
   if (!a || !b || !A || !B) {
     st = PX_ERUN;
     goto cleanup;
   }
-  pa = fftw_plan_dft_r2c_1d((int)m, a, A, FFTW_ESTIMATE);
-  pb = fftw_plan_dft_r2c_1d((int)m, b, B, FFTW_ESTIMATE);
-  pr = fftw_plan_dft_c2r_1d((int)m, A, a, FFTW_ESTIMATE);
-  if (!pa || !pb || !pr) {
+  /* the plans of the last size are kept (one comparison asks for the same size for every
+     channel) and applied to each call's arrays, which fftw_malloc aligns alike; planning cost
+     more than the transforms (docs/performance.md). Not thread-safe, as FFTW's planner is
+     not. */
+  static size_t plan_m;
+  static fftw_plan fwd, inv;
+  if (plan_m != m) {
+    if (fwd) fftw_destroy_plan(fwd);
+    if (inv) fftw_destroy_plan(inv);
+    fwd = fftw_plan_dft_r2c_1d((int)m, a, A, FFTW_ESTIMATE);
+    inv = fftw_plan_dft_c2r_1d((int)m, A, a, FFTW_ESTIMATE);
+    plan_m = fwd && inv ? m : 0;
+  }
+  if (!plan_m) {
     st = PX_ERUN;
     goto cleanup;
   }
@@ -79,8 +88,8 @@ int cmp_xcorr_lag(const double *x, const double *y, size_t n, size_t maxlag, dou
   memset(b, 0, m * sizeof *b);
   for (size_t i = 0; i < n; i++)
     a[i] = x[i] - mx, b[i] = y[i] - my;
-  fftw_execute(pa);
-  fftw_execute(pb);
+  fftw_execute_dft_r2c(fwd, a, A);
+  fftw_execute_dft_r2c(fwd, b, B);
   for (size_t k = 0; k <= m / 2; k++) {
     /* conj(A) B */
     double re = A[k][0] * B[k][0] + A[k][1] * B[k][1];
@@ -88,7 +97,7 @@ int cmp_xcorr_lag(const double *x, const double *y, size_t n, size_t maxlag, dou
     A[k][0] = re / (double)m;
     A[k][1] = im / (double)m;
   }
-  fftw_execute(pr); /* a[k] = R[k], a[m - k] = R[-k] */
+  fftw_execute_dft_c2r(inv, A, a); /* a[k] = R[k], a[m - k] = R[-k] */
 
   /* prefix sums for the overlap means and norms: a[0..n-k-1] against b[k..n-1] (k >= 0) */
   long K = (long)(maxlag < n / 2 ? maxlag : n / 2);
@@ -125,9 +134,6 @@ int cmp_xcorr_lag(const double *x, const double *y, size_t n, size_t maxlag, dou
   *lag = (double)kb + d;
   *peak = rp > 1 ? 1 : rp < -1 ? -1 : rp;
 cleanup:
-  if (pa) fftw_destroy_plan(pa);
-  if (pb) fftw_destroy_plan(pb);
-  if (pr) fftw_destroy_plan(pr);
   fftw_free(a);
   fftw_free(b);
   fftw_free(A);

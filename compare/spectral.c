@@ -29,11 +29,17 @@ size_t cmp_welch(const double *x, const double *y, size_t n, double fs, size_t l
   double *sre = calloc(nb, sizeof *sre), *sim = calloc(nb, sizeof *sim);
   double *in = fftw_malloc(len * sizeof *in);
   fftw_complex *X = fftw_malloc(nb * sizeof *X), *Y = fftw_malloc(nb * sizeof *Y);
-  fftw_plan px = NULL, py = NULL;
+  /* the plan of the last length is kept and applied to each call's (equally aligned) arrays,
+     as in cmp_xcorr_lag; not thread-safe, as FFTW's planner is not */
+  static size_t plan_len;
+  static fftw_plan plan;
   if (!w || !sxx || !syy || !sre || !sim || !in || !X || !Y) goto cleanup;
-  px = fftw_plan_dft_r2c_1d((int)len, in, X, FFTW_ESTIMATE);
-  py = fftw_plan_dft_r2c_1d((int)len, in, Y, FFTW_ESTIMATE);
-  if (!px || !py) goto cleanup;
+  if (plan_len != len) {
+    if (plan) fftw_destroy_plan(plan);
+    plan = fftw_plan_dft_r2c_1d((int)len, in, X, FFTW_ESTIMATE);
+    plan_len = plan ? len : 0;
+  }
+  if (!plan_len) goto cleanup;
   double U = 0;
   for (size_t i = 0; i < len; i++) {
     w[i] = 0.5 - 0.5 * cos(2.0 * M_PI * (double)i / (double)len);
@@ -47,7 +53,7 @@ size_t cmp_welch(const double *x, const double *y, size_t n, double fs, size_t l
     mean /= (double)len;
     for (size_t i = 0; i < len; i++)
       in[i] = w[i] * (xs[i] - mean);
-    fftw_execute(px);
+    fftw_execute_dft_r2c(plan, in, X);
     if (y) {
       const double *ys = y + m * step;
       mean = 0;
@@ -56,7 +62,7 @@ size_t cmp_welch(const double *x, const double *y, size_t n, double fs, size_t l
       mean /= (double)len;
       for (size_t i = 0; i < len; i++)
         in[i] = w[i] * (ys[i] - mean);
-      fftw_execute(py);
+      fftw_execute_dft_r2c(plan, in, Y);
     }
     for (size_t k = 0; k < nb; k++) {
       sxx[k] += X[k][0] * X[k][0] + X[k][1] * X[k][1];
@@ -79,8 +85,6 @@ size_t cmp_welch(const double *x, const double *y, size_t n, double fs, size_t l
   }
   ok = nseg;
 cleanup:
-  if (px) fftw_destroy_plan(px);
-  if (py) fftw_destroy_plan(py);
   free(w);
   free(sxx);
   free(syy);
@@ -168,7 +172,12 @@ static void band_rms(const double *p, const cmp_result *r, double *out) {
   double df = r->df_Hz, fn = r->freq_Hz[r->npsd - 1];
   for (size_t b = 0; b < r->nband; b++) {
     double lo = r->band_lo_Hz[b], hi = r->band_hi_Hz[b], s = 0;
-    for (size_t k = 0; k < r->npsd; k++) {
+    /* only bins whose [f_k - df/2, f_k + df/2] can meet [lo, hi] add anything (f_k = k df);
+       one bin of margin either side keeps rounding out of it */
+    double klo = floor(lo / df - 1.5), khi = ceil(hi / df + 1.5);
+    size_t k0 = klo > 0 ? (size_t)klo : 0;
+    size_t k1 = khi < (double)r->npsd ? (size_t)khi : r->npsd;
+    for (size_t k = k0; k < k1; k++) {
       double a = r->freq_Hz[k] - df / 2, z = r->freq_Hz[k] + df / 2;
       if (a < 0) a = 0;
       if (z > fn) z = fn;
