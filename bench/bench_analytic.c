@@ -15,6 +15,7 @@
 #include "integ_internal.h"
 
 #include <arkode/arkode_butcher_dirk.h>
+#include <arkode/arkode_butcher_erk.h>
 
 #include <math.h>
 #include <stdio.h>
@@ -131,9 +132,12 @@ typedef struct bcase {
   cfg_integrator in;
   double rtol;  /* adaptive: rtol (atol = rtol / 100); rk4: unused */
   double step;  /* rk4: step; adaptive: max_step_s */
-  int kinks;    /* kink stops */
+  int nokinks;  /* 1: no kink stops */
   int outstops; /* stop times at every output */
-  int adams_newton, dirk_table;
+  int adams_newton, dirk_table, erk_table;
+  int nvec;         /* analytic_sim_opts.nvec_ops + 1 (0: the default) */
+  int kink_reinit;  /* analytic_sim_opts.kink_reinit + 1 (0: the default) */
+  int restart_step; /* analytic_sim_opts.restart_step + 1 (0: the default) */
 } bcase;
 
 int main(int argc, char **argv) {
@@ -198,28 +202,56 @@ int main(int argc, char **argv) {
            max_diff(th, ref, nout));
   }
 
+#define RK(l, h, ...)                                                                              \
+  { .label = l, .in = CFG_INT_RK4, .rtol = 1e-8, .step = h, __VA_ARGS__ }
+#define AD(l, i, r, ...)                                                                           \
+  { .label = l, .in = i, .rtol = r, .step = 1e-3, __VA_ARGS__ }
   const bcase cases[] = {
-      {"rk4 h 1 ms", CFG_INT_RK4, 1e-8, 1e-3, 1, 0, 0, 0},
-      {"rk4 h 0.25 ms", CFG_INT_RK4, 1e-8, 2.5e-4, 1, 0, 0, 0},
-      {"rk4 h 1 ms, kinks not split", CFG_INT_RK4, 1e-8, 1e-3, 0, 0, 0, 0},
-      {"cvode-bdf rtol 1e-6", CFG_INT_CVODE_BDF, 1e-6, 1e-3, 1, 0, 0, 0},
-      {"cvode-bdf rtol 1e-8", CFG_INT_CVODE_BDF, 1e-8, 1e-3, 1, 0, 0, 0},
-      {"cvode-bdf rtol 1e-8, no kink stops", CFG_INT_CVODE_BDF, 1e-8, 1e-3, 0, 0, 0, 0},
-      {"cvode-bdf rtol 1e-8, stop at every output", CFG_INT_CVODE_BDF, 1e-8, 1e-3, 1, 1, 0, 0},
-      {"cvode-adams rtol 1e-6", CFG_INT_CVODE_ADAMS, 1e-6, 1e-3, 1, 0, 0, 0},
-      {"cvode-adams rtol 1e-8", CFG_INT_CVODE_ADAMS, 1e-8, 1e-3, 1, 0, 0, 0},
-      {"cvode-adams rtol 1e-8, no kink stops", CFG_INT_CVODE_ADAMS, 1e-8, 1e-3, 0, 0, 0, 0},
-      {"cvode-adams rtol 1e-8, dense Newton", CFG_INT_CVODE_ADAMS, 1e-8, 1e-3, 1, 0, 1, 0},
-      {"arkode-erk rtol 1e-6", CFG_INT_ARKODE_ERK, 1e-6, 1e-3, 1, 0, 0, 0},
-      {"arkode-erk rtol 1e-8", CFG_INT_ARKODE_ERK, 1e-8, 1e-3, 1, 0, 0, 0},
-      {"arkode-erk rtol 1e-8, no kink stops", CFG_INT_ARKODE_ERK, 1e-8, 1e-3, 0, 0, 0, 0},
-      {"arkode-erk rtol 1e-8, stop at every output", CFG_INT_ARKODE_ERK, 1e-8, 1e-3, 1, 1, 0, 0},
-      {"arkode-dirk rtol 1e-6", CFG_INT_ARKODE_DIRK, 1e-6, 1e-3, 1, 0, 0, 0},
-      {"arkode-dirk rtol 1e-8", CFG_INT_ARKODE_DIRK, 1e-8, 1e-3, 1, 0, 0, 0},
-      {"arkode-dirk rtol 1e-8, no kink stops", CFG_INT_ARKODE_DIRK, 1e-8, 1e-3, 0, 0, 0, 0},
-      {"arkode-dirk rtol 1e-8, SDIRK_5_3_4", CFG_INT_ARKODE_DIRK, 1e-8, 1e-3, 1, 0, 0,
-       ARKODE_SDIRK_5_3_4},
+      RK("rk4 h 1 ms", 1e-3, .nokinks = 0),
+      RK("rk4 h 0.25 ms", 2.5e-4, .nokinks = 0),
+      RK("rk4 h 1 ms, kinks not split", 1e-3, .nokinks = 1),
+      AD("cvode-bdf rtol 1e-6", CFG_INT_CVODE_BDF, 1e-6, .nokinks = 0),
+      AD("cvode-bdf rtol 1e-8", CFG_INT_CVODE_BDF, 1e-8, .nokinks = 0),
+      AD("cvode-bdf rtol 1e-8, installed vector ops", CFG_INT_CVODE_BDF, 1e-8, .nvec = 1),
+      AD("cvode-bdf rtol 1e-8, no kink stops", CFG_INT_CVODE_BDF, 1e-8, .nokinks = 1),
+      AD("cvode-bdf rtol 1e-8, stop at every output", CFG_INT_CVODE_BDF, 1e-8, .outstops = 1),
+      AD("cvode-adams rtol 1e-6", CFG_INT_CVODE_ADAMS, 1e-6, .nokinks = 0),
+      AD("cvode-adams rtol 1e-8", CFG_INT_CVODE_ADAMS, 1e-8, .nokinks = 0),
+      AD("cvode-adams rtol 1e-8, installed vector ops", CFG_INT_CVODE_ADAMS, 1e-8, .nvec = 1),
+      AD("cvode-adams rtol 1e-8, last step kept at kinks", CFG_INT_CVODE_ADAMS, 1e-8,
+         .restart_step = 2),
+      AD("cvode-adams rtol 1e-8, no kink stops", CFG_INT_CVODE_ADAMS, 1e-8, .nokinks = 1),
+      AD("cvode-adams rtol 1e-8, dense Newton", CFG_INT_CVODE_ADAMS, 1e-8, .adams_newton = 1),
+      AD("arkode-erk rtol 1e-6", CFG_INT_ARKODE_ERK, 1e-6, .nokinks = 0),
+      AD("arkode-erk rtol 1e-8", CFG_INT_ARKODE_ERK, 1e-8, .nokinks = 0),
+      AD("arkode-erk rtol 1e-8, Dormand-Prince", CFG_INT_ARKODE_ERK, 1e-8,
+         .erk_table = ARKODE_DORMAND_PRINCE_7_4_5),
+      AD("arkode-erk rtol 1e-8, Dormand-Prince, ReInit at kinks, installed vector ops (before)",
+         CFG_INT_ARKODE_ERK, 1e-8, .erk_table = ARKODE_DORMAND_PRINCE_7_4_5, .nvec = 1,
+         .kink_reinit = 2),
+      AD("arkode-erk rtol 1e-8, installed vector ops", CFG_INT_ARKODE_ERK, 1e-8, .nvec = 1),
+      AD("arkode-erk rtol 1e-8, fused installed vector ops", CFG_INT_ARKODE_ERK, 1e-8, .nvec = 2),
+      AD("arkode-erk rtol 1e-8, ReInit at kinks", CFG_INT_ARKODE_ERK, 1e-8, .kink_reinit = 2),
+      AD("arkode-erk rtol 1e-8, ReInit at kinks, last step kept", CFG_INT_ARKODE_ERK, 1e-8,
+         .kink_reinit = 2, .restart_step = 2),
+      AD("arkode-erk rtol 1e-8, ReInit at kinks, planned step kept", CFG_INT_ARKODE_ERK, 1e-8,
+         .kink_reinit = 2, .restart_step = 3),
+      AD("arkode-erk rtol 1e-8, Fehlberg 13-7-8", CFG_INT_ARKODE_ERK, 1e-8,
+         .erk_table = ARKODE_FEHLBERG_13_7_8),
+      AD("arkode-erk rtol 1e-8, Verner 8-5-6", CFG_INT_ARKODE_ERK, 1e-8,
+         .erk_table = ARKODE_VERNER_8_5_6),
+      AD("arkode-erk rtol 1e-8, no kink stops", CFG_INT_ARKODE_ERK, 1e-8, .nokinks = 1),
+      AD("arkode-erk rtol 1e-8, stop at every output", CFG_INT_ARKODE_ERK, 1e-8, .outstops = 1),
+      AD("arkode-dirk rtol 1e-6", CFG_INT_ARKODE_DIRK, 1e-6, .nokinks = 0),
+      AD("arkode-dirk rtol 1e-8", CFG_INT_ARKODE_DIRK, 1e-8, .nokinks = 0),
+      AD("arkode-dirk rtol 1e-8, installed vector ops", CFG_INT_ARKODE_DIRK, 1e-8, .nvec = 1),
+      AD("arkode-dirk rtol 1e-8, ReInit at kinks", CFG_INT_ARKODE_DIRK, 1e-8, .kink_reinit = 2),
+      AD("arkode-dirk rtol 1e-8, no kink stops", CFG_INT_ARKODE_DIRK, 1e-8, .nokinks = 1),
+      AD("arkode-dirk rtol 1e-8, SDIRK_5_3_4", CFG_INT_ARKODE_DIRK, 1e-8,
+         .dirk_table = ARKODE_SDIRK_5_3_4),
   };
+#undef RK
+#undef AD
   for (size_t i = 0; i < sizeof cases / sizeof *cases; i++) {
     const bcase *b = &cases[i];
     if (filter && !strstr(b->label, filter)) continue;
@@ -229,10 +261,14 @@ int main(int argc, char **argv) {
     c.analytic.max_step_s = b->step;
     analytic_sim_opts o;
     analytic_sim_opts_default(&o);
-    o.kink_stops = b->kinks;
+    o.kink_stops = !b->nokinks;
     o.stop_at_outputs = b->outstops;
     o.adams_newton = b->adams_newton;
     if (b->dirk_table) o.dirk_table = b->dirk_table;
+    if (b->erk_table) o.erk_table = b->erk_table;
+    if (b->nvec) o.nvec_ops = b->nvec - 1;
+    if (b->kink_reinit) o.kink_reinit = b->kink_reinit - 1;
+    if (b->restart_step) o.restart_step = b->restart_step - 1;
     int rc = PX_OK;
     for (int r = 0; r < repeats && r < 64 && !rc; r++) {
       theta_sink s = {th, 0, nout};
