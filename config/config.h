@@ -126,7 +126,7 @@ typedef enum cfg_integrator {
 extern const char *const cfg_integrator_names[CFG_INT_COUNT];
 
 typedef struct cfg_analytic {
-  cfg_integrator integrator; /* default cvode-bdf */
+  cfg_integrator integrator; /* default arkode-erk (docs/performance.md) */
   double rtol;               /* relative tolerance, in (0, 1) (default 1e-8) */
   double atol;               /* absolute tolerance, > 0 (default 1e-10) */
   double max_step_s;         /* max step of the adaptive methods, the step of rk4, s, > 0

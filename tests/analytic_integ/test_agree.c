@@ -1,5 +1,5 @@
 /* Independent integrators against each other on a bump response, and RK4's observed order.
- * Five methods (BDF, Adams, Dormand-Prince, SDIRK, classic RK4) share only the right-hand
+ * Five methods (BDF, Adams, Cash-Karp ERK, SDIRK, classic RK4) share only the right-hand
  * side; if any of them stepped wrongly over the terrain kinks or interpolated its output
  * badly, it would part from the others. */
 #include <setjmp.h>
