@@ -213,3 +213,13 @@ void cli_out_abort(cli_out *o) {
   if (o->atomic) px_out_abort(&o->o);
   o->f = NULL;
 }
+
+int cli_start(const cli_spec *spec, int argc, char **argv, cli_args *a) {
+  px_err err = {0};
+  if (cli_parse(spec, argc, argv, a, &err)) return cli_usage_fail(spec, &err);
+  if (a->help) {
+    cli_usage(spec, stdout);
+    return fflush(stdout) == 0 ? PX_OK : PX_ERUN;
+  }
+  return -1;
+}

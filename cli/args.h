@@ -55,6 +55,10 @@ typedef struct cli_args {
  * PX_EINPUT with a one-line err.msg such as "unknown option '--x'; accepted: ...". */
 int cli_parse(const cli_spec *spec, int argc, char **argv, cli_args *a, px_err *err);
 
+/* A command's first step: parses argv; prints the help (exit 0) or a usage error (exit 2).
+ * Returns -1 when the command should go on, else the exit status to return. */
+int cli_start(const cli_spec *spec, int argc, char **argv, cli_args *a);
+
 /* The subcommand's help: usage line, summary, options and exit statuses. */
 void cli_usage(const cli_spec *spec, FILE *f);
 

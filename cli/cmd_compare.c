@@ -187,11 +187,8 @@ fail:
 int cmd_compare(int argc, char **argv) {
   cli_args a;
   px_err err = {0};
-  if (cli_parse(&spec, argc, argv, &a, &err)) return cli_usage_fail(&spec, &err);
-  if (a.help) {
-    cli_usage(&spec, stdout);
-    return fflush(stdout) == 0 ? PX_OK : PX_ERUN;
-  }
+  int started = cli_start(&spec, argc, argv, &a);
+  if (started >= 0) return started;
   static cfg_config c;
   cmp_options o;
   int rc;

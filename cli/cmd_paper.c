@@ -281,11 +281,8 @@ static int writer_wait(writer *w, px_err *err) {
 int cmd_paper(int argc, char **argv) {
   cli_args a;
   px_err err = {0};
-  if (cli_parse(&spec, argc, argv, &a, &err)) return cli_usage_fail(&spec, &err);
-  if (a.help) {
-    cli_usage(&spec, stdout);
-    return fflush(stdout) == 0 ? PX_OK : PX_ERUN;
-  }
+  int started = cli_start(&spec, argc, argv, &a);
+  if (started >= 0) return started;
   int det = a.values[0] != NULL;
   const char *dir = a.out ? a.out : "out/paper-validation";
   static cfg_config c[2];

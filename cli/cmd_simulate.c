@@ -36,11 +36,8 @@ static const cli_spec spec = {
 int cmd_simulate(int argc, char **argv) {
   cli_args a;
   px_err err = {0};
-  if (cli_parse(&spec, argc, argv, &a, &err)) return cli_usage_fail(&spec, &err);
-  if (a.help) {
-    cli_usage(&spec, stdout);
-    return fflush(stdout) == 0 ? PX_OK : PX_ERUN;
-  }
+  int started = cli_start(&spec, argc, argv, &a);
+  if (started >= 0) return started;
   const char *model = a.values[0] ? a.values[0] : "analytic";
   int ode = strcmp(model, "ode") == 0;
   if (!ode && strcmp(model, "analytic") != 0) {

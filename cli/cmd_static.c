@@ -83,11 +83,8 @@ void app_json_modes(report_json *j, const analytic_modes *md) {
 static int settle_json(const cli_spec *spec, int with_modes, int argc, char **argv) {
   cli_args a;
   px_err err = {0};
-  if (cli_parse(spec, argc, argv, &a, &err)) return cli_usage_fail(spec, &err);
-  if (a.help) {
-    cli_usage(spec, stdout);
-    return fflush(stdout) == 0 ? PX_OK : PX_ERUN;
-  }
+  int started = cli_start(spec, argc, argv, &a);
+  if (started >= 0) return started;
   static cfg_config c;
   int rc = cli_load_config(&a, 0, &c);
   if (rc) return rc;

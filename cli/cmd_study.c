@@ -632,11 +632,8 @@ static void progress(void *user, int i, const char *label) {
 int cmd_study(int argc, char **argv) {
   cli_args a;
   px_err err = {0};
-  if (cli_parse(&spec, argc, argv, &a, &err)) return cli_usage_fail(&spec, &err);
-  if (a.help) {
-    cli_usage(&spec, stdout);
-    return fflush(stdout) == 0 ? PX_OK : PX_ERUN;
-  }
+  int started = cli_start(&spec, argc, argv, &a);
+  if (started >= 0) return started;
   int deterministic = a.values[0] != NULL;
   static cfg_config c;
   int rc = cli_load_config(&a, 0, &c);

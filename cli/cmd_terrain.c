@@ -26,11 +26,8 @@ static const cli_spec spec = {
 int cmd_terrain(int argc, char **argv) {
   cli_args a;
   px_err err = {0};
-  if (cli_parse(&spec, argc, argv, &a, &err)) return cli_usage_fail(&spec, &err);
-  if (a.help) {
-    cli_usage(&spec, stdout);
-    return fflush(stdout) == 0 ? PX_OK : PX_ERUN;
-  }
+  int started = cli_start(&spec, argc, argv, &a);
+  if (started >= 0) return started;
   static cfg_config c;
   int rc = cli_load_config(&a, 0, &c);
   if (rc) return rc;
