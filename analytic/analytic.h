@@ -60,28 +60,27 @@ double analytic_power(const cfg_station *s, const double q[2], const double qd[2
                       double Ydot);
 
 /* One output row (trace_columns) from time, terrain and state x = (theta, phi, th', phi'). */
-void analytic_row(const cfg_station *s, double t, double Y, const double x[4],
-                  double row[TR_NCOL]);
+void analytic_row(const cfg_station *s, double t, double Y, const double x[4], double row[TR_NCOL]);
 
 /* ---------------------------------------------------------------- static settlement */
 
 typedef struct analytic_equilibrium {
-  double theta, phi;      /* rad, from rebound */
-  double Y0;              /* terrain height it was solved for, m */
-  double residual_Nm;     /* max |generalized force| at the solution, N m */
-  double residual_rel;    /* residual_Nm over the gravity moment m g L/2 + m1 g L */
-  int iterations;         /* Newton iterations used */
-  int stable;             /* 1 when every eigenvalue of the linearized state matrix has a
-                             negative real part (or zero damping with real frequencies) */
-  int implausible;        /* 1 when the arm sits past a plausible travel (|phi| > 60 deg or
-                             the arm above the horizontal) */
-  char note[512];         /* plain warning when implausible, with the likely unit slip */
+  double theta, phi;   /* rad, from rebound */
+  double Y0;           /* terrain height it was solved for, m */
+  double residual_Nm;  /* max |generalized force| at the solution, N m */
+  double residual_rel; /* residual_Nm over the gravity moment m g L/2 + m1 g L */
+  int iterations;      /* Newton iterations used */
+  int stable;          /* 1 when every eigenvalue of the linearized state matrix has a
+                          negative real part (or zero damping with real frequencies) */
+  int implausible;     /* 1 when the arm sits past a plausible travel (|phi| > 60 deg or
+                          the arm above the horizontal) */
+  char note[512];      /* plain warning when implausible, with the likely unit slip */
   /* added by equilibrium.c: how the branch was chosen */
   double newton_theta, newton_phi; /* where plain KINSOL from rebound converged, rad (NaN when
                                       it did not converge) */
-  int newton_stable;      /* 1 when that Newton-from-rebound state was stable and is the one
-                             returned; 0 when the damped release decided the branch */
-  double settle_s;        /* simulated time of the damped release from rebound, s */
+  int newton_stable; /* 1 when that Newton-from-rebound state was stable and is the one
+                        returned; 0 when the damped release decided the branch */
+  double settle_s;   /* simulated time of the damped release from rebound, s */
 } analytic_equilibrium;
 
 /* Equilibrium under gravity with Y held at Y0, from the rebound configuration, by KINSOL
@@ -93,26 +92,26 @@ int analytic_equilibrium_solve(const cfg_station *s, double Y0, analytic_equilib
 /* ---------------------------------------------------------------- linearized modes */
 
 typedef struct analytic_mode {
-  int oscillatory;  /* 1: a complex pair; 0: a real (overdamped) eigenvalue */
-  double re, im;    /* the eigenvalue, 1/s (im >= 0 for a pair) */
-  double fn_hz;     /* |lambda| / 2 pi */
-  double zeta;      /* -re / |lambda| */
-  double fd_hz;     /* im / 2 pi (0 for a real eigenvalue) */
-  double tau_s;     /* -1 / re for a real eigenvalue, 0 for a pair */
-  double shape[2];  /* |theta|, |phi| parts of the eigenvector, normalized to max 1 */
+  int oscillatory; /* 1: a complex pair; 0: a real (overdamped) eigenvalue */
+  double re, im;   /* the eigenvalue, 1/s (im >= 0 for a pair) */
+  double fn_hz;    /* |lambda| / 2 pi */
+  double zeta;     /* -re / |lambda| */
+  double fd_hz;    /* im / 2 pi (0 for a real eigenvalue) */
+  double tau_s;    /* -1 / re for a real eigenvalue, 0 for a pair */
+  double shape[2]; /* |theta|, |phi| parts of the eigenvector, normalized to max 1 */
 } analytic_mode;
 
 typedef struct analytic_modes {
-  int n;                   /* modes listed (pairs count once), <= 4 */
-  analytic_mode mode[4];   /* sorted by fn_hz */
-  double A[16];            /* 4x4 state matrix, row-major, x = (theta, phi, th', phi') */
+  int n;                 /* modes listed (pairs count once), <= 4 */
+  analytic_mode mode[4]; /* sorted by fn_hz */
+  double A[16];          /* 4x4 state matrix, row-major, x = (theta, phi, th', phi') */
   double eig_re[4], eig_im[4];
   int stable;
 } analytic_modes;
 
 /* Eigenvalues of the state matrix linearized about eq (LAPACKE dgeev). */
-int analytic_modes_compute(const cfg_station *s, const analytic_equilibrium *eq,
-                           analytic_modes *md, px_err *err);
+int analytic_modes_compute(const cfg_station *s, const analytic_equilibrium *eq, analytic_modes *md,
+                           px_err *err);
 
 /* ---------------------------------------------------------------- integration */
 
@@ -121,8 +120,8 @@ int analytic_modes_compute(const cfg_station *s, const analytic_equilibrium *eq,
  * (the first row is x0 at t = 0). Terrain kinks are honoured as stop times; unilateral
  * contact changes are located as roots. PX_ERUN with time, state and a hint when the solver
  * fails. */
-int analytic_simulate(const cfg_config *c, const terrain *tr, const double x0[4],
-                      trace_sink sink, run_stats *st, px_err *err);
+int analytic_simulate(const cfg_config *c, const terrain *tr, const double x0[4], trace_sink sink,
+                      run_stats *st, px_err *err);
 
 #ifdef __cplusplus
 }

@@ -27,8 +27,8 @@ typedef struct app_run {
   trace analytic, ode;
   run_stats st_analytic, st_ode;
   cmp_result cmp;
-  int verdict;          /* PX_OK or PX_FAIL (cmp.status) */
-  double t_settle_s;    /* wall time per stage, s */
+  int verdict;       /* PX_OK or PX_FAIL (cmp.status) */
+  double t_settle_s; /* wall time per stage, s */
   double t_analytic_s;
   double t_ode_s;
   double t_compare_s;
@@ -37,10 +37,10 @@ typedef struct app_run {
   int ode_pid;
   void *ode_shared;
   size_t ode_bytes;
-  int ode_reaped;       /* 1 when app_run_ode_done has reaped the process; ode_status holds */
-  int ode_status;       /* its wait status */
+  int ode_reaped; /* 1 when app_run_ode_done has reaped the process; ode_status holds */
+  int ode_status; /* its wait status */
   double t_begin;
-  double t_ode_end;     /* px_now() when the ODE process was seen to have ended */
+  double t_ode_end; /* px_now() when the ODE process was seen to have ended */
 } app_run;
 
 /* Settles, runs both models on the same terrain samples and compares them (reference: the
@@ -71,13 +71,13 @@ void app_run_free(app_run *r);
 int app_write_run(const app_run *r, const char *dir, int deterministic, px_err *err);
 
 /* The combined report of `pitchx paper` (both readings side by side) into dir. */
-int app_write_paper(const app_run *printed, const app_run *knm, const char *dir,
-                    int deterministic, px_err *err);
+int app_write_paper(const app_run *printed, const app_run *knm, const char *dir, int deterministic,
+                    px_err *err);
 
 /* report.json (status "error"), junit.xml (one failing case "run_completed") and report.md
  * for a run that could not complete, into dir. */
-int app_write_failure(const char *dir, const char *command, const char *name,
-                      const char *source, const px_err *why, int det, px_err *err);
+int app_write_failure(const char *dir, const char *command, const char *name, const char *source,
+                      const px_err *why, int det, px_err *err);
 
 /* Ends a report file written through px_out after a writer returned rc (cli/app_fs.c). */
 int app_out_finish(px_out *o, int rc, px_err *err);

@@ -31,8 +31,8 @@ static int json(const char *path, const char *command, const char *name, const c
   return app_out_finish(&o, rc, err);
 }
 
-int app_write_failure(const char *dir, const char *command, const char *name,
-                      const char *source, const px_err *why, int det, px_err *err) {
+int app_write_failure(const char *dir, const char *command, const char *name, const char *source,
+                      const px_err *why, int det, px_err *err) {
   char path[4400];
   int rc;
   if ((rc = app_path(path, sizeof path, dir, "report.json", err))) return rc;
@@ -49,8 +49,9 @@ int app_write_failure(const char *dir, const char *command, const char *name,
 
   if ((rc = app_path(path, sizeof path, dir, "report.md", err))) return rc;
   if ((rc = px_out_open(&o, path, err))) return rc;
-  fprintf(o.f, "## pitchx %s `%s`: ERROR, the run could not complete\n\n%s\n\nNo verdict: "
-               "nothing was compared.\n",
+  fprintf(o.f,
+          "## pitchx %s `%s`: ERROR, the run could not complete\n\n%s\n\nNo verdict: "
+          "nothing was compared.\n",
           command, name, why->msg);
   return px_out_commit(&o, err);
 }

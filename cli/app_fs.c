@@ -14,7 +14,7 @@ int app_mkdir_parents(const char *path, px_err *err) {
   char *slash = strrchr(buf, '/');
   if (!slash || slash == buf) return PX_OK;
   *slash = '\0';
-  for (char *p = buf + 1; ; p++) {
+  for (char *p = buf + 1;; p++) {
     if (*p == '/' || *p == '\0') {
       char keep = *p;
       *p = '\0';
@@ -47,8 +47,10 @@ int app_out_finish(px_out *o, int rc, px_err *err) {
     *err = io; /* names the path and the errno text; the temporary is gone */
     return rc;
   }
-  if (rc == PX_ERUN) remove(path); /* commit went through after all: do not leave it */
-  else px_out_abort(o);
+  if (rc == PX_ERUN)
+    remove(path); /* commit went through after all: do not leave it */
+  else
+    px_out_abort(o);
   if (!strstr(err->msg, path)) {
     char msg[sizeof err->msg];
     snprintf(msg, sizeof msg, "%s: %s", path, err->msg);

@@ -77,10 +77,11 @@ void app_json_comparison(report_json *j, const cmp_result *c) {
   report_json_kv_number(j, "end_s", c->t1_s);
   report_json_kv_int(j, "samples", (long long)c->n);
   report_json_kv_number(j, "dt_s", c->dt_s);
-  report_json_kv_string(j, "resampled", c->resampled == CMP_RESAMPLE_NONE ? "no"
-                                        : c->resampled == CMP_RESAMPLE_TEST
-                                            ? "test interpolated linearly onto the reference grid"
-                                            : "both interpolated onto a uniform grid");
+  report_json_kv_string(j, "resampled",
+                        c->resampled == CMP_RESAMPLE_NONE ? "no"
+                        : c->resampled == CMP_RESAMPLE_TEST
+                            ? "test interpolated linearly onto the reference grid"
+                            : "both interpolated onto a uniform grid");
   report_json_kv_number(j, "welch_segment_s", c->welch_seg_s);
   report_json_kv_int(j, "welch_segments", (long long)c->welch_nseg);
   report_json_kv_number(j, "psd_resolution_Hz", c->df_Hz);
@@ -192,7 +193,8 @@ void app_json_run_members(report_json *j, const app_run *r, int det) {
   if (c->station.I_assumed) {
     snprintf(line, sizeof line,
              "pitch_inertia_kgm2 not given: I = m L^2/3 = %.6g kg m^2 assumed (uniform body "
-             "about its end)", c->station.I);
+             "about its end)",
+             c->station.I);
     report_json_string(j, line);
   }
   report_json_string(j, c->station.tire == CFG_TIRE_BILATERAL
@@ -201,14 +203,16 @@ void app_json_run_members(report_json *j, const app_run *r, int det) {
   if (c->terrain.profile == CFG_PROF_APG)
     report_json_string(j, "the paper's APG profile is not published: apg is a stand-in, the "
                           "measured KRC 1.5-inch RMS course");
-  snprintf(line, sizeof line, "ode model: arm body rotary inertia %.6g kg m^2 about the wheel "
-                              "centre (the analytic model has a point mass)",
+  snprintf(line, sizeof line,
+           "ode model: arm body rotary inertia %.6g kg m^2 about the wheel "
+           "centre (the analytic model has a point mass)",
            c->mbd.arm_inertia_kgm2);
   report_json_string(j, line);
   report_json_end_array(j);
   report_json_key(j, "warnings");
   report_json_begin_array(j);
-  for (int i = 0; i < c->nwarnings; i++) report_json_string(j, c->warnings[i]);
+  for (int i = 0; i < c->nwarnings; i++)
+    report_json_string(j, c->warnings[i]);
   if (r->eq.implausible) report_json_string(j, r->eq.note);
   report_json_end_array(j);
   report_json_end_object(j);
@@ -251,11 +255,9 @@ void app_json_run_members(report_json *j, const app_run *r, int det) {
   report_json_key(j, "runs");
   report_json_begin_object(j);
   report_json_key(j, "analytic");
-  json_stats(j, cfg_integrator_names[c->analytic.integrator], &r->st_analytic, r->analytic.n,
-             det);
+  json_stats(j, cfg_integrator_names[c->analytic.integrator], &r->st_analytic, r->analytic.n, det);
   report_json_key(j, "ode");
-  json_stats(j, c->mbd.stepper == CFG_STEPPER_WORLD ? "world" : "quick", &r->st_ode, r->ode.n,
-             det);
+  json_stats(j, c->mbd.stepper == CFG_STEPPER_WORLD ? "world" : "quick", &r->st_ode, r->ode.n, det);
   report_json_end_object(j);
 
   report_json_key(j, "comparison");
@@ -294,8 +296,9 @@ size_t app_junit_cases(const app_run *r, report_case *cases, size_t max, char (*
     const cmp_criterion *k = &r->cmp.crit[i];
     snprintf(store[2 * n], 256, "pitchx.%s.ode_vs_analytic", r->cfg.name);
     snprintf(store[2 * n + 1], 256, "%s.%s", k->channel, k->name);
-    cases[n] = (report_case){store[2 * n], store[2 * n + 1], k->pass,  k->value,
-                             k->tolerance, "1",            k->message, det ? 0 : r->t_compare_s};
+    cases[n] =
+        (report_case){store[2 * n], store[2 * n + 1],        k->pass, k->value, k->tolerance, "1",
+                      k->message,   det ? 0 : r->t_compare_s};
     n++;
   }
   return n;
@@ -334,23 +337,23 @@ int app_figures(const app_run *r, app_figs *f, px_err *err) {
   const char *cn = r->cfg.name;
 
   snprintf(title, sizeof title, "Fig. 5: base excitation at the wheel (%s)", cn);
-  report_plot p = {.title = title, .xlabel = "time t (s)", .ylabel = "terrain Y (m)",
-                   .nseries = 1};
+  report_plot p = {.title = title, .xlabel = "time t (s)", .ylabel = "terrain Y (m)", .nseries = 1};
   p.series[0] = (report_series){a->col[TR_T], a->col[TR_Y], a->n, 0, "terrain Y(t)", 0};
   if (!(f->svg[0] = plot(&p, err))) goto fail;
 
   snprintf(title, sizeof title, "Fig. 6a: sprung mass pitch angle (%s)", cn);
-  p = (report_plot){.title = title, .xlabel = "time t (s)", .ylabel = "pitch theta (rad)",
-                    .nseries = 2};
+  p = (report_plot){
+      .title = title, .xlabel = "time t (s)", .ylabel = "pitch theta (rad)", .nseries = 2};
   p.series[0] = (report_series){a->col[TR_T], a->col[TR_THETA], n, 0, "analytic (SUNDIALS)", 0};
   p.series[1] = (report_series){o->col[TR_T], o->col[TR_THETA], n, 0, "ode (rigid bodies)", 0};
   if (!(f->svg[1] = plot(&p, err))) goto fail;
 
   snprintf(title, sizeof title, "Fig. 6b: sprung mass pitch acceleration (%s)", cn);
-  p = (report_plot){.title = title, .xlabel = "time t (s)",
-                    .ylabel = "pitch acceleration (rad/s^2)", .nseries = 2};
-  p.series[0] =
-      (report_series){a->col[TR_T], a->col[TR_THETA_DD], n, 0, "analytic (SUNDIALS)", 0};
+  p = (report_plot){.title = title,
+                    .xlabel = "time t (s)",
+                    .ylabel = "pitch acceleration (rad/s^2)",
+                    .nseries = 2};
+  p.series[0] = (report_series){a->col[TR_T], a->col[TR_THETA_DD], n, 0, "analytic (SUNDIALS)", 0};
   p.series[1] = (report_series){o->col[TR_T], o->col[TR_THETA_DD], n, 0, "ode (rigid bodies)", 0};
   if (!(f->svg[2] = plot(&p, err))) goto fail;
 
@@ -359,13 +362,16 @@ int app_figures(const app_run *r, app_figs *f, px_err *err) {
     snprintf(title, sizeof title,
              "Fig. 6c/d: PSD of pitch acceleration, Welch %.3g s Hann segments (%s)",
              r->cmp.welch_seg_s, cn);
-    p = (report_plot){.title = title, .xlabel = "frequency f (Hz)",
-                      .ylabel = "PSD ((rad/s^2)^2/Hz)", .nseries = 2, .logy = 1};
+    p = (report_plot){.title = title,
+                      .xlabel = "frequency f (Hz)",
+                      .ylabel = "PSD ((rad/s^2)^2/Hz)",
+                      .nseries = 2,
+                      .logy = 1};
     /* skip the DC bin on the log axis */
-    p.series[0] = (report_series){r->cmp.freq_Hz + 1, h->ref_psd + 1, r->cmp.npsd - 1, 0,
-                                  "analytic (Fig. 6c)", 0};
-    p.series[1] = (report_series){r->cmp.freq_Hz + 1, h->test_psd + 1, r->cmp.npsd - 1, 0,
-                                  "ode (Fig. 6d)", 0};
+    p.series[0] = (report_series){
+        r->cmp.freq_Hz + 1, h->ref_psd + 1, r->cmp.npsd - 1, 0, "analytic (Fig. 6c)", 0};
+    p.series[1] = (report_series){
+        r->cmp.freq_Hz + 1, h->test_psd + 1, r->cmp.npsd - 1, 0, "ode (Fig. 6d)", 0};
     if (!(f->svg[3] = plot(&p, err))) goto fail;
   }
 
@@ -374,10 +380,13 @@ int app_figures(const app_run *r, app_figs *f, px_err *err) {
     px_errorf(err, PX_ERUN, "report: out of memory");
     goto fail;
   }
-  for (size_t i = 0; i < n; i++) f->diff[i] = o->col[TR_THETA_DD][i] - a->col[TR_THETA_DD][i];
+  for (size_t i = 0; i < n; i++)
+    f->diff[i] = o->col[TR_THETA_DD][i] - a->col[TR_THETA_DD][i];
   snprintf(title, sizeof title, "Difference of the models: ode - analytic (%s)", cn);
-  p = (report_plot){.title = title, .xlabel = "time t (s)",
-                    .ylabel = "pitch acceleration difference (rad/s^2)", .nseries = 1};
+  p = (report_plot){.title = title,
+                    .xlabel = "time t (s)",
+                    .ylabel = "pitch acceleration difference (rad/s^2)",
+                    .nseries = 1};
   p.series[0] = (report_series){a->col[TR_T], f->diff, n, 0, "theta_ddot ode - analytic", 0};
   if (!(f->svg[4] = plot(&p, err))) goto fail;
   return PX_OK;
@@ -387,7 +396,8 @@ fail:
 }
 
 void app_figs_free(app_figs *f) {
-  for (int i = 0; i < APP_NFIG; i++) free(f->svg[i]);
+  for (int i = 0; i < APP_NFIG; i++)
+    free(f->svg[i]);
   free(f->diff);
   memset(f, 0, sizeof *f);
 }
@@ -403,8 +413,10 @@ const char *const app_fig_captions[APP_NFIG] = {
 // ---------------------------------------------------------------- tables shared by md/html
 
 static void fmt(char *b, size_t n, const char *f, double v) {
-  if (!isfinite(v)) snprintf(b, n, "n/a");
-  else snprintf(b, n, f, v);
+  if (!isfinite(v))
+    snprintf(b, n, "n/a");
+  else
+    snprintf(b, n, f, v);
 }
 
 /* rows: quantity, analytic, ode, deviation; cells out[nrows][4][64] */
@@ -433,21 +445,23 @@ static int write_md(const app_run *r, const char *path, px_err *err) {
   if (rc) return rc;
   FILE *f = o.f;
   fprintf(f, "## pitchx run `%s`: %s\n\n", r->cfg.name, r->verdict == PX_OK ? "PASS" : "FAIL");
-  fprintf(f, "ODE rigid-body model (test) against the paper's equations on SUNDIALS "
-             "(reference), %g s at %g km/h; pitchx %s, SUNDIALS %s, ODE %s; config `%s`.\n\n",
+  fprintf(f,
+          "ODE rigid-body model (test) against the paper's equations on SUNDIALS "
+          "(reference), %g s at %g km/h; pitchx %s, SUNDIALS %s, ODE %s; config `%s`.\n\n",
           r->cfg.run.duration_s, r->cfg.terrain.speed_kmh, px_version(), app_sundials_version(),
           app_ode_version(), r->cfg.source);
   char cell[8][64];
   size_t nr = app_summary_rows(r, cell, 2);
   const char *hdr[4] = {"quantity", "analytic", "ode", "deviation"};
   const char *cells[8];
-  for (int i = 0; i < 8; i++) cells[i] = cell[i];
+  for (int i = 0; i < 8; i++)
+    cells[i] = cell[i];
   rc = report_md_table(f, 4, hdr, cells, nr, err);
   if (rc) goto fail;
   fprintf(f, "\n");
   const char *ch[4] = {"criterion", "measured", "tolerance", "verdict"};
   size_t nc = r->cmp.ncrit;
-  char (*cc)[64] = calloc(nc ? 4 * nc : 1, 64);
+  char(*cc)[64] = calloc(nc ? 4 * nc : 1, 64);
   const char **cp = calloc(nc ? 4 * nc : 1, sizeof *cp);
   if (!cc || !cp) {
     free(cc);
@@ -461,13 +475,15 @@ static int write_md(const app_run *r, const char *path, px_err *err) {
     fmt(cc[4 * i + 1], 64, "%.4g", k->value);
     fmt(cc[4 * i + 2], 64, "%.4g", k->tolerance);
     snprintf(cc[4 * i + 3], 64, "%s", k->pass ? "pass" : "fail");
-    for (int c = 0; c < 4; c++) cp[4 * i + c] = cc[4 * i + c];
+    for (int c = 0; c < 4; c++)
+      cp[4 * i + c] = cc[4 * i + c];
   }
   rc = report_md_table(f, 4, ch, cp, nc, err);
   free(cc);
   free(cp);
   if (rc) goto fail;
-  for (int i = 0; i < r->cfg.nwarnings; i++) fprintf(f, "\n- note: %s", r->cfg.warnings[i]);
+  for (int i = 0; i < r->cfg.nwarnings; i++)
+    fprintf(f, "\n- note: %s", r->cfg.warnings[i]);
   fprintf(f, "\n");
   return px_out_commit(&o, err);
 fail:
@@ -489,14 +505,16 @@ void app_html_reading(report_html *h, const app_run *r, const app_figs *figs, in
                                                : NAN,
            100 * c->compare.peak_tol_rel, 100 * c->compare.rms_tol_rel);
   report_html_verdict(h, r->verdict == PX_OK, buf);
-  for (int i = 0; i < c->nwarnings; i++) report_html_paragraph(h, c->warnings[i]);
+  for (int i = 0; i < c->nwarnings; i++)
+    report_html_paragraph(h, c->warnings[i]);
   if (r->eq.implausible) report_html_paragraph(h, r->eq.note);
 
   char cell[8][64];
   size_t nr = app_summary_rows(r, cell, 2);
   const char *hdr[4] = {"quantity", "analytic (reference)", "ode (test)", "deviation"};
   const char *cells[8];
-  for (int i = 0; i < 8; i++) cells[i] = cell[i];
+  for (int i = 0; i < 8; i++)
+    cells[i] = cell[i];
   report_html_table(h, "Pitch acceleration, the paper's two figures of merit", 4, hdr, cells, nr);
 
   char eqc[3][4][64];
@@ -514,7 +532,8 @@ void app_html_reading(report_html *h, const app_run *r, const app_figs *figs, in
   fmt(eqc[2][2], 64, "%.3g", (r->meq.phi - r->eq.phi) * 180 / M_PI);
   snprintf(eqc[2][3], 64, "ode - analytic");
   const char *ec[12];
-  for (int i = 0; i < 12; i++) ec[i] = eqc[i / 4][i % 4];
+  for (int i = 0; i < 12; i++)
+    ec[i] = eqc[i / 4][i % 4];
   report_html_table(h, "Static settlement", 4, eh, ec, 3);
 
   char mc[4][5][64];
@@ -528,13 +547,14 @@ void app_html_reading(report_html *h, const app_run *r, const app_figs *figs, in
     fmt(mc[i][2], 64, "%.4f", m->zeta);
     fmt(mc[i][3], 64, "%.4f", m->oscillatory ? m->fd_hz : NAN);
     fmt(mc[i][4], 64, "%.4g", m->oscillatory ? NAN : m->tau_s);
-    for (int k = 0; k < 5; k++) mcp[5 * i + k] = mc[i][k];
+    for (int k = 0; k < 5; k++)
+      mcp[5 * i + k] = mc[i][k];
   }
   report_html_table(h, "Linearized modes about the analytic equilibrium", 5, mh, mcp,
                     (size_t)r->modes.n);
 
   size_t nc = r->cmp.ncrit;
-  char (*cc)[64] = calloc(nc ? 4 * nc : 1, 64);
+  char(*cc)[64] = calloc(nc ? 4 * nc : 1, 64);
   const char **cp = calloc(nc ? 4 * nc : 1, sizeof *cp);
   if (cc && cp) {
     const char *ch[4] = {"criterion", "measured", "tolerance", "verdict"};
@@ -544,7 +564,8 @@ void app_html_reading(report_html *h, const app_run *r, const app_figs *figs, in
       fmt(cc[4 * i + 1], 64, "%.4g", k->value);
       fmt(cc[4 * i + 2], 64, "%.4g", k->tolerance);
       snprintf(cc[4 * i + 3], 64, "%s", k->pass ? "pass" : "fail");
-      for (int c2 = 0; c2 < 4; c2++) cp[4 * i + c2] = cc[4 * i + c2];
+      for (int c2 = 0; c2 < 4; c2++)
+        cp[4 * i + c2] = cc[4 * i + c2];
     }
     report_html_table(h, "Criteria", 4, ch, cp, nc);
   }
@@ -565,7 +586,8 @@ void app_html_reading(report_html *h, const app_run *r, const app_figs *figs, in
   snprintf(tcell[3][0], 96, "terrain");
   snprintf(tcell[3][1], 96, "%zu samples at %.4g m/s", r->tr.n, r->tr.v);
   const char *tcp[8];
-  for (int i = 0; i < 8; i++) tcp[i] = tcell[i / 2][i % 2];
+  for (int i = 0; i < 8; i++)
+    tcp[i] = tcell[i / 2][i % 2];
   report_html_table(h, "Runs", 2, th, tcp, 4);
   report_html_paragraph(h, r->tr.description);
 

@@ -25,8 +25,9 @@ void app_print_stats(FILE *f, const char *model, const cfg_config *c, const run_
     fprintf(f, "pitchx: %s: engine steps %ld, wall %.3f s\n", model, st->steps, st->wall_s);
     return;
   }
-  fprintf(f, "pitchx: %s: steps %ld, rhs evaluations %ld, error-test failures %ld, restarts %ld, "
-             "contact events %ld, wall %.3f s\n",
+  fprintf(f,
+          "pitchx: %s: steps %ld, rhs evaluations %ld, error-test failures %ld, restarts %ld, "
+          "contact events %ld, wall %.3f s\n",
           model, st->steps, st->rhs_evals, st->err_fails, st->restarts, st->root_events,
           st->wall_s);
 }
@@ -34,7 +35,7 @@ void app_print_stats(FILE *f, const char *model, const cfg_config *c, const run_
 int app_path(char *buf, size_t n, const char *dir, const char *name, px_err *err) {
   int w = snprintf(buf, n, "%s/%s", dir, name);
   if (w < 0 || (size_t)w >= n)
-    return px_errorf(err, PX_EINPUT, "output path '%s/%s' is too long (limit %zu bytes)", dir,
-                     name, n - 1);
+    return px_errorf(err, PX_EINPUT, "output path '%s/%s' is too long (limit %zu bytes)", dir, name,
+                     n - 1);
   return PX_OK;
 }

@@ -12,14 +12,29 @@
 #include <stdlib.h>
 #include <string.h>
 
-
-enum { O_MAP, O_SCALE, O_FROM, O_TO, O_PEAK, O_RMS, O_TABS, O_TREL, O_TSHIFT, O_FLOOR, O_SEG,
-       O_KEY, O_CONFIG, O_DET, O_N };
+enum {
+  O_MAP,
+  O_SCALE,
+  O_FROM,
+  O_TO,
+  O_PEAK,
+  O_RMS,
+  O_TABS,
+  O_TREL,
+  O_TSHIFT,
+  O_FLOOR,
+  O_SEG,
+  O_KEY,
+  O_CONFIG,
+  O_DET,
+  O_N
+};
 
 static const cli_option options[O_N] = {
     {"--map", "OURS=THEIRS", "compare the test trace's column THEIRS as OURS (repeatable)"},
-    {"--scale", "OURS=FACTOR", "multiply the test column OURS (after --map) by FACTOR, e.g. "
-                               "degrees to radians (repeatable)"},
+    {"--scale", "OURS=FACTOR",
+     "multiply the test column OURS (after --map) by FACTOR, e.g. "
+     "degrees to radians (repeatable)"},
     {"--from", "S", "window start, s ([compare] start_s)"},
     {"--to", "S", "window end, s ([compare] end_s; default the end of the common window)"},
     {"--peak-tol", "REL", "relative tolerance on peak |x| (default 0.0045, the paper's 0.45 %)"},
@@ -29,8 +44,9 @@ static const cli_option options[O_N] = {
     {"--tube-shift", "S", "tube half-width in time, s (default 0.002)"},
     {"--floor", "X", "absolute floor below which a difference is noise (default 1e-9)"},
     {"--segment", "S", "Welch segment length, s (default 4)"},
-    {"--key", "COLUMN", "channel the criteria apply to (default theta_ddot_rad_s2 when "
-                        "present, else every channel; '*' every channel)"},
+    {"--key", "COLUMN",
+     "channel the criteria apply to (default theta_ddot_rad_s2 when "
+     "present, else every channel; '*' every channel)"},
     {"--config", "CONFIG", "take the [compare] section (and nothing else) from CONFIG"},
     {"--deterministic", NULL, "write run times and timestamps as zero"},
 };
@@ -94,8 +110,8 @@ static int write_reports(const cmp_result *res, const char *dir, int det, px_err
   for (size_t i = 0; i < n; i++) {
     const cmp_criterion *k = &res->crit[i];
     snprintf(names[i], sizeof names[i], "%s.%s", k->channel, k->name);
-    cases[i] = (report_case){"pitchx.compare", names[i], k->pass, k->value, k->tolerance, "1",
-                             k->message, 0};
+    cases[i] = (report_case){"pitchx.compare", names[i], k->pass,    k->value,
+                             k->tolerance,     "1",      k->message, 0};
   }
   if ((rc = app_path(path, sizeof path, dir, "junit.xml", err))) return rc;
   if ((rc = px_out_open(&o, path, err))) return rc;
@@ -104,7 +120,7 @@ static int write_reports(const cmp_result *res, const char *dir, int det, px_err
   if ((rc = px_out_commit(&o, err))) return rc;
   /* report.md and report.html: one row per channel */
   size_t nc = res->nchan;
-  char (*cell)[64] = calloc(nc * 8 + 1, 64);
+  char(*cell)[64] = calloc(nc * 8 + 1, 64);
   const char **cp = calloc(nc * 8 + 1, sizeof *cp);
   if (!cell || !cp) {
     free(cell);
@@ -121,7 +137,8 @@ static int write_reports(const cmp_result *res, const char *dir, int det, px_err
     snprintf(cell[8 * i + 5], 64, "%.6g", h->test_rms);
     snprintf(cell[8 * i + 6], 64, "%+.4f %%", 100 * h->rms_rel);
     snprintf(cell[8 * i + 7], 64, "%.6f", h->corr);
-    for (int c = 0; c < 8; c++) cp[8 * i + c] = cell[8 * i + c];
+    for (int c = 0; c < 8; c++)
+      cp[8 * i + c] = cell[8 * i + c];
   }
   const char *hdr[8] = {"channel", "peak ref", "peak test", "peak diff",
                         "RMS ref", "RMS test", "RMS diff",  "correlation"};
@@ -134,7 +151,8 @@ static int write_reports(const cmp_result *res, const char *dir, int det, px_err
     rc = app_out_finish(&o, rc, err);
     goto out;
   }
-  for (size_t i = 0; i < res->ncrit; i++) fprintf(o.f, "\n- %s", res->crit[i].message);
+  for (size_t i = 0; i < res->ncrit; i++)
+    fprintf(o.f, "\n- %s", res->crit[i].message);
   fprintf(o.f, "\n");
   if ((rc = px_out_commit(&o, err))) goto out;
   if ((rc = app_path(path, sizeof path, dir, "report.html", err))) goto out;
@@ -142,14 +160,14 @@ static int write_reports(const cmp_result *res, const char *dir, int det, px_err
   report_html h;
   report_html_begin(&h, o.f, "pitchx compare");
   report_html_heading(&h, 1, "pitchx compare");
-  report_html_verdict(&h, res->status == PX_OK, res->status == PX_OK ? "every criterion passes"
-                                                                      : "a criterion fails");
+  report_html_verdict(&h, res->status == PX_OK,
+                      res->status == PX_OK ? "every criterion passes" : "a criterion fails");
   char line[1400];
-  snprintf(line, sizeof line, "Reference %s, test %s, window %.6g to %.6g s, %zu samples%s. "
-                              "pitchx %s.",
+  snprintf(line, sizeof line,
+           "Reference %s, test %s, window %.6g to %.6g s, %zu samples%s. "
+           "pitchx %s.",
            res->ref_source, res->test_source, res->t0_s, res->t1_s, res->n,
-           res->resampled ? ", test resampled linearly onto the reference grid" : "",
-           px_version());
+           res->resampled ? ", test resampled linearly onto the reference grid" : "", px_version());
   report_html_paragraph(&h, line);
   for (size_t i = 0; i < res->nleft; i++) {
     snprintf(line, sizeof line, "Left out: %s (only in the %s).", res->left[i].name,
@@ -157,17 +175,18 @@ static int write_reports(const cmp_result *res, const char *dir, int det, px_err
     report_html_paragraph(&h, line);
   }
   report_html_table(&h, "Channels", 8, hdr, cp, nc);
-  for (size_t i = 0; i < res->ncrit; i++) report_html_paragraph(&h, res->crit[i].message);
+  for (size_t i = 0; i < res->ncrit; i++)
+    report_html_paragraph(&h, res->crit[i].message);
   for (size_t i = 0; i < nc && res->npsd > 1; i++) {
     const cmp_channel *c = &res->chan[i];
     if (!c->criteria) continue;
     char title[256], ylab[256];
     snprintf(title, sizeof title, "Welch PSD of %s", c->name);
     snprintf(ylab, sizeof ylab, "PSD of %s (unit^2/Hz)", c->name);
-    report_plot p = {.title = title, .xlabel = "frequency f (Hz)", .ylabel = ylab,
-                     .nseries = 2, .logy = 1};
-    p.series[0] = (report_series){res->freq_Hz + 1, c->ref_psd + 1, res->npsd - 1, 0,
-                                  "reference", 0};
+    report_plot p = {
+        .title = title, .xlabel = "frequency f (Hz)", .ylabel = ylab, .nseries = 2, .logy = 1};
+    p.series[0] =
+        (report_series){res->freq_Hz + 1, c->ref_psd + 1, res->npsd - 1, 0, "reference", 0};
     p.series[1] = (report_series){res->freq_Hz + 1, c->test_psd + 1, res->npsd - 1, 0, "test", 1};
     char *svg = NULL;
     if (report_plot_lines(&p, &svg, err) == PX_OK) {
@@ -199,9 +218,10 @@ int cmd_compare(int argc, char **argv) {
   } else {
     cfg_defaults(&c);
     if (a.nsets) {
-      px_errorf(&err, PX_EINPUT, "--set needs --config here: the [compare] keys come from a "
-                                 "config; accepted: --config CONFIG --set compare.KEY=VALUE, or "
-                                 "the --from/--to/--*-tol options");
+      px_errorf(&err, PX_EINPUT,
+                "--set needs --config here: the [compare] keys come from a "
+                "config; accepted: --config CONFIG --set compare.KEY=VALUE, or "
+                "the --from/--to/--*-tol options");
       return cli_usage_fail(&spec, &err);
     }
   }
@@ -210,9 +230,12 @@ int cmd_compare(int argc, char **argv) {
   for (int i = 1; i < argc; i++) {
     int is_map = strcmp(argv[i], "--map") == 0, is_scale = strcmp(argv[i], "--scale") == 0;
     const char *v = NULL;
-    if ((is_map || is_scale) && i + 1 < argc) v = argv[++i];
-    else if (strncmp(argv[i], "--map=", 6) == 0) is_map = 1, v = argv[i] + 6;
-    else if (strncmp(argv[i], "--scale=", 8) == 0) is_scale = 1, v = argv[i] + 8;
+    if ((is_map || is_scale) && i + 1 < argc)
+      v = argv[++i];
+    else if (strncmp(argv[i], "--map=", 6) == 0)
+      is_map = 1, v = argv[i] + 6;
+    else if (strncmp(argv[i], "--scale=", 8) == 0)
+      is_scale = 1, v = argv[i] + 8;
     if (!v) continue;
     rc = is_map ? cmp_options_add_map(&o, v, &err) : cmp_options_add_scale(&o, v, &err);
     if (rc) return cli_usage_fail(&spec, &err);
@@ -220,9 +243,9 @@ int cmd_compare(int argc, char **argv) {
   struct {
     int opt;
     double *dst;
-  } nums[] = {{O_FROM, &o.cfg.start_s},      {O_TO, &o.cfg.end_s},
-              {O_PEAK, &o.cfg.peak_tol_rel}, {O_RMS, &o.cfg.rms_tol_rel},
-              {O_TABS, &o.cfg.tube_abs},     {O_TREL, &o.cfg.tube_rel},
+  } nums[] = {{O_FROM, &o.cfg.start_s},        {O_TO, &o.cfg.end_s},
+              {O_PEAK, &o.cfg.peak_tol_rel},   {O_RMS, &o.cfg.rms_tol_rel},
+              {O_TABS, &o.cfg.tube_abs},       {O_TREL, &o.cfg.tube_rel},
               {O_TSHIFT, &o.cfg.tube_shift_s}, {O_FLOOR, &o.cfg.abs_floor},
               {O_SEG, &o.cfg.welch_segment_s}};
   for (size_t i = 0; i < sizeof nums / sizeof nums[0]; i++)
@@ -230,8 +253,7 @@ int cmd_compare(int argc, char **argv) {
         number(options[nums[i].opt].name, a.values[nums[i].opt], nums[i].dst, &err))
       return cli_usage_fail(&spec, &err);
   if (o.cfg.welch_segment_s <= 0) {
-    px_errorf(&err, PX_EINPUT, "--segment: read '%s'; accepted: a number > 0 (s)",
-              a.values[O_SEG]);
+    px_errorf(&err, PX_EINPUT, "--segment: read '%s'; accepted: a number > 0 (s)", a.values[O_SEG]);
     return cli_usage_fail(&spec, &err);
   }
   if (a.values[O_KEY]) snprintf(o.key, sizeof o.key, "%s", a.values[O_KEY]);
@@ -261,9 +283,9 @@ int cmd_compare(int argc, char **argv) {
             res.left[i].side == CMP_SIDE_REF ? "reference" : "test");
   if (res.resampled)
     fprintf(stderr, "pitchx: note: the grids differ; the test was resampled linearly\n");
-  for (size_t i = 0; i < res.ncrit; i++) fprintf(stderr, "pitchx: %s\n", res.crit[i].message);
-  fprintf(stderr, "pitchx: compare: %s; reports in %s/\n", verdict == PX_OK ? "PASS" : "FAIL",
-          dir);
+  for (size_t i = 0; i < res.ncrit; i++)
+    fprintf(stderr, "pitchx: %s\n", res.crit[i].message);
+  fprintf(stderr, "pitchx: compare: %s; reports in %s/\n", verdict == PX_OK ? "PASS" : "FAIL", dir);
   rc = verdict;
 cleanup:
   if (od_open) px_outdir_abort(&od);

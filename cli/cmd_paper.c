@@ -23,10 +23,10 @@
 #include <time.h>
 #include <unistd.h>
 
-
 static const cli_option options[] = {
-    {"--deterministic", NULL, "write every run time and timestamp as zero (byte-identical "
-                              "JSON, CSV and JUnit files)"},
+    {"--deterministic", NULL,
+     "write every run time and timestamp as zero (byte-identical "
+     "JSON, CSV and JUnit files)"},
 };
 
 static const cli_spec spec = {
@@ -71,7 +71,8 @@ static size_t table_rows(const app_run *r[2], row_cells *rows) {
   for (int q = 0; q < 2; q++) {
     row_cells *p = &rows[n++];
     snprintf(p->c[0], 96, "the paper: MATLAB vs MSC.ADAMS");
-    snprintf(p->c[1], 96, "%s", q == 0 ? "peak |theta_ddot| (rad/s^2)" : "RMS theta_ddot (rad/s^2)");
+    snprintf(p->c[1], 96, "%s",
+             q == 0 ? "peak |theta_ddot| (rad/s^2)" : "RMS theta_ddot (rad/s^2)");
     const double *v = q == 0 ? paper_peak : paper_rms;
     snprintf(p->c[2], 96, "%.2f", v[0]);
     snprintf(p->c[3], 96, "%.2f", v[1]);
@@ -86,15 +87,16 @@ static size_t table_rows(const app_run *r[2], row_cells *rows) {
       row_cells *p = &rows[n++];
       snprintf(p->c[0], 96, "pitchx %s: analytic vs ode%s", x->cfg.name,
                k == 0 ? " (information)" : "");
-      snprintf(p->c[1], 96, "%s", q == 0 ? "peak |theta_ddot| (rad/s^2)" : "RMS theta_ddot (rad/s^2)");
+      snprintf(p->c[1], 96, "%s",
+               q == 0 ? "peak |theta_ddot| (rad/s^2)" : "RMS theta_ddot (rad/s^2)");
       double a = h ? (q == 0 ? h->ref_peak_abs : h->ref_rms) : NAN;
       double o = h ? (q == 0 ? h->test_peak_abs : h->test_rms) : NAN;
       double d = h ? (q == 0 ? h->peak_rel : h->rms_rel) : NAN;
       snprintf(p->c[2], 96, "%.4f", a);
       snprintf(p->c[3], 96, "%.4f", o);
       snprintf(p->c[4], 96, "%+.4f %%", 100 * d);
-      snprintf(p->c[5], 96, "%.2f %%", 100 * (q == 0 ? x->cfg.compare.peak_tol_rel
-                                                    : x->cfg.compare.rms_tol_rel));
+      snprintf(p->c[5], 96, "%.2f %%",
+               100 * (q == 0 ? x->cfg.compare.peak_tol_rel : x->cfg.compare.rms_tol_rel));
       int pass = fabs(d) <= (q == 0 ? x->cfg.compare.peak_tol_rel : x->cfg.compare.rms_tol_rel);
       snprintf(p->c[6], 96, "%s", pass ? "pass" : "fail");
     }
@@ -102,8 +104,9 @@ static size_t table_rows(const app_run *r[2], row_cells *rows) {
   return n;
 }
 
-static const char *const thead[7] = {"reading", "quantity", "equations (MATLAB / analytic)",
-                                     "MBD (ADAMS / ODE)", "deviation", "tolerance", "verdict"};
+static const char *const thead[7] = {
+    "reading",   "quantity", "equations (MATLAB / analytic)", "MBD (ADAMS / ODE)", "deviation",
+    "tolerance", "verdict"};
 
 static int write_combined(const app_run *r[2], const char *dir, int det, px_err *err) {
   char path[4400];
@@ -112,7 +115,8 @@ static int write_combined(const app_run *r[2], const char *dir, int det, px_err 
   size_t nrows = table_rows(r, rows);
   const char *cells[6 * 7];
   for (size_t i = 0; i < nrows; i++)
-    for (int k = 0; k < 7; k++) cells[i * 7 + k] = rows[i].c[k];
+    for (int k = 0; k < 7; k++)
+      cells[i * 7 + k] = rows[i].c[k];
 
   /* report.md */
   if ((rc = app_path(path, sizeof path, dir, "report.md", err))) return rc;
@@ -131,7 +135,8 @@ static int write_combined(const app_run *r[2], const char *dir, int det, px_err 
   static char info[64][600];
   report_case cases[2][64];
   size_t nc[2];
-  for (int k = 0; k < 2; k++) nc[k] = app_junit_cases(r[k], cases[k], 64, store[k], det);
+  for (int k = 0; k < 2; k++)
+    nc[k] = app_junit_cases(r[k], cases[k], 64, store[k], det);
   for (size_t i = 0; i < nc[0]; i++) {
     snprintf(info[i], sizeof info[i], "information only, not gated: %s",
              cases[0][i].message ? cases[0][i].message : "");
@@ -192,8 +197,8 @@ static int write_combined(const app_run *r[2], const char *dir, int det, px_err 
   report_html_paragraph(&h, intro);
   report_html_table(&h, "The paper's figures beside ours", 7, thead, cells, nrows);
   char ver[512];
-  snprintf(ver, sizeof ver, "pitchx %s, SUNDIALS %s, ODE %s.", px_version(),
-           app_sundials_version(), app_ode_version());
+  snprintf(ver, sizeof ver, "pitchx %s, SUNDIALS %s, ODE %s.", px_version(), app_sundials_version(),
+           app_ode_version());
   report_html_paragraph(&h, ver);
   for (int k = 1; k >= 0; k--) {
     app_figs figs;
@@ -293,7 +298,8 @@ int cmd_paper(int argc, char **argv) {
     int rc = cfg_load(names[k], a.sets, a.nsets, &c[k], &e);
     if (rc) return cli_fail(&e);
   }
-  for (int i = 0; i < c[1].nwarnings; i++) fprintf(stderr, "pitchx: note: %s\n", c[1].warnings[i]);
+  for (int i = 0; i < c[1].nwarnings; i++)
+    fprintf(stderr, "pitchx: note: %s\n", c[1].warnings[i]);
   fprintf(stderr, "pitchx: note: paper: %s\n", c[0].warnings[c[0].nwarnings - 1]);
   double t0 = px_now();
   /* a bad --out is said before the runs, not after them */

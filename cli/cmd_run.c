@@ -7,8 +7,9 @@
 #include <sys/stat.h>
 
 static const cli_option options[] = {
-    {"--deterministic", NULL, "write every run time and timestamp as zero, so that two runs "
-                              "give byte-identical JSON, CSV and JUnit files"},
+    {"--deterministic", NULL,
+     "write every run time and timestamp as zero, so that two runs "
+     "give byte-identical JSON, CSV and JUnit files"},
 };
 
 static const cli_spec spec = {
@@ -28,7 +29,6 @@ static const cli_spec spec = {
     .exits = "0 every criterion passed, 1 a criterion failed, 2 bad input or usage, 3 a run "
              "could not complete (solver failure, full disk)",
 };
-
 
 int cmd_run(int argc, char **argv) {
   cli_args a;

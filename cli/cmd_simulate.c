@@ -12,8 +12,9 @@
 #include <string.h>
 
 static const cli_option options[] = {
-    {"--model", "MODEL", "analytic (the paper's equations, SUNDIALS) or ode (rigid bodies in "
-                         "ODE); default analytic"},
+    {"--model", "MODEL",
+     "analytic (the paper's equations, SUNDIALS) or ode (rigid bodies in "
+     "ODE); default analytic"},
 };
 
 static const cli_spec spec = {

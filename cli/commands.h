@@ -4,7 +4,7 @@
 #ifndef PITCHX_CLI_COMMANDS_H
 #define PITCHX_CLI_COMMANDS_H
 
-int cmd_terrain(int argc, char **argv); /* cli/cmd_terrain.c */
+int cmd_terrain(int argc, char **argv);     /* cli/cmd_terrain.c */
 int cmd_equilibrium(int argc, char **argv); /* cli/cmd_static.c */
 int cmd_modes(int argc, char **argv);       /* cli/cmd_static.c */
 int cmd_simulate(int argc, char **argv);    /* cli/cmd_simulate.c */

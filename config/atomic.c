@@ -44,7 +44,9 @@ static void hold_signals(sigset_t *old) {
   sigprocmask(SIG_BLOCK, &s, old);
 }
 
-static void release_signals(const sigset_t *old) { sigprocmask(SIG_SETMASK, old, NULL); }
+static void release_signals(const sigset_t *old) {
+  sigprocmask(SIG_SETMASK, old, NULL);
+}
 
 // ---------------------------------------------------------------- files
 

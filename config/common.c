@@ -42,9 +42,9 @@ const char *const cfg_profile_names[CFG_PROF_COUNT] = {"apg",  "iso8608", "csv",
                                                        "sine", "step",    "flat"};
 
 const char *const trace_columns[TR_NCOL] = {
-    "t_s",           "terrain_m",         "theta_rad",       "phi_rad",
-    "theta_dot_rad_s", "phi_dot_rad_s",   "theta_ddot_rad_s2", "phi_ddot_rad_s2",
-    "x1_m",          "z1_m",              "tire_force_N",    "torsion_torque_Nm"};
+    "t_s",           "terrain_m",         "theta_rad",       "phi_rad", "theta_dot_rad_s",
+    "phi_dot_rad_s", "theta_ddot_rad_s2", "phi_ddot_rad_s2", "x1_m",    "z1_m",
+    "tire_force_N",  "torsion_torque_Nm"};
 
 void cfg_warn(cfg_config *c, const char *fmt, ...) {
   if (c->nwarnings >= (int)(sizeof c->warnings / sizeof c->warnings[0])) return;
@@ -62,7 +62,8 @@ void trace_init(trace *tr) {
 }
 
 void trace_free(trace *tr) {
-  for (int j = 0; j < TR_NCOL; j++) free(tr->col[j]);
+  for (int j = 0; j < TR_NCOL; j++)
+    free(tr->col[j]);
   memset(tr, 0, sizeof *tr);
 }
 
@@ -76,7 +77,8 @@ int trace_append(trace *tr, const double row[TR_NCOL]) {
     }
     tr->cap = cap;
   }
-  for (int j = 0; j < TR_NCOL; j++) tr->col[j][tr->n] = row[j];
+  for (int j = 0; j < TR_NCOL; j++)
+    tr->col[j][tr->n] = row[j];
   tr->n++;
   return PX_OK;
 }

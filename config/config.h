@@ -67,7 +67,7 @@ typedef struct px_out {
                      /dev/full), which is written in place */
   void *priv;     /* the writer behind f, which remembers the first write error */
 } px_out;
-int px_out_open(px_out *o, const char *path, px_err *err);   /* PX_ERUN when it cannot */
+int px_out_open(px_out *o, const char *path, px_err *err); /* PX_ERUN when it cannot */
 int px_out_commit(px_out *o, px_err *err); /* flush, fsync, check, rename; PX_ERUN on failure */
 void px_out_abort(px_out *o);              /* close and remove the temporary */
 
@@ -90,19 +90,19 @@ typedef enum cfg_tire {
 } cfg_tire;
 
 typedef struct cfg_station {
-  double m;        /* sprung mass, kg, > 0 */
-  double m1;       /* unsprung mass at the wheel centre, kg, > 0 */
-  double I;        /* sprung pitch inertia about the hinge O, kg m^2, > m (L/2)^2 */
-  int I_assumed;   /* 1 when pitch_inertia_kgm2 was omitted and I = m L^2 / 3 was assumed */
-  double kt;       /* tyre vertical stiffness, N/m, > 0 */
-  double k;        /* torsion bar stiffness, N m/rad, > 0 */
-  double ct;       /* torsion bar damping, N m s/rad, >= 0 */
-  double L;        /* hinge to arm pivot along the body, m, > 0 */
-  double Lt;       /* road arm length, m, > 0 */
-  double alpha;    /* rebound angle of the arm from the vertical, rad, in (0, pi/2) */
-  double d;        /* arm pivot drop below the body line, m, >= 0 */
-  double g;        /* gravity, m/s^2, > 0 (default 9.80665) */
-  cfg_tire tire;   /* tyre contact law (default bilateral) */
+  double m;      /* sprung mass, kg, > 0 */
+  double m1;     /* unsprung mass at the wheel centre, kg, > 0 */
+  double I;      /* sprung pitch inertia about the hinge O, kg m^2, > m (L/2)^2 */
+  int I_assumed; /* 1 when pitch_inertia_kgm2 was omitted and I = m L^2 / 3 was assumed */
+  double kt;     /* tyre vertical stiffness, N/m, > 0 */
+  double k;      /* torsion bar stiffness, N m/rad, > 0 */
+  double ct;     /* torsion bar damping, N m s/rad, >= 0 */
+  double L;      /* hinge to arm pivot along the body, m, > 0 */
+  double Lt;     /* road arm length, m, > 0 */
+  double alpha;  /* rebound angle of the arm from the vertical, rad, in (0, pi/2) */
+  double d;      /* arm pivot drop below the body line, m, >= 0 */
+  double g;      /* gravity, m/s^2, > 0 (default 9.80665) */
+  cfg_tire tire; /* tyre contact law (default bilateral) */
 } cfg_station;
 
 /* ---------------------------------------------------------------- run settings */
@@ -139,16 +139,16 @@ typedef enum cfg_stepper {
 } cfg_stepper;
 
 typedef struct cfg_mbd {
-  double step_s;            /* fixed engine step, s, > 0; must divide 1/output_hz */
-  cfg_stepper stepper;      /* default world */
-  int quick_iterations;     /* dWorldQuickStep iterations, >= 1 */
-  double quick_sor;         /* dWorldQuickStep over-relaxation, in (0, 2) */
-  double erp;               /* error reduction parameter, in [0, 1] */
-  double cfm;               /* constraint force mixing, >= 0 */
-  double settle_tol_rad;    /* settle stops when |dtheta|,|dphi| per step scaled, rad, > 0 */
-  double settle_max_s;      /* settle gives up after this much relaxation time, s, > 0 */
-  double arm_inertia_kgm2;  /* small rotary inertia given to the arm+wheel body about its own
-                               centre of mass (the analytic model has a point mass), kg m^2, > 0 */
+  double step_s;           /* fixed engine step, s, > 0; must divide 1/output_hz */
+  cfg_stepper stepper;     /* default world */
+  int quick_iterations;    /* dWorldQuickStep iterations, >= 1 */
+  double quick_sor;        /* dWorldQuickStep over-relaxation, in (0, 2) */
+  double erp;              /* error reduction parameter, in [0, 1] */
+  double cfm;              /* constraint force mixing, >= 0 */
+  double settle_tol_rad;   /* settle stops when |dtheta|,|dphi| per step scaled, rad, > 0 */
+  double settle_max_s;     /* settle gives up after this much relaxation time, s, > 0 */
+  double arm_inertia_kgm2; /* small rotary inertia given to the arm+wheel body about its own
+                              centre of mass (the analytic model has a point mass), kg m^2, > 0 */
 } cfg_mbd;
 
 typedef enum cfg_profile {
@@ -166,31 +166,31 @@ typedef enum cfg_profile {
 extern const char *const cfg_profile_names[CFG_PROF_COUNT];
 
 typedef struct cfg_terrain {
-  cfg_profile profile;     /* default apg */
-  double speed_kmh;        /* forward speed, km/h, > 0 (default 20) */
-  double start_m;          /* course position at t = 0, m (default 0) */
-  double envelope_m;       /* moving-average base length, m, >= 0 (default 0: point contact) */
+  cfg_profile profile; /* default apg */
+  double speed_kmh;    /* forward speed, km/h, > 0 (default 20) */
+  double start_m;      /* course position at t = 0, m (default 0) */
+  double envelope_m;   /* moving-average base length, m, >= 0 (default 0: point contact) */
   /* csv */
   char file[4096];         /* profile = csv: path as resolved (relative to the config's
                               folder when it was relative); header x_m,z_m */
   char file_as_read[4096]; /* the path exactly as written in the config */
   /* iso8608: sum of sinusoids, amplitudes sqrt(2 G_d(n) dn) */
-  char iso_class;          /* 'A'..'H' (default 'C') */
-  unsigned long seed;      /* random seed (default 1) */
-  double iso_dx_m;         /* sample spacing of the generated profile, m (default 0.05) */
-  double iso_n_min_cpm;    /* lowest spatial frequency, cycles/m (default 0.011) */
-  double iso_n_max_cpm;    /* highest spatial frequency, cycles/m (default 2.83) */
+  char iso_class;       /* 'A'..'H' (default 'C') */
+  unsigned long seed;   /* random seed (default 1) */
+  double iso_dx_m;      /* sample spacing of the generated profile, m (default 0.05) */
+  double iso_n_min_cpm; /* lowest spatial frequency, cycles/m (default 0.011) */
+  double iso_n_max_cpm; /* highest spatial frequency, cycles/m (default 2.83) */
   /* bump: a (1 - cos) bump */
-  double bump_height_m;    /* default 0.05 */
-  double bump_length_m;    /* default 0.5 */
-  double bump_at_m;        /* course position where the bump starts, m (default 2) */
+  double bump_height_m; /* default 0.05 */
+  double bump_length_m; /* default 0.5 */
+  double bump_at_m;     /* course position where the bump starts, m (default 2) */
   /* sine */
-  double sine_amplitude_m; /* default 0.02 */
-  double sine_wavelength_m;/* default 5 */
+  double sine_amplitude_m;  /* default 0.02 */
+  double sine_wavelength_m; /* default 5 */
   /* step: a ramp of step_ramp_m so that the profile stays continuous */
-  double step_height_m;    /* default 0.05 */
-  double step_at_m;        /* default 2 */
-  double step_ramp_m;      /* > 0, default 0.01 */
+  double step_height_m; /* default 0.05 */
+  double step_at_m;     /* default 2 */
+  double step_ramp_m;   /* > 0, default 0.01 */
 } cfg_terrain;
 
 typedef struct cfg_compare {
@@ -210,9 +210,9 @@ typedef struct cfg_compare {
 
 /* The whole resolved configuration. */
 typedef struct cfg_config {
-  char name[256];     /* preset name, or the file's base name without ".ini" */
-  char source[4096];  /* "preset paper", or the path of the INI file as given */
-  char dir[4096];     /* folder relative paths are resolved against ("." for presets) */
+  char name[256];    /* preset name, or the file's base name without ".ini" */
+  char source[4096]; /* "preset paper", or the path of the INI file as given */
+  char dir[4096];    /* folder relative paths are resolved against ("." for presets) */
   cfg_station station;
   cfg_run run;
   cfg_analytic analytic;
@@ -261,8 +261,8 @@ void cfg_warn(cfg_config *c, const char *fmt, ...)
 /* Visits every key of the resolved config in table order: section, key, the value as text
  * (numbers %.17g, angles in the key's unit), and whether the value is a default that the
  * source did not set. For reports ("the config as resolved"). */
-typedef void (*cfg_visit_fn)(void *user, const char *section, const char *key,
-                             const char *value, int is_default);
+typedef void (*cfg_visit_fn)(void *user, const char *section, const char *key, const char *value,
+                             int is_default);
 void cfg_visit(const cfg_config *c, cfg_visit_fn fn, void *user);
 
 /* ---------------------------------------------------------------- trace */
@@ -270,19 +270,19 @@ void cfg_visit(const cfg_config *c, cfg_visit_fn fn, void *user);
 /* The output schema shared by both models, in column order. The CSV header is exactly the
  * names joined by ','. */
 enum trace_col {
-  TR_T = 0,     /* t_s */
-  TR_Y,         /* terrain_m: base excitation Y(t) at the wheel */
-  TR_THETA,     /* theta_rad: sprung pitch from rebound */
-  TR_PHI,       /* phi_rad: arm angle from rebound, relative to the body, continuous */
-  TR_THETA_D,   /* theta_dot_rad_s */
-  TR_PHI_D,     /* phi_dot_rad_s */
-  TR_THETA_DD,  /* theta_ddot_rad_s2 */
-  TR_PHI_DD,    /* phi_ddot_rad_s2 */
-  TR_X1,        /* x1_m: wheel-centre x displacement from rebound, eq. (2) */
-  TR_Z1,        /* z1_m: wheel-centre z displacement from rebound, eq. (3) */
-  TR_FT,        /* tire_force_N: kt (Y - z1), positive in compression (pushes the wheel up);
-                   0 when unilateral and lifted off */
-  TR_TQ,        /* torsion_torque_Nm: -(k phi + ct phi_dot), torque of bar+damper on the arm */
+  TR_T = 0,    /* t_s */
+  TR_Y,        /* terrain_m: base excitation Y(t) at the wheel */
+  TR_THETA,    /* theta_rad: sprung pitch from rebound */
+  TR_PHI,      /* phi_rad: arm angle from rebound, relative to the body, continuous */
+  TR_THETA_D,  /* theta_dot_rad_s */
+  TR_PHI_D,    /* phi_dot_rad_s */
+  TR_THETA_DD, /* theta_ddot_rad_s2 */
+  TR_PHI_DD,   /* phi_ddot_rad_s2 */
+  TR_X1,       /* x1_m: wheel-centre x displacement from rebound, eq. (2) */
+  TR_Z1,       /* z1_m: wheel-centre z displacement from rebound, eq. (3) */
+  TR_FT,       /* tire_force_N: kt (Y - z1), positive in compression (pushes the wheel up);
+                  0 when unilateral and lifted off */
+  TR_TQ,       /* torsion_torque_Nm: -(k phi + ct phi_dot), torque of bar+damper on the arm */
   TR_NCOL
 };
 extern const char *const trace_columns[TR_NCOL];
@@ -308,10 +308,10 @@ trace_sink trace_sink_memory(trace *tr);                /* sink that appends to 
 
 /* Lift-off bookkeeping over output rows (both models, identical definition). */
 typedef struct tire_summary {
-  size_t rows;              /* rows seen */
-  size_t tensile_rows;      /* rows with the bilateral spring force kt (Y - z1) < 0 */
-  double min_force_N;       /* most tensile (most negative) kt (Y - z1) seen */
-  double max_force_N;       /* largest compressive force seen */
+  size_t rows;         /* rows seen */
+  size_t tensile_rows; /* rows with the bilateral spring force kt (Y - z1) < 0 */
+  double min_force_N;  /* most tensile (most negative) kt (Y - z1) seen */
+  double max_force_N;  /* largest compressive force seen */
 } tire_summary;
 void tire_summary_init(tire_summary *s);
 void tire_summary_add(tire_summary *s, double spring_force_N);
@@ -319,15 +319,15 @@ double tire_summary_fraction(const tire_summary *s); /* tensile_rows / rows */
 
 /* Solver statistics every model reports (fields a model does not have stay -1). */
 typedef struct run_stats {
-  long steps;          /* integrator or engine steps */
-  long rhs_evals;      /* right-hand-side evaluations */
-  long jac_evals;      /* Jacobian evaluations */
-  long err_fails;      /* error-test failures */
-  long conv_fails;     /* nonlinear-solver convergence failures */
-  long root_events;    /* located contact events */
-  long restarts;       /* solver restarts (stop times at terrain kinks, events) */
-  double settle_s;     /* time spent settling (simulated s for mbd), -1 when n/a */
-  double wall_s;       /* wall time of the run, s */
+  long steps;       /* integrator or engine steps */
+  long rhs_evals;   /* right-hand-side evaluations */
+  long jac_evals;   /* Jacobian evaluations */
+  long err_fails;   /* error-test failures */
+  long conv_fails;  /* nonlinear-solver convergence failures */
+  long root_events; /* located contact events */
+  long restarts;    /* solver restarts (stop times at terrain kinks, events) */
+  double settle_s;  /* time spent settling (simulated s for mbd), -1 when n/a */
+  double wall_s;    /* wall time of the run, s */
   tire_summary tire;
 } run_stats;
 void run_stats_init(run_stats *s);

@@ -18,8 +18,10 @@ static size_t segment(const terrain *tr, double xq, size_t *hint) {
   size_t lo = 0, hi = n - 1; /* x[lo] <= xq < x[hi] */
   while (hi - lo > 1) {
     size_t mid = lo + (hi - lo) / 2;
-    if (tr->x[mid] <= xq) lo = mid;
-    else hi = mid;
+    if (tr->x[mid] <= xq)
+      lo = mid;
+    else
+      hi = mid;
   }
   if (hint) *hint = lo;
   return lo;

@@ -73,7 +73,8 @@ static void test_refusals(void **state) {
          "accepted: unique names", NULL);
   refuse("t_s,,b\n", "x.csv:1:5: header column 2 has no name", acc, NULL);
   refuse("t_s\n0\n1\n", "x.csv:1:1: header names only 't_s'", acc, NULL);
-  refuse("t_s,a,b\n0,1,2\n1,2\n", "x.csv:3:4: 2 field(s)", "accepted: exactly the header's 3", NULL);
+  refuse("t_s,a,b\n0,1,2\n1,2\n", "x.csv:3:4: 2 field(s)", "accepted: exactly the header's 3",
+         NULL);
   refuse("t_s,a,b\n0,1,2\n1,2,3,4\n", "x.csv:3:7: more than the header's 3 fields", acc, NULL);
   refuse("t_s,a,b\n0,1.5x,2\n", "x.csv:2:3: '1.5x' for 'a' is not a number",
          "accepted: a decimal number", NULL);

@@ -43,8 +43,9 @@ int e2e_json_true(const char *json_path, const char *expr) {
   snprintf(script, sizeof script, "%s.check.py", json_path);
   FILE *f = fopen(script, "w");
   if (!f) return 2;
-  fprintf(f, "import json, sys\nr = json.load(open(sys.argv[1]))\nok = (%s)\n"
-             "print('check:', ok)\nsys.exit(0 if ok else 1)\n",
+  fprintf(f,
+          "import json, sys\nr = json.load(open(sys.argv[1]))\nok = (%s)\n"
+          "print('check:', ok)\nsys.exit(0 if ok else 1)\n",
           expr);
   fclose(f);
   char cmd[9000];

@@ -48,8 +48,8 @@ static int teardown(void **state) {
 
 static int compare(const char *a, const char *b, const char *extra, const char *sub) {
   char args[8192];
-  snprintf(args, sizeof args, "compare '%s/%s' '%s/%s' --out '%s/%s' %s", dir, a, dir, b, dir,
-           sub, extra);
+  snprintf(args, sizeof args, "compare '%s/%s' '%s/%s' --out '%s/%s' %s", dir, a, dir, b, dir, sub,
+           extra);
   return e2e_pitchx(args, NULL, NULL);
 }
 

@@ -30,8 +30,8 @@ static void paper_full(void **state) {
   /* the real job: 30 s over the built-in course, both readings */
   snprintf(args, sizeof args, "paper --out '%s/p'", dir);
   assert_int_equal(e2e_pitchx(args, NULL, NULL), 0);
-  const char *files[] = {"report.json",         "junit.xml",           "report.md",
-                         "report.html",         "paper/report.json",   "paper/ode.csv",
+  const char *files[] = {"report.json",           "junit.xml",           "report.md",
+                         "report.html",           "paper/report.json",   "paper/ode.csv",
                          "paper-knm/report.json", "paper-knm/junit.xml", "paper-knm/report.html"};
   for (size_t i = 0; i < sizeof files / sizeof files[0]; i++) {
     snprintf(path, sizeof path, "%s/p/%s", dir, files[i]);

@@ -30,7 +30,7 @@ static void run_reports(void **state) {
   char args[8192], path[4400];
   snprintf(args, sizeof args, "run paper-knm --set run.duration_s=4 --out '%s/r'", dir);
   assert_int_equal(e2e_pitchx(args, NULL, NULL), 0);
-  const char *files[] = {"analytic.csv", "ode.csv",  "terrain.csv", "report.json",
+  const char *files[] = {"analytic.csv", "ode.csv",   "terrain.csv", "report.json",
                          "junit.xml",    "report.md", "report.html"};
   for (size_t i = 0; i < sizeof files / sizeof files[0]; i++) {
     snprintf(path, sizeof path, "%s/r/%s", dir, files[i]);
@@ -53,15 +53,14 @@ static void run_reports(void **state) {
   int v = e2e_schema(path);
   if (v >= 0) assert_int_equal(v, 0);
   /* the numbers in it are the physics: both equilibria agree, the verdict matches criteria */
-  v = e2e_json_true(path,
-                    "r['comparison']['verdict']=='pass' and "
-                    "all(c['passed'] for c in r['comparison']['criteria']) and "
-                    "abs(r['equilibrium']['difference']['theta_rad'])<1e-6 and "
-                    "abs(r['equilibrium']['difference']['phi_rad'])<1e-6 and "
-                    "r['config']['resolved']['station']['sprung_mass_kg']=='2000' and "
-                    "any('m L^2/3' in a for a in r['config']['assumptions']) and "
-                    "r['sundials_version'].startswith('6.') and r['ode_version'] and "
-                    "1.5 < r['modes'][0]['fn_hz'] < 2.5");
+  v = e2e_json_true(path, "r['comparison']['verdict']=='pass' and "
+                          "all(c['passed'] for c in r['comparison']['criteria']) and "
+                          "abs(r['equilibrium']['difference']['theta_rad'])<1e-6 and "
+                          "abs(r['equilibrium']['difference']['phi_rad'])<1e-6 and "
+                          "r['config']['resolved']['station']['sprung_mass_kg']=='2000' and "
+                          "any('m L^2/3' in a for a in r['config']['assumptions']) and "
+                          "r['sundials_version'].startswith('6.') and r['ode_version'] and "
+                          "1.5 < r['modes'][0]['fn_hz'] < 2.5");
   if (v >= 0) assert_int_equal(v, 0);
   snprintf(path, sizeof path, "%s/r/junit.xml", dir);
   v = e2e_junit(path);
