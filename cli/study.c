@@ -204,21 +204,18 @@ static int run_world(ctx *x, study_row *w, double step_s, double arm_kgm2, mbd_e
   return PX_OK;
 }
 
-/* dWorldQuickStep from a given settled pose: the rows of mbd_simulate (theta'' as the
- * forward difference of the hinge rate over the step from t_k), without its settlement */
+/* dWorldQuickStep from a given settled pose: mbd_run's rows, without mbd_simulate's
+ * settlement (the quick stepper does not settle on this station) */
 static int quick_rows(ctx *x, study_row *w, double step_s, int iterations, const double pose[2],
                       px_err *err) {
   *x->w = *x->c;
   x->w->mbd.stepper = CFG_STEPPER_QUICK;
   x->w->mbd.step_s = step_s;
   x->w->mbd.quick_iterations = iterations;
-  const cfg_station *p = &x->c->station;
-  double hz = x->c->run.output_hz;
-  long nper = lround(1.0 / (hz * step_s));
-  long nrows = (long)floor(x->c->run.duration_s * hz + 1e-9) + 1;
   mbd_station *s = NULL;
-  size_t hint = 0;
   long steps = 0;
+  run_stats st;
+  run_stats_init(&st);
   trace_reset(&x->run);
   double t0 = px_now();
   int rc = mbd_create(x->w, x->tr, &s, err);
@@ -226,41 +223,8 @@ static int quick_rows(ctx *x, study_row *w, double step_s, int iterations, const
   double xs[4] = {pose[0], pose[1], 0, 0};
   rc = mbd_set_state(s, 0.0, xs, err);
   if (rc != PX_OK) goto cleanup;
-  for (long k = 0; k < nrows; k++) {
-    double q[4], q1[4], x1, z1, Y, row[TR_NCOL];
-    double t = (double)k / hz;
-    mbd_coords(s, q);
-    mbd_wheel(s, &x1, &z1);
-    terrain_eval(x->tr, t, &Y, NULL, &hint);
-    rc = mbd_step(s, err);
-    if (rc != PX_OK) goto cleanup;
-    steps++;
-    mbd_coords(s, q1);
-    double F = p->kt * (Y - z1);
-    row[TR_T] = t;
-    row[TR_Y] = Y;
-    row[TR_THETA] = q[0];
-    row[TR_PHI] = q[1];
-    row[TR_THETA_D] = q[2];
-    row[TR_PHI_D] = q[3];
-    row[TR_THETA_DD] = (q1[2] - q[2]) / step_s;
-    row[TR_PHI_DD] = (q1[3] - q[3]) / step_s;
-    row[TR_X1] = x1;
-    row[TR_Z1] = z1;
-    row[TR_FT] = (p->tire == CFG_TIRE_UNILATERAL && F < 0.0) ? 0.0 : F;
-    row[TR_TQ] = -(p->k * q[1] + p->ct * q[3]);
-    rc = trace_append(&x->run, row);
-    if (rc != PX_OK) {
-      px_errorf(err, rc, "study: no memory for the quick trace");
-      goto cleanup;
-    }
-    if (k + 1 == nrows) break;
-    for (long j = 1; j < nper; j++) {
-      rc = mbd_step(s, err);
-      if (rc != PX_OK) goto cleanup;
-      steps++;
-    }
-  }
+  rc = mbd_run(s, x->w, trace_sink_memory(&x->run), &st, err);
+  steps = st.steps;
 cleanup:
   w->wall_s = px_now() - t0;
   w->steps = steps;

@@ -92,6 +92,12 @@ void mbd_bodies(const mbd_station *s, mbd_body b[2]);
  * arm by theta + phi about the moved pivot) and sets the time. PX_EINPUT when not finite. */
 int mbd_set_state(mbd_station *s, double t, const double x[4], px_err *err);
 
+/* Runs c->run.duration_s from the station's current state and time 0 (after mbd_settle, or
+ * a pose placed with mbd_set_state), emitting the rows of mbd_simulate. c must be the config
+ * the station was created with. st->steps gets the engine steps of the run (the last row's
+ * extra step included); the other fields of st are left as they are. */
+int mbd_run(mbd_station *s, const cfg_config *c, trace_sink sink, run_stats *st, px_err *err);
+
 /* Builds, settles and runs c->run.duration_s, emitting rows on t_k = k / output_hz (row 0 is
  * the settled state at t = 0) with the 12 trace_columns. step_s must divide 1 / output_hz
  * (PX_EINPUT otherwise). st (steps after settling, wall_s, settle_s as simulated settle time,

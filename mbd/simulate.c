@@ -61,8 +61,39 @@ static int run_fn(mbd_station *s, void *argp) {
       if (rc != PX_OK) return rc;
     }
   }
-  if (a->st) a->st->steps = s->n;
   return PX_OK;
+}
+
+/* the output grid: steps per output interval and rows, PX_EINPUT when step_s does not divide
+ * the output interval */
+static int grid(const cfg_config *c, long *nper, long *nrows, px_err *err) {
+  double hz = c->run.output_hz, dur = c->run.duration_s, h = c->mbd.step_s;
+  if (!(isfinite(hz) && hz > 0))
+    return px_errorf(err, PX_EINPUT, "mbd: [run] output_hz: read %.17g; accepted: > 0", hz);
+  if (!(isfinite(dur) && dur > 0))
+    return px_errorf(err, PX_EINPUT, "mbd: [run] duration_s: read %.17g; accepted: > 0", dur);
+  if (!(isfinite(h) && h > 0))
+    return px_errorf(err, PX_EINPUT, "mbd: [mbd] step_s: read %.17g; accepted: > 0", h);
+  double per = 1.0 / (hz * h);
+  *nper = lround(per);
+  if (*nper < 1 || fabs(per - (double)*nper) > 1e-9 * per)
+    return px_errorf(err, PX_EINPUT,
+                     "mbd: [mbd] step_s: read %.17g; accepted: a whole fraction of the output "
+                     "interval 1/output_hz = %.17g s (for example %.17g)",
+                     h, 1.0 / hz, 1.0 / (hz * (double)(*nper < 1 ? 1 : *nper)));
+  *nrows = (long)floor(dur * hz + 1e-9) + 1;
+  return PX_OK;
+}
+
+int mbd_run(mbd_station *s, const cfg_config *c, trace_sink sink, run_stats *st, px_err *err) {
+  long nper = 0, nrows = 0;
+  int rc = grid(c, &nper, &nrows, err);
+  if (rc != PX_OK) return rc;
+  long n0 = s->n;
+  run_arg a = {c, sink, st, nper, nrows, err};
+  rc = mbd__guard(s, run_fn, &a, err);
+  if (st) st->steps = s->n - n0;
+  return rc;
 }
 
 int mbd_simulate(const cfg_config *c, const terrain *tr, trace_sink sink, run_stats *st,
@@ -78,28 +109,14 @@ int mbd_simulate(const cfg_config *c, const terrain *tr, trace_sink sink, run_st
     st->rhs_evals = st->jac_evals = st->err_fails = st->conv_fails = -1;
     st->root_events = st->restarts = -1;
   }
-  double hz = c->run.output_hz, dur = c->run.duration_s, h = c->mbd.step_s;
-  if (!(isfinite(hz) && hz > 0))
-    return px_errorf(err, PX_EINPUT, "mbd: [run] output_hz: read %.17g; accepted: > 0", hz);
-  if (!(isfinite(dur) && dur > 0))
-    return px_errorf(err, PX_EINPUT, "mbd: [run] duration_s: read %.17g; accepted: > 0", dur);
-  if (!(isfinite(h) && h > 0))
-    return px_errorf(err, PX_EINPUT, "mbd: [mbd] step_s: read %.17g; accepted: > 0", h);
-  double per = 1.0 / (hz * h);
-  long nper = lround(per);
-  if (nper < 1 || fabs(per - (double)nper) > 1e-9 * per)
-    return px_errorf(err, PX_EINPUT,
-                     "mbd: [mbd] step_s: read %.17g; accepted: a whole fraction of the output "
-                     "interval 1/output_hz = %.17g s (for example %.17g)",
-                     h, 1.0 / hz, 1.0 / (hz * (double)(nper < 1 ? 1 : nper)));
-  long nrows = (long)floor(dur * hz + 1e-9) + 1;
-
+  long nper = 0, nrows = 0;
+  rc = grid(c, &nper, &nrows, err);
+  if (rc != PX_OK) return rc;
   rc = mbd_create(c, tr, &s, err);
   if (rc != PX_OK) goto cleanup;
   rc = mbd_settle(s, &eq, err);
   if (rc != PX_OK) goto cleanup;
-  run_arg a = {c, sink, st, nper, nrows, err};
-  rc = mbd__guard(s, run_fn, &a, err);
+  rc = mbd_run(s, c, sink, st, err);
 
 cleanup:
   if (eq_out) *eq_out = eq;
