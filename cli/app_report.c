@@ -538,7 +538,7 @@ void app_html_reading(report_html *h, const app_run *r, const app_figs *figs, in
 
   char mc[4][5][64];
   const char *mh[5] = {"mode", "natural frequency (Hz)", "damping ratio", "damped frequency (Hz)",
-                       "time constant (s)"};
+                       "decay time constant 1/(zeta omega_n) (s)"};
   const char *mcp[20];
   for (int i = 0; i < r->modes.n; i++) {
     const analytic_mode *m = &r->modes.mode[i];
@@ -546,7 +546,7 @@ void app_html_reading(report_html *h, const app_run *r, const app_figs *figs, in
     fmt(mc[i][1], 64, "%.4f", m->fn_hz);
     fmt(mc[i][2], 64, "%.4f", m->zeta);
     fmt(mc[i][3], 64, "%.4f", m->oscillatory ? m->fd_hz : NAN);
-    fmt(mc[i][4], 64, "%.4g", m->oscillatory ? NAN : m->tau_s);
+    fmt(mc[i][4], 64, "%.4g", m->re < 0 ? -1.0 / m->re : NAN);
     for (int k = 0; k < 5; k++)
       mcp[5 * i + k] = mc[i][k];
   }
