@@ -439,6 +439,39 @@ size_t app_summary_rows(const app_run *r, char (*cell)[64], size_t maxrows) {
 
 // ---------------------------------------------------------------- report.md
 
+/* the criteria as table cells (criterion, measured, tolerance, verdict), for md and html */
+typedef struct criteria_cells {
+  char (*text)[64];
+  const char **cells;
+} criteria_cells;
+
+static const char *const criteria_header[4] = {"criterion", "measured", "tolerance", "verdict"};
+
+static int criteria_table(const cmp_result *c, criteria_cells *t) {
+  size_t n = c->ncrit ? 4 * c->ncrit : 1;
+  t->text = calloc(n, sizeof *t->text);
+  t->cells = calloc(n, sizeof *t->cells);
+  if (!t->text || !t->cells) return 0;
+  for (size_t i = 0; i < c->ncrit; i++) {
+    const cmp_criterion *k = &c->crit[i];
+    char(*row)[64] = t->text + 4 * i;
+    snprintf(row[0], 64, "%s %s", k->channel, k->name);
+    fmt(row[1], 64, "%.4g", k->value);
+    fmt(row[2], 64, "%.4g", k->tolerance);
+    snprintf(row[3], 64, "%s", k->pass ? "pass" : "fail");
+    for (int j = 0; j < 4; j++)
+      t->cells[4 * i + j] = row[j];
+  }
+  return 1;
+}
+
+static void criteria_free(criteria_cells *t) {
+  free(t->text);
+  free(t->cells);
+  t->text = NULL;
+  t->cells = NULL;
+}
+
 static int write_md(const app_run *r, const char *path, px_err *err) {
   px_out o;
   int rc = px_out_open(&o, path, err);
@@ -459,28 +492,13 @@ static int write_md(const app_run *r, const char *path, px_err *err) {
   rc = report_md_table(f, 4, hdr, cells, nr, err);
   if (rc) goto fail;
   fprintf(f, "\n");
-  const char *ch[4] = {"criterion", "measured", "tolerance", "verdict"};
-  size_t nc = r->cmp.ncrit;
-  char(*cc)[64] = calloc(nc ? 4 * nc : 1, 64);
-  const char **cp = calloc(nc ? 4 * nc : 1, sizeof *cp);
-  if (!cc || !cp) {
-    free(cc);
-    free(cp);
+  criteria_cells cc;
+  if (!criteria_table(&r->cmp, &cc)) {
     rc = px_errorf(err, PX_ERUN, "report: out of memory");
     goto fail;
   }
-  for (size_t i = 0; i < nc; i++) {
-    const cmp_criterion *k = &r->cmp.crit[i];
-    snprintf(cc[4 * i], 64, "%s %s", k->channel, k->name);
-    fmt(cc[4 * i + 1], 64, "%.4g", k->value);
-    fmt(cc[4 * i + 2], 64, "%.4g", k->tolerance);
-    snprintf(cc[4 * i + 3], 64, "%s", k->pass ? "pass" : "fail");
-    for (int c = 0; c < 4; c++)
-      cp[4 * i + c] = cc[4 * i + c];
-  }
-  rc = report_md_table(f, 4, ch, cp, nc, err);
-  free(cc);
-  free(cp);
+  rc = report_md_table(f, 4, criteria_header, cc.cells, r->cmp.ncrit, err);
+  criteria_free(&cc);
   if (rc) goto fail;
   for (int i = 0; i < r->cfg.nwarnings; i++)
     fprintf(f, "\n- note: %s", r->cfg.warnings[i]);
@@ -553,24 +571,10 @@ void app_html_reading(report_html *h, const app_run *r, const app_figs *figs, in
   report_html_table(h, "Linearized modes about the analytic equilibrium", 5, mh, mcp,
                     (size_t)r->modes.n);
 
-  size_t nc = r->cmp.ncrit;
-  char(*cc)[64] = calloc(nc ? 4 * nc : 1, 64);
-  const char **cp = calloc(nc ? 4 * nc : 1, sizeof *cp);
-  if (cc && cp) {
-    const char *ch[4] = {"criterion", "measured", "tolerance", "verdict"};
-    for (size_t i = 0; i < nc; i++) {
-      const cmp_criterion *k = &r->cmp.crit[i];
-      snprintf(cc[4 * i], 64, "%s %s", k->channel, k->name);
-      fmt(cc[4 * i + 1], 64, "%.4g", k->value);
-      fmt(cc[4 * i + 2], 64, "%.4g", k->tolerance);
-      snprintf(cc[4 * i + 3], 64, "%s", k->pass ? "pass" : "fail");
-      for (int c2 = 0; c2 < 4; c2++)
-        cp[4 * i + c2] = cc[4 * i + c2];
-    }
-    report_html_table(h, "Criteria", 4, ch, cp, nc);
-  }
-  free(cc);
-  free(cp);
+  criteria_cells cc;
+  if (criteria_table(&r->cmp, &cc))
+    report_html_table(h, "Criteria", 4, criteria_header, cc.cells, r->cmp.ncrit);
+  criteria_free(&cc);
 
   char tcell[4][2][96];
   const char *th[2] = {"model run", "figures"};
