@@ -51,31 +51,6 @@ static double median(double *v, int n) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-/* static equilibrium f(q, 0, Y0) = 0 by Newton (central differences) */
-static void equilibrium(const cfg_station *s, double Y0, double q[2]) {
-  double zero[2] = {0, 0};
-  q[0] = -0.02;
-  q[1] = 0.26;
-  for (int it = 0; it < 50; it++) {
-    double f[2], J[4], h = 1e-7;
-    analytic_forces(s, q, zero, Y0, f);
-    for (int j = 0; j < 2; j++) {
-      double qp[2] = {q[0], q[1]}, qm[2] = {q[0], q[1]}, fp[2], fm[2];
-      qp[j] += h;
-      qm[j] -= h;
-      analytic_forces(s, qp, zero, Y0, fp);
-      analytic_forces(s, qm, zero, Y0, fm);
-      J[j] = (fp[0] - fm[0]) / (2 * h);
-      J[2 + j] = (fp[1] - fm[1]) / (2 * h);
-    }
-    double det = J[0] * J[3] - J[1] * J[2];
-    double d0 = (J[3] * f[0] - J[1] * f[1]) / det, d1 = (J[0] * f[1] - J[2] * f[0]) / det;
-    q[0] -= d0;
-    q[1] -= d1;
-    if (fabs(d0) + fabs(d1) < 1e-15) break;
-  }
-}
-
 static double max_diff(const double *a, const double *b, size_t n) {
   double m = 0;
   for (size_t i = 0; i < n; i++) {
@@ -151,9 +126,14 @@ int main(int argc, char **argv) {
     fprintf(stderr, "bench_analytic: %s\n", e.msg);
     return PX_EINPUT;
   }
-  double q[2], Y0;
+  double Y0;
   terrain_eval(&tr, 0.0, &Y0, NULL, NULL);
-  equilibrium(&c.station, Y0, q);
+  analytic_equilibrium eq;
+  if (analytic_equilibrium_solve(&c.station, Y0, &eq, &e)) {
+    fprintf(stderr, "bench_analytic: %s\n", e.msg);
+    return PX_ERUN;
+  }
+  double q[2] = {eq.theta, eq.phi};
   double x0[4] = {q[0], q[1], 0, 0};
   size_t nout = (size_t)llround(c.run.duration_s * c.run.output_hz) + 1;
   double *ref = calloc(nout, sizeof *ref), *th = calloc(nout, sizeof *th);
