@@ -102,3 +102,25 @@ size_t th_count(const char *s, const char *needle) {
     n++;
   return n;
 }
+
+int th_python(const char *dir, const char *script, const char *args, const char *what) {
+  char py[4200], out[4200];
+  snprintf(py, sizeof py, "%s/check.py", dir);
+  snprintf(out, sizeof out, "%s/check.out", dir);
+  FILE *f = fopen(py, "w");
+  if (!f) return -1;
+  fputs(script, f);
+  if (fclose(f) != 0) return -1;
+  size_t n = strlen(py) + strlen(args) + 32;
+  char *cmd = malloc(n);
+  if (!cmd) return -1;
+  snprintf(cmd, n, "python3 '%s' %s", py, args);
+  int rc = th_run(cmd, out);
+  free(cmd);
+  if (rc != 0) {
+    char *o = th_slurp(out, NULL);
+    fprintf(stderr, "%s failed (%d):\n%s\n", what, rc, o ? o : "");
+    free(o);
+  }
+  return rc;
+}

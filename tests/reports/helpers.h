@@ -17,6 +17,10 @@ int th_have_python(const char *modules);
 int th_run(const char *cmd, const char *out_path);
 /* The same with stdout and stderr to separate files. */
 int th_run2(const char *cmd, const char *out_path, const char *err_path);
+/* Writes script to dir/check.py and runs `python3 dir/check.py ARGS` (args already quoted),
+ * output to dir/check.out, printed on stderr under `what` when it fails. Returns the exit
+ * status (-1 when it could not run). */
+int th_python(const char *dir, const char *script, const char *args, const char *what);
 /* The whole file, malloc'd and NUL-terminated; NULL when unreadable. */
 char *th_slurp(const char *path, size_t *len);
 /* Number of directory entries (other than . and ..) in dir. */

@@ -86,11 +86,9 @@ static const char checker[] =
 
 static void test_html_page(void **state) {
   (void)state;
-  char dir[4096], doc[4200], py[4200], out[4200], cmd[9000];
+  char dir[4096], doc[4200], cmd[9000];
   assert_int_equal(th_tmpdir(dir), 0);
   snprintf(doc, sizeof doc, "%s/page.html", dir);
-  snprintf(py, sizeof py, "%s/check.py", dir);
-  snprintf(out, sizeof out, "%s/out.txt", dir);
   assert_int_equal(write_page(doc), PX_OK);
   char *page = th_slurp(doc, NULL);
   assert_non_null(page);
@@ -101,17 +99,8 @@ static void test_html_page(void **state) {
     th_rmtree(dir);
     skip();
   }
-  FILE *f = fopen(py, "w");
-  assert_non_null(f);
-  fputs(checker, f);
-  fclose(f);
-  snprintf(cmd, sizeof cmd, "python3 '%s' '%s'", py, doc);
-  int rc = th_run(cmd, out);
-  if (rc != 0) {
-    char *o = th_slurp(out, NULL);
-    print_error("html checker failed (%d):\n%s\n", rc, o ? o : "");
-    free(o);
-  }
+  snprintf(cmd, sizeof cmd, "'%s'", doc);
+  int rc = th_python(dir, checker, cmd, "html checker");
   th_rmtree(dir);
   assert_int_equal(rc, 0);
 }

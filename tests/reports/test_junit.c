@@ -79,10 +79,9 @@ static const char checker[] =
     "print('junit checker: ok')\n";
 
 static void check_doc(int deterministic) {
-  char dir[4096], doc[4200], py[4200], out[4200], cmd[12000];
+  char dir[4096], doc[4200], out[4200], cmd[12000];
   assert_int_equal(th_tmpdir(dir), 0);
   snprintf(doc, sizeof doc, "%s/junit.xml", dir);
-  snprintf(py, sizeof py, "%s/check.py", dir);
   snprintf(out, sizeof out, "%s/out.txt", dir);
   assert_int_equal(write_doc(doc, deterministic, (time_t)365 * 86400), PX_OK);
 
@@ -99,17 +98,8 @@ static void check_doc(int deterministic) {
     checked++;
   }
   if (th_have_python("xml.etree.ElementTree")) {
-    FILE *f = fopen(py, "w");
-    assert_non_null(f);
-    fputs(checker, f);
-    fclose(f);
-    snprintf(cmd, sizeof cmd, "python3 '%s' '%s' %d", py, doc, deterministic);
-    int rc = th_run(cmd, out);
-    if (rc != 0) {
-      char *o = th_slurp(out, NULL);
-      print_error("python3 junit checker failed (%d):\n%s\n", rc, o ? o : "");
-      free(o);
-    }
+    snprintf(cmd, sizeof cmd, "'%s' %d", doc, deterministic);
+    int rc = th_python(dir, checker, cmd, "python3 junit checker");
     assert_int_equal(rc, 0);
     checked++;
   }

@@ -233,27 +233,16 @@ static const char checker[] = "import json, sys, jsonschema\n"
 static void test_schema(void **state) {
   (void)state;
   if (!th_have_python("json jsonschema")) skip();
-  char dir[4096], py[4200], out[4200], cmd[32768];
+  char dir[4096], cmd[32768];
   assert_int_equal(th_tmpdir(dir), 0);
-  snprintf(py, sizeof py, "%s/check.py", dir);
-  snprintf(out, sizeof out, "%s/out.txt", dir);
-  FILE *f = fopen(py, "w");
-  assert_non_null(f);
-  fputs(checker, f);
-  fclose(f);
-  int k = snprintf(cmd, sizeof cmd, "python3 '%s' '%s'", py, SCHEMA);
+  int k = snprintf(cmd, sizeof cmd, "'%s'", SCHEMA);
   for (int v = 0; v < V_COUNT; v++) {
     char doc[4300];
     snprintf(doc, sizeof doc, "%s/report%d.json", dir, v);
     assert_int_equal(write_report(doc, v), PX_OK);
     k += snprintf(cmd + k, sizeof cmd - (size_t)k, " '%s:%d'", doc, expect_valid[v]);
   }
-  int rc = th_run(cmd, out);
-  if (rc != 0) {
-    char *o = th_slurp(out, NULL);
-    print_error("schema check failed (%d):\n%s\n", rc, o ? o : "");
-    free(o);
-  }
+  int rc = th_python(dir, checker, cmd, "schema check");
   th_rmtree(dir);
   assert_int_equal(rc, 0);
 }
