@@ -104,21 +104,27 @@ static void start(hx_proc *p, const char *args) {
 
 // ---------------------------------------------------------------- cases
 
-/* SIGINT 0.5 s into `pitchx paper --out new`: still in the models */
-static void paper_early(void **state) {
-  (void)state;
+/* sig `after_s` into a command writing --out new, while it is still in the models: the
+ * signal's exit status, no `new`, no temporaries, no process left */
+static void interrupt_in_models(const char *args, double after_s, int sig, const char *label) {
   static hx_proc p;
-  start(&p, "paper --out new");
-  assert_true(run_for(&p, 0.5));
-  kill(p.pid, SIGINT);
+  start(&p, args);
+  assert_true(run_for(&p, after_s));
+  kill(p.pid, sig);
   hx_wait(&p);
-  printf("paper, SIGINT at 0.5 s: exit %d after %.2f s\n", p.code, p.wall_s);
-  expect_signal_exit(&p, SIGINT);
+  printf("%s at %.1f s: exit %d after %.2f s\n", label, after_s, p.code, p.wall_s);
+  expect_signal_exit(&p, sig);
   char d[4400];
   path_in_T(d, sizeof d, "new");
   assert_false(hx_exists(d));
   no_leftovers();
   no_stray_process();
+}
+
+/* SIGINT 0.5 s into `pitchx paper --out new` */
+static void paper_early(void **state) {
+  (void)state;
+  interrupt_in_models("paper --out new", 0.5, SIGINT, "paper, SIGINT");
 }
 
 /* SIGINT as soon as the temporary tree exists, with an earlier output in place */
@@ -257,18 +263,7 @@ static void run_mid_file(void **state) {
 /* SIGTERM during the models of `pitchx run`: exit 143 */
 static void run_sigterm(void **state) {
   (void)state;
-  static hx_proc p;
-  start(&p, "run paper-knm --out new");
-  assert_true(run_for(&p, 0.3));
-  kill(p.pid, SIGTERM);
-  hx_wait(&p);
-  printf("run, SIGTERM at 0.3 s: exit %d after %.2f s\n", p.code, p.wall_s);
-  expect_signal_exit(&p, SIGTERM);
-  char d[4400];
-  path_in_T(d, sizeof d, "new");
-  assert_false(hx_exists(d));
-  no_leftovers();
-  no_stray_process();
+  interrupt_in_models("run paper-knm --out new", 0.3, SIGTERM, "run, SIGTERM");
 }
 
 /* SIGINT while `pitchx simulate --out FILE` streams rows into FILE.tmp.PID */
