@@ -5,6 +5,19 @@
 #include <string.h>
 #include <sys/stat.h>
 
+char e2e_dir[4096];
+
+int e2e_setup(void **state) {
+  (void)state;
+  return th_tmpdir(e2e_dir);
+}
+
+int e2e_teardown(void **state) {
+  (void)state;
+  th_rmtree(e2e_dir);
+  return 0;
+}
+
 int e2e_pitchx(const char *args, const char *out, const char *err) {
   char cmd[8192];
   snprintf(cmd, sizeof cmd, "'%s' %s", PITCHX_EXE, args);

@@ -4,6 +4,11 @@
 
 #include "helpers.h"
 
+/* A fresh scratch folder for a test group: e2e_setup makes it, e2e_teardown removes it. */
+extern char e2e_dir[4096];
+int e2e_setup(void **state);
+int e2e_teardown(void **state);
+
 /* Runs PITCHX_EXE with args (a shell fragment); stdout to out, stderr to err (may be NULL).
  * Returns the exit status. */
 int e2e_pitchx(const char *args, const char *out, const char *err);

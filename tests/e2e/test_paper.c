@@ -12,32 +12,20 @@
 
 #include <cmocka.h>
 
-static char dir[4096];
-
-static int setup(void **state) {
-  (void)state;
-  return th_tmpdir(dir);
-}
-static int teardown(void **state) {
-  (void)state;
-  th_rmtree(dir);
-  return 0;
-}
-
 static void paper_full(void **state) {
   (void)state;
   char args[8192], path[4400];
   /* the real job: 30 s over the built-in course, both readings */
-  snprintf(args, sizeof args, "paper --out '%s/p'", dir);
+  snprintf(args, sizeof args, "paper --out '%s/p'", e2e_dir);
   assert_int_equal(e2e_pitchx(args, NULL, NULL), 0);
   const char *files[] = {"report.json",           "junit.xml",           "report.md",
                          "report.html",           "paper/report.json",   "paper/ode.csv",
                          "paper-knm/report.json", "paper-knm/junit.xml", "paper-knm/report.html"};
   for (size_t i = 0; i < sizeof files / sizeof files[0]; i++) {
-    snprintf(path, sizeof path, "%s/p/%s", dir, files[i]);
+    snprintf(path, sizeof path, "%s/p/%s", e2e_dir, files[i]);
     assert_true(e2e_exists(path));
   }
-  snprintf(path, sizeof path, "%s/p/report.json", dir);
+  snprintf(path, sizeof path, "%s/p/report.json", e2e_dir);
   int v = e2e_schema(path);
   if (v >= 0) assert_int_equal(v, 0);
   /* ours beats the paper's own agreement on the gated reading; both readings are there */
@@ -51,25 +39,25 @@ static void paper_full(void **state) {
                     "r['paper_figures']['peak_theta_ddot_adams_rad_s2']==42.23");
   if (v >= 0) assert_int_equal(v, 0);
   /* the printed reading settles with the arm near 149 deg, said plainly */
-  snprintf(path, sizeof path, "%s/p/paper/report.json", dir);
+  snprintf(path, sizeof path, "%s/p/paper/report.json", e2e_dir);
   v = e2e_json_true(path, "abs(r['equilibrium']['analytic']['phi_deg']-149.4)<0.5 and "
                           "r['equilibrium']['analytic']['implausible'] and "
                           "any('kN' in w for w in r['config']['warnings'])");
   if (v >= 0) assert_int_equal(v, 0);
-  snprintf(path, sizeof path, "%s/p/junit.xml", dir);
+  snprintf(path, sizeof path, "%s/p/junit.xml", e2e_dir);
   v = e2e_junit(path);
   if (v >= 0) assert_int_equal(v, 0);
   char *x = th_slurp(path, NULL);
   assert_non_null(x);
   assert_int_equal(th_count(x, "<testsuite "), 2);
   free(x);
-  snprintf(path, sizeof path, "%s/p/report.md", dir);
+  snprintf(path, sizeof path, "%s/p/report.md", e2e_dir);
   char *md = th_slurp(path, NULL);
   assert_non_null(md);
   assert_non_null(strstr(md, "42.04"));
   assert_non_null(strstr(md, "not published"));
   free(md);
-  snprintf(path, sizeof path, "%s/p/report.html", dir);
+  snprintf(path, sizeof path, "%s/p/report.html", e2e_dir);
   v = e2e_rendered_plots(path);
   if (v >= 0) assert_true(v >= 10); /* five figures per reading */
 }
@@ -78,5 +66,5 @@ int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(paper_full),
   };
-  return cmocka_run_group_tests(tests, setup, teardown);
+  return cmocka_run_group_tests(tests, e2e_setup, e2e_teardown);
 }

@@ -13,32 +13,20 @@
 
 #include <cmocka.h>
 
-static char dir[4096];
-
-static int setup(void **state) {
-  (void)state;
-  return th_tmpdir(dir);
-}
-static int teardown(void **state) {
-  (void)state;
-  th_rmtree(dir);
-  return 0;
-}
-
 static void run_reports(void **state) {
   (void)state;
   char args[8192], path[4400];
-  snprintf(args, sizeof args, "run paper-knm --set run.duration_s=4 --out '%s/r'", dir);
+  snprintf(args, sizeof args, "run paper-knm --set run.duration_s=4 --out '%s/r'", e2e_dir);
   assert_int_equal(e2e_pitchx(args, NULL, NULL), 0);
   const char *files[] = {"analytic.csv", "ode.csv",   "terrain.csv", "report.json",
                          "junit.xml",    "report.md", "report.html"};
   for (size_t i = 0; i < sizeof files / sizeof files[0]; i++) {
-    snprintf(path, sizeof path, "%s/r/%s", dir, files[i]);
+    snprintf(path, sizeof path, "%s/r/%s", e2e_dir, files[i]);
     assert_true(e2e_exists(path));
   }
   /* both traces carry the exact shared header and the same number of rows */
   for (int k = 0; k < 2; k++) {
-    snprintf(path, sizeof path, "%s/r/%s", dir, k ? "ode.csv" : "analytic.csv");
+    snprintf(path, sizeof path, "%s/r/%s", e2e_dir, k ? "ode.csv" : "analytic.csv");
     char *s = th_slurp(path, NULL);
     assert_non_null(s);
     assert_true(strncmp(s,
@@ -49,7 +37,7 @@ static void run_reports(void **state) {
     assert_int_equal(th_count(s, "\n"), 4001 + 1);
     free(s);
   }
-  snprintf(path, sizeof path, "%s/r/report.json", dir);
+  snprintf(path, sizeof path, "%s/r/report.json", e2e_dir);
   int v = e2e_schema(path);
   if (v >= 0) assert_int_equal(v, 0);
   /* the numbers in it are the physics: both equilibria agree, the verdict matches criteria */
@@ -62,10 +50,10 @@ static void run_reports(void **state) {
                           "r['sundials_version'].startswith('6.') and r['ode_version'] and "
                           "1.5 < r['modes'][0]['fn_hz'] < 2.5");
   if (v >= 0) assert_int_equal(v, 0);
-  snprintf(path, sizeof path, "%s/r/junit.xml", dir);
+  snprintf(path, sizeof path, "%s/r/junit.xml", e2e_dir);
   v = e2e_junit(path);
   if (v >= 0) assert_int_equal(v, 0);
-  snprintf(path, sizeof path, "%s/r/report.html", dir);
+  snprintf(path, sizeof path, "%s/r/report.html", e2e_dir);
   char *html = th_slurp(path, NULL);
   assert_non_null(html);
   /* self-contained: the only URLs are the SVG namespace names, which nothing fetches */
@@ -91,25 +79,25 @@ static void run_failure_is_reported(void **state) {
   snprintf(args, sizeof args,
            "run paper-knm --set run.duration_s=1 --set run.output_hz=20 --set mbd.step_s=0.05 "
            "--set station.tire_stiffness_N_per_m=8e9 --out '%s/f'",
-           dir);
-  snprintf(path, sizeof path, "%s/f.err", dir);
+           e2e_dir);
+  snprintf(path, sizeof path, "%s/f.err", e2e_dir);
   assert_int_equal(e2e_pitchx(args, NULL, path), 3);
   char *err = th_slurp(path, NULL);
   assert_non_null(err);
   assert_non_null(strstr(err, "reduce step_s"));
   free(err);
-  snprintf(path, sizeof path, "%s/f/report.json", dir);
+  snprintf(path, sizeof path, "%s/f/report.json", e2e_dir);
   int v = e2e_json_true(path, "r['status']=='error' and r['verdict']=='error' and "
                               "'reduce step_s' in r['error']['message']");
   if (v >= 0) assert_int_equal(v, 0);
-  snprintf(path, sizeof path, "%s/f/junit.xml", dir);
+  snprintf(path, sizeof path, "%s/f/junit.xml", e2e_dir);
   char *x = th_slurp(path, NULL);
   assert_non_null(x);
   assert_non_null(strstr(x, "<failure"));
   free(x);
   v = e2e_junit(path);
   if (v >= 0) assert_int_equal(v, 0);
-  snprintf(path, sizeof path, "%s/f/analytic.csv", dir);
+  snprintf(path, sizeof path, "%s/f/analytic.csv", e2e_dir);
   assert_false(e2e_exists(path)); /* no half run left to be read as a result */
 }
 
@@ -118,5 +106,5 @@ int main(void) {
       cmocka_unit_test(run_reports),
       cmocka_unit_test(run_failure_is_reported),
   };
-  return cmocka_run_group_tests(tests, setup, teardown);
+  return cmocka_run_group_tests(tests, e2e_setup, e2e_teardown);
 }
