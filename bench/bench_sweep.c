@@ -1,7 +1,12 @@
 /* bench_sweep: pitchx sweep's speed on a 12-case sweep (3 speeds x 4 KRC courses, 3 s each),
  * the built binary run as a user runs it; medians over REPEATS.
  *
- *   parallel efficiency  E = T(--jobs 1) / (2 T(--jobs 2)), wall times (target >= 0.9);
+ *   parallel efficiency  E = T1 / (2 T(--jobs 2)), wall times (target >= 0.9), where T1 is the
+ *                        serial time: --jobs 1 held to one core (taskset -c 0). A case runs
+ *                        its two models side by side (the engine in a child process), so
+ *                        plain --jobs 1 already keeps both cores busy for part of each case
+ *                        and T(--jobs 1) / T(--jobs 2) is a speed-up, printed too, not an
+ *                        efficiency;
  *   per-case overhead    everything but the models and the compare: the CPU time of the
  *                        process tree running the 12 cases (`--jobs 1 --shard 0/1`: fork per
  *                        case, cfg_load, the case JSON; no gathering) less the start of the
@@ -112,65 +117,79 @@ int main(int argc, char **argv) {
   snprintf(out, sizeof out, "%s/bench-sweep-%d", tmp, (int)getpid());
   if (write_sweep(file)) return 3;
   const char *common = "--set run.duration_s=3 --deterministic";
-  enum { J1, J2, EXEC, FIXED, GATHER, SLURM, MPI, NW };
+  enum { J1, J1ONE, J2, EXEC, FIXED, GATHER, SLURM, MPI, NW };
   const char *what[NW] = {"--jobs 1",
+                          "--jobs 1 on one core (taskset -c 0)",
                           "--jobs 2",
                           "--jobs 1 --shard 0/1 (cases only)",
                           "the same, every case complete (--resume)",
                           "--gather",
                           "--slurm --wait --jobs 2",
                           "mpirun -np 3 --mpi"};
+  const char *opt[NW] = {"--jobs 1",
+                         "--jobs 1",
+                         "--jobs 2",
+                         "--jobs 1 --shard 0/1",
+                         "--jobs 1 --shard 0/1 --resume",
+                         "--gather",
+                         "--slurm --wait --jobs 2",
+                         "--mpi"};
   double wall[NW][MAXREP], cpu[NW][MAXREP], dcpu[MAXREP];
-  int have_slurm = slurm_up(), have_mpi = system("command -v mpirun >/dev/null") == 0;
+  int have[NW];
+  for (int m = 0; m < NW; m++)
+    have[m] = 1;
+  have[J1ONE] = system("command -v taskset >/dev/null") == 0;
+  have[SLURM] = slurm_up();
+  have[MPI] = system("command -v mpirun >/dev/null") == 0;
   for (int k = 0; k < rep; k++) {
     for (int m = 0; m < NW; m++) {
-      if ((m == SLURM && !have_slurm) || (m == MPI && !have_mpi)) continue;
-      const char *opt[NW] = {
-          "--jobs 1", "--jobs 2", "--jobs 1 --shard 0/1", "--gather", "--slurm --wait --jobs 2",
-          "--mpi"};
+      if (!have[m]) continue;
       if (m == MPI)
         snprintf(cmd, sizeof cmd,
                  "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun "
-                 "--oversubscribe -np 3 '%s' sweep '%s' %s --out '%s' --mpi 2>/dev/null",
+                 "--oversubscribe -np 3 '%s' sweep '%s' %s --out '%s' --mpi 2>/dev/null >/dev/null",
                  px, file, common, out);
       else
-        snprintf(cmd, sizeof cmd, "'%s' sweep '%s' %s --out '%s' %s 2>/dev/null >/dev/null", px,
-                 file, common, out, opt[m]);
+        snprintf(cmd, sizeof cmd, "%s'%s' sweep '%s' %s --out '%s' %s 2>/dev/null >/dev/null",
+                 m == J1ONE ? "taskset -c 0 " : "", px, file, common, out, opt[m]);
       int st = timed(cmd, &wall[m][k], &cpu[m][k]);
       if (st != 0 && st != 1) {
         fprintf(stderr, "bench_sweep: %s: exit %d\n", cmd, st);
-        if (m == MPI)
-          have_mpi = 0;
-        else if (m == SLURM)
-          have_slurm = 0;
-        else
-          return 3;
+        if (m != MPI && m != SLURM) return 3;
+        have[m] = 0;
       }
     }
     dcpu[k] = direct_cpu();
   }
   double w[NW], c[NW];
   for (int m = 0; m < NW; m++)
-    w[m] = median(wall[m], rep), c[m] = median(cpu[m], rep);
+    w[m] = have[m] ? median(wall[m], rep) : 0, c[m] = have[m] ? median(cpu[m], rep) : 0;
   double d = median(dcpu, rep);
   printf("bench_sweep: 12 cases (3 speeds x 4 KRC courses, 3 s each), median of %d\n", rep);
   for (int m = 0; m < NW; m++) {
-    if ((m == SLURM && !have_slurm) || (m == MPI && !have_mpi)) {
-      printf("  %-36s skipped (not available)\n", what[m]);
+    if (!have[m]) {
+      printf("  %-42s skipped (not available)\n", what[m]);
       continue;
     }
-    printf("  %-36s wall %7.2f s  cpu %7.2f s\n", what[m], w[m], c[m]);
+    printf("  %-42s wall %7.2f s  cpu %7.2f s\n", what[m], w[m], c[m]);
   }
-  printf("  parallel efficiency --jobs 2 vs 1: %.3f (target >= 0.9)\n", w[J1] / (2 * w[J2]));
+  /* a case already runs its two models side by side (the engine in a child), so --jobs 1 uses
+   * both cores for part of each case; the one-core run is the serial time */
+  if (have[J1ONE])
+    printf(
+        "  parallel efficiency of --jobs 2, T(one core) / (2 T(--jobs 2)): %.3f (target >= 0.9)\n",
+        w[J1ONE] / (2 * w[J2]));
+  printf("  --jobs 2 against --jobs 1: speed-up %.3f (--jobs 1 keeps %.2f cores busy: cpu/wall)\n",
+         w[J1] / w[J2], c[J1] / w[J1]);
   printf("  models + compare alone (run_both x 12): cpu %.2f s, %.3f s per case\n", d, d / 12);
   /* the process's start (sweep_load checks every factor value, the plan) is once per sweep */
   double per = (c[EXEC] - c[FIXED] - d) / 12;
-  printf("  once per sweep: start and checks, cpu %.3f s\n", c[FIXED]);
+  printf("  once per sweep: start and checks (every case complete), cpu %.3f s\n", c[FIXED]);
   printf("  per-case overhead: %.4f s per case = %.2f %% of a case's cpu (target < 5 %%)\n", per,
          100 * per / (d / 12 + per));
   printf("  gathering (once per sweep, incl. the worst case's report): wall %.2f s\n", w[GATHER]);
-  if (have_slurm) printf("  slurm vs --jobs 2: %.3f (target <= 1.15)\n", w[SLURM] / w[J2]);
-  if (have_mpi) printf("  mpi vs --jobs 2: %.3f (target <= 1.15)\n", w[MPI] / w[J2]);
+  if (have[SLURM]) printf("  slurm vs --jobs 2: %.3f (target <= 1.15)\n", w[SLURM] / w[J2]);
+  if (have[MPI]) printf("  mpi vs --jobs 2: %.3f (target <= 1.15)\n", w[MPI] / w[J2]);
   snprintf(cmd, sizeof cmd, "rm -rf '%s' '%s'", out, file);
   return system(cmd) == 0 ? 0 : 3;
 }

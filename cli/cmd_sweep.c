@@ -89,7 +89,8 @@ static int parse_count(const char *opt, const char *text, long lo, long hi, long
   return PX_OK;
 }
 
-static int check_out(const char *dir, const char *file, px_err *err) {
+/* dry_run: the checks only; a --dry-run writes nothing, not even the folder */
+static int check_out(const char *dir, const char *file, int dry_run, px_err *err) {
   struct stat sd, sf;
   if (stat(dir, &sd) == 0 && !S_ISDIR(sd.st_mode)) {
     if (stat(file, &sf) == 0 && sd.st_ino == sf.st_ino && sd.st_dev == sf.st_dev)
@@ -117,7 +118,7 @@ static int check_out(const char *dir, const char *file, px_err *err) {
                      "empty folder, or the folder of an earlier sweep (choose another --out, "
                      "or move the folder away yourself)",
                      dir);
-  if (foreign) return PX_OK;
+  if (foreign || dry_run) return PX_OK;
   char path[4200];
   px_out o;
   int rc = px_mkdir_parents(dir, err);
@@ -150,9 +151,18 @@ static int slurm(const cli_args *a, const sweep_spec *s, const sweep_plan *p,
   if (l <= 0) return px_errorf(err, PX_ERUN, "--slurm: cannot find this pitchx executable");
   self[l] = '\0';
   if (!realpath(a->operands[0], file)) snprintf(file, sizeof file, "%s", a->operands[0]);
-  if (px_mkdir_parents(o->dir, err)) return err->code;
-  mkdir(o->dir, 0777);
-  if (!realpath(o->dir, dir)) return px_errorf(err, PX_ERUN, "--out: cannot make '%s'", o->dir);
+  if (a->values[O_DRY] && !realpath(o->dir, dir)) {
+    /* the script names the folder as it will be, absolute, without making it */
+    char cwd[PATH_MAX];
+    if (o->dir[0] == '/')
+      snprintf(dir, sizeof dir, "%s", o->dir);
+    else if (getcwd(cwd, sizeof cwd) && px_path_join(dir, sizeof dir, cwd, o->dir, err))
+      return err->code;
+  } else if (!a->values[O_DRY]) {
+    if (px_mkdir_parents(o->dir, err)) return err->code;
+    mkdir(o->dir, 0777);
+    if (!realpath(o->dir, dir)) return px_errorf(err, PX_ERUN, "--out: cannot make '%s'", o->dir);
+  }
   snprintf(cpus, sizeof cpus, "%d", s->slurm.cpus_per_task > 0 ? s->slurm.cpus_per_task : 1);
   const char *argv[16 + 2 * CLI_MAX_SETS];
   int n = 0;
@@ -236,7 +246,7 @@ int cmd_sweep(int argc, char **argv) {
   else
     default_dir(a.operands[0], dir, sizeof dir);
   o.dir = dir;
-  if ((rc = check_out(dir, a.operands[0], &err))) goto cleanup;
+  if ((rc = check_out(dir, a.operands[0], a.values[O_DRY] != NULL, &err))) goto cleanup;
   if ((rc = sweep_plan_build(&s, &p, &err))) goto cleanup;
   if (a.values[O_SLURM]) {
     rc = slurm(&a, &s, &p, &o, &err);

@@ -104,6 +104,11 @@ PY
     [ $? -eq 2 ] || fail "--mpi without MPI: not exit 2"
   fi
   [ -e x ] && fail "a usage error wrote something"
+  PATH=/nonexistent "$px" sweep s4.ini --out dry/run --slurm --dry-run >dry.sh 2>dry.err ||
+    fail "--slurm --dry-run: exit $? $(cat dry.err)"
+  grep -q '^#SBATCH' dry.sh || fail "--slurm --dry-run printed no batch script"
+  grep -q "$PWD/dry/run" dry.sh || fail "--slurm --dry-run: the script does not name the folder"
+  [ -e dry ] && fail "--slurm --dry-run made its --out folder"
   "$px" sweep s4.ini --set run.duration_s=2 --out y --max-cases 3 2>/dev/null
   [ $? -eq 2 ] || fail "--max-cases 3 of 4: not exit 2"
   [ -e y ] && fail "--max-cases refusal wrote something"
