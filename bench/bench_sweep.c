@@ -1,4 +1,4 @@
-/* bench_sweep: pitchx sweep's speed on a 12-case sweep (3 speeds x 4 KRC courses, 3 s each),
+/* bench_sweep: pitchx sweep's speed on a 12-case sweep (3 speeds x 4 KRC courses, 10 s each),
  * the built binary run as a user runs it; medians over REPEATS.
  *
  *   parallel efficiency  E = T1 / (2 T(--jobs 2)), wall times (target >= 0.9), where T1 is the
@@ -19,7 +19,11 @@
  *                        answers) and `mpirun -np 3 ... --mpi` (2 worker ranks, when built
  *                        with MPI) against --jobs 2, wall (target within 15 %).
  *
- * Usage: bench_sweep PITCHX [repeats (default 3)] [scratch dir (default /tmp)]
+ * Usage: bench_sweep PITCHX [repeats (default 3)] [scratch dir (default /tmp)] [case s (default 10)]
+ *
+ * The fixed costs (a process per case, the start of mpirun and its ranks, the gathering) are
+ * the same whatever a case's length, so their share depends on it: the default case is 10 s of
+ * a course (0.8 s of CPU); run it with 3 for the share on very short cases.
  */
 #include "run.h"
 
@@ -78,7 +82,7 @@ static int write_sweep(const char *path) {
 }
 
 /* the 12 cases' models and compares alone, in this process: CPU s (self + engine children) */
-static double direct_cpu(void) {
+static double direct_cpu(const char *dur) {
   static cfg_config c;
   static run_result r;
   double c0 = children_cpu() + self_cpu();
@@ -86,7 +90,9 @@ static double direct_cpu(void) {
     char s1[64], s2[64];
     snprintf(s1, sizeof s1, "terrain.speed_kmh=%s", speeds[i / 4]);
     snprintf(s2, sizeof s2, "terrain.profile=%s", courses[i % 4]);
-    const char *sets[3] = {s1, s2, "run.duration_s=3"};
+    char s3[64];
+    snprintf(s3, sizeof s3, "run.duration_s=%s", dur);
+    const char *sets[3] = {s1, s2, s3};
     px_err e = {0};
     if (cfg_load("paper-knm", sets, 3, &c, &e) || terrain_resolve_run(&c, &e)) {
       fprintf(stderr, "bench_sweep: %s\n", e.msg);
@@ -112,11 +118,14 @@ int main(int argc, char **argv) {
   int rep = argc > 2 ? atoi(argv[2]) : 3;
   if (rep < 1 || rep > MAXREP) rep = 3;
   const char *tmp = argc > 3 ? argv[3] : "/tmp";
+  const char *dur = argc > 4 ? argv[4] : "10";
+  if (atof(dur) <= 0 || atof(dur) > 300) dur = "10";
   char file[4096], out[4096], cmd[16384];
   snprintf(file, sizeof file, "%s/bench-sweep-%d.ini", tmp, (int)getpid());
   snprintf(out, sizeof out, "%s/bench-sweep-%d", tmp, (int)getpid());
   if (write_sweep(file)) return 3;
-  const char *common = "--set run.duration_s=3 --deterministic";
+  char common[128];
+  snprintf(common, sizeof common, "--set run.duration_s=%s --deterministic", dur);
   enum { J1, J1ONE, J2, EXEC, FIXED, GATHER, SLURM, MPI, NW };
   const char *what[NW] = {"--jobs 1",
                           "--jobs 1 on one core (taskset -c 0)",
@@ -159,13 +168,13 @@ int main(int argc, char **argv) {
         have[m] = 0;
       }
     }
-    dcpu[k] = direct_cpu();
+    dcpu[k] = direct_cpu(dur);
   }
   double w[NW], c[NW];
   for (int m = 0; m < NW; m++)
     w[m] = have[m] ? median(wall[m], rep) : 0, c[m] = have[m] ? median(cpu[m], rep) : 0;
   double d = median(dcpu, rep);
-  printf("bench_sweep: 12 cases (3 speeds x 4 KRC courses, 3 s each), median of %d\n", rep);
+  printf("bench_sweep: 12 cases (3 speeds x 4 KRC courses, %s s each), median of %d\n", dur, rep);
   for (int m = 0; m < NW; m++) {
     if (!have[m]) {
       printf("  %-42s skipped (not available)\n", what[m]);
