@@ -104,6 +104,10 @@ typedef struct px_outdir {
 int px_outdir_begin(px_outdir *d, const char *path, px_err *err);
 int px_outdir_commit(px_outdir *d, px_err *err);
 void px_outdir_abort(px_outdir *d); /* removes the temporary tree */
+/* Removes the output directory path when pitchx wrote it (px_outdir's manifest lists every
+ * entry); a folder with anything else in it is refused (PX_EINPUT) and left as it is. A path
+ * that does not exist is PX_OK. */
+int px_outdir_remove(const char *path, px_err *err);
 
 /* Where the report of a run that could not complete goes: path itself when it does not exist
  * or is empty, else path + ".error", so that a previous complete output is kept. Writes it to

@@ -263,6 +263,16 @@ int px__dir_is_ours(const char *dir, px_err *err) {
   return PX_OK;
 }
 
+int px_outdir_remove(const char *path, px_err *err) {
+  struct stat st;
+  if (lstat(path, &st) != 0 && errno == ENOENT) return PX_OK;
+  int rc = px__dir_is_ours(path, err);
+  if (rc) return rc;
+  if (px__remove_tree(path) != 0)
+    return px_errorf(err, PX_ERUN, "cannot remove '%s': %s", path, strerror(errno));
+  return PX_OK;
+}
+
 /* ---------------------------------------------------------------- what a message shows */
 
 /* the temporary folders of this process and their final paths, for px_outdir_unmask; kept

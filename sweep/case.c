@@ -149,6 +149,14 @@ static int case_keep(const run_result *r, const char *dir, int id, const px_err 
   return rc;
 }
 
+/* the smallest margin over the case's criteria, as the gathering step ranks the cases */
+static double case_margin(const run_result *r) {
+  double m = INFINITY;
+  for (size_t i = 0; i < r->cmp.ncrit; i++)
+    if (r->cmp.crit[i].margin < m) m = r->cmp.crit[i].margin;
+  return m;
+}
+
 int sweep_case_run(const sweep_plan *p, const char *base, int id, const sweep_exec_opts *o,
                    int keep_run, px_err *err) {
   const char *sets[SWEEP_MAX_FACTORS + 256];
@@ -174,9 +182,13 @@ int sweep_case_run(const sweep_plan *p, const char *base, int id, const sweep_ex
   for (size_t i = 0; ran && i < r.cmp.ncrit && !message[0]; i++)
     if (!r.cmp.crit[i].pass) snprintf(message, sizeof message, "%s", r.cmp.crit[i].message);
   int keep = keep_run || status != PX_OK;
+  /* a passing case that may be the worst keeps its report now (sweep/worst.c); its result
+     says run_report false, and the gathering keeps or removes the report */
+  int maybe_worst = !keep && status == PX_OK && sweep_worst_claim(o->dir, case_margin(&r));
   int rc = PX_OK;
-  if (keep && (status == PX_OK || status == PX_FAIL || status == PX_ERUN))
+  if ((keep || maybe_worst) && (status == PX_OK || status == PX_FAIL || status == PX_ERUN))
     rc = case_keep(ran ? &r : NULL, o->dir, id, &why, o->deterministic, err);
+  if (maybe_worst && rc) rc = PX_OK; /* only a report kept ahead of time: gathering re-runs */
   case_out c = {id,
                 status,
                 message,

@@ -100,4 +100,9 @@ int sweep_write_html(const sweep_table *t, const char *path, const char *axes, p
 /* The case's name: its swept values, "terrain.speed_kmh=10 terrain.profile=krc-1in" */
 void sweep_case_name(const sweep_plan *p, int id, char *buf, size_t n);
 
+/* sweep/worst.c: 1 when margin is at or below the smallest margin of the passing cases
+ * finished so far in dir (and records it), 0 otherwise or on any error */
+int sweep_worst_claim(const char *dir, double margin);
+void sweep_worst_forget(const char *dir); /* a new sweep: no case finished yet */
+
 #endif

@@ -157,6 +157,7 @@ int sweep_exec_case(const sweep_spec *s, const sweep_plan *p, const sweep_exec_o
 void sweep_clear_cases(const char *dir) {
   char folder[4200], path[4400];
   snprintf(folder, sizeof folder, "%s/cases", dir);
+  sweep_worst_forget(dir);
   DIR *d = opendir(folder);
   if (!d) return;
   struct dirent *e;

@@ -5,6 +5,7 @@
 
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 static int missing_check(const sweep_table *t, int partial, int *nmissing, px_err *err) {
   unsigned char *have = calloc((size_t)t->ncases + 1, 1);
@@ -23,10 +24,31 @@ static int missing_check(const sweep_table *t, int partial, int *nmissing, px_er
   return PX_OK;
 }
 
-/* the worst case's full report under DIR/runs/ID/, re-run when it was not kept */
+/* DIR/runs/ID/report.html exists (a report kept ahead of time by sweep/worst.c) */
+static int run_kept(const char *dir, int id) {
+  char path[4400];
+  snprintf(path, sizeof path, "%s/runs/%d/report.html", dir, id);
+  return access(path, F_OK) == 0;
+}
+
+/* the worst case's full report under DIR/runs/ID/: kept as it ran (--keep-runs, a failed
+ * case, or ahead of time as the worst so far), else re-run (a case is deterministic); the
+ * reports kept ahead of time for passing cases that turned out not to be the worst are removed */
 static void keep_worst(const sweep_spec *s, const sweep_plan *p, const sweep_exec_opts *o,
                        sweep_table *t) {
+  for (int i = 0; i < t->ncases; i++) {
+    const sweep_case *c = &t->cases[i];
+    if (i == t->worst || !c->present || c->status != PX_OK || c->has_run) continue;
+    char path[4400];
+    px_err e = {0};
+    snprintf(path, sizeof path, "%s/runs/%d", o->dir, i);
+    if (px_outdir_remove(path, &e)) fprintf(stderr, "pitchx: note: %s\n", e.msg);
+  }
   if (t->worst < 0 || t->cases[t->worst].has_run) return;
+  if (run_kept(o->dir, t->worst)) {
+    t->cases[t->worst].has_run = 1;
+    return;
+  }
   sweep_exec_opts k = *o;
   k.keep_runs = 1;
   sweep_exec_case(s, p, &k, t->worst);

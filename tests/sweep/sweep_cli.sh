@@ -50,6 +50,16 @@ jobs)
   grep -q 'runs/[0-3]/report.html' j2/sweep.html || fail "sweep.html: no link to the worst case"
   w=$(sed -n 's|.*"run_report": "runs/\([0-9]*\)/report.html".*|\1|p' j2/sweep.json)
   [ -f "j2/runs/$w/report.html" ] || fail "the worst case's report runs/$w/ is missing"
+  # reports kept ahead of time for passing cases that are not the worst are gone, in both
+  for d in j1 j2; do
+    for r in "$d"/runs/*; do
+      i=${r##*/}
+      [ "$i" = "$w" ] || ! grep -q '"status": "pass"' "$d/cases/$i.json" ||
+        fail "$d: runs/$i/ kept for a passing case that is not the worst ($w)"
+    done
+  done
+  # the worst case was not run again while gathering: its result file is the one it wrote
+  grep -q '"run_report": false' "j1/cases/$w.json" || fail "the worst case was re-run"
   grep -q '<rect ' j2/sweep.html || fail "sweep.html: no heat map"
   if python3 -c 'import jsonschema' 2>/dev/null; then
     python3 - "$src/reports/schema/sweep.schema.json" j2/sweep.json <<'PY' || fail "schema"
