@@ -34,7 +34,8 @@ static const cli_spec spec = {
     .min_operands = 1,
     .max_operands = 1,
     .out_metavar = "DIR",
-    .out_help = "output directory (default out/<config name>-ride); replaced as a whole",
+    .out_help = "output directory (default out/ride/<config name>): new, empty, or one pitchx "
+                "wrote (.pitchx-manifest); replaced as a whole",
     .options = options,
     .noptions = O_N,
     .verifies = NULL,

@@ -68,7 +68,8 @@ static const cli_spec spec = {
     .min_operands = 1,
     .max_operands = 1,
     .out_metavar = "DIR",
-    .out_help = "results folder (default out/<sweep name>): cases/ID.json, runs/ID/, sweep.*",
+    .out_help = "results folder (default out/sweep/<sweep file name>): new, empty, or an earlier "
+                "sweep's; cases/ID.json, runs/ID/, sweep.*",
     .options = options,
     .noptions = O_N,
     .details = "Exit status 3 when any case could not complete (the others still run and are "

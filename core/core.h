@@ -175,7 +175,9 @@ void px_signals_unregister_tmp(const char *path);
 /* A child process to SIGKILL and reap on a signal. */
 int px_signals_register_child(pid_t pid);
 /* fork() with SIGINT, SIGTERM and SIGHUP held until the child is registered, so an interrupt
- * never falls between the fork and the registration; returns fork()'s value */
+ * never falls between the fork and the registration; the child dies with its parent, even of
+ * kill -9 (Linux: PR_SET_PDEATHSIG, and a check that the parent is still the one that forked).
+ * Returns fork()'s value. */
 pid_t px_signals_fork(void);
 void px_signals_unregister_child(pid_t pid);
 

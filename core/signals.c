@@ -9,6 +9,9 @@
 #include <signal.h>
 #include <stdatomic.h>
 #include <string.h>
+#ifdef __linux__
+#include <sys/prctl.h>
+#endif
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -77,8 +80,17 @@ pid_t px_signals_fork(void) {
   /* held from before the fork until the child is in the table: a signal that arrives in
      between waits, and then finds the child to kill */
   sigprocmask(SIG_BLOCK, &hold, &old);
+  pid_t parent = getpid();
   pid_t pid = fork();
   if (pid > 0) px_signals_register_child(pid);
+#ifdef __linux__
+  if (pid == 0) {
+    /* dies with its parent, even of SIGKILL (which no handler sees); the parent may be gone
+       already, before the request was made */
+    prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (getppid() != parent) _exit(PX_ERUN);
+  }
+#endif
   sigprocmask(SIG_SETMASK, &old, NULL); /* in the child too: it starts with the old mask */
   return pid;
 }

@@ -7,7 +7,6 @@
 #include <errno.h>
 #include <signal.h>
 #include <stdio.h>
-#include <sys/prctl.h>
 #include <string.h>
 #include <sys/mman.h>
 #include <sys/wait.h>
@@ -24,19 +23,14 @@ int run_child_start(run_child *ch, const char *what, size_t bytes, run_child_fn 
                      strerror(errno));
   }
   fflush(NULL);
-  pid_t parent = getpid();
-  ch->pid = px_signals_fork(); /* registered before any interrupt can see the fork */
+  ch->pid = px_signals_fork(); /* registered before any interrupt can see the fork, and dies
+                                 with this process */
   if (ch->pid < 0) {
     int e = errno;
     run_child_release(ch);
     return px_errorf(err, PX_ERUN, "%s: cannot fork the process: %s", what, strerror(e));
   }
-  if (ch->pid == 0) {
-    /* dies with its parent, even of SIGKILL; the parent may be gone already */
-    prctl(PR_SET_PDEATHSIG, SIGKILL);
-    if (getppid() != parent) _exit(PX_ERUN);
-    _exit(fn(ch->shared, user));
-  }
+  if (ch->pid == 0) _exit(fn(ch->shared, user));
   return PX_OK;
 }
 

@@ -160,6 +160,29 @@ resume)
   [ "$(grep -c '^pitchx sweep: case [0-9] of' cut.err)" -eq $((4 - n)) ] || fail "resumed $(cat cut.err)"
   cmp whole/sweep.csv cut/sweep.csv || fail "sweep.csv after resume differs"
   echo "killed after $n cases; resumed; sweep.csv identical"
+  # kill -9 of the sweep process alone: its workers and their engines die with it
+  # 300 s at 3 km/h (250 m of each course): several seconds of CPU per case
+  setsid "$px" sweep s4.ini --set terrain.speed_kmh=3 --set run.duration_s=300 --jobs 2 \
+    --out orphans 2>/dev/null &
+  pid=$!
+  i=0
+  while [ "$(pgrep -g "$pid" | wc -l)" -lt 5 ]; do # the sweep, 2 workers, 2 engines
+    i=$((i + 1))
+    [ $i -lt 600 ] || fail "the workers did not start in 60 s"
+    sleep 0.1
+  done
+  kill -KILL "$pid"
+  wait "$pid" 2>/dev/null
+  i=0
+  while ps -o stat= -g "$pid" | grep -qv '^Z'; do # zombies wait for init: they do not run
+    i=$((i + 1))
+    [ $i -lt 50 ] || {
+      pkill -KILL -g "$pid"
+      fail "processes of a sweep killed with -9 still run 5 s later"
+    }
+    sleep 0.1
+  done
+  echo "kill -9 of the sweep: no worker or engine left"
   ;;
 slurm)
   [ -n "${SLURM_CONF:-}" ] && [ -f "$SLURM_CONF" ] || { echo "skip: no SLURM_CONF"; exit 77; }
