@@ -20,7 +20,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-// ---------------------------------------------------------------- ODE handlers
+/* ---------------------------------------------------------------- ODE handlers */
 
 typedef struct guard_ctx {
   sigjmp_buf env;
@@ -76,7 +76,7 @@ int mbd__guard(mbd_station *s, int (*fn)(mbd_station *, void *), void *arg, px_e
   return rc;
 }
 
-// ---------------------------------------------------------------- assembly
+/* ---------------------------------------------------------------- assembly */
 
 static int check_input(const cfg_config *c, px_err *err) {
   const cfg_station *p = &c->station;
@@ -212,7 +212,7 @@ void mbd_free(mbd_station *s) {
   free(s);
 }
 
-// ---------------------------------------------------------------- stepping
+/* ---------------------------------------------------------------- stepping */
 
 static double wrap_pi(double a) {
   while (a > M_PI)
@@ -311,7 +311,7 @@ int mbd_step(mbd_station *s, px_err *err) {
   return mbd__guard(s, step_fn, err, err);
 }
 
-// ---------------------------------------------------------------- state
+/* ---------------------------------------------------------------- state */
 
 double mbd_time(const mbd_station *s) {
   return s->t0 + (double)s->n * s->e.step_s;

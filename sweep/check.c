@@ -89,7 +89,7 @@ static int read_keys(sweep_reader *R, px_err *err) {
   return PX_OK;
 }
 
-// ---------------------------------------------------------------- the base config
+/* ---------------------------------------------------------------- the base config */
 
 static int is_file_arg(const char *arg) {
   size_t n = strlen(arg);
@@ -133,7 +133,7 @@ static int check_value(const sweep_reader *R, const sweep_factor *f, const char 
   return sweep_bad(R, f->line, f->key, value, NULL, acc, err);
 }
 
-// ---------------------------------------------------------------- factors and the count
+/* ---------------------------------------------------------------- factors and the count */
 
 static int parse_factor(sweep_reader *R, int fi, px_err *err) {
   sweep_spec *s = R->s;

@@ -54,7 +54,7 @@ void sweep_factor_free(sweep_factor *f) {
   f->nlevels = 0;
 }
 
-// ---------------------------------------------------------------- a:step:b
+/* ---------------------------------------------------------------- a:step:b */
 
 static int parse_range(const char *text, long max_levels, sweep_factor *f, char *why, size_t nwhy) {
   const char *c1 = strchr(text, ':'), *c2 = c1 ? strchr(c1 + 1, ':') : NULL;
@@ -94,7 +94,7 @@ static int parse_range(const char *text, long max_levels, sweep_factor *f, char 
   return PX_OK;
 }
 
-// ---------------------------------------------------------------- v1, v2, ...
+/* ---------------------------------------------------------------- v1, v2, ... */
 
 static int parse_list(const char *text, long max_levels, sweep_factor *f, char *why, size_t nwhy) {
   int n = 1;

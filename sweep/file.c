@@ -34,7 +34,7 @@ static int close_enough(const char *typed, const char *known, int d) {
   return d <= limit;
 }
 
-// ---------------------------------------------------------------- headers and lines
+/* ---------------------------------------------------------------- headers and lines */
 
 static int on_section(void *user, const char *name, int line, int col, px_err *err) {
   sweep_reader *R = user;
@@ -144,7 +144,7 @@ static int on_pair(void *user, const char *key, const char *value, int line, px_
   return unknown_key(R, key, line, err);
 }
 
-// ---------------------------------------------------------------- entry points
+/* ---------------------------------------------------------------- entry points */
 
 void sweep_spec_free(sweep_spec *s) {
   if (!s) return;

@@ -42,7 +42,7 @@ static int put(sweep_plan *p, int i, int f, const char *text) {
   return PX_OK;
 }
 
-// ---------------------------------------------------------------- grid
+/* ---------------------------------------------------------------- grid */
 
 /* case i: factor f at level (i / stride_f) mod nlevels_f, stride of the last factor 1 */
 static int build_grid(const sweep_spec *s, sweep_plan *p) {
@@ -57,7 +57,7 @@ static int build_grid(const sweep_spec *s, sweep_plan *p) {
   return PX_OK;
 }
 
-// ---------------------------------------------------------------- Latin hypercube
+/* ---------------------------------------------------------------- Latin hypercube */
 
 /* per factor in file order: a permutation of the strata, then one u per sample */
 static int build_lhs(const sweep_spec *s, sweep_plan *p) {
@@ -83,7 +83,7 @@ static int build_lhs(const sweep_spec *s, sweep_plan *p) {
   return rc;
 }
 
-// ---------------------------------------------------------------- Morris trajectories
+/* ---------------------------------------------------------------- Morris trajectories */
 
 /* Trajectory t: base levels j*_f in 0 .. p/2 - 1 (x* = j* / (p-1) <= 1 - D), directions
  * d_f = +-1 and a change order q (a permutation), drawn in that order. Row m, factor f:
@@ -183,7 +183,7 @@ static int build_morris(const sweep_spec *s, sweep_plan *p) {
   return rc;
 }
 
-// ---------------------------------------------------------------- entry point
+/* ---------------------------------------------------------------- entry point */
 
 int sweep_plan_build(const sweep_spec *s, sweep_plan *p, px_err *err) {
   memset(p, 0, sizeof *p);

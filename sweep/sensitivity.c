@@ -7,7 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-// ---------------------------------------------------------------- Morris
+/* ---------------------------------------------------------------- Morris */
 
 /* Welford's running mean and sum of squared deviations of EE, and the mean of |EE| */
 typedef struct ee_acc {
@@ -59,7 +59,7 @@ int sweep_morris(const sweep_plan *p, const double *y, sweep_morris_effect *out,
   return PX_OK;
 }
 
-// ---------------------------------------------------------------- SRC
+/* ---------------------------------------------------------------- SRC */
 
 /* mean and sample standard deviation of column f over the rows in use */
 static void column_stats(const sweep_plan *p, const double *y, int f, double *mean, double *sd) {

@@ -121,7 +121,7 @@ int sweep_slurm_pair(sweep_reader *R, const char *key, const char *value, int li
   }
 }
 
-// ---------------------------------------------------------------- the batch script
+/* ---------------------------------------------------------------- the batch script */
 
 typedef struct sbuf {
   char *p;

@@ -21,7 +21,7 @@ static double now(void) {
   return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-// ---------------------------------------------------------------- scratch
+/* ---------------------------------------------------------------- scratch */
 
 static char scratch[4096];
 
@@ -42,7 +42,7 @@ const char *hx_scratch(void) {
   return scratch;
 }
 
-// ---------------------------------------------------------------- arguments
+/* ---------------------------------------------------------------- arguments */
 
 void hx_arg(hx_proc *p, const char *a) {
   size_t n = strlen(a) + 1;
@@ -87,7 +87,7 @@ int hx_args(hx_proc *p, const char *args, const char *dir) {
   return k;
 }
 
-// ---------------------------------------------------------------- running
+/* ---------------------------------------------------------------- running */
 
 int hx_start(hx_proc *p) {
   const char *sd = hx_scratch();
@@ -190,7 +190,7 @@ int hx_run(hx_proc *p) {
   return hx_wait(p);
 }
 
-// ---------------------------------------------------------------- processes
+/* ---------------------------------------------------------------- processes */
 
 typedef struct kid {
   pid_t pid;
@@ -270,7 +270,7 @@ int hx_wait_handlers(hx_proc *p) {
   return 0;
 }
 
-// ---------------------------------------------------------------- stderr
+/* ---------------------------------------------------------------- stderr */
 
 int hx_error_lines(const hx_proc *p, char *last, size_t n) {
   static const char note[] = "pitchx: note: ", warning[] = "pitchx: warning: ";
@@ -290,7 +290,7 @@ int hx_error_lines(const hx_proc *p, char *last, size_t n) {
   return note_after ? -1 : count;
 }
 
-// ---------------------------------------------------------------- the tree
+/* ---------------------------------------------------------------- the tree */
 
 typedef struct lines {
   char *buf;
@@ -416,7 +416,7 @@ int hx_leftovers(const char *dir, char *buf, size_t n) {
   return left_count;
 }
 
-// ---------------------------------------------------------------- files
+/* ---------------------------------------------------------------- files */
 
 static int rm_entry(const char *path, const struct stat *st, int type, struct FTW *ftw) {
   (void)st;

@@ -26,7 +26,7 @@
 
 static char T[4096]; /* the scratch tree every row runs in (cwd) */
 
-// ---------------------------------------------------------------- fixtures
+/* ---------------------------------------------------------------- fixtures */
 
 #define STATION                                                                                    \
   "[station]\n"                                                                                    \
@@ -156,7 +156,7 @@ static void make_fixtures(void) {
   assert_int_equal(hx_write_str(p, "t_s,terrain_m\n0,0\n"), 0);
 }
 
-// ---------------------------------------------------------------- the table
+/* ---------------------------------------------------------------- the table */
 
 typedef struct row {
   const char *what;      /* the kind of bad input */
@@ -396,7 +396,7 @@ static const row rows[] = {
      {"--set needs --config"}},
 };
 
-// ---------------------------------------------------------------- running a row
+/* ---------------------------------------------------------------- running a row */
 
 static int check_row(const row *r, int idx) {
   static hx_proc p;

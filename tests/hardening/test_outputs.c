@@ -87,7 +87,7 @@ static void refused(const char *args, const char *w1, const char *w2) {
   "torsion_stiffness_Nm_per_rad = 10.05e3\ntorsion_damping_Nms_per_rad = 1000\n"                   \
   "hinge_to_station_m = 3\narm_length_m = 0.35\nrebound_angle_deg = 42\npivot_drop_m = 0.25\n"
 
-// ---------------------------------------------------------------- data loss
+/* ---------------------------------------------------------------- data loss */
 
 static void foreign_folders_refused(void **state) {
   (void)state;
@@ -231,7 +231,7 @@ static void stale_removed_long_names(void **state) {
   assert_true(hx_exists(path));
 }
 
-// ---------------------------------------------------------------- before any work
+/* ---------------------------------------------------------------- before any work */
 
 static void output_problems_first(void **state) {
   (void)state;
@@ -264,7 +264,7 @@ static void output_problems_first(void **state) {
   assert_false(hx_exists(a));
 }
 
-// ---------------------------------------------------------------- no orphans, no hangs
+/* ---------------------------------------------------------------- no orphans, no hangs */
 
 /* the engine process of `pitchx run` (its first child), 0 when pitchx ended first */
 static pid_t engine_of(hx_proc *p) {
@@ -352,7 +352,7 @@ static void fifos_refused(void **state) {
   refused("compare pipe.csv ok.csv --out cmp", "pipe.csv", "not a regular file");
 }
 
-// ---------------------------------------------------------------- messages
+/* ---------------------------------------------------------------- messages */
 
 static void messages(void **state) {
   (void)state;

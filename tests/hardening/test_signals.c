@@ -121,7 +121,7 @@ static int wait_models(hx_proc *p) {
   return 0;
 }
 
-// ---------------------------------------------------------------- cases
+/* ---------------------------------------------------------------- cases */
 
 /* sig `after_s` after the engine process started (the models running) of a command writing
  * --out new: the signal's exit status, no `new`, no temporaries, no process left */

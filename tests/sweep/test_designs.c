@@ -32,7 +32,7 @@ static void drop(sweep_spec *s, sweep_plan *p) {
   free(s);
 }
 
-// ---------------------------------------------------------------- PRNG
+/* ---------------------------------------------------------------- PRNG */
 
 /* splitmix64 from state 0 (Vigna's splitmix64.c); xoshiro256** from state {1, 2, 3, 4}:
  * rotl(2 * 5, 7) * 9 = 11520, then s[1] = 2 ^ (3 ^ 1) = 0 gives 0 */
@@ -74,7 +74,7 @@ static void test_exact_format(void **state) {
   }
 }
 
-// ---------------------------------------------------------------- grid
+/* ---------------------------------------------------------------- grid */
 
 static void test_grid_order(void **state) {
   (void)state;
@@ -131,7 +131,7 @@ static void test_grid_complete(void **state) {
   drop(s, &p);
 }
 
-// ---------------------------------------------------------------- Latin hypercube
+/* ---------------------------------------------------------------- Latin hypercube */
 
 static void test_lhs_strata(void **state) {
   (void)state;
@@ -176,7 +176,7 @@ static void test_lhs_strata(void **state) {
   drop(s, &p);
 }
 
-// ---------------------------------------------------------------- Morris
+/* ---------------------------------------------------------------- Morris */
 
 /* r trajectories of k + 1 points on the p-level grid; one factor moves per step, by
  * D = p/(2(p-1)), and each factor once per trajectory (Morris 1991, Section 3) */

@@ -39,7 +39,7 @@ static void refused(const char *text, long max_cases, const char *const *parts) 
     refused(text, max, parts_);                                                                    \
   } while (0)
 
-// ---------------------------------------------------------------- accepted files
+/* ---------------------------------------------------------------- accepted files */
 
 static void test_grid_file(void **state) {
   (void)state;
@@ -144,7 +144,7 @@ static void test_base_file_relative(void **state) {
   rmdir(dir);
 }
 
-// ---------------------------------------------------------------- the "Done when" refusals
+/* ---------------------------------------------------------------- the "Done when" refusals */
 
 static void test_unknown_keys(void **state) {
   (void)state;
@@ -221,7 +221,7 @@ static void test_case_limit(void **state) {
   free(s);
 }
 
-// ---------------------------------------------------------------- the other refusals
+/* ---------------------------------------------------------------- the other refusals */
 
 static void test_values_checked_against_base(void **state) {
   (void)state;

@@ -51,7 +51,7 @@ static double sd_of(const double *v, int n, int stride) {
   return sqrt(ss / (n - 1));
 }
 
-// ---------------------------------------------------------------- linear
+/* ---------------------------------------------------------------- linear */
 
 #define LINEAR_FACTORS                                                                             \
   "terrain.speed_kmh = 10:10:60\nmbd.erp = 0:0.25:1\n"                                             \
@@ -153,7 +153,7 @@ static void test_src_refusals(void **state) {
   drop(s, &p, y);
 }
 
-// ---------------------------------------------------------------- Ishigami
+/* ---------------------------------------------------------------- Ishigami */
 
 /* y = sin x1 + a sin^2 x2 + b x3^4 sin x1, x_i ~ U(-pi, pi). Regressed on x, only x1 has a
  * linear part: beta1 = E[x1 sin x1] (1 + b E[x3^4]) / Var x1, beta2 = beta3 = 0 (sin^2 and
@@ -184,7 +184,7 @@ static void test_src_ishigami(void **state) {
   drop(s, &p, y);
 }
 
-// ---------------------------------------------------------------- g-function
+/* ---------------------------------------------------------------- g-function */
 
 /* g(x) = prod_i g_i(x_i), g_i = (|4 x_i - 2| + a_i)/(1 + a_i) on [0, 1]. With p = 4,
  * D = 2/3 and base levels x* in {0, 1/3}: |4x - 2| is 2, 2/3, 2/3, 2 on the four levels, so
