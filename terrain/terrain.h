@@ -168,6 +168,27 @@ double terrain_iso8608_gd0(char cls);
  * 2^25. The road under a given x is the same for every run whose table gives the same M. */
 size_t terrain_iso8608_period(double n_min, double dx, size_t n);
 
+/* One line of the iso8608 spectrum: the term a_k sin(2 pi n_k x + phi_k) of
+ *   z(x) = sum_k a_k sin(2 pi n_k x + phi_k),  n_k = k / P,  a_k = sqrt(2 G_d(n_k) / P),
+ *   G_d(n) = G_d(n0) (n / n0)^-2,  n0 = 0.1 cycles/m,
+ * so that a_k^2 / 2 = G_d(n_k) dn with dn = 1 / P (the midpoint rule for the PSD's integral). */
+typedef struct terrain_iso_line {
+  size_t k;       /* wavenumber index: n_k = k / P */
+  double n_cpm;   /* spatial frequency n_k, cycles/m */
+  double a_m;     /* amplitude a_k, m */
+  double phi_rad; /* phase phi_k, uniform on [0, 2 pi) */
+} terrain_iso_line;
+
+/* The lines of the profile = iso8608 road of cfg (iso_class, iso_n_min_cpm, iso_n_max_cpm,
+ * seed) for the period P = m_samples dx_m (m_samples from terrain_iso8608_period): every k
+ * with iso_n_min_cpm <= k / P <= iso_n_max_cpm, in order of k, the phases drawn in that order
+ * from xoshiro256** seeded through splitmix64(seed). terrain_build samples exactly this sum
+ * (by one inverse FFT of size m_samples), so a caller can evaluate the road anywhere or check
+ * its spectrum. *out is malloc'd (the caller frees it), *nlines its count. PX_EINPUT when no
+ * line of the band lies below the Nyquist frequency, PX_ERUN without memory. */
+int terrain_iso8608_lines(const cfg_terrain *cfg, size_t m_samples, double dx_m,
+                          terrain_iso_line **out, size_t *nlines, px_err *err);
+
 #ifdef __cplusplus
 }
 #endif

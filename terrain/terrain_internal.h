@@ -17,16 +17,6 @@ int terrain_covers(const char *what, const double *x, size_t n, const cfg_terrai
 int terrain_build_course(const cfg_terrain *cfg, double lo, double hi, double duration_s,
                          terrain *out, px_err *err);
 
-/* One line of the iso8608 spectrum: wavenumber index k (n = k / P), amplitude, phase. */
-typedef struct terrain_iso_line {
-  size_t k;
-  double n_cpm, a_m, phi_rad;
-} terrain_iso_line;
-
-/* The lines of cfg's class, band and seed for period P = m dx, in order of k (malloc'd). */
-int terrain_iso8608_lines(const cfg_terrain *cfg, size_t m, double dx, terrain_iso_line **out,
-                          size_t *nl, px_err *err);
-
 /* profile = crg: the line v = cfg->v_m of cfg->file (terrain/crg_build.c). */
 int terrain_build_crg(const cfg_terrain *cfg, double lo, double hi, double duration_s, terrain *out,
                       px_err *err);

@@ -1,7 +1,7 @@
 /* ISO 8608 by inverse FFT: over an ensemble of seeds, the RMS is the analytic one and the
  * periodogram falls as n^-2; the FFT equals the sum of its sinusoids evaluated directly; the
  * period is longer than the road; the same seed gives the same bytes. */
-#include "terrain_internal.h"
+#include "terrain.h"
 
 #include <setjmp.h>
 #include <stdarg.h>
