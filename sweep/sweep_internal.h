@@ -1,23 +1,8 @@
-/* Private to sweep/: the PRNG, number formatting and the factor-value parser. */
+/* Private to sweep/: number formatting and the factor-value parser. */
 #ifndef PITCHX_SWEEP_INTERNAL_H
 #define PITCHX_SWEEP_INTERNAL_H
 
 #include "sweep.h"
-
-/* ---------------------------------------------------------------- PRNG */
-
-/* xoshiro256** 1.0 (Blackman and Vigna 2018), its state seeded by splitmix64: integer
- * arithmetic only, so a seed gives the same stream on every machine. */
-typedef struct sweep_rng {
-  uint64_t s[4];
-} sweep_rng;
-
-uint64_t sweep_splitmix64(uint64_t *state);
-void sweep_rng_seed(sweep_rng *g, uint64_t seed);
-uint64_t sweep_rng_next(sweep_rng *g);
-double sweep_rng_unit(sweep_rng *g);                 /* [0, 1), 53 bits */
-uint64_t sweep_rng_below(sweep_rng *g, uint64_t n);  /* [0, n), unbiased; n >= 1 */
-void sweep_rng_permute(sweep_rng *g, int *a, int n); /* a := random permutation of 0..n-1 */
 
 /* ---------------------------------------------------------------- values */
 

@@ -6,7 +6,6 @@
 #include <cmocka.h>
 
 #include "sweep.h"
-#include "sweep_internal.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -45,6 +44,12 @@ static void test_rng_reference(void **state) {
   sweep_rng g = {{1, 2, 3, 4}};
   assert_true(sweep_rng_next(&g) == 11520);
   assert_true(sweep_rng_next(&g) == 0);
+  /* the next four, where the rotl(s[3], 45) of the state transition first shows (the
+   * reference xoshiro256starstar.c transcribed into Python, independently of rng.c) */
+  assert_true(sweep_rng_next(&g) == 0x5a007080ULL);
+  assert_true(sweep_rng_next(&g) == 0x10e0000000009d80ULL);
+  assert_true(sweep_rng_next(&g) == 0x10e0b61ce1009d80ULL);
+  assert_true(sweep_rng_next(&g) == 0x0870021ce143ad00ULL);
   sweep_rng_seed(&g, 42);
   for (int i = 0; i < 10000; i++) {
     double u = sweep_rng_unit(&g);
@@ -60,18 +65,58 @@ static void test_rng_reference(void **state) {
     assert_int_equal(seen[i], 1);
 }
 
-/* the shortest decimal that reads back exactly, and no exponent for ordinary magnitudes (an
- * integer key refuses "1e+01") */
-static void test_exact_format(void **state) {
-  (void)state;
-  char t[40];
-  const double v[] = {10, 0.1, 1.0 / 3, 2500, 1e-7, 123456789012345.0, -42.5, 1e300};
-  const char *want[] = {"10", "0.1", NULL, "2500", "1e-07", "123456789012345", "-42.5", "1e+300"};
-  for (int i = 0; i < 8; i++) {
-    sweep_fmt_exact(v[i], t, sizeof t);
-    assert_true(strtod(t, NULL) == v[i]);
-    if (want[i]) assert_string_equal(t, want[i]);
+/* significant digits of a decimal text (mantissa only; leading and trailing zeros dropped) */
+static int sig_digits(const char *t) {
+  int first = -1, last = -1, i = 0;
+  for (const char *c = t; *c && *c != 'e'; c++) {
+    if (*c < '0' || *c > '9') continue;
+    if (*c != '0' && first < 0) first = i;
+    if (*c != '0') last = i;
+    i++;
   }
+  return first < 0 ? 1 : last - first + 1;
+}
+
+/* An lhs plan redrawn from its documented formula with the public PRNG: case i, factor f is
+ * lo + (perm_f[i] + u)/n (hi - lo), perm_f and u drawn in factor order from the sweep's seed.
+ * Each override's text is then the shortest decimal that reads back to exactly that double,
+ * with no exponent for 1e-4 <= |v| < 1e16 (an integer key refuses "1e+01"), whatever the
+ * magnitude: tiny (cfm), ordinary, negative and nearly 1e16. */
+static void test_lhs_values_exact(void **state) {
+  (void)state;
+  enum { N = 40, F = 4 };
+  sweep_spec *s = spec_of("[sweep]\nbase = paper-knm\ndesign = lhs\nn = 40\nseed = 11\n"
+                          "terrain.speed_kmh = 5:1:60\nmbd.cfm = 1e-10:1e-10:1e-8\n"
+                          "terrain.start_m = 1e15:1e14:9e15\n"
+                          "terrain.bump_height_m = -0.3:0.001:-0.0001\n");
+  sweep_plan p;
+  plan_of(s, &p);
+  assert_int_equal(p.ncases, N);
+  const double lo[F] = {5, 1e-10, 1e15, -0.3}, hi[F] = {60, 1e-8, 9e15, -0.0001};
+  sweep_rng g;
+  sweep_rng_seed(&g, 11);
+  int perm[N], plain = 0, expo = 0;
+  for (int f = 0; f < F; f++) {
+    sweep_rng_permute(&g, perm, N);
+    for (int i = 0; i < N; i++) {
+      double v = lo[f] + (perm[i] + sweep_rng_unit(&g)) / N * (hi[f] - lo[f]);
+      const char *text = strchr(sweep_case_sets(&p, i)[f], '=') + 1;
+      if (strtod(text, NULL) != v) fail_msg("case %d factor %d: '%s', drawn %.17g", i, f, text, v);
+      char shorter[40];
+      snprintf(shorter, sizeof shorter, "%.*g", sig_digits(text) - 1, v);
+      if (sig_digits(text) > 1 && strtod(shorter, NULL) == v)
+        fail_msg("case %d factor %d: '%s' is longer than '%s'", i, f, text, shorter);
+      if (fabs(v) >= 1e-4 && fabs(v) < 1e16) {
+        if (strchr(text, 'e')) fail_msg("case %d factor %d: '%s' has an exponent", i, f, text);
+        plain++;
+      } else {
+        expo++;
+      }
+    }
+  }
+  assert_int_equal(plain, 3 * N);
+  assert_int_equal(expo, N);
+  drop(s, &p);
 }
 
 /* ---------------------------------------------------------------- grid */
@@ -283,7 +328,7 @@ static void test_morris_candidates(void **state) {
 
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_rng_reference),     cmocka_unit_test(test_exact_format),
+      cmocka_unit_test(test_rng_reference),     cmocka_unit_test(test_lhs_values_exact),
       cmocka_unit_test(test_grid_order),        cmocka_unit_test(test_grid_complete),
       cmocka_unit_test(test_lhs_strata),        cmocka_unit_test(test_morris_trajectories),
       cmocka_unit_test(test_morris_candidates),

@@ -8,7 +8,6 @@
 #include <cmocka.h>
 
 #include "sweep.h"
-#include "sweep_internal.h"
 
 #include <stdlib.h>
 #include <string.h>
