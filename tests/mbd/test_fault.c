@@ -2,7 +2,8 @@
  * and never reach ODE's exit(1) or abort(): a step far past the tyre's stability limit, an
  * over-relaxed quick step, an error raised inside ODE itself; and bad input is PX_EINPUT. */
 #include "ref.h"
-#include "mbd_internal.h"
+
+#include <ode/ode.h>
 
 #include <math.h>
 #include <setjmp.h>
@@ -67,12 +68,13 @@ static void quick_over_relaxed(void **st) {
   terrain_free(&tr);
 }
 
-/* an error raised inside ODE (dError, which exits after its handler) comes back as PX_ERUN and
- * leaves the station refusing further steps */
-static int raise_ode_error(mbd_station *s, void *arg) {
-  (void)s;
-  (void)arg;
-  dError(42, "injected failure %d", 7);
+/* an error raised inside ODE (dError, which exits after its handler) while the station runs
+ * comes back as PX_ERUN and leaves the station refusing further steps. The error is raised by
+ * ODE's own dError from the trace sink, which mbd_run calls between steps with the engine's
+ * handlers in force: the same path as an error ODE raises in dWorldStep. */
+static int raise_ode_error(void *user, const double row[TR_NCOL]) {
+  int *rows = user;
+  if (++*rows == 3) dError(42, "injected failure %d at t = %g s", 7, row[TR_T]);
   return PX_OK;
 }
 
@@ -80,16 +82,22 @@ static void ode_error_returns(void **st) {
   (void)st;
   cfg_config c;
   preset(&c);
+  c.run.duration_s = 0.01;
   terrain tr;
   assert_int_equal(ref_flat(0.0, &tr), PX_OK);
   px_err e = {0};
   mbd_station *s = NULL;
   assert_int_equal(mbd_create(&c, &tr, &s, &e), PX_OK);
-  assert_int_equal(mbd__guard(s, raise_ode_error, NULL, &e), PX_ERUN);
+  int rows = 0;
+  trace_sink sink = {raise_ode_error, &rows};
+  assert_int_equal(mbd_run(s, &c, sink, NULL, &e), PX_ERUN);
   printf("  %s\n", e.msg);
-  assert_non_null(strstr(e.msg, "injected failure 7"));
+  assert_int_equal(rows, 3); /* abandoned at the error: no row after it */
+  assert_non_null(strstr(e.msg, "injected failure 7 at t = 0.002 s"));
   assert_int_equal(mbd_step(s, &e), PX_ERUN);
   assert_non_null(strstr(e.msg, "unusable"));
+  assert_int_equal(mbd_run(s, &c, sink, NULL, &e), PX_ERUN);
+  assert_int_equal(rows, 3);
   mbd_free(s);
   terrain_free(&tr);
 }

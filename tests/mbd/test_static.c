@@ -2,7 +2,6 @@
  * conventions against ODE's own joint readings, the accelerations from rest against eq. (1)
  * and (4), and row 0 of a run against the analytic equilibrium column by column. */
 #include "ref.h"
-#include "mbd_internal.h"
 
 #include <math.h>
 #include <setjmp.h>
@@ -85,7 +84,11 @@ static void settle_is_step_independent(void **st) {
 }
 
 /* ODE's own joint readings agree with the placement in sign: +theta raises the far end,
- * +phi lifts the wheel, and the wheel lands where eq. (2) and (3) put it. */
+ * +phi lifts the wheel, and the wheel lands where eq. (2) and (3) put it. The rates mbd_coords
+ * gives are ODE's hinge readings (dJointGetHingeAngleRate); the angles it gives come from the
+ * bodies' rotations, and one step later each has moved by h times the new rate (ODE's
+ * x+ = x + h v+). 64 steps run: the engine checks every 64 steps that ODE's hinge angles
+ * (dJointGetHingeAngle) agree with those body readings and fails the step when they do not. */
 static void hinge_signs(void **st) {
   (void)st;
   cfg_config c;
@@ -96,16 +99,22 @@ static void hinge_signs(void **st) {
   mbd_station *s = NULL;
   assert_int_equal(mbd_create(&c, &tr, &s, &e), PX_OK);
   const double xs[3][4] = {{0.1, 0.0, 0.5, 0.0}, {0.0, 0.3, 0.0, -2.0}, {-0.2, 2.5, 1.0, 7.0}};
+  const double h = c.mbd.step_s;
   for (int i = 0; i < 3; i++) {
+    double x[4], x1, z1, ax1, az1;
     assert_int_equal(mbd_set_state(s, 0.0, xs[i], &e), PX_OK);
-    assert_true(fabs(dJointGetHingeAngle(s->hinge_o) - xs[i][0]) < 1e-12);
-    assert_true(fabs(dJointGetHingeAngle(s->hinge_p) - xs[i][1]) < 1e-12);
-    assert_true(fabs(dJointGetHingeAngleRate(s->hinge_o) - xs[i][2]) < 1e-12);
-    assert_true(fabs(dJointGetHingeAngleRate(s->hinge_p) - xs[i][3]) < 1e-12);
-    double x1, z1, ax1, az1;
+    mbd_coords(s, x);
+    assert_true(fabs(x[2] - xs[i][2]) < 1e-12);
+    assert_true(fabs(x[3] - xs[i][3]) < 1e-12);
     mbd_wheel(s, &x1, &z1);
     analytic_wheel(&c.station, xs[i], &ax1, &az1);
     assert_true(fabs(x1 - ax1) < 1e-12 && fabs(z1 - az1) < 1e-12);
+    assert_int_equal(mbd_step(s, &e), PX_OK);
+    mbd_coords(s, x);
+    assert_true(fabs(x[0] - xs[i][0] - h * x[2]) < 1e-9);
+    assert_true(fabs(x[1] - xs[i][1] - h * x[3]) < 1e-9);
+    for (int k = 1; k < 64; k++)
+      if (mbd_step(s, &e) != PX_OK) fail_msg("step %d from pose %d: %s", k + 1, i, e.msg);
   }
   mbd_body b[2];
   assert_int_equal(mbd_set_state(s, 0.0, xs[0], &e), PX_OK);
