@@ -1,5 +1,5 @@
 /* The presets hold exactly the paper's Section 5 numbers; a file that says the same gives the
- * same config; overrides apply and are validated; the key table's defaults are cfg_defaults';
+ * same config; overrides apply and are validated; the defaults docs/config.md documents are cfg_defaults';
  * cfg_visit's text reads back to the same config. */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -7,7 +7,6 @@
 #include <cmocka.h>
 
 #include "config.h"
-#include "ini_internal.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -83,27 +82,85 @@ static void overrides(void **state) {
   assert_non_null(strstr(e.msg, "--set #4: read '--set-free'"));
 }
 
-/* the table's default column and cfg_defaults say the same */
-static void defaults_match_table(void **state) {
-  (void)state;
-  cfg_defaults(&a);
-  int checked = 0;
-  for (int i = 0; i < cfg_nkeys; i++) {
-    const cfg_key *k = &cfg_keys[i];
-    if (!k->def[0]) {
-      /* required or derived: cfg_defaults leaves a NaN there, or it is a path */
-      if (k->type == CFG_K_NUM || k->type == CFG_K_DEG)
-        assert_true(isnan(*(double *)((char *)&a + k->off)));
+/* [station] of paper-knm: the required keys, which have no default */
+static const char STATION[] =
+    "[station]\nsprung_mass_kg = 2e3\nunsprung_mass_kg = 250\n"
+    "tire_stiffness_N_per_m = 8000000\ntorsion_stiffness_Nm_per_rad = 10050\n"
+    "torsion_damping_Nms_per_rad = 1000\nhinge_to_station_m = 3\narm_length_m = .35\n"
+    "rebound_angle_deg = 42\npivot_drop_m = 0.25\n";
+
+/* The rows "| `key` | accepted | default | meaning |" of docs/config.md under "### [section]",
+ * appended to ini as "[section]\nkey = default\n" where a default is documented (not
+ * **required**, — or (none)). distance_m is left out: a file gives at most one of duration_s
+ * and distance_m. Returns the number of rows; *ndefaults counts the defaults appended. */
+static int doc_rows(char *ini, size_t n, int *ndefaults) {
+  FILE *f = fopen(PITCHX_SOURCE_DIR "/docs/config.md", "r");
+  assert_non_null(f);
+  char line[4096], section[64] = "";
+  int rows = 0;
+  *ndefaults = 0;
+  while (fgets(line, sizeof line, f)) {
+    if (sscanf(line, "### [%63[a-z]]", section) == 1) continue;
+    if (strncmp(line, "| `", 3) != 0 || !section[0]) continue;
+    char *key = line + 3, *tick = strchr(key, '`');
+    char *acc = tick ? strchr(tick, '|') : NULL;
+    char *def = acc ? strchr(acc + 1, '|') : NULL;
+    char *end = def ? strchr(def + 1, '|') : NULL;
+    assert_non_null(end);
+    *tick = *end = '\0';
+    def++;
+    while (*def == ' ')
+      def++;
+    for (char *e = def + strlen(def); e > def && e[-1] == ' ';)
+      *--e = '\0';
+    rows++;
+    if (strcmp(def, "**required**") == 0 || strcmp(def, "—") == 0 || strcmp(def, "(none)") == 0 ||
+        strcmp(key, "distance_m") == 0)
       continue;
-    }
-    b = a;
-    char why[128];
-    assert_int_equal(cfg_key_set(k, k->def, ".", &b, why, sizeof why), PX_OK);
-    if (memcmp(&a, &b, sizeof a) != 0) print_error("default of %s differs\n", k->key);
-    assert_memory_equal(&a, &b, sizeof a);
-    checked++;
+    size_t used = strlen(ini);
+    snprintf(ini + used, n - used, "[%s]\n%s = %s\n", section, key, def);
+    (*ndefaults)++;
   }
-  assert_true(checked > 40);
+  fclose(f);
+  return rows;
+}
+
+static void count_keys(void *user, const char *section, const char *key, const char *value,
+                       int is_default) {
+  (void)section, (void)key, (void)value, (void)is_default;
+  (*(int *)user)++;
+}
+
+/* The defaults docs/config.md documents, written into a file, give the config cfg_defaults
+ * gives when the file leaves them out; and the page has a row for every key cfg_visit lists. */
+static void documented_defaults_are_the_defaults(void **state) {
+  (void)state;
+  static char ini[32768];
+  int ndefaults = 0;
+  snprintf(ini, sizeof ini, "%s", STATION);
+  int rows = doc_rows(ini, sizeof ini, &ndefaults);
+  px_err e = {0};
+  if (cfg_load_buffer("docs.ini", ini, strlen(ini), NULL, 0, &a, &e)) fail_msg("%s", e.msg);
+  assert_int_equal(cfg_load_buffer("x.ini", STATION, sizeof STATION - 1, NULL, 0, &b, &e), PX_OK);
+  const struct {
+    const char *name;
+    const void *pa, *pb;
+    size_t n;
+  } sec[] = {{"station", &a.station, &b.station, sizeof a.station},
+             {"analytic", &a.analytic, &b.analytic, sizeof a.analytic},
+             {"mbd", &a.mbd, &b.mbd, sizeof a.mbd},
+             {"terrain", &a.terrain, &b.terrain, sizeof a.terrain},
+             {"compare", &a.compare, &b.compare, sizeof a.compare},
+             {"ride", &a.ride, &b.ride, sizeof a.ride}};
+  for (size_t i = 0; i < sizeof sec / sizeof sec[0]; i++)
+    if (memcmp(sec[i].pa, sec[i].pb, sec[i].n) != 0)
+      fail_msg("[%s]: a documented default differs from cfg_defaults", sec[i].name);
+  /* [run]: given, duration_s also derives distance_m; left out, the course decides later */
+  assert_true(a.run.duration_s == b.run.duration_s && a.run.output_hz == b.run.output_hz);
+  int nkeys = 0;
+  cfg_visit(&a, count_keys, &nkeys);
+  assert_int_equal(rows, nkeys);
+  assert_true(ndefaults > 40);
 }
 
 typedef struct visited {
@@ -111,11 +168,13 @@ typedef struct visited {
   char sets[CFG_MAX_KEYS][4400];
   const char *ptr[CFG_MAX_KEYS];
   int saw_deg, saw_default_g;
+  int nkeys; /* every key visited */
 } visited;
 
 static void collect(void *user, const char *section, const char *key, const char *value,
                     int is_default) {
   visited *v = user;
+  v->nkeys++;
   if (strcmp(key, "rebound_angle_deg") == 0) v->saw_deg = strcmp(value, "42") == 0;
   if (strcmp(key, "gravity_m_per_s2") == 0) v->saw_default_g = is_default;
   if (strcmp(key, "pitch_inertia_kgm2") == 0 && is_default) return; /* derived */
@@ -138,7 +197,7 @@ static void visit_round_trip(void **state) {
   cfg_visit(&a, collect, v);
   assert_true(v->saw_deg);
   assert_true(v->saw_default_g);
-  assert_int_equal(v->n, cfg_nkeys - 4); /* less derived I and distance, empty file and gate */
+  assert_int_equal(v->n, v->nkeys - 4); /* less derived I and distance, empty file and gate */
   assert_int_equal(cfg_load("paper", v->ptr, v->n, &b, &e), PX_OK);
   assert_memory_equal(&a.station, &b.station, sizeof a.station);
   assert_memory_equal(&a.run, &b.run, sizeof a.run);
@@ -160,7 +219,7 @@ static void edit_distance(void **state) {
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(presets),          cmocka_unit_test(file_equals_preset),
-      cmocka_unit_test(overrides),        cmocka_unit_test(defaults_match_table),
+      cmocka_unit_test(overrides),        cmocka_unit_test(documented_defaults_are_the_defaults),
       cmocka_unit_test(visit_round_trip), cmocka_unit_test(edit_distance),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
