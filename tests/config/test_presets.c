@@ -1,6 +1,6 @@
 /* The presets hold exactly the paper's Section 5 numbers; a file that says the same gives the
- * same config; overrides apply and are validated; the defaults docs/config.md documents are cfg_defaults';
- * cfg_visit's text reads back to the same config. */
+ * same config; overrides apply and are validated; the defaults docs/config.md documents are
+ * cfg_defaults'; cfg_visit's text reads back to the same config. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
