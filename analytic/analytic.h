@@ -62,6 +62,31 @@ double analytic_power(const cfg_station *s, const double q[2], const double qd[2
 /* One output row (trace_columns) from time, terrain and state x = (theta, phi, th', phi'). */
 void analytic_row(const cfg_station *s, double t, double Y, const double x[4], double row[TR_NCOL]);
 
+/* ---------------------------------------------------------------- the fused right-hand side */
+
+/* The station's constants, precomputed for analytic_fused_accel, the form the integrators
+ * evaluate: the same eq. (1) and (4) as analytic_accel with the kinematics computed once (two
+ * sin/cos pairs per call instead of about a dozen trigonometric calls). For a caller that drives
+ * the model with an integrator of its own. SI units throughout, as cfg_station. */
+typedef struct analytic_fused {
+  double I, m1, kt, k, ct, L, Lt, alpha, d; /* cfg_station's, same units */
+  double m1g;                               /* m1 g, N */
+  double mgL2;                              /* m g L/2, N m */
+  double z1c;                               /* Lt cos(alpha) + d, m: the constant part of z1 */
+  int unilateral;                           /* 1: F = max(0, kt (Y - z1)) */
+} analytic_fused;
+
+/* Fills p from the station s (alpha in radians, as cfg_station holds it). */
+void analytic_fused_init(analytic_fused *p, const cfg_station *s);
+
+/* z1 of eq. (3), m, at q = x[0..1] = (theta, phi), rad. */
+double analytic_fused_z1(const analytic_fused *p, const double x[2]);
+
+/* q'' = M(q)^-1 f(q, q', Y) of eq. (1) and (4), rad/s^2, at x = (theta, phi, theta', phi')
+ * (rad, rad/s) and terrain height Y_m, m: what analytic_accel computes, to rounding. */
+void analytic_fused_accel(const analytic_fused *p, const double x[4], double Y_m,
+                          double qdd_rad_s2[2]);
+
 /* ---------------------------------------------------------------- static settlement */
 
 typedef struct analytic_equilibrium {
@@ -124,6 +149,39 @@ int analytic_modes_compute(const cfg_station *s, const analytic_equilibrium *eq,
  * fails. */
 int analytic_simulate(const cfg_config *c, const terrain *tr, const double x0[4], trace_sink sink,
                       run_stats *st, px_err *err);
+
+/* What analytic_simulate fixes at its defaults, for measuring what each choice costs and saves
+ * (bench/bench_analytic, docs/analytic-integrators.md). */
+typedef struct analytic_sim_opts {
+  int kink_stops;      /* 1 (default): stop (and reinit) at every terrain kink; 0: step over */
+  int stop_at_outputs; /* 0 (default): dense output within the last step; 1: a stop time at
+                          every output time as well */
+  long max_num_steps;  /* SUNDIALS steps allowed between two stops (default 1e8) */
+  int adams_newton;    /* cvode-adams: 0 (default) fixed-point iteration; 1 dense Newton */
+  int dirk_table;      /* arkode-dirk Butcher table, an ARKODE_DIRKTableID of
+                          arkode/arkode_butcher_dirk.h (default ARKODE_ARK436L2SA_DIRK_6_3_4) */
+  int erk_table;       /* arkode-erk Butcher table, an ARKODE_ERKTableID of
+                          arkode/arkode_butcher_erk.h (default ARKODE_CASH_KARP_6_4_5) */
+  int nvec_ops;        /* vector kernels: 0 nvector_serial as installed; 1 the same with its
+                          fused operations (N_VEnableFusedOps_Serial); 2 (default) pitchx's own
+                          kernels (serial layout, optimized build) */
+  int restart_step;    /* first step after a ReInit: 0 (default) the solver estimates it; 1 the
+                          last step taken (GetLastStep); 2 the step planned next
+                          (GetCurrentStep); 3 the step planned at the last output, before a
+                          stop time cut one short. CVODE restarts at order 1, where 1 to 3
+                          cost it error-test failures (docs/performance.md) */
+  int kink_reinit;     /* one-step methods (arkode-erk, arkode-dirk) at a kink stop: 1 ReInit
+                          there; 0 (default) go on without one. The right-hand side is
+                          continuous across a kink (Y is; only Y' jumps), so the stop alone
+                          keeps every step on one side of it. CVODE always reinitializes. */
+} analytic_sim_opts;
+
+/* Fills o with the defaults analytic_simulate uses. */
+void analytic_sim_opts_default(analytic_sim_opts *o);
+
+/* analytic_simulate with explicit options (o NULL: the defaults, exactly analytic_simulate). */
+int analytic_simulate_opts(const cfg_config *c, const terrain *tr, const double x0[4],
+                           trace_sink sink, run_stats *st, const analytic_sim_opts *o, px_err *err);
 
 #ifdef __cplusplus
 }

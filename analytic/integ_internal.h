@@ -4,8 +4,9 @@
  *
  * integ_accel is eq. (1) and (4) solved for q'' exactly as analytic_accel in model.c, but with
  * the kinematics computed once (two sin/cos pairs instead of about a dozen trigonometric calls),
- * because every integrator spends most of its time here. tests/analytic_integ checks it
- * against analytic_accel at random states; model.c stays the readable reference, and rows,
+ * because every integrator spends most of its time here. It is inline here for the integrators
+ * and public as analytic_fused_accel (fused.c), which tests/analytic_integ checks against
+ * analytic_accel at random states; model.c stays the readable reference, and rows,
  * energy and power are always computed by model.c, so the two are checked against each other
  * by every energy test.
  */
@@ -17,71 +18,17 @@
 #include <math.h>
 #include <sundials/sundials_nvector.h>
 
-/* Options the public analytic_simulate fixes at their defaults; the bench and the tests vary
- * them to measure what each costs and saves. */
-typedef struct analytic_sim_opts {
-  int kink_stops;      /* 1 (default): stop (and reinit) at every terrain kink; 0: step over */
-  int stop_at_outputs; /* 0 (default): dense output within the last step; 1: a stop time at
-                          every output time as well */
-  long max_num_steps;  /* SUNDIALS steps allowed between two stops (default 1e8) */
-  int adams_newton;    /* cvode-adams: 0 (default) fixed-point iteration; 1 dense Newton */
-  int dirk_table;      /* arkode-dirk Butcher table, an ARKODE_DIRKTableID
-                          (default ARKODE_ARK436L2SA_DIRK_6_3_4) */
-  int erk_table;       /* arkode-erk Butcher table, an ARKODE_ERKTableID
-                          (default ARKODE_CASH_KARP_6_4_5) */
-  int nvec_ops;        /* vector kernels: 0 nvector_serial as installed; 1 the same with its
-                          fused operations (N_VEnableFusedOps_Serial); 2 (default) the
-                          kernels of integ_nvec.c (serial layout, optimized build) */
-  int restart_step;    /* first step after a ReInit: 0 (default) the solver estimates it; 1 the
-                          last step taken (GetLastStep); 2 the step planned next
-                          (GetCurrentStep); 3 the step planned at the last output, before a
-                          stop time cut one short. CVODE restarts at order 1, where 1 to 3
-                          cost it error-test failures (docs/performance.md) */
-  int kink_reinit;     /* one-step methods (arkode-erk, arkode-dirk) at a kink stop: 1 ReInit
-                          there; 0 (default) go on without one. The right-hand side is
-                          continuous across a kink (Y is; only Y' jumps), so the stop alone
-                          keeps every step on one side of it. CVODE always reinitializes. */
-} analytic_sim_opts;
-
-void analytic_sim_opts_default(analytic_sim_opts *o);
-
-/* analytic_simulate with explicit options (o may be NULL for the defaults). */
-int analytic_simulate_opts(const cfg_config *c, const terrain *tr, const double x0[4],
-                           trace_sink sink, run_stats *st, const analytic_sim_opts *o, px_err *err);
-
 /* ---------------------------------------------------------------- fused right-hand side */
 
-typedef struct integ_station {
-  double I, m1, kt, k, ct, L, Lt, alpha, d;
-  double m1g, mgL2; /* m1 g, m g L/2 */
-  double z1c;       /* Lt cos(alpha) + d: the constant part of z1, eq. (3) */
-  int unilateral;
-} integ_station;
-
-static inline void integ_station_init(integ_station *p, const cfg_station *s) {
-  p->I = s->I;
-  p->m1 = s->m1;
-  p->kt = s->kt;
-  p->k = s->k;
-  p->ct = s->ct;
-  p->L = s->L;
-  p->Lt = s->Lt;
-  p->alpha = s->alpha;
-  p->d = s->d;
-  p->m1g = s->m1 * s->g;
-  p->mgL2 = s->m * s->g * 0.5 * s->L;
-  p->z1c = s->Lt * cos(s->alpha) + s->d;
-  p->unilateral = s->tire == CFG_TIRE_UNILATERAL;
-}
-
-/* z1, eq. (3) */
-static inline double integ_z1(const integ_station *p, const double x[2]) {
+/* z1, eq. (3) (analytic_fused_z1 is this) */
+static inline double integ_z1(const analytic_fused *p, const double x[2]) {
   double th = x[0], beta = p->alpha + x[1] + th;
   return p->z1c - p->Lt * cos(beta) - p->d * cos(th) + p->L * sin(th);
 }
 
-/* q'' of eq. (1) and (4) at state x and terrain height Y. */
-static inline void integ_accel(const integ_station *p, const double x[4], double Y, double qdd[2]) {
+/* q'' of eq. (1) and (4) at state x and terrain height Y (analytic_fused_accel is this). */
+static inline void integ_accel(const analytic_fused *p, const double x[4], double Y,
+                               double qdd[2]) {
   double th = x[0], thd = x[2], phd = x[3];
   double st = sin(th), ct = cos(th);
   double beta = p->alpha + x[1] + th, sb = sin(beta), cb = cos(beta);
@@ -113,7 +60,7 @@ void integ_nvec_fast(N_Vector v);
 typedef struct integ_run {
   const cfg_config *c;
   const terrain *tr;
-  integ_station p;
+  analytic_fused p;
   trace_sink sink;
   run_stats *st;
   analytic_sim_opts o;

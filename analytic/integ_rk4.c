@@ -15,7 +15,7 @@
 #include <math.h>
 
 typedef struct rk4_ctx {
-  const integ_station *p;
+  const analytic_fused *p;
   const terrain *tr;
   size_t hint;
   long nrhs;

@@ -38,7 +38,7 @@ typedef struct solver {
   SUNLinearSolver LS;
   SUNNonlinearSolver NLS;
   /* right-hand side data */
-  const integ_station *p;
+  const analytic_fused *p;
   const terrain *tr;
   size_t hint;
   long nrhs;

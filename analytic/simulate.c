@@ -100,7 +100,7 @@ int analytic_simulate_opts(const cfg_config *c, const terrain *tr, const double 
   memset(&r, 0, sizeof r);
   r.c = c;
   r.tr = tr;
-  integ_station_init(&r.p, &c->station);
+  analytic_fused_init(&r.p, &c->station);
   r.sink = sink;
   r.st = st;
   if (o)

@@ -12,7 +12,6 @@
  * machine may be shared: CPU time is the steadier figure).
  */
 #include "analytic.h"
-#include "integ_internal.h"
 
 #include <arkode/arkode_butcher_dirk.h>
 #include <arkode/arkode_butcher_erk.h>
@@ -65,8 +64,8 @@ static double max_diff(const double *a, const double *b, size_t n) {
 /* Plain RK4 at step h (dividing 1 ms), kinks split, theta kept at each ms. */
 static long floor_rk4(const cfg_station *cs, const terrain *tr, const double x0[4], double T,
                       double h, double *theta, size_t nout) {
-  integ_station p;
-  integ_station_init(&p, cs);
+  analytic_fused p;
+  analytic_fused_init(&p, cs);
   size_t hint = 0, khint = 0;
   double x[4] = {x0[0], x0[1], x0[2], x0[3]}, t = 0;
   long nrhs = 0, nsub = lround(1e-3 / h);
@@ -86,7 +85,7 @@ static long floor_rk4(const cfg_station *cs, const terrain *tr, const double x0[
           terrain_eval(tr, t + c[s] * dt, &Y, NULL, &hint);
           k[s][0] = xs[2];
           k[s][1] = xs[3];
-          integ_accel(&p, xs, Y, k[s] + 2);
+          analytic_fused_accel(&p, xs, Y, k[s] + 2);
         }
         nrhs += 4;
         for (int i = 0; i < 4; i++)

@@ -5,7 +5,6 @@
 #define PITCHX_TEST_INTEG_COMMON_H
 
 #include "analytic.h"
-#include "integ_internal.h"
 
 #include <math.h>
 #include <stdio.h>

@@ -9,7 +9,7 @@
 
 #include "integ_common.h"
 
-/* integ_accel (the integrators' fused form) against analytic_accel (model.c) */
+/* analytic_fused_accel (integ_accel, the integrators' fused form) against analytic_accel */
 static void test_fused_rhs(void **state) {
   (void)state;
   cfg_config c = preset(CFG_INT_RK4, 1e-8, 1e-10);
@@ -17,8 +17,8 @@ static void test_fused_rhs(void **state) {
   double worst = 0;
   for (int tire = 0; tire < 2; tire++) {
     c.station.tire = (cfg_tire)tire;
-    integ_station p;
-    integ_station_init(&p, &c.station);
+    analytic_fused p;
+    analytic_fused_init(&p, &c.station);
     for (int i = 0; i < 2000; i++) {
       double u[5];
       for (int j = 0; j < 5; j++)
@@ -26,14 +26,14 @@ static void test_fused_rhs(void **state) {
       double x[4] = {0.4 * u[0], 1.5 * u[1], 4 * u[2], 40 * u[3]}, Y = 0.2 * u[4];
       double a[2], b[2];
       analytic_accel(&c.station, x, x + 2, Y, a);
-      integ_accel(&p, x, Y, b);
+      analytic_fused_accel(&p, x, Y, b);
       for (int j = 0; j < 2; j++) {
         double d = fabs(a[j] - b[j]) / (1.0 + fabs(a[j]));
         if (d > worst) worst = d;
       }
       double z1;
       analytic_wheel(&c.station, x, NULL, &z1);
-      assert_true(fabs(z1 - integ_z1(&p, x)) < 1e-15);
+      assert_true(fabs(z1 - analytic_fused_z1(&p, x)) < 1e-15);
     }
   }
   printf("fused q'' against analytic_accel: worst relative difference %.3g\n", worst);

@@ -1,0 +1,27 @@
+/* The fused right-hand side of the integrators (integ_internal.h), as public functions. */
+#include "integ_internal.h"
+
+void analytic_fused_init(analytic_fused *p, const cfg_station *s) {
+  p->I = s->I;
+  p->m1 = s->m1;
+  p->kt = s->kt;
+  p->k = s->k;
+  p->ct = s->ct;
+  p->L = s->L;
+  p->Lt = s->Lt;
+  p->alpha = s->alpha;
+  p->d = s->d;
+  p->m1g = s->m1 * s->g;
+  p->mgL2 = s->m * s->g * 0.5 * s->L;
+  p->z1c = s->Lt * cos(s->alpha) + s->d;
+  p->unilateral = s->tire == CFG_TIRE_UNILATERAL;
+}
+
+double analytic_fused_z1(const analytic_fused *p, const double x[2]) {
+  return integ_z1(p, x);
+}
+
+void analytic_fused_accel(const analytic_fused *p, const double x[4], double Y_m,
+                          double qdd_rad_s2[2]) {
+  integ_accel(p, x, Y_m, qdd_rad_s2);
+}
