@@ -17,3 +17,11 @@ foreach(child ${children})
   get_filename_component(d ${child} DIRECTORY)
   add_subdirectory(${d})
 endforeach()
+
+# The tree's own rules (tests/tree_rules.cmake): no module includes another module's internal
+# header, tests/ and bench/ use public headers only, and section dividers are block comments.
+foreach(rule includes dividers)
+  add_test(NAME tree_${rule}
+    COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DRULE=${rule}
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/tree_rules.cmake)
+endforeach()
