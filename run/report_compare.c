@@ -9,14 +9,10 @@ static const char *const hdr[8] = {"channel", "peak ref", "peak test", "peak dif
                                    "RMS ref", "RMS test", "RMS diff",  "correlation"};
 
 static int write_json(const cmp_result *res, const char *dir, int det, px_err *err) {
-  char path[4400];
-  int rc;
   px_out o;
-  if ((rc = px_path_join(path, sizeof path, dir, "report.json", err))) return rc;
-  if ((rc = px_out_open(&o, path, err))) return rc;
   report_json j;
-  report_json_init(&j, o.f);
-  report_json_begin_object(&j);
+  int rc = run_json_open(&o, &j, dir, err);
+  if (rc) return rc;
   report_json_kv_string(&j, "schema_version", "pitchx-report/2");
   report_json_kv_string(&j, "pitchx_version", px_version());
   report_json_kv_bool(&j, "deterministic", det);
@@ -32,14 +28,12 @@ static int write_json(const cmp_result *res, const char *dir, int det, px_err *e
 
 /* one case per criterion */
 static int write_junit(const cmp_result *res, const char *dir, int det, px_err *err) {
-  char path[4400];
-  int rc;
-  px_out o;
   report_case cases[256];
   static run_case_text text[256];
   size_t n = run_junit_cmp_cases(res, "pitchx.compare", cases, 256, text, 0, 0);
-  if ((rc = px_path_join(path, sizeof path, dir, "junit.xml", err))) return rc;
-  if ((rc = px_out_open(&o, path, err))) return rc;
+  px_out o;
+  int rc = run_out_open(&o, dir, "junit.xml", err);
+  if (rc) return rc;
   rc = report_junit_write(o.f, "pitchx compare", cases, n, det ? 0 : time(NULL), det, err);
   return px_out_finish(&o, rc, err);
 }
@@ -63,12 +57,10 @@ static void channel_cells(const cmp_result *res, char (*cell)[64], const char **
 }
 
 static int write_md(const cmp_result *res, const char *dir, const char *const *cp, px_err *err) {
-  char path[4400];
-  int rc;
-  px_out o;
   size_t nc = res->nchan;
-  if ((rc = px_path_join(path, sizeof path, dir, "report.md", err))) return rc;
-  if ((rc = px_out_open(&o, path, err))) return rc;
+  px_out o;
+  int rc = run_out_open(&o, dir, "report.md", err);
+  if (rc) return rc;
   fprintf(o.f, "## pitchx compare: %s\n\nreference `%s`, test `%s`, window %.6g to %.6g s%s\n\n",
           res->status == PX_OK ? "PASS" : "FAIL", res->ref_source, res->test_source, res->t0_s,
           res->t1_s, res->resampled ? " (resampled onto the coarser grid)" : "");
@@ -127,12 +119,10 @@ static int compare_figures(report_html *h, const cmp_result *res, px_err *err) {
 
 /* the table, the criteria, and the figures of each gated channel */
 static int write_html(const cmp_result *res, const char *dir, const char *const *cp, px_err *err) {
-  char path[4400];
-  int rc;
-  px_out o;
   size_t nc = res->nchan;
-  if ((rc = px_path_join(path, sizeof path, dir, "report.html", err))) return rc;
-  if ((rc = px_out_open(&o, path, err))) return rc;
+  px_out o;
+  int rc = run_out_open(&o, dir, "report.html", err);
+  if (rc) return rc;
   report_html h;
   report_html_begin(&h, o.f, "pitchx compare");
   report_html_heading(&h, 1, "pitchx compare");

@@ -90,11 +90,9 @@ static const char *const thead[7] = {
 /* report.md: the table of the paper's figures beside ours */
 static int write_md(const run_result *r[2], const char *dir, const char *const *cells, size_t nrows,
                     px_err *err) {
-  char path[4400];
-  int rc;
   px_out o;
-  if ((rc = px_path_join(path, sizeof path, dir, "report.md", err))) return rc;
-  if ((rc = px_out_open(&o, path, err))) return rc;
+  int rc = run_out_open(&o, dir, "report.md", err);
+  if (rc) return rc;
   char intro[2048];
   paper_intro(r, intro, sizeof intro);
   fprintf(o.f, "## pitchx paper: %s\n\n%s\n\n", r[1]->verdict == PX_OK ? "PASS" : "FAIL", intro);
@@ -116,9 +114,6 @@ static int write_md(const run_result *r[2], const char *dir, const char *const *
 /* junit.xml: paper-knm gated; the printed reading as information: every case <skipped>, its
  * real verdict in the sentence, so no consumer counts it as passed */
 static int write_junit(const run_result *r[2], const char *dir, int det, px_err *err) {
-  char path[4400];
-  int rc;
-  px_out o;
   static run_case_text text[2][64];
   report_case cases[2][64];
   size_t nc[2];
@@ -129,22 +124,19 @@ static int write_junit(const run_result *r[2], const char *dir, int det, px_err 
                        {"ode_version", run_ode_version()}};
   report_suite suites[2] = {{"paper-knm", cases[1], nc[1], props, 3},
                             {"paper (information)", cases[0], nc[0], props, 3}};
-  if ((rc = px_path_join(path, sizeof path, dir, "junit.xml", err))) return rc;
-  if ((rc = px_out_open(&o, path, err))) return rc;
+  px_out o;
+  int rc = run_out_open(&o, dir, "junit.xml", err);
+  if (rc) return rc;
   rc = report_junit_write_suites(o.f, "pitchx paper", suites, 2, det ? 0 : time(NULL), det, err);
   return px_out_finish(&o, rc, err);
 }
 
 /* report.json: paper-knm's report, plus both readings' comparisons */
 static int write_json(const run_result *r[2], const char *dir, int det, px_err *err) {
-  char path[4400];
-  int rc;
   px_out o;
-  if ((rc = px_path_join(path, sizeof path, dir, "report.json", err))) return rc;
-  if ((rc = px_out_open(&o, path, err))) return rc;
   report_json j;
-  report_json_init(&j, o.f);
-  report_json_begin_object(&j);
+  int rc = run_json_open(&o, &j, dir, err);
+  if (rc) return rc;
   run_json_header(&j, "paper", det);
   run_json_outcome(&j, r[1]->verdict); /* the gated reading's */
   run_json_run_members(&j, r[1], det);
@@ -175,11 +167,9 @@ static int write_json(const run_result *r[2], const char *dir, int det, px_err *
 /* report.html: the table, then each reading's page section with its figures */
 static int write_html(const run_result *r[2], const char *dir, const char *const *cells,
                       size_t nrows, px_err *err) {
-  char path[4400];
-  int rc;
   px_out o;
-  if ((rc = px_path_join(path, sizeof path, dir, "report.html", err))) return rc;
-  if ((rc = px_out_open(&o, path, err))) return rc;
+  int rc = run_out_open(&o, dir, "report.html", err);
+  if (rc) return rc;
   report_html h;
   report_html_begin(&h, o.f, "pitchx paper: the validation reproduced");
   report_html_heading(&h, 1, "pitchx paper: the validation reproduced");

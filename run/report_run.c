@@ -307,6 +307,22 @@ void run_json_header(report_json *j, const char *command, int det) {
   report_json_kv_string(j, "command", command);
 }
 
+/* DIR/NAME opened through px_out: the preamble of every report file written into a folder */
+int run_out_open(px_out *o, const char *dir, const char *name, px_err *err) {
+  char path[4400];
+  int rc = px_path_join(path, sizeof path, dir, name, err);
+  return rc ? rc : px_out_open(o, path, err);
+}
+
+/* DIR/report.json opened through px_out, its top-level object begun */
+int run_json_open(px_out *o, report_json *j, const char *dir, px_err *err) {
+  int rc = run_out_open(o, dir, "report.json", err);
+  if (rc) return rc;
+  report_json_init(j, o->f);
+  report_json_begin_object(j);
+  return PX_OK;
+}
+
 /* the members of one reading's report, inside an open object */
 void run_json_run_members(report_json *j, const run_result *r, int det) {
   const cfg_config *c = &r->cfg;
