@@ -121,11 +121,9 @@ static int compare_figures(report_html *h, const cmp_result *res, px_err *err) {
 static int write_html(const cmp_result *res, const char *dir, const char *const *cp, px_err *err) {
   size_t nc = res->nchan;
   px_out o;
-  int rc = run_out_open(&o, dir, "report.html", err);
-  if (rc) return rc;
   report_html h;
-  report_html_begin(&h, o.f, "pitchx compare");
-  report_html_heading(&h, 1, "pitchx compare");
+  int rc = run_html_open(&o, &h, dir, "pitchx compare", err);
+  if (rc) return rc;
   report_html_verdict(&h, res->status == PX_OK,
                       res->status == PX_OK ? "every criterion passes" : "a criterion fails");
   char line[1400];

@@ -168,11 +168,9 @@ static int write_json(const run_result *r[2], const char *dir, int det, px_err *
 static int write_html(const run_result *r[2], const char *dir, const char *const *cells,
                       size_t nrows, px_err *err) {
   px_out o;
-  int rc = run_out_open(&o, dir, "report.html", err);
-  if (rc) return rc;
   report_html h;
-  report_html_begin(&h, o.f, "pitchx paper: the validation reproduced");
-  report_html_heading(&h, 1, "pitchx paper: the validation reproduced");
+  int rc = run_html_open(&o, &h, dir, "pitchx paper: the validation reproduced", err);
+  if (rc) return rc;
   char words[2048], banner[2200];
   run_verdict_words(&r[1]->cmp, words, sizeof words);
   snprintf(banner, sizeof banner, "paper-knm (gated): %s%s", words,

@@ -323,6 +323,15 @@ int run_json_open(px_out *o, report_json *j, const char *dir, px_err *err) {
   return PX_OK;
 }
 
+/* DIR/report.html opened through px_out, the page begun with title as its title and heading */
+int run_html_open(px_out *o, report_html *h, const char *dir, const char *title, px_err *err) {
+  int rc = run_out_open(o, dir, "report.html", err);
+  if (rc) return rc;
+  report_html_begin(h, o->f, title);
+  report_html_heading(h, 1, title);
+  return PX_OK;
+}
+
 /* the members of one reading's report, inside an open object */
 void run_json_run_members(report_json *j, const run_result *r, int det) {
   const cfg_config *c = &r->cfg;

@@ -13,9 +13,11 @@ const char *run_ode_version(void);
 void run_json_equilibrium(report_json *j, const analytic_equilibrium *eq);
 void run_json_modes(report_json *j, const analytic_modes *md);
 /* DIR/NAME opened through px_out (px_path_join, px_out_open); DIR/report.json the same, with
- * j on it and its top-level object begun */
+ * j on it and its top-level object begun; DIR/report.html with h on it, the page begun with
+ * title as its title and level-1 heading */
 int run_out_open(px_out *o, const char *dir, const char *name, px_err *err);
 int run_json_open(px_out *o, report_json *j, const char *dir, px_err *err);
+int run_html_open(px_out *o, report_html *h, const char *dir, const char *title, px_err *err);
 void run_json_header(report_json *j, const char *command, int det);
 void run_json_run_members(report_json *j, const run_result *r, int det);
 void run_json_comparison(report_json *j, const cmp_result *c);
