@@ -7,6 +7,7 @@
 
 #include <errno.h>
 #include <math.h>
+#include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -260,6 +261,24 @@ static int key_index(const char *section, const char *key) {
   return i < 0 ? 0 : i; /* the table has every key named below */
 }
 
+/* A rejection of key i once all keys are in: PX_EINPUT with "WHERE: MESSAGE", WHERE where i was
+ * last given (key_where), MESSAGE as fmt makes it. msg holds any message below (another key's
+ * WHERE at most), so that px_errorf shortens the whole line as it would unsplit. */
+static int key_fail(const loader *L, int i, px_err *err, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 4, 5)))
+#endif
+    ;
+static int key_fail(const loader *L, int i, px_err *err, const char *fmt, ...) {
+  char loc[4200], msg[8192];
+  key_where(L, i, loc, sizeof loc);
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(msg, sizeof msg, fmt, ap);
+  va_end(ap);
+  return px_errorf(err, PX_EINPUT, "%s: %s", loc, msg);
+}
+
 /* 1/output_hz must hold a whole number of mbd steps */
 static int check_step(loader *L, px_err *err) {
   const cfg_config *c = L->c;
@@ -268,8 +287,7 @@ static int check_step(loader *L, px_err *err) {
   if (n >= 1 && fabs(r - n) <= 1e-9 * r) return PX_OK;
   int ih = key_index("mbd", "step_s"), ihz = key_index("run", "output_hz");
   int i = L->from[ih] != FROM_NONE ? ih : ihz;
-  char loc[4200], near[256];
-  key_where(L, i, loc, sizeof loc);
+  char near[256];
   double lo = floor(r), hi = ceil(r);
   if (lo < 1) lo = 1;
   if (hi < 1) hi = 1;
@@ -281,17 +299,16 @@ static int check_step(loader *L, px_err *err) {
   char stext[80];
   snprintf(stext, sizeof stext, "%.17g", h);
   if (i == ihz) /* the rate was given and the step was not: blame the rate */
-    return px_errorf(err, PX_EINPUT,
-                     "%s: [run] output_hz: read '%s' with [mbd] step_s = %s s; accepted: a rate "
-                     "whose period 1/output_hz holds a whole number of step_s (within 1e-9 "
-                     "relative), e.g. output_hz = %.17g, or a [mbd] step_s of %s",
-                     loc, L->text[ihz], stext, 1.0 / (h * (lo > 1 ? lo : 1)), near);
-  return px_errorf(err, PX_EINPUT,
-                   "%s: [mbd] step_s: read '%s' with [run] output_hz = %.17g; accepted: a step "
-                   "that divides 1/output_hz = %.17g s into a whole number of steps (within 1e-9 "
-                   "relative), e.g. %s",
-                   loc, L->from[ih] != FROM_NONE ? L->text[ih] : stext, c->run.output_hz, period,
-                   near);
+    return key_fail(L, i, err,
+                    "[run] output_hz: read '%s' with [mbd] step_s = %s s; accepted: a rate "
+                    "whose period 1/output_hz holds a whole number of step_s (within 1e-9 "
+                    "relative), e.g. output_hz = %.17g, or a [mbd] step_s of %s",
+                    L->text[ihz], stext, 1.0 / (h * (lo > 1 ? lo : 1)), near);
+  return key_fail(L, i, err,
+                  "[mbd] step_s: read '%s' with [run] output_hz = %.17g; accepted: a step "
+                  "that divides 1/output_hz = %.17g s into a whole number of steps (within 1e-9 "
+                  "relative), e.g. %s",
+                  L->from[ih] != FROM_NONE ? L->text[ih] : stext, c->run.output_hz, period, near);
 }
 
 /* profiles whose table is a measured course of its own length (not generated on demand) */
@@ -310,13 +327,12 @@ static int run_length(loader *L, px_err *err) {
   if (L->from[idur] != FROM_NONE && L->from[idist] != FROM_NONE) {
     if (L->from[idur] == L->from[idist]) {
       int later = L->at[idist] > L->at[idur] ? idist : idur, other = later == idur ? idist : idur;
-      char loc[4200], oloc[4200];
-      key_where(L, later, loc, sizeof loc);
+      char oloc[4200];
       key_where(L, other, oloc, sizeof oloc);
-      return px_errorf(err, PX_EINPUT,
-                       "%s: [run] %s: read '%s' with %s also given at %s; accepted: one of "
-                       "duration_s and distance_m",
-                       loc, cfg_keys[later].key, L->text[later], cfg_keys[other].key, oloc);
+      return key_fail(L, later, err,
+                      "[run] %s: read '%s' with %s also given at %s; accepted: one of "
+                      "duration_s and distance_m",
+                      cfg_keys[later].key, L->text[later], cfg_keys[other].key, oloc);
     }
     int dropped = L->from[idur] == FROM_SET ? idist : idur; /* the --set wins */
     L->from[dropped] = FROM_NONE;
@@ -329,22 +345,17 @@ static int run_length(loader *L, px_err *err) {
     c->run.distance_m = v * c->run.duration_s;
   } else if (L->from[idist] != FROM_NONE && c->run.distance_m > 0) {
     c->run.duration_s = c->run.distance_m / v;
-    if (!(c->run.duration_s <= 1e6)) {
-      char loc[4200];
-      key_where(L, idist, loc, sizeof loc);
-      return px_errorf(err, PX_EINPUT,
-                       "%s: [run] distance_m: read '%s' at speed_kmh %.17g gives %.6g s; accepted: "
-                       "a distance the run covers in at most 1e6 s (m)",
-                       loc, L->text[idist], c->terrain.speed_kmh, c->run.duration_s);
-    }
+    if (!(c->run.duration_s <= 1e6))
+      return key_fail(L, idist, err,
+                      "[run] distance_m: read '%s' at speed_kmh %.17g gives %.6g s; accepted: "
+                      "a distance the run covers in at most 1e6 s (m)",
+                      L->text[idist], c->terrain.speed_kmh, c->run.duration_s);
   } else if (L->from[idist] != FROM_NONE && !measured) {
-    char loc[4200];
-    key_where(L, idist, loc, sizeof loc);
-    return px_errorf(err, PX_EINPUT,
-                     "%s: [run] distance_m: read '%s' (the whole course) with profile = %s, which "
-                     "has no length of its own; accepted: a distance > 0 m, or a measured course "
-                     "(apg, krc-*, csv, crg)",
-                     loc, L->text[idist], cfg_profile_names[c->terrain.profile]);
+    return key_fail(L, idist, err,
+                    "[run] distance_m: read '%s' (the whole course) with profile = %s, which "
+                    "has no length of its own; accepted: a distance > 0 m, or a measured course "
+                    "(apg, krc-*, csv, crg)",
+                    L->text[idist], cfg_profile_names[c->terrain.profile]);
   } else {
     c->run.whole_course = measured; /* terrain_resolve_run replaces the default duration_s */
     c->run.distance_m = v * c->run.duration_s;
@@ -380,34 +391,21 @@ static int finish(loader *L, px_err *err) {
   } else {
     double bound = s->m * (s->L / 2) * (s->L / 2);
     s->I_assumed = 0;
-    if (!(s->I > bound)) {
-      char loc[4200];
-      key_where(L, iI, loc, sizeof loc);
-      return px_errorf(err, PX_EINPUT,
-                       "%s: [station] pitch_inertia_kgm2: read '%s'; accepted: a finite number > "
-                       "m (L/2)^2 = %.17g kg m^2 (the centre of gravity is at L/2, so the "
-                       "inertia about it must stay positive)",
-                       loc, L->text[iI], bound);
-    }
+    if (!(s->I > bound))
+      return key_fail(L, iI, err,
+                      "[station] pitch_inertia_kgm2: read '%s'; accepted: a finite number > "
+                      "m (L/2)^2 = %.17g kg m^2 (the centre of gravity is at L/2, so the "
+                      "inertia about it must stay positive)",
+                      L->text[iI], bound);
   }
 
   int iprof = key_index("terrain", "profile"), ifile = key_index("terrain", "file");
-  if (c->terrain.profile == CFG_PROF_CSV && L->from[ifile] == FROM_NONE) {
-    char loc[4200];
-    key_where(L, iprof, loc, sizeof loc);
-    return px_errorf(err, PX_EINPUT,
-                     "%s: [terrain] file: missing; accepted: a CSV file path (header x_m,z_m), "
-                     "required when profile = csv",
-                     loc);
-  }
-  if (c->terrain.profile == CFG_PROF_CRG && L->from[ifile] == FROM_NONE) {
-    char loc[4200];
-    key_where(L, iprof, loc, sizeof loc);
-    return px_errorf(err, PX_EINPUT,
-                     "%s: [terrain] file: missing; accepted: an OpenCRG file path (.crg), "
-                     "required when profile = crg",
-                     loc);
-  }
+  int csv = c->terrain.profile == CFG_PROF_CSV;
+  if ((csv || c->terrain.profile == CFG_PROF_CRG) && L->from[ifile] == FROM_NONE)
+    return key_fail(L, iprof, err,
+                    "[terrain] file: missing; accepted: %s, required when profile = %s",
+                    csv ? "a CSV file path (header x_m,z_m)" : "an OpenCRG file path (.crg)",
+                    csv ? "csv" : "crg");
   if (run_length(L, err)) return PX_EINPUT;
 
   /* iso8608 without iso_dx_m: the largest spacing <= the 0.05 m default whose kink rate
@@ -424,36 +422,28 @@ static int finish(loader *L, px_err *err) {
   int imin = key_index("terrain", "iso_n_min_cpm"), imax = key_index("terrain", "iso_n_max_cpm");
   if (!(c->terrain.iso_n_max_cpm > c->terrain.iso_n_min_cpm)) {
     int i = L->from[imax] != FROM_NONE ? imax : imin;
-    char loc[4200], shown[80];
-    key_where(L, i, loc, sizeof loc);
+    char shown[80];
     snprintf(shown, sizeof shown, "%.17g", c->terrain.iso_n_max_cpm);
-    return px_errorf(err, PX_EINPUT,
-                     "%s: [terrain] iso_n_max_cpm: read '%s'; accepted: a finite number > "
-                     "iso_n_min_cpm = %.17g (cycles/m)",
-                     loc, L->from[imax] != FROM_NONE ? L->text[imax] : shown,
-                     c->terrain.iso_n_min_cpm);
+    return key_fail(L, i, err,
+                    "[terrain] iso_n_max_cpm: read '%s'; accepted: a finite number > "
+                    "iso_n_min_cpm = %.17g (cycles/m)",
+                    L->from[imax] != FROM_NONE ? L->text[imax] : shown, c->terrain.iso_n_min_cpm);
   }
 
   int iend = key_index("compare", "end_s");
-  if (c->compare.end_s > 0 && !(c->compare.end_s > c->compare.start_s)) {
-    char loc[4200];
-    key_where(L, iend, loc, sizeof loc);
-    return px_errorf(err, PX_EINPUT,
-                     "%s: [compare] end_s: read '%s'; accepted: 0 (the end) or a number > "
-                     "start_s = %.17g (s)",
-                     loc, L->text[iend], c->compare.start_s);
-  }
+  if (c->compare.end_s > 0 && !(c->compare.end_s > c->compare.start_s))
+    return key_fail(L, iend, err,
+                    "[compare] end_s: read '%s'; accepted: 0 (the end) or a number > "
+                    "start_s = %.17g (s)",
+                    L->text[iend], c->compare.start_s);
 
   if (check_step(L, err)) return PX_EINPUT;
   int idur = key_index("run", "duration_s");
-  if (L->from[idur] != FROM_NONE && llround(c->run.duration_s * c->run.output_hz) < 1) {
-    char loc[4200];
-    key_where(L, idur, loc, sizeof loc);
-    return px_errorf(err, PX_EINPUT,
-                     "%s: [run] duration_s: read '%s' with [run] output_hz = %.17g: no output "
-                     "step; accepted: duration_s >= %.17g s (half an output period)",
-                     loc, L->text[idur], c->run.output_hz, 0.5 / c->run.output_hz);
-  }
+  if (L->from[idur] != FROM_NONE && llround(c->run.duration_s * c->run.output_hz) < 1)
+    return key_fail(L, idur, err,
+                    "[run] duration_s: read '%s' with [run] output_hz = %.17g: no output "
+                    "step; accepted: duration_s >= %.17g s (half an output period)",
+                    L->text[idur], c->run.output_hz, 0.5 / c->run.output_hz);
 
   if (s->I_assumed)
     cfg_warn(c,
