@@ -68,16 +68,30 @@ double run_psd_limit(const cmp_result *c, double fmode_max_hz) {
   return isfinite(fmode_max_hz) && fmode_max_hz > 0 ? fmin(2 * fmode_max_hz, nyq) : nyq;
 }
 
+/* a spectrum's y label, "WHAT of QUANTITY (unit)" (squared_per_hz: the unit's square per Hz),
+ * or "WHAT (unit)": the axis is 216 px high, so a long quantity is left to the title */
+static void spectrum_label(char *buf, size_t n, const char *what, const run_fig_spec *s,
+                           const char *name, int squared_per_hz) {
+  char unit[96];
+  run_unit_label(name, squared_per_hz, unit, sizeof unit);
+  if (strlen(s->quantity) > SHORT_QUANTITY)
+    snprintf(buf, n, "%s %s", what, unit);
+  else
+    snprintf(buf, n, "%s of %s %s", what, s->quantity, unit);
+}
+
+/* both traces of a spectrum, n points of x: the reference wide, the test thin and dashed on top */
+static void spectrum_series(report_plot *p, const double *x, const double *ref, const double *test,
+                            size_t n, const run_fig_spec *s) {
+  p->series[0] = (report_series){x, ref, n, 0, s->ref, 0, 2.4};
+  p->series[1] = (report_series){x, test, n, 0, s->test, 1, 1.2};
+}
+
 /* Welch PSD of both traces, log-log, from the first bin to flim, markers as given */
 char *run_fig_psd(const cmp_result *c, const cmp_channel *h, const run_fig_spec *s, double flim,
                   const report_marker *mk, int nmk, px_err *err) {
-  char ylab[160], unit[96];
-  run_unit_label(h->name, 1, unit, sizeof unit);
-  /* the axis is 216 px high: a long quantity is left to the title */
-  if (strlen(s->quantity) > SHORT_QUANTITY)
-    snprintf(ylab, sizeof ylab, "PSD %s", unit);
-  else
-    snprintf(ylab, sizeof ylab, "PSD of %s %s", s->quantity, unit);
+  char ylab[160];
+  spectrum_label(ylab, sizeof ylab, "PSD", s, h->name, 1);
   report_plot p = {.title = s->title,
                    .xlabel = "frequency f (Hz), log scale",
                    .ylabel = ylab,
@@ -88,8 +102,7 @@ char *run_fig_psd(const cmp_result *c, const cmp_channel *h, const run_fig_spec 
                    .xmin = c->freq_Hz[1],
                    .xmax = flim,
                    .legend = REPORT_LEGEND_BELOW};
-  p.series[0] = (report_series){c->freq_Hz + 1, h->ref_psd + 1, c->npsd - 1, 0, s->ref, 0, 2.4};
-  p.series[1] = (report_series){c->freq_Hz + 1, h->test_psd + 1, c->npsd - 1, 0, s->test, 1, 1.2};
+  spectrum_series(&p, c->freq_Hz + 1, h->ref_psd + 1, h->test_psd + 1, c->npsd - 1, s);
   for (int i = 0; i < nmk && i < REPORT_PLOT_MAX_MARKERS; i++)
     p.markers[p.nmarkers++] = mk[i];
   return run_plot(&p, s->name, s->fig, err);
@@ -123,7 +136,7 @@ char *run_fig_bands(const cmp_result *c, const cmp_channel *h, const run_fig_spe
   size_t nb = c->nband, m = 0;
   double *x = malloc((2 * nb + 1) * sizeof *x), *yr = malloc((2 * nb + 1) * sizeof *yr);
   double *yt = malloc((2 * nb + 1) * sizeof *yt);
-  char *svg = NULL, ylab[160], unit[96];
+  char *svg = NULL, ylab[160];
   if (!x || !yr || !yt || !h->ref_band_rms) {
     if (h->ref_band_rms) px_errorf(err, PX_ERUN, "report: out of memory");
     goto cleanup;
@@ -135,11 +148,7 @@ char *run_fig_bands(const cmp_result *c, const cmp_channel *h, const run_fig_spe
     yt[m] = yt[m + 1] = h->test_band_rms[k];
     m += 2;
   }
-  run_unit_label(h->name, 0, unit, sizeof unit);
-  if (strlen(s->quantity) > SHORT_QUANTITY)
-    snprintf(ylab, sizeof ylab, "band RMS %s", unit);
-  else
-    snprintf(ylab, sizeof ylab, "band RMS of %s %s", s->quantity, unit);
+  spectrum_label(ylab, sizeof ylab, "band RMS", s, h->name, 0);
   report_plot p = {.title = s->title,
                    .xlabel = "one-third-octave band, frequency f (Hz), log scale",
                    .ylabel = ylab,
@@ -147,8 +156,7 @@ char *run_fig_bands(const cmp_result *c, const cmp_channel *h, const run_fig_spe
                    .logx = 1,
                    .logy = 1,
                    .legend = REPORT_LEGEND_BELOW};
-  p.series[0] = (report_series){x, yr, m, 0, s->ref, 0, 2.4};
-  p.series[1] = (report_series){x, yt, m, 0, s->test, 1, 1.2};
+  spectrum_series(&p, x, yr, yt, m, s);
   svg = run_plot(&p, s->name, s->fig, err);
 cleanup:
   free(x), free(yr), free(yt);
