@@ -505,10 +505,13 @@ static void fmt(char *b, size_t n, const char *f, double v) {
     snprintf(b, n, f, v);
 }
 
-/* rows: quantity, analytic, ode, deviation; cells out[nrows][4][64] */
-size_t run_summary_rows(const run_result *r, char (*cell)[64], size_t maxrows) {
+/* rows: quantity, analytic, ode, deviation; cells out[nrows][4][64], cells[k] = cell[k] for
+ * each of the 4 maxrows cells (a table's cells) */
+size_t run_summary_rows(const run_result *r, char (*cell)[64], const char **cells, size_t maxrows) {
   const cmp_channel *h = run_channel(r, "theta_ddot_rad_s2");
   size_t n = 0;
+  for (size_t k = 0; k < 4 * maxrows; k++)
+    cells[k] = cell[k];
   if (!h || maxrows < 2) return 0;
   snprintf(cell[0], 64, "peak |theta_ddot| (rad/s^2)");
   fmt(cell[1], 64, "%.4f", h->ref_peak_abs);
@@ -570,11 +573,9 @@ static int write_md(const run_result *r, const char *path, px_err *err) {
           r->cfg.run.duration_s, r->cfg.run.distance_m, r->cfg.terrain.speed_kmh, px_version(),
           run_sundials_version(), run_ode_version(), r->cfg.source);
   char cell[8][64];
-  size_t nr = run_summary_rows(r, cell, 2);
-  const char *hdr[4] = {"quantity", "analytic", "ode", "deviation"};
   const char *cells[8];
-  for (int i = 0; i < 8; i++)
-    cells[i] = cell[i];
+  size_t nr = run_summary_rows(r, cell, cells, 2);
+  const char *hdr[4] = {"quantity", "analytic", "ode", "deviation"};
   rc = report_md_table(f, 4, hdr, cells, nr, err);
   if (rc || (rc = run_md_ride(f, r, err))) goto fail;
   fprintf(f, "\n");
@@ -624,11 +625,9 @@ void run_html_reading(report_html *h, const run_result *r, const run_figs *figs,
   if (r->eq.implausible) report_html_paragraph(h, r->eq.note);
 
   char cell[8][64];
-  size_t nr = run_summary_rows(r, cell, 2);
-  const char *hdr[4] = {"quantity", "analytic (reference)", "ode (test)", "deviation"};
   const char *cells[8];
-  for (int i = 0; i < 8; i++)
-    cells[i] = cell[i];
+  size_t nr = run_summary_rows(r, cell, cells, 2);
+  const char *hdr[4] = {"quantity", "analytic (reference)", "ode (test)", "deviation"};
   report_html_table(h, "Pitch acceleration, the paper's two figures of merit", 4, hdr, cells, nr);
 
   char eqc[3][4][64];

@@ -39,7 +39,7 @@ void run_html_reading(report_html *h, const run_result *r, const run_figs *figs,
 void run_json_ride(report_json *j, const run_result *r);
 int run_md_ride(FILE *f, const run_result *r, px_err *err);
 void run_html_ride(report_html *h, const run_result *r);
-size_t run_summary_rows(const run_result *r, char (*cell)[64], size_t maxrows);
+size_t run_summary_rows(const run_result *r, char (*cell)[64], const char **cells, size_t maxrows);
 
 /* ---------------------------------------------------------------- figures (report_figlib.c) */
 
