@@ -9,6 +9,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#define RIDE_MAX_COURSES 16
+
 enum { O_LIMIT, O_FROM, O_STEP, O_MAX, O_TOL, O_COURSES, O_DET, O_N };
 
 static const cli_option options[O_N] = {
@@ -39,6 +41,7 @@ static const cli_spec spec = {
     .options = options,
     .noptions = O_N,
     .verifies = NULL,
+    .allow_long = 1,
 };
 
 /* a number option: > 0 (or >= 0 for --speed-from is not allowed: a run needs a speed) */
@@ -68,36 +71,80 @@ static int read_opts(const cli_args *a, const cfg_config *c, run_ride_opts *o, p
   return st;
 }
 
-static int search_all(const cli_args *a, const cfg_config *c, const run_ride_opts *o,
-                      run_ride_course *rc, size_t *n, px_err *err) {
-  static cfg_config cc;
+/* every course's config (the config's own, or one per --courses name), all read first */
+static int load_courses(const cli_args *a, const cfg_config *c, cfg_config *cc, size_t *n,
+                        px_err *err) {
   *n = 0;
   if (!a->values[O_COURSES]) {
-    int st = run_ride_course_search(c, o, &rc[0], err);
-    if (st) run_ride_course_free(&rc[0]);
-    if (!st) *n = 1;
-    return st;
+    cc[0] = *c;
+    *n = 1;
+    return PX_OK;
   }
   char list[1024];
   snprintf(list, sizeof list, "%s", a->values[O_COURSES]);
   for (char *save = NULL, *tok = strtok_r(list, ",", &save); tok;
        tok = strtok_r(NULL, ",", &save)) {
-    if (*n == 16) return px_errorf(err, PX_EINPUT, "--courses: more than 16; accepted: fewer");
+    if (*n == RIDE_MAX_COURSES)
+      return px_errorf(err, PX_EINPUT, "--courses: more than %d; accepted: fewer",
+                       RIDE_MAX_COURSES);
+    int known = 0;
+    for (int k = 0; k < CFG_PROF_COUNT; k++)
+      known |= strcmp(tok, cfg_profile_names[k]) == 0;
+    if (!known)
+      return px_errorf(err, PX_EINPUT,
+                       "--courses: read '%.100s'; accepted: a comma-separated list of profiles "
+                       "(terrain.profile's names: krc-1in, krc-1p5in, krc-2in, krc-3in, krc-4in, "
+                       "apg, iso8608, csv, crg, ...)",
+                       tok);
     char set[128];
-    snprintf(set, sizeof set, "terrain.profile=%s", tok);
+    snprintf(set, sizeof set, "terrain.profile=%.100s", tok);
     const char *sets[CLI_MAX_SETS + 1];
     for (int i = 0; i < a->nsets; i++)
       sets[i] = a->sets[i];
     sets[a->nsets] = set;
-    const char *arg = a->operands[0];
-    int st = cfg_load(arg, sets, a->nsets + 1, &cc, err);
+    int st = cfg_load(a->operands[0], sets, a->nsets + 1, &cc[*n], err);
     if (st) return st;
-    st = run_ride_course_search(&cc, o, &rc[*n], err);
+    (*n)++;
+  }
+  if (*n == 0)
+    return px_errorf(err, PX_EINPUT,
+                     "--courses: read '%s'; accepted: a comma-separated list of 1 to %d profiles",
+                     a->values[O_COURSES], RIDE_MAX_COURSES);
+  return PX_OK;
+}
+
+/* the cost of every course's search, before any: refused above the limit unless --allow-long */
+static int guard_all(const cli_args *a, const cfg_config *cc, size_t n, const run_ride_opts *o,
+                     px_err *err) {
+  run_ride_cost all = {0, 0};
+  for (size_t i = 0; i < n; i++) {
+    run_ride_cost one;
+    int st = run_ride_guard(&cc[i], o, a->allow_long, &one, err);
+    if (st) return st;
+    all.runs += one.runs;
+    all.wall_s += one.wall_s;
+  }
+  if (all.wall_s > RUN_RIDE_MAX_WALL_S && !a->allow_long)
+    return px_errorf(err, PX_EINPUT,
+                     "%s: the ride search would take at most %d runs of both models, estimated "
+                     "%.0f min, above the limit of %.0f min; to proceed: fewer courses, a larger "
+                     "--speed-step or --tol-kmh, a lower --speed-max, or --allow-long",
+                     cc[0].name, all.runs, all.wall_s / 60, RUN_RIDE_MAX_WALL_S / 60);
+  fprintf(stderr,
+          "pitchx: ride: %zu course(s), at most %d runs of both models, estimated at "
+          "most %.0f s\n",
+          n, all.runs, all.wall_s);
+  return PX_OK;
+}
+
+static int search_all(const cfg_config *cc, size_t ncc, const run_ride_opts *o, run_ride_course *rc,
+                      size_t *n, px_err *err) {
+  for (*n = 0; *n < ncc; (*n)++) {
+    int st = run_ride_course_search(&cc[*n], o, &rc[*n], err);
     if (st) {
       run_ride_course_free(&rc[*n]);
       return st;
     }
-    (*n)++;
   }
   return PX_OK;
 }
@@ -117,12 +164,15 @@ int cmd_ride(int argc, char **argv) {
   const char *in[2];
   int nin = cli_config_inputs(&a, 0, &c, in);
   if (cli_check_out(&spec, dir, 1, in, nin)) return PX_EINPUT;
-  static run_ride_course courses[16];
-  size_t n = 0;
+  static cfg_config cc[RIDE_MAX_COURSES];
+  static run_ride_course courses[RIDE_MAX_COURSES];
+  size_t ncc = 0, n = 0;
+  if ((rc = load_courses(&a, &c, cc, &ncc, &err))) return cli_fail(&err);
+  if ((rc = guard_all(&a, cc, ncc, &o, &err))) return cli_fail(&err);
   double t0 = px_now();
   px_outdir od;
   int od_open = 0;
-  rc = search_all(&a, &c, &o, courses, &n, &err);
+  rc = search_all(cc, ncc, &o, courses, &n, &err);
   if (!rc && !(rc = px_outdir_begin(&od, dir, &err))) {
     od_open = 1;
     rc = run_write_ride(courses, n, &o, &c, od.tmp, a.values[O_DET] != NULL, &err);

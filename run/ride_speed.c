@@ -156,16 +156,22 @@ static void distance_given(void *user, const char *section, const char *key, con
   if (!strcmp(section, "run") && !strcmp(key, "distance_m") && !is_default) *(int *)user = 1;
 }
 
+/* 1: every evaluation covers the course whole (a measured course, no distance_m given) */
+static int search_whole(const cfg_config *c) {
+  const terrain_course *tc = terrain_course_of(c->terrain.profile);
+  int given = 0;
+  cfg_visit(c, distance_given, &given);
+  int measured = tc || c->terrain.profile == CFG_PROF_CSV || c->terrain.profile == CFG_PROF_CRG;
+  return measured && !(given && c->run.distance_m > 0);
+}
+
 int run_ride_course_search(const cfg_config *c, const run_ride_opts *o, run_ride_course *rc,
                            px_err *err) {
   memset(rc, 0, sizeof *rc);
   snprintf(rc->profile, sizeof rc->profile, "%s", cfg_profile_names[c->terrain.profile]);
   const terrain_course *tc = terrain_course_of(c->terrain.profile);
   rc->course_rms_m = tc ? tc->rms_m : NAN;
-  int given = 0;
-  cfg_visit(c, distance_given, &given);
-  int measured = tc || c->terrain.profile == CFG_PROF_CSV || c->terrain.profile == CFG_PROF_CRG;
-  int whole = measured && !(given && c->run.distance_m > 0);
+  int whole = search_whole(c);
   rc->whole_course = whole;
   int st = step_up(c, o, whole, rc, err);
   if (st) return st;
@@ -190,4 +196,50 @@ void run_ride_course_free(run_ride_course *rc) {
   free(rc->ev);
   rc->ev = NULL;
   rc->nev = rc->cap = 0;
+}
+
+/* ---------------------------------------------------------------- the cost before the work */
+
+int run_ride_guard(const cfg_config *c, const run_ride_opts *o, int allow_long, run_ride_cost *cost,
+                   px_err *err) {
+  memset(cost, 0, sizeof *cost);
+  double span = (o->max_kmh - o->from_kmh) / o->step_kmh;
+  if (!(span + 1 <= RUN_RIDE_MAX_SPEEDS))
+    return px_errorf(err, PX_EINPUT,
+                     "--speed-step: read %g km/h, which steps %.3g speeds from %g to %g km/h; "
+                     "accepted: at most %d stepped speeds ((speed-max - speed-from) / step + 1)",
+                     o->step_kmh, floor(span) + 1, o->from_kmh, o->max_kmh, RUN_RIDE_MAX_SPEEDS);
+  if (!(o->tol_kmh >= RUN_RIDE_MIN_TOL_KMH && o->tol_kmh <= o->step_kmh))
+    return px_errorf(err, PX_EINPUT,
+                     "--tol-kmh: read %g km/h; accepted: from %g km/h to the speed step (%g km/h)",
+                     o->tol_kmh, RUN_RIDE_MIN_TOL_KMH, o->step_kmh);
+  static cfg_config cv;
+  int whole = search_whole(c), rc = PX_OK;
+  double first_s = 0;
+  for (int i = 0; !rc && i <= (int)floor(span * (1 + 1e-12)); i++) {
+    double v = o->from_kmh + i * o->step_kmh;
+    run_estimate e;
+    rc = at_speed(c, v, whole, &cv, err);
+    if (!rc) rc = run_guard_check(&cv, RUN_GUARD_RUN, 1, err); /* plausible at this speed */
+    if (rc) break;
+    run_guard_estimate(&cv, RUN_GUARD_RUN, &e);
+    if (!(e.ode_steps <= RUN_GUARD_MAX_STEPS && e.memory_B <= RUN_GUARD_MAX_MEMORY_B) &&
+        !allow_long)
+      return px_errorf(err, PX_EINPUT,
+                       "%s: the ride search's run at %g km/h (%g s) would take %.3g ODE steps and "
+                       "%.3g MB, above the cost guard's limits (%.3g steps, %.3g MB); to "
+                       "proceed: a higher --speed-from, a larger mbd.step_s, or --allow-long",
+                       c->name, v, cv.run.duration_s, e.ode_steps, e.memory_B / 1e6,
+                       RUN_GUARD_MAX_STEPS, RUN_GUARD_MAX_MEMORY_B / 1e6);
+    if (i == 0) first_s = e.wall_s;
+    cost->runs++;
+    cost->wall_s += e.wall_s;
+  }
+  if (rc) return rc;
+  /* each model's bracket of one step halves until tol; the slowest run (the first speed's) each */
+  int nb = o->step_kmh > o->tol_kmh ? 2 * (int)ceil(log2(o->step_kmh / o->tol_kmh)) : 0;
+  cost->runs += nb;
+  cost->wall_s += nb * first_s;
+  run_progress_enable(first_s >= RUN_PROGRESS_MIN_S); /* within a run, as pitchx run does */
+  return PX_OK;
 }

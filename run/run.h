@@ -148,6 +148,22 @@ int run_ride_course_search(const cfg_config *c, const run_ride_opts *o, run_ride
                            px_err *err);
 void run_ride_course_free(run_ride_course *rc);
 
+/* The most a search can cost, before any work (run/ride_speed.c): every stepped speed's run
+ * checked by the cost guard's limits and the verdict's plausibility, and the estimated wall
+ * time of all of them plus the bisections of both models, 2 ceil(log2(step / tol)) runs at the
+ * first (slowest) speed's cost. PX_EINPUT for more than RUN_RIDE_MAX_SPEEDS stepped speeds, a
+ * tolerance outside [RUN_RIDE_MIN_TOL_KMH, step], or a run above the guard's limits (unless
+ * allow_long). The caller adds up the courses against RUN_RIDE_MAX_WALL_S. */
+#define RUN_RIDE_MAX_SPEEDS 1000
+#define RUN_RIDE_MIN_TOL_KMH 1e-3
+#define RUN_RIDE_MAX_WALL_S 7200.0 /* a whole `pitchx ride`, estimated: 2 h */
+typedef struct run_ride_cost {
+  int runs;      /* at most this many runs of both models */
+  double wall_s; /* estimated, at most */
+} run_ride_cost;
+int run_ride_guard(const cfg_config *c, const run_ride_opts *o, int allow_long, run_ride_cost *cost,
+                   px_err *err);
+
 /* ride.json, ride.csv and ride.html of n course searches into dir (which exists); with n > 1
  * also ride-roughness.svg, the ride-limiting speed against course RMS. */
 int run_write_ride(const run_ride_course *rc, size_t n, const run_ride_opts *o, const cfg_config *c,

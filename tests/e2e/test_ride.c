@@ -101,10 +101,42 @@ static void run_reports_ride_agreement(void **state) {
   free(md);
 }
 
+/* options that would run for days, or never cover anything, are refused before any run: exit
+ * 2, one line naming the option, nothing written; and the estimate is printed for the rest */
+static void ride_refuses_absurd_searches_before_work(void **state) {
+  (void)state;
+  static const char *const bad[][2] = {
+      {"--speed-step 1e-9", "--speed-step: read 1e-09 km/h, which steps 9.5e+10 speeds"},
+      {"--speed-max 1e9", "accepted: at most 1000 stepped speeds"},
+      {"--tol-kmh 1e-12", "--tol-kmh: read 1e-12 km/h; accepted: from 0.001 km/h"},
+      {"--tol-kmh 6", "--tol-kmh: read 6 km/h; accepted: from 0.001 km/h to the speed step"},
+      {"--courses krc-1in,nope", "--courses: read 'nope'; accepted:"},
+      {"--courses ,", "--courses: read ','; accepted: a comma-separated list of 1 to 16"},
+      {"--speed-from 0.01", "the ride search's run at 0.01 km/h (109674 s) would take"},
+      {"--courses krc-1in,krc-2in,krc-3in,krc-4in --speed-from 0.6 --speed-step 0.1 "
+       "--speed-max 100",
+       "above the limit of 120 min"},
+  };
+  for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+    char args[8192], err[4400], out[4400];
+    snprintf(out, sizeof out, "%s/absurd", e2e_dir);
+    snprintf(err, sizeof err, "%s/absurd.err", e2e_dir);
+    snprintf(args, sizeof args, "ride paper-knm %s --out '%s'", bad[i][0], out);
+    int st = e2e_pitchx(args, NULL, err);
+    char *msg = th_slurp(err, NULL);
+    assert_non_null(msg);
+    if (st != 2 || !strstr(msg, bad[i][1]))
+      fail_msg("ride %s: exit %d, stderr: %s (expected: %s)", bad[i][0], st, msg, bad[i][1]);
+    free(msg);
+    assert_false(e2e_exists(out));
+  }
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(run_reports_ride_agreement),
       cmocka_unit_test(ride_bisection_brackets_known_crossing),
+      cmocka_unit_test(ride_refuses_absurd_searches_before_work),
   };
   return cmocka_run_group_tests(tests, e2e_setup, e2e_teardown);
 }
