@@ -62,10 +62,12 @@ static int measure(const cmp_table *ref, const cmp_table *test, const cmp_option
     snprintf(ch->test_name, sizeof ch->test_name, "%s", test->name[jt]);
     ch->scale = m->tscale[jt];
     ch->before_status = -1;
+    ch->abs_floor = cmp_options_floor(opt, ch->name);
     cmp_grid_sample(g, ref, 0, jr, 1.0, rbuf);
     cmp_grid_sample(g, test, 1, jt, ch->scale, sbuf);
-    if (cmp_time_metrics(g->t, rbuf, sbuf, n, g->dt, maxlag, ch) ||
-        cmp_spectral_metrics(rbuf, sbuf, res, ch) ||
+    if (cmp_time_metrics(g->t, rbuf, sbuf, n, g->dt, maxlag, ch)) goto cleanup;
+    ch->within_floor = ch->rms_err <= ch->abs_floor && ch->max_abs_err <= ch->abs_floor;
+    if (cmp_spectral_metrics(rbuf, sbuf, res, ch) ||
         cmp_tube(g->t, rbuf, sbuf, n, g->dt, &opt->cfg, ch, NULL, NULL))
       goto cleanup;
   }

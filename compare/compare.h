@@ -111,6 +111,13 @@ typedef struct cmp_scale {
   double factor;           /* the test column is multiplied by it (unit conversion) */
 } cmp_scale;
 
+/* A channel's noise floor, in the channel's own unit: a difference at or below
+ * max(cfg.abs_floor, noise) is noise (docs/compare.md, "The noise floor"). */
+typedef struct cmp_floor {
+  char ours[CMP_NAME_MAX]; /* the reference's name */
+  double noise;            /* the models' estimated noise on it, channel unit, >= 0 */
+} cmp_floor;
+
 /* The criteria a gate can ask for (docs/compare.md, "Verdict"). */
 enum cmp_kind {
   CMP_K_PEAK = 0,  /* |peak_rel| <= tol */
@@ -158,6 +165,9 @@ typedef struct cmp_options {
   cmp_map map[CMP_MAX_MAP];
   int nscale;
   cmp_scale scale[CMP_MAX_MAP];
+  int nfloor; /* per-channel noise floors (cmp_options_set_floor); the rest use cfg.abs_floor */
+  cmp_floor floor[CMP_MAX_MAP];
+  char floor_source[160]; /* where the noise floors come from, for the reports ("" none) */
   int ngate; /* gates given by the user (cmp_options_add_gate, and cfg.gate): each replaces
                 the default gate of the same channel and criterion, or adds one */
   cmp_gate gate[CMP_MAX_GATES];
@@ -172,6 +182,13 @@ void cmp_options_init(cmp_options *o, const cfg_compare *c);
  * malformed, a name repeats, or the table is full. */
 int cmp_options_add_map(cmp_options *o, const char *spec, px_err *err);
 int cmp_options_add_scale(cmp_options *o, const char *spec, px_err *err);
+
+/* Sets (or replaces) the noise floor of channel ours, in its unit (finite, >= 0). PX_EINPUT
+ * when the table is full or the value is not finite and >= 0. */
+int cmp_options_set_floor(cmp_options *o, const char *ours, double noise, px_err *err);
+
+/* The floor a channel is judged with: max(cfg.abs_floor, its noise floor if set). */
+double cmp_options_floor(const cmp_options *o, const char *ours);
 
 /* "CHANNEL:CRITERION=TOL", or several separated by ',' or ';' (the [compare] gate key's
  * syntax). CRITERION is one of cmp_kind_names. PX_EINPUT naming the spec when malformed. */
@@ -206,6 +223,10 @@ typedef struct cmp_channel {
   char name[CMP_NAME_MAX];      /* the reference's name */
   char test_name[CMP_NAME_MAX]; /* the test trace's original name (differs when mapped) */
   double scale;                 /* factor applied to the test column, 1 when none */
+  double abs_floor;             /* the floor used: max(cfg.abs_floor, the channel's noise
+                                   floor), channel unit (cmp_options_floor) */
+  int within_floor;             /* 1 when rms_err and max_abs_err are both <= abs_floor: the
+                                   traces agree within noise at every sample */
   int criteria;                 /* 1 when the verdict has criteria on this channel */
 
   /* time domain, over the n common samples */

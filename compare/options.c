@@ -23,6 +23,30 @@ void cmp_options_init(cmp_options *o, const cfg_compare *c) {
   }
 }
 
+int cmp_options_set_floor(cmp_options *o, const char *ours, double noise, px_err *err) {
+  if (!(noise >= 0) || !isfinite(noise) || !ours || !ours[0] || strlen(ours) >= CMP_NAME_MAX)
+    return px_errorf(err, PX_EINPUT,
+                     "noise floor %.6g for '%s'; accepted: a channel name and a finite value >= 0",
+                     noise, ours ? ours : "");
+  for (int i = 0; i < o->nfloor; i++)
+    if (!strcmp(o->floor[i].ours, ours)) {
+      o->floor[i].noise = noise;
+      return PX_OK;
+    }
+  if (o->nfloor >= CMP_MAX_MAP)
+    return px_errorf(err, PX_EINPUT, "noise floors: more than %d; accepted: fewer", CMP_MAX_MAP);
+  snprintf(o->floor[o->nfloor].ours, CMP_NAME_MAX, "%s", ours);
+  o->floor[o->nfloor++].noise = noise;
+  return PX_OK;
+}
+
+double cmp_options_floor(const cmp_options *o, const char *ours) {
+  double f = o->cfg.abs_floor;
+  for (int i = 0; i < o->nfloor; i++)
+    if (!strcmp(o->floor[i].ours, ours)) f = fmax(f, o->floor[i].noise);
+  return f;
+}
+
 /* copies [s, e) with blanks trimmed into out (cap bytes); the trimmed length, or (size_t)-1 */
 static size_t trimmed(const char *s, const char *e, char *out, size_t cap) {
   while (s < e && isspace((unsigned char)*s))

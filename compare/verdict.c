@@ -2,7 +2,8 @@
  *
  * Tube (after csv-compare, on the common grid): point i is inside when
  *   min_{|t_j - t_i| <= s} ref_j - w_i <= test_i <= max_{|t_j - t_i| <= s} ref_j + w_i,
- *   w_i = max(A + tube_rel |ref_i|, abs_floor),  A = tube_abs, or CMP_TUBE_ABS_SD x the
+ *   w_i = max(A + tube_rel |ref_i|, F),  F the channel's floor (cmp_channel.abs_floor),
+ *   A = tube_abs, or CMP_TUBE_ABS_SD x the
  *   reference's standard deviation when tube_abs is 0;  s = tube_shift_s.
  * An absolute floor (so that a zero crossing has a width) plus a relative part (so that a
  * peak has one in proportion).
@@ -47,7 +48,7 @@ int cmp_tube(const double *t, const double *ref, const double *test, size_t n, d
       hmax++;
     while (dmin[hmin] + k < i)
       hmin++;
-    double w = fmax(A + cfg->tube_rel * fabs(ref[i]), cfg->abs_floor);
+    double w = fmax(A + cfg->tube_rel * fabs(ref[i]), c->abs_floor);
     double d = fmax(ref[dmin[hmin]] - test[i], test[i] - ref[dmax[hmax]]);
     if (lo) lo[i] = ref[dmin[hmin]] - ref[i] - w, hi[i] = ref[dmax[hmax]] - ref[i] + w;
     if (w > 0 && d / w > c->tube_use) c->tube_use = d / w;
@@ -211,15 +212,15 @@ static int judge_one(cmp_result *r, const cmp_channel *h, const cmp_gate *g,
   double v = NAN, m = NAN, tol = g->tol;
   int pass = 0;
   const char *nm = h->name;
-  /* differences below abs_floor are noise: the shape criteria of such a channel pass */
-  int noise = h->rms_err <= cfg->abs_floor && h->max_abs_err <= cfg->abs_floor;
+  /* differences at or below the channel's floor are noise: its shape criteria pass */
+  int noise = h->within_floor;
   switch (g->kind) {
   case CMP_K_PEAK:
   case CMP_K_RMS: {
     int pk = g->kind == CMP_K_PEAK;
     double a = pk ? h->ref_peak_abs : h->ref_rms, b = pk ? h->test_peak_abs : h->test_rms;
     v = pk ? h->peak_rel : h->rms_rel;
-    int floor_ok = fabs(b - a) <= cfg->abs_floor;
+    int floor_ok = fabs(b - a) <= h->abs_floor;
     pass = fabs(v) <= tol || floor_ok;
     m = ratio(tol, v);
     snprintf(msg, sizeof msg,

@@ -23,6 +23,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 
 #define ODE_STEP_S 2.3e-6
 #define ANALYTIC_ROW_S 1.5e-5
@@ -172,4 +173,46 @@ int run_warn_modes(FILE *f, const cfg_config *c, const analytic_modes *md) {
     n++;
   }
   return n;
+}
+
+/* ---------------------------------------------------------------- the noise floor */
+
+/* the time-derivative order of a channel from its unit suffix: _rad or _m 0, _rad_s or _m_s 1,
+ * _rad_s2 or _m_s2 2; -1 for any other unit (forces, torques: abs_floor alone) */
+static int derivative_order(const char *name) {
+  static const char *const suffix[3][2] = {
+      {"_rad", "_m"}, {"_rad_s", "_m_s"}, {"_rad_s2", "_m_s2"}};
+  size_t n = strlen(name);
+  for (int k = 2; k >= 0; k--)
+    for (int u = 0; u < 2; u++) {
+      size_t ls = strlen(suffix[k][u]);
+      if (n > ls && !strcmp(name + n - ls, suffix[k][u])) return k;
+    }
+  return -1;
+}
+
+double run_noise_floor(const cfg_config *c, const analytic_modes *md, const char *channel) {
+  static const double factor[3] = {RUN_NOISE_C0, RUN_NOISE_C1, RUN_NOISE_C2};
+  int k = derivative_order(channel);
+  double w = 0.0;
+  for (int i = 0; md && i < 4; i++)
+    w = fmax(w, hypot(md->eig_re[i], md->eig_im[i]));
+  if (k < 0 || !(w > 0) || !isfinite(w)) return 0.0;
+  double D = fmax(c->mbd.settle_tol_rad, RUN_NOISE_MIN_RAD);
+  return factor[k] * pow(w, k) * D;
+}
+
+void run_noise_floors(const cfg_config *c, const analytic_modes *md, cmp_options *o) {
+  double w = 0.0;
+  for (int i = 0; md && i < 4; i++)
+    w = fmax(w, hypot(md->eig_re[i], md->eig_im[i]));
+  for (int j = 1; j < TR_NCOL; j++) {
+    double f = run_noise_floor(c, md, trace_columns[j]);
+    px_err ignore;
+    if (f > 0) cmp_options_set_floor(o, trace_columns[j], f, &ignore);
+  }
+  snprintf(o->floor_source, sizeof o->floor_source,
+           "the ODE model's settling residual: C_k w^k max(mbd.settle_tol_rad, %g rad), w = "
+           "%.6g rad/s the fastest mode (docs/compare.md)",
+           RUN_NOISE_MIN_RAD, w);
 }

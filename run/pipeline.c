@@ -194,6 +194,7 @@ int run_finish(run_result *r, px_err *err) {
   cmp_options o;
   cmp_options_init(&o, &c->compare);
   o.arm_alpha_rad = c->station.alpha; /* for "the arm past the horizontal" at a divergence */
+  run_noise_floors(c, &r->modes, &o); /* the models' noise (docs/compare.md, the noise floor) */
   rc = cmp_compare(&ta, &to, &o, &r->cmp, err);
   r->t_compare_s = px_now() - t0;
   if (rc == PX_OK || rc == PX_FAIL) r->verdict = rc;

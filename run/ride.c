@@ -102,12 +102,17 @@ static int gate_metrics(run_result *r) {
     double tol = metric_tol(&r->cfg.ride, i, &chan);
     if (!(tol > 0)) continue;
     double v = d->dev_rel[i];
-    int pass = isfinite(v) && fabs(v) <= tol;
+    int noise = 0; /* the channel agrees within its noise floor at every sample */
+    for (size_t c = 0; c < r->cmp.nchan; c++)
+      if (!strcmp(r->cmp.chan[c].name, chan)) noise = r->cmp.chan[c].within_floor;
+    int pass = (isfinite(v) && fabs(v) <= tol) || noise;
     char name[32], msg[512];
     snprintf(name, sizeof name, "%.24s_rel", run_ride_metrics[i].json);
     snprintf(msg, sizeof msg,
-             "ride: %s: analytic %.6g, ode %.6g, deviation %+.4g %% (tolerance %.4g %%): %s",
+             "ride: %s: analytic %.6g, ode %.6g, deviation %+.4g %% (tolerance %.4g %%)%s: %s",
              run_ride_metrics[i].label, d->value[0][i], d->value[1][i], 100 * v, 100 * tol,
+             noise && !(fabs(v) <= tol) ? " (the channel differs by less than its noise floor)"
+                                        : "",
              pass ? "pass" : "FAIL");
     if (add_crit(&r->cmp, name, chan, v, tol, pass, msg)) return PX_ERUN;
   }
