@@ -193,26 +193,27 @@ static int derivative_order(const char *name) {
 
 double run_noise_floor(const cfg_config *c, const analytic_modes *md, const char *channel) {
   static const double factor[3] = {RUN_NOISE_C0, RUN_NOISE_C1, RUN_NOISE_C2};
-  int k = derivative_order(channel);
-  double w = 0.0;
-  for (int i = 0; md && i < 4; i++)
-    w = fmax(w, hypot(md->eig_re[i], md->eig_im[i]));
-  if (k < 0 || !(w > 0) || !isfinite(w)) return 0.0;
-  double D = fmax(c->mbd.settle_tol_rad, RUN_NOISE_MIN_RAD);
-  return factor[k] * pow(w, k) * D;
+  int k = derivative_order(channel), q = !strncmp(channel, "theta", 5) ? 0
+                                         : !strncmp(channel, "phi", 3) ? 1
+                                                                       : -1;
+  double s = 0.0; /* max over the modes of |lambda|^k times the channel's share of the mode */
+  for (int i = 0; md && i < md->n; i++) {
+    const analytic_mode *m = &md->mode[i];
+    double share = q >= 0 ? m->shape[q] : 1.0, w = 2.0 * M_PI * m->fn_hz;
+    s = fmax(s, pow(w, k) * share);
+  }
+  if (k < 0 || !(s > 0) || !isfinite(s)) return 0.0;
+  return factor[k] * s * fmax(c->mbd.settle_tol_rad, RUN_NOISE_MIN_RAD);
 }
 
 void run_noise_floors(const cfg_config *c, const analytic_modes *md, cmp_options *o) {
-  double w = 0.0;
-  for (int i = 0; md && i < 4; i++)
-    w = fmax(w, hypot(md->eig_re[i], md->eig_im[i]));
   for (int j = 1; j < TR_NCOL; j++) {
     double f = run_noise_floor(c, md, trace_columns[j]);
     px_err ignore;
     if (f > 0) cmp_options_set_floor(o, trace_columns[j], f, &ignore);
   }
   snprintf(o->floor_source, sizeof o->floor_source,
-           "the ODE model's settling residual: C_k w^k max(mbd.settle_tol_rad, %g rad), w = "
-           "%.6g rad/s the fastest mode (docs/compare.md)",
-           RUN_NOISE_MIN_RAD, w);
+           "the ODE model's settling residual: C_k max over the modes of (w^k shape) x "
+           "max(mbd.settle_tol_rad, %g rad) (docs/compare.md, the noise floor)",
+           RUN_NOISE_MIN_RAD);
 }

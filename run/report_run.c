@@ -202,6 +202,8 @@ static void json_channel_time(report_json *j, const cmp_channel *h) {
   report_json_kv_number(j, "max_abs_err", h->max_abs_err);
   report_json_kv_number(j, "t_max_abs_err_s", h->t_max_abs_err_s);
   report_json_kv_number(j, "rms_err", h->rms_err);
+  report_json_kv_number(j, "abs_floor_channel_unit", h->abs_floor);
+  report_json_kv_bool(j, "within_floor", h->within_floor);
   report_json_kv_number(j, "nrmse", h->nrmse);
   report_json_kv_number(j, "correlation", h->corr);
   report_json_kv_number(j, "lag_s", h->lag_s);

@@ -336,15 +336,16 @@ int run_warn_modes(FILE *f, const cfg_config *c, const analytic_modes *md);
 /* The noise floor of one of our trace columns in a run of both models (docs/compare.md, "The
  * noise floor"): the ODE model starts from a settlement that stops when its angles move less
  * than mbd.settle_tol_rad per cycle, so it carries a free motion of about
- * D = max(settle_tol_rad, RUN_NOISE_MIN_RAD) rad in the station's modes. A channel whose unit
- * is the k-th time derivative of an angle or a length (_rad, _m: k = 0; _rad_s, _m_s: 1;
- * _rad_s2, _m_s2: 2) gets noise C_k w^k D, w = max |eigenvalue| of the linearized station, rad/s;
- * other units 0 (abs_floor alone). The analytic model's own noise at rest is 1e-13 of that and
- * not added. */
+ * D = max(settle_tol_rad, RUN_NOISE_MIN_RAD) rad in each of the station's linear modes. A
+ * channel whose unit is the k-th time derivative of an angle or a length (_rad, _m: k = 0;
+ * _rad_s, _m_s: 1; _rad_s2, _m_s2: 2) gets noise = C_k D max_i (w_i^k s_i), w_i = 2 pi fn_hz
+ * of mode i and s_i its shape in the channel's angle (theta..., phi...; 1 for other channels);
+ * other units 0 (abs_floor alone). The analytic model's own noise at rest (1e-13 rad/s^2 on
+ * theta_ddot) is not added. */
 #define RUN_NOISE_MIN_RAD 1e-11 /* the engine's rounding floor of settled angles (measured) */
 #define RUN_NOISE_C0 100.0      /* angles and lengths */
 #define RUN_NOISE_C1 10.0       /* their rates */
-#define RUN_NOISE_C2 1.0        /* their accelerations */
+#define RUN_NOISE_C2 4.0        /* their accelerations */
 double run_noise_floor(const cfg_config *c, const analytic_modes *md, const char *channel);
 /* the floors of every trace column into o (cmp_options_set_floor), and o->floor_source */
 void run_noise_floors(const cfg_config *c, const analytic_modes *md, cmp_options *o);

@@ -13,3 +13,6 @@ endif()
 # The settlement's cost against the tyre stiffness (a library test, no binary).
 pitchx_test(hardening_settle SOURCES test_settle.c LIBS pitchx::analytic pitchx::config m)
 set_tests_properties(hardening_settle PROPERTIES TIMEOUT 120)
+# The noise floor of a run: the flat road passes, a scaled copy and a wrong shape fail.
+pitchx_test(hardening_floor SOURCES test_floor.c LIBS pitchx_run)
+set_tests_properties(hardening_floor PROPERTIES TIMEOUT 120)
