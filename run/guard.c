@@ -23,6 +23,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #define ODE_STEP_S 2.3e-6
@@ -119,8 +120,30 @@ int run_guard_check(const cfg_config *c, run_guard_kind k, int allow_long, px_er
 
 static int progress_on;
 
+/* PITCHX_PROGRESS_EVERY_S: the interval of the progress lines, s, a decimal in [0.01, 3600];
+ * when set, progress is on for every run whatever its estimate (for tests and slow machines).
+ * Anything else is ignored with one warning. 0 when unset or ignored. */
+static double progress_env(void) {
+  static int read_once;
+  static double every;
+  if (read_once) return every;
+  read_once = 1;
+  const char *v = getenv("PITCHX_PROGRESS_EVERY_S");
+  if (!v || !*v) return every = 0.0;
+  char *end = NULL;
+  double x = strtod(v, &end);
+  if (end == v || *end || !(x >= 0.01 && x <= 3600.0)) {
+    fprintf(stderr,
+            "pitchx: warning: PITCHX_PROGRESS_EVERY_S: '%.40s' ignored; accepted: a number of "
+            "seconds in [0.01, 3600]\n",
+            v);
+    return every = 0.0;
+  }
+  return every = x;
+}
+
 void run_progress_enable(int on) {
-  progress_on = on;
+  progress_on = on || progress_env() > 0;
 }
 
 int run_progress_enabled(void) {
@@ -131,7 +154,8 @@ void run_progress_note(run_progress *p, double t_sim) {
   if (!progress_on || !(p->duration_s > 0)) return;
   double now = px_now();
   if (p->t0 == 0) p->t0 = p->last = now;
-  if (now - p->last < PROGRESS_EVERY_S) return;
+  double every = progress_env() > 0 ? progress_env() : PROGRESS_EVERY_S;
+  if (now - p->last < every) return;
   p->last = now;
   double frac = fmin(1.0, fmax(0.0, t_sim / p->duration_s)), spent = now - p->t0;
   fprintf(stderr, "pitchx: progress: %s %.1f %% (t = %.6g of %.6g s), %.0f s so far", p->model,

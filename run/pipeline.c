@@ -176,6 +176,7 @@ int run_finish(run_result *r, px_err *err) {
   if (run_progress_enabled() && r->ode_child.shared) { /* the engine's progress while waited for */
     run_progress pr;
     run_progress_sink(&pr, (trace_sink){0}, "ode", c->run.duration_s);
+    pr.t0 = pr.last = r->t_begin; /* the engine's time so far counts from its start */
     while (!run_ode_done(r)) {
       const shared_run *sh = r->ode_child.shared;
       run_progress_note(&pr, (double)sh->rows / c->run.output_hz);
