@@ -49,7 +49,7 @@ static int check_lines(const char *err, double duration_s) {
     int got = sscanf(s, "pitchx: progress: %31s %lf %% (t = %lf of %lf s), %lf s so far%127[^\n]",
                      model, &pct, &t, &of, &spent, tail);
     printf("  %.*s\n", (int)strcspn(s, "\n"), s);
-    assert_int_equal(got, 6);
+    assert_true(got == 6 || (got == 5 && pct == 0)); /* no estimate before any progress */
     assert_true(!strcmp(model, "analytic") || !strcmp(model, "ode"));
     assert_true(pct >= 0 && pct <= 100);
     assert_true(t >= 0 && t <= of);
