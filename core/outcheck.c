@@ -6,6 +6,7 @@
 #include "core_internal.h"
 
 #include <errno.h>
+#include <signal.h>
 #include <limits.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -69,6 +70,22 @@ static int new_part(const char *path, const char *anc, const char **rest, px_err
 }
 
 /* the folder that receives the output can take new entries */
+/* access(W_OK) says yes for root on /sys and alike, where mkdir still fails: create (and
+ * remove) a temporary folder in anc, named as px_outdir's are (so a stale one is cleaned),
+ * with signals held in between. 0, or -1 with errno set. */
+static int probe(const char *anc) {
+  char q[4200];
+  snprintf(q, sizeof q, "%s%s.pxt-%ld-XXXXXX", anc, anc[strlen(anc) - 1] == '/' ? "" : "/",
+           (long)getpid());
+  sigset_t old;
+  px__hold_signals(&old);
+  int ok = mkdtemp(q) != NULL, e = errno;
+  if (ok) rmdir(q);
+  px__release_signals(&old);
+  errno = e;
+  return ok ? 0 : -1;
+}
+
 static int writable(const char *path, const char *anc, px_err *err) {
   struct statvfs v;
   if (statvfs(anc, &v) == 0 && (v.f_flag & ST_RDONLY))
@@ -76,7 +93,7 @@ static int writable(const char *path, const char *anc, px_err *err) {
                      "output path '%s': '%s' is on a read-only file system; accepted: a path "
                      "on a writable file system",
                      path, anc);
-  if (access(anc, W_OK | X_OK) != 0)
+  if (access(anc, W_OK | X_OK) != 0 || probe(anc) != 0)
     return px_errorf(err, PX_EINPUT,
                      "output path '%s': cannot create entries in '%s': %s; accepted: a folder "
                      "you may write",
