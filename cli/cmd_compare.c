@@ -241,7 +241,7 @@ int cmd_compare(int argc, char **argv) {
   int det = a.values[O_DET] != NULL;
   const char *dir = a.out ? a.out : "out/compare";
 
-  cmp_csv_options co = {-1, 1.0};
+  cmp_csv_options co = {-1, 1.0, NULL, 0};
   if (a.values[O_TSCALE] &&
       (number("--time-scale", a.values[O_TSCALE], &co.time_scale, &err) || !(co.time_scale > 0))) {
     px_errorf(&err, PX_EINPUT, "--time-scale: read '%s'; accepted: a number > 0",
@@ -255,7 +255,7 @@ int cmd_compare(int argc, char **argv) {
               a.values[O_SKIP]);
     return cli_usage_fail(&spec, &err);
   }
-  cmp_csv_options rco = {(long)skip, 1.0};
+  cmp_csv_options rco = {(long)skip, 1.0, NULL, 0};
   co.skip_rows = (long)skip;
 
   const char *in[CLI_MAX_OPERANDS + 1];

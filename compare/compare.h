@@ -52,6 +52,8 @@ typedef struct cmp_table {
   char **name;      /* ncol NUL-terminated names, unique; name[0] is the time column */
   double **col;     /* ncol arrays of n values */
   char source[512]; /* where it came from, for messages: the path, or a label */
+  size_t ndropped;  /* columns of the file not kept (cmp_csv_options.keep): their names, */
+  char **dropped;   /* listed as left out of the comparison */
 } cmp_table;
 
 void cmp_table_init(cmp_table *t); /* an empty table, safe to free */
@@ -77,7 +79,24 @@ int cmp_table_find(const cmp_table *t, const char *name);
 typedef struct cmp_csv_options {
   long skip_rows;    /* < 0: detect leading metadata lines; else skip exactly this many lines */
   double time_scale; /* the time column is multiplied by it (0.001 for ms); 0 or 1: none */
+  const unsigned char *keep; /* NULL: every column; else keep[j] != 0 keeps header column j
+                                (j < nkeep; time always), the rest are only named in
+                                cmp_table.dropped: memory for what is compared alone */
+  size_t nkeep;
 } cmp_csv_options;
+
+#define CMP_ROWS_MAX                                                                               \
+  1e7 /* rows a compare reads without --allow-long (estimated from the file
+                            size and its first row: 2.8 h at 1 kHz, 2.4 GB of our CSV) */
+#define CMP_HEAD_MAX (4u << 20) /* bytes read to find the header and the first row */
+
+/* The header of a CSV trace and nothing more: t gets every column's name (n = 0, no data),
+ * read from the first CMP_HEAD_MAX bytes with cmp_read_csv_opt's detection and checks, so a
+ * missing column is said before any row is read. *est_rows: the data rows the file would
+ * hold, (file size - the first row's offset) / the first row's bytes (0 when no row is in the
+ * first bytes). Refusals as cmp_read_csv_opt's. */
+int cmp_read_csv_head(const char *path, const cmp_csv_options *opt, cmp_table *t, double *est_rows,
+                      px_err *err);
 
 /* Reads a CSV trace. The format (docs/compare.md): optional leading comment lines starting
  * with '#'; a header of comma-separated names (surrounding blanks and double quotes removed),
@@ -360,6 +379,16 @@ int cmp_compare_many(const cmp_table *ref, const cmp_table *const *tests, size_t
  * columns whose spans or mean steps differ by a ratio in [CMP_UNIT_LO, CMP_UNIT_HI] or 1000 x
  * that, either way round: ms (or us) read as s. A short excerpt (ratio 30) is not refused. */
 int cmp_check_time_units(const cmp_table *ref, const cmp_table *test, px_err *err);
+
+/* Before any row is read: the columns the comparison of test against ref with opt would use,
+ * from their headers alone (tables with names and no rows, cmp_read_csv_head). PX_EINPUT as
+ * cmp_compare would give it (a map or scale naming a missing column, no common column, a
+ * gated channel that a trace lacks, naming the file and the columns it has). keep_ref and
+ * keep_test (ref->ncol and test->ncol flags) get 1 for every column the comparison reads:
+ * time, the common channels, and theta_rad, phi_rad, tire_force_N (the state at a
+ * divergence); flags already 1 stay (the union over several tests). */
+int cmp_check_columns(const cmp_table *ref, const cmp_table *test, const cmp_options *opt,
+                      unsigned char *keep_ref, unsigned char *keep_test, px_err *err);
 
 /* ---------------------------------------------------------------- building blocks */
 /* Exposed for tests and for other modules; all on uniformly sampled arrays. */

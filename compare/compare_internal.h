@@ -10,6 +10,38 @@ const char *cmp_name_list(const cmp_table *t, char *buf, size_t cap);
 /* index of a criterion name in cmp_kind_names, or -1 */
 int cmp_kind_from_name(const char *name);
 
+/* ---------------------------------------------------------------- CSV (csv.c, csvfile.c) */
+
+/* The CSV parser fed line by line: from a buffer (cmp_parse_csv_opt) or streamed from a file
+ * (cmp_read_csv_opt), so a file is never held whole. */
+typedef struct cmp_csv_state {
+  const char *name; /* file name or label for messages */
+  char delim;       /* ',', '\t', ';' or ' ' (runs of blanks) */
+  cmp_table *t;
+  size_t cap;     /* rows allocated per column */
+  size_t reserve; /* rows to allocate at first (the file size's estimate), 0: 1024 */
+  double *row;    /* nf values of the row being read */
+  px_err *err;
+  char **names; /* every header column's name (nf) */
+  size_t nf;
+  int *slot;                 /* per field: its column in t, or -1 (not kept) */
+  const unsigned char *keep; /* cmp_csv_options.keep */
+  size_t nkeep;
+  long skip;
+  double tscale;
+  size_t hline, line, blank_line; /* the detected header's line; lines read; an empty one */
+  int header, header_only;        /* header read; stop after it (cmp_read_csv_head) */
+  size_t first_row_len;           /* bytes of the first data row, its line break included */
+} cmp_csv_state;
+
+int cmp__csv_begin(cmp_csv_state *p, const char *name, const cmp_csv_options *opt, cmp_table *t,
+                   px_err *err);
+void cmp__csv_detect(cmp_csv_state *p, const char *data, size_t len);
+/* one line [ls, le) without its '\n' */
+int cmp__csv_line(cmp_csv_state *p, const char *ls, const char *le);
+/* the final checks (len: bytes read, 0 for an empty file) and cleanup; st: the status so far */
+int cmp__csv_end(cmp_csv_state *p, int st, size_t len);
+
 /* ---------------------------------------------------------------- matching (match.c) */
 
 typedef struct cmp_match {

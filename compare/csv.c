@@ -5,7 +5,7 @@
  * runs of blanks) as the one under which a line naming time first is followed by a row of as
  * many numbers; the lines before that header are metadata and skipped (or exactly skip_rows
  * of them when given); the time column is multiplied by time_scale. */
-#include "compare.h"
+#include "compare_internal.h"
 
 #include <errno.h>
 #include <math.h>
@@ -17,14 +17,7 @@
 #define EXCERPT 40  /* bytes of the offending text quoted in a message */
 #define NUM_MAX 400 /* bytes of one number field */
 
-typedef struct parser {
-  const char *name; /* file name or label for messages */
-  char delim;       /* ',', '\t', ';' or ' ' (runs of blanks) */
-  cmp_table *t;
-  size_t cap;  /* rows allocated per column */
-  double *row; /* ncol values of the row being read */
-  px_err *err;
-} parser;
+typedef cmp_csv_state parser;
 
 /* the text of [s, s+len) made printable and short, for quoting in messages */
 static const char *excerpt(const char *s, size_t len, char out[4 * EXCERPT + 8]) {
@@ -133,13 +126,40 @@ static size_t count_fields(const parser *p, const char *ls, const char *le) {
 }
 
 static int grow(parser *p) {
-  size_t cap = p->cap ? 2 * p->cap : 1024;
+  size_t cap = p->cap ? p->cap + p->cap / 2 : (p->reserve > 1024 ? p->reserve : 1024);
   for (size_t j = 0; j < p->t->ncol; j++) {
     double *c = realloc(p->t->col[j], cap * sizeof *c);
     if (!c) return px_errorf(p->err, PX_ERUN, "%s: out of memory at %zu rows", p->name, p->t->n);
     p->t->col[j] = c;
   }
   p->cap = cap;
+  return PX_OK;
+}
+
+/* the kept columns (time always; all when no keep flags) into the table, the others' names
+ * into its dropped list; p->slot maps each field to its kept column or -1 */
+static int keep_columns(parser *p) {
+  cmp_table *t = p->t;
+  size_t nk = 0, nd = 0;
+  for (size_t j = 0; j < p->nf; j++) {
+    int k = j == 0 || !p->keep || (j < p->nkeep && p->keep[j]);
+    p->slot[j] = k ? (int)nk++ : -1;
+    nd += !k;
+  }
+  t->name = calloc(nk, sizeof *t->name);
+  t->col = calloc(nk, sizeof *t->col);
+  t->dropped = nd ? calloc(nd, sizeof *t->dropped) : NULL;
+  if (!t->name || !t->col || (nd && !t->dropped))
+    return px_errorf(p->err, PX_ERUN, "%s: out of memory for %zu columns", p->name, p->nf);
+  t->ncol = nk;
+  for (size_t j = 0; j < p->nf; j++) {
+    char *copy = strdup(p->names[j]);
+    if (!copy) return px_errorf(p->err, PX_ERUN, "%s: out of memory", p->name);
+    if (p->slot[j] >= 0)
+      t->name[p->slot[j]] = copy;
+    else
+      t->dropped[t->ndropped++] = copy;
+  }
   return PX_OK;
 }
 
@@ -152,13 +172,13 @@ static int parse_header(parser *p, const char *ls, const char *le, size_t line) 
   if (nf > CMP_MAX_COLS)
     return px_errorf(p->err, PX_EINPUT, "%s:%zu:1: header of %zu columns; accepted: at most %d",
                      p->name, line, nf, CMP_MAX_COLS);
-  cmp_table *t = p->t;
-  t->name = calloc(nf, sizeof *t->name);
-  t->col = calloc(nf, sizeof *t->col);
+  cmp_table hdr = {0}, *t = &hdr; /* every column's name; the table gets the kept ones */
+  p->names = t->name = calloc(nf, sizeof *t->name);
   p->row = calloc(nf, sizeof *p->row);
-  if (!t->name || !t->col || !p->row)
+  p->slot = calloc(nf, sizeof *p->slot);
+  if (!t->name || !p->slot || !p->row)
     return px_errorf(p->err, PX_ERUN, "%s: out of memory for %zu columns", p->name, nf);
-  t->ncol = nf;
+  p->nf = t->ncol = nf;
   const char *fs = ls;
   for (size_t j = 0; j < nf; j++) {
     const char *fe = field_end(p, fs, le);
@@ -210,7 +230,7 @@ static int parse_header(parser *p, const char *ls, const char *le, size_t line) 
                      "%s:%zu:1: header names only '%s'; accepted: time and "
                      "at least one more column",
                      p->name, line, t->name[0]);
-  return PX_OK;
+  return keep_columns(p);
 }
 
 static int parse_row(parser *p, const char *ls, const char *le, size_t line) {
@@ -221,11 +241,11 @@ static int parse_row(parser *p, const char *ls, const char *le, size_t line) {
   size_t j = 0;
   for (;;) {
     const char *fe = field_end(p, fs, le);
-    if (j == t->ncol)
+    if (j == p->nf)
       return px_errorf(p->err, PX_EINPUT,
                        "%s:%zu:%zu: more than the header's %zu fields; "
                        "accepted: exactly %zu fields per row",
-                       p->name, line, (size_t)(fs - ls) + 1, t->ncol, t->ncol);
+                       p->name, line, (size_t)(fs - ls) + 1, p->nf, p->nf);
     const char *s = fs, *e = fe;
     trim(&s, &e);
     size_t col = (size_t)(s - ls) + 1, len = (size_t)(e - s);
@@ -233,17 +253,17 @@ static int parse_row(parser *p, const char *ls, const char *le, size_t line) {
       return px_errorf(p->err, PX_EINPUT,
                        "%s:%zu:%zu: empty field for '%s'; accepted: a "
                        "decimal number",
-                       p->name, line, col, t->name[j]);
+                       p->name, line, col, p->names[j]);
     if (looks_nonfinite(s, e))
       return px_errorf(p->err, PX_EINPUT,
                        "%s:%zu:%zu: '%s' for '%s'; accepted: finite decimal "
                        "numbers (no NaN or Inf)",
-                       p->name, line, col, excerpt(s, len, q), t->name[j]);
+                       p->name, line, col, excerpt(s, len, q), p->names[j]);
     if (len > NUM_MAX || !is_decimal(s, e))
       return px_errorf(p->err, PX_EINPUT,
                        "%s:%zu:%zu: '%s' for '%s' is not a number; accepted: "
                        "a decimal number like -1.5e-3 with nothing after it",
-                       p->name, line, col, excerpt(s, len, q), t->name[j]);
+                       p->name, line, col, excerpt(s, len, q), p->names[j]);
     memcpy(num, s, len);
     num[len] = 0;
     errno = 0;
@@ -252,25 +272,25 @@ static int parse_row(parser *p, const char *ls, const char *le, size_t line) {
       return px_errorf(p->err, PX_EINPUT,
                        "%s:%zu:%zu: '%s' for '%s' overflows a double; "
                        "accepted: finite numbers, |x| < 1.8e308",
-                       p->name, line, col, excerpt(s, len, q), t->name[j]);
+                       p->name, line, col, excerpt(s, len, q), p->names[j]);
     p->row[j++] = v;
     if (fe == le) break;
     fs = field_next(p, fe, le);
   }
-  if (j < t->ncol)
+  if (j < p->nf)
     return px_errorf(p->err, PX_EINPUT,
                      "%s:%zu:%zu: %zu field(s); accepted: exactly the header's "
                      "%zu (%s ... %s)",
-                     p->name, line, (size_t)(le - ls) + 1, j, t->ncol, t->name[0],
-                     t->name[t->ncol - 1]);
+                     p->name, line, (size_t)(le - ls) + 1, j, p->nf, p->names[0],
+                     p->names[p->nf - 1]);
   if (t->n > 0 && !(p->row[0] > t->col[0][t->n - 1]))
     return px_errorf(p->err, PX_EINPUT,
                      "%s:%zu:1: time %.17g s after %.17g s on the row "
                      "before; accepted: strictly increasing time",
                      p->name, line, p->row[0], t->col[0][t->n - 1]);
   if (t->n == p->cap && grow(p)) return PX_ERUN;
-  for (j = 0; j < t->ncol; j++)
-    t->col[j][t->n] = p->row[j];
+  for (j = 0; j < p->nf; j++)
+    if (p->slot[j] >= 0) t->col[p->slot[j]][t->n] = p->row[j];
   t->n++;
   return PX_OK;
 }
@@ -342,154 +362,114 @@ static void detect(const char *data, size_t len, long skip, parser *p, size_t *h
   *hline = first;
 }
 
+/* ---------------------------------------------------------------- the line-by-line parser */
+
+int cmp__csv_begin(cmp_csv_state *p, const char *name, const cmp_csv_options *opt, cmp_table *t,
+                   px_err *err) {
+  memset(p, 0, sizeof *p);
+  if (!t) return px_errorf(err, PX_EINPUT, "cmp_parse_csv: no table");
+  cmp_table_init(t);
+  p->name = name ? name : "<memory>";
+  snprintf(t->source, sizeof t->source, "%s", p->name);
+  p->delim = ',';
+  p->t = t;
+  p->err = err;
+  p->skip = opt ? opt->skip_rows : -1;
+  p->tscale = opt && opt->time_scale != 0 ? opt->time_scale : 1.0;
+  p->keep = opt ? opt->keep : NULL;
+  p->nkeep = opt ? opt->nkeep : 0;
+  if (!(p->tscale > 0) || !isfinite(p->tscale))
+    return px_errorf(err, PX_EINPUT, "%s: time scale %g; accepted: a finite number > 0", p->name,
+                     p->tscale);
+  return PX_OK;
+}
+
+void cmp__csv_detect(cmp_csv_state *p, const char *data, size_t len) {
+  if (len > 0) detect(data, len, p->skip, p, &p->hline);
+}
+
+int cmp__csv_line(cmp_csv_state *p, const char *ls, const char *le) {
+  size_t line = ++p->line;
+  if ((size_t)(le - ls) > CMP_LINE_MAX)
+    return px_errorf(p->err, PX_EINPUT, "%s:%zu:1: line of %zu bytes; accepted: at most %d bytes",
+                     p->name, line, (size_t)(le - ls), CMP_LINE_MAX);
+  if (le > ls && le[-1] == '\r') le--;
+  const char *s = ls, *e = le;
+  trim(&s, &e);
+  if (!p->header) {
+    if (s == e || *s == '#' || (p->hline && line < p->hline) ||
+        (p->skip >= 0 && line <= (size_t)p->skip))
+      return PX_OK;
+    int st = parse_header(p, ls, le, line);
+    if (!st) p->header = 1;
+    return st;
+  }
+  if (s == e) {
+    if (!p->blank_line) p->blank_line = line;
+    return PX_OK;
+  }
+  if (p->blank_line)
+    return px_errorf(p->err, PX_EINPUT,
+                     "%s:%zu:1: empty line inside the data (row follows on line "
+                     "%zu); accepted: empty lines only at the end",
+                     p->name, p->blank_line, line);
+  if (!p->first_row_len) p->first_row_len = (size_t)(le - ls) + 1;
+  return parse_row(p, ls, le, line);
+}
+
+int cmp__csv_end(cmp_csv_state *p, int st, size_t len) {
+  const char *accept_rows = "accepted: a header line naming the columns, then at least 2 rows";
+  cmp_table *t = p->t;
+  if (st) goto cleanup;
+  if (len == 0) {
+    st = px_errorf(p->err, PX_EINPUT, "%s: empty file; %s", p->name, accept_rows);
+  } else if (!p->header) {
+    st = px_errorf(p->err, PX_EINPUT, "%s:%zu:1: no header, only comments or empty lines; %s",
+                   p->name, p->line, accept_rows);
+  } else if (!p->header_only && t->n < 2) {
+    st = px_errorf(p->err, PX_EINPUT, "%s:%zu:1: %zu data row%s; accepted: at least 2 rows",
+                   p->name, p->line, t->n, t->n == 1 ? "" : "s");
+  }
+  for (size_t i = 0; !st && p->tscale != 1.0 && i < t->n; i++)
+    t->col[0][i] *= p->tscale;
+  for (size_t j = 0; !st && p->cap > t->n + t->n / 8 + 16 && j < t->ncol; j++) {
+    double *c = realloc(t->col[j], (t->n ? t->n : 1) * sizeof *c); /* give the slack back */
+    if (c) t->col[j] = c;
+  }
+cleanup:
+  for (size_t j = 0; p->names && j < p->nf; j++)
+    free(p->names[j]);
+  free(p->names);
+  free(p->slot);
+  free(p->row);
+  p->names = NULL, p->slot = NULL, p->row = NULL;
+  if (st && t) {
+    char src[sizeof t->source];
+    snprintf(src, sizeof src, "%s", p->name);
+    cmp_table_free(t);
+    snprintf(t->source, sizeof t->source, "%s", src);
+  }
+  return st;
+}
+
 int cmp_parse_csv(const char *data, size_t len, const char *name, cmp_table *t, px_err *err) {
   return cmp_parse_csv_opt(data, len, name, NULL, t, err);
 }
 
 int cmp_parse_csv_opt(const char *data, size_t len, const char *name, const cmp_csv_options *opt,
                       cmp_table *t, px_err *err) {
-  if (!t) return px_errorf(err, PX_EINPUT, "cmp_parse_csv: no table");
-  cmp_table_init(t);
-  if (!name) name = "<memory>";
-  snprintf(t->source, sizeof t->source, "%s", name);
+  cmp_csv_state p;
+  int st = cmp__csv_begin(&p, name, opt, t, err);
+  if (st) return t ? cmp__csv_end(&p, st, len) : st;
   if (!data) len = 0;
-  parser p = {name, ',', t, 0, NULL, err};
-  size_t hline = 0;
-  long skip = opt ? opt->skip_rows : -1;
-  double tscale = opt && opt->time_scale != 0 ? opt->time_scale : 1.0;
-  if (!(tscale > 0) || !isfinite(tscale))
-    return px_errorf(err, PX_EINPUT, "%s: time scale %g; accepted: a finite number > 0", name,
-                     tscale);
-  if (len > 0) detect(data, len, skip, &p, &hline);
-  int st = PX_OK, header = 0;
-  size_t line = 0, blank_line = 0, pos = 0;
-  const char *accept_rows = "accepted: a header line naming the columns, then at least 2 rows";
-  if (len == 0) {
-    st = px_errorf(err, PX_EINPUT, "%s: empty file; %s", name, accept_rows);
-    goto cleanup;
-  }
-  while (pos < len) {
+  cmp__csv_detect(&p, data, len);
+  size_t pos = 0;
+  while (!st && pos < len) {
     const char *ls = data + pos;
     const char *nl = memchr(ls, '\n', len - pos);
     const char *le = nl ? nl : data + len;
     pos = (size_t)(le - data) + (nl ? 1 : 0);
-    line++;
-    if ((size_t)(le - ls) > CMP_LINE_MAX) {
-      st = px_errorf(err, PX_EINPUT, "%s:%zu:1: line of %zu bytes; accepted: at most %d bytes",
-                     name, line, (size_t)(le - ls), CMP_LINE_MAX);
-      goto cleanup;
-    }
-    if (le > ls && le[-1] == '\r') le--;
-    const char *s = ls, *e = le;
-    trim(&s, &e);
-    if (!header) {
-      if (s == e || *s == '#' || (hline && line < hline) || (skip >= 0 && line <= (size_t)skip))
-        continue;
-      if ((st = parse_header(&p, ls, le, line))) goto cleanup;
-      header = 1;
-      continue;
-    }
-    if (s == e) {
-      if (!blank_line) blank_line = line;
-      continue;
-    }
-    if (blank_line) {
-      st = px_errorf(err, PX_EINPUT,
-                     "%s:%zu:1: empty line inside the data (row follows on line "
-                     "%zu); accepted: empty lines only at the end",
-                     name, blank_line, line);
-      goto cleanup;
-    }
-    if ((st = parse_row(&p, ls, le, line))) goto cleanup;
+    st = cmp__csv_line(&p, ls, le);
   }
-  if (!header) {
-    st = px_errorf(err, PX_EINPUT, "%s:%zu:1: no header, only comments or empty lines; %s", name,
-                   line, accept_rows);
-    goto cleanup;
-  }
-  if (t->n < 2) {
-    st = px_errorf(err, PX_EINPUT, "%s:%zu:1: %zu data row%s; accepted: at least 2 rows", name,
-                   line, t->n, t->n == 1 ? "" : "s");
-    goto cleanup;
-  }
-  for (size_t i = 0; tscale != 1.0 && i < t->n; i++)
-    t->col[0][i] *= tscale;
-cleanup:
-  free(p.row);
-  if (st) cmp_table_free(t);
-  if (t->ncol == 0) snprintf(t->source, sizeof t->source, "%s", name);
-  return st;
-}
-
-int cmp_read_csv(const char *path, cmp_table *t, px_err *err) {
-  return cmp_read_csv_opt(path, NULL, t, err);
-}
-
-int cmp_read_csv_opt(const char *path, const cmp_csv_options *opt, cmp_table *t, px_err *err) {
-  if (!t) return px_errorf(err, PX_EINPUT, "cmp_read_csv: no table");
-  cmp_table_init(t);
-  if (!path || !*path) return px_errorf(err, PX_EINPUT, "cmp_read_csv: empty path");
-  FILE *f = NULL;
-  char *buf = NULL;
-  size_t len = 0, cap = 0;
-  int st = PX_OK;
-  struct stat sb;
-  if (stat(path, &sb) != 0) {
-    st = px_errorf(err, PX_EINPUT, "%s: cannot open: %s; accepted: a readable CSV file", path,
-                   strerror(errno));
-    goto cleanup;
-  }
-  if (S_ISDIR(sb.st_mode)) {
-    st = px_errorf(err, PX_EINPUT, "%s: is a directory; accepted: a CSV file", path);
-    goto cleanup;
-  }
-  if (!S_ISREG(sb.st_mode)) { /* a FIFO with no writer would block open() for ever */
-    st = px_errorf(err, PX_EINPUT,
-                   "%s: is not a regular file (a FIFO, socket or device); accepted: a CSV file",
-                   path);
-    goto cleanup;
-  }
-  if (S_ISREG(sb.st_mode) && (unsigned long long)sb.st_size > CMP_FILE_MAX) {
-    st = px_errorf(err, PX_EINPUT, "%s: %lld bytes; accepted: at most %llu bytes (%llu MiB)", path,
-                   (long long)sb.st_size, CMP_FILE_MAX, CMP_FILE_MAX >> 20);
-    goto cleanup;
-  }
-  f = fopen(path, "rb");
-  if (!f) {
-    st = px_errorf(err, PX_EINPUT, "%s: cannot open: %s; accepted: a readable CSV file", path,
-                   strerror(errno));
-    goto cleanup;
-  }
-  /* read it all, bounded: pipes and devices have no size to stat */
-  cap = S_ISREG(sb.st_mode) ? (size_t)sb.st_size + 1 : 65536;
-  for (;;) {
-    if (len == cap || !buf) {
-      if (buf) cap *= 2;
-      if (cap > CMP_FILE_MAX + 1) cap = CMP_FILE_MAX + 1;
-      char *nb = realloc(buf, cap);
-      if (!nb) {
-        st = px_errorf(err, PX_ERUN, "%s: out of memory reading %zu bytes", path, cap);
-        goto cleanup;
-      }
-      buf = nb;
-    }
-    size_t got = fread(buf + len, 1, cap - len, f);
-    len += got;
-    if (len > CMP_FILE_MAX) {
-      st = px_errorf(err, PX_EINPUT, "%s: more than %llu bytes; accepted: at most %llu MiB", path,
-                     CMP_FILE_MAX, CMP_FILE_MAX >> 20);
-      goto cleanup;
-    }
-    if (got == 0) break;
-  }
-  if (ferror(f)) {
-    st = px_errorf(err, PX_EINPUT, "%s: read error: %s; accepted: a readable CSV file", path,
-                   strerror(errno));
-    goto cleanup;
-  }
-  st = cmp_parse_csv_opt(buf, len, path, opt, t, err);
-cleanup:
-  if (f) fclose(f);
-  free(buf);
-  return st;
+  return cmp__csv_end(&p, st, len);
 }

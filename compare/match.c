@@ -129,8 +129,12 @@ int cmp_match_columns(const cmp_table *ref, const cmp_table *test, const cmp_opt
       goto nomem;
     }
   }
+  for (size_t j = 0; j < ref->ndropped; j++) /* not kept by the reader: not compared */
+    if (add_left(res, ref->dropped[j], CMP_SIDE_REF)) goto nomem;
   for (size_t jt = 1; jt < test->ncol; jt++)
     if (!used[jt] && add_left(res, test->name[jt], CMP_SIDE_TEST)) goto nomem;
+  for (size_t j = 0; j < test->ndropped; j++)
+    if (add_left(res, test->dropped[j], CMP_SIDE_TEST)) goto nomem;
   if (m->nch == 0)
     st = px_errorf(err, PX_EINPUT,
                    "no column of the test trace %s (%s) matches the reference %s (%s); "

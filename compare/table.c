@@ -15,6 +15,9 @@ void cmp_table_free(cmp_table *t) {
     if (t->name) free(t->name[j]);
     if (t->col) free(t->col[j]);
   }
+  for (size_t j = 0; t->dropped && j < t->ndropped; j++)
+    free(t->dropped[j]);
+  free(t->dropped);
   free(t->name);
   free(t->col);
   memset(t, 0, sizeof *t);

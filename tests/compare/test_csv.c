@@ -83,19 +83,19 @@ static void test_foreign(void **state) {
   const char *meta = "Model station\nexported 2026-12-15, units ms deg\nrun 3\n";
   char text[512];
   snprintf(text, sizeof text, "%sTime [ms]\tPITCH [deg]\tPITCH_ACC\n0\t1\t2\n2\t3\t4\n", meta);
-  cmp_csv_options ms = {-1, 0.001};
+  cmp_csv_options ms = {-1, 0.001, NULL, 0};
   foreign(text, &ms, 3, "PITCH_ACC", 0.002, 4);
   foreign("time;a_m;b_m\n0;1;2\n0.5;3;4.5\n", NULL, 3, "b_m", 0.5, 4.5);
   foreign("# c\n  t    x_m  y_m\n 0  1   2\n 0.25   3 -4\n", NULL, 3, "y_m", 0.25, -4);
   foreign("t_ms,x_m\n0,1\n4,2\n", &ms, 2, "x_m", 0.004, 2);
   /* skip_rows forces where the header is: here the first line looks like one */
-  cmp_csv_options skip = {1, 1.0};
+  cmp_csv_options skip = {1, 1.0, NULL, 0};
   foreign("t,junk\nt_s,v_m\n0,1\n1,2\n", &skip, 2, "v_m", 1, 2);
   /* without it, a metadata line that is not a header is skipped anyway */
   foreign("solver: ode\nt_s,v_m\n0,1\n1,2\n", NULL, 2, "v_m", 1, 2);
   cmp_table t;
   px_err e = {0};
-  cmp_csv_options bad = {-1, -1};
+  cmp_csv_options bad = {-1, -1, NULL, 0};
   assert_int_equal(cmp_parse_csv_opt("t,a\n0,1\n1,2\n", 12, "f", &bad, &t, &e), PX_EINPUT);
   assert_non_null(strstr(e.msg, "accepted: a finite number > 0"));
 }

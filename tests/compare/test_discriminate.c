@@ -218,7 +218,7 @@ static void test_foreign_export(void **state) {
                             d * a512.col[jt][i], d * a512.col[jd][i]);
   cmp_table f;
   px_err e = {0};
-  cmp_csv_options co = {-1, 0.001};
+  cmp_csv_options co = {-1, 0.001, NULL, 0};
   int st = cmp_parse_csv_opt(buf, len, "adams.tab", &co, &f, &e);
   if (st) printf("%s\n", e.msg);
   assert_int_equal(st, PX_OK);
