@@ -79,6 +79,7 @@ static const cli_spec spec = {
                "left out. With several tests, each is compared with the reference and its "
                "reports go to DIR/test-K/ (K = 1, 2, ...).\n",
     .verifies = "a criterion failed",
+    .allow_long = 1,
 };
 
 static int number(const char *opt, const char *s, double *v, px_err *err) {
@@ -146,11 +147,45 @@ static void print_result(const char *raw, const cmp_result *res) {
 }
 
 /* reads every test trace (refusing a unit mistake) and compares each with the reference */
+/* a trace whose estimated rows exceed CMP_ROWS_MAX is refused unless --allow-long */
+static int rows_fit(const char *path, double est, int allow_long, px_err *err) {
+  if (est <= CMP_ROWS_MAX || allow_long) return PX_OK;
+  return px_errorf(err, PX_EINPUT,
+                   "%s: about %.3g data rows (its size over its first rows' mean bytes), above the "
+                   "limit of %.3g rows a compare reads; to proceed: compare an excerpt of "
+                   "the traces (fewer rows), or give --allow-long (docs/compare.md, big "
+                   "compares)",
+                   path, est, CMP_ROWS_MAX);
+}
+
+/* Before any row is read: every header, the columns each comparison needs (a missing gated
+ * column is refused here), the rows each file would hold; keep_ref / keep[k] get the columns
+ * to read */
+static int plan(const cli_args *a, const cmp_csv_options *rco, const cmp_csv_options *co,
+                const cmp_options *o, unsigned char *keep_ref, unsigned char (*keep)[CMP_MAX_COLS],
+                px_err *err) {
+  cmp_table rh, th;
+  double est = 0;
+  cmp_table_init(&rh);
+  cmp_table_init(&th);
+  int rc = cmp_read_csv_head(a->operands[0], rco, &rh, &est, err);
+  if (!rc) rc = rows_fit(a->operands[0], est, a->allow_long, err);
+  for (int k = 1; !rc && k < a->noperands; k++) {
+    cmp_table_free(&th);
+    rc = cmp_read_csv_head(a->operands[k], co, &th, &est, err);
+    if (!rc) rc = cmp_check_columns(&rh, &th, o, keep_ref, keep[k - 1], err);
+    if (!rc) rc = rows_fit(a->operands[k], est, a->allow_long, err);
+  }
+  cmp_table_free(&rh);
+  cmp_table_free(&th);
+  return rc;
+}
+
 static int compare_all(const cmp_table *ref, char **paths, int ntest, const cmp_csv_options *co,
                        const cmp_options *o, cmp_table *tests, cmp_result *res, px_err *err) {
   const cmp_table *tp[CLI_MAX_OPERANDS];
   for (int k = 0; k < ntest; k++) {
-    int rc = cmp_read_csv_opt(paths[k], co, &tests[k], err);
+    int rc = cmp_read_csv_opt(paths[k], &co[k], &tests[k], err);
     if (!rc) rc = cmp_check_time_units(ref, &tests[k], err);
     if (rc) return rc;
     tp[k] = &tests[k];
@@ -270,8 +305,16 @@ int cmd_compare(int argc, char **argv) {
   for (int k = 0; k < ntest; k++)
     cmp_table_init(&tests[k]), cmp_result_init(&res[k]);
   int verdict = PX_FAIL;
+  static unsigned char keep_ref[CMP_MAX_COLS], keep[CLI_MAX_OPERANDS][CMP_MAX_COLS];
+  cmp_csv_options cos[CLI_MAX_OPERANDS];
+  memset(keep_ref, 0, sizeof keep_ref);
+  memset(keep, 0, sizeof keep);
+  if ((rc = plan(&a, &rco, &co, &o, keep_ref, keep, &err))) goto cleanup;
+  rco.keep = keep_ref, rco.nkeep = CMP_MAX_COLS; /* only what is compared is held */
+  for (int k = 0; k < ntest; k++)
+    cos[k] = co, cos[k].keep = keep[k], cos[k].nkeep = CMP_MAX_COLS;
   if ((rc = cmp_read_csv_opt(a.operands[0], &rco, &ref, &err))) goto cleanup;
-  rc = compare_all(&ref, (char **)a.operands + 1, ntest, &co, &o, tests, res, &err);
+  rc = compare_all(&ref, (char **)a.operands + 1, ntest, cos, &o, tests, res, &err);
   if (rc != PX_OK && rc != PX_FAIL) goto cleanup;
   verdict = rc;
   if ((rc = segment_fits(a.values[O_SEG], o.cfg.welch_segment_s, res, ntest, &err))) goto cleanup;

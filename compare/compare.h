@@ -87,14 +87,15 @@ typedef struct cmp_csv_options {
 
 #define CMP_ROWS_MAX                                                                               \
   1e7 /* rows a compare reads without --allow-long (estimated from the file
-                            size and its first row: 2.8 h at 1 kHz, 2.4 GB of our CSV) */
+                            size and its first rows: 2.8 h at 1 kHz, 2.6 GB of our CSV) */
 #define CMP_HEAD_MAX (4u << 20) /* bytes read to find the header and the first row */
 
 /* The header of a CSV trace and nothing more: t gets every column's name (n = 0, no data),
  * read from the first CMP_HEAD_MAX bytes with cmp_read_csv_opt's detection and checks, so a
- * missing column is said before any row is read. *est_rows: the data rows the file would
- * hold, (file size - the first row's offset) / the first row's bytes (0 when no row is in the
- * first bytes). Refusals as cmp_read_csv_opt's. */
+ * missing column is said before any row is read (the head's first rows are checked, never
+ * kept). *est_rows: the data rows the file would hold, (file size - the first row's offset)
+ * over the mean bytes of its first rows (up to 1000; 0 when no row is in the first bytes).
+ * Refusals as cmp_read_csv_opt's. */
 int cmp_read_csv_head(const char *path, const cmp_csv_options *opt, cmp_table *t, double *est_rows,
                       px_err *err);
 

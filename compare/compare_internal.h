@@ -31,7 +31,6 @@ typedef struct cmp_csv_state {
   double tscale;
   size_t hline, line, blank_line; /* the detected header's line; lines read; an empty one */
   int header, header_only;        /* header read; stop after it (cmp_read_csv_head) */
-  size_t first_row_len;           /* bytes of the first data row, its line break included */
 } cmp_csv_state;
 
 int cmp__csv_begin(cmp_csv_state *p, const char *name, const cmp_csv_options *opt, cmp_table *t,

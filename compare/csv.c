@@ -413,7 +413,6 @@ int cmp__csv_line(cmp_csv_state *p, const char *ls, const char *le) {
                      "%s:%zu:1: empty line inside the data (row follows on line "
                      "%zu); accepted: empty lines only at the end",
                      p->name, p->blank_line, line);
-  if (!p->first_row_len) p->first_row_len = (size_t)(le - ls) + 1;
   return parse_row(p, ls, le, line);
 }
 

@@ -47,22 +47,29 @@ static int read_head(FILE *f, const char *path, char **buf, size_t *len, px_err 
   return PX_OK;
 }
 
-/* the head's lines fed to p until the header is read and, when rows, the first row too; the
- * last, maybe partial, line of a head shorter than the file is not fed */
-static int feed_head(cmp_csv_state *p, const char *buf, size_t len, int whole, size_t *row_at) {
-  size_t pos = 0;
+#define HEAD_ROWS 1000 /* rows of the head that the estimate averages */
+
+/* the head's lines fed to p until the header and up to HEAD_ROWS rows are read; the last, maybe
+ * partial, line of a head shorter than the file is not fed. *est: the rows the file would hold,
+ * (its size - the first row's offset) over the mean bytes of those rows (0: no row) */
+static int feed_head(cmp_csv_state *p, const char *buf, size_t len, int whole, double size,
+                     double *est) {
+  size_t pos = 0, row_at = 0, rows = 0, bytes = 0;
   int st = PX_OK;
-  *row_at = 0;
-  while (!st && pos < len && !p->first_row_len) {
+  *est = 0;
+  while (!st && pos < len && rows < HEAD_ROWS) {
     const char *ls = buf + pos, *nl = memchr(ls, '\n', len - pos);
     if (!nl && !whole) break;
     const char *le = nl ? nl : buf + len;
-    size_t at = pos;
+    size_t at = pos, n0 = p->t->n;
     pos = (size_t)(le - buf) + (nl ? 1 : 0);
-    int had = p->header;
     st = cmp__csv_line(p, ls, le);
-    if (p->header_only && had && p->first_row_len) *row_at = at;
+    if (!st && p->t->n > n0) {
+      if (!rows++) row_at = at;
+      bytes += pos - at;
+    }
   }
+  if (rows) *est = (size - (double)row_at) / ((double)bytes / (double)rows);
   return st;
 }
 
@@ -71,7 +78,7 @@ int cmp_read_csv_head(const char *path, const cmp_csv_options *opt, cmp_table *t
   struct stat sb;
   FILE *f = NULL;
   char *buf = NULL;
-  size_t len = 0, row_at = 0;
+  size_t len = 0;
   cmp_csv_state p;
   *est_rows = 0;
   int st = cmp__csv_begin(&p, path, opt, t, err);
@@ -82,11 +89,8 @@ int cmp_read_csv_head(const char *path, const cmp_csv_options *opt, cmp_table *t
   if ((st = read_head(f, path, &buf, &len, err))) goto cleanup;
   int whole = (off_t)len >= sb.st_size;
   cmp__csv_detect(&p, buf, len);
-  st = feed_head(&p, buf, len, whole, &row_at);
-  if (!st && p.first_row_len) {
-    p.t->n = 0; /* the first row was parsed to be checked, never kept */
-    *est_rows = (double)(sb.st_size - (off_t)row_at) / (double)p.first_row_len;
-  }
+  st = feed_head(&p, buf, len, whole, (double)sb.st_size, est_rows);
+  p.t->n = 0; /* the head's rows were parsed to be checked, never kept */
   if (!st && !p.header && !whole)
     st = px_errorf(err, PX_EINPUT,
                    "%s: no header in its first %u bytes; accepted: a header line naming the "
@@ -151,16 +155,17 @@ int cmp_read_csv_opt(const char *path, const cmp_csv_options *opt, cmp_table *t,
   if ((st = open_trace(path, &sb, &f, err))) goto cleanup;
   if ((st = read_head(f, path, &head, &len, err))) goto cleanup;
   cmp__csv_detect(&p, head, len);
-  { /* the rows to reserve: the file size over its first row's bytes, plus 1/16 */
+  { /* the rows to reserve: the head's estimate plus 1/16 */
     cmp_csv_state q = p;
     cmp_table scratch;
-    size_t row_at = 0;
+    double est = 0;
     q.t = &scratch, q.header_only = 1, q.keep = NULL;
     cmp_table_init(&scratch);
     px_err ignore;
     q.err = &ignore;
-    if (!feed_head(&q, head, len, (off_t)len >= sb.st_size, &row_at) && q.first_row_len)
-      p.reserve = (size_t)((double)sb.st_size / (double)q.first_row_len * 1.0625) + 16;
+    if (!feed_head(&q, head, len, (off_t)len >= sb.st_size, (double)sb.st_size, &est) && est > 0 &&
+        est < 1e9)
+      p.reserve = (size_t)(est * 1.0625) + 16;
     cmp__csv_end(&q, 1, 1);
     cmp_table_free(&scratch);
   }

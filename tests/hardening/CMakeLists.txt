@@ -1,7 +1,7 @@
 # Hardening tests: the built pitchx binary against bad input, interrupts, full disks, and for
 # reproducibility and memory. Each test runs the binary (path PITCHX_EXE) in a scratch tree.
 if(TARGET pitchx)
-  foreach(t bad_input signals disk repro memory outputs guard plausible progress probe)
+  foreach(t bad_input signals disk repro memory outputs guard plausible progress probe bigcompare)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_${t}.c)
       pitchx_test(hardening_${t} SOURCES test_${t}.c harness.c LIBS)
       target_compile_definitions(hardening_${t} PRIVATE PITCHX_EXE="$<TARGET_FILE:pitchx>")
