@@ -6,6 +6,7 @@
 #include "core_internal.h"
 
 #include <errno.h>
+#include <fcntl.h>
 #include <signal.h>
 #include <limits.h>
 #include <stdio.h>
@@ -72,15 +73,21 @@ static int new_part(const char *path, const char *anc, const char **rest, px_err
 /* the folder that receives the output can take new entries */
 /* access(W_OK) says yes for root on /sys and alike, where mkdir still fails: create (and
  * remove) a temporary folder in anc, named as px_outdir's are (so a stale one is cleaned),
- * with signals held in between. 0, or -1 with errno set. */
+ * with signals held in between, and give anc back its times (a refused command leaves the
+ * tree as it was, its folders' times included). 0, or -1 with errno set. */
 static int probe(const char *anc) {
   char q[4200];
   snprintf(q, sizeof q, "%s%s.pxt-%ld-XXXXXX", anc, anc[strlen(anc) - 1] == '/' ? "" : "/",
            (long)getpid());
+  struct stat st;
+  int timed = stat(anc, &st) == 0;
   sigset_t old;
   px__hold_signals(&old);
   int ok = mkdtemp(q) != NULL, e = errno;
-  if (ok) rmdir(q);
+  if (ok && rmdir(q) == 0 && timed) {
+    struct timespec ts[2] = {st.st_atim, st.st_mtim};
+    utimensat(AT_FDCWD, anc, ts, 0);
+  }
   px__release_signals(&old);
   errno = e;
   return ok ? 0 : -1;

@@ -108,13 +108,13 @@ static const disk_case cases[] = {
      0,
      NULL,
      {"/sys/pitchx.csv", "cannot create"},
-     3},
+     2}, /* found by the probe before the run (core/outcheck.c) */
     {"run --out in sysfs",
      "run paper-knm --set run.duration_s=1 --out /sys/pitchx-run",
      0,
      NULL,
      {"/sys/pitchx-run", "cannot create"},
-     3},
+     2}, /* found by the probe before the run (core/outcheck.c) */
 };
 
 /* the snapshot without its first line, the scratch folder itself (". d ...") */
