@@ -23,6 +23,8 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
 
 #define ODE_STEP_S 2.3e-6
 #define ANALYTIC_ROW_S 1.5e-5
@@ -118,8 +120,30 @@ int run_guard_check(const cfg_config *c, run_guard_kind k, int allow_long, px_er
 
 static int progress_on;
 
+/* PITCHX_PROGRESS_EVERY_S: the interval of the progress lines, s, a decimal in [0.01, 3600];
+ * when set, progress is on for every run whatever its estimate (for tests and slow machines).
+ * Anything else is ignored with one warning. 0 when unset or ignored. */
+static double progress_env(void) {
+  static int read_once;
+  static double every;
+  if (read_once) return every;
+  read_once = 1;
+  const char *v = getenv("PITCHX_PROGRESS_EVERY_S");
+  if (!v || !*v) return every = 0.0;
+  char *end = NULL;
+  double x = strtod(v, &end);
+  if (end == v || *end || !(x >= 0.01 && x <= 3600.0)) {
+    fprintf(stderr,
+            "pitchx: warning: PITCHX_PROGRESS_EVERY_S: '%.40s' ignored; accepted: a number of "
+            "seconds in [0.01, 3600]\n",
+            v);
+    return every = 0.0;
+  }
+  return every = x;
+}
+
 void run_progress_enable(int on) {
-  progress_on = on;
+  progress_on = on || progress_env() > 0;
 }
 
 int run_progress_enabled(void) {
@@ -130,7 +154,8 @@ void run_progress_note(run_progress *p, double t_sim) {
   if (!progress_on || !(p->duration_s > 0)) return;
   double now = px_now();
   if (p->t0 == 0) p->t0 = p->last = now;
-  if (now - p->last < PROGRESS_EVERY_S) return;
+  double every = progress_env() > 0 ? progress_env() : PROGRESS_EVERY_S;
+  if (now - p->last < every) return;
   p->last = now;
   double frac = fmin(1.0, fmax(0.0, t_sim / p->duration_s)), spent = now - p->t0;
   fprintf(stderr, "pitchx: progress: %s %.1f %% (t = %.6g of %.6g s), %.0f s so far", p->model,
@@ -172,4 +197,47 @@ int run_warn_modes(FILE *f, const cfg_config *c, const analytic_modes *md) {
     n++;
   }
   return n;
+}
+
+/* ---------------------------------------------------------------- the noise floor */
+
+/* the time-derivative order of a channel from its unit suffix: _rad or _m 0, _rad_s or _m_s 1,
+ * _rad_s2 or _m_s2 2; -1 for any other unit (forces, torques: abs_floor alone) */
+static int derivative_order(const char *name) {
+  static const char *const suffix[3][2] = {
+      {"_rad", "_m"}, {"_rad_s", "_m_s"}, {"_rad_s2", "_m_s2"}};
+  size_t n = strlen(name);
+  for (int k = 2; k >= 0; k--)
+    for (int u = 0; u < 2; u++) {
+      size_t ls = strlen(suffix[k][u]);
+      if (n > ls && !strcmp(name + n - ls, suffix[k][u])) return k;
+    }
+  return -1;
+}
+
+double run_noise_floor(const cfg_config *c, const analytic_modes *md, const char *channel) {
+  static const double factor[3] = {RUN_NOISE_C0, RUN_NOISE_C1, RUN_NOISE_C2};
+  int k = derivative_order(channel), q = !strncmp(channel, "theta", 5) ? 0
+                                         : !strncmp(channel, "phi", 3) ? 1
+                                                                       : -1;
+  double s = 0.0; /* max over the modes of |lambda|^k times the channel's share of the mode */
+  for (int i = 0; md && i < md->n; i++) {
+    const analytic_mode *m = &md->mode[i];
+    double share = q >= 0 ? m->shape[q] : 1.0, w = 2.0 * M_PI * m->fn_hz;
+    s = fmax(s, pow(w, k) * share);
+  }
+  if (k < 0 || !(s > 0) || !isfinite(s)) return 0.0;
+  return factor[k] * s * fmax(c->mbd.settle_tol_rad, RUN_NOISE_MIN_RAD);
+}
+
+void run_noise_floors(const cfg_config *c, const analytic_modes *md, cmp_options *o) {
+  for (int j = 1; j < TR_NCOL; j++) {
+    double f = run_noise_floor(c, md, trace_columns[j]);
+    px_err ignore;
+    if (f > 0) cmp_options_set_floor(o, trace_columns[j], f, &ignore);
+  }
+  snprintf(o->floor_source, sizeof o->floor_source,
+           "the ODE model's settling residual: C_k max over the modes of (w^k shape) x "
+           "max(mbd.settle_tol_rad, %g rad) (docs/compare.md, the noise floor)",
+           RUN_NOISE_MIN_RAD);
 }

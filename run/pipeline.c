@@ -176,6 +176,7 @@ int run_finish(run_result *r, px_err *err) {
   if (run_progress_enabled() && r->ode_child.shared) { /* the engine's progress while waited for */
     run_progress pr;
     run_progress_sink(&pr, (trace_sink){0}, "ode", c->run.duration_s);
+    pr.t0 = pr.last = r->t_begin; /* the engine's time so far counts from its start */
     while (!run_ode_done(r)) {
       const shared_run *sh = r->ode_child.shared;
       run_progress_note(&pr, (double)sh->rows / c->run.output_hz);
@@ -194,6 +195,7 @@ int run_finish(run_result *r, px_err *err) {
   cmp_options o;
   cmp_options_init(&o, &c->compare);
   o.arm_alpha_rad = c->station.alpha; /* for "the arm past the horizontal" at a divergence */
+  run_noise_floors(c, &r->modes, &o); /* the models' noise (docs/compare.md, the noise floor) */
   rc = cmp_compare(&ta, &to, &o, &r->cmp, err);
   r->t_compare_s = px_now() - t0;
   if (rc == PX_OK || rc == PX_FAIL) r->verdict = rc;

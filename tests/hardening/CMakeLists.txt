@@ -1,7 +1,7 @@
 # Hardening tests: the built pitchx binary against bad input, interrupts, full disks, and for
 # reproducibility and memory. Each test runs the binary (path PITCHX_EXE) in a scratch tree.
 if(TARGET pitchx)
-  foreach(t bad_input signals disk repro memory outputs guard plausible)
+  foreach(t bad_input signals disk repro memory outputs guard plausible progress probe bigcompare)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_${t}.c)
       pitchx_test(hardening_${t} SOURCES test_${t}.c harness.c LIBS)
       target_compile_definitions(hardening_${t} PRIVATE PITCHX_EXE="$<TARGET_FILE:pitchx>")
@@ -13,3 +13,6 @@ endif()
 # The settlement's cost against the tyre stiffness (a library test, no binary).
 pitchx_test(hardening_settle SOURCES test_settle.c LIBS pitchx::analytic pitchx::config m)
 set_tests_properties(hardening_settle PROPERTIES TIMEOUT 120)
+# The noise floor of a run: the flat road passes, a scaled copy and a wrong shape fail.
+pitchx_test(hardening_floor SOURCES test_floor.c LIBS pitchx_run)
+set_tests_properties(hardening_floor PROPERTIES TIMEOUT 120)
