@@ -223,10 +223,10 @@ static int judge_one(cmp_result *r, const cmp_channel *h, const cmp_gate *g,
     int floor_ok = fabs(b - a) <= h->abs_floor;
     pass = fabs(v) <= tol || floor_ok;
     m = ratio(tol, v);
-    snprintf(msg, sizeof msg,
-             "%s: %s %.6g against the reference's %.6g, %+.3g %%, is %s ±%.3g %%%s", nm,
-             pk ? "peak |x|" : "RMS", b, a, 100 * v, fabs(v) <= tol ? "within" : "outside",
-             100 * tol, floor_ok && fabs(v) > tol ? " (difference below abs_floor)" : "");
+    snprintf(
+        msg, sizeof msg, "%s: %s %.6g against the reference's %.6g, %+.3g %%, is %s ±%.3g %%%s", nm,
+        pk ? "peak |x|" : "RMS", b, a, 100 * v, fabs(v) <= tol ? "within" : "outside", 100 * tol,
+        floor_ok && fabs(v) > tol ? " (difference below the channel's noise floor)" : "");
     break;
   }
   case CMP_K_NRMSE:
@@ -279,8 +279,8 @@ static int judge_one(cmp_result *r, const cmp_channel *h, const cmp_gate *g,
   }
   int by_floor = !pass && noise && g->kind >= CMP_K_NRMSE;
   pass = pass || by_floor;
-  snprintf(tail, sizeof tail, "%s: %s", by_floor ? " (difference below abs_floor)" : "",
-           pass ? "pass" : "FAIL");
+  snprintf(tail, sizeof tail, "%s: %s",
+           by_floor ? " (difference below the channel's noise floor)" : "", pass ? "pass" : "FAIL");
   if (pass && isfinite(m)) snprintf(tail, sizeof tail, ": pass (margin %.3gx)", m);
   size_t len = strlen(msg);
   snprintf(msg + len, sizeof msg - len, "%s", tail);

@@ -47,7 +47,8 @@ size_t run_criterion_sentence(const cmp_result *c, const cmp_criterion *k, char 
     snprintf(buf, n, "%s %s deviation %+.3g %% is %s ±%.6g %%",
              k->kind == CMP_K_PEAK ? "peak |x| of" : "RMS", ch, 100 * v,
              fabs(v) <= tol ? "within" : "outside", 100 * tol);
-    if (k->pass && !(fabs(v) <= tol)) add(buf, n, ", but the difference is below abs_floor");
+    if (k->pass && !(fabs(v) <= tol))
+      add(buf, n, ", but the difference is below the channel's noise floor");
     break;
   case CMP_K_NRMSE:
     snprintf(buf, n, "NRMSE of %s %.3g %% is %s the %.6g %% allowed", ch, 100 * v,
@@ -72,7 +73,7 @@ size_t run_criterion_sentence(const cmp_result *c, const cmp_criterion *k, char 
     snprintf(buf, n, "%s %s measured %.6g against %.6g", ch, k->name, v, tol);
   }
   if (k->pass && (k->kind == CMP_K_NRMSE || k->kind == CMP_K_TUBE) && !(v <= tol))
-    add(buf, n, ", but the difference is below abs_floor");
+    add(buf, n, ", but the difference is below the channel's noise floor");
   return strlen(buf);
 }
 

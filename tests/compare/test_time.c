@@ -163,7 +163,7 @@ static void test_gain(void **state) {
   o.cfg.abs_floor = 1e-9;
   assert_int_equal(cmp_compare(&a, &b, &o, &r, &e), PX_OK);
   assert_true(fabs(crit(&r, "peak_abs_rel")->value - 2) < 1e-9);
-  assert_non_null(strstr(crit(&r, "peak_abs_rel")->message, "below abs_floor"));
+  assert_non_null(strstr(crit(&r, "peak_abs_rel")->message, "below the channel's noise floor"));
   cmp_result_free(&r);
   cmp_table_free(&a);
   cmp_table_free(&b);
