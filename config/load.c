@@ -24,16 +24,6 @@ typedef struct loader {
   char text[CFG_MAX_KEYS][72]; /* the value as read, shortened for messages */
 } loader;
 
-static void shorten(char *dst, size_t n, const char *src) {
-  size_t len = strlen(src);
-  if (len < n) {
-    memcpy(dst, src, len + 1);
-  } else {
-    memcpy(dst, src, n - 4);
-    memcpy(dst + n - 4, "...", 4);
-  }
-}
-
 static void where(const loader *L, int from, int at, char *buf, size_t n) {
   if (from == FROM_FILE)
     snprintf(buf, n, "%s:%d", L->name, at);
@@ -95,14 +85,14 @@ static int unknown_section(const char *loc, const char *name, px_err *err) {
     snprintf(acc + used, sizeof acc - used, "%s[%s]", s ? ", " : "", cfg_sections[s]);
   }
   char shown[72];
-  shorten(shown, sizeof shown, name);
+  px_shorten(shown, sizeof shown, name);
   return px_errorf(err, PX_EINPUT, "%s: unknown section [%s];%s accepted: %s", loc, shown, hint,
                    acc);
 }
 
 static int unknown_key(const char *loc, const char *section, const char *key, px_err *err) {
   char shown[72], keys[768];
-  shorten(shown, sizeof shown, key);
+  px_shorten(shown, sizeof shown, key);
   list_keys(section, keys, sizeof keys);
   /* the exact key, in another section */
   for (int i = 0; i < cfg_nkeys; i++) {
@@ -136,7 +126,7 @@ static int unknown_key(const char *loc, const char *section, const char *key, px
 static int bad_value(const char *loc, const cfg_key *k, const char *text, const char *why,
                      px_err *err) {
   char shown[72], acc[256];
-  shorten(shown, sizeof shown, text);
+  px_shorten(shown, sizeof shown, text);
   cfg_key_accepted(k, acc, sizeof acc);
   return px_errorf(err, PX_EINPUT, "%s: [%s] %s: read '%s'%s%s%s; accepted: %s", loc, k->section,
                    k->key, shown, why[0] ? " (" : "", why, why[0] ? ")" : "", acc);
@@ -151,7 +141,7 @@ static int set_key(loader *L, int from, int at, const char *section, const char 
   const cfg_key *k = &cfg_keys[i];
   if (from == FROM_FILE && L->from[i] == FROM_FILE) {
     char shown[72];
-    shorten(shown, sizeof shown, value);
+    px_shorten(shown, sizeof shown, value);
     return px_errorf(err, PX_EINPUT,
                      "%s: [%s] %s: read '%s'; accepted: each key once, it was already given at "
                      "line %d",
@@ -161,7 +151,7 @@ static int set_key(loader *L, int from, int at, const char *section, const char 
   if (cfg_key_set(k, value, L->c->dir, L->c, why, sizeof why)) {
     if (k->type == CFG_K_PATH && why[0] && value[0]) {
       char shown[72];
-      shorten(shown, sizeof shown, value);
+      px_shorten(shown, sizeof shown, value);
       return px_errorf(err, PX_EINPUT,
                        "%s: [%s] %s: read '%s' (%s); accepted: a path of at most "
                        "4095 bytes, once joined to the config's folder",
@@ -171,7 +161,7 @@ static int set_key(loader *L, int from, int at, const char *section, const char 
   }
   L->from[i] = from;
   L->at[i] = at;
-  shorten(L->text[i], sizeof L->text[i], value);
+  px_shorten(L->text[i], sizeof L->text[i], value);
   L->c->given[i] = 1;
   return PX_OK;
 }
@@ -192,7 +182,7 @@ static int on_pair(void *user, const char *key, const char *value, int line, px_
   loader *L = user;
   if (L->section < 0) {
     char shown[72];
-    shorten(shown, sizeof shown, key);
+    px_shorten(shown, sizeof shown, key);
     return px_errorf(err, PX_EINPUT,
                      "%s:%d: %s: key before any section header; accepted: a [section] line "
                      "first (station, run, analytic, mbd, terrain, compare, ride)",
@@ -205,7 +195,7 @@ static int on_pair(void *user, const char *key, const char *value, int line, px_
 
 static int apply_set(loader *L, int n, const char *arg, px_err *err) {
   char shown[72];
-  shorten(shown, sizeof shown, arg ? arg : "");
+  px_shorten(shown, sizeof shown, arg ? arg : "");
   const char *eq = arg ? strchr(arg, '=') : NULL;
   const char *dot = eq ? memchr(arg, '.', (size_t)(eq - arg)) : NULL;
   if (!eq || !dot || dot == arg || dot + 1 == eq)

@@ -49,6 +49,9 @@ int px_errorf(px_err *e, int code, const char *fmt, ...)
  * Returns buf. Every message that prints a path goes through it (cli_fail escapes the whole
  * line). */
 const char *px_escape(const char *s, char *buf, size_t n);
+/* Copies src into dst (size n >= 4): whole when it fits, else its first n - 4 bytes and
+ * "...", so that a value shown in a message has a bounded length. */
+void px_shorten(char *dst, size_t n, const char *src);
 
 /* pitchx version string, e.g. "0.1.0 (git abc123)". */
 const char *px_version(void);

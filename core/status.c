@@ -67,6 +67,16 @@ static int utf8_len(const unsigned char *s) {
   return n;
 }
 
+void px_shorten(char *dst, size_t n, const char *src) {
+  size_t len = strlen(src);
+  if (len < n) {
+    memcpy(dst, src, len + 1);
+  } else {
+    memcpy(dst, src, n - 4);
+    memcpy(dst + n - 4, "...", 4);
+  }
+}
+
 const char *px_escape(const char *s, char *buf, size_t n) {
   size_t o = 0;
   const unsigned char *p = (const unsigned char *)(s ? s : "");

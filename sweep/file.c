@@ -9,20 +9,10 @@ const char *const sweep_design_names[3] = {"grid", "lhs", "morris"};
 const char *const sweep_keys[SK_COUNT] = {"base", "design", "n",          "seed",
                                           "r",    "levels", "candidates", "max_cases"};
 
-static void shorten(char *dst, size_t n, const char *src) {
-  size_t len = strlen(src);
-  if (len < n) {
-    memcpy(dst, src, len + 1);
-  } else {
-    memcpy(dst, src, n - 4);
-    memcpy(dst + n - 4, "...", 4);
-  }
-}
-
 int sweep_bad(const sweep_reader *R, int line, const char *key, const char *text, const char *why,
               const char *acc, px_err *err) {
   char shown[72];
-  shorten(shown, sizeof shown, text);
+  px_shorten(shown, sizeof shown, text);
   return px_errorf(err, PX_EINPUT, "%s:%d: [sweep] %s: read '%s'%s%s%s; accepted: %s", R->name,
                    line, key, shown, why && why[0] ? " (" : "", why ? why : "",
                    why && why[0] ? ")" : "", acc);
@@ -46,7 +36,7 @@ static int on_section(void *user, const char *name, int line, int col, px_err *e
     }
   }
   char shown[72], hint[64] = "";
-  shorten(shown, sizeof shown, name);
+  px_shorten(shown, sizeof shown, name);
   int best = cfg_edit_distance(name, "sweep") <= cfg_edit_distance(name, "slurm") ? 0 : 1;
   if (close_enough(name, known[best], cfg_edit_distance(name, known[best])))
     snprintf(hint, sizeof hint, " did you mean [%s]?", known[best]);
@@ -75,7 +65,7 @@ static int unknown_key(const sweep_reader *R, const char *key, int line, px_err 
     if (d < bestd) best = k, bestd = d;
   }
   char shown[72], hint[300] = "";
-  shorten(shown, sizeof shown, key);
+  px_shorten(shown, sizeof shown, key);
   named n = {key, ""};
   cfg_config *c = malloc(sizeof *c);
   if (c) {
@@ -123,7 +113,7 @@ static int on_pair(void *user, const char *key, const char *value, int line, px_
   sweep_reader *R = user;
   if (!R->section) {
     char shown[72];
-    shorten(shown, sizeof shown, key);
+    px_shorten(shown, sizeof shown, key);
     return px_errorf(err, PX_EINPUT,
                      "%s:%d: %s: key before the [sweep] header; accepted: a [sweep] line first",
                      R->name, line, shown);
