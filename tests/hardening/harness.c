@@ -190,6 +190,16 @@ int hx_run(hx_proc *p) {
   return hx_wait(p);
 }
 
+hx_proc *hx_run_in(const char *args, const char *dir, double timeout_s) {
+  static hx_proc p;
+  memset(&p, 0, sizeof p);
+  hx_args(&p, args, dir);
+  p.cwd = dir;
+  p.timeout_s = timeout_s;
+  hx_run(&p);
+  return &p;
+}
+
 /* ---------------------------------------------------------------- processes */
 
 typedef struct kid {

@@ -47,6 +47,9 @@ int hx_start(hx_proc *p); /* 0 or -1 */
 int hx_poll(hx_proc *p);  /* 1 when the child has ended (outputs filled), 0 still running */
 int hx_wait(hx_proc *p);  /* waits (with the timeout); 0 */
 int hx_run(hx_proc *p);   /* hx_start + hx_wait */
+/* pitchx with args ("{T}" replaced by dir) run in dir as its working folder, waited for up to
+ * timeout_s; the one result of the last call (static), returned */
+hx_proc *hx_run_in(const char *args, const char *dir, double timeout_s);
 
 /* The child processes of pid (the engine and report writer processes of pitchx), found by
  * the parent field (4) of every /proc/PID/stat, oldest first (start time, then pid); a zombie is

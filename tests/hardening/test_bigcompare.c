@@ -19,13 +19,7 @@
 static char T[4096];
 
 static hx_proc *run(const char *args) {
-  static hx_proc p;
-  memset(&p, 0, sizeof p);
-  hx_args(&p, args, T);
-  p.cwd = T;
-  p.timeout_s = 60;
-  hx_run(&p);
-  return &p;
+  return hx_run_in(args, T, 60);
 }
 
 /* a header and two rows, then a sparse tail to size bytes */

@@ -23,13 +23,7 @@
 static char T[4096];
 
 static hx_proc *run(const char *args, double timeout_s) {
-  static hx_proc p;
-  memset(&p, 0, sizeof p);
-  hx_args(&p, args, T);
-  p.cwd = T;
-  p.timeout_s = timeout_s;
-  hx_run(&p);
-  return &p;
+  return hx_run_in(args, T, timeout_s);
 }
 
 /* exit 2, one error line holding each of the needles, no --out made */

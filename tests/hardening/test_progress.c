@@ -22,13 +22,7 @@
 static char T[4096];
 
 static hx_proc *run(const char *args) {
-  static hx_proc p;
-  memset(&p, 0, sizeof p);
-  hx_args(&p, args, T);
-  p.cwd = T;
-  p.timeout_s = 100;
-  hx_run(&p);
-  return &p;
+  return hx_run_in(args, T, 100);
 }
 
 static int count(const char *text, const char *needle) {
