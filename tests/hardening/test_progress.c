@@ -50,10 +50,13 @@ static int check_lines(const char *err, double duration_s) {
     assert_float_equal(of, duration_s, 1e-9);
     assert_float_equal(pct, 100 * t / of, 0.06);
     assert_true(spent >= 0);
-    if (pct > 0) { /* the estimate: spent (1 - f) / f, to the printed rounding */
+    if (pct > 0) { /* the estimate: spent (1 - f) / f, to the printed rounding: f from t (6
+                      digits), spent and left printed to the second */
       assert_int_equal(sscanf(tail, ", about %lf s left", &left), 1);
-      double f = pct / 100, want = spent * (1 - f) / f;
-      assert_true(left >= 0 && left <= want + 1.0 + 0.5 / f && left >= want - 1.0 - 0.5 / f);
+      double f = t / of, lo = (spent - 0.5) * (1 - f) / f - 0.5, hi = (spent + 0.5) * (1 - f) / f;
+      if (!(left >= 0 && left >= lo * (1 - 1e-5) && left <= (hi + 0.5) * (1 + 1e-5)))
+        fail_msg("estimate %g s left, accepted [%g, %g] from %g s spent at f = %g", left, lo,
+                 hi + 0.5, spent, f);
     }
     int m = !strcmp(model, "ode");
     assert_true(pct >= last_pct[m] && spent >= last_spent[m]);
