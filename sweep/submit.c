@@ -10,6 +10,7 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 
 extern char **environ;
@@ -26,16 +27,35 @@ int sweep_which(const char *prog, char *buf, size_t n) {
   return 0;
 }
 
-/* sbatch [--wait] script; returns sbatch's exit status, -1 when it could not start */
-static int run_sbatch(const char *sbatch, const char *script, int wait, px_err *err) {
-  char *argv[] = {(char *)"sbatch", wait ? (char *)"--wait" : (char *)"--parsable", (char *)script,
-                  NULL};
+/* prog argv, its standard output into out (size n, terminated; NULL: inherited); returns its
+ * exit status, -1 when it could not start */
+static int spawn(const char *prog, char *const argv[], char *out, size_t n, px_err *err) {
+  int fd[2] = {-1, -1};
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  if (out && pipe(fd) == 0) {
+    posix_spawn_file_actions_adddup2(&fa, fd[1], STDOUT_FILENO);
+    posix_spawn_file_actions_addclose(&fa, fd[0]);
+  }
   pid_t pid;
   fflush(stdout);
   fflush(stderr);
-  int e = posix_spawn(&pid, sbatch, NULL, NULL, argv, environ);
-  if (e) return px_errorf(err, PX_ERUN, "%s: cannot start: %s", sbatch, strerror(e)), -1;
+  int e = posix_spawn(&pid, prog, &fa, NULL, argv, environ);
+  posix_spawn_file_actions_destroy(&fa);
+  if (fd[1] >= 0) close(fd[1]);
+  if (e) {
+    if (fd[0] >= 0) close(fd[0]);
+    return px_errorf(err, PX_ERUN, "%s: cannot start: %s", prog, strerror(e)), -1;
+  }
   px_signals_register_child(pid);
+  size_t used = 0;
+  for (ssize_t got; fd[0] >= 0 && (got = read(fd[0], out + used, n - 1 - used)) != 0;)
+    if (got > 0 && (used += (size_t)got) >= n - 1)
+      break;
+    else if (got < 0 && errno != EINTR)
+      break;
+  if (out) out[used] = '\0';
+  if (fd[0] >= 0) close(fd[0]);
   int ws = 0;
   while (waitpid(pid, &ws, 0) < 0 && errno == EINTR)
     ;
@@ -43,6 +63,21 @@ static int run_sbatch(const char *sbatch, const char *script, int wait, px_err *
   return WIFEXITED(ws) ? WEXITSTATUS(ws) : 128 + (WIFSIGNALED(ws) ? WTERMSIG(ws) : 0);
 }
 
+/* until no task of job id is pending or running, asking squeue every 0.25 s (sbatch --wait
+ * asks at 2, 10 and 42 s: a 4-s sweep waited 10 s); 0, or squeue's status when it fails */
+static int wait_job(const char *id, px_err *err) {
+  char squeue[4200], out[4096];
+  if (!sweep_which("squeue", squeue, sizeof squeue))
+    return px_errorf(err, PX_ERUN, "--slurm --wait: no squeue on PATH"), -1;
+  char *argv[] = {(char *)"squeue", (char *)"-h", (char *)"-j", (char *)id,
+                  (char *)"-o",     (char *)"%i", NULL};
+  for (;;) {
+    int st = spawn(squeue, argv, out, sizeof out, err);
+    if (st != 0) return st; /* an id squeue no longer knows has ended too */
+    if (!out[strspn(out, " \n")]) return 0;
+    nanosleep(&(struct timespec){0, 250000000}, NULL);
+  }
+}
 int sweep_slurm_submit(const sweep_spec *s, int nshards, const char *const *argv, int argc,
                        const char *dir, int wait, int dry_run, px_err *err) {
   char logs[4200], script_path[4400], sbatch[4200];
@@ -68,9 +103,15 @@ int sweep_slurm_submit(const sweep_spec *s, int nshards, const char *const *argv
   if ((rc = px_out_finish(&o, PX_OK, err))) return rc;
   fprintf(stderr, "pitchx sweep: submitting %d array tasks (%s)%s\n", nshards, script_path,
           wait ? "; waiting for them" : "");
-  int st = run_sbatch(sbatch, script_path, wait, err);
+  char *sb[] = {(char *)"sbatch", (char *)"--parsable", script_path, NULL}, id[256];
+  int st = spawn(sbatch, sb, wait ? id : NULL, sizeof id, err);
   if (st < 0) return PX_ERUN;
-  if (st && !wait) return px_errorf(err, PX_ERUN, "sbatch %s: exit status %d", script_path, st);
-  if (st) fprintf(stderr, "pitchx sweep: sbatch --wait: exit status %d (a task failed)\n", st);
+  if (st) return px_errorf(err, PX_ERUN, "sbatch %s: exit status %d", script_path, st);
+  if (!wait) return PX_OK;
+  id[strcspn(id, ";\n")] = '\0'; /* --parsable: "ID" or "ID;CLUSTER" */
+  fprintf(stderr, "pitchx sweep: job %s submitted; waiting for its tasks\n", id);
+  st = wait_job(id, err);
+  if (st < 0) return PX_ERUN;
+  if (st) fprintf(stderr, "pitchx sweep: squeue -j %s: exit status %d (taken as ended)\n", id, st);
   return PX_OK;
 }
