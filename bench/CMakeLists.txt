@@ -2,7 +2,7 @@
 # Add a benchmark with one line: pitchx_bench(<name> SOURCES <file.c> LIBS <libraries>).
 function(pitchx_bench name)
   cmake_parse_arguments(B "" "" "SOURCES;LIBS;ARGS" ${ARGN})
-  add_executable(${name} ${B_SOURCES})
+  add_executable(${name} ${B_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/bench_stats.c)
   target_link_libraries(${name} PRIVATE ${B_LIBS})
   set_property(GLOBAL APPEND PROPERTY PITCHX_BENCHES ${name})
   set_property(GLOBAL PROPERTY PITCHX_BENCH_ARGS_${name} "${B_ARGS}")

@@ -11,6 +11,7 @@
  * whose label contains it). Times are medians of wall time and of process CPU time (the
  * machine may be shared: CPU time is the steadier figure).
  */
+#include "bench_stats.h"
 #include "analytic.h"
 
 #include <arkode/arkode_butcher_dirk.h>
@@ -22,12 +23,6 @@
 #include <string.h>
 #include <time.h>
 
-static double cpu_now(void) {
-  struct timespec ts;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
 typedef struct theta_sink {
   double *theta;
   size_t n, cap;
@@ -38,16 +33,6 @@ static int keep_theta(void *user, const double row[TR_NCOL]) {
   if (s->n < s->cap) s->theta[s->n] = row[TR_THETA];
   s->n++;
   return PX_OK;
-}
-
-static int cmp_double(const void *a, const void *b) {
-  double x = *(const double *)a, y = *(const double *)b;
-  return (x > y) - (x < y);
-}
-
-static double median(double *v, int n) {
-  qsort(v, (size_t)n, sizeof *v, cmp_double);
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 static double max_diff(const double *a, const double *b, size_t n) {
@@ -168,13 +153,13 @@ int main(int argc, char **argv) {
   for (int f = 0; f < 2 && (!filter || strstr("floor", filter)); f++) {
     long nrhs = 0;
     for (int r = 0; r < repeats && r < 64; r++) {
-      double t0 = px_now(), c0 = cpu_now();
+      double t0 = px_now(), c0 = bench_cpu_now();
       nrhs = floor_rk4(&c.station, &tr, x0, c.run.duration_s, fsteps[f], th, nout);
       w[r] = px_now() - t0;
-      cw[r] = cpu_now() - c0;
+      cw[r] = bench_cpu_now() - c0;
     }
     int nr = repeats < 64 ? repeats : 64;
-    double m = median(w, nr), mc = median(cw, nr);
+    double m = bench_median(w, nr), mc = bench_median(cw, nr);
     printf("| floor: plain-C RK4, h %g ms, no rows | %.2f | %.2f | %ld | %ld | - | %.0f | %.2e "
            "|\n",
            fsteps[f] * 1e3, 1e3 * m, 1e3 * mc, nrhs / 4, nrhs, 1e9 * mc / (double)nrhs,
@@ -251,9 +236,9 @@ int main(int argc, char **argv) {
     int rc = PX_OK;
     for (int r = 0; r < repeats && r < 64 && !rc; r++) {
       theta_sink s = {th, 0, nout};
-      double c0 = cpu_now();
+      double c0 = bench_cpu_now();
       rc = analytic_simulate_opts(&c, &tr, x0, (trace_sink){keep_theta, &s}, &st, &o, &e);
-      cw[r] = cpu_now() - c0;
+      cw[r] = bench_cpu_now() - c0;
       w[r] = st.wall_s;
     }
     if (rc) {
@@ -261,7 +246,7 @@ int main(int argc, char **argv) {
       continue;
     }
     int nr = repeats < 64 ? repeats : 64;
-    double m = median(w, nr), mc = median(cw, nr);
+    double m = bench_median(w, nr), mc = bench_median(cw, nr);
     printf("| %s | %.2f | %.2f | %ld | %ld | %ld | %.0f | %.2e |\n", b->label, 1e3 * m, 1e3 * mc,
            st.steps, st.rhs_evals, st.restarts, 1e9 * mc / (double)st.rhs_evals,
            max_diff(th, ref, nout));

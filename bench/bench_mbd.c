@@ -8,23 +8,13 @@
  * both (the machine may be shared: CPU time is the steadier figure).
  * Usage: bench_mbd [repeats (default 5)] [duration_s (default 30)]
  */
+#include "bench_stats.h"
 #include "mbd.h"
 
 #include <ode/ode.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <time.h>
-
-static double cpu_now(void) {
-  struct timespec ts;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
-static int cmp_double(const void *a, const void *b) {
-  double x = *(const double *)a, y = *(const double *)b;
-  return (x > y) - (x < y);
-}
 
 static double bare_loop(const cfg_config *c, long steps, double *cpu) {
   const cfg_station *p = &c->station;
@@ -49,11 +39,11 @@ static double bare_loop(const cfg_config *c, long steps, double *cpu) {
   dJointAttach(j2, b2, b1);
   dJointSetHingeAnchor(j2, p->L, 0, -p->d);
   dJointSetHingeAxis(j2, 0, -1, 0);
-  double t0 = px_now(), c0 = cpu_now();
+  double t0 = px_now(), c0 = bench_cpu_now();
   for (long i = 0; i < steps; i++)
     dWorldStep(w, c->mbd.step_s);
   double dt = px_now() - t0;
-  *cpu = cpu_now() - c0;
+  *cpu = bench_cpu_now() - c0;
   dWorldDestroy(w);
   dCloseODE();
   return dt;
@@ -85,17 +75,17 @@ int main(int argc, char **argv) {
   for (int r = 0; r < reps; r++) {
     /* settling alone, to take it out of the run's figure */
     mbd_station *s = NULL;
-    double t0 = px_now(), c0 = cpu_now();
+    double t0 = px_now(), c0 = bench_cpu_now();
     rc = mbd_create(&c, &tr, &s, &err);
     if (rc == PX_OK) rc = mbd_settle(s, NULL, &err);
     ts[r] = px_now() - t0;
-    cs[r] = cpu_now() - c0;
+    cs[r] = bench_cpu_now() - c0;
     mbd_free(s);
     run_stats st;
     out.n = 0;
-    c0 = cpu_now();
+    c0 = bench_cpu_now();
     if (rc == PX_OK) rc = mbd_simulate(&c, &tr, trace_sink_memory(&out), &st, NULL, &err);
-    cm[r] = cpu_now() - c0 - cs[r];
+    cm[r] = bench_cpu_now() - c0 - cs[r];
     if (rc != PX_OK) {
       fprintf(stderr, "bench_mbd: %s\n", err.msg);
       break;
@@ -107,7 +97,7 @@ int main(int argc, char **argv) {
   if (rc == PX_OK) {
     double *v[6] = {tm, ts, tb, cm, cs, cb};
     for (int i = 0; i < 6; i++)
-      qsort(v[i], (size_t)reps, sizeof tm[0], cmp_double);
+      qsort(v[i], (size_t)reps, sizeof tm[0], bench_cmp_double);
     int h = reps / 2;
     printf("bench_mbd: paper-knm, %g s over apg at step_s = %g s, %d repeats, medians (wall | "
            "process CPU)\n",

@@ -12,6 +12,7 @@
  *
  * Usage: bench_paper PITCHX [repeats (default 5)] [scratch dir (default /tmp)]
  */
+#include "bench_stats.h"
 #include "report.h"
 #include "run.h"
 
@@ -27,31 +28,6 @@
 #include <unistd.h>
 
 #define MAXREP 50
-
-static double cpu_now(void) {
-  struct timespec ts;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
-static double children_cpu(void) {
-  struct rusage u;
-  getrusage(RUSAGE_CHILDREN, &u);
-  return (double)u.ru_utime.tv_sec + 1e-6 * (double)u.ru_utime.tv_usec + (double)u.ru_stime.tv_sec +
-         1e-6 * (double)u.ru_stime.tv_usec;
-}
-
-static int cmp_double(const void *a, const void *b) {
-  double x = *(const double *)a, y = *(const double *)b;
-  return (x > y) - (x < y);
-}
-
-static double median(const double *v, int n) {
-  double s[MAXREP];
-  memcpy(s, v, (size_t)n * sizeof *v);
-  qsort(s, (size_t)n, sizeof *s, cmp_double);
-  return n % 2 ? s[n / 2] : 0.5 * (s[n / 2 - 1] + s[n / 2]);
-}
 
 static double loadavg(void) {
   double l = -1;
@@ -94,7 +70,7 @@ static int parse_time_line(const char *err, double v[NFIELD]) {
 static int run(char *const argv[], char *buf, size_t cap, double *wall, double *cpu) {
   int fd[2];
   if (pipe(fd) != 0) return -1;
-  double c0 = children_cpu(), t0 = px_now();
+  double c0 = bench_children_cpu(), t0 = px_now();
   pid_t pid = fork();
   if (pid < 0) return -1;
   if (pid == 0) {
@@ -116,7 +92,7 @@ static int run(char *const argv[], char *buf, size_t cap, double *wall, double *
   while (waitpid(pid, &st, 0) < 0 && errno == EINTR)
     ;
   *wall = px_now() - t0;
-  *cpu = children_cpu() - c0;
+  *cpu = bench_children_cpu() - c0;
   return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
 }
 
@@ -135,24 +111,24 @@ static const char *const stage_names[S_N] = {
 static int stages(const cfg_config *c, const char *dir, double s[S_N + 1], px_err *err) {
   static run_result r;
   char path[4400];
-  double c0 = cpu_now();
+  double c0 = bench_cpu_now();
   int rc = run_begin(c, &r, err);
-  s[S_SETTLE] = cpu_now() - c0;
+  s[S_SETTLE] = bench_cpu_now() - c0;
   if (rc) goto done;
-  c0 = cpu_now();
+  c0 = bench_cpu_now();
   rc = run_analytic(&r, err);
-  s[S_ANALYTIC] = cpu_now() - c0;
+  s[S_ANALYTIC] = bench_cpu_now() - c0;
   if (rc) goto done;
   /* the wait for the engine process is not this process's CPU; the reaped child's is */
-  double k0 = children_cpu();
+  double k0 = bench_children_cpu();
   while (!run_ode_done(&r))
     nanosleep(&(struct timespec){0, 2000000}, NULL);
-  s[S_ODE] = children_cpu() - k0;
-  c0 = cpu_now();
+  s[S_ODE] = bench_children_cpu() - k0;
+  c0 = bench_cpu_now();
   rc = run_finish(&r, err);
-  s[S_COMPARE] = cpu_now() - c0;
+  s[S_COMPARE] = bench_cpu_now() - c0;
   if (rc != PX_OK && rc != PX_FAIL) goto done;
-  c0 = cpu_now();
+  c0 = bench_cpu_now();
   if ((rc = px_path_join(path, sizeof path, dir, "analytic.csv", err)) ||
       (rc = report_write_trace_csv(path, &r.analytic, err)) ||
       (rc = px_path_join(path, sizeof path, dir, "ode.csv", err)) ||
@@ -160,15 +136,15 @@ static int stages(const cfg_config *c, const char *dir, double s[S_N + 1], px_er
       (rc = px_path_join(path, sizeof path, dir, "terrain.csv", err)) ||
       (rc = run_write_terrain_csv(&r, path, err)))
     goto done;
-  s[S_CSV] = cpu_now() - c0;
+  s[S_CSV] = bench_cpu_now() - c0;
   run_figs figs;
-  c0 = cpu_now();
+  c0 = bench_cpu_now();
   if ((rc = run_figures(&r, &figs, err))) goto done;
-  s[S_PLOTS] = cpu_now() - c0;
+  s[S_PLOTS] = bench_cpu_now() - c0;
   run_figs_free(&figs);
-  c0 = cpu_now();
+  c0 = bench_cpu_now();
   rc = run_write_reports(&r, dir, 1, err); /* everything: CSV and plots again, then the rest */
-  s[S_N] = cpu_now() - c0;
+  s[S_N] = bench_cpu_now() - c0;
   s[S_REPORTS] = s[S_N] - s[S_CSV] - s[S_PLOTS];
   if (s[S_REPORTS] < 0) s[S_REPORTS] = 0;
 done:
@@ -215,16 +191,16 @@ int main(int argc, char **argv) {
   double ws[MAXREP], cs[MAXREP];
   memcpy(ws, wall, sizeof(double) * (size_t)reps);
   memcpy(cs, cpu, sizeof(double) * (size_t)reps);
-  qsort(ws, (size_t)reps, sizeof *ws, cmp_double);
-  qsort(cs, (size_t)reps, sizeof *cs, cmp_double);
-  printf("| wall, s (target < 2) | %.3f | %.3f | %.3f |\n", median(wall, reps), ws[0],
+  qsort(ws, (size_t)reps, sizeof *ws, bench_cmp_double);
+  qsort(cs, (size_t)reps, sizeof *cs, bench_cmp_double);
+  printf("| wall, s (target < 2) | %.3f | %.3f | %.3f |\n", bench_median(wall, reps), ws[0],
          ws[reps - 1]);
-  printf("| CPU of the process tree, s | %.3f | %.3f | %.3f |\n", median(cpu, reps), cs[0],
+  printf("| CPU of the process tree, s | %.3f | %.3f | %.3f |\n", bench_median(cpu, reps), cs[0],
          cs[reps - 1]);
   if (nf) {
     printf("\n| stage as pitchx reports it (wall, s) | median |\n|---|---:|\n");
     for (int k = 1; k < NFIELD; k++)
-      printf("| %s | %.3f |\n", field_names[k], median(f[k], nf));
+      printf("| %s | %.3f |\n", field_names[k], bench_median(f[k], nf));
   }
 
   /* stage by stage, in this process */
@@ -255,7 +231,7 @@ int main(int argc, char **argv) {
   double med[2][S_N + 1], sum = 0, part[2] = {0, 0};
   for (int k = 0; k < 2; k++)
     for (int j = 0; j <= S_N; j++) {
-      med[k][j] = median(sv[k][j], sreps);
+      med[k][j] = bench_median(sv[k][j], sreps);
       if (j < S_N) part[k] += med[k][j], sum += med[k][j];
     }
   printf("\n| stage, one at a time (CPU, s, median of %d) | paper | paper-knm | share of the sum "

@@ -25,6 +25,7 @@
  * the same whatever a case's length, so their share depends on it: the default case is 10 s of
  * a course (0.8 s of CPU); run it with 3 for the share on very short cases.
  */
+#include "bench_stats.h"
 #include "run.h"
 
 #include <stdio.h>
@@ -36,36 +37,12 @@
 
 #define MAXREP 20
 
-static double children_cpu(void) {
-  struct rusage u;
-  getrusage(RUSAGE_CHILDREN, &u);
-  return (double)u.ru_utime.tv_sec + 1e-6 * (double)u.ru_utime.tv_usec + (double)u.ru_stime.tv_sec +
-         1e-6 * (double)u.ru_stime.tv_usec;
-}
-
-static double self_cpu(void) {
-  struct rusage u;
-  getrusage(RUSAGE_SELF, &u);
-  return (double)u.ru_utime.tv_sec + 1e-6 * (double)u.ru_utime.tv_usec + (double)u.ru_stime.tv_sec +
-         1e-6 * (double)u.ru_stime.tv_usec;
-}
-
-static int cmp_d(const void *a, const void *b) {
-  double x = *(const double *)a, y = *(const double *)b;
-  return (x > y) - (x < y);
-}
-
-static double median(double *v, int n) {
-  qsort(v, (size_t)n, sizeof *v, cmp_d);
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 /* runs sh -c cmd; wall and children CPU; exit status */
 static int timed(const char *cmd, double *wall, double *cpu) {
-  double c0 = children_cpu(), t0 = px_now();
+  double c0 = bench_children_cpu(), t0 = px_now();
   int st = system(cmd);
   *wall = px_now() - t0;
-  *cpu = children_cpu() - c0;
+  *cpu = bench_children_cpu() - c0;
   return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
 }
 
@@ -85,7 +62,7 @@ static int write_sweep(const char *path) {
 static double direct_cpu(const char *dur) {
   static cfg_config c;
   static run_result r;
-  double c0 = children_cpu() + self_cpu();
+  double c0 = bench_children_cpu() + bench_self_cpu();
   for (int i = 0; i < 12; i++) {
     char s1[64], s2[64];
     snprintf(s1, sizeof s1, "terrain.speed_kmh=%s", speeds[i / 4]);
@@ -101,7 +78,7 @@ static double direct_cpu(const char *dur) {
     run_both(&c, &r, &e);
     run_free(&r);
   }
-  return children_cpu() + self_cpu() - c0;
+  return bench_children_cpu() + bench_self_cpu() - c0;
 }
 
 static int slurm_up(void) {
@@ -172,8 +149,8 @@ int main(int argc, char **argv) {
   }
   double w[NW], c[NW];
   for (int m = 0; m < NW; m++)
-    w[m] = have[m] ? median(wall[m], rep) : 0, c[m] = have[m] ? median(cpu[m], rep) : 0;
-  double d = median(dcpu, rep);
+    w[m] = have[m] ? bench_median(wall[m], rep) : 0, c[m] = have[m] ? bench_median(cpu[m], rep) : 0;
+  double d = bench_median(dcpu, rep);
   printf("bench_sweep: 12 cases (3 speeds x 4 KRC courses, %s s each), median of %d\n", dur, rep);
   for (int m = 0; m < NW; m++) {
     if (!have[m]) {

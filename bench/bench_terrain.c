@@ -7,6 +7,7 @@
  * previous length (1 for linear, n log n gives a little above 1; the old sum of sinusoids gave 2).
  * Usage: bench_terrain [repeats (default 5)]
  */
+#include "bench_stats.h"
 #include "terrain.h"
 
 #include <math.h>
@@ -18,11 +19,6 @@ static double now(clockid_t id) {
   struct timespec ts;
   clock_gettime(id, &ts);
   return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
-static int cmp_double(const void *a, const void *b) {
-  double x = *(const double *)a, y = *(const double *)b;
-  return (x > y) - (x < y);
 }
 
 /* median wall and CPU seconds of building length_m of road, the table's sample count */
@@ -46,8 +42,8 @@ static int measure(double length_m, double dx, int repeats, double *wall, double
     *n = tr.n;
     terrain_free(&tr);
   }
-  qsort(w, (size_t)repeats, sizeof w[0], cmp_double);
-  qsort(u, (size_t)repeats, sizeof u[0], cmp_double);
+  qsort(w, (size_t)repeats, sizeof w[0], bench_cmp_double);
+  qsort(u, (size_t)repeats, sizeof u[0], bench_cmp_double);
   *wall = w[repeats / 2];
   *cpu = u[repeats / 2];
   return 0;
