@@ -220,17 +220,16 @@ int run_ride_guard(const cfg_config *c, const run_ride_opts *o, int allow_long, 
     double v = o->from_kmh + i * o->step_kmh;
     run_estimate e;
     rc = at_speed(c, v, whole, &cv, err);
-    if (!rc) rc = run_guard_check(&cv, RUN_GUARD_RUN, 1, err); /* plausible at this speed */
+    if (!rc && (rc = run_guard_check(&cv, RUN_GUARD_RUN, allow_long, err))) {
+      char why[sizeof err->msg];
+      snprintf(why, sizeof why, "%s", err->msg);
+      return px_errorf(err, rc,
+                       "%s: the ride search's run at %g km/h (%g s) would take what pitchx run "
+                       "refuses (a higher --speed-from avoids it): %s",
+                       c->name, v, cv.run.duration_s, why);
+    }
     if (rc) break;
     run_guard_estimate(&cv, RUN_GUARD_RUN, &e);
-    if (!(e.ode_steps <= RUN_GUARD_MAX_STEPS && e.memory_B <= RUN_GUARD_MAX_MEMORY_B) &&
-        !allow_long)
-      return px_errorf(err, PX_EINPUT,
-                       "%s: the ride search's run at %g km/h (%g s) would take %.3g ODE steps and "
-                       "%.3g MB, above the cost guard's limits (%.3g steps, %.3g MB); to "
-                       "proceed: a higher --speed-from, a larger mbd.step_s, or --allow-long",
-                       c->name, v, cv.run.duration_s, e.ode_steps, e.memory_B / 1e6,
-                       RUN_GUARD_MAX_STEPS, RUN_GUARD_MAX_MEMORY_B / 1e6);
     if (i == 0) first_s = e.wall_s;
     cost->runs++;
     cost->wall_s += e.wall_s;
