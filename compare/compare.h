@@ -320,7 +320,9 @@ typedef struct cmp_criterion {
   int kind;          /* enum cmp_kind */
   double value;      /* measured, in the criterion's sense */
   double tolerance;  /* |value| <= tolerance passes; for corr value >= tolerance */
-  double margin;     /* tolerance / |value| (for corr (1 - tol) / (1 - value)): >= 1 passes */
+  double margin;     /* tolerance / |value| (for corr (1 - tol) / (1 - value)): >= 1 passes;
+                        infinite when nothing limits it (a zero value, or a pass that only the
+                        channel's noise floor grants) */
   int pass;          /* 1 pass, 0 fail */
   char message[512]; /* one line with the numbers, units and the verdict */
 } cmp_criterion;

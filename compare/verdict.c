@@ -279,9 +279,16 @@ static int judge_one(cmp_result *r, const cmp_channel *h, const cmp_gate *g,
   }
   int by_floor = !pass && noise && g->kind >= CMP_K_NRMSE;
   pass = pass || by_floor;
-  snprintf(tail, sizeof tail, "%s: %s",
-           by_floor ? " (difference below the channel's noise floor)" : "", pass ? "pass" : "FAIL");
-  if (pass && isfinite(m)) snprintf(tail, sizeof tail, ": pass (margin %.3gx)", m);
+  /* a pass that only the floor grants has no margin against the tolerance (its value is past
+     it): the sentence says why it passed, and the margin is left infinite, not below 1 */
+  int floor_pass = by_floor || (pass && isfinite(m) && m < 1);
+  if (floor_pass) m = INFINITY;
+  if (by_floor)
+    snprintf(tail, sizeof tail, " (difference below the channel's noise floor): pass");
+  else if (pass && isfinite(m))
+    snprintf(tail, sizeof tail, ": pass (margin %.3gx)", m);
+  else
+    snprintf(tail, sizeof tail, ": %s", pass ? "pass" : "FAIL");
   size_t len = strlen(msg);
   snprintf(msg + len, sizeof msg - len, "%s", tail);
   return add_crit(r, g, v, pass, m, msg);

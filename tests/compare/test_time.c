@@ -164,6 +164,18 @@ static void test_gain(void **state) {
   assert_int_equal(cmp_compare(&a, &b, &o, &r, &e), PX_OK);
   assert_true(fabs(crit(&r, "peak_abs_rel")->value - 2) < 1e-9);
   assert_non_null(strstr(crit(&r, "peak_abs_rel")->message, "below the channel's noise floor"));
+  /* a pass that only the floor grants keeps its reason and claims no margin: the shape
+     criteria (nrmse: 2 RMS over the SD, far past 1 %) as well as peak and RMS */
+  const char *floored[] = {"peak_abs_rel", "rms_rel", "nrmse"};
+  for (int i = 0; i < 3; i++) {
+    const cmp_criterion *f = crit(&r, floored[i]);
+    assert_non_null(f);
+    assert_true(f->pass);
+    assert_true(f->value > f->tolerance);
+    assert_true(isinf(f->margin));
+    assert_non_null(strstr(f->message, "noise floor"));
+    assert_null(strstr(f->message, "margin"));
+  }
   cmp_result_free(&r);
   cmp_table_free(&a);
   cmp_table_free(&b);

@@ -53,12 +53,30 @@ static int run_for(hx_proc *p, double delay_s) {
   return 1;
 }
 
-/* no child of ours is left: the ODE engine process was killed and reaped */
+/* no child of ours is left: the ODE engine process was killed and reaped. A stray is named
+ * (pid, command, how it ended) before it is reaped, so a rare failure says what it was. */
 static void no_stray_process(void) {
-  int st;
-  pid_t r = waitpid(-1, &st, WNOHANG);
-  if (r == 0) print_error("a child process is still running after pitchx ended\n");
-  assert_true(r < 0 && errno == ECHILD);
+  siginfo_t si;
+  memset(&si, 0, sizeof si);
+  int r = waitid(P_ALL, 0, &si, WEXITED | WNOHANG | WNOWAIT);
+  int none = r < 0 && errno == ECHILD;
+  if (!none) {
+    char path[64], comm[64] = "?";
+    snprintf(path, sizeof path, "/proc/%d/comm", (int)si.si_pid);
+    FILE *f = si.si_pid ? fopen(path, "r") : NULL;
+    if (f) {
+      if (!fgets(comm, sizeof comm, f)) comm[0] = '\0';
+      comm[strcspn(comm, "\n")] = '\0';
+      fclose(f);
+    }
+    if (si.si_pid == 0)
+      print_error("a child process is still running after pitchx ended\n");
+    else
+      print_error("a stray child: pid %d (%s) %s %d\n", (int)si.si_pid, comm,
+                  si.si_code == CLD_EXITED ? "exited with" : "killed by signal", si.si_status);
+    if (si.si_pid) waitpid(si.si_pid, NULL, 0);
+  }
+  assert_true(none);
 }
 
 static void no_leftovers(void) {
