@@ -140,18 +140,25 @@ cleanup:
   return rc;
 }
 
-int sweep_exec_case(const sweep_spec *s, const sweep_plan *p, const sweep_exec_opts *o, int id) {
+pid_t sweep_exec_start(const sweep_spec *s, const sweep_plan *p, const sweep_exec_opts *o, int id) {
   px_err e = {0};
   pid_t pid = worker_start(s, p, o, id, &e);
-  if (pid < 0) {
-    sweep_case_write_error(p, id, o->dir, PX_ERUN, e.msg, &e);
-    return PX_ERUN;
-  }
+  if (pid < 0) sweep_case_write_error(p, id, o->dir, PX_ERUN, e.msg, &e);
+  return pid;
+}
+
+int sweep_exec_reap(const sweep_plan *p, const sweep_exec_opts *o, int id, pid_t pid, int ws) {
+  px_signals_unregister_child(pid);
+  return worker_end(p, o, id, ws);
+}
+
+int sweep_exec_case(const sweep_spec *s, const sweep_plan *p, const sweep_exec_opts *o, int id) {
+  pid_t pid = sweep_exec_start(s, p, o, id);
+  if (pid < 0) return PX_ERUN;
   int ws = 0;
   while (waitpid(pid, &ws, 0) < 0 && errno == EINTR)
     ;
-  px_signals_unregister_child(pid);
-  return worker_end(p, o, id, ws);
+  return sweep_exec_reap(p, o, id, pid, ws);
 }
 
 void sweep_clear_cases(const char *dir) {

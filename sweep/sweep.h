@@ -13,6 +13,7 @@
 
 #include <stddef.h>
 #include <stdint.h>
+#include <sys/types.h>
 
 #ifdef __cplusplus
 extern "C" {
@@ -219,9 +220,18 @@ typedef struct sweep_exec_opts {
  * error alike), PX_ERUN (err) when the folder or the processes could not be made. */
 int sweep_exec(const sweep_spec *s, const sweep_plan *p, const sweep_exec_opts *o, px_err *err);
 
-/* Runs one case (id) in this process and writes its result file: what an MPI worker or a
- * forked pool worker calls. Returns the case's status (PX_OK, PX_FAIL, PX_EINPUT, PX_ERUN). */
+/* Runs one case (id) in a forked process of its own and waits for it; its result file is
+ * written by that process, or here when it could not (killed, crashed). What an MPI worker
+ * calls. Returns the case's status (PX_OK, PX_FAIL, PX_EINPUT, PX_ERUN). */
 int sweep_exec_case(const sweep_spec *s, const sweep_plan *p, const sweep_exec_opts *o, int id);
+
+/* The two halves of sweep_exec_case, for a caller that does something else while the case
+ * runs (MPI's rank 0 answers the other ranks): sweep_exec_start forks the case's process and
+ * returns its pid, or -1 when no process could be made (the case's error file is written
+ * then); sweep_exec_reap takes the wait status of that pid, once it has been reaped, and
+ * returns the case's status as sweep_exec_case does. */
+pid_t sweep_exec_start(const sweep_spec *s, const sweep_plan *p, const sweep_exec_opts *o, int id);
+int sweep_exec_reap(const sweep_plan *p, const sweep_exec_opts *o, int id, pid_t pid, int ws);
 
 /* Removes every DIR/cases/ID.json (a run without --resume starts afresh). */
 void sweep_clear_cases(const char *dir);

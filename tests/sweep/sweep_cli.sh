@@ -207,6 +207,10 @@ mpi)
     -np 2 "$px" sweep s4.ini --set run.duration_s=2 --deterministic --out mp --mpi 2>mp.err ||
     fail "mpirun: exit $? $(cat mp.err)"
   cmp j2/sweep.csv mp/sweep.csv || fail "sweep.csv differs between --jobs 2 and --mpi"
+  # -np 2 runs two cases at a time: rank 0 runs cases between its answers, beside rank 1
+  [ "$(grep -c 'pitchx sweep: case .* of 4 (id ' mp.err)" -eq 4 ] || fail "not 4 progress lines: $(cat mp.err)"
+  grep -q ', rank 0): done' mp.err || fail "rank 0 ran no case: $(cat mp.err)"
+  grep -q ', rank 1): done' mp.err || fail "rank 1 ran no case: $(cat mp.err)"
   echo ok
   ;;
 *) fail "unknown mode $mode" ;;
