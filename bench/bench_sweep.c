@@ -16,8 +16,9 @@
  *                        the gathering step (`--gather`: read, summarize, re-run the worst
  *                        case for its report, write) once per sweep, apart;
  *   Slurm and MPI        `--slurm --wait --jobs 2` (when SLURM_CONF names a cluster that
- *                        answers) and `mpirun -np 3 ... --mpi` (2 worker ranks, when built
- *                        with MPI) against --jobs 2, wall (target within 15 %).
+ *                        answers) and `mpirun -np 2 ... --mpi` (two ranks running cases,
+ *                        when built with MPI; plain, and tuned as docs/sweep.md says)
+ *                        against --jobs 2, wall (target within 15 %).
  *
  * Usage: bench_sweep PITCHX [repeats (default 3)] [scratch dir (default /tmp)] [case s (default 10)]
  *
@@ -103,7 +104,7 @@ int main(int argc, char **argv) {
   if (write_sweep(file)) return 3;
   char common[128];
   snprintf(common, sizeof common, "--set run.duration_s=%s --deterministic", dur);
-  enum { J1, J1ONE, J2, EXEC, FIXED, GATHER, SLURM, MPI, NW };
+  enum { J1, J1ONE, J2, EXEC, FIXED, GATHER, SLURM, MPI, MPIT, NW };
   const char *what[NW] = {"--jobs 1",
                           "--jobs 1 on one core (taskset -c 0)",
                           "--jobs 2",
@@ -111,7 +112,8 @@ int main(int argc, char **argv) {
                           "the same, every case complete (--resume)",
                           "--gather",
                           "--slurm --wait --jobs 2",
-                          "mpirun -np 3 --mpi"};
+                          "mpirun -np 2 --mpi",
+                          "mpirun -np 2 --mpi, tuned (docs/sweep.md)"};
   const char *opt[NW] = {"--jobs 1",
                          "--jobs 1",
                          "--jobs 2",
@@ -119,6 +121,7 @@ int main(int argc, char **argv) {
                          "--jobs 1 --shard 0/1 --resume",
                          "--gather",
                          "--slurm --wait --jobs 2",
+                         "--mpi",
                          "--mpi"};
   double wall[NW][MAXREP], cpu[NW][MAXREP], dcpu[MAXREP];
   int have[NW];
@@ -126,22 +129,25 @@ int main(int argc, char **argv) {
     have[m] = 1;
   have[J1ONE] = system("command -v taskset >/dev/null") == 0;
   have[SLURM] = slurm_up();
-  have[MPI] = system("command -v mpirun >/dev/null") == 0;
+  have[MPI] = have[MPIT] = system("command -v mpirun >/dev/null") == 0;
   for (int k = 0; k < rep; k++) {
     for (int m = 0; m < NW; m++) {
       if (!have[m]) continue;
-      if (m == MPI)
+      /* two ranks, each running cases (rank 0 between its answers), as on two cores; tuned:
+         the messaging layer that starts fastest and no wait after a non-zero exit */
+      if (m == MPI || m == MPIT)
         snprintf(cmd, sizeof cmd,
-                 "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun "
-                 "--oversubscribe -np 3 '%s' sweep '%s' %s --out '%s' --mpi 2>/dev/null >/dev/null",
-                 px, file, common, out);
+                 "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun %s-np 2 "
+                 "'%s' sweep '%s' %s --out '%s' --mpi 2>/dev/null >/dev/null",
+                 m == MPIT ? "--mca pml ob1 --mca odls_base_sigkill_timeout 0 " : "", px, file,
+                 common, out);
       else
         snprintf(cmd, sizeof cmd, "%s'%s' sweep '%s' %s --out '%s' %s 2>/dev/null >/dev/null",
                  m == J1ONE ? "taskset -c 0 " : "", px, file, common, out, opt[m]);
       int st = timed(cmd, &wall[m][k], &cpu[m][k]);
       if (st != 0 && st != 1) {
         fprintf(stderr, "bench_sweep: %s: exit %d\n", cmd, st);
-        if (m != MPI && m != SLURM) return 3;
+        if (m != MPI && m != MPIT && m != SLURM) return 3;
         have[m] = 0;
       }
     }
@@ -176,6 +182,7 @@ int main(int argc, char **argv) {
   printf("  gathering (once per sweep, incl. the worst case's report): wall %.2f s\n", w[GATHER]);
   if (have[SLURM]) printf("  slurm vs --jobs 2: %.3f (target <= 1.15)\n", w[SLURM] / w[J2]);
   if (have[MPI]) printf("  mpi vs --jobs 2: %.3f (target <= 1.15)\n", w[MPI] / w[J2]);
+  if (have[MPIT]) printf("  mpi, tuned, vs --jobs 2: %.3f\n", w[MPIT] / w[J2]);
   snprintf(cmd, sizeof cmd, "rm -rf '%s' '%s'", out, file);
   return system(cmd) == 0 ? 0 : 3;
 }
