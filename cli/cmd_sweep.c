@@ -52,7 +52,9 @@ static const cli_option options[O_N] = {
     {"--slurm", NULL, "submit the sweep as a Slurm job array through sbatch ([slurm] section)"},
     {"--wait", NULL, "with --slurm: wait until every array task ended, then summarize"},
     {"--dry-run", NULL, "with --slurm: print the batch script and submit nothing"},
-    {"--mpi", NULL, "run under mpirun: rank 0 hands out cases and summarizes"},
+    {"--mpi", NULL,
+     "run under mpirun -np N: every rank runs cases, one at a time (N = cores); rank 0 also "
+     "hands them out and summarizes"},
     {"--axes", "KEY,KEY", "the two factors of the heat maps (default: the first two)"},
     {"--gather", NULL,
      "run no case: summarize DIR/cases/ as it is (after --shard or Slurm "
