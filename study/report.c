@@ -113,13 +113,40 @@ static void json_metrics(report_json *j, const study_metrics *m) {
   report_json_kv_number(j, "rms_thdd_rad_s2", m->rms_thdd);
 }
 
-static void json_fit(report_json *j, const char *key, const study_fit *f) {
+/* one study_asym: the fit over the asymptotic range (null order when there is none), the
+ * rungs with their local orders, and the all-rung fit for comparison */
+static void json_fit(report_json *j, const char *key, const study_asym *a) {
   report_json_key(j, key);
   report_json_begin_object(j);
-  report_json_kv_number(j, "order", f->order);
-  report_json_kv_number(j, "log10_constant", f->intercept);
-  report_json_kv_number(j, "r2", f->r2);
-  report_json_kv_int(j, "points", f->n);
+  report_json_kv_bool(j, "asymptotic", a->asymptotic);
+  report_json_kv_number(j, "order", a->fit.order);
+  report_json_kv_number(j, "log10_constant", a->fit.intercept);
+  report_json_kv_number(j, "r2", a->fit.r2);
+  report_json_kv_int(j, "points", a->fit.n);
+  report_json_kv_number(j, "order_tolerance_rel", a->tol_rel);
+  report_json_kv_number(j, "coarsest_used_step_s",
+                        a->asymptotic ? a->h[a->first_used] : (double)NAN);
+  report_json_key(j, "rung_step_s");
+  report_json_begin_array(j);
+  for (int k = 0; k < a->nrungs; k++)
+    report_json_number(j, a->h[k]);
+  report_json_end_array(j);
+  report_json_key(j, "rung_used");
+  report_json_begin_array(j);
+  for (int k = 0; k < a->nrungs; k++)
+    report_json_bool(j, a->asymptotic && k >= a->first_used);
+  report_json_end_array(j);
+  report_json_key(j, "local_orders"); /* [k]: between rung_step_s[k] and rung_step_s[k+1] */
+  report_json_begin_array(j);
+  for (int k = 0; k + 1 < a->nrungs; k++)
+    report_json_number(j, a->local_order[k]);
+  report_json_end_array(j);
+  report_json_key(j, "all_rungs");
+  report_json_begin_object(j);
+  report_json_kv_number(j, "order", a->all.order);
+  report_json_kv_number(j, "r2", a->all.r2);
+  report_json_kv_int(j, "points", a->all.n);
+  report_json_end_object(j);
   report_json_end_object(j);
 }
 
@@ -198,6 +225,7 @@ static int write_json(const study_result *r, const cfg_config *c, const char *pa
     json_fit(&j, "err_thdd_rms_rad_s2", &od->thdd_rms);
     json_fit(&j, "self_theta_max_rad", &od->self);
     report_json_kv_number(&j, "theta_fit_floor_rad", od->floor_rad);
+    report_json_kv_number(&j, "thdd_fit_floor_rad_s2", od->floor_thdd_rad_s2);
     report_json_end_object(&j);
   }
   report_json_end_array(&j);
@@ -213,7 +241,9 @@ static int write_json(const study_result *r, const cfg_config *c, const char *pa
   report_json_key(&j, "split");
   report_json_begin_object(&j);
   report_json_kv_number(&j, "user_step_s", r->user_step_s);
-  report_json_kv_number(&j, "order_used", r->orders[1].thdd_rms.order);
+  report_json_kv_number(&j, "order_used", r->split_order);
+  report_json_kv_string(&j, "order_from", "ode-world err_thdd_rms_rad_s2, asymptotic range");
+  report_json_kv_bool(&j, "order_in_asymptotic_range", isfinite(r->split_order));
   report_json_kv_number(&j, "arm_inertia_kgm2", r->arm_inertia_kgm2);
   for (int i = 0; i < 2; i++) {
     const study_split *s = &r->split[i];
@@ -244,6 +274,33 @@ static int write_json(const study_result *r, const cfg_config *c, const char *pa
 
 /* ---------------------------------------------------------------- stdout summary */
 
+void study_fmt_order(char *buf, size_t n, const study_asym *a) {
+  if (a->asymptotic)
+    snprintf(buf, n, "%.3f", a->fit.order);
+  else
+    snprintf(buf, n, "not in the asymptotic range");
+}
+
+/* one line per fit: the order over the rungs used, which rungs, every local order */
+static void print_order(FILE *f, const char *method, const char *what, const study_asym *a) {
+  char ord[64], lo[16 * STUDY_LADDER_MAX] = "";
+  size_t used = 0;
+  study_fmt_order(ord, sizeof ord, a);
+  for (int k = 0; k + 1 < a->nrungs && used < sizeof lo; k++)
+    used += (size_t)snprintf(lo + used, sizeof lo - used, " %.2f", a->local_order[k]);
+  if (a->asymptotic)
+    fprintf(f,
+            "order %-10s %-11s %s (R^2 %.4f) over the %d finest of %d rungs (%.4g .. %.4g s); "
+            "local orders%s (within %.0f %%; all rungs: %.3f)\n",
+            method, what, ord, a->fit.r2, a->fit.n, a->nrungs, a->h[a->first_used],
+            a->h[a->nrungs - 1], lo, 100 * a->tol_rel, a->all.order);
+  else
+    fprintf(f,
+            "order %-10s %-11s %s: fewer than 3 of %d rungs have local orders within %.0f %% of "
+            "their fit; local orders%s\n",
+            method, what, ord, a->nrungs, 100 * a->tol_rel, a->nrungs > 1 ? lo : " none");
+}
+
 void study_print_summary(const study_result *r, FILE *f) {
   fprintf(f, "pitchx study %s: %g s at %g Hz, reference cvode-bdf rtol %.0e\n", r->config,
           r->duration_s, r->output_hz, r->ref_rtol);
@@ -268,23 +325,29 @@ void study_print_summary(const study_result *r, FILE *f) {
   fprintf(f, "\n");
   for (int i = 0; i < r->norders; i++) {
     const study_order *o = &r->orders[i];
-    fprintf(f,
-            "order %-10s theta max: %.3f (R^2 %.4f, %d pts)  theta'' rms: %.3f (R^2 %.4f)  "
-            "self: %.3f (R^2 %.4f)\n",
-            o->method, o->theta_max.order, o->theta_max.r2, o->theta_max.n, o->thdd_rms.order,
-            o->thdd_rms.r2, o->self.order, o->self.r2);
+    print_order(f, o->method, "theta max", &o->theta_max);
+    print_order(f, o->method, "theta'' rms", &o->thdd_rms);
+    print_order(f, o->method, "self", &o->self);
   }
   for (int i = 0; i < 2; i++) {
     const study_split *s = &r->split[i];
+    if (!isfinite(s->dev_zero_rel)) {
+      fprintf(f,
+              "split %-9s at step %g s: deviation %+.4f %% (finest step %+.4f %%); step and "
+              "model parts: not in the asymptotic range (no ODE order to extrapolate with)\n",
+              s->quantity, r->user_step_s, 100 * s->dev_user_rel, 100 * s->dev_finest_rel);
+      continue;
+    }
     fprintf(f,
             "split %-9s at step %g s: deviation %+.4f %% = step %+.4f %% + model %+.4f %% "
             "(finest step %+.4f %%)\n",
             s->quantity, r->user_step_s, 100 * s->dev_user_rel, 100 * s->step_part_rel,
             100 * s->model_part_rel, 100 * s->dev_finest_rel);
     fprintf(f,
-            "      %-9s extrapolated to h = 0: Richardson %+.4f %% (from the next-coarser "
-            "pair %+.4f %%); arm inertia / 1000 changes it by %+.4f %%\n",
-            "", 100 * s->dev_zero_rel, 100 * s->dev_zero_prev_rel, 100 * s->arm_delta_rel);
+            "      %-9s extrapolated to h = 0 with order %.3f: Richardson %+.4f %% (from the "
+            "next-coarser pair %+.4f %%); arm inertia / 1000 changes it by %+.4f %%\n",
+            "", r->split_order, 100 * s->dev_zero_rel, 100 * s->dev_zero_prev_rel,
+            100 * s->arm_delta_rel);
   }
   for (size_t i = 0; i < r->nrows; i++) {
     const study_row *w = &r->rows[i];

@@ -143,26 +143,45 @@ static void html_top(report_html *h, FILE *f, const study_result *r, const cfg_c
 /* ---------------------------------------------------------------- orders */
 
 static void html_orders(report_html *h, const study_result *r) {
-  static const char *const hd[] = {
-      "method", "order (theta max)", "R^2", "points", "order (theta'' rms)",
-      "R^2",    "order (self)",      "R^2"};
-  char c8[2][8][32];
-  const char *cp[16];
+  static const char *const hd[] = {"method",        "fit",        "order",
+                                   "R^2",           "rungs used", "local orders (coarse to fine)",
+                                   "all-rung order"};
+  enum { NC = 7, NR = 6 };
+  char c[NR][NC][160];
+  const char *cp[NR * NC];
+  static const char *const what[3] = {"theta max", "theta'' rms", "self-convergence"};
   for (int i = 0; i < 2; i++) {
     const study_order *od = &r->orders[i];
-    snprintf(c8[i][0], 32, "%s", od->method);
-    study_fmt_g(c8[i][1], 32, od->theta_max.order);
-    study_fmt_g(c8[i][2], 32, od->theta_max.r2);
-    snprintf(c8[i][3], 32, "%d", od->theta_max.n);
-    study_fmt_g(c8[i][4], 32, od->thdd_rms.order);
-    study_fmt_g(c8[i][5], 32, od->thdd_rms.r2);
-    study_fmt_g(c8[i][6], 32, od->self.order);
-    study_fmt_g(c8[i][7], 32, od->self.r2);
-    for (int k = 0; k < 8; k++)
-      cp[i * 8 + k] = c8[i][k];
+    const study_asym *a3[3] = {&od->theta_max, &od->thdd_rms, &od->self};
+    for (int f = 0; f < 3; f++) {
+      const study_asym *a = a3[f];
+      char(*row)[160] = c[i * 3 + f];
+      snprintf(row[0], 160, "%s", od->method);
+      snprintf(row[1], 160, "%s", what[f]);
+      study_fmt_order(row[2], 160, a);
+      study_fmt_g(row[3], 160, a->fit.r2);
+      if (a->asymptotic)
+        snprintf(row[4], 160, "%d of %d (%.4g .. %.4g s)", a->fit.n, a->nrungs, a->h[a->first_used],
+                 a->h[a->nrungs - 1]);
+      else
+        snprintf(row[4], 160, "0 of %d", a->nrungs);
+      size_t used = 0;
+      row[5][0] = '\0';
+      for (int k = 0; k + 1 < a->nrungs && used < 160; k++)
+        used +=
+            (size_t)snprintf(row[5] + used, 160 - used, "%s%.2f", k ? " " : "", a->local_order[k]);
+      study_fmt_g(row[6], 160, a->all.order);
+      for (int k = 0; k < NC; k++)
+        cp[(i * 3 + f) * NC + k] = row[k];
+    }
   }
-  report_html_table(h, "observed orders: least-squares slope of log10 error against log10 h", 8, hd,
-                    cp, 2);
+  char cap[300];
+  snprintf(cap, sizeof cap,
+           "observed orders: least-squares slope of log10 error against log10 h over the finest "
+           "rungs whose local orders log(e_k/e_k+1)/log(h_k/h_k+1) are within %.0f %% of it "
+           "(at least three, else not in the asymptotic range)",
+           100 * r->orders[0].theta_max.tol_rel);
+  report_html_table(h, cap, NC, hd, cp, NR);
 }
 
 /* ---------------------------------------------------------------- split */
@@ -199,10 +218,18 @@ static void html_split(report_html *h, const study_result *r) {
     for (int k = 0; k < NS; k++)
       cp[i * NS + k] = cs[i][k];
   }
-  snprintf(buf, sizeof buf,
-           "the ODE model's deviation from the reference at step_s = %g s, split by "
-           "Richardson extrapolation of the two finest rungs with the fitted order %.3g",
-           r->user_step_s, r->orders[1].thdd_rms.order);
+  if (isfinite(r->split_order))
+    snprintf(buf, sizeof buf,
+             "the ODE model's deviation from the reference at step_s = %g s, split by "
+             "Richardson extrapolation of the two finest rungs with the order over the "
+             "asymptotic range, %.3f",
+             r->user_step_s, r->split_order);
+  else
+    snprintf(buf, sizeof buf,
+             "the ODE model's deviation from the reference at step_s = %g s; not split: the "
+             "ODE ladder is not in the asymptotic range, so there is no order to extrapolate "
+             "with",
+             r->user_step_s);
   report_html_table(h, buf, NS, hd, cp, 2);
 }
 

@@ -1,8 +1,9 @@
 /* pitchx study: the runs, the errors against the reference, the order fits and the split.
  *
  *   err_X_max = max_k |X(t_k) - X_ref(t_k)|,  err_X_rms = sqrt(1/N sum_k (X - X_ref)^2)
- *   log10 err = p log10 h + log10 C   (least squares over the step ladder)
- *   D(h) = (Q_ode(h) - Q_ref) / Q_ref = D0 + C h^p,  D0 = (2^p D(h/2) - D(h)) / (2^p - 1)
+ *   log10 err = p log10 h + log10 C   (least squares over the ladder's asymptotic range:
+ *     the finest rungs whose local orders p_k = log2(e_k / e_{k+1}) agree, study_fit_asymptotic)
+ *   D(h) = (Q_ode(h) - Q_ref) / Q_ref = D0 + C h^p,  D0 = D_h + (D_h - D_2h) / (2^p - 1)
  *
  * The reference is the analytic model (eq. (1)-(4)) by cvode-bdf at rtol 1e-12; every other
  * run starts from the same state: the analytic runs from the settled equilibrium
@@ -50,6 +51,67 @@ int study_fit_loglog(const double *h, const double *err, size_t n, study_fit *fi
   }
   if (fit) *fit = f;
   return m;
+}
+
+/* the least-squares fit over rungs a->h[lo .. a->nrungs-1] */
+static void fit_from(study_asym *a, int lo) {
+  study_fit_loglog(a->h + lo, a->e + lo, (size_t)(a->nrungs - lo), &a->fit);
+}
+
+/* |p_k - p| <= tol_rel p, with p > 0 */
+static int order_agrees(double pk, double p, double tol_rel) {
+  return isfinite(p) && p > 0 && isfinite(pk) && fabs(pk - p) <= tol_rel * p;
+}
+
+/* The usable rungs, coarsest first, the finest STUDY_LADDER_MAX kept; local orders
+ *   p_k = log(e_k / e_{k+1}) / log(h_k / h_{k+1});
+ * the fit over the finest three, extended while p_k stays within tol_rel of it. */
+int study_fit_asymptotic(const double *h, const double *err, size_t n, double tol_rel,
+                         study_asym *a) {
+  memset(a, 0, sizeof *a);
+  a->tol_rel = tol_rel;
+  for (size_t i = 0; h && err && i < n; i++) {
+    if (!(isfinite(h[i]) && h[i] > 0 && isfinite(err[i]) && err[i] > 0)) continue;
+    if (a->nrungs == STUDY_LADDER_MAX) { /* full: the coarsest rung goes */
+      if (h[i] >= a->h[0]) continue;
+      memmove(a->h, a->h + 1, (STUDY_LADDER_MAX - 1) * sizeof a->h[0]);
+      memmove(a->e, a->e + 1, (STUDY_LADDER_MAX - 1) * sizeof a->e[0]);
+      a->nrungs--;
+    }
+    int k = a->nrungs++; /* insertion by decreasing h (ties keep their order) */
+    while (k > 0 && a->h[k - 1] < h[i]) {
+      a->h[k] = a->h[k - 1];
+      a->e[k] = a->e[k - 1];
+      k--;
+    }
+    a->h[k] = h[i];
+    a->e[k] = err[i];
+  }
+  for (int k = 0; k + 1 < a->nrungs; k++)
+    a->local_order[k] = log(a->e[k] / a->e[k + 1]) / log(a->h[k] / a->h[k + 1]);
+  for (int k = a->nrungs > 0 ? a->nrungs - 1 : 0; k < STUDY_LADDER_MAX; k++)
+    a->local_order[k] = NAN;
+  study_fit_loglog(a->h, a->e, (size_t)a->nrungs, &a->all);
+  int lo = a->nrungs - 3;
+  if (lo >= 0) fit_from(a, lo);
+  if (lo < 0 || !order_agrees(a->local_order[lo], a->fit.order, tol_rel) ||
+      !order_agrees(a->local_order[lo + 1], a->fit.order, tol_rel)) {
+    a->fit = (study_fit){NAN, NAN, NAN, 0};
+    a->first_used = a->nrungs;
+    return 0;
+  }
+  while (lo > 0 && order_agrees(a->local_order[lo - 1], a->fit.order, tol_rel))
+    fit_from(a, --lo);
+  a->asymptotic = 1;
+  a->first_used = lo;
+  return a->nrungs - lo;
+}
+
+/* D0 = D_f + (D_f - D_c) / (r^p - 1), r = h_c / h_f */
+double study_richardson(double h_c, double d_c, double h_f, double d_f, double p) {
+  double r = h_c / h_f;
+  if (!(isfinite(p) && p > 0 && isfinite(r) && r > 1)) return NAN;
+  return d_f + (d_f - d_c) / (pow(r, p) - 1.0);
 }
 
 /* ---------------------------------------------------------------- metrics */
@@ -111,6 +173,7 @@ void study_plan_default(study_plan *p) {
   p->quick_iterations[0] = 10;
   p->quick_iterations[1] = 20;
   p->arm_run = 1;
+  p->order_tol_rel = 0.15;
 }
 
 /* ---------------------------------------------------------------- runs */
@@ -259,25 +322,28 @@ static double theta_diff(const double *a, const double *b, size_t n) {
   return m;
 }
 
-/* fits of one fixed-step method over its rows (role), with the self-convergence values */
+/* fits of one fixed-step method over its rows (role), with the self-convergence values; errors
+ * within the floors (10x the reference's own) are left out, as they measure the reference */
 static void fit_method(const study_result *r, int role, const char *method, const double *self_h,
-                       const double *self_e, size_t nself, double floor_rad, study_order *o) {
+                       const double *self_e, size_t nself, const double floor[2], double tol_rel,
+                       study_order *o) {
   double h[STUDY_MAX_ROWS], e1[STUDY_MAX_ROWS], e2[STUDY_MAX_ROWS];
   size_t n = 0;
   for (size_t i = 0; i < r->nrows; i++) {
     const study_row *w = &r->rows[i];
     if (w->role != role || !w->ok) continue;
     h[n] = w->step_s;
-    e1[n] = w->m.err_theta_max > floor_rad ? w->m.err_theta_max : NAN;
-    e2[n] = w->m.err_thdd_rms;
+    e1[n] = w->m.err_theta_max > floor[0] ? w->m.err_theta_max : NAN;
+    e2[n] = w->m.err_thdd_rms > floor[1] ? w->m.err_thdd_rms : NAN;
     n++;
   }
   memset(o, 0, sizeof *o);
   snprintf(o->method, sizeof o->method, "%s", method);
-  o->floor_rad = floor_rad;
-  study_fit_loglog(h, e1, n, &o->theta_max);
-  study_fit_loglog(h, e2, n, &o->thdd_rms);
-  study_fit_loglog(self_h, self_e, nself, &o->self);
+  o->floor_rad = floor[0];
+  o->floor_thdd_rad_s2 = floor[1];
+  study_fit_asymptotic(h, e1, n, tol_rel, &o->theta_max);
+  study_fit_asymptotic(h, e2, n, tol_rel, &o->thdd_rms);
+  study_fit_asymptotic(self_h, self_e, nself, tol_rel, &o->self);
   for (size_t i = 0; i < nself && i < 16; i++) {
     o->self_h[i] = self_h[i];
     o->self_e[i] = self_e[i];
@@ -297,15 +363,12 @@ static void split_one(study_split *sp, const char *q, double ref, const double *
   sp->dev_user_rel = (val[user] - ref) / ref;
   double dh = (val[n - 2] - ref) / ref, dh2 = (val[n - 1] - ref) / ref; /* the two finest */
   sp->dev_finest_rel = dh2;
-  double rr = pow(h[n - 2] / h[n - 1], p);
-  sp->dev_zero_rel = (rr * dh2 - dh) / (rr - 1.0);
+  /* D0 = D_h + (D_h - D_2h) / (2^p - 1), p NaN (not asymptotic) gives NaN */
+  sp->dev_zero_rel = study_richardson(h[n - 2], dh, h[n - 1], dh2, p);
   /* the same from the next-coarser pair: the two agree when the rungs are asymptotic */
-  if (n >= 3) {
-    double d3 = (val[n - 3] - ref) / ref, r3 = pow(h[n - 3] / h[n - 2], p);
-    sp->dev_zero_prev_rel = (r3 * dh - d3) / (r3 - 1.0);
-  } else {
-    sp->dev_zero_prev_rel = NAN;
-  }
+  sp->dev_zero_prev_rel = NAN;
+  if (n >= 3)
+    sp->dev_zero_prev_rel = study_richardson(h[n - 3], (val[n - 3] - ref) / ref, h[n - 2], dh, p);
   sp->model_part_rel = sp->dev_zero_rel;
   sp->step_part_rel = sp->dev_user_rel - sp->dev_zero_rel;
   sp->arm_delta_rel = isfinite(arm_val) ? (arm_val - val[user]) / ref : NAN;
@@ -503,13 +566,14 @@ static int stage_quick(ctx *x, px_err *err) {
   return PX_OK;
 }
 
-/* orders: the theta fit leaves out errors within 10x of the reference's own uncertainty */
+/* orders: the fits leave out errors within 10x of the reference's own uncertainty */
 static void stage_orders(ctx *x) {
   study_result *res = x->res;
-  double floor_rad = 10 * res->check.err_theta_max;
-  fit_method(res, STUDY_RK4, "rk4", x->self_h[0], x->self_e[0], x->nself[0], floor_rad,
+  double floor[2] = {10 * res->check.err_theta_max, 10 * res->check.err_thdd_rms};
+  double tol = x->plan->order_tol_rel;
+  fit_method(res, STUDY_RK4, "rk4", x->self_h[0], x->self_e[0], x->nself[0], floor, tol,
              &res->orders[0]);
-  fit_method(res, STUDY_WORLD, "ode-world", x->self_h[1], x->self_e[1], x->nself[1], floor_rad,
+  fit_method(res, STUDY_WORLD, "ode-world", x->self_h[1], x->self_e[1], x->nself[1], floor, tol,
              &res->orders[1]);
   res->norders = 2;
 }
@@ -531,8 +595,9 @@ static void stage_split(ctx *x) {
   pk[n] = res->rows[x->user_row].m.peak_thdd;
   rm[n] = res->rows[x->user_row].m.rms_thdd;
   ui = n;
-  double p = res->orders[1].thdd_rms.order;
-  if (!isfinite(p) || p <= 0) p = 1.0;
+  /* the order over the asymptotic range; NaN (no extrapolation) when there is none */
+  double p = res->orders[1].thdd_rms.fit.order;
+  res->split_order = p;
   const study_row *r0 = &res->rows[0];
   split_one(&res->split[0], "peak_thdd", r0->m.peak_thdd, hh, pk, n, ui, p, x->arm_peak);
   split_one(&res->split[1], "rms_thdd", r0->m.rms_thdd, hh, rm, n, ui, p, x->arm_rms);
@@ -575,6 +640,7 @@ int study_run(const cfg_config *c, const study_plan *plan, study_progress_fn pro
   res->arm_inertia_kgm2 = c->mbd.arm_inertia_kgm2;
   res->settle_tol_rad = c->mbd.settle_tol_rad;
   res->ode_eq_theta = res->ode_eq_phi = NAN;
+  res->split_order = NAN;
 
   if ((rc = stage_start(&x, &tr, err)) || (rc = stage_reference(&x, err)) ||
       (rc = stage_tolerances(&x, err)) || (rc = stage_rk4(&x, err)) ||

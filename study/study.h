@@ -7,7 +7,8 @@
  * t_k = k / output_hz:
  *   err_X_max = max_k |X_run(t_k) - X_ref(t_k)|,  err_X_rms = sqrt(mean_k (X_run - X_ref)^2)
  * for X = theta, phi, theta''. A fixed-step method's observed order p is the least-squares
- * slope of log err against log h:  log err = p log h + log C.
+ * slope of log err against log h:  log err = p log h + log C, over the finest rungs that are
+ * in the asymptotic range (study_fit_asymptotic).
  */
 #ifndef PITCHX_STUDY_H
 #define PITCHX_STUDY_H
@@ -37,6 +38,38 @@ typedef struct study_fit {
   int n;            /* points used */
 } study_fit;
 int study_fit_loglog(const double *h, const double *err, size_t n, study_fit *fit);
+
+/* The order over the asymptotic range of a step ladder: the finest rungs whose local orders
+ * agree. The usable rungs (finite h > 0, finite err > 0; at most STUDY_LADDER_MAX, the finest
+ * kept) are sorted coarsest first, h_0 > h_1 > ...; the local order between rung k and k+1 is
+ *   p_k = log(e_k / e_{k+1}) / log(h_k / h_{k+1})   (= log2(e_k / e_{k+1}) for halving steps).
+ * The fit starts from the finest three rungs: they are in the asymptotic range when their fit
+ * (study_fit_loglog) has order p > 0 and both their local orders satisfy
+ *   |p_k - p| <= tol_rel p.
+ * Then it extends to the next coarser rung k while |p_k - p| <= tol_rel p, p refitted over the
+ * rungs taken each time. With fewer than three rungs that agree the ladder is not in the
+ * asymptotic range: asymptotic = 0, fit.order NaN (no order is claimed). */
+#define STUDY_LADDER_MAX 16
+typedef struct study_asym {
+  study_fit fit;  /* over the rungs used; every field NaN (n = 0) when !asymptotic */
+  study_fit all;  /* over every usable rung (biased when coarse rungs are pre-asymptotic) */
+  int asymptotic; /* 1 when at least the finest three rungs agree */
+  int nrungs;     /* usable rungs */
+  int first_used; /* index of the coarsest rung used (rungs first_used .. nrungs-1); nrungs
+                     when !asymptotic */
+  double tol_rel; /* the tolerance, a fraction of the fitted order */
+  double h[STUDY_LADDER_MAX], e[STUDY_LADDER_MAX]; /* the usable rungs, coarsest first */
+  double local_order[STUDY_LADDER_MAX];            /* p_k for k < nrungs - 1 */
+} study_asym;
+/* Returns the number of rungs used (>= 3), 0 when the ladder is not in the asymptotic range. */
+int study_fit_asymptotic(const double *h, const double *err, size_t n, double tol_rel,
+                         study_asym *a);
+
+/* Richardson extrapolation to zero step of D(h) = D0 + C h^p from a coarse rung (h_c, D_c)
+ * and a finer one (h_f, D_f), r = h_c / h_f:
+ *   D0 = D_f + (D_f - D_c) / (r^p - 1)   (D0 = D_h + (D_h - D_2h) / (2^p - 1) for halving).
+ * NaN when p is not finite and positive or r <= 1. */
+double study_richardson(double h_c, double d_c, double h_f, double d_f, double p);
 
 /* The errors of one run against the reference and its own theta'' peak and RMS. */
 typedef struct study_metrics {
@@ -85,21 +118,25 @@ typedef struct study_row {
 } study_row;
 
 /* What the step ladder of one fixed-step method found. */
+/* Each order is study_fit_asymptotic's over the method's rungs. */
 typedef struct study_order {
   char method[STUDY_METHOD_MAX];
-  study_fit theta_max; /* err_theta_max_rad against step_s */
-  study_fit thdd_rms;  /* err_thdd_rms_rad_s2 against step_s */
-  study_fit self;      /* max |theta_h - theta_{h/2}| against h: the order without a reference */
-  double floor_rad;    /* points with err_theta_max below this were left out of the theta fit */
-  int nself;           /* self-convergence points: self_e[i] = max_k |theta_h - theta_{h/2}| */
+  study_asym theta_max; /* err_theta_max_rad against step_s */
+  study_asym thdd_rms;  /* err_thdd_rms_rad_s2 against step_s */
+  study_asym self;      /* max |theta_h - theta_{h/2}| against h: the order without a reference */
+  double floor_rad;     /* points with err_theta_max below this were left out of the theta fit */
+  double floor_thdd_rad_s2; /* the same for err_thdd_rms (10x the reference's own) */
+  int nself;                /* self-convergence points: self_e[i] = max_k |theta_h - theta_{h/2}| */
   double self_h[16], self_e[16]; /* at h = self_h[i], s and rad */
 } study_order;
 
 /* The split of the ODE model's deviation from the reference in one quantity Q (peak or RMS
  * theta''), D(h) = (Q_ode(h) - Q_ref) / Q_ref:  D(h) = D0 + C h^p, p = the world stepper's
- * fitted order (thdd_rms fit). D0 is the Richardson extrapolation of the two finest rungs,
- * D0 = (2^p D(h/2) - D(h)) / (2^p - 1): the part no step can remove (model difference).
- * At the user's step the deviation D(h_user) splits into step error D(h_user) - D0 and D0. */
+ * order over its asymptotic range (orders[1].thdd_rms). D0 is the Richardson extrapolation of
+ * the two finest rungs (study_richardson), D0 = D_h + (D_h - D_2h) / (2^p - 1): the part no
+ * step can remove (model difference). At the user's step the deviation D(h_user) splits into
+ * step error D(h_user) - D0 and D0. When that ladder is not in the asymptotic range, D0, the
+ * parts and the check are NaN ("not in the asymptotic range"). */
 typedef struct study_split {
   const char *quantity;     /* "peak_thdd" or "rms_thdd" */
   double ref_value;         /* Q_ref, rad/s^2 */
@@ -128,6 +165,8 @@ typedef struct study_result {
   int norders;
   study_order orders[2]; /* rk4, ode-world */
   study_split split[2];  /* peak, rms */
+  double split_order;    /* the p the split used: orders[1].thdd_rms.fit.order, NaN when that
+                            ladder is not in the asymptotic range */
   int quick_works;       /* 1 when at least one quick run completed */
   double wall_s;         /* the whole study */
 } study_result;
@@ -141,6 +180,8 @@ typedef struct study_plan {
   int world_rungs;         /* ODE world rungs from the coarsest stable step */
   int quick_iterations[2]; /* the two quick iteration counts */
   int arm_run;             /* 1: also run the small-arm-inertia variant */
+  double order_tol_rel;    /* study_fit_asymptotic's tolerance (0.15: local orders within 15 %
+                              of the fitted order) */
 } study_plan;
 
 void study_plan_default(study_plan *p);

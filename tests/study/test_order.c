@@ -1,5 +1,6 @@
 /* study_order: the study's least-squares order fit (study_fit_loglog) on problems with a
- * closed-form solution.
+ * closed-form solution; the fit over the asymptotic range (study_fit_asymptotic) and Richardson
+ * extrapolation (study_richardson) on synthetic ladders whose order and limit are known.
  *
  *   theta'' = -(k / I) theta,  theta(0) = A, theta'(0) = 0:  theta(t) = A cos(w t), w^2 = k / I
  *
@@ -141,9 +142,132 @@ static void test_rk4_fourth_order(void **state) {
   assert_true(f.r2 > 0.99);
 }
 
+/* ---------------------------------------------------------------- the asymptotic range */
+
+enum { NR = 7 }; /* h_k = 1e-3 / 2^k, k < NR */
+
+/* e(h) = C h^p on the fine rungs k >= 2 (h_2 = 2.5e-4); the coarsest two pre-asymptotic: either another
+ * power q (continuous at h_2) or C h^p + K h^(p+1) with K h_0 = 20 (the h^(p+1) term 20x the
+ * leading one at h_0) */
+static void ladder(double p, int kind, double h[NR], double e[NR]) {
+  const double C = 0.05 / pow(2.5e-4, p); /* e(h_2) = 0.05: differences well above rounding */
+  for (int k = 0; k < NR; k++) {
+    h[k] = 1e-3 / ldexp(1.0, k);
+    e[k] = C * pow(h[k], p);
+  }
+  for (int k = 0; k < 2; k++) {
+    if (kind == 0)
+      e[k] = C * pow(h[2], p) * pow(h[k] / h[2], p / 3.0);
+    else
+      e[k] += C * (20.0 / h[0]) * pow(h[k], p + 1.0);
+  }
+}
+
+/* order p recovered over the five pure rungs, not the biased all-rung slope */
+static void check_recovers(double p, int kind) {
+  double h[NR], e[NR];
+  ladder(p, kind, h, e);
+  study_asym a;
+  assert_int_equal(study_fit_asymptotic(h, e, NR, 0.15, &a), NR - 2);
+  print_message("p = %g, kind %d: order %.12f over %d rungs (all rungs %.4f)\n", p, kind,
+                a.fit.order, a.fit.n, a.all.order);
+  assert_true(a.asymptotic);
+  assert_true(fabs(a.fit.order - p) < 1e-9);
+  assert_int_equal(a.first_used, 2);
+  assert_int_equal(a.nrungs, NR);
+  assert_true(fabs(a.h[a.first_used] - 2.5e-4) < 1e-18);
+  for (int k = 2; k + 1 < NR; k++) /* the pure rungs' local orders are p exactly */
+    assert_true(fabs(a.local_order[k] - p) < 1e-9);
+  assert_true(fabs(a.all.order - p) > 0.15 * p); /* the old fit would have been biased */
+}
+
+static void test_asymptotic_recovers_order(void **state) {
+  (void)state;
+  check_recovers(1.0, 0);
+  check_recovers(1.0, 1);
+  check_recovers(4.0, 0);
+  check_recovers(4.0, 1);
+  /* the rungs in any order (finest first) and a step ratio of 3: the general log ratio */
+  double h[5], e[5];
+  for (int k = 0; k < 5; k++) {
+    h[k] = 1e-4 * pow(3.0, k);
+    e[k] = 0.5 * h[k] * h[k];
+  }
+  study_asym a;
+  assert_int_equal(study_fit_asymptotic(h, e, 5, 0.15, &a), 5);
+  assert_true(fabs(a.fit.order - 2.0) < 1e-9 && fabs(a.local_order[0] - 2.0) < 1e-9);
+  assert_true(a.h[0] > a.h[4]);
+}
+
+/* D(h) = D0 + sign C h^p with a pre-asymptotic coarse pair: the order from the differences
+ * |D_k - D_{k+1}| = C h_k^p (1 - 2^-p) over the asymptotic range, then Richardson of the two
+ * finest rungs gives D0 to rounding; the all-rung order would not */
+static void test_richardson_limit(void **state) {
+  (void)state;
+  static const double p_true[2] = {1.0, 4.0};
+  for (int i = 0; i < 2; i++) {
+    for (int kind = 0; kind < 2; kind++) {
+      double h[NR], e[NR], d[NR], dd[NR - 1];
+      const double D0 = 1.5e-3;
+      ladder(p_true[i], kind, h, e);
+      for (int k = 0; k < NR; k++)
+        d[k] = D0 - e[k];
+      for (int k = 0; k + 1 < NR; k++)
+        dd[k] = fabs(d[k] - d[k + 1]);
+      study_asym a;
+      assert_true(study_fit_asymptotic(h, dd, NR - 1, 0.15, &a) >= 3);
+      assert_true(fabs(a.fit.order - p_true[i]) < 1e-9);
+      double z = study_richardson(h[NR - 2], d[NR - 2], h[NR - 1], d[NR - 1], a.fit.order);
+      double zall = study_richardson(h[NR - 2], d[NR - 2], h[NR - 1], d[NR - 1], a.all.order);
+      double zprev = study_richardson(h[NR - 3], d[NR - 3], h[NR - 2], d[NR - 2], a.fit.order);
+      print_message("p = %g kind %d: D0 %.15g (next-coarser pair %.15g), with the all-rung "
+                    "order %.6g: %.6g\n",
+                    p_true[i], kind, z, zprev, a.all.order, zall);
+      assert_true(fabs(z - D0) < 1e-12 * D0 + 1e-15);
+      assert_true(fabs(zprev - D0) < 1e-12 * D0 + 1e-15);
+      assert_true(fabs(zall - D0) > 1e-6 * D0);
+    }
+  }
+  /* D0 = D_h + (D_h - D_2h) / (2^p - 1) by hand: D_2h = 0.3, D_h = 0.2, p = 1 -> 0.1 */
+  assert_true(fabs(study_richardson(2e-4, 0.3, 1e-4, 0.2, 1.0) - 0.1) < 1e-15);
+  assert_true(isnan(study_richardson(2e-4, 0.3, 1e-4, 0.2, NAN)));
+  assert_true(isnan(study_richardson(2e-4, 0.3, 1e-4, 0.2, 0.0)));
+}
+
+/* no asymptotic range: no order, no extrapolation */
+static void test_not_asymptotic(void **state) {
+  (void)state;
+  study_asym a;
+  /* errors that wander: local orders 1.74, -0.74, 2.32, -1, 1.32 */
+  double h[6], e[6] = {1e-2, 3e-3, 5e-3, 1e-3, 2e-3, 8e-4};
+  for (int k = 0; k < 6; k++)
+    h[k] = 1e-3 / ldexp(1.0, k);
+  assert_int_equal(study_fit_asymptotic(h, e, 6, 0.15, &a), 0);
+  assert_false(a.asymptotic);
+  assert_true(isnan(a.fit.order) && a.fit.n == 0);
+  assert_int_equal(a.nrungs, 6);
+  assert_true(isfinite(a.all.order)); /* a number that would look like an order */
+  assert_true(isnan(study_richardson(h[4], e[4], h[5], e[5], a.fit.order)));
+  /* converging at the coarse end only, flat (no convergence) on the finest three */
+  double f[6] = {8e-3, 4e-3, 2e-3, 1e-3, 1e-3, 1e-3};
+  assert_int_equal(study_fit_asymptotic(h, f, 6, 0.15, &a), 0);
+  assert_true(isnan(a.fit.order));
+  /* the finest three's local orders 1.0 and 1.5: 20 % from their fit 1.25, outside 15 % */
+  double g[3] = {1.0, 0.5, 0.5 / pow(2.0, 1.5)};
+  assert_int_equal(study_fit_asymptotic(h, g, 3, 0.15, &a), 0);
+  assert_int_equal(study_fit_asymptotic(h, g, 3, 0.25, &a), 3);
+  assert_true(fabs(a.fit.order - 1.25) < 1e-9);
+  /* two rungs are not a range */
+  assert_int_equal(study_fit_asymptotic(h, e, 2, 0.15, &a), 0);
+  assert_true(isnan(a.fit.order));
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_fit_exact),
+      cmocka_unit_test(test_asymptotic_recovers_order),
+      cmocka_unit_test(test_richardson_limit),
+      cmocka_unit_test(test_not_asymptotic),
       cmocka_unit_test(test_ode_world_first_order),
       cmocka_unit_test(test_rk4_fourth_order),
   };

@@ -2,7 +2,8 @@
  *
  * study.csv: the documented header (units in the names) and one row per run listed in
  * study.json; study.json parses (python3's json, skipped without python3) and carries the fitted
- * orders, which on this problem must be the theory's (rk4 about 4, dWorldStep about 1);
+ * orders, which on this problem must be the theory's (rk4 about 4, dWorldStep about 1), fitted
+ * over at least three rungs in the asymptotic range, the finest local order also the theory's;
  * --deterministic makes two runs byte-identical; bad input exits 2.
  */
 #include <setjmp.h>
@@ -60,7 +61,7 @@ static void test_files(void **state) {
   char a[700], b[700], path[800];
   snprintf(a, sizeof a, "%s/a", dir);
   snprintf(b, sizeof b, "%s/b", dir);
-  char cmd[1200];
+  char cmd[4096];
   snprintf(cmd, sizeof cmd, "mkdir -p '%s'", dir);
   assert_int_equal(run(cmd), 0);
   assert_int_equal(study(a), 0);
@@ -91,7 +92,18 @@ static void test_files(void **state) {
   assert_non_null(strstr(csv, "\nrk4,,0.001,step-ladder,1,"));
   assert_non_null(strstr(csv, "\node-world,,0.001,step-ladder,1,"));
 
-  /* json: parses, one run per csv row, orders present and as the theory says */
+  /* the summary names the rungs each order is fitted over and their local orders */
+  snprintf(path, sizeof path, "%s.stdout", a);
+  char *out = slurp(path, &n);
+  assert_non_null(out);
+  assert_non_null(strstr(out, "order ode-world  theta max   "));
+  assert_non_null(strstr(out, " finest of 6 rungs (0.001 .. 3.125e-05 s); local orders 1."));
+  assert_non_null(strstr(out, "extrapolated to h = 0 with order 1."));
+  assert_null(strstr(out, "not in the asymptotic range"));
+  free(out);
+
+  /* json: parses, one run per csv row, orders present and as the theory says, each over at
+   * least three rungs in the asymptotic range whose finest local order is the theory's */
   snprintf(path, sizeof path, "%s/study.json", a);
   if (run("command -v python3 > /dev/null 2>&1") != 0) {
     free(csv);
@@ -105,6 +117,14 @@ static void test_files(void **state) {
       "p4=o['rk4']['err_theta_max_rad']['order']; p1=o['ode-world']['err_theta_max_rad']['order']; "
       "print('fitted orders: rk4', p4, 'ode-world', p1); "
       "assert 3.5 < p4 < 4.5 and 0.8 < p1 < 1.2; "
+      "f=[(m, k, o[m][k]) for m in o for k in ('err_theta_max_rad', 'err_thdd_rms_rad_s2')]; "
+      "assert all(a['asymptotic'] and a['points'] >= 3 and sum(a['rung_used']) == a['points'] "
+      "and len(a['local_orders']) == len(a['rung_step_s']) - 1 for m, k, a in f), f; "
+      "print('finest local orders:', [(m, k, a['local_orders'][-1]) for m, k, a in f]); "
+      "assert all(abs(a['local_orders'][-1] - (4 if m == 'rk4' else 1)) < (0.5 if m == 'rk4' "
+      "else 0.15) for m, k, a in f); "
+      "assert d['split']['order_in_asymptotic_range'] and "
+      "d['split']['order_used'] == o['ode-world']['err_thdd_rms_rad_s2']['order']; "
       "assert d['reference']['uncertainty']['err_theta_max_rad'] < 1e-9; "
       "assert 'peak_thdd_rad_s2' in d['split'] and 'rms_thdd_rad_s2' in d['split']\" '%s'",
       lines, path);
