@@ -159,7 +159,10 @@ static void html_orders(report_html *h, const study_result *r) {
       snprintf(row[0], 160, "%s", od->method);
       snprintf(row[1], 160, "%s", what[f]);
       study_fmt_order(row[2], 160, a);
-      study_fmt_g(row[3], 160, a->fit.r2);
+      if (isfinite(a->fit.r2))
+        snprintf(row[3], 160, "%.4f", a->fit.r2);
+      else
+        snprintf(row[3], 160, "-");
       if (a->asymptotic)
         snprintf(row[4], 160, "%d of %d (%.4g .. %.4g s)", a->fit.n, a->nrungs, a->h[a->first_used],
                  a->h[a->nrungs - 1]);
