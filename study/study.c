@@ -361,6 +361,12 @@ static void split_one(study_split *sp, const char *q, double ref, const double *
   sp->ref_value = ref;
   sp->user_value = val[user];
   sp->dev_user_rel = (val[user] - ref) / ref;
+  if (n < 2) { /* fewer than two world rungs ran (failed or unstable ones are left out) */
+    sp->dev_finest_rel = n ? (val[0] - ref) / ref : NAN;
+    sp->dev_zero_rel = sp->dev_zero_prev_rel = sp->model_part_rel = sp->step_part_rel = NAN;
+    sp->arm_delta_rel = isfinite(arm_val) ? (arm_val - val[user]) / ref : NAN;
+    return;
+  }
   double dh = (val[n - 2] - ref) / ref, dh2 = (val[n - 1] - ref) / ref; /* the two finest */
   sp->dev_finest_rel = dh2;
   /* D0 = D_h + (D_h - D_2h) / (2^p - 1), p NaN (not asymptotic) gives NaN */
