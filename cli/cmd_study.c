@@ -35,7 +35,10 @@ static const cli_spec spec = {
                "tolerance); cvode-bdf, cvode-adams, arkode-erk, arkode-dirk at rtol 1e-3 .. "
                "1e-10 (atol = rtol/100); rk4 at 1e-3/2^k s; ODE dWorldStep from the coarsest "
                "stable step 1e-3/2^k s, halving, and at [mbd] step_s; dWorldQuickStep at step_s "
-               "with 10 and 20 iterations. docs/study.md has the details.\n",
+               "with 10 and 20 iterations. Orders are fitted over the finest rungs whose "
+               "local orders agree within 15 % (the asymptotic range), and the split "
+               "extrapolates with that order; a ladder with no such range gets no order and "
+               "no split. docs/study.md has the details.\n",
 };
 
 /* ---------------------------------------------------------------- command */
