@@ -20,8 +20,22 @@ static void keep_state(const cmp_table *t, const cmp_options *o, int test_side,
   }
 }
 
-int cmp_check_columns(const cmp_table *ref, const cmp_table *test, const cmp_options *opt,
+/* t as seen from its header: a shallow copy whose source is "FILE:LINE" (the header's line)
+ * when t was read from a file, so that every refusal below is located there */
+static void at_header(const cmp_table *t, cmp_table *copy) {
+  char where[32];
+  *copy = *t;
+  if (!t->hdr_line) return;
+  int w = snprintf(where, sizeof where, ":%zu", t->hdr_line);
+  size_t at = strlen(copy->source), room = sizeof copy->source - 1 - (size_t)w;
+  memcpy(copy->source + (at < room ? at : room), where, (size_t)w + 1);
+}
+
+int cmp_check_columns(const cmp_table *ref_file, const cmp_table *test_file, const cmp_options *opt,
                       unsigned char *keep_ref, unsigned char *keep_test, px_err *err) {
+  cmp_table ref_at, test_at, *ref = &ref_at, *test = &test_at;
+  at_header(ref_file, &ref_at);
+  at_header(test_file, &test_at);
   cmp_result res;
   cmp_match m = {0};
   cmp_gate *gates = NULL;

@@ -54,6 +54,7 @@ typedef struct cmp_table {
   char source[512]; /* where it came from, for messages: the path, or a label */
   size_t ndropped;  /* columns of the file not kept (cmp_csv_options.keep): their names, */
   char **dropped;   /* listed as left out of the comparison */
+  size_t hdr_line;  /* read from a file: its header's line (1-based); 0: not from a file */
 } cmp_table;
 
 void cmp_table_init(cmp_table *t); /* an empty table, safe to free */
@@ -384,7 +385,8 @@ int cmp_check_time_units(const cmp_table *ref, const cmp_table *test, px_err *er
 /* Before any row is read: the columns the comparison of test against ref with opt would use,
  * from their headers alone (tables with names and no rows, cmp_read_csv_head). PX_EINPUT as
  * cmp_compare would give it (a map or scale naming a missing column, no common column, a
- * gated channel that a trace lacks, naming the file and the columns it has). keep_ref and
+ * gated channel that a trace lacks, naming the file as FILE:LINE, its header's line, and the
+ * columns it has; every refusal is one line). keep_ref and
  * keep_test (ref->ncol and test->ncol flags) get 1 for every column the comparison reads:
  * time, the common channels, and theta_rad, phi_rad, tire_force_N (the state at a
  * divergence); flags already 1 stay (the union over several tests). */

@@ -401,7 +401,7 @@ int cmp__csv_line(cmp_csv_state *p, const char *ls, const char *le) {
         (p->skip >= 0 && line <= (size_t)p->skip))
       return PX_OK;
     int st = parse_header(p, ls, le, line);
-    if (!st) p->header = 1;
+    if (!st) p->header = 1, p->t->hdr_line = line;
     return st;
   }
   if (s == e) {

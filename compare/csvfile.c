@@ -15,7 +15,8 @@
 /* stat's refusals and the open file, or PX_EINPUT */
 static int open_trace(const char *path, struct stat *sb, FILE **f, px_err *err) {
   *f = NULL;
-  if (!path || !*path) return px_errorf(err, PX_EINPUT, "cmp_read_csv: empty path");
+  if (!path || !*path)
+    return px_errorf(err, PX_EINPUT, "cmp_read_csv: an empty path; accepted: a CSV file's path");
   if (stat(path, sb) != 0)
     return px_errorf(err, PX_EINPUT, "%s: cannot open: %s; accepted: a readable CSV file", path,
                      strerror(errno));
@@ -93,9 +94,9 @@ int cmp_read_csv_head(const char *path, const cmp_csv_options *opt, cmp_table *t
   p.t->n = 0; /* the head's rows were parsed to be checked, never kept */
   if (!st && !p.header && !whole)
     st = px_errorf(err, PX_EINPUT,
-                   "%s: no header in its first %u bytes; accepted: a header line naming the "
-                   "columns near the top",
-                   path, CMP_HEAD_MAX);
+                   "%s:%zu:1: no header in its first %u bytes, only comments, empty or skipped "
+                   "lines (%zu); accepted: a header line naming the columns near the top",
+                   path, p.line + 1, CMP_HEAD_MAX, p.line);
 cleanup:
   if (f) fclose(f);
   free(buf);

@@ -91,6 +91,73 @@ static void keep_matches_full(void **state) {
     cmp_table_free(all[i]);
 }
 
+/* one line containing every part */
+static void has_parts(const char *msg, const char *const *parts, size_t n) {
+  assert_null(strchr(msg, '\n'));
+  for (size_t i = 0; i < n; i++)
+    if (!strstr(msg, parts[i])) fail_msg("'%s' lacks '%s'", msg, parts[i]);
+}
+
+/* a column the gates need, missing from one header: the message is one line naming the file
+ * at its header's line (3 after two metadata lines, 1 without), the column, the columns read
+ * and what is accepted */
+static void missing_gated_located(void **state) {
+  (void)state;
+  char lacks[80], full[80], want[160], want_ref[160], want_map[160];
+  snprintf(lacks, sizeof lacks, "%s/lacks.csv", dir);
+  snprintf(full, sizeof full, "%s/full.csv", dir);
+  FILE *a = fopen(lacks, "w"), *b = fopen(full, "w");
+  assert_non_null(a);
+  assert_non_null(b);
+  fprintf(a, "# vehicle: test\n# speed_kmh: 20\nt_s,theta_ddot_rad_s2,z_m\n");
+  fprintf(b, "t_s,theta_ddot_rad_s2,theta_rad\n");
+  for (int i = 0; i < 20; i++)
+    fprintf(a, "%g,%g,%g\n", 1e-3 * i, 0.5 * i, 0.1 * i),
+        fprintf(b, "%g,%g,%g\n", 1e-3 * i, 0.5 * i, 0.2 * i);
+  fclose(a);
+  fclose(b);
+  px_err e = {0};
+  cmp_table rh, th;
+  double est = 0;
+  unsigned char kr[CMP_MAX_COLS] = {0}, kt[CMP_MAX_COLS] = {0};
+  cmp_options o;
+  cmp_options_init(&o, NULL);
+  assert_int_equal(cmp_read_csv_head(full, NULL, &rh, &est, &e), PX_OK);
+  assert_int_equal(cmp_read_csv_head(lacks, NULL, &th, &est, &e), PX_OK);
+  assert_int_equal(rh.hdr_line, 1);
+  assert_int_equal(th.hdr_line, 3);
+  /* the test trace lacks the default gate theta_rad */
+  assert_int_equal(cmp_check_columns(&rh, &th, &o, kr, kt, &e), PX_EINPUT);
+  snprintf(want, sizeof want, "the test trace %s:3 (", lacks);
+  const char *test_lacks[] = {want, "'theta_rad'", "its columns: t_s, theta_ddot_rad_s2, z_m",
+                              "accepted: a channel both traces have (--map theta_rad=THEIRS)"};
+  has_parts(e.msg, test_lacks, 4);
+  /* the reference lacks it (the traces the other way round): the reference's header line */
+  assert_int_equal(cmp_check_columns(&th, &rh, &o, kr, kt, &e), PX_EINPUT);
+  snprintf(want_ref, sizeof want_ref, "the reference %s:3 (", lacks);
+  const char *ref_lacks[] = {want_ref, "'theta_rad'", "its columns: t_s, theta_ddot_rad_s2, z_m",
+                             "accepted: "};
+  has_parts(e.msg, ref_lacks, 4);
+  /* a --gate on a column of neither: the file at line 1 and what it has */
+  assert_int_equal(cmp_options_add_gate(&o, "theta_rad:rms=0.01", &e), PX_OK);
+  o.key[0] = '*';
+  assert_int_equal(cmp_check_columns(&rh, &th, &o, kr, kt, &e), PX_EINPUT);
+  has_parts(e.msg, test_lacks, 4);
+  /* a map naming a column the test trace does not have */
+  cmp_options m;
+  cmp_options_init(&m, NULL);
+  assert_int_equal(cmp_options_add_map(&m, "theta_rad=pitch_rad", &e), PX_OK);
+  assert_int_equal(cmp_check_columns(&rh, &th, &m, kr, kt, &e), PX_EINPUT);
+  snprintf(want_map, sizeof want_map, "the test trace %s:3 has no column 'pitch_rad'", lacks);
+  const char *map_lacks[] = {want_map, "map 'theta_rad=pitch_rad'",
+                             "accepted (its columns): t_s, theta_ddot_rad_s2, z_m"};
+  has_parts(e.msg, map_lacks, 3);
+  cmp_table_free(&rh);
+  cmp_table_free(&th);
+  unlink(lacks);
+  unlink(full);
+}
+
 static int setup(void **state) {
   (void)state;
   if (!mkdtemp(dir)) return -1;
@@ -109,6 +176,7 @@ static int teardown(void **state) {
 }
 
 int main(void) {
-  const struct CMUnitTest tests[] = {cmocka_unit_test(keep_matches_full)};
+  const struct CMUnitTest tests[] = {cmocka_unit_test(keep_matches_full),
+                                     cmocka_unit_test(missing_gated_located)};
   return cmocka_run_group_tests(tests, setup, teardown);
 }
