@@ -283,6 +283,11 @@ void cfg_visit(const cfg_config *c, cfg_visit_fn fn, void *user);
 /* 1 when the key's value is a number (its cfg_visit text reads back with strtod), 0 for
  * names, paths, text and unknown keys: for writers that type what cfg_visit lists. */
 int cfg_key_is_number(const char *section, const char *key);
+/* The key table's default of a key as text, in the key's unit (what docs/config.md's default
+ * column and the messages say): "" when the key is required or its default is derived (I = m
+ * L^2/3) or empty (terrain.file, compare.gate); NULL for an unknown key. cfg_defaults must
+ * give the same value (tests/config/test_keytable.c). */
+const char *cfg_key_default(const char *section, const char *key);
 
 #ifdef __cplusplus
 }

@@ -189,6 +189,11 @@ int cfg_key_is_number(const char *section, const char *key) {
   return t == CFG_K_NUM || t == CFG_K_DEG || t == CFG_K_INT || t == CFG_K_ULONG;
 }
 
+const char *cfg_key_default(const char *section, const char *key) {
+  int i = section && key ? cfg_key_find(section, key) : -1;
+  return i < 0 ? NULL : cfg_keys[i].def;
+}
+
 /* ---------------------------------------------------------------- what a key accepts */
 
 static void append(char *buf, size_t n, const char *fmt, const char *s) {
