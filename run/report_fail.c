@@ -6,14 +6,14 @@
 #include <math.h>
 #include <string.h>
 
-static int json(const char *path, const char *command, const char *name, const char *source,
+/* report.json: the preamble every report.json carries (run_json_header), status "error", the
+ * config's name and source, the error and no verdict */
+static int json(const char *dir, const char *command, const char *name, const char *source,
                 const px_err *why, int det, px_err *err) {
   px_out o;
-  int rc = px_out_open(&o, path, err);
-  if (rc) return rc;
   report_json j;
-  report_json_init(&j, o.f);
-  report_json_begin_object(&j);
+  int rc = run_json_open(&o, &j, dir, err);
+  if (rc) return rc;
   run_json_header(&j, command, det);
   report_json_kv_string(&j, "status", "error");
   report_json_key(&j, "config");
@@ -34,26 +34,31 @@ static int json(const char *path, const char *command, const char *name, const c
 
 int run_write_failure(const char *dir, const char *command, const char *name, const char *source,
                       const px_err *why, int det, px_err *err) {
-  char path[4400];
   int rc;
-  if ((rc = px_path_join(path, sizeof path, dir, "report.json", err))) return rc;
-  if ((rc = json(path, command, name, source, why, det, err))) return rc;
-
-  if ((rc = px_path_join(path, sizeof path, dir, "junit.xml", err))) return rc;
   px_out o;
-  if ((rc = px_out_open(&o, path, err))) return rc;
+  if ((rc = json(dir, command, name, source, why, det, err))) return rc;
+
+  /* junit.xml as a run's: document "pitchx", one suite named after the config, with the
+     properties of a run's suite; an <error> with the real reason, counted in errors, never a
+     tolerance failure */
+  if ((rc = run_out_open(&o, dir, "junit.xml", err))) return rc;
   char cls[300];
   snprintf(cls, sizeof cls, "pitchx.%s", name);
-  /* an <error> with the real reason, counted in errors, never a tolerance failure */
   report_case c = {cls, "run_completed", 0, NAN, NAN, NULL, why->msg, 0.0, 0, 1, why->msg};
-  rc = report_junit_write(o.f, name, &c, 1, det ? 0 : time(NULL), det, err);
+  report_kv props[] = {{"config", name},
+                       {"source", source},
+                       {"pitchx_version", px_version()},
+                       {"sundials_version", run_sundials_version()},
+                       {"ode_version", run_ode_version()}};
+  report_suite s = {name, &c, 1, props, sizeof props / sizeof props[0]};
+  rc = report_junit_write_suites(o.f, "pitchx", &s, 1, det ? 0 : time(NULL), det, err);
   if ((rc = px_out_finish(&o, rc, err))) return rc;
 
-  if ((rc = px_path_join(path, sizeof path, dir, "report.md", err))) return rc;
-  if ((rc = px_out_open(&o, path, err))) return rc;
+  /* report.md: the heading, the reason, and a run's provenance line */
+  if ((rc = run_out_open(&o, dir, "report.md", err))) return rc;
   fprintf(o.f,
-          "## pitchx %s `%s`: ERROR, the run could not complete\n\n%s\n\nNo verdict: "
-          "nothing was compared.\n",
-          command, name, why->msg);
+          "## pitchx %s `%s`: ERROR, the run could not complete\n\n%s\n\npitchx %s, SUNDIALS %s, "
+          "ODE %s; config `%s`.\n\nNo verdict: nothing was compared.\n",
+          command, name, why->msg, px_version(), run_sundials_version(), run_ode_version(), source);
   return px_out_commit(&o, err);
 }

@@ -3,6 +3,7 @@
  * with the limit line; over several courses, the ride-limiting speed against course RMS) and,
  * over several courses, ride-roughness.svg. */
 #include "run.h"
+#include "run_internal.h"
 #include "report.h"
 
 #include <math.h>
@@ -59,17 +60,22 @@ static void json_course(report_json *j, const run_ride_course *rc, int det) {
   report_json_end_object(j);
 }
 
+/* ride.json: the preamble every report.json carries (run_json_header), the config's name and
+ * source as a run's report gives them, the options, then every course */
 static int write_json(const run_ride_course *rc, size_t n, const run_ride_opts *o,
-                      const cfg_config *c, const char *path, int det, px_err *err) {
+                      const cfg_config *c, const char *dir, int det, px_err *err) {
   px_out out;
-  int st = px_out_open(&out, path, err);
+  int st = run_out_open(&out, dir, "ride.json", err);
   if (st) return st;
   report_json j;
   report_json_init(&j, out.f);
   report_json_begin_object(&j);
-  report_json_kv_string(&j, "command", "ride");
-  report_json_kv_string(&j, "pitchx_version", px_version());
-  report_json_kv_string(&j, "config", c->source);
+  run_json_header(&j, "ride", det);
+  report_json_key(&j, "config");
+  report_json_begin_object(&j);
+  report_json_kv_string(&j, "name", c->name);
+  report_json_kv_string(&j, "source", c->source);
+  report_json_end_object(&j);
   report_json_kv_number(&j, "limit_w", o->limit_w);
   report_json_kv_number(&j, "speed_from_kmh", o->from_kmh);
   report_json_kv_number(&j, "speed_step_kmh", o->step_kmh);
@@ -226,8 +232,7 @@ int run_write_ride(const run_ride_course *rc, size_t n, const run_ride_opts *o, 
   char *rough = NULL;
   int st = PX_OK;
   if (n > 1 && (st = run_ride_roughness_svg(rc, n, &rough, err))) return st;
-  snprintf(path, sizeof path, "%s/ride.json", dir);
-  st = write_json(rc, n, o, c, path, det, err);
+  st = write_json(rc, n, o, c, dir, det, err);
   snprintf(path, sizeof path, "%s/ride.csv", dir);
   if (!st) st = write_csv(rc, n, path, err);
   snprintf(path, sizeof path, "%s/ride.html", dir);

@@ -1,0 +1,194 @@
+/* The failure report (run_write_failure) and the ride report (run_write_ride) carry the same
+ * provenance as a normal run's report (run_write_reports): in report.json / ride.json the
+ * versions, the schema, the deterministic flag and the config's source; in junit.xml the
+ * same <properties>; in report.md the same version and config line; and in every folder's
+ * manifest the same invocation and version. Oracle: the normal run's own outputs, from a
+ * short paper-knm run. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <cmocka.h>
+
+#include "run.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+static char dir[] = "/tmp/pitchx-provenance-XXXXXX";
+
+static char *slurp(const char *folder, const char *name) {
+  char path[256];
+  snprintf(path, sizeof path, "%s/%s/%s", dir, folder, name);
+  FILE *f = fopen(path, "rb");
+  if (!f) fail_msg("%s: cannot open", path);
+  static char buf[1 << 20];
+  size_t n = fread(buf, 1, sizeof buf - 1, f);
+  fclose(f);
+  buf[n] = '\0';
+  char *s = malloc(n + 1);
+  assert_non_null(s);
+  memcpy(s, buf, n + 1);
+  return s;
+}
+
+/* the JSON value after the first "key" at or after from (a string without its quotes, or
+ * the literal up to , } or newline), into out */
+static const char *json_value(const char *from, const char *key, char *out, size_t n) {
+  char quoted[80];
+  snprintf(quoted, sizeof quoted, "\"%s\"", key);
+  const char *p = strstr(from, quoted);
+  if (!p) fail_msg("no \"%s\" in the report", key);
+  p += strlen(quoted);
+  while (*p == ' ' || *p == ':')
+    p++;
+  size_t k = 0;
+  if (*p == '"')
+    for (p++; *p && *p != '"' && k + 1 < n; p++)
+      out[k++] = *p == '\\' && p[1] ? *++p : *p;
+  else
+    for (; *p && !strchr(",}\n", *p) && k + 1 < n; p++)
+      out[k++] = *p;
+  out[k] = '\0';
+  return p;
+}
+
+/* the provenance of a report.json-like file: every member of the preamble, and config.source */
+static const char *const preamble[] = {"schema_version", "pitchx_version", "sundials_version",
+                                       "ode_version", "deterministic"};
+#define NPRE (sizeof preamble / sizeof preamble[0])
+
+static void provenance(const char *json, char (*val)[512], char *command, char *source) {
+  for (size_t i = 0; i < NPRE; i++)
+    json_value(json, preamble[i], val[i], sizeof val[i]);
+  json_value(json, "command", command, 64);
+  const char *cfg = strstr(json, "\"config\"");
+  assert_non_null(cfg);
+  json_value(cfg, "source", source, 512);
+}
+
+/* the <properties> block of a junit.xml */
+static char *properties(const char *xml) {
+  const char *a = strstr(xml, "<properties>"), *b = a ? strstr(a, "</properties>") : NULL;
+  if (!b) fail_msg("junit.xml without <properties>: %.200s", xml);
+  size_t n = (size_t)(b - a);
+  char *s = malloc(n + 1);
+  assert_non_null(s);
+  memcpy(s, a, n);
+  s[n] = '\0';
+  return s;
+}
+
+/* the manifest's "command:" and "version:" lines */
+static void manifest(const char *folder, char *lines, size_t n) {
+  char *m = slurp(folder, ".pitchx-manifest");
+  const char *c = strstr(m, "\ncommand: "), *v = strstr(m, "\nversion: ");
+  assert_non_null(c);
+  assert_non_null(v);
+  const char *ce = strchr(c + 1, '\n'), *ve = strchr(v + 1, '\n');
+  snprintf(lines, n, "%.*s|%.*s", (int)(ce - c - 1), c + 1, (int)(ve - v - 1), v + 1);
+  free(m);
+}
+
+typedef int (*write_fn)(const char *tmp, void *user, px_err *err);
+
+static void into_folder(const char *folder, write_fn fn, void *user) {
+  char path[256];
+  px_outdir od;
+  px_err e = {0};
+  snprintf(path, sizeof path, "%s/%s", dir, folder);
+  if (px_outdir_begin(&od, path, &e) || fn(od.tmp, user, &e) || px_outdir_commit(&od, &e))
+    fail_msg("%s: %s", folder, e.msg);
+}
+
+static int write_run(const char *tmp, void *user, px_err *err) {
+  return run_write_reports(user, tmp, 1, err);
+}
+
+static int write_fail(const char *tmp, void *user, px_err *err) {
+  const cfg_config *c = user;
+  px_err why = {PX_ERUN, "ode: step 12 diverged"};
+  return run_write_failure(tmp, "run", c->name, c->source, &why, 1, err);
+}
+
+static int write_ride(const char *tmp, void *user, px_err *err) {
+  const cfg_config *c = user;
+  run_ride_eval ev[2] = {{10, 100, {4, 4.1}, {0.5, 0.51}, PX_OK, 1},
+                         {15, 100, {7, 7.1}, {0.8, 0.81}, PX_OK, 1}};
+  run_ride_course rc = {.profile = "apg", .course_rms_m = NAN, .ev = ev, .nev = 2, .nstep = 2};
+  for (int k = 0; k < 2; k++)
+    rc.lo_kmh[k] = 10, rc.hi_kmh[k] = 15, rc.limit_kmh[k] = 12.5, rc.monotonic[k] = 1;
+  run_ride_opts o = {6, 10, 5, 15, 0.1, 0, NULL};
+  return run_write_ride(&rc, 1, &o, c, tmp, 1, err);
+}
+
+static void failure_and_ride_carry_a_runs_provenance(void **state) {
+  (void)state;
+  static run_result r;
+  cfg_config c;
+  px_err e = {0};
+  const char *sets[] = {"run.duration_s=2", "ride.start_s=0.5"};
+  char *argv[] = {"pitchx", "run", "paper-knm", "--set", "run.duration_s=2", NULL};
+  px_set_invocation(5, argv);
+  if (cfg_load("paper-knm", sets, 2, &c, &e)) fail_msg("%s", e.msg);
+  int st = run_both(&c, &r, &e);
+  if (st != PX_OK && st != PX_FAIL) fail_msg("run: %s", e.msg);
+  into_folder("run", write_run, &r);
+  into_folder("fail", write_fail, &c);
+  into_folder("ride", write_ride, &c);
+  run_free(&r);
+
+  const char *folder[] = {"run", "fail", "ride"},
+             *file[] = {"report.json", "report.json", "ride.json"};
+  const char *command[] = {"run", "run", "ride"};
+  char val[3][NPRE][512], cmd[3][64], source[3][512], man[3][1024];
+  for (int k = 0; k < 3; k++) {
+    char *json = slurp(folder[k], file[k]);
+    provenance(json, val[k], cmd[k], source[k]);
+    free(json);
+    manifest(folder[k], man[k], sizeof man[k]);
+    assert_string_equal(cmd[k], command[k]);
+    assert_string_equal(source[k], c.source);
+    for (size_t i = 0; i < NPRE; i++)
+      if (strcmp(val[k][i], val[0][i]))
+        fail_msg("%s/%s: %s is '%s'; the run report's: '%s'", folder[k], file[k], preamble[i],
+                 val[k][i], val[0][i]);
+    assert_string_equal(man[k], man[0]);
+  }
+  assert_non_null(strstr(man[0], "command: pitchx run paper-knm --set run.duration_s=2|"));
+
+  char *run_xml = slurp("run", "junit.xml"), *fail_xml = slurp("fail", "junit.xml");
+  char *pr = properties(run_xml), *pf = properties(fail_xml);
+  assert_string_equal(pf, pr);
+  assert_non_null(strstr(fail_xml, "run_completed"));
+  free(pr), free(pf), free(run_xml), free(fail_xml);
+
+  char *run_md = slurp("run", "report.md"), *fail_md = slurp("fail", "report.md");
+  const char *line = strstr(run_md, "; pitchx ");
+  assert_non_null(line);
+  const char *end = strstr(line, "`.\n");
+  assert_non_null(end);
+  char prov[1024];
+  snprintf(prov, sizeof prov, "%.*s", (int)(end + 3 - (line + 2)), line + 2);
+  if (!strstr(fail_md, prov)) fail_msg("report.md of the failure lacks '%s'", prov);
+  free(run_md), free(fail_md);
+}
+
+static int setup(void **state) {
+  (void)state;
+  return mkdtemp(dir) ? 0 : -1;
+}
+
+static int teardown(void **state) {
+  (void)state;
+  char cmd[128];
+  snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
+  return system(cmd) == 0 ? 0 : -1;
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {cmocka_unit_test(failure_and_ride_carry_a_runs_provenance)};
+  return cmocka_run_group_tests(tests, setup, teardown);
+}
