@@ -1,15 +1,19 @@
-# libFuzzer target for the INI reader: -DPITCHX_FUZZ=ON with clang. The config sources are
-# compiled into the target so that the fuzzer sees their coverage.
+# libFuzzer target for the INI reader: -DPITCHX_FUZZ=ON with clang. It links the library
+# (pitchx_config, with pitchx_core), through config.h like every other test. So that libFuzzer
+# sees the reader's coverage, this build compiles the two libraries with the fuzzer's coverage
+# and the sanitizers (-fsanitize=fuzzer-no-link), and whatever links them with the sanitizers'
+# runtime: a build with -DPITCHX_FUZZ=ON is for fuzzing only (.ci/run builds it apart).
 if(PITCHX_FUZZ AND CMAKE_C_COMPILER_ID MATCHES "Clang")
-  file(GLOB CFG_SRC CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/config/*.c ${PROJECT_SOURCE_DIR}/core/*.c)
-  add_executable(fuzz_ini fuzz_ini.c ${CFG_SRC})
-  target_include_directories(fuzz_ini PRIVATE ${PROJECT_SOURCE_DIR}/config ${PROJECT_SOURCE_DIR}/core)
-  target_compile_definitions(fuzz_ini PRIVATE
-    PITCHX_VERSION="${PITCHX_VERSION}" PITCHX_GIT="${PITCHX_GIT}")
+  foreach(lib pitchx_core pitchx_config)
+    target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link,address,undefined
+      -fno-sanitize-recover=all -fno-omit-frame-pointer)
+    target_link_options(${lib} INTERFACE -fsanitize=address,undefined)
+  endforeach()
+  add_executable(fuzz_ini fuzz_ini.c)
   target_compile_options(fuzz_ini PRIVATE -fsanitize=fuzzer,address,undefined
     -fno-sanitize-recover=all -fno-omit-frame-pointer)
   target_link_options(fuzz_ini PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_libraries(fuzz_ini PRIVATE m)
+  target_link_libraries(fuzz_ini PRIVATE pitchx_config)
   # the seed corpus, once, as a smoke test
   add_test(NAME fuzz_ini_corpus COMMAND fuzz_ini -runs=0 ${CMAKE_CURRENT_SOURCE_DIR}/corpus/ini)
 endif()
