@@ -1,7 +1,10 @@
 # Rules of the source tree that a compiler does not check (cmake -P, run by ctest):
 #   RULE=includes  no file includes another module's internal header (a "NAME_internal.h" is
 #                  included only from its own folder, by its bare name), and tests/ and bench/
-#                  include no internal header at all: they use the public headers only;
+#                  include no internal header at all: they use the public headers only; and
+#                  their build files (tests/ and bench/ CMakeLists.txt and *.cmake, the fuzz
+#                  targets' too) compile no module's source and add no module's folder to an
+#                  include path: they link the module's library (pitchx_NAME);
 #   RULE=dividers  section dividers are block comments, /* ---...--- name */, not // lines.
 # usage: cmake -DSRC=<source dir> -DRULE=includes|dividers -P tree_rules.cmake
 # Every violation is listed with its file and line text; the script fails when there is one.
@@ -47,6 +50,38 @@ foreach(f ${files})
     endif()
   endforeach()
 endforeach()
+
+# the build files of tests/ and bench/: a module's folder (one whose CMakeLists.txt calls
+# pitchx_module) named through the source tree instead of its library
+if(RULE STREQUAL "includes")
+  set(modules "")
+  foreach(top ${tops})
+    if(EXISTS ${SRC}/${top}/CMakeLists.txt AND NOT EXISTS ${SRC}/${top}/CMakeCache.txt)
+      file(STRINGS ${SRC}/${top}/CMakeLists.txt decl REGEX "^[ \t]*pitchx_module\\(")
+      if(decl)
+        list(APPEND modules ${top})
+      endif()
+    endif()
+  endforeach()
+  list(JOIN modules "|" alt)
+  # known, listed for their owners to link the library instead (remove a file once it does)
+  set(pending tests/fuzz/terrain.cmake tests/fuzz/trace.cmake tests/fuzz/crg.cmake)
+  file(GLOB_RECURSE builds RELATIVE ${SRC} ${SRC}/tests/CMakeLists.txt ${SRC}/tests/*.cmake
+    ${SRC}/tests/*/CMakeLists.txt ${SRC}/bench/CMakeLists.txt ${SRC}/bench/*.cmake)
+  foreach(f ${builds})
+    file(STRINGS ${SRC}/${f} lines
+      REGEX "(PROJECT_SOURCE_DIR}|CMAKE_SOURCE_DIR}|\\.\\./\\.\\.)/(${alt})(/|[ \t)]|$)")
+    foreach(line ${lines})
+      string(STRIP "${line}" line)
+      list(FIND pending ${f} at)
+      if(at GREATER -1)
+        message(STATUS "tree_rules includes: pending: ${f} builds from a module's folder: ${line}")
+      else()
+        list(APPEND bad "${f}: builds from a module's folder (link pitchx_NAME instead): ${line}")
+      endif()
+    endforeach()
+  endforeach()
+endif()
 
 list(LENGTH bad nbad)
 if(nbad GREATER 0)
