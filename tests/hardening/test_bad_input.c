@@ -93,6 +93,8 @@ static const fixture fixtures[] = {
     {"Bdup.csv", "t_s,a,a\n0,1,1\n0.1,2,2\n"},
     {"Bempty.csv", ""},
     {"Blate.csv", "t_s,a\n10,1\n10.1,2\n10.2,3\n10.3,4\n10.4,5\n"},
+    {"Ameta.csv", "# exported by a solver\nt_s,a\n0,1\n0.1,2\n0.2,3\n0.3,4\n0.4,5\n0.5,6\n"},
+    {"Bz.csv", "t_s,a,z_m\n0,1,0\n0.1,2,0\n0.2,3,0\n0.3,4,0\n0.4,5,0\n0.5,6,0\n"},
 };
 
 static void make_fixtures(void) {
@@ -359,7 +361,12 @@ static const row rows[] = {
     {"compare: no common column",
      CMP "B.csv",
      'D',
-     {"B.csv (t_s, b)", "A.csv (t_s, a)", "accepted: equal names, or a map"}},
+     {"B.csv:1 (t_s, b)", "A.csv:1 (t_s, a)", "accepted: equal names, or a map"}},
+    {"compare: a gated column the reference lacks, its header on line 2",
+     "compare Ameta.csv Bz.csv --gate z_m:rms=0.01",
+     'D',
+     {"gated channel 'z_m'", "the reference Ameta.csv:2 (its columns: t_s, a)",
+      "accepted: a channel both traces have"}},
     {"compare: --map to a missing column",
      CMP "A.csv --map a=zz",
      'D',
