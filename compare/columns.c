@@ -29,6 +29,7 @@ static void at_header(const cmp_table *t, cmp_table *copy) {
   int w = snprintf(where, sizeof where, ":%zu", t->hdr_line);
   size_t at = strlen(copy->source), room = sizeof copy->source - 1 - (size_t)w;
   memcpy(copy->source + (at < room ? at : room), where, (size_t)w + 1);
+  copy->hdr_line = 0; /* the line is in the name now */
 }
 
 int cmp_check_columns(const cmp_table *ref_file, const cmp_table *test_file, const cmp_options *opt,

@@ -92,13 +92,14 @@ static double default_tol(int kind, const cfg_compare *cfg) {
 /* a gated channel that is not compared: which trace lacks it */
 static int missing(const cmp_table *ref, const cmp_table *test, const char *name, const char *why,
                    px_err *err) {
-  char lb[1024];
+  char lb[1024], at[32] = "";
   int in_ref = cmp_table_find(ref, name) > 0;
   const cmp_table *lacks = in_ref ? test : ref;
+  if (lacks->hdr_line) snprintf(at, sizeof at, ":%zu", lacks->hdr_line); /* its header's line */
   return px_errorf(err, PX_EINPUT,
-                   "%s channel '%s' is not in the %s %s (its columns: %s); accepted: a channel "
+                   "%s channel '%s' is not in the %s %s%s (its columns: %s); accepted: a channel "
                    "both traces have (--map %s=THEIRS), or --key/--gate naming one",
-                   why, name, in_ref ? "test trace" : "reference", lacks->source,
+                   why, name, in_ref ? "test trace" : "reference", lacks->source, at,
                    cmp_name_list(lacks, lb, 700), name);
 }
 

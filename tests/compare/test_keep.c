@@ -152,6 +152,16 @@ static void missing_gated_located(void **state) {
   const char *map_lacks[] = {want_map, "map 'theta_rad=pitch_rad'",
                              "accepted (its columns): t_s, theta_ddot_rad_s2, z_m"};
   has_parts(e.msg, map_lacks, 3);
+  /* a library caller that compares whole tables without the header check: the same place */
+  cmp_table rf, tf;
+  cmp_result r;
+  assert_int_equal(cmp_read_csv(full, &rf, &e), PX_OK);
+  assert_int_equal(cmp_read_csv(lacks, &tf, &e), PX_OK);
+  assert_int_equal(cmp_compare(&rf, &tf, NULL, &r, &e), PX_EINPUT);
+  has_parts(e.msg, test_lacks, 4);
+  cmp_result_free(&r);
+  cmp_table_free(&rf);
+  cmp_table_free(&tf);
   cmp_table_free(&rh);
   cmp_table_free(&th);
   unlink(lacks);

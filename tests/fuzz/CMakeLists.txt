@@ -1,10 +1,11 @@
-# libFuzzer target for the INI reader: -DPITCHX_FUZZ=ON with clang. It links the library
-# (pitchx_config, with pitchx_core), through config.h like every other test. So that libFuzzer
-# sees the reader's coverage, this build compiles the two libraries with the fuzzer's coverage
-# and the sanitizers (-fsanitize=fuzzer-no-link), and whatever links them with the sanitizers'
-# runtime: a build with -DPITCHX_FUZZ=ON is for fuzzing only (.ci/run builds it apart).
+# libFuzzer targets: -DPITCHX_FUZZ=ON with clang. Each links its module's library through the
+# public header like every other test (fuzz_ini: pitchx_config with pitchx_core; the others in
+# the .cmake files below). So that libFuzzer sees the readers' coverage, this build compiles
+# those libraries with the fuzzer's coverage and the sanitizers (-fsanitize=fuzzer-no-link),
+# and whatever links them with the sanitizers' runtime: a build with -DPITCHX_FUZZ=ON is for
+# fuzzing only (.ci/run builds it apart).
 if(PITCHX_FUZZ AND CMAKE_C_COMPILER_ID MATCHES "Clang")
-  foreach(lib pitchx_core pitchx_config)
+  foreach(lib pitchx_core pitchx_config pitchx_terrain pitchx_compare)
     target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link,address,undefined
       -fno-sanitize-recover=all -fno-omit-frame-pointer)
     target_link_options(${lib} INTERFACE -fsanitize=address,undefined)
