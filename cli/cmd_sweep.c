@@ -220,6 +220,21 @@ static int read_opts(const cli_args *a, sweep_exec_opts *o, long *maxc, px_err *
   return PX_OK;
 }
 
+/* Under mpirun every rank reads the sweep and would print the same refusal: a rank other than
+ * 0 (as its launcher's environment says, before MPI_Init) names itself, so that the lines are
+ * told apart, and a refusal only one rank meets (a file another node cannot see) is still
+ * printed with its rank. */
+static void name_rank(const cli_args *a, px_err *err) {
+  static const char *const vars[] = {"OMPI_COMM_WORLD_RANK", "PMIX_RANK", "PMI_RANK"};
+  const char *r = NULL;
+  for (int i = 0; i < 3 && !r; i++)
+    r = getenv(vars[i]);
+  if (!a->values[O_MPI] || !r || !strcmp(r, "0") || strlen(r) > 9) return;
+  static char cause[sizeof err->msg];
+  snprintf(cause, sizeof cause, "%s", err->msg);
+  px_errorf(err, err->code, "MPI rank %s: %s", r, cause);
+}
+
 static int report(int rc, const px_err *err, const sweep_exec_opts *o) {
   if (rc == PX_OK || rc == PX_FAIL)
     fprintf(stderr,
@@ -238,7 +253,10 @@ int cmd_sweep(int argc, char **argv) {
   if (started >= 0) return started;
   sweep_exec_opts o = {0};
   long maxc;
-  if (read_opts(&a, &o, &maxc, &err)) return cli_usage_fail(&spec, &err);
+  if (read_opts(&a, &o, &maxc, &err)) {
+    name_rank(&a, &err);
+    return cli_usage_fail(&spec, &err);
+  }
   static sweep_spec s;
   sweep_plan p = {0};
   static char dir[4096];
@@ -276,6 +294,9 @@ summary:
 cleanup:
   sweep_plan_free(&p);
   sweep_spec_free(&s);
-  if (rc && rc != PX_FAIL) return cli_fail(&err);
+  if (rc && rc != PX_FAIL) {
+    name_rank(&a, &err);
+    return cli_fail(&err);
+  }
   return rc;
 }

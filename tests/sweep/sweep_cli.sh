@@ -211,6 +211,17 @@ mpi)
   [ "$(grep -c 'pitchx sweep: case .* of 4 (id ' mp.err)" -eq 4 ] || fail "not 4 progress lines: $(cat mp.err)"
   grep -q ', rank 0): done' mp.err || fail "rank 0 ran no case: $(cat mp.err)"
   grep -q ', rank 1): done' mp.err || fail "rank 1 ran no case: $(cat mp.err)"
+  # a bad sweep file under mpirun: exit 2, nothing written, each rank's refusal told apart
+  printf '[sweep]\nbase = paper-knm\nterrain.speed_kmh = 5:0:10\n' >bad.ini
+  OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 timeout 120 mpirun --oversubscribe \
+    -np 2 "$px" sweep bad.ini --out mb --mpi 2>mb.err
+  st=$?
+  [ $st -eq 2 ] || fail "bad sweep file under mpirun: exit $st, not 2"
+  [ ! -e mb ] || fail "bad sweep file under mpirun: mb/ was written"
+  [ "$(grep -c '^pitchx: bad.ini:3: \[sweep\] terrain.speed_kmh' mb.err)" -eq 1 ] ||
+    fail "rank 0's refusal not once: $(cat mb.err)"
+  [ "$(grep -c '^pitchx: MPI rank 1: bad.ini:3: \[sweep\] terrain.speed_kmh' mb.err)" -eq 1 ] ||
+    fail "rank 1's refusal not named: $(cat mb.err)"
   echo ok
   ;;
 *) fail "unknown mode $mode" ;;
