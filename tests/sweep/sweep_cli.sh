@@ -211,6 +211,47 @@ mpi)
   [ "$(grep -c 'pitchx sweep: case .* of 4 (id ' mp.err)" -eq 4 ] || fail "not 4 progress lines: $(cat mp.err)"
   grep -q ', rank 0): done' mp.err || fail "rank 0 ran no case: $(cat mp.err)"
   grep -q ', rank 1): done' mp.err || fail "rank 1 ran no case: $(cat mp.err)"
+  # kill -9 of mpirun half way: no rank or case process is left (mpirun gives each rank its own
+  # process group, so the session is watched; Open MPI's ranks notice in about 2 s, and their
+  # cases die with them), and --resume under mpirun finishes the sweep with the sweep.csv of an
+  # uninterrupted run. 100 s at 3 km/h (83 m of each course): about 3.5 s per case, longer than
+  # the ranks take to die, so the kill leaves cases to resume.
+  long="--set terrain.speed_kmh=3 --set run.duration_s=100"
+  # shellcheck disable=SC2086
+  "$px" sweep s4.ini $long --deterministic --jobs 2 --out jl 2>jl.err || fail "--jobs 2, long"
+  # shellcheck disable=SC2086
+  OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 setsid mpirun --oversubscribe \
+    -np 2 "$px" sweep s4.ini $long --deterministic --out mk --mpi 2>mk.err &
+  pid=$!
+  i=0
+  while [ "$(ls mk/cases 2>/dev/null | grep -c '^[0-9]*\.json$')" -lt 1 ]; do
+    i=$((i + 1))
+    [ $i -lt 600 ] || fail "mpirun: no case after 60 s: $(cat mk.err)"
+    sleep 0.1
+  done
+  kill -KILL "$pid"
+  wait "$pid" 2>/dev/null
+  i=0
+  while ps -o stat= -s "$pid" | grep -qv '^Z'; do
+    i=$((i + 1))
+    [ $i -lt 100 ] || {
+      pkill -KILL -s "$pid"
+      fail "processes of an mpirun killed with -9 still run 10 s later"
+    }
+    sleep 0.1
+  done
+  # counted once nothing runs: a case that was ending as its rank died may have written its file
+  n=$(ls mk/cases | grep -c '^[0-9]*\.json$')
+  [ "$n" -lt 4 ] || fail "mpirun: every case finished before the ranks died"
+  [ -f mk/sweep.csv ] && fail "a killed mpirun sweep wrote sweep.csv"
+  # shellcheck disable=SC2086
+  OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 timeout 300 mpirun --oversubscribe \
+    -np 2 "$px" sweep s4.ini $long --deterministic --out mk --mpi --resume 2>mk2.err ||
+    fail "mpirun --resume: exit $? $(cat mk2.err)"
+  [ "$(grep -c 'pitchx sweep: case .* of' mk2.err)" -eq $((4 - n)) ] ||
+    fail "mpirun --resume ran other than the $((4 - n)) missing cases: $(cat mk2.err)"
+  cmp jl/sweep.csv mk/sweep.csv || fail "sweep.csv after mpirun --resume differs"
+  echo "mpirun killed after $n cases; nothing left running; resumed; sweep.csv identical"
   # a bad sweep file under mpirun: exit 2, nothing written, each rank's refusal told apart
   printf '[sweep]\nbase = paper-knm\nterrain.speed_kmh = 5:0:10\n' >bad.ini
   OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 timeout 120 mpirun --oversubscribe \
