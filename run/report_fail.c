@@ -16,11 +16,7 @@ static int json(const char *dir, const char *command, const char *name, const ch
   if (rc) return rc;
   run_json_header(&j, command, det);
   report_json_kv_string(&j, "status", "error");
-  report_json_key(&j, "config");
-  report_json_begin_object(&j);
-  report_json_kv_string(&j, "name", name);
-  report_json_kv_string(&j, "source", source);
-  report_json_end_object(&j);
+  run_json_config_ref(&j, name, source);
   report_json_key(&j, "error");
   report_json_begin_object(&j);
   report_json_kv_int(&j, "exit_status", why->code);
@@ -45,12 +41,9 @@ int run_write_failure(const char *dir, const char *command, const char *name, co
   char cls[300];
   snprintf(cls, sizeof cls, "pitchx.%s", name);
   report_case c = {cls, "run_completed", 0, NAN, NAN, NULL, why->msg, 0.0, 0, 1, why->msg};
-  report_kv props[] = {{"config", name},
-                       {"source", source},
-                       {"pitchx_version", px_version()},
-                       {"sundials_version", run_sundials_version()},
-                       {"ode_version", run_ode_version()}};
-  report_suite s = {name, &c, 1, props, sizeof props / sizeof props[0]};
+  report_kv props[RUN_JUNIT_NPROPS];
+  run_junit_props(props, name, source);
+  report_suite s = {name, &c, 1, props, RUN_JUNIT_NPROPS};
   rc = report_junit_write_suites(o.f, "pitchx", &s, 1, det ? 0 : time(NULL), det, err);
   if ((rc = px_out_finish(&o, rc, err))) return rc;
 

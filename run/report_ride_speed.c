@@ -65,17 +65,11 @@ static void json_course(report_json *j, const run_ride_course *rc, int det) {
 static int write_json(const run_ride_course *rc, size_t n, const run_ride_opts *o,
                       const cfg_config *c, const char *dir, int det, px_err *err) {
   px_out out;
-  int st = run_out_open(&out, dir, "ride.json", err);
-  if (st) return st;
   report_json j;
-  report_json_init(&j, out.f);
-  report_json_begin_object(&j);
+  int st = run_json_open_named(&out, &j, dir, "ride.json", err);
+  if (st) return st;
   run_json_header(&j, "ride", det);
-  report_json_key(&j, "config");
-  report_json_begin_object(&j);
-  report_json_kv_string(&j, "name", c->name);
-  report_json_kv_string(&j, "source", c->source);
-  report_json_end_object(&j);
+  run_json_config_ref(&j, c->name, c->source);
   report_json_kv_number(&j, "limit_w", o->limit_w);
   report_json_kv_number(&j, "speed_from_kmh", o->from_kmh);
   report_json_kv_number(&j, "speed_step_kmh", o->step_kmh);

@@ -316,13 +316,33 @@ int run_out_open(px_out *o, const char *dir, const char *name, px_err *err) {
   return rc ? rc : px_out_open(o, path, err);
 }
 
-/* DIR/report.json opened through px_out, its top-level object begun */
-int run_json_open(px_out *o, report_json *j, const char *dir, px_err *err) {
-  int rc = run_out_open(o, dir, "report.json", err);
+/* DIR/NAME opened through px_out as a JSON document, its top-level object begun */
+int run_json_open_named(px_out *o, report_json *j, const char *dir, const char *name, px_err *err) {
+  int rc = run_out_open(o, dir, name, err);
   if (rc) return rc;
   report_json_init(j, o->f);
   report_json_begin_object(j);
   return PX_OK;
+}
+
+int run_json_open(px_out *o, report_json *j, const char *dir, px_err *err) {
+  return run_json_open_named(o, j, dir, "report.json", err);
+}
+
+void run_json_config_ref(report_json *j, const char *name, const char *source) {
+  report_json_key(j, "config");
+  report_json_begin_object(j);
+  report_json_kv_string(j, "name", name);
+  report_json_kv_string(j, "source", source);
+  report_json_end_object(j);
+}
+
+void run_junit_props(report_kv props[RUN_JUNIT_NPROPS], const char *name, const char *source) {
+  props[0] = (report_kv){"config", name};
+  props[1] = (report_kv){"source", source};
+  props[2] = (report_kv){"pitchx_version", px_version()};
+  props[3] = (report_kv){"sundials_version", run_sundials_version()};
+  props[4] = (report_kv){"ode_version", run_ode_version()};
 }
 
 /* DIR/report.html opened through px_out, the page begun with title as its title and heading */
@@ -485,12 +505,9 @@ static int write_junit(const run_result *r, const char *path, int det, px_err *e
   report_case cases[64];
   static run_case_text text[64];
   size_t n = run_junit_cases(r, cases, 64, text, 0, det);
-  report_kv props[] = {{"config", r->cfg.name},
-                       {"source", r->cfg.source},
-                       {"pitchx_version", px_version()},
-                       {"sundials_version", run_sundials_version()},
-                       {"ode_version", run_ode_version()}};
-  report_suite s = {r->cfg.name, cases, n, props, 5};
+  report_kv props[RUN_JUNIT_NPROPS];
+  run_junit_props(props, r->cfg.name, r->cfg.source);
+  report_suite s = {r->cfg.name, cases, n, props, RUN_JUNIT_NPROPS};
   px_out o;
   int rc = px_out_open(&o, path, err);
   if (rc) return rc;

@@ -17,6 +17,13 @@ void run_json_modes(report_json *j, const analytic_modes *md);
  * title as its title and level-1 heading */
 int run_out_open(px_out *o, const char *dir, const char *name, px_err *err);
 int run_json_open(px_out *o, report_json *j, const char *dir, px_err *err);
+/* DIR/NAME as a JSON document, as run_json_open does for report.json */
+int run_json_open_named(px_out *o, report_json *j, const char *dir, const char *name, px_err *err);
+/* "config": {"name", "source"}: how every report names the config it ran */
+void run_json_config_ref(report_json *j, const char *name, const char *source);
+/* the <properties> of a run's JUnit suite: config, source and the three versions */
+#define RUN_JUNIT_NPROPS 5
+void run_junit_props(report_kv props[RUN_JUNIT_NPROPS], const char *name, const char *source);
 int run_html_open(px_out *o, report_html *h, const char *dir, const char *title, px_err *err);
 void run_json_header(report_json *j, const char *command, int det);
 void run_json_run_members(report_json *j, const run_result *r, int det);

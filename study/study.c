@@ -361,10 +361,10 @@ static void split_one(study_split *sp, const char *q, double ref, const double *
   sp->ref_value = ref;
   sp->user_value = val[user];
   sp->dev_user_rel = (val[user] - ref) / ref;
+  sp->arm_delta_rel = isfinite(arm_val) ? (arm_val - val[user]) / ref : NAN;
   if (n < 2) { /* fewer than two world rungs ran (failed or unstable ones are left out) */
     sp->dev_finest_rel = n ? (val[0] - ref) / ref : NAN;
     sp->dev_zero_rel = sp->dev_zero_prev_rel = sp->model_part_rel = sp->step_part_rel = NAN;
-    sp->arm_delta_rel = isfinite(arm_val) ? (arm_val - val[user]) / ref : NAN;
     return;
   }
   double dh = (val[n - 2] - ref) / ref, dh2 = (val[n - 1] - ref) / ref; /* the two finest */
@@ -377,7 +377,6 @@ static void split_one(study_split *sp, const char *q, double ref, const double *
     sp->dev_zero_prev_rel = study_richardson(h[n - 3], (val[n - 3] - ref) / ref, h[n - 2], dh, p);
   sp->model_part_rel = sp->dev_zero_rel;
   sp->step_part_rel = sp->dev_user_rel - sp->dev_zero_rel;
-  sp->arm_delta_rel = isfinite(arm_val) ? (arm_val - val[user]) / ref : NAN;
 }
 
 /* A ladder longer than STUDY_MAX_ROWS rows. */

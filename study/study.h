@@ -117,8 +117,8 @@ typedef struct study_row {
   double wall_s;                 /* wall time, s */
 } study_row;
 
-/* What the step ladder of one fixed-step method found. */
-/* Each order is study_fit_asymptotic's over the method's rungs. */
+/* What the step ladder of one fixed-step method found; each order is study_fit_asymptotic's
+ * over the method's rungs. */
 typedef struct study_order {
   char method[STUDY_METHOD_MAX];
   study_asym theta_max; /* err_theta_max_rad against step_s */

@@ -30,6 +30,31 @@ run4() { # DIR [options]: the 4-case sweep, 2 s each
   shift
   "$px" sweep s4.ini --set run.duration_s=2 --deterministic --out "$d" "$@" 2>"$d.err"
 }
+ncases() { # DIR: its complete case files
+  ls "$1/cases" 2>/dev/null | grep -c '^[0-9]*\.json$'
+}
+wait_cases() { # DIR N WHAT [LOG]: until DIR has N case files, at most 60 s
+  i=0
+  while [ "$(ncases "$1")" -lt "$2" ]; do
+    i=$((i + 1))
+    [ $i -lt 600 ] || fail "$3${4:+: $(cat "$4")}"
+    sleep 0.1
+  done
+}
+wait_ended() { # -g|-s ID TENTHS WHAT: until no process of the group or session runs
+  i=0
+  while ps -o stat= "$1" "$2" | grep -qv '^Z'; do # zombies wait for init: they do not run
+    i=$((i + 1))
+    [ $i -lt "$3" ] || {
+      pkill -KILL "$1" "$2"
+      fail "$4"
+    }
+    sleep 0.1
+  done
+}
+mpi_env() { # the command as root may run mpirun (CI runs as root)
+  env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 "$@"
+}
 
 case $mode in
 jobs)
@@ -142,15 +167,10 @@ resume)
   setsid "$px" sweep s4.ini --set run.duration_s=2 --deterministic --jobs 1 --out cut \
     2>cut.err &
   pid=$!
-  i=0
-  while [ "$(ls cut/cases 2>/dev/null | grep -c '^[0-9]*\.json$')" -lt 2 ]; do
-    i=$((i + 1))
-    [ $i -lt 600 ] || fail "no two cases after 60 s"
-    sleep 0.1
-  done
+  wait_cases cut 2 "no two cases after 60 s"
   kill -KILL -- -"$pid" 2>/dev/null || kill -KILL "$pid"
   wait "$pid" 2>/dev/null
-  n=$(ls cut/cases | grep -c '^[0-9]*\.json$')
+  n=$(ncases cut)
   [ "$n" -lt 4 ] || fail "every case finished before the kill"
   [ -f cut/sweep.csv ] && fail "a killed sweep wrote sweep.csv"
   ls -l --time-style=+%s.%N cut/cases/0.json >before.txt
@@ -173,15 +193,7 @@ resume)
   done
   kill -KILL "$pid"
   wait "$pid" 2>/dev/null
-  i=0
-  while ps -o stat= -g "$pid" | grep -qv '^Z'; do # zombies wait for init: they do not run
-    i=$((i + 1))
-    [ $i -lt 50 ] || {
-      pkill -KILL -g "$pid"
-      fail "processes of a sweep killed with -9 still run 5 s later"
-    }
-    sleep 0.1
-  done
+  wait_ended -g "$pid" 50 "processes of a sweep killed with -9 still run 5 s later"
   echo "kill -9 of the sweep: no worker or engine left"
   ;;
 slurm)
@@ -203,7 +215,7 @@ mpi)
     ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0"
     export ASAN_OPTIONS
   fi
-  OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 timeout 300 mpirun --oversubscribe \
+  mpi_env timeout 300 mpirun --oversubscribe \
     -np 2 "$px" sweep s4.ini --set run.duration_s=2 --deterministic --out mp --mpi 2>mp.err ||
     fail "mpirun: exit $? $(cat mp.err)"
   cmp j2/sweep.csv mp/sweep.csv || fail "sweep.csv differs between --jobs 2 and --mpi"
@@ -220,32 +232,19 @@ mpi)
   # shellcheck disable=SC2086
   "$px" sweep s4.ini $long --deterministic --jobs 2 --out jl 2>jl.err || fail "--jobs 2, long"
   # shellcheck disable=SC2086
-  OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 setsid mpirun --oversubscribe \
+  setsid env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe \
     -np 2 "$px" sweep s4.ini $long --deterministic --out mk --mpi 2>mk.err &
   pid=$!
-  i=0
-  while [ "$(ls mk/cases 2>/dev/null | grep -c '^[0-9]*\.json$')" -lt 1 ]; do
-    i=$((i + 1))
-    [ $i -lt 600 ] || fail "mpirun: no case after 60 s: $(cat mk.err)"
-    sleep 0.1
-  done
+  wait_cases mk 1 "mpirun: no case after 60 s" mk.err
   kill -KILL "$pid"
   wait "$pid" 2>/dev/null
-  i=0
-  while ps -o stat= -s "$pid" | grep -qv '^Z'; do
-    i=$((i + 1))
-    [ $i -lt 100 ] || {
-      pkill -KILL -s "$pid"
-      fail "processes of an mpirun killed with -9 still run 10 s later"
-    }
-    sleep 0.1
-  done
+  wait_ended -s "$pid" 100 "processes of an mpirun killed with -9 still run 10 s later"
   # counted once nothing runs: a case that was ending as its rank died may have written its file
-  n=$(ls mk/cases | grep -c '^[0-9]*\.json$')
+  n=$(ncases mk)
   [ "$n" -lt 4 ] || fail "mpirun: every case finished before the ranks died"
   [ -f mk/sweep.csv ] && fail "a killed mpirun sweep wrote sweep.csv"
   # shellcheck disable=SC2086
-  OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 timeout 300 mpirun --oversubscribe \
+  mpi_env timeout 300 mpirun --oversubscribe \
     -np 2 "$px" sweep s4.ini $long --deterministic --out mk --mpi --resume 2>mk2.err ||
     fail "mpirun --resume: exit $? $(cat mk2.err)"
   [ "$(grep -c 'pitchx sweep: case .* of' mk2.err)" -eq $((4 - n)) ] ||
@@ -254,8 +253,7 @@ mpi)
   echo "mpirun killed after $n cases; nothing left running; resumed; sweep.csv identical"
   # a bad sweep file under mpirun: exit 2, nothing written, each rank's refusal told apart
   printf '[sweep]\nbase = paper-knm\nterrain.speed_kmh = 5:0:10\n' >bad.ini
-  OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 timeout 120 mpirun --oversubscribe \
-    -np 2 "$px" sweep bad.ini --out mb --mpi 2>mb.err
+  mpi_env timeout 120 mpirun --oversubscribe -np 2 "$px" sweep bad.ini --out mb --mpi 2>mb.err
   st=$?
   [ $st -eq 2 ] || fail "bad sweep file under mpirun: exit $st, not 2"
   [ ! -e mb ] || fail "bad sweep file under mpirun: mb/ was written"
