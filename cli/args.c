@@ -179,10 +179,7 @@ static void print_line(const char *prefix, const char *msg, const char *suffix) 
   for (char *p = plain; *p; p++)
     if (*p == '\n' || *p == '\r') *p = ' ';
   px_escape(plain, shown, sizeof shown);
-  fputs(prefix, stderr);
-  fputs(shown, stderr);
-  fputs(suffix, stderr);
-  fputc('\n', stderr);
+  px_eprintf("%s%s%s\n", prefix, shown, suffix); /* one write: lines of ranks never mix */
 }
 
 const char *cli_show(const char *path) {

@@ -120,30 +120,29 @@ static void print_result(const char *raw, const cmp_result *res) {
   char path[4 * 4096 + 1];
   px_escape(raw, path, sizeof path);
   for (size_t i = 0; i < res->nleft; i++)
-    fprintf(stderr, "pitchx: %s: left out: %s (only in the %s)\n", path, res->left[i].name,
-            res->left[i].side == CMP_SIDE_REF ? "reference" : "test");
+    px_eprintf("pitchx: %s: left out: %s (only in the %s)\n", path, res->left[i].name,
+               res->left[i].side == CMP_SIDE_REF ? "reference" : "test");
   if (res->resampled)
-    fprintf(
-        stderr, "pitchx: %s: note: %s, at %.6g Hz\n", path,
+    px_eprintf(
+        "pitchx: %s: note: %s, at %.6g Hz\n", path,
         res->resampled == CMP_RESAMPLE_BOTH   ? "a grid is not uniform: both interpolated linearly"
         : res->resampled == CMP_RESAMPLE_TEST ? "the test was low-passed onto the reference's grid"
                                               : "the reference was low-passed onto the test's grid",
         1 / res->dt_s);
   for (size_t i = 0; i < res->ncrit; i++)
-    fprintf(stderr, "pitchx: %s\n", res->crit[i].message);
+    px_eprintf("pitchx: %s\n", res->crit[i].message);
   for (size_t i = 0; i < res->nchan; i++) {
     const cmp_channel *h = &res->chan[i];
     if (!h->criteria || !isfinite(h->t_diverge_s)) continue;
-    fprintf(stderr,
-            "pitchx: %s: %s leaves its tube first at t = %.6g s (theta %.4g / %.4g rad, phi "
-            "%.4g / %.4g rad, reference / test); before it: %s\n",
-            path, h->name, h->t_diverge_s, h->div_ref_theta, h->div_test_theta, h->div_ref_phi,
-            h->div_test_phi,
-            h->before_status == PX_OK     ? "every gate passes"
-            : h->before_status == PX_FAIL ? "a gate fails too"
-                                          : "not judged");
+    px_eprintf("pitchx: %s: %s leaves its tube first at t = %.6g s (theta %.4g / %.4g rad, phi "
+               "%.4g / %.4g rad, reference / test); before it: %s\n",
+               path, h->name, h->t_diverge_s, h->div_ref_theta, h->div_test_theta, h->div_ref_phi,
+               h->div_test_phi,
+               h->before_status == PX_OK     ? "every gate passes"
+               : h->before_status == PX_FAIL ? "a gate fails too"
+                                             : "not judged");
   }
-  fprintf(stderr, "pitchx: compare %s: %s\n", path, res->status == PX_OK ? "PASS" : "FAIL");
+  px_eprintf("pitchx: compare %s: %s\n", path, res->status == PX_OK ? "PASS" : "FAIL");
 }
 
 /* reads every test trace (refusing a unit mistake) and compares each with the reference */
@@ -319,8 +318,8 @@ int cmd_compare(int argc, char **argv) {
   verdict = rc;
   if ((rc = segment_fits(a.values[O_SEG], o.cfg.welch_segment_s, res, ntest, &err))) goto cleanup;
   if ((rc = write_all((char **)a.operands + 1, ntest, res, dir, det, &err))) goto cleanup;
-  fprintf(stderr, "pitchx: compare: %s; reports in %s/\n", verdict == PX_OK ? "PASS" : "FAIL",
-          cli_show(dir));
+  px_eprintf("pitchx: compare: %s; reports in %s/\n", verdict == PX_OK ? "PASS" : "FAIL",
+             cli_show(dir));
   rc = verdict;
 cleanup:
   cmp_table_free(&ref);

@@ -44,28 +44,26 @@ static void print_summary(const run_result r[2], const int verdict[2], const run
   for (int k = 1; k >= 0; k--) {
     const cmp_channel *h = run_channel(&r[k], "theta_ddot_rad_s2");
     if (h)
-      fprintf(stderr,
-              "pitchx: %-9s analytic vs ode: peak %.4f vs %.4f rad/s^2 (%+.4f %%), RMS %.4f vs "
-              "%.4f rad/s^2 (%+.4f %%)\n",
-              names[k], h->ref_peak_abs, h->test_peak_abs, 100 * h->peak_rel, h->ref_rms,
-              h->test_rms, 100 * h->rms_rel);
+      px_eprintf("pitchx: %-9s analytic vs ode: peak %.4f vs %.4f rad/s^2 (%+.4f %%), RMS %.4f vs "
+                 "%.4f rad/s^2 (%+.4f %%)\n",
+                 names[k], h->ref_peak_abs, h->test_peak_abs, 100 * h->peak_rel, h->ref_rms,
+                 h->test_rms, 100 * h->rms_rel);
     /* the verdict is every criterion's, not only peak and RMS */
     char words[2048];
     run_verdict_words(&r[k].cmp, words, sizeof words);
-    fprintf(stderr, "pitchx: %-9s %s: %s, %s\n", names[k], k ? "gated verdict" : "information",
-            verdict[k] == PX_OK ? "PASS" : "FAIL", words);
+    px_eprintf("pitchx: %-9s %s: %s, %s\n", names[k], k ? "gated verdict" : "information",
+               verdict[k] == PX_OK ? "PASS" : "FAIL", words);
     if (run_divergence_sentence(&r[k].cmp, "analytic", "ode", words, sizeof words))
-      fprintf(stderr, "pitchx: %-9s %s\n", names[k], words);
+      px_eprintf("pitchx: %-9s %s\n", names[k], words);
   }
-  fprintf(stderr, "pitchx: the paper (MATLAB vs ADAMS): peak 42.04 vs 42.23 rad/s^2 (+0.45 %%), "
-                  "RMS 5.99 vs 6.01 rad/s^2 (+0.33 %%)\n");
-  fprintf(stderr,
-          "pitchx: time %.2f s: settle %.3f s, analytic %.3f s, ode processes %.2f s and %.2f s "
-          "(%.2f s waited for), compare %.3f s, reading reports %.3f s and %.3f s, combined "
-          "report %.3f s, total after the models %.3f s; reports in %s/\n",
-          total, r[0].t_settle_s + r[1].t_settle_s, r[0].t_analytic_s + r[1].t_analytic_s,
-          r[0].t_ode_s, r[1].t_ode_s, t->wait_s, r[0].t_compare_s + r[1].t_compare_s, t->write_s[0],
-          t->write_s[1], t->combined_s, total - t->models_s, dir);
+  px_eprintf("pitchx: the paper (MATLAB vs ADAMS): peak 42.04 vs 42.23 rad/s^2 (+0.45 %%), "
+             "RMS 5.99 vs 6.01 rad/s^2 (+0.33 %%)\n");
+  px_eprintf("pitchx: time %.2f s: settle %.3f s, analytic %.3f s, ode processes %.2f s and %.2f s "
+             "(%.2f s waited for), compare %.3f s, reading reports %.3f s and %.3f s, combined "
+             "report %.3f s, total after the models %.3f s; reports in %s/\n",
+             total, r[0].t_settle_s + r[1].t_settle_s, r[0].t_analytic_s + r[1].t_analytic_s,
+             r[0].t_ode_s, r[1].t_ode_s, t->wait_s, r[0].t_compare_s + r[1].t_compare_s,
+             t->write_s[0], t->write_s[1], t->combined_s, total - t->models_s, dir);
 }
 
 int cmd_paper(int argc, char **argv) {
@@ -92,8 +90,8 @@ int cmd_paper(int argc, char **argv) {
   for (int k = 0; k < 2; k++)
     if ((rc0 = run_guard_check(&c[k], RUN_GUARD_PAPER, a.allow_long, &err))) return cli_fail(&err);
   for (int i = 0; i < c[1].nwarnings; i++)
-    fprintf(stderr, "pitchx: note: %s\n", c[1].warnings[i]);
-  fprintf(stderr, "pitchx: note: paper: %s\n", c[0].warnings[c[0].nwarnings - 1]);
+    px_eprintf("pitchx: note: %s\n", c[1].warnings[i]);
+  px_eprintf("pitchx: note: paper: %s\n", c[0].warnings[c[0].nwarnings - 1]);
   static int verdict[2];
   run_paper_times t;
   double t0 = px_now();

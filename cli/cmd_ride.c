@@ -130,10 +130,9 @@ static int guard_all(const cli_args *a, const cfg_config *cc, size_t n, const ru
                      "%.0f min, above the limit of %.0f min; to proceed: fewer courses, a larger "
                      "--speed-step or --tol-kmh, a lower --speed-max, or --allow-long",
                      cc[0].name, all.runs, all.wall_s / 60, RUN_RIDE_MAX_WALL_S / 60);
-  fprintf(stderr,
-          "pitchx: ride: %zu course(s), at most %d runs of both models, estimated at "
-          "most %.0f s\n",
-          n, all.runs, all.wall_s);
+  px_eprintf("pitchx: ride: %zu course(s), at most %d runs of both models, estimated at "
+             "most %.0f s\n",
+             n, all.runs, all.wall_s);
   return PX_OK;
 }
 
@@ -180,13 +179,12 @@ int cmd_ride(int argc, char **argv) {
   }
   for (size_t i = 0; i < n && !rc; i++)
     for (int k = 0; k < 2; k++)
-      fprintf(stderr, "pitchx: ride %s: %s: ride-limiting speed %.4g km/h (bracket %.4g..%.4g)%s\n",
-              courses[i].profile, k ? "ode" : "analytic", courses[i].limit_kmh[k],
-              courses[i].lo_kmh[k], courses[i].hi_kmh[k],
-              courses[i].monotonic[k] ? "" : "; absorbed power is NOT monotonic in speed");
+      px_eprintf("pitchx: ride %s: %s: ride-limiting speed %.4g km/h (bracket %.4g..%.4g)%s\n",
+                 courses[i].profile, k ? "ode" : "analytic", courses[i].limit_kmh[k],
+                 courses[i].lo_kmh[k], courses[i].hi_kmh[k],
+                 courses[i].monotonic[k] ? "" : "; absorbed power is NOT monotonic in speed");
   if (!rc)
-    fprintf(stderr, "pitchx: ride: %zu course(s), reports in %s/ (%.1f s)\n", n, dir,
-            px_now() - t0);
+    px_eprintf("pitchx: ride: %zu course(s), reports in %s/ (%.1f s)\n", n, dir, px_now() - t0);
   if (od_open) px_outdir_abort(&od);
   for (size_t i = 0; i < n; i++)
     run_ride_course_free(&courses[i]);

@@ -70,14 +70,14 @@ int cmd_run(int argc, char **argv) {
   run_print_stats(stderr, "ode", &c, &r.st_ode);
   run_print_ride(stderr, &r);
   for (size_t i = 0; i < r.cmp.ncrit; i++)
-    fprintf(stderr, "pitchx: %s\n", r.cmp.crit[i].message);
+    px_eprintf("pitchx: %s\n", r.cmp.crit[i].message);
   char words[2048];
   if (run_divergence_sentence(&r.cmp, "analytic", "ode", words, sizeof words))
-    fprintf(stderr, "pitchx: %s: %s\n", c.name, words);
+    px_eprintf("pitchx: %s: %s\n", c.name, words);
   run_verdict_words(&r.cmp, words, sizeof words);
-  fprintf(stderr, "pitchx: %s: %s\n", c.name, words);
-  fprintf(stderr, "pitchx: %s: %s; reports in %s/ (%.2f s)\n", c.name,
-          verdict == PX_OK ? "PASS" : "FAIL", cli_show(dir), px_now() - t0);
+  px_eprintf("pitchx: %s: %s\n", c.name, words);
+  px_eprintf("pitchx: %s: %s; reports in %s/ (%.2f s)\n", c.name,
+             verdict == PX_OK ? "PASS" : "FAIL", cli_show(dir), px_now() - t0);
   rc = verdict;
 cleanup:
   if (od_open) px_outdir_abort(&od);

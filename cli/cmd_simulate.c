@@ -68,7 +68,7 @@ int cmd_simulate(int argc, char **argv) {
     rc = terrain_build(&c.terrain, c.run.duration_s, &tr, &err);
   } else {
     rc = run_settle(&c, &tr, &eq, &err);
-    if (!rc && eq.implausible) fprintf(stderr, "pitchx: warning: %s\n", eq.note);
+    if (!rc && eq.implausible) px_eprintf("pitchx: warning: %s\n", eq.note);
   }
   if (rc) goto cleanup;
   if (a.out && strcmp(a.out, "-") != 0)

@@ -57,7 +57,7 @@ static int settle_json(const cli_spec *spec, int with_modes, int argc, char **ar
   rc = run_settle(&c, &tr, &eq, &err);
   if (!rc && with_modes) rc = analytic_modes_compute(&c.station, &eq, &md, &err);
   if (rc) goto cleanup;
-  if (eq.implausible) fprintf(stderr, "pitchx: warning: %s\n", eq.note);
+  if (eq.implausible) px_eprintf("pitchx: warning: %s\n", eq.note);
   rc = cli_out_open(&out, a.out, &err);
   if (rc) goto cleanup;
   rc = run_write_static_json(out.f, &c, &eq, with_modes ? &md : NULL, &err);

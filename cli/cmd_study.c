@@ -45,7 +45,7 @@ static const cli_spec spec = {
 
 static void progress(void *user, int i, const char *label) {
   double *t0 = user;
-  fprintf(stderr, "\rpitchx study: [%2d] %-40s %6.1f s", i + 1, label, px_now() - *t0);
+  px_eprintf("\rpitchx study: [%2d] %-40s %6.1f s", i + 1, label, px_now() - *t0);
   fflush(stderr);
 }
 
@@ -80,7 +80,7 @@ int cmd_study(int argc, char **argv) {
   study_plan plan;
   study_plan_default(&plan);
   rc = study_run(&c, &plan, tty ? progress : NULL, &t0, r, &err);
-  if (tty) fprintf(stderr, "\r%70s\r", "");
+  if (tty) px_eprintf("\r%70s\r", "");
   if (rc) goto cleanup;
   if (deterministic) {
     for (size_t i = 0; i < r->nrows; i++)

@@ -237,10 +237,10 @@ static void name_rank(const cli_args *a, px_err *err) {
 
 static int report(int rc, const px_err *err, const sweep_exec_opts *o) {
   if (rc == PX_OK || rc == PX_FAIL)
-    fprintf(stderr,
-            "pitchx sweep: %s; results in %s/ (sweep.csv, sweep.json, junit.xml, "
-            "sweep.html)\n",
-            rc == PX_OK ? "PASS: every case passed" : "FAIL: a case failed its tolerances", o->dir);
+    px_eprintf("pitchx sweep: %s; results in %s/ (sweep.csv, sweep.json, junit.xml, "
+               "sweep.html)\n",
+               rc == PX_OK ? "PASS: every case passed" : "FAIL: a case failed its tolerances",
+               o->dir);
   else
     cli_fail(err);
   return rc;

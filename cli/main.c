@@ -48,20 +48,21 @@ static void command_list(char *buf, size_t n) {
 }
 
 int main(int argc, char **argv) {
+  px_stderr_lines();             /* every line of stderr leaves in one write() */
   px_signals_install();          /* an interrupt removes temporaries and exits 128 + signal */
   px_set_invocation(argc, argv); /* for the manifest of every output folder */
   char list[512];
   command_list(list, sizeof list);
   if (argc < 2) {
-    fprintf(stderr, "pitchx: no command given; accepted: %s, --version, --help\n", list);
+    px_eprintf("pitchx: no command given; accepted: %s, --version, --help\n", list);
     return PX_EINPUT;
   }
   const char *name = argv[1];
   int global = !strcmp(name, "--version") || !strcmp(name, "--help") || !strcmp(name, "-h");
   if (global && argc > 2) {
     char shown[1024];
-    fprintf(stderr, "pitchx: %s takes nothing after it; read '%s'; accepted: pitchx %s\n", name,
-            px_escape(argv[2], shown, sizeof shown), name);
+    px_eprintf("pitchx: %s takes nothing after it; read '%s'; accepted: pitchx %s\n", name,
+               px_escape(argv[2], shown, sizeof shown), name);
     return PX_EINPUT;
   }
   if (strcmp(name, "--version") == 0) {
@@ -77,9 +78,9 @@ int main(int argc, char **argv) {
   char shown[1024];
   px_escape(name, shown, 201);
   if (name[0] == '-')
-    fprintf(stderr, "pitchx: unknown option '%s'; accepted: --version, --help, or a command: %s\n",
-            shown, list);
+    px_eprintf("pitchx: unknown option '%s'; accepted: --version, --help, or a command: %s\n",
+               shown, list);
   else
-    fprintf(stderr, "pitchx: unknown command '%s'; accepted: %s\n", shown, list);
+    px_eprintf("pitchx: unknown command '%s'; accepted: %s\n", shown, list);
   return PX_EINPUT;
 }

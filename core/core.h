@@ -53,6 +53,20 @@ const char *px_escape(const char *s, char *buf, size_t n);
  * "...", so that a value shown in a message has a bounded length. */
 void px_shorten(char *dst, size_t n, const char *src);
 
+/* Writes the formatted text to stderr in one write() (retried only for the rest of a short
+ * write), after flushing stderr, so that lines of parallel processes (pool children, MPI ranks,
+ * Slurm tasks sharing a log) never interleave inside a line. Returns the bytes written, -1 on
+ * failure. Every message line pitchx prints goes through it or through a line-buffered
+ * stderr (px_stderr_lines). */
+int px_eprintf(const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 1, 2)))
+#endif
+    ;
+/* Makes stderr line-buffered with a buffer larger than any message, so that a line built by
+ * several stdio calls leaves in one write() at its newline. The program calls it first. */
+void px_stderr_lines(void);
+
 /* pitchx version string, e.g. "0.1.0 (git abc123)". */
 const char *px_version(void);
 

@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <unistd.h>
 
 #ifndef PITCHX_VERSION
 #define PITCHX_VERSION "0.0.0"
@@ -48,6 +49,38 @@ int px_errorf(px_err *e, int code, const char *fmt, ...) {
   va_end(ap2);
   e->code = code;
   return code;
+}
+
+int px_eprintf(const char *fmt, ...) {
+  char local[8192], *buf = local;
+  va_list ap, ap2;
+  va_start(ap, fmt);
+  va_copy(ap2, ap);
+  int len = vsnprintf(local, sizeof local, fmt, ap);
+  va_end(ap);
+  if (len >= (int)sizeof local) {
+    buf = malloc((size_t)len + 1);
+    if (buf)
+      vsnprintf(buf, (size_t)len + 1, fmt, ap2);
+    else
+      buf = local, len = (int)sizeof local - 1; /* the head, still in one write */
+  }
+  va_end(ap2);
+  if (len < 0) return -1;
+  fflush(stderr); /* what stdio holds goes first, so the order is kept */
+  size_t done = 0;
+  while (done < (size_t)len) {
+    ssize_t k = write(STDERR_FILENO, buf + done, (size_t)len - done);
+    if (k <= 0) break;
+    done += (size_t)k;
+  }
+  if (buf != local) free(buf);
+  return done == (size_t)len ? len : -1;
+}
+
+void px_stderr_lines(void) {
+  static char buf[1 << 16];
+  setvbuf(stderr, buf, _IOLBF, sizeof buf);
 }
 
 /* length of the valid UTF-8 sequence at s (1..4), 0 when it is not one */

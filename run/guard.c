@@ -133,10 +133,9 @@ static double progress_env(void) {
   char *end = NULL;
   double x = strtod(v, &end);
   if (end == v || *end || !(x >= 0.01 && x <= 3600.0)) {
-    fprintf(stderr,
-            "pitchx: warning: PITCHX_PROGRESS_EVERY_S: '%.40s' ignored; accepted: a number of "
-            "seconds in [0.01, 3600]\n",
-            v);
+    px_eprintf("pitchx: warning: PITCHX_PROGRESS_EVERY_S: '%.40s' ignored; accepted: a number of "
+               "seconds in [0.01, 3600]\n",
+               v);
     return every = 0.0;
   }
   return every = x;
@@ -158,10 +157,10 @@ void run_progress_note(run_progress *p, double t_sim) {
   if (now - p->last < every) return;
   p->last = now;
   double frac = fmin(1.0, fmax(0.0, t_sim / p->duration_s)), spent = now - p->t0;
-  fprintf(stderr, "pitchx: progress: %s %.1f %% (t = %.6g of %.6g s), %.0f s so far", p->model,
-          100.0 * frac, t_sim, p->duration_s, spent);
-  if (frac > 0.0) fprintf(stderr, ", about %.0f s left", spent * (1.0 - frac) / frac);
-  fputc('\n', stderr);
+  char left[64] = "";
+  if (frac > 0.0) snprintf(left, sizeof left, ", about %.0f s left", spent * (1.0 - frac) / frac);
+  px_eprintf("pitchx: progress: %s %.1f %% (t = %.6g of %.6g s), %.0f s so far%s\n", p->model,
+             100.0 * frac, t_sim, p->duration_s, spent, left);
 }
 
 static int progress_row(void *user, const double row[TR_NCOL]) {

@@ -25,7 +25,7 @@ static pid_t worker_start(const sweep_spec *s, const sweep_plan *p, const sweep_
   if (pid == 0) {
     px_err e = {0};
     int rc = sweep_case_run(p, s->base, id, o, o->keep_runs, &e);
-    if (e.code) fprintf(stderr, "pitchx: case %d: %s\n", id, e.msg);
+    if (e.code) px_eprintf("pitchx: case %d: %s\n", id, e.msg);
     fflush(stderr);
     _exit(rc);
   }
@@ -46,7 +46,7 @@ static int worker_end(const sweep_plan *p, const sweep_exec_opts *o, int id, int
              code);
   px_err e = {0};
   if (sweep_case_write_error(p, id, o->dir, PX_ERUN, msg, &e))
-    fprintf(stderr, "pitchx: case %d: %s\n", id, e.msg);
+    px_eprintf("pitchx: case %d: %s\n", id, e.msg);
   return PX_ERUN;
 }
 
@@ -65,12 +65,12 @@ static void progress_case(progress *g, const sweep_plan *p, int id, int status) 
   char name[512];
   sweep_case_name(p, id, name, sizeof name);
   if (g->mode == 2)
-    fprintf(stderr, "\r\033[Kpitchx sweep: %d of %d, last %s %s, %.1f s, ~%.0f s left", g->done,
-            g->total, sweep_status_name(status), name, el, left);
+    px_eprintf("\r\033[Kpitchx sweep: %d of %d, last %s %s, %.1f s, ~%.0f s left", g->done,
+               g->total, sweep_status_name(status), name, el, left);
   else
-    fprintf(stderr, "pitchx sweep: case %d of %d (id %d: %s): %s, %.1f s elapsed, ~%.0f s left\n",
-            g->done, g->total, id, name, sweep_status_name(status), el, left);
-  if (g->mode == 2 && g->done == g->total) fputc('\n', stderr);
+    px_eprintf("pitchx sweep: case %d of %d (id %d: %s): %s, %.1f s elapsed, ~%.0f s left\n",
+               g->done, g->total, id, name, sweep_status_name(status), el, left);
+  if (g->mode == 2 && g->done == g->total) px_eprintf("\n");
   fflush(stderr);
 }
 

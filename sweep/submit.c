@@ -101,17 +101,17 @@ int sweep_slurm_submit(const sweep_spec *s, int nshards, const char *const *argv
   if ((rc = px_out_open(&o, script_path, err))) return rc;
   fputs(script, o.f);
   if ((rc = px_out_finish(&o, PX_OK, err))) return rc;
-  fprintf(stderr, "pitchx sweep: submitting %d array tasks (%s)%s\n", nshards, script_path,
-          wait ? "; waiting for them" : "");
+  px_eprintf("pitchx sweep: submitting %d array tasks (%s)%s\n", nshards, script_path,
+             wait ? "; waiting for them" : "");
   char *sb[] = {(char *)"sbatch", (char *)"--parsable", script_path, NULL}, id[256];
   int st = spawn(sbatch, sb, wait ? id : NULL, sizeof id, err);
   if (st < 0) return PX_ERUN;
   if (st) return px_errorf(err, PX_ERUN, "sbatch %s: exit status %d", script_path, st);
   if (!wait) return PX_OK;
   id[strcspn(id, ";\n")] = '\0'; /* --parsable: "ID" or "ID;CLUSTER" */
-  fprintf(stderr, "pitchx sweep: job %s submitted; waiting for its tasks\n", id);
+  px_eprintf("pitchx sweep: job %s submitted; waiting for its tasks\n", id);
   st = wait_job(id, err);
   if (st < 0) return PX_ERUN;
-  if (st) fprintf(stderr, "pitchx sweep: squeue -j %s: exit status %d (taken as ended)\n", id, st);
+  if (st) px_eprintf("pitchx sweep: squeue -j %s: exit status %d (taken as ended)\n", id, st);
   return PX_OK;
 }

@@ -42,7 +42,7 @@ static void keep_worst(const sweep_spec *s, const sweep_plan *p, const sweep_exe
     char path[4400];
     px_err e = {0};
     snprintf(path, sizeof path, "%s/runs/%d", o->dir, i);
-    if (px_outdir_remove(path, &e)) fprintf(stderr, "pitchx: note: %s\n", e.msg);
+    if (px_outdir_remove(path, &e)) px_eprintf("pitchx: note: %s\n", e.msg);
   }
   if (t->worst < 0 || t->cases[t->worst].has_run) return;
   if (run_kept(o->dir, t->worst)) {
@@ -55,7 +55,7 @@ static void keep_worst(const sweep_spec *s, const sweep_plan *p, const sweep_exe
   sweep_case_free(&t->cases[t->worst]);
   px_err e = {0};
   if (sweep_case_read(p, t->worst, o->dir, &t->cases[t->worst], &e))
-    fprintf(stderr, "pitchx: note: the worst case's re-run: %s\n", e.msg);
+    px_eprintf("pitchx: note: the worst case's re-run: %s\n", e.msg);
   t->cases[t->worst].id = t->worst;
 }
 

@@ -40,9 +40,8 @@ static void finished(dispenser *d, int id, int rank) {
   if (id < 0 || !d->o->progress) return;
   d->done++;
   double el = px_now() - d->t0;
-  fprintf(stderr,
-          "pitchx sweep: case %d of %d (id %d, rank %d): done, %.1f s elapsed, ~%.0f s left\n",
-          d->done, d->todo, id, rank, el, el / d->done * (d->todo - d->done));
+  px_eprintf("pitchx sweep: case %d of %d (id %d, rank %d): done, %.1f s elapsed, ~%.0f s left\n",
+             d->done, d->todo, id, rank, el, el / d->done * (d->todo - d->done));
 }
 
 /* one request from another rank, if one has come: answered with the next id, or -1 (that

@@ -17,3 +17,9 @@ set_tests_properties(hardening_settle PROPERTIES TIMEOUT 120)
 # The noise floor of a run: the flat road passes, a scaled copy and a wrong shape fail.
 pitchx_test(hardening_floor SOURCES test_floor.c LIBS pitchx_run)
 set_tests_properties(hardening_floor PROPERTIES TIMEOUT 120)
+# Every stderr line in one write() (strace; skipped without it).
+if(TARGET pitchx)
+  add_test(NAME hardening_oneline COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/oneline.sh
+    $<TARGET_FILE:pitchx> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(hardening_oneline PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()
