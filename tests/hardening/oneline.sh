@@ -10,6 +10,8 @@ command -v strace >/dev/null 2>&1 || {
   echo "SKIP: strace not installed (apt-get install strace)"
   exit 77
 }
+# LeakSanitizer cannot run under ptrace (a sanitized build): leaks are the suite's other tests'
+export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 cd "$tmp" || exit 1
