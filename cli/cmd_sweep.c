@@ -74,8 +74,15 @@ static const cli_spec spec = {
                 "sweep's; cases/ID.json, runs/ID/, sweep.*",
     .options = options,
     .noptions = O_N,
-    .details = "Exit status 3 when any case could not complete (the others still run and are "
-               "reported); docs/sweep.md has the details.\n",
+    .allow_long = 1,
+    .details = "Before any case runs, every case's config goes through the run's cost guard and "
+               "the whole sweep's estimate (the cases' times added up, at most 1e5 s; memory, "
+               "at most 2 GB; bytes written, at most 4 GB) is checked: above a limit the sweep "
+               "is refused (exit 2) unless --allow-long, which the Slurm tasks and MPI ranks "
+               "inherit. Each case file records the digest of its resolved config: --resume "
+               "re-runs a case whose base, --set or terrain file changed, --gather refuses it "
+               "(exit 2). Exit status 3 when any case could not complete (the others still run "
+               "and are reported); docs/sweep.md has the details.\n",
     .verifies = "a case failed its tolerances",
 };
 
@@ -124,12 +131,18 @@ static int check_out(const char *dir, const char *file, int dry_run, px_err *err
   if (foreign || dry_run) return PX_OK;
   char path[4200];
   px_out o;
+  /* nothing has run yet: a folder that cannot be made is the user's to fix (exit 2) */
   int rc = px_mkdir_parents(dir, err);
   if (!rc && mkdir(dir, 0777) != 0 && errno != EEXIST)
-    rc = px_errorf(err, PX_ERUN, "--out: cannot create '%s': %s", dir, strerror(errno));
+    rc = px_errorf(err, PX_EINPUT, "--out: cannot create '%s': %s", dir, strerror(errno));
   if (!rc) rc = px_path_join(path, sizeof path, dir, PX_MANIFEST, err);
   if (!rc) rc = px_out_open(&o, path, err);
-  if (rc) return rc;
+  if (rc) {
+    static char why[sizeof err->msg];
+    snprintf(why, sizeof why, "%s", err->msg);
+    return px_errorf(err, PX_EINPUT,
+                     "%s; accepted: an --out folder this user may write (nothing was run)", why);
+  }
   fprintf(o.f,
           "command: pitchx sweep\nversion: %s\nentry: cases/\nentry: runs/\nentry: slurm/\n"
           "entry: sweep.csv\nentry: sweep.json\nentry: junit.xml\nentry: sweep.html\n",
@@ -143,6 +156,31 @@ static void default_dir(const char *file, char *dir, size_t n) {
   size_t l = strlen(b);
   if (l > 4 && strcmp(b + l - 4, ".ini") == 0) l -= 4;
   snprintf(dir, n, "out/sweep/%.*s", (int)l, b);
+}
+
+/* --axes KEY,KEY: two different factors of the sweep */
+static int check_axes(const sweep_spec *s, const char *want, px_err *err) {
+  if (!want) return PX_OK;
+  char keys[SWEEP_MAX_FACTORS * 64 + 64] = "";
+  int f0 = -1, f1 = -1;
+  const char *c = strchr(want, ',');
+  for (int k = 0; k < s->nfactors; k++) {
+    size_t l = strlen(s->factors[k].key), used = strlen(keys);
+    snprintf(keys + used, sizeof keys - used, "%s%s", k ? ", " : "", s->factors[k].key);
+    if (c && (size_t)(c - want) == l && !strncmp(want, s->factors[k].key, l)) f0 = k;
+    if (c && !strcmp(c + 1, s->factors[k].key)) f1 = k;
+  }
+  if (s->nfactors < 2)
+    return px_errorf(err, PX_EINPUT,
+                     "--axes: read '%.200s'; accepted: none, a sweep of one factor (%s) has no "
+                     "heat map",
+                     want, keys);
+  if (f0 < 0 || f1 < 0 || f0 == f1)
+    return px_errorf(err, PX_EINPUT,
+                     "--axes: read '%.200s'; accepted: KEY,KEY, two different factors of %s: "
+                     "%.2000s",
+                     want, s->name, keys);
+  return PX_OK;
 }
 
 /* ---------------------------------------------------------------- --slurm */
@@ -173,6 +211,7 @@ static int slurm(const cli_args *a, const sweep_spec *s, const sweep_plan *p,
   argv[n++] = dir, argv[n++] = "--resume", argv[n++] = "--jobs", argv[n++] = cpus;
   if (o->deterministic) argv[n++] = "--deterministic";
   if (o->keep_runs) argv[n++] = "--keep-runs";
+  if (a->allow_long) argv[n++] = "--allow-long";
   for (int i = 0; i < a->nsets; i++)
     argv[n++] = "--set", argv[n++] = a->sets[i];
   long shards = a->values[O_JOBS]           ? o->jobs
@@ -217,6 +256,7 @@ static int read_opts(const cli_args *a, sweep_exec_opts *o, long *maxc, px_err *
     return px_errorf(err, PX_EINPUT,
                      "--slurm: no sbatch on PATH; accepted: a machine with "
                      "Slurm's client (slurm-wlm), or --jobs N here");
+  if (a->values[O_SLURM] && !a->values[O_DRY] && sweep_slurm_ping(err)) return PX_EINPUT;
   return PX_OK;
 }
 
@@ -236,11 +276,12 @@ static void name_rank(const cli_args *a, px_err *err) {
 }
 
 static int report(int rc, const px_err *err, const sweep_exec_opts *o) {
+  char shown[4 * 4096 + 1];
   if (rc == PX_OK || rc == PX_FAIL)
     px_eprintf("pitchx sweep: %s; results in %s/ (sweep.csv, sweep.json, junit.xml, "
                "sweep.html)\n",
                rc == PX_OK ? "PASS: every case passed" : "FAIL: a case failed its tolerances",
-               o->dir);
+               px_escape(o->dir, shown, sizeof shown));
   else
     cli_fail(err);
   return rc;
@@ -267,8 +308,17 @@ int cmd_sweep(int argc, char **argv) {
   else
     default_dir(a.operands[0], dir, sizeof dir);
   o.dir = dir;
-  if ((rc = check_out(dir, a.operands[0], a.values[O_DRY] != NULL, &err))) goto cleanup;
+  /* every refusal before anything is written: the user's --set lines, --axes, the sweep's
+     bound from its count, then every case through the run's guard */
+  sweep_estimate est;
+  if ((rc = sweep_guard_spec(&s, a.sets, a.nsets, o.jobs, a.allow_long, &est, &err))) goto cleanup;
+  if ((rc = check_axes(&s, a.values[O_AXES], &err))) goto cleanup;
   if ((rc = sweep_plan_build(&s, &p, &err))) goto cleanup;
+  sweep_plan_user_sets(&p, a.sets, a.nsets);
+  if (!a.values[O_GATHER] &&
+      (rc = sweep_guard_cases(&s, &p, o.jobs, o.keep_runs, a.allow_long, &est, &err)))
+    goto cleanup;
+  if ((rc = check_out(dir, a.operands[0], a.values[O_DRY] != NULL, &err))) goto cleanup;
   if (a.values[O_SLURM]) {
     rc = slurm(&a, &s, &p, &o, &err);
     if (rc || !a.values[O_WAIT]) goto cleanup;

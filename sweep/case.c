@@ -37,7 +37,9 @@ typedef struct case_out {
   const run_result *r; /* NULL when the run did not produce one */
   int has_run;
   int det;
-  double t0; /* px_now() at the case's start */
+  double t0;       /* px_now() at the case's start */
+  uint64_t digest; /* of the resolved config (sweep_config_digest) */
+  int has_digest;
 } case_out;
 
 static const char *crit_unit(const cmp_criterion *k) {
@@ -49,6 +51,9 @@ static void case_json_body(report_json *j, const sweep_plan *p, const case_out *
   report_json_kv_string(j, "status", sweep_status_name(c->status));
   report_json_kv_int(j, "exit_status", c->status);
   report_json_kv_string(j, "message", c->message);
+  char hex[24] = "";
+  if (c->has_digest) snprintf(hex, sizeof hex, "%016llx", (unsigned long long)c->digest);
+  report_json_kv_string(j, "config_digest", hex);
   report_json_key(j, "sets");
   report_json_begin_array(j);
   const char *const *sets = sweep_case_sets(p, c->id);
@@ -127,7 +132,9 @@ static int case_write(const sweep_plan *p, const char *dir, const case_out *c, p
 
 int sweep_case_write_error(const sweep_plan *p, int id, const char *dir, int status,
                            const char *message, px_err *err) {
-  case_out c = {id, status, message, NULL, 0, 1, 0};
+  case_out c = {id, status, message, NULL, 0, 1, 0, 0, 0};
+  px_err ignore = {0};
+  c.has_digest = sweep_case_digest(p, id, &c.digest, &ignore) == PX_OK;
   return case_write(p, dir, &c, err);
 }
 
@@ -159,18 +166,14 @@ static double case_margin(const run_result *r) {
 
 int sweep_case_run(const sweep_plan *p, const char *base, int id, const sweep_exec_opts *o,
                    int keep_run, px_err *err) {
-  const char *sets[SWEEP_MAX_FACTORS + 256];
-  int nsets = 0;
-  const char *const *cs = sweep_case_sets(p, id);
-  for (int f = 0; f < p->nfactors; f++)
-    sets[nsets++] = cs[f];
-  for (int i = 0; i < o->nsets && nsets < (int)(sizeof sets / sizeof sets[0]); i++)
-    sets[nsets++] = o->sets[i];
+  (void)base; /* the plan's (sweep_case_config) */
   static cfg_config cfg;
   static run_result r;
   double t0 = px_now();
   px_err why = {0};
-  int status = cfg_load(base, sets, nsets, &cfg, &why);
+  int status = sweep_case_config(p, id, &cfg, &why);
+  uint64_t digest = status == PX_OK ? sweep_config_digest(&cfg) : 0;
+  int has_digest = status == PX_OK;
   if (status == PX_OK) status = terrain_resolve_run(&cfg, &why); /* a whole course by default */
   int ran = 0, began = status == PX_OK;
   if (began) {
@@ -195,7 +198,9 @@ int sweep_case_run(const sweep_plan *p, const char *base, int id, const sweep_ex
                 ran ? &r : NULL,
                 keep && rc == PX_OK && status != PX_EINPUT,
                 o->deterministic,
-                t0};
+                t0,
+                digest,
+                has_digest};
   if (rc == PX_OK) rc = case_write(p, o->dir, &c, err);
   if (began) run_free(&r);
   return rc ? PX_ERUN : status;

@@ -74,6 +74,21 @@ static int fill(const sweep_plan *p, int id, const char *path, const sweep_jv *v
                 px_err *err) {
   if (!same_case(p, id, v))
     return px_errorf(err, PX_EINPUT, "%s: the result of another sweep's case", path);
+  uint64_t want = 0;
+  char hex[24];
+  if (sweep_case_digest(p, id, &want, err)) return PX_EINPUT;
+  snprintf(hex, sizeof hex, "%016llx", (unsigned long long)want);
+  const char *had = sweep_jv_str(v, "config_digest");
+  if (strcmp(had, hex) != 0) {
+    c->stale = 1;
+    char shown[40];
+    px_shorten(shown, sizeof shown, had[0] ? had : "none");
+    return px_errorf(err, PX_EINPUT,
+                     "%s: made from another config (config_digest %s; case %d of this sweep "
+                     "makes %s: the base config, its terrain file, a --set or the pitchx version "
+                     "changed since)",
+                     path, shown, id, hex);
+  }
   c->status = status_of(sweep_jv_str(v, "status"));
   double es = sweep_jv_num(v, "exit_status");
   if (c->status == PX_ERUN && es == PX_EINPUT) c->status = PX_EINPUT;

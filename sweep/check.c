@@ -185,8 +185,14 @@ static int check_factor(sweep_reader *R, const sweep_factor *f, cfg_config *c, p
   const sweep_spec *s = R->s;
   char t[40];
   if (s->design == SWEEP_GRID) {
-    for (int j = 0; j < f->nlevels; j++)
-      if (check_value(R, f, f->levels[j], c, err)) return PX_EINPUT;
+    /* a range's levels are monotone, so the first and last 128 hold every bound a key has
+       (and the integer steps); a range of 1e9 levels is not loaded 1e9 times here (every
+       case is checked again by the sweep's guard, sweep_guard_cases) */
+    for (int j = 0; j < f->nlevels; j++) {
+      if (f->is_range && j == 128 && f->nlevels > 256) j = f->nlevels - 128;
+      sweep_factor_level(f, j, t, sizeof t);
+      if (check_value(R, f, f->is_range ? t : f->levels[j], c, err)) return PX_EINPUT;
+    }
   } else if (s->design == SWEEP_LHS) {
     sweep_fmt_exact(f->lo, t, sizeof t);
     if (check_value(R, f, t, c, err)) return PX_EINPUT;

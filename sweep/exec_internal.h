@@ -52,6 +52,7 @@ typedef struct sweep_case {
   double stat[SWEEP_NSTAT]; /* engine statistics (NaN when not reached) */
   double time_s[SWEEP_NTIME];
   int has_run; /* DIR/runs/ID holds its full run report */
+  int stale;   /* its file is this case's but made from another config (its digest differs) */
 } sweep_case;
 
 const char *sweep_status_name(int status); /* "pass", "fail", "error" */
@@ -66,8 +67,9 @@ int sweep_case_run(const sweep_plan *p, const char *base, int id, const sweep_ex
 int sweep_case_write_error(const sweep_plan *p, int id, const char *dir, int status,
                            const char *message, px_err *err);
 
-/* Reads DIR/cases/ID.json into c. PX_OK; PX_EINPUT when absent, unreadable, or for another
- * case (its sets differ from the plan's): then c->present is 0. */
+/* Reads DIR/cases/ID.json into c. PX_OK; PX_EINPUT when absent, unreadable, for another
+ * case (its sets differ from the plan's), or stale (c->stale: its config_digest is not the
+ * digest of the case's config now, sweep_case_digest): then c->present is 0. */
 int sweep_case_read(const sweep_plan *p, int id, const char *dir, sweep_case *c, px_err *err);
 void sweep_case_free(sweep_case *c);
 

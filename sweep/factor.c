@@ -80,18 +80,20 @@ static int parse_range(const char *text, long max_levels, sweep_factor *f, char 
   }
   f->is_range = 1;
   f->lo = a, f->step = step, f->hi = b;
+  f->from = a, f->to = b;
   f->numeric = 1;
-  f->levels = calloc((size_t)count, sizeof *f->levels);
-  if (!f->levels) return PX_ERUN;
-  for (int i = 0; i < (int)count; i++) {
-    double v = a + i * step;
-    if (fabs(v - b) <= 1e-9 * fabs(step)) v = b;
-    char t[40];
-    snprintf(t, sizeof t, "%.15g", v);
-    if (!(f->levels[i] = dup_range(t, t + strlen(t)))) return PX_ERUN;
-    f->nlevels = i + 1;
-  }
+  f->nlevels = (int)count; /* the levels are made on demand (sweep_factor_level) */
   return PX_OK;
+}
+
+void sweep_factor_level(const sweep_factor *f, int j, char *buf, size_t n) {
+  if (!f->is_range) {
+    snprintf(buf, n, "%s", j >= 0 && j < f->nlevels && f->levels ? f->levels[j] : "");
+    return;
+  }
+  double v = f->from + j * f->step, b = f->to;
+  if (fabs(v - b) <= 1e-9 * fabs(f->step)) v = b;
+  snprintf(buf, n, "%.15g", v);
 }
 
 /* ---------------------------------------------------------------- v1, v2, ... */

@@ -59,6 +59,11 @@ int sweep_table_gather(const sweep_spec *s, const sweep_plan *p, const char *dir
     px_err e = {0};
     if (sweep_case_read(p, i, dir, &t->cases[i], &e) == PX_ERUN)
       return px_errorf(err, PX_ERUN, "%s", e.msg);
+    if (t->cases[i].stale)
+      return px_errorf(err, PX_EINPUT,
+                       "%s; accepted: results of this sweep's configs only (run it with "
+                       "--resume to re-run the stale cases, or without to start afresh)",
+                       e.msg);
     t->cases[i].id = i;
     int st = t->cases[i].status;
     if (!t->cases[i].present) continue;

@@ -14,10 +14,10 @@
 /* ---------------------------------------------------------------- axes */
 
 typedef struct axis {
-  int f;          /* factor index */
-  int n;          /* distinct levels */
-  const char **v; /* their text, first-seen order */
-  int *at;        /* per case: its level index */
+  int f;    /* factor index */
+  int n;    /* distinct levels */
+  char **v; /* their text (copies), first-seen order */
+  int *at;  /* per case: its level index */
 } axis;
 
 static const char *value_of(const sweep_plan *p, int id, int f) {
@@ -34,13 +34,15 @@ static int axis_build(const sweep_plan *p, int f, axis *a) {
     int k = 0;
     while (k < a->n && strcmp(a->v[k], s) != 0)
       k++;
-    if (k == a->n) a->v[a->n++] = s;
+    if (k == a->n && !(a->v[a->n++] = strdup(s))) return -1;
     a->at[i] = k;
   }
   return 0;
 }
 
 static void axis_free(axis *a) {
+  for (int k = 0; a->v && k < a->n; k++)
+    free(a->v[k]);
   free(a->v);
   free(a->at);
 }

@@ -13,48 +13,63 @@ void sweep_morris_level(double lo, double hi, int p, int j, char *buf, size_t n)
 
 void sweep_plan_free(sweep_plan *p) {
   if (!p) return;
-  for (long i = 0; p->sets && i < (long)p->ncases * p->nfactors; i++)
-    free(p->sets[i]);
-  free(p->sets);
   free(p->keys);
   free(p->x);
   free(p->u);
   free(p->lo);
   free(p->hi);
+  free(p->stride);
+  free(p->width);
+  free(p->scratch);
+  free(p->cur);
   memset(p, 0, sizeof *p);
 }
 
-const char *const *sweep_case_sets(const sweep_plan *p, int id) {
-  if (!p || id < 0 || id >= p->ncases) return NULL;
-  return (const char *const *)&p->sets[(size_t)id * (size_t)p->nfactors];
-}
-
-/* case i, factor f := text (and its number) */
-static int put(sweep_plan *p, int i, int f, const char *text) {
-  size_t at = (size_t)i * (size_t)p->nfactors + (size_t)f;
-  size_t n = strlen(p->keys[f]) + 1 + strlen(text) + 1;
-  p->sets[at] = malloc(n);
-  if (!p->sets[at]) return PX_ERUN;
-  snprintf(p->sets[at], n, "%s=%s", p->keys[f], text);
+/* a level's number as the case's override reads it: NaN for words */
+static double text_x(const char *text) {
   char *end = NULL;
   double v = strtod(text, &end);
-  p->x[at] = end != text && !*end && isfinite(v) ? v : NAN;
-  return PX_OK;
+  return end != text && !*end && isfinite(v) ? v : NAN;
 }
 
-/* ---------------------------------------------------------------- grid */
-
-/* case i: factor f at level (i / stride_f) mod nlevels_f, stride of the last factor 1 */
-static int build_grid(const sweep_spec *s, sweep_plan *p) {
-  for (int i = 0; i < p->ncases; i++) {
-    long rest = i;
-    for (int f = s->nfactors - 1; f >= 0; f--) {
-      const sweep_factor *F = &s->factors[f];
-      if (put(p, i, f, F->levels[rest % F->nlevels])) return PX_ERUN;
-      rest /= F->nlevels;
-    }
+/* the value text of case id, factor f (made from the index: nothing is stored for a grid) */
+static void value_text(const sweep_plan *p, int id, int f, char *buf, size_t n) {
+  size_t at = (size_t)id * (size_t)p->nfactors + (size_t)f;
+  if (p->design == SWEEP_GRID) {
+    const sweep_factor *F = &p->factors[f];
+    sweep_factor_level(F, (int)((id / p->stride[f]) % F->nlevels), buf, n);
+  } else if (p->design == SWEEP_LHS) {
+    sweep_fmt_exact(p->x[at], buf, n);
+  } else {
+    int j = (int)lround(p->u[at] * (p->levels - 1));
+    sweep_morris_level(p->lo[f], p->hi[f], p->levels, j, buf, n);
   }
-  return PX_OK;
+}
+
+const char *const *sweep_case_sets(const sweep_plan *p, int id) {
+  if (!p || id < 0 || id >= p->ncases || !p->cur) return NULL;
+  char *w = p->scratch;
+  for (int f = 0; f < p->nfactors; f++) {
+    size_t room = p->width[f];
+    int k = snprintf(w, room, "%s=", p->keys[f]);
+    value_text(p, id, f, w + k, room - (size_t)k);
+    p->cur[f] = w;
+    w += room;
+  }
+  return (const char *const *)p->cur;
+}
+
+double sweep_plan_x(const sweep_plan *p, int id, int f) {
+  if (!p || id < 0 || id >= p->ncases || f < 0 || f >= p->nfactors) return NAN;
+  if (p->x) return p->x[(size_t)id * (size_t)p->nfactors + (size_t)f];
+  char t[4200];
+  value_text(p, id, f, t, sizeof t);
+  return text_x(t);
+}
+
+/* lhs, morris: case i, factor f := the number of its text */
+static void put(sweep_plan *p, int i, int f, const char *text) {
+  p->x[(size_t)i * (size_t)p->nfactors + (size_t)f] = text_x(text);
 }
 
 /* ---------------------------------------------------------------- Latin hypercube */
@@ -76,7 +91,7 @@ static int build_lhs(const sweep_spec *s, sweep_plan *p) {
       if ((v - F->lo) * (v - F->hi) > 0) v = fabs(v - F->lo) < fabs(v - F->hi) ? F->lo : F->hi;
       char t[40];
       sweep_fmt_exact(v, t, sizeof t);
-      rc = put(p, i, f, t);
+      put(p, i, f, t);
     }
   }
   free(perm);
@@ -170,7 +185,7 @@ static int build_morris(const sweep_spec *s, sweep_plan *p) {
         char text[40];
         sweep_morris_level(s->factors[f].lo, s->factors[f].hi, P, j, text, sizeof text);
         p->u[(size_t)i * k + f] = (double)j / (P - 1);
-        rc = put(p, i, f, text);
+        put(p, i, f, text);
       }
     }
     out++;
@@ -184,6 +199,25 @@ static int build_morris(const sweep_spec *s, sweep_plan *p) {
 }
 
 /* ---------------------------------------------------------------- entry point */
+/* ---------------------------------------------------------------- entry point */
+
+/* the scratch of sweep_case_sets: per factor its key, '=' and the longest value text */
+static int plan_scratch(const sweep_spec *s, sweep_plan *p) {
+  size_t total = 0;
+  p->width = calloc((size_t)p->nfactors, sizeof *p->width);
+  if (!p->width) return PX_ERUN;
+  for (int f = 0; f < p->nfactors; f++) {
+    const sweep_factor *F = &s->factors[f];
+    size_t w = 48; /* a number: %.15g or the shortest exact decimal */
+    for (int j = 0; !F->is_range && j < F->nlevels; j++)
+      if (strlen(F->levels[j]) + 1 > w) w = strlen(F->levels[j]) + 1;
+    p->width[f] = strlen(p->keys[f]) + 1 + w;
+    total += p->width[f];
+  }
+  p->scratch = malloc(total);
+  p->cur = calloc((size_t)p->nfactors, sizeof *p->cur);
+  return p->scratch && p->cur ? PX_OK : PX_ERUN;
+}
 
 int sweep_plan_build(const sweep_spec *s, sweep_plan *p, px_err *err) {
   memset(p, 0, sizeof *p);
@@ -194,28 +228,34 @@ int sweep_plan_build(const sweep_spec *s, sweep_plan *p, px_err *err) {
   p->design = s->design;
   p->nfactors = k;
   p->ncases = (int)s->ncases;
+  p->factors = s->factors;
+  p->base = s->base;
   p->r = s->design == SWEEP_MORRIS ? s->r : 0;
   p->levels = s->design == SWEEP_MORRIS ? s->levels : 0;
   p->keys = calloc((size_t)k, sizeof *p->keys);
-  p->sets = calloc(cells, sizeof *p->sets);
-  p->x = calloc(cells, sizeof *p->x);
   p->lo = calloc((size_t)k, sizeof *p->lo);
   p->hi = calloc((size_t)k, sizeof *p->hi);
+  p->stride = calloc((size_t)k, sizeof *p->stride);
+  /* a grid's cases are made from their index: only lhs and morris hold a table */
+  if (s->design != SWEEP_GRID) p->x = calloc(cells, sizeof *p->x);
   if (s->design == SWEEP_MORRIS) p->u = calloc(cells, sizeof *p->u);
-  if (!p->keys || !p->sets || !p->x || !p->lo || !p->hi || (s->design == SWEEP_MORRIS && !p->u)) {
+  if (!p->keys || !p->lo || !p->hi || !p->stride || (s->design != SWEEP_GRID && !p->x) ||
+      (s->design == SWEEP_MORRIS && !p->u)) {
     rc = PX_ERUN;
     goto cleanup;
   }
-  for (int f = 0; f < k; f++) {
+  long stride = 1;
+  for (int f = k - 1; f >= 0; f--) {
     snprintf(p->keys[f], SWEEP_KEY_MAX, "%s", s->factors[f].key);
     p->lo[f] = s->factors[f].is_range ? s->factors[f].lo : NAN;
     p->hi[f] = s->factors[f].is_range ? s->factors[f].hi : NAN;
+    p->stride[f] = stride; /* grid: factor f at level (i / stride_f) mod nlevels_f */
+    stride *= s->factors[f].nlevels > 0 ? s->factors[f].nlevels : 1;
   }
-  if (s->design == SWEEP_GRID)
-    rc = build_grid(s, p);
-  else if (s->design == SWEEP_LHS)
+  if ((rc = plan_scratch(s, p))) goto cleanup;
+  if (s->design == SWEEP_LHS)
     rc = build_lhs(s, p);
-  else
+  else if (s->design == SWEEP_MORRIS)
     rc = build_morris(s, p);
 cleanup:
   if (rc) {
@@ -223,4 +263,17 @@ cleanup:
     return px_errorf(err, rc, "%s: out of memory for %ld cases", s->name, s->ncases);
   }
   return PX_OK;
+}
+
+double sweep_plan_memory_B(const sweep_spec *s) {
+  double cells = (double)s->ncases * s->nfactors;
+  if (s->design == SWEEP_GRID) return 0;
+  if (s->design == SWEEP_LHS) return 8.0 * cells + 4.0 * (double)s->ncases;
+  double M = s->candidates > s->r ? s->candidates : s->r, rows = (s->nfactors + 1.0) * s->nfactors;
+  return 16.0 * cells + 4.0 * M * rows + (M > s->r ? 16.0 * M * M : 0);
+}
+
+void sweep_plan_user_sets(sweep_plan *p, const char *const *sets, int nsets) {
+  p->user_sets = sets;
+  p->nuser_sets = nsets;
 }

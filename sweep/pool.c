@@ -76,16 +76,24 @@ static void progress_case(progress *g, const sweep_plan *p, int id, int status) 
 
 /* ---------------------------------------------------------------- the pool */
 
-/* the ids this process runs: the shard's (or all), less the complete ones on --resume */
-static int todo_list(const sweep_plan *p, const sweep_exec_opts *o, int *ids) {
-  int n = o->shard_n ? sweep_shard(o->shard_i, o->shard_n, p->ncases, ids) : p->ncases;
-  if (!o->shard_n)
-    for (int i = 0; i < n; i++)
-      ids[i] = i;
-  int k = 0;
-  for (int i = 0; i < n; i++)
-    if (!o->resume || !sweep_case_done(p, o->dir, ids[i])) ids[k++] = ids[i];
-  return k;
+/* The next id this process runs, from position *at on: the shard's (or every) id, less the
+ * complete ones on --resume; -1 after the last. Made as it goes, so that the memory does not
+ * grow with the number of cases. */
+static int todo_next(const sweep_plan *p, const sweep_exec_opts *o, long *at) {
+  for (;;) {
+    long id = o->shard_n ? o->shard_i + *at * (long)o->shard_n : *at;
+    if (id >= p->ncases) return -1;
+    (*at)++;
+    if (!o->resume || !sweep_case_done(p, o->dir, (int)id)) return (int)id;
+  }
+}
+
+static int todo_count(const sweep_plan *p, const sweep_exec_opts *o) {
+  long at = 0;
+  int n = 0;
+  while (todo_next(p, o, &at) >= 0)
+    n++;
+  return n;
 }
 
 static int pool_wait(const sweep_plan *p, const sweep_exec_opts *o, pid_t *pids, int *slot_id,
@@ -105,25 +113,26 @@ static int pool_wait(const sweep_plan *p, const sweep_exec_opts *o, pid_t *pids,
 
 int sweep_exec(const sweep_spec *s, const sweep_plan *p, const sweep_exec_opts *o, px_err *err) {
   int jobs = o->jobs < 1 ? 1 : o->jobs;
-  int *ids = malloc(((size_t)p->ncases + 1) * sizeof *ids);
   pid_t *pids = calloc((size_t)jobs, sizeof *pids);
   int *slot_id = calloc((size_t)jobs, sizeof *slot_id);
   int rc = PX_OK;
-  if (!ids || !pids || !slot_id) {
-    rc = px_errorf(err, PX_ERUN, "sweep: no memory for %d cases", p->ncases);
+  if (!pids || !slot_id) {
+    rc = px_errorf(err, PX_ERUN, "sweep: no memory for %d workers", jobs);
     goto cleanup;
   }
-  int n = todo_list(p, o, ids), next = 0, active = 0;
+  long at = 0;
+  int n = todo_count(p, o), next = todo_next(p, o, &at), active = 0;
   progress g = {0, n, o->progress, px_now()};
-  while (next < n || active > 0) {
-    for (int k = 0; k < jobs && next < n && rc == PX_OK; k++) {
+  while (next >= 0 || active > 0) {
+    for (int k = 0; k < jobs && next >= 0 && rc == PX_OK; k++) {
       if (pids[k]) continue;
-      pid_t pid = worker_start(s, p, o, ids[next], err);
+      pid_t pid = worker_start(s, p, o, next, err);
       if (pid < 0) {
         rc = PX_ERUN;
         break;
       }
-      pids[k] = pid, slot_id[k] = ids[next++], active++;
+      pids[k] = pid, slot_id[k] = next, active++;
+      next = todo_next(p, o, &at);
     }
     if (active == 0) break;
     int got = pool_wait(p, o, pids, slot_id, jobs, &g);
@@ -134,7 +143,6 @@ int sweep_exec(const sweep_spec *s, const sweep_plan *p, const sweep_exec_opts *
     active -= got;
   }
 cleanup:
-  free(ids);
   free(pids);
   free(slot_id);
   return rc;

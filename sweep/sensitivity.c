@@ -67,14 +67,14 @@ static void column_stats(const sweep_plan *p, const double *y, int f, double *me
   int n = 0; /* two passes: the mean, then the squared deviations from it */
   for (int i = 0; i < p->ncases; i++) {
     if (!isfinite(y[i])) continue;
-    double v = f < 0 ? y[i] : p->x[(size_t)i * p->nfactors + f];
+    double v = f < 0 ? y[i] : sweep_plan_x(p, i, f);
     n++;
     s += v;
   }
   *mean = n ? s / n : NAN;
   for (int i = 0; i < p->ncases; i++) {
     if (!isfinite(y[i])) continue;
-    double v = f < 0 ? y[i] : p->x[(size_t)i * p->nfactors + f];
+    double v = f < 0 ? y[i] : sweep_plan_x(p, i, f);
     ss += (v - *mean) * (v - *mean);
   }
   *sd = n > 1 ? sqrt(ss / (n - 1)) : NAN;
@@ -83,7 +83,7 @@ static void column_stats(const sweep_plan *p, const double *y, int f, double *me
 /* a factor enters the fit when it is a finite number in every row in use and not constant */
 static int usable(const sweep_plan *p, const double *y, int f) {
   for (int i = 0; i < p->ncases; i++)
-    if (isfinite(y[i]) && !isfinite(p->x[(size_t)i * p->nfactors + f])) return 0;
+    if (isfinite(y[i]) && !isfinite(sweep_plan_x(p, i, f))) return 0;
   double mean, sd;
   column_stats(p, y, f, &mean, &sd);
   return sd > 0;
@@ -122,7 +122,7 @@ int sweep_src(const sweep_plan *p, const double *y, double *src, double *r2, px_
     if (!isfinite(y[i])) continue;
     A[row] = 1.0;
     for (int f = 0; f < k; f++)
-      if (col[f] > 0) A[(size_t)col[f] * m + row] = p->x[(size_t)i * k + f];
+      if (col[f] > 0) A[(size_t)col[f] * m + row] = sweep_plan_x(p, i, f);
     b[row++] = y[i];
   }
   lapack_int info = LAPACKE_dgels(LAPACK_COL_MAJOR, 'N', m, nc, 1, A, m, b, m);
@@ -139,7 +139,7 @@ int sweep_src(const sweep_plan *p, const double *y, double *src, double *r2, px_
     if (!isfinite(y[i])) continue;
     double fit = b[0];
     for (int f = 0; f < k; f++)
-      if (col[f] > 0) fit += b[col[f]] * p->x[(size_t)i * k + f];
+      if (col[f] > 0) fit += b[col[f]] * sweep_plan_x(p, i, f);
     ss_res += (y[i] - fit) * (y[i] - fit);
     ss_tot += (y[i] - ymean) * (y[i] - ymean);
   }

@@ -5,6 +5,8 @@
 #include "exec_internal.h"
 
 #include <errno.h>
+#include <fcntl.h>
+#include <signal.h>
 #include <spawn.h>
 #include <stdlib.h>
 #include <string.h>
@@ -63,6 +65,59 @@ static int spawn(const char *prog, char *const argv[], char *out, size_t n, px_e
   return WIFEXITED(ws) ? WEXITSTATUS(ws) : 128 + (WIFSIGNALED(ws) ? WTERMSIG(ws) : 0);
 }
 
+/* prog argv with its output discarded, for at most timeout_s: its exit status, 124 when it
+ * ran out of time (killed), -1 when it could not start */
+static int spawn_quiet(const char *prog, char *const argv[], double timeout_s) {
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&fa, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
+  pid_t pid;
+  int e = posix_spawn(&pid, prog, &fa, NULL, argv, environ);
+  posix_spawn_file_actions_destroy(&fa);
+  if (e) return -1;
+  px_signals_register_child(pid);
+  int ws = 0, st = 124;
+  for (double t = 0; t < timeout_s; t += 0.05) {
+    pid_t got = waitpid(pid, &ws, WNOHANG);
+    if (got == pid) {
+      st = WIFEXITED(ws) ? WEXITSTATUS(ws) : 128 + (WIFSIGNALED(ws) ? WTERMSIG(ws) : 0);
+      break;
+    }
+    nanosleep(&(struct timespec){0, 50000000}, NULL);
+  }
+  if (st == 124) {
+    kill(pid, SIGKILL);
+    while (waitpid(pid, &ws, 0) < 0 && errno == EINTR)
+      ;
+  }
+  px_signals_unregister_child(pid);
+  return st;
+}
+
+#define SLURM_WHAT_TO_DO                                                                           \
+  "accepted: a machine whose Slurm client reaches a controller: export SLURM_CONF=PATH of the "    \
+  "cluster's slurm.conf (scripts/slurm-local start makes a one-node cluster here, and "            \
+  "scripts/slurm-local env prints its SLURM_CONF), or run the sweep here with --jobs N"
+
+int sweep_slurm_ping(px_err *err) {
+  const char *conf = getenv("SLURM_CONF");
+  struct stat st;
+  if (conf && conf[0] && (stat(conf, &st) != 0 || !S_ISREG(st.st_mode)))
+    return px_errorf(err, PX_EINPUT, "--slurm: SLURM_CONF='%.300s' is not a file (%s); %s", conf,
+                     stat(conf, &st) != 0 ? strerror(errno) : "not a regular file",
+                     SLURM_WHAT_TO_DO);
+  char scontrol[4200];
+  if (!sweep_which("scontrol", scontrol, sizeof scontrol)) return PX_OK; /* sbatch will say */
+  char *argv[] = {(char *)"scontrol", (char *)"ping", NULL};
+  int rc = spawn_quiet(scontrol, argv, 20.0);
+  if (rc == 0 || rc < 0) return PX_OK;
+  return px_errorf(err, PX_EINPUT,
+                   "--slurm: no Slurm controller answers (scontrol ping: %s; nothing was "
+                   "submitted); %s",
+                   rc == 124 ? "no answer in 20 s" : "it failed", SLURM_WHAT_TO_DO);
+}
+
 /* until no task of job id is pending or running, asking squeue every 0.25 s (sbatch --wait
  * asks at 2, 10 and 42 s: a 4-s sweep waited 10 s); 0, or squeue's status when it fails */
 static int wait_job(const char *id, px_err *err) {
@@ -106,7 +161,10 @@ int sweep_slurm_submit(const sweep_spec *s, int nshards, const char *const *argv
   char *sb[] = {(char *)"sbatch", (char *)"--parsable", script_path, NULL}, id[256];
   int st = spawn(sbatch, sb, wait ? id : NULL, sizeof id, err);
   if (st < 0) return PX_ERUN;
-  if (st) return px_errorf(err, PX_ERUN, "sbatch %s: exit status %d", script_path, st);
+  if (st) /* sbatch submitted nothing: no case ran */
+    return px_errorf(err, PX_EINPUT,
+                     "--slurm: sbatch %s: exit status %d, nothing was submitted; %s", script_path,
+                     st, SLURM_WHAT_TO_DO);
   if (!wait) return PX_OK;
   id[strcspn(id, ";\n")] = '\0'; /* --parsable: "ID" or "ID;CLUSTER" */
   px_eprintf("pitchx sweep: job %s submitted; waiting for its tasks\n", id);

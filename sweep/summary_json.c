@@ -29,8 +29,11 @@ static void json_design(report_json *j, const sweep_spec *s) {
     report_json_kv_bool(j, "range", x->is_range);
     report_json_key(j, "levels");
     report_json_begin_array(j);
-    for (int l = 0; l < x->nlevels; l++)
-      report_json_string(j, x->levels[l]);
+    for (int l = 0; l < x->nlevels; l++) {
+      char t[64];
+      sweep_factor_level(x, l, t, sizeof t);
+      report_json_string(j, x->is_range ? t : x->levels[l]);
+    }
     report_json_end_array(j);
     report_json_end_object(j);
   }
@@ -168,6 +171,11 @@ int sweep_write_json(const sweep_table *t, const char *path, px_err *err) {
   report_json_kv_string(&j, "pitchx_version", px_version());
   report_json_kv_string(&j, "sweep", t->spec->name);
   report_json_kv_string(&j, "base", t->spec->base);
+  report_json_key(&j, "sets"); /* the user's --set lines, after every case's own */
+  report_json_begin_array(&j);
+  for (int i = 0; i < t->plan->nuser_sets; i++)
+    report_json_string(&j, t->plan->user_sets[i]);
+  report_json_end_array(&j);
   json_design(&j, t->spec);
   json_summary(&j, t, y);
   report_json_key(&j, "cases");

@@ -41,10 +41,13 @@ typedef struct sweep_factor {
   char key[SWEEP_KEY_MAX]; /* "terrain.speed_kmh" */
   int line;                /* line in the sweep file */
   int is_range;            /* 1: a:step:b; 0: a comma-separated list */
-  double lo, step, hi;     /* the range as written (lo = a, hi = b; a may exceed b) */
-  int nlevels;             /* grid levels: the list, or the range expanded */
-  char **levels;           /* text of each grid level (a list's items as written; a range's
-                              values as the shortest decimal, %.15g) */
+  double lo, step, hi;     /* the range (lo = a, hi = b as written for grid; lhs and morris
+                              sort them, lo <= hi) */
+  double from, to;         /* the range as written: a, b (a may exceed b) */
+  int nlevels;             /* grid levels: the list, or the range's count */
+  char **levels;           /* a list's items as written; NULL for a range, whose levels are
+                              made on demand (sweep_factor_level), so that a range of 1e9
+                              values costs no memory */
   int numeric;             /* 1 when every level is a finite number */
 } sweep_factor;
 
@@ -94,17 +97,30 @@ int sweep_load_buffer(const char *name, const char *data, size_t len, long max_c
                       sweep_spec *s, px_err *err);
 void sweep_spec_free(sweep_spec *s);
 
+/* The text of level j of a factor: a list's item as written, or a range's a + j step printed
+ * %.15g (exactly b when within 1e-9 step of it). */
+void sweep_factor_level(const sweep_factor *f, int j, char *buf, size_t n);
+
 /* ---------------------------------------------------------------- the plan: cases */
 
 typedef struct sweep_plan {
   sweep_design design;
   int nfactors, ncases;
   char (*keys)[SWEEP_KEY_MAX]; /* nfactors factor keys */
-  char **sets;                 /* ncases * nfactors "section.key=value", case-major */
-  double *x;                   /* ncases * nfactors values as numbers (NaN for words) */
+  double *x;                   /* lhs, morris: ncases * nfactors values as numbers (NaN for
+                                  words), case-major; NULL for a grid (sweep_plan_x) */
   double *u;                   /* morris: ncases * nfactors positions in [0, 1]; else NULL */
   double *lo, *hi;             /* nfactors range bounds (NaN for lists) */
   int r, levels;               /* morris: trajectories, p; cases are r blocks of nfactors+1 */
+  /* the rest is private to sweep/: */
+  const sweep_factor *factors;  /* the spec's (a plan lives no longer than its spec) */
+  const char *base;             /* the spec's base config */
+  const char *const *user_sets; /* the user's --set lines, applied after the case's */
+  int nuser_sets;               /* (sweep_plan_user_sets) */
+  long *stride;                 /* grid: case i has factor f at (i / stride_f) mod n_f */
+  size_t *width;                /* the scratch of sweep_case_sets, per factor */
+  char *scratch;
+  char **cur;
 } sweep_plan;
 
 /* Builds the cases of a loaded spec.
@@ -121,8 +137,17 @@ typedef struct sweep_plan {
 int sweep_plan_build(const sweep_spec *s, sweep_plan *p, px_err *err);
 void sweep_plan_free(sweep_plan *p);
 
-/* The nfactors overrides of case id, to pass as cfg_load's sets. */
+/* The nfactors overrides of case id, to pass as cfg_load's sets, made from the index (a grid
+ * holds no table: its memory does not grow with the number of cases). The strings live in the
+ * plan until the next call on the same plan. NULL for an id outside the plan. */
 const char *const *sweep_case_sets(const sweep_plan *p, int id);
+/* Case id's value of factor f as a number (NaN for a word, or outside the plan). */
+double sweep_plan_x(const sweep_plan *p, int id, int f);
+/* Bytes the plan of a loaded spec will hold (docs/sweep.md): grid 0; lhs 8 n k + 4 n;
+ * morris 16 ncases k + 4 M (k+1) k (+ 16 M^2 with candidates M > r). */
+double sweep_plan_memory_B(const sweep_spec *s);
+/* The user's --set lines that every case applies after its own (sets must outlive p). */
+void sweep_plan_user_sets(sweep_plan *p, const char *const *sets, int nsets);
 
 /* The batch script of `--slurm` (and of its --dry-run): #SBATCH lines for the job name, the
  * array 0-(nshards-1)[%max_parallel], CPUs per task, partition, time limit, output files
@@ -133,6 +158,54 @@ const char *const *sweep_case_sets(const sweep_plan *p, int id);
  * or expand it). */
 int sweep_slurm_script(const sweep_slurm *sl, int nshards, const char *const *argv, int argc,
                        const char *log_dir, char *buf, size_t n, px_err *err);
+
+/* ---------------------------------------------------------------- the cost guard, the digest */
+
+/* Limits of a whole sweep (sweep/guard.c, docs/sweep.md "The cost guard"), refused with
+ * PX_EINPUT before anything runs unless --allow-long. */
+#define SWEEP_GUARD_MAX_CASE_S 1e5   /* the cases' estimated times added up: about 28 h */
+#define SWEEP_GUARD_MAX_MEMORY_B 2e9 /* the plan, the gathered cases, a case per job */
+#define SWEEP_GUARD_MAX_OUTPUT_B 4e9 /* case files and kept run reports */
+#define SWEEP_CASE_MIN_S 0.05        /* a case's least time: fork, settling, compare, write */
+#define SWEEP_CASE_TABLE_B 8192.0    /* a gathered case in memory (its criteria included) */
+#define SWEEP_CASE_FILE_B 4096.0     /* one DIR/cases/ID.json */
+
+typedef struct sweep_estimate {
+  double cases;
+  double case_s;            /* every case's estimate added up, s */
+  double wall_s;            /* case_s / jobs */
+  double memory_B;          /* the plan + cases x SWEEP_CASE_TABLE_B + jobs x the largest case */
+  double output_B;          /* case files, every run report with --keep-runs, else the largest */
+  double case_max_s;        /* the longest case */
+  double case_max_memory_B; /* the largest case's memory */
+  int worst_id;             /* the longest case, -1 none */
+  int jobs;
+} sweep_estimate;
+
+/* Before the plan is made: the user's --set lines on the base (cfg_load's own message, "--set
+ * #N: ...", as `pitchx run` gives it; a --set of a swept key is noted on stderr, as it replaces
+ * the factor's value in every case), and the sweep bounded from
+ * its number of cases alone, each case at its least (SWEEP_CASE_MIN_S, SWEEP_CASE_TABLE_B,
+ * SWEEP_CASE_FILE_B): so a grid of 1e9 cases is refused at once. PX_EINPUT with one line. */
+int sweep_guard_spec(const sweep_spec *s, const char *const *sets, int nsets, int jobs,
+                     int allow_long, sweep_estimate *e, px_err *err);
+/* Every case's resolved config (sweep_case_config, terrain_resolve_run) through the run's
+ * guard (run_guard_check: the plausibility of the verdict and the limits of one run), each
+ * estimate added up and the sums against the limits. PX_EINPUT "SWEEP: case ID (NAME): why"
+ * for the first case refused, or the totals. */
+int sweep_guard_cases(const sweep_spec *s, const sweep_plan *p, int jobs, int keep_runs,
+                      int allow_long, sweep_estimate *e, px_err *err);
+
+/* Case id's config as it runs: cfg_load of the base with the case's overrides, then the
+ * user's (sweep_plan_user_sets); a refusal names the factor or the user's --set #N. */
+int sweep_case_config(const sweep_plan *p, int id, cfg_config *c, px_err *err);
+/* FNV-1a 64 of "pitchx VERSION\n", then "section.key=value\n" for every key of c (cfg_visit,
+ * table order), then the bytes of the csv or crg terrain file it reads. */
+uint64_t sweep_config_digest(const cfg_config *c);
+/* sweep_config_digest of case id's config. */
+int sweep_case_digest(const sweep_plan *p, int id, uint64_t *digest, px_err *err);
+/* FNV-1a 64 of n bytes (offset basis 0xcbf29ce484222325, prime 0x100000001b3). */
+uint64_t sweep_fnv1a64(const void *data, size_t n);
 
 /* ---------------------------------------------------------------- the designs' random stream */
 
@@ -252,9 +325,16 @@ int sweep_gather(const sweep_spec *s, const sweep_plan *p, const sweep_exec_opts
 /* --slurm: writes the batch script (sweep_slurm_script, logs under DIR/slurm/) as
  * DIR/slurm/job.sh and submits it with sbatch (found on PATH; --wait when wait). argv: the
  * command every array task runs, before its --shard. dry_run prints the script on stdout and
- * submits nothing. PX_EINPUT without sbatch on PATH; PX_ERUN when sbatch failed. */
+ * submits nothing. PX_EINPUT without sbatch on PATH, or when sbatch failed (nothing was
+ * submitted); PX_ERUN when the script could not be written. */
 int sweep_slurm_submit(const sweep_spec *s, int nshards, const char *const *argv, int argc,
                        const char *dir, int wait, int dry_run, px_err *err);
+
+/* Before --slurm writes or submits anything: PX_EINPUT with what to do (SLURM_CONF,
+ * scripts/slurm-local) when $SLURM_CONF names no file or `scontrol ping` (on PATH) fails or
+ * gives no answer in 20 s; PX_OK otherwise (also without scontrol: sbatch's failure is then
+ * PX_EINPUT too, as nothing was submitted). */
+int sweep_slurm_ping(px_err *err);
 
 /* 1 and the path in buf when prog is an executable file in a folder of $PATH. */
 int sweep_which(const char *prog, char *buf, size_t n);

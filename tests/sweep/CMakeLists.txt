@@ -4,6 +4,7 @@ pitchx_test(sweep_sensitivity SOURCES test_sensitivity.c LIBS pitchx_sweep)
 pitchx_test(sweep_shard SOURCES test_shard.c LIBS pitchx_sweep)
 pitchx_test(sweep_slurm SOURCES test_slurm.c LIBS pitchx_sweep)
 pitchx_test(sweep_mutations SOURCES test_mutations.c LIBS pitchx_sweep)
+pitchx_test(sweep_guard SOURCES test_guard.c LIBS pitchx_sweep)
 # the real single-node cluster: skipped unless PITCHX_SLURM_TESTS=1 (root, slurm-wlm, munge)
 add_test(NAME sweep_slurm_local COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/slurm_local.sh
   ${PROJECT_SOURCE_DIR})
@@ -17,6 +18,12 @@ if(TARGET pitchx)
     set_tests_properties(sweep_cli_${m} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
   endforeach()
   set_tests_properties(sweep_cli_slurm sweep_cli_mpi PROPERTIES RUN_SERIAL TRUE)
+  # the guard, the resume digest and the early refusals (sweep_guard.sh)
+  foreach(m guard digest refuse)
+    add_test(NAME sweep_guard_${m} COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/sweep_guard.sh ${m}
+      $<TARGET_FILE:pitchx>)
+    set_tests_properties(sweep_guard_${m} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+  endforeach()
   if(PITCHX_SANITIZE)
     # Open MPI's own libraries leak at MPI_Finalize (libmpi, libopen-pal and their plug-ins);
     # LeakSanitizer is switched off for the mpirun'd ranks only, every other check stays

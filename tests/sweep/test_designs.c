@@ -138,8 +138,8 @@ static void test_grid_order(void **state) {
     snprintf(b, sizeof b, "terrain.profile=%s", want[i][1]);
     assert_string_equal(sets[0], a);
     assert_string_equal(sets[1], b);
-    assert_true(p.x[i * 2] == atof(want[i][0]));
-    assert_true(isnan(p.x[i * 2 + 1]));
+    assert_true(sweep_plan_x(&p, i, 0) == atof(want[i][0]));
+    assert_true(isnan(sweep_plan_x(&p, i, 1)));
   }
   assert_null(sweep_case_sets(&p, 6));
   /* every case's overrides load on the base */
@@ -164,7 +164,7 @@ static void test_grid_complete(void **state) {
   assert_int_equal(p.ncases, 60);
   int seen[4][3][5] = {{{0}}};
   for (int i = 0; i < 60; i++) {
-    const double *x = &p.x[i * 3];
+    double x[3] = {sweep_plan_x(&p, i, 0), sweep_plan_x(&p, i, 1), sweep_plan_x(&p, i, 2)};
     int a = (int)lround(x[0] / 5) - 1, b = x[1] == 500 ? 0 : x[1] == 1000 ? 1 : 2;
     int c = (int)lround(x[2] * 4);
     seen[a][b][c]++;
@@ -206,16 +206,22 @@ static void test_lhs_strata(void **state) {
   sweep_spec *s2 = spec_of(text);
   sweep_plan p2;
   plan_of(s2, &p2);
-  for (int i = 0; i < 150; i++)
-    assert_string_equal(p.sets[i], p2.sets[i]);
+  for (int i = 0; i < 150; i++) {
+    char a[128];
+    snprintf(a, sizeof a, "%s", sweep_case_sets(&p, i / 3)[i % 3]);
+    assert_string_equal(a, sweep_case_sets(&p2, i / 3)[i % 3]);
+  }
   drop(s2, &p2);
   s2 = spec_of("[sweep]\nbase = paper-knm\ndesign = lhs\nn = 50\nseed = 4\n"
                "terrain.speed_kmh = 5:1:60\nmbd.erp = 1:-0.5:0\n"
                "station.torsion_damping_Nms_per_rad = 500:100:2000\n");
   plan_of(s2, &p2);
   int same = 0;
-  for (int i = 0; i < 150; i++)
-    same += strcmp(p.sets[i], p2.sets[i]) == 0;
+  for (int i = 0; i < 150; i++) {
+    char a[128];
+    snprintf(a, sizeof a, "%s", sweep_case_sets(&p, i / 3)[i % 3]);
+    same += strcmp(a, sweep_case_sets(&p2, i / 3)[i % 3]) == 0;
+  }
   assert_true(same < 10);
   drop(s2, &p2);
   drop(s, &p);

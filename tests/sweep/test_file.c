@@ -13,6 +13,15 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+/* level j of a factor as the cases write it (a range's levels are made on demand) */
+static const char *level(const sweep_factor *f, int j) {
+  static char buf[8][64];
+  static int next;
+  char *b = buf[next++ % 8];
+  sweep_factor_level(f, j, b, 64);
+  return b;
+}
+
 static int load(const char *text, long max_cases, sweep_spec *s, px_err *err) {
   memset(err, 0, sizeof *err);
   return sweep_load_buffer("s.ini", text, strlen(text), max_cases, s, err);
@@ -57,11 +66,11 @@ static void test_grid_file(void **state) {
   assert_int_equal(s->max_cases, SWEEP_DEFAULT_MAX_CASES);
   /* 5, 10, ..., 60 is 12 speeds; 12 x 3 x 3 cases */
   assert_int_equal(s->factors[0].nlevels, 12);
-  assert_string_equal(s->factors[0].levels[0], "5");
-  assert_string_equal(s->factors[0].levels[11], "60");
+  assert_string_equal(level(&s->factors[0], 0), "5");
+  assert_string_equal(level(&s->factors[0], 11), "60");
   assert_int_equal(s->factors[0].line, 4);
   assert_int_equal(s->factors[1].numeric, 0);
-  assert_string_equal(s->factors[1].levels[2], "bump");
+  assert_string_equal(level(&s->factors[1], 2), "bump");
   assert_int_equal(s->factors[2].numeric, 1);
   assert_int_equal(s->ncases, 12 * 3 * 3);
   sweep_spec_free(s);
@@ -79,11 +88,11 @@ static void test_range_rounding(void **state) {
                 0, s, &err);
   if (rc) fail_msg("%s", err.msg);
   assert_int_equal(s->factors[0].nlevels, 3);
-  assert_string_equal(s->factors[0].levels[1], "0.2");
-  assert_string_equal(s->factors[0].levels[2], "0.3");
+  assert_string_equal(level(&s->factors[0], 1), "0.2");
+  assert_string_equal(level(&s->factors[0], 2), "0.3");
   assert_int_equal(s->factors[1].nlevels, 5);
-  assert_string_equal(s->factors[1].levels[1], "52.5");
-  assert_string_equal(s->factors[1].levels[4], "30");
+  assert_string_equal(level(&s->factors[1], 1), "52.5");
+  assert_string_equal(level(&s->factors[1], 4), "30");
   sweep_spec_free(s);
   free(s);
 }

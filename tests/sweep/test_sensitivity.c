@@ -66,7 +66,7 @@ static double *linear_outputs(const sweep_plan *p) {
   for (int i = 0; i < p->ncases; i++) {
     y[i] = 3;
     for (int f = 0; f < 4; f++)
-      y[i] += B[f] * p->x[i * 4 + f];
+      y[i] += B[f] * sweep_plan_x(p, i, f);
   }
   return y;
 }
@@ -119,7 +119,12 @@ static void check_src_linear(const char *text, int orthogonal) {
   assert_true(fabs(r2 - 1) < 1e-9);
   double sy = sd_of(y, p.ncases, 1), sum2 = 0;
   for (int f = 0; f < 4; f++) {
-    double want = B[f] * sd_of(&p.x[f], p.ncases, 4) / sy;
+    double *xf = malloc((size_t)p.ncases * sizeof *xf);
+    assert_non_null(xf);
+    for (int i = 0; i < p.ncases; i++)
+      xf[i] = sweep_plan_x(&p, i, f);
+    double want = B[f] * sd_of(xf, p.ncases, 1) / sy;
+    free(xf);
     assert_true(fabs(src[f] - want) < 1e-9);
     sum2 += src[f] * src[f];
   }
@@ -142,7 +147,7 @@ static void test_src_refusals(void **state) {
   double *y = malloc(8 * sizeof *y), src[2], r2;
   px_err err = {0};
   for (int i = 0; i < 8; i++)
-    y[i] = 7 * p.x[i * 2] + (i % 2); /* the course adds 1 */
+    y[i] = 7 * sweep_plan_x(&p, i, 0) + (i % 2); /* the course adds 1 */
   assert_int_equal(sweep_src(&p, y, src, &r2, &err), PX_OK);
   assert_true(isnan(src[1])); /* words are not regressed on */
   assert_true(src[0] > 0.99 && r2 < 1);
