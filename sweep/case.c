@@ -171,6 +171,13 @@ int sweep_case_run(const sweep_plan *p, const char *base, int id, const sweep_ex
   static run_result r;
   double t0 = px_now();
   px_err why = {0};
+  /* the report an earlier run of this case kept (of another config, when --resume re-runs a
+     stale case) must not stand for this run's: the gathering takes runs/ID/ as the case's */
+  char old[4400];
+  if (case_path(old, sizeof old, o->dir, "runs", id, "", &why) == PX_OK &&
+      px_outdir_remove(old, &why) != PX_OK)
+    px_eprintf("pitchx: note: case %d: %s\n", id, why.msg);
+  why = (px_err){0};
   int status = sweep_case_config(p, id, &cfg, &why);
   uint64_t digest = status == PX_OK ? sweep_config_digest(&cfg) : 0;
   int has_digest = status == PX_OK;

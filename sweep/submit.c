@@ -156,8 +156,9 @@ int sweep_slurm_submit(const sweep_spec *s, int nshards, const char *const *argv
   if ((rc = px_out_open(&o, script_path, err))) return rc;
   fputs(script, o.f);
   if ((rc = px_out_finish(&o, PX_OK, err))) return rc;
-  px_eprintf("pitchx sweep: submitting %d array tasks (%s)%s\n", nshards, script_path,
-             wait ? "; waiting for them" : "");
+  char shown[4 * sizeof script_path + 1];
+  px_eprintf("pitchx sweep: submitting %d array tasks (%s)%s\n", nshards,
+             px_escape(script_path, shown, sizeof shown), wait ? "; waiting for them" : "");
   char *sb[] = {(char *)"sbatch", (char *)"--parsable", script_path, NULL}, id[256];
   int st = spawn(sbatch, sb, wait ? id : NULL, sizeof id, err);
   if (st < 0) return PX_ERUN;
@@ -167,7 +168,8 @@ int sweep_slurm_submit(const sweep_spec *s, int nshards, const char *const *argv
                      st, SLURM_WHAT_TO_DO);
   if (!wait) return PX_OK;
   id[strcspn(id, ";\n")] = '\0'; /* --parsable: "ID" or "ID;CLUSTER" */
-  px_eprintf("pitchx sweep: job %s submitted; waiting for its tasks\n", id);
+  px_eprintf("pitchx sweep: job %s submitted; waiting for its tasks\n",
+             px_escape(id, shown, sizeof shown));
   st = wait_job(id, err);
   if (st < 0) return PX_ERUN;
   if (st) px_eprintf("pitchx sweep: squeue -j %s: exit status %d (taken as ended)\n", id, st);

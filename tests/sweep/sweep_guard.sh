@@ -96,6 +96,17 @@ INI
   rc=$?
   [ $rc -eq 2 ] || fail "--gather of stale cases: exit $rc, expected 2: $(cat g.err)"
   grep -q 'cases/0.json: made from another config' g.err || fail "--gather: $(cat g.err)"
+  # a run report an earlier run kept is not taken for a re-run case's: case 0, the worst,
+  # keeps its report ahead of time (its margin, of rms_rel, the smallest so far); re-run with
+  # rms_tol_rel = 0.5 its margins are all larger, so it claims nothing, and the gathering must
+  # not take the old runs/0/ for it
+  "$px" sweep d.ini --deterministic --jobs 1 --out k 2>k.err || fail "k: exit $?"
+  [ -f k/runs/0/report.json ] || fail "k: case 0 kept no report"
+  "$px" sweep d.ini --deterministic --jobs 1 --resume --set compare.rms_tol_rel=0.5 --out k \
+    2>k1.err || fail "k: --resume: exit $? $(cat k1.err)"
+  for r in k/runs/*/report.json; do
+    grep -q '"tolerance": 0.5,' "$r" || fail "$r: a report of the earlier config"
+  done
   # the base edited: the same
   "$px" sweep d.ini --deterministic --jobs 1 --out e 2>e.err || fail "e: exit $?"
   printf '[compare]\npeak_tol_rel = 0\n' >>base.ini
