@@ -40,7 +40,9 @@ static const cli_option options[O_N] = {
     {"--deterministic", NULL,
      "write every time as 0, so that any way of running the sweep gives "
      "byte-identical sweep.csv, sweep.json and junit.xml"},
-    {"--resume", NULL, "skip every case whose result DIR/cases/ID.json is complete"},
+    {"--resume", NULL,
+     "skip every case whose result DIR/cases/ID.json is complete and was made from the same "
+     "config (its config_digest); re-run the others"},
     {"--partial", NULL, "summarize although some cases have no result (they are listed)"},
     {"--keep-runs", NULL,
      "keep every case's full run report under DIR/runs/ID/ (default: the "
@@ -55,10 +57,12 @@ static const cli_option options[O_N] = {
     {"--mpi", NULL,
      "run under mpirun -np N: every rank runs cases, one at a time (N = cores); rank 0 also "
      "hands them out and summarizes"},
-    {"--axes", "KEY,KEY", "the two factors of the heat maps (default: the first two)"},
+    {"--axes", "KEY,KEY",
+     "the two factors of the heat maps, two different factor keys of the sweep file (default: "
+     "the first two)"},
     {"--gather", NULL,
      "run no case: summarize DIR/cases/ as it is (after --shard or Slurm "
-     "tasks)"},
+     "tasks); a case file made from another config is refused (exit 2)"},
 };
 
 static const cli_spec spec = {

@@ -176,7 +176,7 @@ int sweep_case_run(const sweep_plan *p, const char *base, int id, const sweep_ex
   char old[4400];
   if (case_path(old, sizeof old, o->dir, "runs", id, "", &why) == PX_OK &&
       px_outdir_remove(old, &why) != PX_OK)
-    px_eprintf("pitchx: note: case %d: %s\n", id, why.msg);
+    px_eprintf("pitchx: note: case %d: %s\n", id, px_escape(why.msg, old, sizeof old));
   why = (px_err){0};
   int status = sweep_case_config(p, id, &cfg, &why);
   uint64_t digest = status == PX_OK ? sweep_config_digest(&cfg) : 0;

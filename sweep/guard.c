@@ -176,11 +176,15 @@ static void set_is_factor(const sweep_spec *s, const char *set, int i) {
     n--;
   while (n && (*set == ' ' || *set == '\t'))
     set++, n--;
+  char name[4 * sizeof s->name + 1], value[256], shown[4 * sizeof value + 1];
   for (int f = 0; f < s->nfactors; f++)
-    if (strlen(s->factors[f].key) == n && !strncmp(s->factors[f].key, set, n))
+    if (strlen(s->factors[f].key) == n && !strncmp(s->factors[f].key, set, n)) {
+      px_shorten(value, sizeof value, eq + 1);
       px_eprintf("pitchx sweep: note: --set #%d: %s is a factor of the sweep (%s:%d); the --set "
-                 "applies after the case's value, so every case takes '%.60s'\n",
-                 i + 1, s->factors[f].key, s->name, s->factors[f].line, eq + 1);
+                 "applies after the case's value, so every case takes '%s'\n",
+                 i + 1, s->factors[f].key, px_escape(s->name, name, sizeof name),
+                 s->factors[f].line, px_escape(value, shown, sizeof shown));
+    }
 }
 
 int sweep_guard_spec(const sweep_spec *s, const char *const *sets, int nsets, int jobs,

@@ -25,7 +25,8 @@ static pid_t worker_start(const sweep_spec *s, const sweep_plan *p, const sweep_
   if (pid == 0) {
     px_err e = {0};
     int rc = sweep_case_run(p, s->base, id, o, o->keep_runs, &e);
-    if (e.code) px_eprintf("pitchx: case %d: %s\n", id, e.msg);
+    char shown[4 * sizeof e.msg + 1];
+    if (e.code) px_eprintf("pitchx: case %d: %s\n", id, px_escape(e.msg, shown, sizeof shown));
     fflush(stderr);
     _exit(rc);
   }
@@ -45,8 +46,9 @@ static int worker_end(const sweep_plan *p, const sweep_exec_opts *o, int id, int
     snprintf(msg, sizeof msg, "the case's process ended with exit status %d without its result",
              code);
   px_err e = {0};
+  char shown[4 * sizeof e.msg + 1];
   if (sweep_case_write_error(p, id, o->dir, PX_ERUN, msg, &e))
-    px_eprintf("pitchx: case %d: %s\n", id, e.msg);
+    px_eprintf("pitchx: case %d: %s\n", id, px_escape(e.msg, shown, sizeof shown));
   return PX_ERUN;
 }
 

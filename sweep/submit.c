@@ -172,6 +172,8 @@ int sweep_slurm_submit(const sweep_spec *s, int nshards, const char *const *argv
              px_escape(id, shown, sizeof shown));
   st = wait_job(id, err);
   if (st < 0) return PX_ERUN;
-  if (st) px_eprintf("pitchx sweep: squeue -j %s: exit status %d (taken as ended)\n", id, st);
+  if (st)
+    px_eprintf("pitchx sweep: squeue -j %s: exit status %d (taken as ended)\n",
+               px_escape(id, shown, sizeof shown), st);
   return PX_OK;
 }
