@@ -315,12 +315,16 @@ int cmd_sweep(int argc, char **argv) {
   /* every refusal before anything is written: the user's --set lines, --axes, the sweep's
      bound from its count, then every case through the run's guard */
   sweep_estimate est;
-  if ((rc = sweep_guard_spec(&s, a.sets, a.nsets, o.jobs, a.allow_long, &est, &err))) goto cleanup;
+  /* the cases at once on one machine: a Slurm task runs cpus_per_task, an MPI rank one */
+  int here = a.values[O_SLURM] ? (s.slurm.cpus_per_task > 0 ? s.slurm.cpus_per_task : 1)
+             : a.values[O_MPI] ? 1
+                               : o.jobs;
+  if ((rc = sweep_guard_spec(&s, a.sets, a.nsets, here, a.allow_long, &est, &err))) goto cleanup;
   if ((rc = check_axes(&s, a.values[O_AXES], &err))) goto cleanup;
   if ((rc = sweep_plan_build(&s, &p, &err))) goto cleanup;
   sweep_plan_user_sets(&p, a.sets, a.nsets);
   if (!a.values[O_GATHER] &&
-      (rc = sweep_guard_cases(&s, &p, o.jobs, o.keep_runs, a.allow_long, &est, &err)))
+      (rc = sweep_guard_cases(&s, &p, here, o.keep_runs, a.allow_long, &est, &err)))
     goto cleanup;
   if ((rc = check_out(dir, a.operands[0], a.values[O_DRY] != NULL, &err))) goto cleanup;
   if (a.values[O_SLURM]) {

@@ -141,8 +141,11 @@ static int check_totals(const sweep_spec *s, const sweep_estimate *e, int bound,
                         px_err *err) {
   const char *what = NULL;
   double value = 0, limit = 0;
+  int jobs = 0; /* the memory of the cases running at once is what went over */
   if (!(e->memory_B <= SWEEP_GUARD_MAX_MEMORY_B)) {
     what = "bytes held in memory (the plan, the gathered cases and the largest case per job)";
+    jobs = !bound &&
+           e->memory_B - fmin(e->jobs, e->cases) * e->case_max_memory_B <= SWEEP_GUARD_MAX_MEMORY_B;
     value = e->memory_B, limit = SWEEP_GUARD_MAX_MEMORY_B;
   } else if (!(e->case_s <= SWEEP_GUARD_MAX_CASE_S)) {
     what = "seconds of case time (every case's estimate, added up)";
@@ -161,10 +164,12 @@ static int check_totals(const sweep_spec *s, const sweep_estimate *e, int bound,
                    "%s: the sweep's %.0f cases would take %s%.3g %s, above the limit of %.3g "
                    "(estimates%s: %s of case time, about %s at --jobs %d, %s in memory, %s "
                    "written); to proceed: fewer cases (fewer levels, n, r or a lower "
-                   "--max-cases) or shorter ones, or give --allow-long (docs/sweep.md, the cost "
-                   "guard)",
+                   "--max-cases)%s, or give --allow-long (docs/sweep.md, the cost guard)",
                    s->name, e->cases, bound ? "at least " : "an estimated ", value, what, limit,
-                   bound ? ", each case at its least" : "", cs, wall, e->jobs, mem, out);
+                   bound ? ", each case at its least" : "", cs, wall, e->jobs, mem, out,
+                   bound  ? ""
+                   : jobs ? ", shorter ones or a lower --jobs (each job holds a case's run)"
+                          : " or shorter ones");
 }
 
 /* a --set of a key that is a factor replaces the factor's value in every case: said once */
