@@ -68,6 +68,7 @@ set(PITCHX_MODULES
   core       # status codes, errors, atomic output, trace, run statistics, paths, interrupts
   config     # the parameter set and the INI reader
   terrain    # the base excitation both models read
+  vehicle    # the constitutive laws (tyre, torsion bar and damper), written once for every engine
   analytic   # the paper's equations (SUNDIALS, KINSOL, LAPACKE)
   mbd        # the same station as rigid bodies in ODE
   compare    # two traces in time and frequency, with a verdict

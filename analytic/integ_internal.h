@@ -14,6 +14,7 @@
 #define PITCHX_ANALYTIC_INTEG_INTERNAL_H
 
 #include "analytic.h"
+#include "vehicle.h"
 
 #include <math.h>
 #include <sundials/sundials_nvector.h>
@@ -38,14 +39,15 @@ static inline void integ_accel(const analytic_fused *p, const double x[4], doubl
   double bx = -p->Lt * sb * bd2 - (p->d * st + p->L * ct) * w2;
   double bz = p->Lt * cb * bd2 + (p->d * ct - p->L * st) * w2;
   double z1 = p->z1c - p->Lt * cb - p->d * ct + p->L * st;
-  double F = p->kt * (Y - z1);
-  if (p->unilateral && F < 0.0) F = 0.0;
+  double F =
+      vehicle_tire_force(p->kt, p->unilateral ? CFG_TIRE_UNILATERAL : CFG_TIRE_BILATERAL, Y - z1);
   double m1Lt = p->m1 * p->Lt;
   double M00 = p->I + p->m1 * (A * A + B * B);
   double M01 = m1Lt * (A * sb + B * cb);
   double M11 = m1Lt * p->Lt;
   double f0 = -p->m1 * (bz * A + bx * B) + (F - p->m1g) * A - p->mgL2 * ct;
-  double f1 = -m1Lt * (bz * sb + bx * cb) + (F - p->m1g) * p->Lt * sb - p->k * x[1] - p->ct * phd;
+  double f1 = -m1Lt * (bz * sb + bx * cb) + (F - p->m1g) * p->Lt * sb -
+              vehicle_torsion_spring(p->k, x[1]) - vehicle_torsion_damper(p->ct, phd);
   double det = M00 * M11 - M01 * M01;
   qdd[0] = (M11 * f0 - M01 * f1) / det;
   qdd[1] = (M00 * f1 - M01 * f0) / det;

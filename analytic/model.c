@@ -37,6 +37,7 @@
  * where F = kt (Y - z1) is the tyre force (0 when unilateral and tensile).
  */
 #include "analytic.h"
+#include "vehicle.h"
 
 #include <math.h>
 
@@ -92,7 +93,8 @@ static void forces(const cfg_station *s, const kin *k, const double q[2], const 
          s->m * s->g * 0.5 * s->L * k->ct;
   /* eq. (4): the same about the arm pivot, plus the torsion bar and its damper */
   f[1] = -s->m1 * s->Lt * (k->bz * k->sb + k->bx * k->cb) + F * s->Lt * k->sb -
-         s->m1 * s->g * s->Lt * k->sb - s->k * q[1] - s->ct * qd[1];
+         s->m1 * s->g * s->Lt * k->sb - vehicle_torsion_spring(s->k, q[1]) -
+         vehicle_torsion_damper(s->ct, qd[1]);
 }
 
 /* q'' = M^-1 f, the 2x2 system by Cramer's rule */
@@ -110,9 +112,7 @@ void analytic_wheel(const cfg_station *s, const double q[2], double *x1, double 
 }
 
 double analytic_tire_force(const cfg_station *s, double z1, double Y) {
-  double f = s->kt * (Y - z1);
-  if (s->tire == CFG_TIRE_UNILATERAL && f < 0.0) return 0.0;
-  return f;
+  return vehicle_tire_force(s->kt, s->tire, Y - z1);
 }
 
 void analytic_mass_matrix(const cfg_station *s, const double q[2], double M[4]) {
@@ -145,10 +145,8 @@ double analytic_energy(const cfg_station *s, const double q[2], const double qd[
   double x1d = k.B * qd[0] + s->Lt * k.cb * qd[1];
   double z1d = k.A * qd[0] + s->Lt * k.sb * qd[1];
   double t = 0.5 * s->I * qd[0] * qd[0] + 0.5 * s->m1 * (x1d * x1d + z1d * z1d);
-  double stretch = k.z1 - Y;
-  if (s->tire == CFG_TIRE_UNILATERAL && stretch > 0.0) stretch = 0.0;
-  double v = s->m * s->g * 0.5 * s->L * k.st + s->m1 * s->g * k.z1 + 0.5 * s->k * q[1] * q[1] +
-             0.5 * s->kt * stretch * stretch;
+  double v = s->m * s->g * 0.5 * s->L * k.st + s->m1 * s->g * k.z1 +
+             vehicle_torsion_energy(s->k, q[1]) + vehicle_tire_energy(s->kt, s->tire, Y - k.z1);
   if (T) *T = t;
   if (V) *V = v;
   return t + v;
@@ -158,7 +156,7 @@ double analytic_power(const cfg_station *s, const double q[2], const double qd[2
                       double Ydot) {
   double z1;
   analytic_wheel(s, q, NULL, &z1);
-  return -s->ct * qd[1] * qd[1] + analytic_tire_force(s, z1, Y) * Ydot;
+  return -vehicle_torsion_damper(s->ct, qd[1]) * qd[1] + analytic_tire_force(s, z1, Y) * Ydot;
 }
 
 void analytic_row(const cfg_station *s, double t, double Y, const double x[4],
@@ -180,7 +178,7 @@ void analytic_row(const cfg_station *s, double t, double Y, const double x[4],
   row[TR_X1] = k.x1;
   row[TR_Z1] = k.z1;
   row[TR_FT] = analytic_tire_force(s, k.z1, Y);
-  row[TR_TQ] = -(s->k * x[1] + s->ct * x[3]);
+  row[TR_TQ] = vehicle_torsion_torque(s->k, s->ct, x[1], x[3]);
   /* the station's point on the hull, x_p = L: z_p = x_p sin(theta), so
      a_z = x_p (theta'' cos(theta) - theta'^2 sin(theta)) (integ_emit scales it to [ride]) */
   row[TR_AZ] = s->L * (qdd[0] * cos(x[0]) - x[2] * x[2] * sin(x[0]));

@@ -10,6 +10,7 @@
  * fd = im/2pi; a real eigenvalue is an overdamped (non-oscillatory) motion with tau = -1/re.
  */
 #include "linearize_internal.h"
+#include "vehicle.h"
 
 #include <lapacke.h>
 #undef I /* lapacke.h pulls in complex.h; I is the station inertia field here */
@@ -27,8 +28,8 @@ void analytic_static_stiffness(const cfg_station *s, const double q[2], double Y
   double z1;
   analytic_wheel(s, q, NULL, &z1);
   double F = analytic_tire_force(s, z1, Y);
-  double kt = s->kt;
-  if (s->tire == CFG_TIRE_UNILATERAL && s->kt * (Y - z1) < 0.0) kt = 0.0; /* lifted off */
+  /* the tyre's dF/d(Y - z1): 0 while lifted off */
+  double kt = vehicle_tire_stiffness(s->kt, s->tire, Y - z1);
   double w = F - s->m1 * s->g; /* net upward force on the wheel, N */
   K[0] = kt * A * A - w * B - s->m * s->g * 0.5 * s->L * sin(th);
   K[1] = kt * A * s->Lt * sb - w * s->Lt * cb;

@@ -47,7 +47,8 @@ int integ_emit(integ_run *r, double t, const double x[4]) {
   /* a_z is linear in x_p: the [ride] point (0: the station, x = L) */
   if (r->c->ride.point_x_m > 0) row[TR_AZ] *= r->c->ride.point_x_m / r->c->station.L;
   /* the bilateral spring force, even when unilateral, so that lift-off shows */
-  tire_summary_add(&r->st->tire, r->c->station.kt * (Y - row[TR_Z1]));
+  tire_summary_add(&r->st->tire,
+                   vehicle_tire_force(r->c->station.kt, CFG_TIRE_BILATERAL, Y - row[TR_Z1]));
   return r->sink.fn(r->sink.user, row);
 }
 

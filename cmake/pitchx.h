@@ -12,5 +12,6 @@
 #include "run.h"
 #include "study.h"
 #include "terrain.h"
+#include "vehicle.h"
 
 #endif

@@ -11,6 +11,7 @@
  *   a_z,k = (v_z,p(t_k + h) - v_z,p(t_k)) / h.
  */
 #include "mbd_internal.h"
+#include "vehicle.h"
 
 #include <math.h>
 #include <string.h>
@@ -40,7 +41,7 @@ static int run_fn(mbd_station *s, void *argp) {
     if (rc != PX_OK) return rc;
     double rate_th = dJointGetHingeAngleRate(s->hinge_o);
     double rate_ph = dJointGetHingeAngleRate(s->hinge_p);
-    double F = p->kt * (Y - z1);
+    double F = vehicle_tire_force(p->kt, CFG_TIRE_BILATERAL, Y - z1); /* for the summary */
     row[TR_T] = t;
     row[TR_Y] = Y;
     row[TR_THETA] = x[0];
@@ -51,8 +52,8 @@ static int run_fn(mbd_station *s, void *argp) {
     row[TR_PHI_DD] = (rate_ph - x[3]) / h;
     row[TR_X1] = x1;
     row[TR_Z1] = z1;
-    row[TR_FT] = (p->tire == CFG_TIRE_UNILATERAL && F < 0.0) ? 0.0 : F;
-    row[TR_TQ] = -(p->k * x[1] + p->ct * x[3]);
+    row[TR_FT] = vehicle_tire_force(p->kt, p->tire, Y - z1);
+    row[TR_TQ] = vehicle_torsion_torque(p->k, p->ct, x[1], x[3]);
     row[TR_AZ] = (mbd_point_vz(s, xp) - vz0) / h;
     if (a->st) tire_summary_add(&a->st->tire, F);
     if (a->sink.fn) {

@@ -13,6 +13,7 @@
  * mbd__guard, which marks the station failed and returns PX_ERUN.
  */
 #include "mbd_internal.h"
+#include "vehicle.h"
 
 #include <math.h>
 #include <stdarg.h>
@@ -273,11 +274,11 @@ int mbd__step(mbd_station *s, px_err *err) {
 
   /* torsion bar and damper on the arm (reaction on the hull), from the state at t */
   double phid = dJointGetHingeAngleRate(s->hinge_p);
-  dJointAddHingeTorque(s->hinge_p, -(s->p.k * s->phi + s->p.ct * phid));
+  dJointAddHingeTorque(s->hinge_p, vehicle_torsion_torque(s->p.k, s->p.ct, s->phi, phid));
 
   /* tyre: vertical spring between the wheel centre and the ground under it */
-  double F = s->p.kt * (Y - (dBodyGetPosition(s->arm)[2] - s->w_reb[2]));
-  if (s->p.tire == CFG_TIRE_UNILATERAL && F < 0.0) F = 0.0;
+  double z1 = dBodyGetPosition(s->arm)[2] - s->w_reb[2];
+  double F = vehicle_tire_force(s->p.kt, s->p.tire, Y - z1);
   dBodyAddForce(s->arm, 0, 0, F);
 
   s->stepping = 1;

@@ -1,0 +1,95 @@
+/* The constitutive laws of vehicle.h against values computed by hand: the paper-knm station's
+ * tyre (kt = 8000 kN/m) and torsion bar (k = 10.05 kN m/rad, c = 1 kN m s/rad), at a
+ * compression, a stretch and a contact just closed; and the energy is the force's potential. */
+#include "vehicle.h"
+
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <cmocka.h>
+
+#include <math.h>
+
+#define KT 8.0e6   /* N/m */
+#define KB 10.05e3 /* N m/rad */
+#define CB 1.0e3   /* N m s/rad */
+
+static void near(double got, double want) {
+  double tol = 1e-12 * fmax(1.0, fabs(want));
+  if (!(fabs(got - want) <= tol)) fail_msg("got %.17g, want %.17g", got, want);
+}
+
+static void tire_force_bilateral_and_unilateral(void **state) {
+  (void)state;
+  /* compressed 10 mm: 8e6 * 0.01 = 80 kN up, either law */
+  near(vehicle_tire_force(KT, CFG_TIRE_BILATERAL, 0.01), 80000.0);
+  near(vehicle_tire_force(KT, CFG_TIRE_UNILATERAL, 0.01), 80000.0);
+  /* stretched 2 mm: the paper's bilateral spring pulls the wheel down with 16 kN; a unilateral
+     tyre has lifted off */
+  near(vehicle_tire_force(KT, CFG_TIRE_BILATERAL, -0.002), -16000.0);
+  assert_true(vehicle_tire_force(KT, CFG_TIRE_UNILATERAL, -0.002) == 0.0);
+  assert_true(vehicle_tire_force(KT, CFG_TIRE_UNILATERAL, 0.0) == 0.0);
+  /* the external definitions of vehicle.c give the same */
+  double (*f)(double, cfg_tire, double) = vehicle_tire_force;
+  near(f(KT, CFG_TIRE_UNILATERAL, 0.025), 200000.0);
+}
+
+static void tire_stiffness_is_zero_only_while_lifted_off(void **state) {
+  (void)state;
+  near(vehicle_tire_stiffness(KT, CFG_TIRE_BILATERAL, -0.002), KT);
+  near(vehicle_tire_stiffness(KT, CFG_TIRE_UNILATERAL, 0.01), KT);
+  near(vehicle_tire_stiffness(KT, CFG_TIRE_UNILATERAL, 0.0), KT); /* contact just closed */
+  assert_true(vehicle_tire_stiffness(KT, CFG_TIRE_UNILATERAL, -1e-9) == 0.0);
+}
+
+static void tire_energy_is_the_force_potential(void **state) {
+  (void)state;
+  /* 8e6 * 0.01^2 / 2 = 400 J; 8e6 * 0.002^2 / 2 = 16 J stretched (bilateral), 0 lifted off */
+  near(vehicle_tire_energy(KT, CFG_TIRE_BILATERAL, 0.01), 400.0);
+  near(vehicle_tire_energy(KT, CFG_TIRE_UNILATERAL, 0.01), 400.0);
+  near(vehicle_tire_energy(KT, CFG_TIRE_BILATERAL, -0.002), 16.0);
+  assert_true(vehicle_tire_energy(KT, CFG_TIRE_UNILATERAL, -0.002) == 0.0);
+  /* dV/d(delta) = F by a central difference, both laws, on both sides of contact */
+  const double d[] = {-0.003, 0.004};
+  for (int law = 0; law < 2; law++) {
+    for (int i = 0; i < 2; i++) {
+      double h = 1e-7;
+      double dv = (vehicle_tire_energy(KT, (cfg_tire)law, d[i] + h) -
+                   vehicle_tire_energy(KT, (cfg_tire)law, d[i] - h)) /
+                  (2.0 * h);
+      double F = vehicle_tire_force(KT, (cfg_tire)law, d[i]);
+      if (!(fabs(dv - F) <= 1e-5 * fmax(1.0, fabs(F))))
+        fail_msg("law %d, delta %g: dV/ddelta %.9g, F %.9g", law, d[i], dv, F);
+    }
+  }
+}
+
+static void torsion_bar_and_damper(void **state) {
+  (void)state;
+  /* phi = 0.5 rad, phi' = -0.2 rad/s: k phi = 5025 N m, c phi' = -200 N m,
+     T = -(5025 - 200) = -4825 N m; V = 10050 * 0.25 / 2 = 1256.25 J */
+  near(vehicle_torsion_spring(KB, 0.5), 5025.0);
+  near(vehicle_torsion_damper(CB, -0.2), -200.0);
+  near(vehicle_torsion_torque(KB, CB, 0.5, -0.2), -4825.0);
+  near(vehicle_torsion_energy(KB, 0.5), 1256.25);
+  /* the damper alone, at rebound: phi' = 1.5 rad/s gives -1500 N m */
+  near(vehicle_torsion_torque(KB, CB, 0.0, 1.5), -1500.0);
+  /* the bar alone: phi = -0.1 rad gives +1005 N m */
+  near(vehicle_torsion_torque(KB, 0.0, -0.1, 3.0), 1005.0);
+  /* dV/dphi = k phi = -T at rest */
+  double h = 1e-6;
+  double dv = (vehicle_torsion_energy(KB, 0.3 + h) - vehicle_torsion_energy(KB, 0.3 - h)) / (2 * h);
+  if (!(fabs(dv + vehicle_torsion_torque(KB, CB, 0.3, 0.0)) <= 1e-6 * 3015.0))
+    fail_msg("dV/dphi %.9g, -T %.9g", dv, -vehicle_torsion_torque(KB, CB, 0.3, 0.0));
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(tire_force_bilateral_and_unilateral),
+      cmocka_unit_test(tire_stiffness_is_zero_only_while_lifted_off),
+      cmocka_unit_test(tire_energy_is_the_force_potential),
+      cmocka_unit_test(torsion_bar_and_damper),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}

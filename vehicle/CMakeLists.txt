@@ -1,0 +1,1 @@
+pitchx_module(vehicle DEPS pitchx_config)

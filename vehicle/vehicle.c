@@ -1,0 +1,11 @@
+/* The one external definition of each law of vehicle.h (C99 inline semantics): what a call
+ * that the compiler does not inline, or a caller that takes a law's address, links to. */
+#include "vehicle.h"
+
+extern inline double vehicle_tire_force(double kt, cfg_tire law, double delta);
+extern inline double vehicle_tire_stiffness(double kt, cfg_tire law, double delta);
+extern inline double vehicle_tire_energy(double kt, cfg_tire law, double delta);
+extern inline double vehicle_torsion_torque(double k, double c, double phi, double phid);
+extern inline double vehicle_torsion_spring(double k, double phi);
+extern inline double vehicle_torsion_damper(double c, double phid);
+extern inline double vehicle_torsion_energy(double k, double phi);

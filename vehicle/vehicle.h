@@ -1,0 +1,74 @@
+/* The constitutive laws of the station's suspension elements, each written once: the tyre and
+ * the torsion bar with its damper, as functions of the element's deflection and rate. Every
+ * engine calls them (analytic/ in its equations and linearization, mbd/ as the forces it adds
+ * to the ODE bodies before each step); the kinematics that give the deflection and the
+ * dynamics the force enters stay each engine's own, which is what the cross-validation checks.
+ * A law here is an input to both, like a spring curve entered in a multibody code, with its own
+ * unit tests against hand-computed values (tests/vehicle/).
+ *
+ * The functions are C99 inline definitions (vehicle.c holds the one external definition of
+ * each), so that the integrators' right-hand sides keep them inlined. Each keeps the order of
+ * operations the engines had, so that moving them here changed no bit of any result
+ * (scripts/same-output). SI units: m, rad, N, N m, J.
+ */
+#ifndef PITCHX_VEHICLE_H
+#define PITCHX_VEHICLE_H
+
+#include "config.h"
+
+/* ---------------------------------------------------------------- tyre */
+
+/* The tyre: a linear radial spring between the wheel centre and the ground under it, the
+ * paper's point contact. delta = Y - z1 is its compression, m (Y the terrain height under the
+ * wheel, enveloped by terrain/ when [terrain] envelope_m > 0; z1 the wheel's rise from
+ * rebound). The force on the wheel, N, positive upward (pushing the wheel off the ground):
+ *   bilateral:   F = kt delta                      (the paper: it can pull the wheel down)
+ *   unilateral:  F = kt delta if kt delta >= 0, else 0   (the tyre only pushes) */
+inline double vehicle_tire_force(double kt, cfg_tire law, double delta) {
+  double f = kt * delta;
+  if (law == CFG_TIRE_UNILATERAL && f < 0.0) return 0.0;
+  return f;
+}
+
+/* dF/d(delta), N/m: kt, or 0 while a unilateral tyre is lifted off (kt delta < 0). At
+ * delta = 0 the contact is closed (kt). */
+inline double vehicle_tire_stiffness(double kt, cfg_tire law, double delta) {
+  if (law == CFG_TIRE_UNILATERAL && kt * delta < 0.0) return 0.0;
+  return kt;
+}
+
+/* The spring's potential energy, J: V = kt delta^2 / 2, or 0 while a unilateral tyre is lifted
+ * off (delta < 0), so that dV/d(delta) = F. */
+inline double vehicle_tire_energy(double kt, cfg_tire law, double delta) {
+  if (law == CFG_TIRE_UNILATERAL && delta < 0.0) return 0.0;
+  return 0.5 * kt * delta * delta;
+}
+
+/* ---------------------------------------------------------------- torsion bar */
+
+/* The torsion bar and its parallel viscous damper at the arm pivot: phi is the arm's rotation
+ * from rebound, rad (the bar's twist), phid its rate, rad/s; k in N m/rad, c in N m s/rad. The
+ * torque on the arm, N m (the hull takes the reaction):
+ *   T = -(k phi + c phi')
+ * so dT/dphi = -k and dT/dphi' = -c (a linearization takes k and c as they are). */
+inline double vehicle_torsion_torque(double k, double c, double phi, double phid) {
+  return -(k * phi + c * phid);
+}
+
+/* The bar's elastic moment alone, N m: k phi (T = -(spring + damper)). The equations of
+ * analytic/ subtract the two parts in turn, f - k phi - c phi', hence the parts. */
+inline double vehicle_torsion_spring(double k, double phi) {
+  return k * phi;
+}
+
+/* The damper's moment alone, N m: c phi'. Its power, -c phi'^2, is what the damper removes. */
+inline double vehicle_torsion_damper(double c, double phid) {
+  return c * phid;
+}
+
+/* The bar's potential energy, J: V = k phi^2 / 2. */
+inline double vehicle_torsion_energy(double k, double phi) {
+  return 0.5 * k * phi * phi;
+}
+
+#endif
