@@ -44,8 +44,8 @@ int integ_emit(integ_run *r, double t, const double x[4]) {
   double Y, row[TR_NCOL];
   terrain_eval(r->tr, t, &Y, NULL, &r->hint_row);
   analytic_row(&r->c->station, t, Y, x, row);
-  /* a_z is linear in x_p: the [ride] point (0: the station, x = L) */
-  if (r->c->ride.point_x_m > 0) row[TR_AZ] *= r->c->ride.point_x_m / r->c->station.L;
+  /* a_z is linear in x_p: the [ride] point (at the station, x_p / L = 1 exactly) */
+  row[TR_AZ] *= cfg_ride_point_x(r->c) / r->c->station.L;
   /* the bilateral spring force, even when unilateral, so that lift-off shows */
   tire_summary_add(&r->st->tire,
                    vehicle_tire_force(r->c->station.kt, CFG_TIRE_BILATERAL, Y - row[TR_Z1]));

@@ -212,6 +212,22 @@ typedef struct cfg_config {
  * set to NaN so that validation can tell they were never given. */
 void cfg_defaults(cfg_config *c);
 
+/* The [ride] point along the hull from the hinge, m: point_x_m when given (> 0), else the
+ * station, L. The one place that rule is written. */
+double cfg_ride_point_x(const cfg_config *c);
+
+/* The key table's range of a numeric key, the one source of truth for it: PX_OK when v (in the
+ * unit the struct stores: radians for a _deg key) is finite and within [section] key's bounds,
+ * else PX_EINPUT with "who: [section] key: read V; accepted: WHAT" in err, V and WHAT in the
+ * key's own unit, WHAT as cfg_load says it. For an engine that checks a cfg_config filled by
+ * hand (cfg_load checks each value as it reads it). An unknown or non-numeric key is PX_EINPUT. */
+int cfg_check_number(const char *who, const char *section, const char *key, double v, px_err *err);
+
+/* The number of [mbd] step_s steps in one output interval 1/output_hz when that is a whole
+ * number, within 1e-9 relative; 0 when it is not (or either value is not positive and finite).
+ * The rule cfg_load enforces and the ODE engine steps by. */
+long cfg_steps_per_output(double output_hz, double step_s);
+
 /* Section 5 of the paper: "paper" (k = 10.05 N m/rad as printed) or "paper-knm"
  * (k = 10.05e3 N m/rad). Returns PX_EINPUT for an unknown name. Validated, like cfg_load. */
 int cfg_preset(const char *name, cfg_config *c, px_err *err);

@@ -279,6 +279,21 @@ static int in_bounds(const cfg_key *k, double v) {
   return 1;
 }
 
+int cfg_check_number(const char *who, const char *section, const char *key, double v, px_err *err) {
+  int i = cfg_key_find(section, key);
+  const cfg_key *k = i >= 0 ? &cfg_keys[i] : NULL;
+  if (!k || (k->type != CFG_K_NUM && k->type != CFG_K_DEG && k->type != CFG_K_INT))
+    return px_errorf(err, PX_EINPUT, "%s: [%s] %s: not a numeric key of the key table", who,
+                     section, key);
+  double shown = k->type == CFG_K_DEG ? v * 180.0 / M_PI : v;
+  if (isfinite(v) && in_bounds(k, shown) && (k->type != CFG_K_INT || shown == floor(shown)))
+    return PX_OK;
+  char acc[256];
+  cfg_key_accepted(k, acc, sizeof acc);
+  return px_errorf(err, PX_EINPUT, "%s: [%s] %s: read %.17g; accepted: %s", who, section, key,
+                   shown, acc);
+}
+
 static int all_digits(const char *s) {
   if (!*s) return 0;
   for (; *s; s++)

@@ -269,12 +269,19 @@ static int key_fail(const loader *L, int i, px_err *err, const char *fmt, ...) {
   return px_errorf(err, PX_EINPUT, "%s: %s", loc, msg);
 }
 
+long cfg_steps_per_output(double output_hz, double step_s) {
+  if (!(isfinite(output_hz) && output_hz > 0 && isfinite(step_s) && step_s > 0)) return 0;
+  double r = (1.0 / output_hz) / step_s, n = round(r);
+  if (n >= 1 && n <= 9e18 && fabs(r - n) <= 1e-9 * r) return (long)n;
+  return 0;
+}
+
 /* 1/output_hz must hold a whole number of mbd steps */
 static int check_step(loader *L, px_err *err) {
   const cfg_config *c = L->c;
   double period = 1.0 / c->run.output_hz, h = c->mbd.step_s;
-  double r = period / h, n = round(r);
-  if (n >= 1 && fabs(r - n) <= 1e-9 * r) return PX_OK;
+  if (cfg_steps_per_output(c->run.output_hz, h) > 0) return PX_OK;
+  double r = period / h;
   int ih = key_index("mbd", "step_s"), ihz = key_index("run", "output_hz");
   int i = L->from[ih] != FROM_NONE ? ih : ihz;
   char near[256];

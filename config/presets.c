@@ -6,6 +6,10 @@
 #include <stdio.h>
 #include <string.h>
 
+double cfg_ride_point_x(const cfg_config *c) {
+  return c->ride.point_x_m > 0 ? c->ride.point_x_m : c->station.L;
+}
+
 void cfg_defaults(cfg_config *c) {
   memset(c, 0, sizeof *c);
   strcpy(c->dir, ".");

@@ -10,6 +10,7 @@
 #define PITCHX_CORE_H
 
 #include <stddef.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <sys/types.h>
 
@@ -140,6 +141,35 @@ const char *px_outdir_unmask(const char *msg, char *buf, size_t n);
  * tolerances", "bad input or usage", "the run could not complete (solver failure, I/O error,
  * full disk)", "interrupted" (128 + signal). The one place these meanings are written. */
 const char *px_strerror(int status);
+
+/* ---------------------------------------------------------------- random stream */
+
+/* The one PRNG of pitchx: the sweep's lhs and morris designs (sweep/) and the random phases of
+ * the ISO 8608 road (terrain/) draw from it, and a caller can redraw a plan's cases or draw its
+ * own reproducible stream. xoshiro256** 1.0 (Blackman and Vigna 2018, prng.di.unimi.it), its
+ * state seeded by four outputs of splitmix64 from the seed. Integer
+ * arithmetic only (the reference code's), so a seed gives the same stream on every machine:
+ * splitmix64 from state 0 gives 0xe220a8397b1dcdaf, 0x6e789e6aa1b965f4, ...; xoshiro256** from
+ * s = {1, 2, 3, 4} gives rotl(2 * 5, 7) * 9 = 11520, then 0. */
+typedef struct px_rng {
+  uint64_t s[4];
+} px_rng;
+
+/* One splitmix64 output; advances *state. */
+uint64_t px_splitmix64(uint64_t *state);
+/* s[i] = splitmix64 outputs 1..4 from state = seed (the designs use the sweep's seed, the
+ * ISO 8608 road its [terrain] seed). */
+void px_rng_seed(px_rng *g, uint64_t seed);
+/* The next 64-bit output of xoshiro256**. */
+uint64_t px_rng_next(px_rng *g);
+/* (next >> 11) 2^-53: uniform on [0, 1) with 53 bits. */
+double px_rng_unit(px_rng *g);
+/* Uniform on [0, n), unbiased (outputs in the top partial block of 2^64 are redrawn); 0 for
+ * n <= 1. */
+uint64_t px_rng_below(px_rng *g, uint64_t n);
+/* a := a uniform random permutation of 0..n-1 (Fisher-Yates from the last element down, with
+ * px_rng_below(i + 1) for element i). */
+void px_rng_permute(px_rng *g, int *a, int n);
 
 /* ---------------------------------------------------------------- paths */
 

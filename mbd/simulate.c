@@ -74,19 +74,19 @@ static int run_fn(mbd_station *s, void *argp) {
  * the output interval */
 static int grid(const cfg_config *c, long *nper, long *nrows, px_err *err) {
   double hz = c->run.output_hz, dur = c->run.duration_s, h = c->mbd.step_s;
-  if (!(isfinite(hz) && hz > 0))
-    return px_errorf(err, PX_EINPUT, "mbd: [run] output_hz: read %.17g; accepted: > 0", hz);
-  if (!(isfinite(dur) && dur > 0))
+  int rc = cfg_check_number("mbd", "run", "output_hz", hz, err);
+  if (rc == PX_OK) rc = cfg_check_number("mbd", "mbd", "step_s", h, err);
+  if (rc != PX_OK) return rc;
+  if (!(isfinite(dur) && dur > 0)) /* a derived length may pass the key's 1e6 s */
     return px_errorf(err, PX_EINPUT, "mbd: [run] duration_s: read %.17g; accepted: > 0", dur);
-  if (!(isfinite(h) && h > 0))
-    return px_errorf(err, PX_EINPUT, "mbd: [mbd] step_s: read %.17g; accepted: > 0", h);
-  double per = 1.0 / (hz * h);
-  *nper = lround(per);
-  if (*nper < 1 || fabs(per - (double)*nper) > 1e-9 * per)
+  *nper = cfg_steps_per_output(hz, h);
+  if (*nper < 1) {
+    double r = round((1.0 / hz) / h);
     return px_errorf(err, PX_EINPUT,
                      "mbd: [mbd] step_s: read %.17g; accepted: a whole fraction of the output "
                      "interval 1/output_hz = %.17g s (for example %.17g)",
-                     h, 1.0 / hz, 1.0 / (hz * (double)(*nper < 1 ? 1 : *nper)));
+                     h, 1.0 / hz, 1.0 / (hz * (r < 1 ? 1 : r)));
+  }
   *nrows = (long)floor(dur * hz + 1e-9) + 1;
   return PX_OK;
 }

@@ -79,42 +79,44 @@ int mbd__guard(mbd_station *s, int (*fn)(mbd_station *, void *), void *arg, px_e
 
 /* ---------------------------------------------------------------- assembly */
 
+/* Every value the engine reads, against the key table's ranges (config's one source of truth
+ * for them), for a caller that fills a cfg_config by hand; plus the one bound that joins two
+ * keys: the hull's inertia about its centre of mass must be positive. */
 static int check_input(const cfg_config *c, px_err *err) {
+  static const char *const station_keys[] = {"sprung_mass_kg",
+                                             "unsprung_mass_kg",
+                                             "hinge_to_station_m",
+                                             "pitch_inertia_kgm2",
+                                             "tire_stiffness_N_per_m",
+                                             "torsion_stiffness_Nm_per_rad",
+                                             "torsion_damping_Nms_per_rad",
+                                             "arm_length_m",
+                                             "rebound_angle_deg",
+                                             "pivot_drop_m",
+                                             "gravity_m_per_s2"};
   const cfg_station *p = &c->station;
+  const double station_vals[] = {p->m,  p->m1, p->L,     p->I, p->kt, p->k,
+                                 p->ct, p->Lt, p->alpha, p->d, p->g};
+  for (size_t i = 0; i < sizeof station_keys / sizeof station_keys[0]; i++) {
+    int rc = cfg_check_number("mbd", "station", station_keys[i], station_vals[i], err);
+    if (rc != PX_OK) return rc;
+  }
+  if (!(p->I > p->m * 0.25 * p->L * p->L))
+    return px_errorf(err, PX_EINPUT,
+                     "mbd: [station] pitch_inertia_kgm2: read %.17g; accepted: > m (L/2)^2 = "
+                     "%.17g kg m^2 (the hull needs a positive inertia about its centre of mass)",
+                     p->I, p->m * 0.25 * p->L * p->L);
   const cfg_mbd *e = &c->mbd;
-#define REQ(cond, sec, key, val, acc)                                                              \
-  if (!(cond))                                                                                     \
-  return px_errorf(err, PX_EINPUT, "mbd: [%s] %s: read %.17g; accepted: %s", sec, key,             \
-                   (double)(val), acc)
-  REQ(isfinite(p->m) && p->m > 0, "station", "sprung_mass_kg", p->m, "> 0");
-  REQ(isfinite(p->m1) && p->m1 > 0, "station", "unsprung_mass_kg", p->m1, "> 0");
-  REQ(isfinite(p->L) && p->L > 0, "station", "hinge_to_station_m", p->L, "> 0");
-  REQ(isfinite(p->I) && p->I > p->m * 0.25 * p->L * p->L, "station", "pitch_inertia_kgm2", p->I,
-      "> m (L/2)^2 (the hull needs a positive inertia about its centre of mass)");
-  REQ(isfinite(p->kt) && p->kt > 0, "station", "tire_stiffness_N_per_m", p->kt, "> 0");
-  REQ(isfinite(p->k) && p->k > 0, "station", "torsion_stiffness_Nm_per_rad", p->k, "> 0");
-  REQ(isfinite(p->ct) && p->ct >= 0, "station", "torsion_damping_Nms_per_rad", p->ct, ">= 0");
-  REQ(isfinite(p->Lt) && p->Lt > 0, "station", "arm_length_m", p->Lt, "> 0");
-  REQ(isfinite(p->alpha) && p->alpha > 0 && p->alpha < 0.5 * M_PI, "station", "rebound_angle_deg",
-      p->alpha * 180.0 / M_PI, "in (0, 90)");
-  REQ(isfinite(p->d) && p->d >= 0, "station", "pivot_drop_m", p->d, ">= 0");
-  REQ(isfinite(p->g) && p->g > 0, "station", "gravity_m_per_s2", p->g, "> 0");
-  REQ(isfinite(e->step_s) && e->step_s > 0 && e->step_s < 1.0, "mbd", "step_s", e->step_s,
-      "in (0, 1)");
-  REQ(e->quick_iterations >= 1, "mbd", "quick_iterations", e->quick_iterations, ">= 1");
-  REQ(isfinite(e->quick_sor) && e->quick_sor > 0 && e->quick_sor < 2, "mbd", "quick_sor",
-      e->quick_sor, "in (0, 2)");
-  REQ(isfinite(e->erp) && e->erp >= 0 && e->erp <= 1, "mbd", "erp", e->erp, "in [0, 1]");
-  REQ(isfinite(e->cfm) && e->cfm >= 0, "mbd", "cfm", e->cfm, ">= 0");
-  REQ(isfinite(e->settle_tol_rad) && e->settle_tol_rad > 0, "mbd", "settle_tol_rad",
-      e->settle_tol_rad, "> 0");
-  REQ(isfinite(e->settle_max_s) && e->settle_max_s > 0, "mbd", "settle_max_s", e->settle_max_s,
-      "> 0");
-  REQ(isfinite(e->arm_inertia_kgm2) && e->arm_inertia_kgm2 > 0, "mbd", "arm_inertia_kgm2",
-      e->arm_inertia_kgm2, "> 0");
-  REQ(e->stepper == CFG_STEPPER_WORLD || e->stepper == CFG_STEPPER_QUICK, "mbd", "stepper",
-      e->stepper, "world, quick");
-#undef REQ
+  static const char *const mbd_keys[] = {
+      "step_s", "quick_iterations", "quick_sor",    "erp",
+      "cfm",    "settle_tol_rad",   "settle_max_s", "arm_inertia_kgm2"};
+  const double mbd_vals[] = {
+      e->step_s, (double)e->quick_iterations, e->quick_sor,    e->erp,
+      e->cfm,    e->settle_tol_rad,           e->settle_max_s, e->arm_inertia_kgm2};
+  for (size_t i = 0; i < sizeof mbd_keys / sizeof mbd_keys[0]; i++) {
+    int rc = cfg_check_number("mbd", "mbd", mbd_keys[i], mbd_vals[i], err);
+    if (rc != PX_OK) return rc;
+  }
   return PX_OK;
 }
 
@@ -362,7 +364,8 @@ double mbd_point_vz(const mbd_station *s, double x_p_m) {
 }
 
 double mbd_point_x(const mbd_station *s, const cfg_config *c) {
-  return c->ride.point_x_m > 0 ? c->ride.point_x_m : s->p.L;
+  (void)s;
+  return cfg_ride_point_x(c);
 }
 
 void mbd_bodies(const mbd_station *s, mbd_body b[2]) {

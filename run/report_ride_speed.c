@@ -75,7 +75,7 @@ static int write_json(const run_ride_course *rc, size_t n, const run_ride_opts *
   report_json_kv_number(&j, "speed_step_kmh", o->step_kmh);
   report_json_kv_number(&j, "speed_max_kmh", o->max_kmh);
   report_json_kv_number(&j, "tolerance_kmh", o->tol_kmh);
-  report_json_kv_number(&j, "point_x_m", c->ride.point_x_m > 0 ? c->ride.point_x_m : c->station.L);
+  report_json_kv_number(&j, "point_x_m", cfg_ride_point_x(c));
   report_json_kv_number(&j, "start_s", c->ride.start_s);
   report_json_key(&j, "courses");
   report_json_begin_array(&j);
@@ -197,8 +197,7 @@ static int write_html(const run_ride_course *rc, size_t n, const run_ride_opts *
            "Config %s; the lowest speed at which the Pradko-Lee absorbed power at x = %.4g m "
            "reaches %.4g W, stepped from %.4g km/h by %.4g km/h, the first crossing bisected to "
            "%.3g km/h; every run covers the whole course.",
-           c->source, c->ride.point_x_m > 0 ? c->ride.point_x_m : c->station.L, o->limit_w,
-           o->from_kmh, o->step_kmh, o->tol_kmh);
+           c->source, cfg_ride_point_x(c), o->limit_w, o->from_kmh, o->step_kmh, o->tol_kmh);
   report_html_paragraph(&h, p);
   course_table(&h, rc, n);
   if (rough) report_html_figure(&h, rough, "Ride-limiting speed against course RMS, both models.");

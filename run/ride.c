@@ -136,7 +136,7 @@ int run_ride_evaluate(run_result *r, px_err *err) {
   run_ride *d = &r->ride;
   const cfg_config *c = &r->cfg;
   memset(d, 0, sizeof *d);
-  d->point_x_m = c->ride.point_x_m > 0 ? c->ride.point_x_m : c->station.L;
+  d->point_x_m = cfg_ride_point_x(c);
   d->start_s = c->ride.start_s;
   d->limit_w = c->ride.limit_w;
   const trace *tr[2] = {&r->analytic, &r->ode};

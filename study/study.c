@@ -228,8 +228,8 @@ static void trace_reset(trace *t) {
 }
 
 /* the analytic model with one integrator; the trace goes to x->run (or x->ref) */
-static int run_analytic(ctx *x, study_row *w, cfg_integrator integ, double rtol, double atol,
-                        double step_s, trace *into, px_err *err) {
+static int run_integrator(ctx *x, study_row *w, cfg_integrator integ, double rtol, double atol,
+                          double step_s, trace *into, px_err *err) {
   *x->w = *x->c;
   x->w->analytic.integrator = integ;
   if (isfinite(rtol)) {
@@ -439,12 +439,12 @@ static int stage_start(ctx *x, terrain *tr, px_err *err) {
 static int stage_reference(ctx *x, px_err *err) {
   study_result *res = x->res;
   study_row *w = row_new(x, "reference-cvode-bdf", STUDY_REFERENCE, res->ref_rtol, NAN);
-  int rc = run_analytic(x, w, CFG_INT_CVODE_BDF, res->ref_rtol, res->ref_atol, NAN, &x->ref, err);
+  int rc = run_integrator(x, w, CFG_INT_CVODE_BDF, res->ref_rtol, res->ref_atol, NAN, &x->ref, err);
   if (rc != PX_OK) return fatal(x, rc, err);
   memset(&w->m, 0, sizeof w->m);
   study_peak_rms(&x->ref, &w->m.peak_thdd, &w->m.rms_thdd);
   w = row_new(x, "check-arkode-erk", STUDY_CHECK, res->ref_rtol, NAN);
-  rc = run_analytic(x, w, CFG_INT_ARKODE_ERK, res->ref_rtol, res->ref_atol, NAN, &x->run, err);
+  rc = run_integrator(x, w, CFG_INT_ARKODE_ERK, res->ref_rtol, res->ref_atol, NAN, &x->run, err);
   if (rc == PX_OK) rc = measure(x, w, err);
   if (rc != PX_OK) return fatal(x, rc, err);
   res->check = w->m;
@@ -459,7 +459,7 @@ static int stage_tolerances(ctx *x, px_err *err) {
     for (double tol = plan->tol_hi; tol >= lo * 0.999; tol /= 10) {
       study_row *w = row_new(x, tol_methods[i], STUDY_TOLERANCE, tol, NAN);
       if (!w) return full(err);
-      int rc = run_analytic(x, w, tol_integ[i], tol, tol * 1e-2, NAN, &x->run, err);
+      int rc = run_integrator(x, w, tol_integ[i], tol, tol * 1e-2, NAN, &x->run, err);
       if (rc == PX_OK) rc = measure(x, w, err);
       if (rc != PX_OK) return fatal(x, rc, err);
     }
@@ -473,7 +473,7 @@ static int stage_rk4(ctx *x, px_err *err) {
     double h = x->plan->step_hi / ldexp(1.0, k);
     study_row *w = row_new(x, "rk4", STUDY_RK4, NAN, h);
     if (!w) return full(err);
-    int rc = run_analytic(x, w, CFG_INT_RK4, NAN, NAN, h, &x->run, err);
+    int rc = run_integrator(x, w, CFG_INT_RK4, NAN, NAN, h, &x->run, err);
     if (rc == PX_OK) rc = measure(x, w, err);
     if (rc != PX_OK) return fatal(x, rc, err);
     if (k > 0) self_point(x, 0, h);

@@ -64,13 +64,13 @@ static int build_lhs(const sweep_spec *s, sweep_plan *p) {
   int n = p->ncases, rc = PX_OK;
   int *perm = malloc((size_t)n * sizeof *perm);
   if (!perm) return PX_ERUN;
-  sweep_rng g;
-  sweep_rng_seed(&g, s->seed);
+  px_rng g;
+  px_rng_seed(&g, s->seed);
   for (int f = 0; f < s->nfactors && rc == PX_OK; f++) {
     const sweep_factor *F = &s->factors[f];
-    sweep_rng_permute(&g, perm, n);
+    px_rng_permute(&g, perm, n);
     for (int i = 0; i < n && rc == PX_OK; i++) {
-      double q = (perm[i] + sweep_rng_unit(&g)) / n;
+      double q = (perm[i] + px_rng_unit(&g)) / n;
       double v = F->lo + q * (F->hi - F->lo);
       /* stay inside [lo, hi] whatever the rounding */
       if ((v - F->lo) * (v - F->hi) > 0) v = fabs(v - F->lo) < fabs(v - F->hi) ? F->lo : F->hi;
@@ -90,13 +90,13 @@ static int build_lhs(const sweep_spec *s, sweep_plan *p) {
  *   x = x*_f + (D/2) ((2 [q_f < m] - 1) d_f + 1),
  * row m of (J x* + (D/2)[(2B - J) D* + J]) P*: factor f moves by d_f D between rows q_f and
  * q_f + 1, and only then. In levels D = p/2. lev[m k + f] := the level of row m, factor f. */
-static void draw_trajectory(sweep_rng *g, int k, int P, int *q, int *base, int *dir, int *lev) {
+static void draw_trajectory(px_rng *g, int k, int P, int *q, int *base, int *dir, int *lev) {
   int half = P / 2;
   for (int f = 0; f < k; f++)
-    base[f] = (int)sweep_rng_below(g, (uint64_t)half);
+    base[f] = (int)px_rng_below(g, (uint64_t)half);
   for (int f = 0; f < k; f++)
-    dir[f] = sweep_rng_below(g, 2) ? 1 : -1;
-  sweep_rng_permute(g, q, k);
+    dir[f] = px_rng_below(g, 2) ? 1 : -1;
+  px_rng_permute(g, q, k);
   for (int m = 0; m <= k; m++)
     for (int f = 0; f < k; f++)
       lev[m * k + f] = base[f] + (dir[f] > 0 ? (q[f] < m ? half : 0) : (q[f] < m ? 0 : half));
@@ -153,8 +153,8 @@ static int build_morris(const sweep_spec *s, sweep_plan *p) {
   int *dir = malloc((size_t)k * sizeof *dir), *lev = malloc((size_t)M * rows * sizeof *lev);
   unsigned char *keep = malloc((size_t)M);
   if (!q || !base || !dir || !lev || !keep) rc = PX_ERUN;
-  sweep_rng g;
-  sweep_rng_seed(&g, s->seed);
+  px_rng g;
+  px_rng_seed(&g, s->seed);
   for (int t = 0; t < M && rc == PX_OK; t++)
     draw_trajectory(&g, k, P, q, base, dir, &lev[(size_t)t * rows]);
   if (rc == PX_OK && M > s->r)

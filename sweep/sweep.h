@@ -136,30 +136,8 @@ int sweep_slurm_script(const sweep_slurm *sl, int nshards, const char *const *ar
 
 /* ---------------------------------------------------------------- the designs' random stream */
 
-/* The PRNG behind the lhs and morris designs, public so that a caller can redraw a plan's
- * cases or draw its own reproducible stream: xoshiro256** 1.0 (Blackman and Vigna 2018,
- * prng.di.unimi.it), its state seeded by four outputs of splitmix64 from the seed. Integer
- * arithmetic only (the reference code's), so a seed gives the same stream on every machine:
- * splitmix64 from state 0 gives 0xe220a8397b1dcdaf, 0x6e789e6aa1b965f4, ...; xoshiro256** from
- * s = {1, 2, 3, 4} gives rotl(2 * 5, 7) * 9 = 11520, then 0. */
-typedef struct sweep_rng {
-  uint64_t s[4];
-} sweep_rng;
-
-/* One splitmix64 output; advances *state. */
-uint64_t sweep_splitmix64(uint64_t *state);
-/* s[i] = splitmix64 outputs 1..4 from state = seed (the designs use the sweep's seed). */
-void sweep_rng_seed(sweep_rng *g, uint64_t seed);
-/* The next 64-bit output of xoshiro256**. */
-uint64_t sweep_rng_next(sweep_rng *g);
-/* (next >> 11) 2^-53: uniform on [0, 1) with 53 bits. */
-double sweep_rng_unit(sweep_rng *g);
-/* Uniform on [0, n), unbiased (outputs in the top partial block of 2^64 are redrawn); 0 for
- * n <= 1. */
-uint64_t sweep_rng_below(sweep_rng *g, uint64_t n);
-/* a := a uniform random permutation of 0..n-1 (Fisher-Yates from the last element down, with
- * sweep_rng_below(i + 1) for element i). */
-void sweep_rng_permute(sweep_rng *g, int *a, int n);
+/* The lhs and morris designs draw from core's px_rng (core.h), seeded with the sweep's seed:
+ * px_rng_seed, px_rng_unit, px_rng_below, px_rng_permute. */
 
 /* ---------------------------------------------------------------- sensitivity */
 

@@ -25,32 +25,6 @@
 #include <stdint.h>
 #include <stdlib.h>
 
-/* ---------------------------------------------------------------- prng */
-
-static uint64_t splitmix64(uint64_t *s) {
-  uint64_t z = (*s += 0x9e3779b97f4a7c15ull);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-  return z ^ (z >> 31);
-}
-
-static uint64_t rotl(uint64_t x, int k) {
-  return (x << k) | (x >> (64 - k));
-}
-
-/* xoshiro256** 1.0 (Blackman and Vigna) */
-static uint64_t xoshiro(uint64_t s[4]) {
-  uint64_t r = rotl(s[1] * 5, 7) * 9;
-  uint64_t t = s[1] << 17;
-  s[2] ^= s[0];
-  s[3] ^= s[1];
-  s[1] ^= s[2];
-  s[0] ^= s[3];
-  s[2] ^= t;
-  s[3] = rotl(s[3], 45);
-  return r;
-}
-
 /* ---------------------------------------------------------------- spectrum */
 
 double terrain_iso8608_gd0(char cls) {
@@ -82,15 +56,14 @@ int terrain_iso8608_lines(const cfg_terrain *cfg, size_t m, double dx, terrain_i
   size_t n = (size_t)(khi - klo) + 1;
   terrain_iso_line *L = malloc(n * sizeof *L);
   if (!L) return px_errorf(err, PX_ERUN, "terrain iso8608: out of memory for %zu lines", n);
-  uint64_t sm = (uint64_t)cfg->seed, st[4];
-  for (int q = 0; q < 4; q++)
-    st[q] = splitmix64(&sm);
+  px_rng g; /* core.h: xoshiro256** seeded by four splitmix64 outputs from the seed */
+  px_rng_seed(&g, (uint64_t)cfg->seed);
   for (size_t i = 0; i < n; i++) {
     double k = klo + (double)i, nk = k / P;
     L[i].k = (size_t)k;
     L[i].n_cpm = nk;
     L[i].a_m = sqrt(2.0 * g0 * (n0 / nk) * (n0 / nk) / P);
-    L[i].phi_rad = (double)(xoshiro(st) >> 11) * 0x1.0p-53 * 2.0 * M_PI;
+    L[i].phi_rad = px_rng_unit(&g) * 2.0 * M_PI;
   }
   *out = L;
   *nl = n;

@@ -131,8 +131,49 @@ static void bad_input(void **st) {
   terrain_free(&tr);
 }
 
+/* the engine's ranges are the key table's: what cfg_load takes mbd_create takes, and what it
+ * refuses mbd_create refuses (a 2 s step at 0.5 Hz output; an arm inertia below 1e-9 kg m^2;
+ * a hinge at 0 m; a rebound angle of 90 deg) */
+static void bounds_are_the_key_table(void **st) {
+  (void)st;
+  static const struct {
+    const char *set[2];
+    const char *key;
+    int want;
+  } cases[] = {
+      {{"mbd.step_s=2", "run.output_hz=0.5"}, "step_s", PX_OK},
+      {{"mbd.arm_inertia_kgm2=1e-12", "run.output_hz=1000"}, "arm_inertia_kgm2", PX_EINPUT},
+      {{"station.hinge_to_station_m=0", "run.output_hz=1000"}, "hinge_to_station_m", PX_EINPUT},
+      {{"station.rebound_angle_deg=90", "run.output_hz=1000"}, "rebound_angle_deg", PX_EINPUT},
+  };
+  terrain tr;
+  assert_int_equal(ref_flat(0.0, &tr), PX_OK);
+  for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+    cfg_config c;
+    px_err e = {0};
+    const char *sets[3] = {cases[i].set[0], cases[i].set[1], "run.duration_s=4"};
+    assert_int_equal(cfg_load("paper-knm", sets, 3, &c, &e), cases[i].want);
+    /* the same value given by hand, past cfg_load */
+    preset(&c);
+    c.run.duration_s = 4;
+    if (i == 0) c.mbd.step_s = 2.0, c.run.output_hz = 0.5;
+    if (i == 1) c.mbd.arm_inertia_kgm2 = 1e-12;
+    if (i == 2) c.station.L = 0.0;
+    if (i == 3) c.station.alpha = 0.5 * M_PI;
+    mbd_station *s = NULL;
+    e.msg[0] = '\0';
+    int rc = mbd_create(&c, &tr, &s, &e);
+    if (rc != cases[i].want)
+      fail_msg("%s: mbd_create %d, cfg_load %d: %s", sets[0], rc, cases[i].want, e.msg);
+    if (rc != PX_OK && !strstr(e.msg, cases[i].key)) fail_msg("%s: %s", cases[i].key, e.msg);
+    mbd_free(s);
+  }
+  terrain_free(&tr);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
+      cmocka_unit_test(bounds_are_the_key_table),
       cmocka_unit_test(step_too_large),
       cmocka_unit_test(quick_over_relaxed),
       cmocka_unit_test(ode_error_returns),

@@ -38,27 +38,27 @@ static void drop(sweep_spec *s, sweep_plan *p) {
 static void test_rng_reference(void **state) {
   (void)state;
   uint64_t st = 0;
-  assert_true(sweep_splitmix64(&st) == 0xe220a8397b1dcdafULL);
-  assert_true(sweep_splitmix64(&st) == 0x6e789e6aa1b965f4ULL);
-  assert_true(sweep_splitmix64(&st) == 0x06c45d188009454fULL);
-  sweep_rng g = {{1, 2, 3, 4}};
-  assert_true(sweep_rng_next(&g) == 11520);
-  assert_true(sweep_rng_next(&g) == 0);
+  assert_true(px_splitmix64(&st) == 0xe220a8397b1dcdafULL);
+  assert_true(px_splitmix64(&st) == 0x6e789e6aa1b965f4ULL);
+  assert_true(px_splitmix64(&st) == 0x06c45d188009454fULL);
+  px_rng g = {{1, 2, 3, 4}};
+  assert_true(px_rng_next(&g) == 11520);
+  assert_true(px_rng_next(&g) == 0);
   /* the next four, where the rotl(s[3], 45) of the state transition first shows (the
    * reference xoshiro256starstar.c transcribed into Python, independently of rng.c) */
-  assert_true(sweep_rng_next(&g) == 0x5a007080ULL);
-  assert_true(sweep_rng_next(&g) == 0x10e0000000009d80ULL);
-  assert_true(sweep_rng_next(&g) == 0x10e0b61ce1009d80ULL);
-  assert_true(sweep_rng_next(&g) == 0x0870021ce143ad00ULL);
-  sweep_rng_seed(&g, 42);
+  assert_true(px_rng_next(&g) == 0x5a007080ULL);
+  assert_true(px_rng_next(&g) == 0x10e0000000009d80ULL);
+  assert_true(px_rng_next(&g) == 0x10e0b61ce1009d80ULL);
+  assert_true(px_rng_next(&g) == 0x0870021ce143ad00ULL);
+  px_rng_seed(&g, 42);
   for (int i = 0; i < 10000; i++) {
-    double u = sweep_rng_unit(&g);
+    double u = px_rng_unit(&g);
     assert_true(u >= 0 && u < 1);
-    assert_true(sweep_rng_below(&g, 7) < 7);
+    assert_true(px_rng_below(&g, 7) < 7);
   }
   /* a permutation holds every index once */
   int a[97], seen[97] = {0};
-  sweep_rng_permute(&g, a, 97);
+  px_rng_permute(&g, a, 97);
   for (int i = 0; i < 97; i++)
     seen[a[i]]++;
   for (int i = 0; i < 97; i++)
@@ -93,13 +93,13 @@ static void test_lhs_values_exact(void **state) {
   plan_of(s, &p);
   assert_int_equal(p.ncases, N);
   const double lo[F] = {5, 1e-10, 1e15, -0.3}, hi[F] = {60, 1e-8, 9e15, -0.0001};
-  sweep_rng g;
-  sweep_rng_seed(&g, 11);
+  px_rng g;
+  px_rng_seed(&g, 11);
   int perm[N], plain = 0, expo = 0;
   for (int f = 0; f < F; f++) {
-    sweep_rng_permute(&g, perm, N);
+    px_rng_permute(&g, perm, N);
     for (int i = 0; i < N; i++) {
-      double v = lo[f] + (perm[i] + sweep_rng_unit(&g)) / N * (hi[f] - lo[f]);
+      double v = lo[f] + (perm[i] + px_rng_unit(&g)) / N * (hi[f] - lo[f]);
       const char *text = strchr(sweep_case_sets(&p, i)[f], '=') + 1;
       if (strtod(text, NULL) != v) fail_msg("case %d factor %d: '%s', drawn %.17g", i, f, text, v);
       char shorter[40];

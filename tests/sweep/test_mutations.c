@@ -20,8 +20,8 @@ static const char ALPHABET[] = "0123456789.:,-=+[]#; \n\teEaglrhsmoixn_/";
 
 static void test_mutations(void **state) {
   (void)state;
-  sweep_rng g;
-  sweep_rng_seed(&g, 2026);
+  px_rng g;
+  px_rng_seed(&g, 2026);
   sweep_spec *s = malloc(sizeof *s);
   assert_non_null(s);
   char text[sizeof SEED_FILE + 8];
@@ -29,10 +29,10 @@ static void test_mutations(void **state) {
   for (int it = 0; it < 3000; it++) {
     memcpy(text, SEED_FILE, sizeof SEED_FILE);
     size_t len = sizeof SEED_FILE - 1;
-    int edits = 1 + (int)sweep_rng_below(&g, 3);
+    int edits = 1 + (int)px_rng_below(&g, 3);
     for (int e = 0; e < edits; e++) {
-      size_t at = (size_t)sweep_rng_below(&g, len);
-      text[at] = ALPHABET[sweep_rng_below(&g, sizeof ALPHABET - 1)];
+      size_t at = (size_t)px_rng_below(&g, len);
+      text[at] = ALPHABET[px_rng_below(&g, sizeof ALPHABET - 1)];
     }
     px_err err = {0};
     int rc = sweep_load_buffer("s.ini", text, len, 0, s, &err);

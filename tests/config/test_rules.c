@@ -1,0 +1,61 @@
+/* The rules config/ writes once for every module: the [ride] point (cfg_ride_point_x), the
+ * whole number of ODE steps per output interval (cfg_steps_per_output) and a numeric key's
+ * range from the key table (cfg_check_number), against values worked out by hand. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <cmocka.h>
+
+#include "config.h"
+
+#include <math.h>
+#include <string.h>
+
+static void ride_point_is_the_station_unless_given(void **state) {
+  (void)state;
+  cfg_config c;
+  px_err e = {0};
+  assert_int_equal(cfg_preset("paper-knm", &c, &e), PX_OK);
+  assert_true(cfg_ride_point_x(&c) == 3.0); /* hinge_to_station_m = 3 */
+  c.ride.point_x_m = 1.25;
+  assert_true(cfg_ride_point_x(&c) == 1.25);
+}
+
+static void steps_per_output(void **state) {
+  (void)state;
+  assert_int_equal(cfg_steps_per_output(1000, 5e-5), 20);     /* 1e-3 / 5e-5 */
+  assert_int_equal(cfg_steps_per_output(1000, 6.25e-6), 160); /* 1e-3 / 6.25e-6 */
+  assert_int_equal(cfg_steps_per_output(0.5, 2.0), 1);        /* one 2 s step per row */
+  assert_int_equal(cfg_steps_per_output(1000, 3e-5), 0);      /* 33.3 steps */
+  assert_int_equal(cfg_steps_per_output(1000, 2e-3), 0);      /* half a step */
+  assert_int_equal(cfg_steps_per_output(0, 5e-5), 0);
+  assert_int_equal(cfg_steps_per_output(1000, NAN), 0);
+}
+
+static void check_number_uses_the_key_table(void **state) {
+  (void)state;
+  px_err e = {0};
+  assert_int_equal(cfg_check_number("t", "mbd", "step_s", 2.0, &e), PX_OK); /* (0, inf) */
+  assert_int_equal(cfg_check_number("t", "mbd", "step_s", 0.0, &e), PX_EINPUT);
+  assert_non_null(strstr(e.msg, "t: [mbd] step_s: read 0; accepted: a finite number > 0"));
+  assert_int_equal(cfg_check_number("t", "mbd", "erp", 1.0, &e), PX_OK);           /* [0, 1] */
+  assert_int_equal(cfg_check_number("t", "mbd", "quick_sor", 2.0, &e), PX_EINPUT); /* (0, 2) */
+  assert_int_equal(cfg_check_number("t", "mbd", "quick_iterations", 2.5, &e), PX_EINPUT);
+  /* a _deg key takes radians and speaks degrees: 42 deg in (0, 90), 90 deg not */
+  assert_int_equal(cfg_check_number("t", "station", "rebound_angle_deg", 42 * M_PI / 180, &e),
+                   PX_OK);
+  assert_int_equal(cfg_check_number("t", "station", "rebound_angle_deg", M_PI / 2, &e), PX_EINPUT);
+  assert_non_null(strstr(e.msg, "read 90;"));
+  assert_int_equal(cfg_check_number("t", "station", "sprung_mass_kg", INFINITY, &e), PX_EINPUT);
+  assert_int_equal(cfg_check_number("t", "station", "tire_contact", 1, &e), PX_EINPUT);
+  assert_int_equal(cfg_check_number("t", "station", "no_such_key", 1, &e), PX_EINPUT);
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(ride_point_is_the_station_unless_given),
+      cmocka_unit_test(steps_per_output),
+      cmocka_unit_test(check_number_uses_the_key_table),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}
