@@ -1,4 +1,4 @@
-/* pitchx simulate: one model over the run, streamed as CSV in the shared 12-column schema.
+/* pitchx simulate: one model over the run, streamed as CSV in the shared 13-column schema.
  *
  * analytic: eq. (1)-(4) from the KINSOL settlement, integrated by [analytic] integrator;
  * ode:      the hinged rigid bodies in ODE, settled by their own relaxation, stepped at step_s.

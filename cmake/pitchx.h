@@ -9,8 +9,10 @@
 #include "core.h"
 #include "mbd.h"
 #include "report.h"
+#include "ride.h"
 #include "run.h"
 #include "study.h"
+#include "sweep.h"
 #include "terrain.h"
 #include "vehicle.h"
 

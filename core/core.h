@@ -188,7 +188,7 @@ int px_out_finish(px_out *o, int rc, px_err *err);
 /* ---------------------------------------------------------------- interrupts */
 
 /* px_signals_install, at the start of main, sets a handler for SIGINT, SIGTERM and SIGHUP
- * that removes every registered temporary (a PATH.tmp.PID file or a DIR.tmp.PID tree of
+ * that removes every registered temporary (a .pxt-PID-XXXXXX file or folder of
  * px_out/px_outdir), kills and reaps every registered child process, and ends the process with
  * _exit(128 + signal): 130 for SIGINT, 143 for SIGTERM, 129 for SIGHUP.
  *

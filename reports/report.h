@@ -5,7 +5,7 @@
  * Every writer is deterministic: the same calls give the same bytes (no clock, no host name,
  * no addresses in the output; JUnit times and timestamps are zeroed in deterministic mode).
  * Functions that write to a FILE* report a failed write (ferror, ENOSPC) as PX_ERUN; files
- * named by a path are written atomically through px_out (config.h).
+ * named by a path are written atomically through px_out (core.h).
  */
 #ifndef PITCHX_REPORT_H
 #define PITCHX_REPORT_H
@@ -14,7 +14,7 @@
 #include <stdio.h>
 #include <time.h>
 
-#include "config.h"
+#include "core.h"
 
 #ifdef __cplusplus
 extern "C" {

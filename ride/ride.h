@@ -23,7 +23,7 @@
  *   Legacy NRMM shock: max |a_z| after a 4-pole Butterworth low-pass at 30 Hz, against 2.5 g.
  *
  * Units are SI, angles in radians. Functions return RIDE_OK, RIDE_EINPUT (bad arguments; a
- * message in `why`) or RIDE_ERUN (no memory): the same values as config.h's PX_OK, PX_EINPUT,
+ * message in `why`) or RIDE_ERUN (no memory): the same values as core.h's PX_OK, PX_EINPUT,
  * PX_ERUN, so a caller can pass them on.
  */
 #ifndef PITCHX_RIDE_H

@@ -2,9 +2,10 @@
  *
  * A sweep is a list of cases; each case is an id (0 .. ncases-1) and one "section.key=value"
  * override per factor, the same strings `pitchx run --set` takes, so a case is run by
- * cfg_load(spec.base, sweep_case_sets(plan, id), plan.nfactors, ...). Nothing here runs a
- * model: the run pipeline takes the plan, runs the cases and hands the measured outputs
- * back to sweep_morris / sweep_src (docs/sweep.md).
+ * cfg_load(spec.base, sweep_case_sets(plan, id), plan.nfactors, ...). sweep/ also runs them:
+ * sweep_exec (pool.c) runs each case as a complete run of the run pipeline (run.h) in a child
+ * process, on this machine, a shard, Slurm or MPI, and the summary (summarize.c) gathers the
+ * measured outputs into sweep_morris / sweep_src (docs/sweep.md).
  */
 #ifndef PITCHX_SWEEP_H
 #define PITCHX_SWEEP_H
@@ -179,7 +180,7 @@ int sweep_missing(const unsigned char *have, int ncases, char *buf, size_t n);
 
 /* ---------------------------------------------------------------- running a sweep */
 
-/* How `pitchx sweep` runs the cases (sweep/exec.c, pool.c) and gathers them (gather.c). */
+/* How `pitchx sweep` runs the cases (sweep/pool.c, case.c) and gathers them (gather.c). */
 typedef struct sweep_exec_opts {
   const char *dir;         /* the results folder: DIR/cases/ID.json, DIR/runs/ID/ */
   int jobs;                /* worker processes, >= 1 */

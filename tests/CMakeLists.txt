@@ -25,3 +25,16 @@ foreach(rule includes dividers)
     COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DRULE=${rule}
       -P ${CMAKE_CURRENT_SOURCE_DIR}/tree_rules.cmake)
 endforeach()
+
+# The umbrella header cmake/pitchx.h includes every installed module header (the list
+# pitchx_module() collects), and compiles on its own as a consumer includes it.
+get_property(pitchx_headers GLOBAL PROPERTY PITCHX_PUBLIC_HEADERS)
+list(JOIN pitchx_headers "|" pitchx_headers_joined)
+add_test(NAME umbrella_header
+  COMMAND ${CMAKE_COMMAND} -DUMBRELLA=${PROJECT_SOURCE_DIR}/cmake/pitchx.h
+    -DHEADERS=${pitchx_headers_joined} -P ${CMAKE_CURRENT_SOURCE_DIR}/umbrella.cmake)
+add_executable(umbrella_compile umbrella_compile.c)
+target_include_directories(umbrella_compile PRIVATE ${PROJECT_BINARY_DIR}/include)
+get_property(pitchx_libs GLOBAL PROPERTY PITCHX_LIBRARIES)
+target_link_libraries(umbrella_compile PRIVATE ${pitchx_libs})
+add_test(NAME umbrella_compile COMMAND umbrella_compile)
