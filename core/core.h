@@ -142,6 +142,15 @@ const char *px_outdir_unmask(const char *msg, char *buf, size_t n);
  * full disk)", "interrupted" (128 + signal). The one place these meanings are written. */
 const char *px_strerror(int status);
 
+/* ---------------------------------------------------------------- numbers */
+
+/* The strict reading of a number, written once: 1 when the whole of s (NUL-terminated) reads
+ * by strtod as one finite number, which goes to *v; 0 (and *v untouched) when s is empty, holds
+ * anything after the number (a blank included), or reads as infinite or NaN (overflow
+ * included). errno is as strtod left it (ERANGE on underflow too), for a caller that refuses
+ * that as well. */
+int px_parse_finite(const char *s, double *v);
+
 /* ---------------------------------------------------------------- random stream */
 
 /* The one PRNG of pitchx: the sweep's lhs and morris designs (sweep/) and the random phases of

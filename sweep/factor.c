@@ -26,12 +26,7 @@ static int number(const char *b, const char *e, double *out) {
   char t[64];
   memcpy(t, b, (size_t)(e - b));
   t[e - b] = '\0';
-  char *end = NULL;
-  errno = 0;
-  double v = strtod(t, &end);
-  if (end == t || *end || !isfinite(v)) return 0;
-  *out = v;
-  return 1;
+  return px_parse_finite(t, out);
 }
 
 static char *dup_range(const char *b, const char *e) {

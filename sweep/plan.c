@@ -36,9 +36,8 @@ static int put(sweep_plan *p, int i, int f, const char *text) {
   p->sets[at] = malloc(n);
   if (!p->sets[at]) return PX_ERUN;
   snprintf(p->sets[at], n, "%s=%s", p->keys[f], text);
-  char *end = NULL;
-  double v = strtod(text, &end);
-  p->x[at] = end != text && !*end && isfinite(v) ? v : NAN;
+  double v;
+  p->x[at] = px_parse_finite(text, &v) ? v : NAN;
   return PX_OK;
 }
 

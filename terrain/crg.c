@@ -66,9 +66,7 @@ static int number(const char *s, size_t n, double *v) {
   tmp[n] = '\0';
   for (size_t i = 0; i < n; i++)
     if (!strchr("0123456789+-.eE", tmp[i])) return 0;
-  char *end;
-  *v = strtod(tmp, &end);
-  return *end == '\0' && isfinite(*v);
+  return px_parse_finite(tmp, v);
 }
 
 /* ---------------------------------------------------------------- blocks */

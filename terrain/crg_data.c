@@ -103,9 +103,7 @@ static int text_field(const char *s, size_t n, double *v) {
   tmp[n] = '\0';
   for (size_t i = 0; i < n; i++)
     if (!strchr("0123456789+-.eE", tmp[i])) return 0;
-  char *end;
-  *v = strtod(tmp, &end);
-  return *end == '\0' && isfinite(*v);
+  return px_parse_finite(tmp, v);
 }
 
 /* long text records: each row of nch values starts a new record */
