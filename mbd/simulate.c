@@ -11,6 +11,7 @@
  *   a_z,k = (v_z,p(t_k + h) - v_z,p(t_k)) / h.
  */
 #include "mbd_internal.h"
+#include "vehicle.h"
 
 #include <math.h>
 #include <string.h>
@@ -40,7 +41,7 @@ static int run_fn(mbd_station *s, void *argp) {
     if (rc != PX_OK) return rc;
     double rate_th = dJointGetHingeAngleRate(s->hinge_o);
     double rate_ph = dJointGetHingeAngleRate(s->hinge_p);
-    double F = p->kt * (Y - z1);
+    double F = vehicle_tire_force(p->kt, CFG_TIRE_BILATERAL, Y - z1); /* for the summary */
     row[TR_T] = t;
     row[TR_Y] = Y;
     row[TR_THETA] = x[0];
@@ -51,8 +52,8 @@ static int run_fn(mbd_station *s, void *argp) {
     row[TR_PHI_DD] = (rate_ph - x[3]) / h;
     row[TR_X1] = x1;
     row[TR_Z1] = z1;
-    row[TR_FT] = (p->tire == CFG_TIRE_UNILATERAL && F < 0.0) ? 0.0 : F;
-    row[TR_TQ] = -(p->k * x[1] + p->ct * x[3]);
+    row[TR_FT] = vehicle_tire_force(p->kt, p->tire, Y - z1);
+    row[TR_TQ] = vehicle_torsion_torque(p->k, p->ct, x[1], x[3]);
     row[TR_AZ] = (mbd_point_vz(s, xp) - vz0) / h;
     if (a->st) tire_summary_add(&a->st->tire, F);
     if (a->sink.fn) {
@@ -73,19 +74,19 @@ static int run_fn(mbd_station *s, void *argp) {
  * the output interval */
 static int grid(const cfg_config *c, long *nper, long *nrows, px_err *err) {
   double hz = c->run.output_hz, dur = c->run.duration_s, h = c->mbd.step_s;
-  if (!(isfinite(hz) && hz > 0))
-    return px_errorf(err, PX_EINPUT, "mbd: [run] output_hz: read %.17g; accepted: > 0", hz);
-  if (!(isfinite(dur) && dur > 0))
+  int rc = cfg_check_number("mbd", "run", "output_hz", hz, err);
+  if (rc == PX_OK) rc = cfg_check_number("mbd", "mbd", "step_s", h, err);
+  if (rc != PX_OK) return rc;
+  if (!(isfinite(dur) && dur > 0)) /* a derived length may pass the key's 1e6 s */
     return px_errorf(err, PX_EINPUT, "mbd: [run] duration_s: read %.17g; accepted: > 0", dur);
-  if (!(isfinite(h) && h > 0))
-    return px_errorf(err, PX_EINPUT, "mbd: [mbd] step_s: read %.17g; accepted: > 0", h);
-  double per = 1.0 / (hz * h);
-  *nper = lround(per);
-  if (*nper < 1 || fabs(per - (double)*nper) > 1e-9 * per)
+  *nper = cfg_steps_per_output(hz, h);
+  if (*nper < 1) {
+    double r = round((1.0 / hz) / h);
     return px_errorf(err, PX_EINPUT,
                      "mbd: [mbd] step_s: read %.17g; accepted: a whole fraction of the output "
                      "interval 1/output_hz = %.17g s (for example %.17g)",
-                     h, 1.0 / hz, 1.0 / (hz * (double)(*nper < 1 ? 1 : *nper)));
+                     h, 1.0 / hz, 1.0 / (hz * (r < 1 ? 1 : r)));
+  }
   *nrows = (long)floor(dur * hz + 1e-9) + 1;
   return PX_OK;
 }
