@@ -2,14 +2,20 @@
 # Helper for a cmocka test executable registered with ctest.
 function(pitchx_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
-  add_executable(${name} ${T_SOURCES})
+  # tests/cmocka_skip.c: a skip() or a check whose tool is missing makes the binary exit 77,
+  # which ctest lists as skipped (SKIP_RETURN_CODE below), never as a pass
+  add_executable(${name} ${T_SOURCES} ${PROJECT_SOURCE_DIR}/tests/cmocka_skip.c)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(${name} PRIVATE ${T_LIBS} PkgConfig::CMOCKA)
+  target_link_options(${name} PRIVATE
+    "LINKER:--wrap=_skip" "LINKER:--wrap=_cmocka_run_group_tests")
   target_compile_definitions(${name} PRIVATE
     PITCHX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     PITCHX_BINARY_DIR="${PROJECT_BINARY_DIR}"
     $<$<BOOL:${PITCHX_SANITIZE}>:PITCHX_SANITIZED=1>)
   add_test(NAME ${name} COMMAND ${name})
-  set_tests_properties(${name} PROPERTIES ENVIRONMENT "CMOCKA_MESSAGE_OUTPUT=stdout")
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "CMOCKA_MESSAGE_OUTPUT=stdout"
+    SKIP_RETURN_CODE 77)
 endfunction()
 
 file(GLOB children RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)

@@ -1,9 +1,17 @@
 #include "e2e.h"
 
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+
+#include <cmocka.h>
+
+#include "cmocka_skip.h"
 
 char e2e_dir[4096];
 
@@ -22,6 +30,18 @@ int e2e_pitchx(const char *args, const char *out, const char *err) {
   char cmd[8192];
   snprintf(cmd, sizeof cmd, "'%s' %s", PITCHX_EXE, args);
   return th_run2(cmd, out ? out : "/dev/null", err ? err : "/dev/null");
+}
+
+void e2e_tool_missing(const char *file, int line) {
+  const char *why = "the check's tool (python3, jsonschema, junitparser, xmllint or chromium) "
+                    "is missing";
+  if (px_test_ci()) {
+    print_error("%s:%d: %s, and PITCHX_CI=1 refuses a skipped check: install it "
+                "(scripts/install-deps)\n",
+                file, line, why);
+    _fail(file, line);
+  }
+  px_test_check_skipped(file, line, why);
 }
 
 int e2e_exists(const char *path) {

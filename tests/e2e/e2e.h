@@ -26,6 +26,20 @@ int e2e_figures(const char *args);
 /* python3 expression evaluated with `r` = json.load(path); returns its exit status (0 when
  * the expression is true), -1 when python3 is missing. */
 int e2e_json_true(const char *json_path, const char *expr);
+/* The verdict of one outside check v (e2e_schema, e2e_junit, e2e_json_true, e2e_figures,
+ * e2e_rendered_plots, th_junitparser_counts): v must equal want. v < 0 means the check's tool
+ * (python3, jsonschema, junitparser, xmllint, chromium) is missing: under PITCHX_CI=1 that is a
+ * failure; otherwise the check is counted as skipped and the binary exits 77 (ctest: skipped,
+ * not passed; see tests/cmocka_skip.h). */
+#define E2E_EXPECT(v, want)                                                                        \
+  do {                                                                                             \
+    int e2e_v_ = (v);                                                                              \
+    if (e2e_v_ < 0)                                                                                \
+      e2e_tool_missing(__FILE__, __LINE__);                                                        \
+    else                                                                                           \
+      assert_int_equal(e2e_v_, (want));                                                            \
+  } while (0)
+void e2e_tool_missing(const char *file, int line);
 /* 1 when path exists */
 int e2e_exists(const char *path);
 

@@ -63,12 +63,12 @@ static void identical_pass(void **state) {
                               "for k, c in r['comparison']['channels'].items()) and "
                               "r['status']=='ok' and r['verdict']=='pass' and "
                               "r['command']=='compare' and r['comparison']['divergence'] is None");
-  if (v >= 0) assert_int_equal(v, 0);
+  E2E_EXPECT(v, 0);
   v = e2e_schema(path);
-  if (v >= 0) assert_int_equal(v, 0);
+  E2E_EXPECT(v, 0);
   snprintf(path, sizeof path, "%s/same/junit.xml", dir);
   v = e2e_junit(path);
-  if (v >= 0) assert_int_equal(v, 0);
+  E2E_EXPECT(v, 0);
 }
 
 /* the report shows each gated channel overlaid and as a difference in its tube, with the
@@ -79,7 +79,7 @@ static void report_has_overlay_and_difference(void **state) {
   char args[9000];
   snprintf(args, sizeof args, "compare '%s/fig/report.html' '%s/fig/report.json'", dir, dir);
   int v = e2e_figures(args);
-  if (v >= 0) assert_int_equal(v, 0);
+  E2E_EXPECT(v, 0);
   snprintf(args, sizeof args, "%s/fig/report.html", dir);
   char *html = th_slurp(args, NULL);
   assert_non_null(html);
@@ -102,9 +102,9 @@ static void gain_fails_tight_passes_loose(void **state) {
                         "<1e-9 and r['verdict']=='fail' and r['status']=='ok' and "
                         "any(c['kind']=='rms' and not c['passed'] and 'outside' in c['sentence'] "
                         "for c in r['comparison']['criteria'])");
-  if (v >= 0) assert_int_equal(v, 0);
+  E2E_EXPECT(v, 0);
   v = e2e_schema(path);
-  if (v >= 0) assert_int_equal(v, 0);
+  E2E_EXPECT(v, 0);
   /* a CI server counts the failed criteria as failed, none as an error */
   snprintf(path, sizeof path, "%s/g1/junit.xml", dir);
   char *x = th_slurp(path, NULL);
@@ -162,7 +162,7 @@ static void foreign_export_as_exported(void **state) {
   snprintf(path, sizeof path, "%s/x4/test-2/report.json", dir);
   assert_true(e2e_exists(path));
   int v = e2e_json_true(path, "r['comparison']['verdict']=='fail' and r['verdict']=='fail'");
-  if (v >= 0) assert_int_equal(v, 0);
+  E2E_EXPECT(v, 0);
 }
 
 int main(void) {

@@ -26,7 +26,7 @@ static void examples_settle(void **state) {
     int v = e2e_json_true(out, "r['equilibrium']['stable'] and "
                                "-3 < r['equilibrium']['theta_deg'] < 1 and "
                                "10 < r['equilibrium']['phi_deg'] < 20");
-    if (v >= 0) assert_int_equal(v, 0);
+    E2E_EXPECT(v, 0);
   }
   /* the example written like the preset settles exactly where the preset does */
   char a[8192], pa[4400], pb[4400];

@@ -27,7 +27,7 @@ static void paper_full(void **state) {
   }
   snprintf(path, sizeof path, "%s/p/report.json", e2e_dir);
   int v = e2e_schema(path);
-  if (v >= 0) assert_int_equal(v, 0);
+  E2E_EXPECT(v, 0);
   /* ours beats the paper's own agreement on the gated reading; both readings are there */
   v = e2e_json_true(path,
                     "r['config']['name']=='paper-knm' and r['comparison']['verdict']=='pass' and "
@@ -38,13 +38,13 @@ static void paper_full(void **state) {
                     "and abs(r['comparison']['channels']['theta_ddot_rad_s2']['rms_rel_diff'])"
                     "<0.0033 and "
                     "r['paper_figures']['peak_theta_ddot_adams_rad_s2']==42.23");
-  if (v >= 0) assert_int_equal(v, 0);
+  E2E_EXPECT(v, 0);
   /* the printed reading settles with the arm near 149 deg, said plainly */
   snprintf(path, sizeof path, "%s/p/paper/report.json", e2e_dir);
   v = e2e_json_true(path, "abs(r['equilibrium']['analytic']['phi_deg']-149.4)<0.5 and "
                           "r['equilibrium']['analytic']['implausible'] and "
                           "any('kN' in w for w in r['config']['warnings'])");
-  if (v >= 0) assert_int_equal(v, 0);
+  E2E_EXPECT(v, 0);
   /* the printed reading parts from the equations where the arm swings past the horizontal,
    * just before the end: the divergence is found, with the state there */
   snprintf(path, sizeof path, "%s/p/report.json", e2e_dir);
@@ -54,18 +54,18 @@ static void paper_full(void **state) {
                           "d['test']['arm_past_horizontal'] and "
                           "d['before']['verdict'] in ('pass','fail')] and "
                           "r['readings'][0]['comparison']['divergence'] is None");
-  if (v >= 0) assert_int_equal(v, 0);
+  E2E_EXPECT(v, 0);
   snprintf(path, sizeof path, "%s/p/junit.xml", e2e_dir);
   v = e2e_junit(path);
-  if (v >= 0) assert_int_equal(v, 0);
+  E2E_EXPECT(v, 0);
   /* read as a CI server does: paper-knm's 12 criteria (6 on each of the 2 default gated
    * channels) pass, the printed reading's 12 are skipped, not passed */
   v = th_junitparser_counts(path, 19, 0, 19, 0);
-  if (v >= 0) assert_int_equal(v, 0);
+  E2E_EXPECT(v, 0);
   /* paper-knm's own folder is `pitchx run paper-knm`'s report: its 12 pass */
   snprintf(path, sizeof path, "%s/p/paper-knm/junit.xml", e2e_dir);
   v = th_junitparser_counts(path, 19, 0, 0, 0);
-  if (v >= 0) assert_int_equal(v, 0);
+  E2E_EXPECT(v, 0);
   snprintf(path, sizeof path, "%s/p/junit.xml", e2e_dir);
   char *x = th_slurp(path, NULL);
   assert_non_null(x);
@@ -95,18 +95,18 @@ static void paper_full(void **state) {
   free(md);
   snprintf(path, sizeof path, "%s/p/report.html", e2e_dir);
   v = e2e_rendered_plots(path);
-  if (v >= 0) assert_int_equal(v, 22); /* eleven figures per reading */
+  E2E_EXPECT(v, 22); /* eleven figures per reading */
   /* the printed reading parts from the other at t ~ 29.89 s: its difference figures show the
    * tube and mark where the difference leaves it (both gated channels, 29.89 and 29.93 s) */
   char args2[9000];
   snprintf(args2, sizeof args2, "diverge '%s/p/paper/report.html' 29.85 29.95", e2e_dir);
   v = e2e_figures(args2);
-  if (v >= 0) assert_int_equal(v, 0);
+  E2E_EXPECT(v, 0);
   for (int k = 0; k < 2; k++) {
     snprintf(args2, sizeof args2, "psd '%s/p/%s/report.html' '%s/p/%s/report.json'", e2e_dir,
              k ? "paper-knm" : "paper", e2e_dir, k ? "paper-knm" : "paper");
     v = e2e_figures(args2);
-    if (v >= 0) assert_int_equal(v, 0);
+    E2E_EXPECT(v, 0);
   }
 }
 

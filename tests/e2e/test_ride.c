@@ -74,7 +74,7 @@ static void ride_bisection_brackets_known_crossing(void **state) {
            "for c in r['courses']] == [True]",
            pstar);
   int v = e2e_json_true(path, expr);
-  if (v >= 0) assert_int_equal(v, 0);
+  E2E_EXPECT(v, 0);
 }
 
 /* the two models' ride metrics on a short paper-knm run: within the default gates (which
@@ -86,14 +86,14 @@ static void run_reports_ride_agreement(void **state) {
   assert_int_equal(e2e_pitchx(args, NULL, NULL), 0);
   snprintf(path, sizeof path, "%s/k/report.json", e2e_dir);
   int v = e2e_schema(path);
-  if (v >= 0) assert_int_equal(v, 0);
+  E2E_EXPECT(v, 0);
   v = e2e_json_true(path, "r['ride']['evaluated'] and r['ride']['same_verdict'] and "
                           "abs(r['ride']['deviation_rel']['ride_awz_rms_m_s2']) < 0.0033 and "
                           "abs(r['ride']['deviation_rel']['ride_absorbed_power_w']) < 0.0066 and "
                           "r['ride']['analytic']['ride_absorbed_power_w'] > 6 and "
                           "len([c for c in r['comparison']['criteria'] if c['name'].startswith("
                           "'ride_')]) == 7");
-  if (v >= 0) assert_int_equal(v, 0);
+  E2E_EXPECT(v, 0);
   snprintf(path, sizeof path, "%s/k/report.md", e2e_dir);
   char *md = th_slurp(path, NULL);
   assert_non_null(md);

@@ -39,7 +39,7 @@ static void run_reports(void **state) {
   }
   snprintf(path, sizeof path, "%s/r/report.json", e2e_dir);
   int v = e2e_schema(path);
-  if (v >= 0) assert_int_equal(v, 0);
+  E2E_EXPECT(v, 0);
   /* the numbers in it are the physics: both equilibria agree, the verdict matches criteria */
   v = e2e_json_true(
       path, "r['comparison']['verdict']=='pass' and r['verdict']=='pass' and "
@@ -58,7 +58,7 @@ static void run_reports(void **state) {
             "any('m L^2/3' in a for a in r['config']['assumptions']) and "
             "r['sundials_version'].startswith('6.') and r['ode_version'] and "
             "1.5 < r['modes'][0]['fn_hz'] < 2.5");
-  if (v >= 0) assert_int_equal(v, 0);
+  E2E_EXPECT(v, 0);
   /* numbers with the digits they deserve: no %.17g tail in the text a person reads */
   char *json = th_slurp(path, NULL);
   assert_non_null(json);
@@ -67,7 +67,7 @@ static void run_reports(void **state) {
   free(json);
   snprintf(path, sizeof path, "%s/r/junit.xml", e2e_dir);
   v = e2e_junit(path);
-  if (v >= 0) assert_int_equal(v, 0);
+  E2E_EXPECT(v, 0);
   char *xml = th_slurp(path, NULL);
   assert_non_null(xml);
   assert_null(strstr(xml, "9999999"));
@@ -98,7 +98,7 @@ static void run_reports(void **state) {
   char args2[9000];
   snprintf(args2, sizeof args2, "psd '%s' '%s/r/report.json'", path, e2e_dir);
   v = e2e_figures(args2);
-  if (v >= 0) assert_int_equal(v, 0);
+  E2E_EXPECT(v, 0);
 }
 
 static void run_failure_is_reported(void **state) {
@@ -119,7 +119,7 @@ static void run_failure_is_reported(void **state) {
   snprintf(path, sizeof path, "%s/f/report.json", e2e_dir);
   int v = e2e_json_true(path, "r['status']=='error' and r['verdict']=='error' and "
                               "'reduce step_s' in r['error']['message']");
-  if (v >= 0) assert_int_equal(v, 0);
+  E2E_EXPECT(v, 0);
   snprintf(path, sizeof path, "%s/f/junit.xml", e2e_dir);
   char *x = th_slurp(path, NULL);
   assert_non_null(x);
@@ -129,12 +129,12 @@ static void run_failure_is_reported(void **state) {
   assert_non_null(strstr(x, "errors=\"1\""));
   free(x);
   v = e2e_junit(path);
-  if (v >= 0) assert_int_equal(v, 0);
+  E2E_EXPECT(v, 0);
   v = th_junitparser_counts(path, 0, 0, 0, 1);
-  if (v >= 0) assert_int_equal(v, 0);
+  E2E_EXPECT(v, 0);
   snprintf(path, sizeof path, "%s/f/report.json", e2e_dir);
   v = e2e_schema(path);
-  if (v >= 0) assert_int_equal(v, 0);
+  E2E_EXPECT(v, 0);
   snprintf(path, sizeof path, "%s/f/analytic.csv", e2e_dir);
   assert_false(e2e_exists(path)); /* no half run left to be read as a result */
 }
