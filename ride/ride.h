@@ -136,15 +136,6 @@ typedef struct ride_metrics {
 int ride_compute(const double *az_m_s2, const double *theta_ddot_rad_s2, size_t n, double dt_s,
                  double start_s, ride_metrics *m, char *why, size_t whylen);
 
-/* ---------------------------------------------------------------- the hinged hull (point.c) */
-
-/* Vertical acceleration of the hull point x_p (m, along the hull from the hinge) of the
- * analytic model, from its pitch state: z_p = x_p sin(theta), so
- *   a_z = x_p (theta_ddot cos(theta) - theta_dot^2 sin(theta))   m/s^2.
- * For the analytic model only: the mbd model reads its own body's point kinematics. */
-double ride_analytic_point_az(double x_p_m, double theta_rad, double theta_dot_rad_s,
-                              double theta_ddot_rad_s2);
-
 #ifdef __cplusplus
 }
 #endif

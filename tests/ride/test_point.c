@@ -1,4 +1,10 @@
-/* The hinged-hull point acceleration against a finite difference of z_p = x_p sin(theta). */
+/* The ride point's acceleration as the analytic model computes it: analytic_row's az column,
+ * the formula that runs (analytic/model.c; analytic/simulate.c scales it to [ride] point_x_m),
+ * against the hinged-hull kinematics derived here by hand:
+ *   z_p   = L sin(theta)
+ *   z_p'  = L theta' cos(theta)
+ *   z_p'' = L (theta'' cos(theta) - theta'^2 sin(theta)),
+ * with theta, theta', theta'' read from the same row (theta'' is the model's own solve). */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -7,47 +13,69 @@
 
 #include <math.h>
 
-#include "ride.h"
+#include "analytic.h"
+#include "config.h"
 
-/* theta(t) = th0 + Th sin(w t): large enough that cos and theta'^2 sin both matter */
-static const double TH0 = 0.15, TH = 0.3, W = 2 * M_PI * 1.7, XP = 2.6;
+static cfg_config c;
 
-static double theta(double t) {
-  return TH0 + TH * sin(W * t);
+static double row_az(double th, double phi, double thd, double phid, double row[TR_NCOL]) {
+  const double x[4] = {th, phi, thd, phid};
+  analytic_row(&c.station, 0.0, 0.0, x, row);
+  return row[TR_AZ];
 }
 
-static double zp(double t) {
-  return XP * sin(theta(t));
-}
-
-static double fd2(double t, double h) { /* central second difference, error O(h^2) */
-  return (zp(t + h) - 2 * zp(t) + zp(t - h)) / (h * h);
-}
-
-static void test_against_finite_difference(void **state) {
+/* theta = 0: sin = 0, cos = 1, so a_z = L theta'' whatever theta' is (no centripetal part) */
+static void level_hull_is_tangential_only(void **state) {
   (void)state;
-  for (int k = 0; k < 50; k++) {
-    double t = 0.037 * k;
-    double th = theta(t), thd = TH * W * cos(W * t), thdd = -TH * W * W * sin(W * t);
-    double a = ride_analytic_point_az(XP, th, thd, thdd);
-    double e1 = fabs(fd2(t, 2e-3) - a), e2 = fabs(fd2(t, 1e-3) - a);
-    double scale = XP * TH * W * W; /* size of a_z */
-    assert_true(e2 < 1e-5 * scale);
-    if (e1 > 1e-9 * scale) assert_true(e1 / e2 > 3.5 && e1 / e2 < 4.5); /* second order */
+  double row[TR_NCOL];
+  const double L = c.station.L;
+  for (int k = 0; k < 3; k++) {
+    double az = row_az(0.0, 0.2, 1.5 * k, -0.3, row);
+    assert_true(fabs(row[TR_THETA_DD]) > 1e-3); /* a real tangential part */
+    assert_true(fabs(az - L * row[TR_THETA_DD]) <= 1e-12 * fabs(az));
   }
 }
 
-/* the centripetal term alone: theta'' = 0 gives -x_p theta'^2 sin(theta) */
-static void test_centripetal_term(void **state) {
+/* theta = pi/6: cos = sqrt(3)/2, sin = 1/2 exactly, so
+ *   a_z = L (theta'' sqrt(3)/2 - theta'^2 / 2); at theta' = 2 rad/s: L (0.8660254 theta'' - 2) */
+static void tilted_hull_both_terms(void **state) {
   (void)state;
-  assert_true(fabs(ride_analytic_point_az(2.0, 0.5, 3.0, 0.0) + 2.0 * 9.0 * sin(0.5)) < 1e-12);
-  assert_true(fabs(ride_analytic_point_az(2.0, 0.0, 0.0, 4.0) - 8.0) < 1e-12);
+  double row[TR_NCOL];
+  const double L = c.station.L;
+  const double th = M_PI / 6, thd = 2.0;
+  double az = row_az(th, 0.25, thd, 0.4, row);
+  double want = L * (row[TR_THETA_DD] * 0.8660254037844386 - thd * thd * 0.5);
+  assert_true(fabs(want) > 0.1);
+  assert_true(fabs(az - want) <= 1e-12 * fabs(want));
+  /* the centripetal part alone: the same state and theta' doubled changes a_z by
+   * -L (4 - 1) theta'^2 / 2 plus L cos(theta) times the change in theta'' */
+  double row2[TR_NCOL];
+  double az2 = row_az(th, 0.25, 2 * thd, 0.4, row2);
+  double dwant =
+      L * ((row2[TR_THETA_DD] - row[TR_THETA_DD]) * 0.8660254037844386 - 3.0 * thd * thd * 0.5);
+  assert_true(fabs((az2 - az) - dwant) <= 1e-12 * (fabs(az) + fabs(az2)));
+}
+
+/* a sweep of states: the general formula, each term written out */
+static void general_states(void **state) {
+  (void)state;
+  double row[TR_NCOL];
+  const double L = c.station.L;
+  for (int k = 0; k < 40; k++) {
+    double th = -0.4 + 0.021 * k, phi = 0.1 + 0.01 * k, thd = -1.3 + 0.07 * k, phid = 0.2;
+    double az = row_az(th, phi, thd, phid, row);
+    double want = L * row[TR_THETA_DD] * cos(th) - L * thd * thd * sin(th);
+    assert_true(fabs(az - want) <= 1e-12 * fabs(want) + 1e-12);
+  }
 }
 
 int main(void) {
+  px_err e = {0};
+  if (cfg_load("paper-knm", NULL, 0, &c, &e) != PX_OK) return 1;
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_against_finite_difference),
-      cmocka_unit_test(test_centripetal_term),
+      cmocka_unit_test(level_hull_is_tangential_only),
+      cmocka_unit_test(tilted_hull_both_terms),
+      cmocka_unit_test(general_states),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -1,5 +1,5 @@
 /* The ride point's acceleration in the two models' traces, each against the hinged-hull
- * kinematics written independently in ride/point.c:
+ * kinematics written out here (point_az):
  *   a_z = x_p (theta_ddot cos(theta) - theta_dot^2 sin(theta)).
  * ode: the az_m_s2 column is the forward difference of the hull body's point velocity read
  * from ODE (mbd/simulate.c), a different computation from the same motion: it must match the
@@ -24,12 +24,16 @@
 static cfg_config c;
 static run_result r;
 
+/* z_p = x_p sin(theta), so z_p'' = x_p (theta'' cos(theta) - theta'^2 sin(theta)) */
+static double point_az(double x_p, double th, double thd, double thdd) {
+  return x_p * thdd * cos(th) - x_p * thd * thd * sin(th);
+}
+
 /* RMS of (column - formula at x_p) over RMS of the formula, from row 1 on */
 static double rel_err(const trace *t, double x_p) {
   double se = 0, sr = 0;
   for (size_t i = 1; i < t->n; i++) {
-    double f = ride_analytic_point_az(x_p, t->col[TR_THETA][i], t->col[TR_THETA_D][i],
-                                      t->col[TR_THETA_DD][i]);
+    double f = point_az(x_p, t->col[TR_THETA][i], t->col[TR_THETA_D][i], t->col[TR_THETA_DD][i]);
     se += (t->col[TR_AZ][i] - f) * (t->col[TR_AZ][i] - f);
     sr += f * f;
   }
