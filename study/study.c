@@ -6,12 +6,14 @@
  *   D(h) = (Q_ode(h) - Q_ref) / Q_ref = D0 + C h^p,  D0 = D_h + (D_h - D_2h) / (2^p - 1)
  *
  * The reference is the analytic model (eq. (1)-(4)) by cvode-bdf at rtol 1e-12; every other
- * run starts from the same state: the analytic runs from the settled equilibrium
- * (analytic_equilibrium_solve), the ODE runs from their own settlement (mbd_simulate), except
- * dWorldQuickStep, which starts from dWorldStep's settled pose (its own kinetic relaxation
+ * run starts from the same state: the analytic runs from the settled equilibrium (run_settle,
+ * the run's own: terrain, its plausibility, analytic_equilibrium_solve), the ODE runs from
+ * their own settlement (mbd_simulate), except dWorldQuickStep, which starts from dWorldStep's settled pose (its own kinetic relaxation
  * does not converge on this station; docs/study.md).
  */
 #include "study.h"
+
+#include "run.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -228,8 +230,8 @@ static void trace_reset(trace *t) {
 }
 
 /* the analytic model with one integrator; the trace goes to x->run (or x->ref) */
-static int run_analytic(ctx *x, study_row *w, cfg_integrator integ, double rtol, double atol,
-                        double step_s, trace *into, px_err *err) {
+static int rung_analytic(ctx *x, study_row *w, cfg_integrator integ, double rtol, double atol,
+                         double step_s, trace *into, px_err *err) {
   *x->w = *x->c;
   x->w->analytic.integrator = integ;
   if (isfinite(rtol)) {
@@ -254,8 +256,8 @@ static int run_analytic(ctx *x, study_row *w, cfg_integrator integ, double rtol,
 }
 
 /* the ODE model through mbd_simulate: builds, settles, runs */
-static int run_world(ctx *x, study_row *w, double step_s, double arm_kgm2, mbd_equilibrium *eq,
-                     px_err *err) {
+static int rung_world(ctx *x, study_row *w, double step_s, double arm_kgm2, mbd_equilibrium *eq,
+                      px_err *err) {
   *x->w = *x->c;
   x->w->mbd.stepper = CFG_STEPPER_WORLD;
   x->w->mbd.step_s = step_s;
@@ -416,15 +418,13 @@ static void keep_theta(ctx *x) {
 static int stage_start(ctx *x, terrain *tr, px_err *err) {
   const cfg_config *c = x->c;
   study_result *res = x->res;
-  int rc = terrain_build(&c->terrain, c->run.duration_s, tr, err);
+  /* the run's own settlement: the terrain, its plausibility (a road in millimetres read as
+     metres is refused, PX_EINPUT) and the equilibrium on Y(0) */
+  analytic_equilibrium eq;
+  int rc = run_settle(c, tr, &eq, err);
   if (rc != PX_OK) return rc;
   x->tr = tr;
   snprintf(res->terrain, sizeof res->terrain, "%s", tr->description);
-  double Y0;
-  terrain_eval(tr, 0.0, &Y0, NULL, NULL);
-  analytic_equilibrium eq;
-  rc = analytic_equilibrium_solve(&c->station, Y0, &eq, err);
-  if (rc != PX_OK) return rc;
   res->eq_theta = eq.theta;
   res->eq_phi = eq.phi;
   x->x0[0] = eq.theta;
@@ -439,12 +439,12 @@ static int stage_start(ctx *x, terrain *tr, px_err *err) {
 static int stage_reference(ctx *x, px_err *err) {
   study_result *res = x->res;
   study_row *w = row_new(x, "reference-cvode-bdf", STUDY_REFERENCE, res->ref_rtol, NAN);
-  int rc = run_analytic(x, w, CFG_INT_CVODE_BDF, res->ref_rtol, res->ref_atol, NAN, &x->ref, err);
+  int rc = rung_analytic(x, w, CFG_INT_CVODE_BDF, res->ref_rtol, res->ref_atol, NAN, &x->ref, err);
   if (rc != PX_OK) return fatal(x, rc, err);
   memset(&w->m, 0, sizeof w->m);
   study_peak_rms(&x->ref, &w->m.peak_thdd, &w->m.rms_thdd);
   w = row_new(x, "check-arkode-erk", STUDY_CHECK, res->ref_rtol, NAN);
-  rc = run_analytic(x, w, CFG_INT_ARKODE_ERK, res->ref_rtol, res->ref_atol, NAN, &x->run, err);
+  rc = rung_analytic(x, w, CFG_INT_ARKODE_ERK, res->ref_rtol, res->ref_atol, NAN, &x->run, err);
   if (rc == PX_OK) rc = measure(x, w, err);
   if (rc != PX_OK) return fatal(x, rc, err);
   res->check = w->m;
@@ -459,7 +459,7 @@ static int stage_tolerances(ctx *x, px_err *err) {
     for (double tol = plan->tol_hi; tol >= lo * 0.999; tol /= 10) {
       study_row *w = row_new(x, tol_methods[i], STUDY_TOLERANCE, tol, NAN);
       if (!w) return full(err);
-      int rc = run_analytic(x, w, tol_integ[i], tol, tol * 1e-2, NAN, &x->run, err);
+      int rc = rung_analytic(x, w, tol_integ[i], tol, tol * 1e-2, NAN, &x->run, err);
       if (rc == PX_OK) rc = measure(x, w, err);
       if (rc != PX_OK) return fatal(x, rc, err);
     }
@@ -473,7 +473,7 @@ static int stage_rk4(ctx *x, px_err *err) {
     double h = x->plan->step_hi / ldexp(1.0, k);
     study_row *w = row_new(x, "rk4", STUDY_RK4, NAN, h);
     if (!w) return full(err);
-    int rc = run_analytic(x, w, CFG_INT_RK4, NAN, NAN, h, &x->run, err);
+    int rc = rung_analytic(x, w, CFG_INT_RK4, NAN, NAN, h, &x->run, err);
     if (rc == PX_OK) rc = measure(x, w, err);
     if (rc != PX_OK) return fatal(x, rc, err);
     if (k > 0) self_point(x, 0, h);
@@ -492,7 +492,7 @@ static int stage_world(ctx *x, px_err *err) {
   for (;;) {
     w = row_new(x, "ode-world", STUDY_WORLD, NAN, h);
     if (!w) return full(err);
-    rc = run_world(x, w, h, NAN, &rung_eq, err);
+    rc = rung_world(x, w, h, NAN, &rung_eq, err);
     if (rc == PX_OK) break;
     if (rc != PX_ERUN || ++tries >= 8) return fatal(x, rc, err);
     w->role = STUDY_WORLD_PROBE;
@@ -503,7 +503,7 @@ static int stage_world(ctx *x, px_err *err) {
       h /= 2;
       w = row_new(x, "ode-world", STUDY_WORLD, NAN, h);
       if (!w) return full(err);
-      rc = run_world(x, w, h, NAN, &rung_eq, err);
+      rc = rung_world(x, w, h, NAN, &rung_eq, err);
       if (rc != PX_OK) return fatal(x, rc, err);
     }
     rc = measure(x, w, err);
@@ -524,7 +524,7 @@ static int stage_user_step(ctx *x, px_err *err) {
     study_row *w = row_new(x, "ode-world", STUDY_WORLD_USER, NAN, x->user_h);
     if (!w) return full(err);
     x->user_row = (int)(w - x->res->rows);
-    int rc = run_world(x, w, x->user_h, NAN, &x->meq, err);
+    int rc = rung_world(x, w, x->user_h, NAN, &x->meq, err);
     if (rc == PX_OK) rc = measure(x, w, err);
     if (rc != PX_OK) return fatal(x, rc, err);
   }
@@ -539,7 +539,7 @@ static int stage_arm(ctx *x, px_err *err) {
   if (!x->plan->arm_run) return PX_OK;
   study_row *w = row_new(x, "ode-world-arm/1000", STUDY_ARM, NAN, x->user_h);
   if (!w) return full(err);
-  int rc = run_world(x, w, x->user_h, x->c->mbd.arm_inertia_kgm2 * 1e-3, NULL, err);
+  int rc = rung_world(x, w, x->user_h, x->c->mbd.arm_inertia_kgm2 * 1e-3, NULL, err);
   if (rc == PX_OK) rc = measure(x, w, err);
   if (rc != PX_OK) return fatal(x, rc, err);
   x->arm_peak = w->m.peak_thdd;

@@ -3,7 +3,8 @@
  *  - a sine road exciting 55.6 kHz on a 1 kHz grid: exit 2 naming the frequency and the Nyquist
  *    frequency (it passed before); a verdict from 6 samples: exit 2 (it passed before);
  *  - mbd.arm_inertia_kgm2 = 1e-300: refused at config time with the documented bound 1e-9;
- *  - a road in millimetres read as metres (+-70 m): exit 2, "unit mistake", before any model;
+ *  - a road in millimetres read as metres (+-70 m): exit 2, "unit mistake", before any model,
+ *    from `pitchx run` and from `pitchx study` (which settles through run_settle);
  *  - k_t = 8e10 N/m puts the wheel-hop mode at about 2.4 kHz: a warning naming it, above the
  *    500 Hz Nyquist frequency of the 1 kHz grid; the oracle: the tyre moves a mass between m1
  *    and m1 + m, so the wheel hop lies between sqrt(kt/(m1 + m))/2 pi and sqrt(kt/m1)/2 pi;
@@ -73,6 +74,15 @@ static void refusals(void **state) {
   refused("run paper-knm --set terrain.profile=csv --set terrain.file={T}/mm.csv "
           "--set run.duration_s=5 --out o",
           "140 m peak to peak", "unit mistake");
+  /* the study settles through the run's own steps: the same road, the same refusal, and no
+   * folder (it ran the whole ladder on the road in metres and wrote it before) */
+  refused("study paper-knm --set terrain.profile=csv --set terrain.file={T}/mm.csv "
+          "--set run.duration_s=5 --out s",
+          "140 m peak to peak", "unit mistake");
+  struct stat sb;
+  char out[4200];
+  snprintf(out, sizeof out, "%s/s", T);
+  assert_int_not_equal(stat(out, &sb), 0);
 }
 
 static void mode_above_nyquist(void **state) {
