@@ -357,8 +357,8 @@ static const char *const tol_methods[4] = {"cvode-bdf", "cvode-adams", "arkode-e
 static const cfg_integrator tol_integ[4] = {CFG_INT_CVODE_BDF, CFG_INT_CVODE_ADAMS,
                                             CFG_INT_ARKODE_ERK, CFG_INT_ARKODE_DIRK};
 
-static void split_one(study_split *sp, const char *q, double ref, const double *h,
-                      const double *val, size_t n, size_t user, double p, double arm_val) {
+void study_split_compute(study_split *sp, const char *q, double ref, const double *h,
+                         const double *val, size_t n, size_t user, double p, double arm_val) {
   sp->quantity = q;
   sp->ref_value = ref;
   sp->user_value = val[user];
@@ -604,8 +604,8 @@ static void stage_split(ctx *x) {
   double p = res->orders[1].thdd_rms.fit.order;
   res->split_order = p;
   const study_row *r0 = &res->rows[0];
-  split_one(&res->split[0], "peak_thdd", r0->m.peak_thdd, hh, pk, n, ui, p, x->arm_peak);
-  split_one(&res->split[1], "rms_thdd", r0->m.rms_thdd, hh, rm, n, ui, p, x->arm_rms);
+  study_split_compute(&res->split[0], "peak_thdd", r0->m.peak_thdd, hh, pk, n, ui, p, x->arm_peak);
+  study_split_compute(&res->split[1], "rms_thdd", r0->m.rms_thdd, hh, rm, n, ui, p, x->arm_rms);
 }
 
 /* ---------------------------------------------------------------- the study */

@@ -151,6 +151,14 @@ typedef struct study_split {
   double arm_delta_rel;     /* D with the small arm inertia minus D at h_user (NaN: not run) */
 } study_split;
 
+/* The split of one quantity q from the world ladder: h[0..n) the usable rungs' steps, coarsest
+ * first, val[0..n) their values of Q, val[user] Q at the user's step (user may be n, one past the
+ * rungs), ref = Q_ref, p the order (NaN: no extrapolation), arm_val Q with the small arm inertia
+ * (NaN: not run). D0 from the two finest rungs (h[n-2], h[n-1]), its check from the next-coarser
+ * pair (h[n-3], h[n-2]). */
+void study_split_compute(study_split *sp, const char *q, double ref, const double *h,
+                         const double *val, size_t n, size_t user, double p, double arm_val);
+
 typedef struct study_result {
   char config[256];
   char terrain[512];

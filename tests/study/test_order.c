@@ -234,6 +234,72 @@ static void test_richardson_limit(void **state) {
   assert_true(isnan(study_richardson(2e-4, 0.3, 1e-4, 0.2, 0.0)));
 }
 
+/* The split as the study computes it (study_split_compute) on a synthetic world ladder with a
+ * known limit: D(h) = D0 + C h^p, Q(h) = Q_ref (1 + D(h)), rungs h_k = 1e-3 / 2^k (k < 6,
+ * coarsest first) and the user's step 5e-5 s one past them. Richardson from the two finest
+ * rungs and from the next-coarser pair both give D0 exactly; the step part at the user's step is
+ * C h_user^p. D0 = 1.1e-5 and C h = -5e-4 at the finest rung are the sizes of the paper-knm
+ * study's peak theta'' split (docs/study.md). */
+static void test_split_known_limit(void **state) {
+  (void)state;
+  static const double p_true[2] = {1.0, 2.0};
+  for (int i = 0; i < 2; i++) {
+    const double p = p_true[i], D0 = 1.1e-5, ref = 14.7, hu = 5e-5;
+    const double C = -5e-4 / pow(3.125e-5, p);
+    double h[7], q[7];
+    for (int k = 0; k < 6; k++) {
+      h[k] = 1e-3 / ldexp(1.0, k);
+      q[k] = ref * (1.0 + D0 + C * pow(h[k], p));
+    }
+    h[6] = hu;
+    q[6] = ref * (1.0 + D0 + C * pow(hu, p));
+    const double arm = ref * (1.0 + D0 + C * pow(hu, p) + 2e-5);
+    study_split sp;
+    study_split_compute(&sp, "peak_thdd", ref, h, q, 6, 6, p, arm);
+    print_message("p = %g: D0 %.12g (coarser pair %.12g), model part %.12g, step part %.12g\n", p,
+                  sp.dev_zero_rel, sp.dev_zero_prev_rel, sp.model_part_rel, sp.step_part_rel);
+    const double tol = 1e-12;
+    assert_true(fabs(sp.dev_zero_rel - D0) < tol);
+    assert_true(fabs(sp.dev_zero_prev_rel - D0) < tol);
+    assert_true(fabs(sp.model_part_rel - D0) < tol);
+    assert_true(fabs(sp.step_part_rel - C * pow(hu, p)) < tol);
+    assert_true(fabs(sp.dev_user_rel - (D0 + C * pow(hu, p))) < tol);
+    assert_true(fabs(sp.dev_finest_rel - (D0 + C * pow(3.125e-5, p))) < tol);
+    assert_true(fabs(sp.arm_delta_rel - 2e-5) < tol);
+    assert_true(fabs(sp.user_value - q[6]) == 0.0 && sp.ref_value == ref);
+  }
+  /* no order (not asymptotic): no D0 and no parts, the measured deviations still given */
+  double h[3] = {2e-4, 1e-4, 5e-5}, q[3] = {1.03, 1.02, 1.01};
+  study_split sp;
+  study_split_compute(&sp, "rms_thdd", 1.0, h, q, 2, 2, NAN, NAN);
+  assert_true(isnan(sp.dev_zero_rel) && isnan(sp.model_part_rel) && isnan(sp.step_part_rel));
+  assert_true(isnan(sp.arm_delta_rel));
+  assert_true(fabs(sp.dev_user_rel - 0.01) < 1e-15 && fabs(sp.dev_finest_rel - 0.02) < 1e-15);
+}
+
+/* The documented asymptotic-range tolerance, 15 % (docs/study.md, `pitchx study --help`), as
+ * study_plan_default sets it: three rungs with local orders 1 and x fit the order (1 + x) / 2
+ * (the least-squares slope of three equally spaced points), so the coarse local order is off by
+ * d = (x - 1) / (x + 1), x = (1 + d) / (1 - d). d = 14.6 % is in the range, 15.4 % is not: a
+ * tolerance moved by 3 % either way changes one of the two. */
+static void test_default_tolerance(void **state) {
+  (void)state;
+  study_plan plan;
+  study_plan_default(&plan);
+  double h[3] = {1e-3, 5e-4, 2.5e-4};
+  static const double d[2] = {0.146, 0.154};
+  for (int i = 0; i < 2; i++) {
+    double x = (1 + d[i]) / (1 - d[i]);
+    double e[3] = {1.0, 0.5, 0.5 / pow(2.0, x)};
+    study_asym a;
+    int used = study_fit_asymptotic(h, e, 3, plan.order_tol_rel, &a);
+    print_message("local orders 1 and %.6f: %d rungs used at tolerance %g\n", x, used,
+                  plan.order_tol_rel);
+    assert_int_equal(used, i == 0 ? 3 : 0);
+    if (i == 0) assert_true(fabs(a.fit.order - (1 + x) / 2) < 1e-9);
+  }
+}
+
 /* no asymptotic range: no order, no extrapolation */
 static void test_not_asymptotic(void **state) {
   (void)state;
@@ -264,12 +330,10 @@ static void test_not_asymptotic(void **state) {
 
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_fit_exact),
-      cmocka_unit_test(test_asymptotic_recovers_order),
-      cmocka_unit_test(test_richardson_limit),
-      cmocka_unit_test(test_not_asymptotic),
-      cmocka_unit_test(test_ode_world_first_order),
-      cmocka_unit_test(test_rk4_fourth_order),
+      cmocka_unit_test(test_fit_exact),        cmocka_unit_test(test_asymptotic_recovers_order),
+      cmocka_unit_test(test_richardson_limit), cmocka_unit_test(test_split_known_limit),
+      cmocka_unit_test(test_not_asymptotic),   cmocka_unit_test(test_ode_world_first_order),
+      cmocka_unit_test(test_rk4_fourth_order), cmocka_unit_test(test_default_tolerance),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -4,6 +4,9 @@
  * study.json; study.json parses (python3's json, skipped without python3) and carries the fitted
  * orders, which on this problem must be the theory's (rk4 about 4, dWorldStep about 1), fitted
  * over at least three rungs in the asymptotic range, the finest local order also the theory's;
+ * the split's D0 from the two finest rungs agrees with the next-coarser pair's to within 20 % of
+ * the finest rung's deviation (measured 5 % and 8 %; the Richardson terms swapped put it at 200 %),
+ * and model part + step part = the deviation at the user's step;
  * --deterministic makes two runs byte-identical; bad input exits 2.
  */
 #include <setjmp.h>
@@ -61,7 +64,7 @@ static void test_files(void **state) {
   char a[700], b[700], path[800];
   snprintf(a, sizeof a, "%s/a", dir);
   snprintf(b, sizeof b, "%s/b", dir);
-  char cmd[4096];
+  char cmd[8192];
   snprintf(cmd, sizeof cmd, "mkdir -p '%s'", dir);
   assert_int_equal(run(cmd), 0);
   assert_int_equal(study(a), 0);
@@ -126,7 +129,15 @@ static void test_files(void **state) {
       "assert d['split']['order_in_asymptotic_range'] and "
       "d['split']['order_used'] == o['ode-world']['err_thdd_rms_rad_s2']['order']; "
       "assert d['reference']['uncertainty']['err_theta_max_rad'] < 1e-9; "
-      "assert 'peak_thdd_rad_s2' in d['split'] and 'rms_thdd_rad_s2' in d['split']\" '%s'",
+      "assert 'peak_thdd_rad_s2' in d['split'] and 'rms_thdd_rad_s2' in d['split']; "
+      "s=[d['split'][k] for k in ('peak_thdd_rad_s2', 'rms_thdd_rad_s2')]; "
+      "print('D0 finest pair, coarser pair, finest D:', [(x['deviation_zero_step_rel'], "
+      "x['deviation_zero_step_coarser_pair_rel'], x['deviation_finest_rel']) for x in s]); "
+      "assert all(abs(x['deviation_zero_step_rel'] - x['deviation_zero_step_coarser_pair_rel']) "
+      "< 0.2 * abs(x['deviation_finest_rel']) for x in s); "
+      "assert all(x['model_part_rel'] == x['deviation_zero_step_rel'] and "
+      "abs(x['model_part_rel'] + x['step_part_rel'] - x['deviation_user_rel']) < 1e-15 "
+      "for x in s)\" '%s'",
       lines, path);
   assert_int_equal(run(cmd), 0);
   free(csv);
