@@ -109,6 +109,43 @@ static void test_compute_sine(void **state) {
   free(x);
 }
 
+/* MTVV through ride_compute on a burst: four periods of A sin(2 pi 8 t) (L = 0.5 s) at t = 10 s
+ * in 20 s of rest. The weighted burst carries the energy |Wk(8 Hz)|^2 A^2 / 2 L (its spectrum's
+ * main lobe, 8 +- 2 Hz, sits where Wk is nearly flat), all of it inside one 1 s window
+ * (ISO 2631-1 6.3.1, tau = 1 s), so
+ *   MTVV = |Wk| A / sqrt2 * sqrt(L / 1 s)   (a 0.5 s window would give sqrt(L / 0.5 s): +41 %),
+ * within the edges' spread (3 %; measured 1.3 %). Exactly: the largest RMS of the weighted signal
+ * over any 1000 consecutive samples (1 s at 1 kHz), every window summed one by one here. */
+static void test_compute_mtvv_burst(void **state) {
+  (void)state;
+  size_t n = 20000, i0 = 10000, len = 500;
+  double A = 2.0, f = 8.0, L = (double)len * DT;
+  double *x = calloc(n, sizeof *x), *y = calloc(n, sizeof *y);
+  assert_true(x && y);
+  for (size_t i = 0; i < len; i++)
+    x[i0 + i] = A * sin(2 * M_PI * f * DT * (double)i);
+  ride_metrics m;
+  char why[RIDE_WHY_MAX];
+  assert_int_equal(ride_compute(x, NULL, n, DT, 3.0, &m, why, sizeof why), RIDE_OK);
+  double closed = iso_wk(f) * A / sqrt(2.0) * sqrt(L / 1.0);
+  ride_filter wk;
+  assert_int_equal(ride_weighting_filter(&wk, RIDE_WK, 1.0 / DT, why, sizeof why), RIDE_OK);
+  ride_filter_apply(&wk, x, y, n);
+  double best = 0;
+  for (size_t a = 3000; a + 1000 <= n; a++) {
+    double s = 0;
+    for (size_t i = a; i < a + 1000; i++)
+      s += y[i] * y[i];
+    best = fmax(best, sqrt(s / 1000.0));
+  }
+  print_message("MTVV %.6f m/s^2: closed form %.6f, 1 s windows by hand %.6f\n", m.wk.mtvv, closed,
+                best);
+  assert_true(near(m.wk.mtvv, closed, 0.03));
+  assert_true(near(m.wk.mtvv, best, 1e-9));
+  free(x);
+  free(y);
+}
+
 /* |H(j 2 pi f)| of the Pradko-Lee filter, written out again */
 static double pradko_lee(double f) {
   double complex s = I * 2 * M_PI * f;
@@ -242,11 +279,17 @@ static void test_bad_input(void **state) {
 
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_sine),           cmocka_unit_test(test_constant),
-      cmocka_unit_test(test_single_burst),   cmocka_unit_test(test_compute_sine),
-      cmocka_unit_test(test_absorbed_power), cmocka_unit_test(test_absorbed_verdict),
-      cmocka_unit_test(test_shock),          cmocka_unit_test(test_start_skip),
-      cmocka_unit_test(test_crest_advice),   cmocka_unit_test(test_pitch_channel),
+      cmocka_unit_test(test_sine),
+      cmocka_unit_test(test_constant),
+      cmocka_unit_test(test_single_burst),
+      cmocka_unit_test(test_compute_sine),
+      cmocka_unit_test(test_compute_mtvv_burst),
+      cmocka_unit_test(test_absorbed_power),
+      cmocka_unit_test(test_absorbed_verdict),
+      cmocka_unit_test(test_shock),
+      cmocka_unit_test(test_start_skip),
+      cmocka_unit_test(test_crest_advice),
+      cmocka_unit_test(test_pitch_channel),
       cmocka_unit_test(test_bad_input),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
