@@ -53,11 +53,12 @@ static void test_flat_road_passes(void **state) {
   assert_true(h->within_floor);
   assert_true(h->max_abs_err > c.compare.abs_floor); /* the old floor alone would fail it */
   assert_true(h->max_abs_err <= h->abs_floor);
-  /* the floor is the rule's: C_2 D max_i w_i^2 shape_i(theta), D = settle_tol_rad here */
+  /* the floor is the rule's: C_2 D max_i w_i^2 shape_i(theta), D = settle_tol_rad here, with
+   * C_2 = 4 as docs/compare.md documents it (written out, not the code's RUN_NOISE_C2) */
   double want = 0;
   for (int i = 0; i < r.modes.n; i++) {
     double w = 2 * M_PI * r.modes.mode[i].fn_hz;
-    want = fmax(want, RUN_NOISE_C2 * w * w * r.modes.mode[i].shape[0] * c.mbd.settle_tol_rad);
+    want = fmax(want, 4.0 * w * w * r.modes.mode[i].shape[0] * c.mbd.settle_tol_rad);
   }
   assert_float_equal(h->abs_floor, want, 1e-12 * want);
   /* every trace column but the forces and torques is within its floor on a flat road */

@@ -15,6 +15,14 @@
 
 #define DT 1e-3
 
+/* written out here, never the code's own constants: the international foot is 0.3048 m exactly;
+ * standard gravity 9.80665 m/s^2 (CGPM 1901); ISO 2631-1's limits: crest factor 9 (6.2.2),
+ * MTVV/a_w 1.5 and VDV/(a_w T^1/4) 1.75 (6.3.3, eq. (6) and (7)); the default start 3 s
+ * (docs/ride.md) */
+static const double FT_PER_M = 1.0 / 0.3048, G0 = 9.80665;
+static const double CREST_LIMIT = 9.0, MTVV_RATIO_LIMIT = 1.5, VDV_RATIO_LIMIT = 1.75;
+static const double START_S = 3.0;
+
 static double *sine(size_t n, double amp, double f) {
   double *x = malloc(n * sizeof *x);
   assert_non_null(x);
@@ -95,8 +103,7 @@ static void test_compute_sine(void **state) {
   double A = 1.5, f = 5.0, *x = sine(n, A, f);
   ride_metrics m;
   char why[RIDE_WHY_MAX];
-  assert_int_equal(ride_compute(x, NULL, n, DT, RIDE_DEFAULT_START_S, &m, why, sizeof why),
-                   RIDE_OK);
+  assert_int_equal(ride_compute(x, NULL, n, DT, START_S, &m, why, sizeof why), RIDE_OK);
   double r = iso_wk(f) * A / sqrt(2.0);
   assert_int_equal(m.first, 3000);
   assert_true(near(m.duration_s, 30.0, 1e-12));
@@ -158,7 +165,7 @@ static void test_absorbed_power(void **state) {
   const double fr[] = {0.5, 1.0, 2.0, 4.36, 8.0, 16.0, 31.5, 63.0};
   size_t n = 65000;
   for (int k = 0; k < 8; k++) {
-    double A = 2.0, *x = sine(n, A, fr[k]), aft = A * RIDE_FT_PER_M;
+    double A = 2.0, *x = sine(n, A, fr[k]), aft = A * FT_PER_M;
     double want = pradko_lee(fr[k]) * pradko_lee(fr[k]) * aft * aft / 2.0;
     ride_metrics m;
     char why[RIDE_WHY_MAX];
@@ -178,7 +185,7 @@ static void test_absorbed_verdict(void **state) {
   size_t n = 40000;
   double h = pradko_lee(4.0);
   for (int k = 0; k < 2; k++) {
-    double P = k ? 6.5 : 5.5, A = sqrt(2.0 * P) / (h * RIDE_FT_PER_M), *x = sine(n, A, 4.0);
+    double P = k ? 6.5 : 5.5, A = sqrt(2.0 * P) / (h * FT_PER_M), *x = sine(n, A, 4.0);
     ride_metrics m;
     char why[RIDE_WHY_MAX];
     assert_int_equal(ride_compute(x, NULL, n, DT, 5.0, &m, why, sizeof why), RIDE_OK);
@@ -193,7 +200,7 @@ static void test_absorbed_verdict(void **state) {
 static void test_shock(void **state) {
   (void)state;
   size_t n = 10000;
-  double *x = calloc(n, sizeof *x), g = RIDE_G_M_S2;
+  double *x = calloc(n, sizeof *x), g = G0;
   assert_non_null(x);
   for (size_t i = 0; i < 500; i++) /* 2 Hz half sine from t = 4 s */
     x[4000 + i] = 3.0 * g * sin(M_PI * (double)i / 500.0);
@@ -222,8 +229,7 @@ static void test_start_skip(void **state) {
   ride_metrics m0, m3;
   char why[RIDE_WHY_MAX];
   assert_int_equal(ride_compute(x, NULL, n, DT, 0.0, &m0, why, sizeof why), RIDE_OK);
-  assert_int_equal(ride_compute(x, NULL, n, DT, RIDE_DEFAULT_START_S, &m3, why, sizeof why),
-                   RIDE_OK);
+  assert_int_equal(ride_compute(x, NULL, n, DT, START_S, &m3, why, sizeof why), RIDE_OK);
   double r = iso_wk(f) * A / sqrt(2.0);
   assert_true(near(m3.wk.rms, r, 5e-3));
   assert_true(m0.wk.peak > 10.0 * m3.wk.peak); /* the step is in the full span */
@@ -241,10 +247,10 @@ static void test_crest_advice(void **state) {
   ride_metrics m;
   char why[RIDE_WHY_MAX];
   assert_int_equal(ride_compute(x, NULL, n, DT, 3.0, &m, why, sizeof why), RIDE_OK);
-  assert_true(m.wk.crest > RIDE_CREST_LIMIT);
+  assert_true(m.wk.crest > CREST_LIMIT);
   assert_true(m.wk.crest_above_9);
-  assert_true(m.wk.mtvv_ratio > RIDE_MTVV_RATIO_LIMIT);
-  assert_true(m.wk.vdv_ratio > RIDE_VDV_RATIO_LIMIT);
+  assert_true(m.wk.mtvv_ratio > MTVV_RATIO_LIMIT);
+  assert_true(m.wk.vdv_ratio > VDV_RATIO_LIMIT);
   free(x);
 }
 

@@ -54,7 +54,7 @@ static void test_grid_file(void **state) {
   assert_int_equal(s->design, SWEEP_GRID);
   assert_string_equal(s->base, "paper-knm");
   assert_int_equal(s->nfactors, 3);
-  assert_int_equal(s->max_cases, SWEEP_DEFAULT_MAX_CASES);
+  assert_int_equal(s->max_cases, 10000); /* the documented default (docs/sweep.md) */
   /* 5, 10, ..., 60 is 12 speeds; 12 x 3 x 3 cases */
   assert_int_equal(s->factors[0].nlevels, 12);
   assert_string_equal(s->factors[0].levels[0], "5");
