@@ -175,13 +175,18 @@ static void terrain_crg_across_v(void **state) {
   snprintf(path, sizeof path, "%s/v.crg", dir);
   write_crg(path, "KDBI", krc_header("KDBI", 0, 1), &g);
   const terrain_course *k = terrain_course_of(CFG_PROF_KRC_1P5IN);
-  const double vs[5] = {-2, -0.25, 0.25, 0.5, 7}, dz[5] = {0.1, 0.05, -0.1, -0.2, -0.2};
-  for (int q = 0; q < 5; q++) {
+  /* the sections' offsets +0.1 m (v = -0.5), 0 (v = 0), -0.2 m (v = +0.5), read at the two
+   * midpoints and off them, where (1 - s) and s differ: v = -0.4 is s = 0.2 of the way from
+   * -0.5 to 0, 0.8 * 0.1 = 0.08 m; v = 0.1 is s = 0.2 from 0 to 0.5, 0.2 * -0.2 = -0.04 m;
+   * v = 0.45 is s = 0.9, -0.18 m (swapped weights would give 0.02, -0.16 and -0.02 m) */
+  const double vs[8] = {-2, -0.25, 0.25, 0.5, 7, -0.4, 0.1, 0.45};
+  const double dz[8] = {0.1, 0.05, -0.1, -0.2, -0.2, 0.08, -0.04, -0.18};
+  for (int q = 0; q < 8; q++) {
     double *x, *z;
     size_t n;
     read_line(path, vs[q], &x, &z, &n);
     for (size_t i = 0; i < n; i++)
-      if (fabs(z[i] - (k->z_m[i] + dz[q])) > 1e-15)
+      if (fabs(z[i] - (k->z_m[i] + dz[q])) > 1e-14)
         fail_msg("v %g sample %zu: %.17g, want %.17g", vs[q], i, z[i], k->z_m[i] + dz[q]);
     free(x);
     free(z);
