@@ -227,11 +227,61 @@ static void test_morris_g_function(void **state) {
   drop(s, &p, y);
 }
 
+/* sigma is the sample standard deviation (n - 1) of each factor's elementary effects, which
+ * are recomputed here from the plan itself: along each trajectory the row pair whose unit
+ * coordinates u differ in one factor f gives EE_f = (y_{i+1} - y_i) / (u_{i+1,f} - u_{i,f}).
+ * r = 5 trajectories: sigma over n - 1 = 4 and over n = 5 differ by sqrt(5/4), 12 %. */
+static void test_morris_sigma_from_the_plan(void **state) {
+  (void)state;
+  sweep_spec *s = spec_of("[sweep]\nbase = paper-knm\ndesign = morris\nr = 5\nseed = 3\n"
+                          "terrain.start_m = 0:0.5:1\nterrain.bump_height_m = 0:0.5:1\n"
+                          "terrain.step_height_m = 0:0.5:1\n");
+  sweep_plan p;
+  plan_of(s, &p);
+  const int k = 3;
+  assert_int_equal(p.nfactors, k);
+  assert_int_equal(p.ncases, 5 * (k + 1));
+  double *y = malloc((size_t)p.ncases * sizeof *y);
+  assert_non_null(y);
+  for (int i = 0; i < p.ncases; i++) { /* nonlinear, with interactions: effects that vary */
+    const double *x = p.x + (size_t)i * k;
+    y[i] = x[0] * x[0] + 3 * x[0] * x[1] + sin(2 * x[2]) * (1 + x[1]);
+  }
+  double ee[3][5];
+  int nee[3] = {0, 0, 0};
+  for (int t = 0; t < 5; t++)
+    for (int m = 0; m < k; m++) {
+      int i = t * (k + 1) + m, f = -1, nmoved = 0;
+      for (int j = 0; j < k; j++)
+        if (p.u[(size_t)(i + 1) * k + j] != p.u[(size_t)i * k + j]) f = j, nmoved++;
+      assert_int_equal(nmoved, 1);
+      ee[f][nee[f]++] = (y[i + 1] - y[i]) / (p.u[(size_t)(i + 1) * k + f] - p.u[(size_t)i * k + f]);
+    }
+  sweep_morris_effect e[3];
+  px_err err = {0};
+  assert_int_equal(sweep_morris(&p, y, e, &err), PX_OK);
+  for (int f = 0; f < k; f++) {
+    assert_int_equal(e[f].nee, 5);
+    assert_int_equal(nee[f], 5);
+    double mu = 0, mus = 0;
+    for (int j = 0; j < 5; j++)
+      mu += ee[f][j] / 5, mus += fabs(ee[f][j]) / 5;
+    double sd = sd_of(ee[f], 5, 1);
+    print_message("factor %d: sigma %.12g, sample SD of the plan's effects %.12g (over n: %.12g)\n",
+                  f, e[f].sigma, sd, sd * sqrt(4.0 / 5.0));
+    assert_true(sd > 1e-3);
+    assert_true(fabs(e[f].sigma - sd) <= 1e-12 * sd);
+    assert_true(fabs(e[f].mu - mu) <= 1e-12 * (fabs(mu) + sd));
+    assert_true(fabs(e[f].mu_star - mus) <= 1e-12 * mus);
+  }
+  drop(s, &p, y);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_morris_linear),     cmocka_unit_test(test_src_linear),
       cmocka_unit_test(test_src_refusals),      cmocka_unit_test(test_src_ishigami),
-      cmocka_unit_test(test_morris_g_function),
+      cmocka_unit_test(test_morris_g_function), cmocka_unit_test(test_morris_sigma_from_the_plan),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
