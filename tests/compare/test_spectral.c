@@ -195,9 +195,61 @@ static void test_sine(void **state) {
   cmp_table_free(&b);
 }
 
+/* The band criterion counts the bands within 30 dB of the strongest (docs/compare.md, "Band
+ * levels"): a 19.95 Hz tone (band 13, amplitude 3) and a weak 100 Hz tone (band 20) L dB below
+ * it, the weak tone 2 dB stronger in the test trace. At L = 29.4 dB the weak band holds energy:
+ * two bands, band_max_dB = 2 at 100 Hz. At L = 30.6 dB it does not: one band, and the criterion
+ * sees no difference. (Hann leakage is below -50 dB, so the measured levels are L.) A floor moved
+ * by 2 % either way changes one of the two. */
+static void test_band_floor(void **state) {
+  (void)state;
+  const char *nm[] = {"theta_ddot_rad_s2"};
+  const double f0 = pow(10, 13 / 10.0), f1 = 100.0, amp = 3;
+  static const double L[2] = {29.4, 30.6};
+  size_t n = 30001;
+  for (int q = 0; q < 2; q++) {
+    cmp_table a, b;
+    make_table(&a, n, 0, 1 / FS, 1, nm, "a");
+    make_table(&b, n, 0, 1 / FS, 1, nm, "b");
+    double weak = amp * pow(10, -L[q] / 20);
+    for (size_t i = 0; i < n; i++) {
+      double t = a.col[0][i];
+      a.col[1][i] = amp * sin(2 * M_PI * f0 * t) + weak * sin(2 * M_PI * f1 * t);
+      b.col[1][i] = amp * sin(2 * M_PI * f0 * t) + weak * pow(10, 0.1) * sin(2 * M_PI * f1 * t);
+    }
+    cmp_result res;
+    px_err e = {0};
+    cmp_compare(&a, &b, NULL, &res, &e);
+    const cmp_channel *c = &res.chan[0];
+    size_t k0 = res.nband, k1 = res.nband;
+    for (size_t k = 0; k < res.nband; k++) {
+      if (fabs(res.band_centre_Hz[k] - f0) < 1e-9) k0 = k;
+      if (fabs(res.band_centre_Hz[k] - f1) < 1e-9) k1 = k;
+    }
+    assert_true(k0 < res.nband && k1 < res.nband);
+    double level = 20 * log10(c->ref_band_rms[k0] / c->ref_band_rms[k1]);
+    print_message("weak tone %.1f dB down (measured %.3f dB): %zu bands hold energy, band level "
+                  "%.4f dB at %.2f Hz\n",
+                  L[q], level, c->band_energy, c->band_max_dB, c->band_worst_Hz);
+    assert_true(fabs(level - L[q]) < 0.1);
+    if (q == 0) {
+      assert_int_equal(c->band_energy, 2);
+      assert_true(fabs(c->band_max_dB - 2.0) < 0.05);
+      assert_true(fabs(c->band_worst_Hz - f1) < 1e-9);
+    } else {
+      assert_int_equal(c->band_energy, 1);
+      assert_true(c->band_max_dB < 0.05);
+    }
+    cmp_result_free(&res);
+    cmp_table_free(&a);
+    cmp_table_free(&b);
+  }
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_psd_shape),
+      cmocka_unit_test(test_band_floor),
       cmocka_unit_test(test_noise_compare),
       cmocka_unit_test(test_sine),
   };

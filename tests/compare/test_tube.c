@@ -136,10 +136,72 @@ static void test_grid_and_width(void **state) {
   cmp_table_free(&b);
 }
 
+/* The tube's documented parts as the defaults set them (docs/compare.md, "Tube"): the absolute
+ * part 5 % of the reference's SD (tube_abs = 0), the relative part 2 % of |ref|, the shift
+ * 2 ms. Written out here, never read from the code's constants. */
+static void test_default_parts(void **state) {
+  (void)state;
+  px_err e = {0};
+  /* width: sin(2 pi t) over 2 s with the test 3 above it at t = 1.25 s, where ref = 1 is the
+   * largest value within +-2 ms: distance 3, w = 0.05 sd + 0.02 * 1, tube_use = 3 / w */
+  cmp_table a, b;
+  make_table(&a, 2001, 0, 1e-3, 1, NM, "a");
+  make_table(&b, 2001, 0, 1e-3, 1, NM, "b");
+  double mean = 0, ss = 0;
+  for (size_t i = 0; i < a.n; i++) {
+    a.col[1][i] = b.col[1][i] = sin(2 * M_PI * 1e-3 * (double)i);
+    mean += a.col[1][i] / (double)a.n;
+  }
+  for (size_t i = 0; i < a.n; i++)
+    ss += (a.col[1][i] - mean) * (a.col[1][i] - mean);
+  double sd = sqrt(ss / (double)a.n);
+  b.col[1][1250] += 3;
+  cmp_options o;
+  cmp_options_init(&o, NULL);
+  cmp_result r;
+  cmp_compare(&a, &b, &o, &r, &e);
+  const cmp_channel *c = &r.chan[0];
+  double w = 0.05 * sd + 0.02 * fabs(a.col[1][1250]);
+  print_message("default tube: width %.9g (0.05 sd = %.9g), use %.9g (3 / w = %.9g)\n",
+                c->tube_width, 0.05 * sd, c->tube_use, 3 / w);
+  assert_true(fabs(c->tube_width - 0.05 * sd) < 1e-12);
+  assert_int_equal(c->tube_outside, 1);
+  assert_true(fabs(c->tube_use - 3 / w) < 1e-9 * (3 / w));
+  assert_true(fabs(c->tube_worst - (3 - w)) < 1e-12);
+  cmp_result_free(&r);
+  cmp_table_free(&a);
+  cmp_table_free(&b);
+  /* shift: on a 0.1 ms grid, a spike moved 2.0 ms stays inside a tube of no width, 2.1 ms leaves
+   * it (a shift of 1.9 or 2.1 ms would change one of the two) */
+  static const double moved[2] = {2.0e-3, 2.1e-3};
+  for (int q = 0; q < 2; q++) {
+    make_table(&a, 20001, 0, 1e-4, 1, NM, "a");
+    make_table(&b, 20001, 0, 1e-4, 1, NM, "b");
+    for (size_t i = 0; i < a.n; i++) {
+      a.col[1][i] = spike(a.col[0][i], 1.0);
+      b.col[1][i] = spike(a.col[0][i], 1.0 + moved[q]);
+    }
+    cmp_options_init(&o, NULL);
+    o.cfg.tube_rel = 0;
+    o.cfg.tube_abs = 1e-6;
+    cmp_compare(&a, &b, &o, &r, &e);
+    print_message("spike moved %.1f ms: %zu points outside the default 2 ms shift\n",
+                  moved[q] * 1e3, (size_t)r.chan[0].tube_outside);
+    if (q == 0)
+      assert_int_equal(r.chan[0].tube_outside, 0);
+    else
+      assert_true(r.chan[0].tube_outside > 10);
+    cmp_result_free(&r);
+    cmp_table_free(&a);
+    cmp_table_free(&b);
+  }
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_shifted_spike),
       cmocka_unit_test(test_grid_and_width),
+      cmocka_unit_test(test_default_parts),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
