@@ -179,13 +179,14 @@ static void test_absorbed_power(void **state) {
   }
 }
 
-/* the 6 W verdict on either side of the limit: amplitude scaled for 5.5 W and 6.5 W at 4 Hz */
+/* the 6 W verdict on either side of the limit: amplitude scaled for 5.75 W and 6.25 W at 4 Hz
+ * (a limit moved by 5 % changes one of the two) */
 static void test_absorbed_verdict(void **state) {
   (void)state;
   size_t n = 40000;
   double h = pradko_lee(4.0);
   for (int k = 0; k < 2; k++) {
-    double P = k ? 6.5 : 5.5, A = sqrt(2.0 * P) / (h * FT_PER_M), *x = sine(n, A, 4.0);
+    double P = k ? 6.25 : 5.75, A = sqrt(2.0 * P) / (h * FT_PER_M), *x = sine(n, A, 4.0);
     ride_metrics m;
     char why[RIDE_WHY_MAX];
     assert_int_equal(ride_compute(x, NULL, n, DT, 5.0, &m, why, sizeof why), RIDE_OK);
@@ -209,6 +210,16 @@ static void test_shock(void **state) {
   assert_int_equal(ride_compute(x, NULL, n, DT, 3.0, &m, why, sizeof why), RIDE_OK);
   assert_true(near(m.shock_peak_g, 3.0, 0.01));
   assert_true(m.shock_above_limit);
+  /* either side of the 2.5 g limit: 2.42 g is not flagged, 2.58 g is (a limit moved 5 % changes
+   * one of the two) */
+  static const double hb[2] = {2.42, 2.58};
+  for (int k = 0; k < 2; k++) {
+    for (size_t i = 0; i < 500; i++)
+      x[4000 + i] = hb[k] * g * sin(M_PI * (double)i / 500.0);
+    assert_int_equal(ride_compute(x, NULL, n, DT, 3.0, &m, why, sizeof why), RIDE_OK);
+    assert_true(near(m.shock_peak_g, hb[k], 0.01));
+    assert_int_equal(m.shock_above_limit, k);
+  }
   free(x);
   x = sine(n, 5.0 * g, 200.0);
   assert_int_equal(ride_compute(x, NULL, n, DT, 3.0, &m, why, sizeof why), RIDE_OK);
@@ -234,6 +245,33 @@ static void test_start_skip(void **state) {
   assert_true(near(m3.wk.rms, r, 5e-3));
   assert_true(m0.wk.peak > 10.0 * m3.wk.peak); /* the step is in the full span */
   free(x);
+}
+
+/* the crest flag at ISO 2631-1's 9 (6.2.2): a 5 Hz sine with one 40 ms half-sine pulse of
+ * growing height at t = 10 s; its weighted crest factor climbs through 9, and the flag follows crest > 9 for every
+ * height, with crests found both within 4 % below and within 4 % above 9 */
+static void test_crest_limit(void **state) {
+  (void)state;
+  size_t n = 20000;
+  double *x = sine(n, 1.0, 5.0), *y = sine(n, 1.0, 5.0), lo = INFINITY, hi = 0;
+  int below = 0, above = 0;
+  for (int k = 0; k < 360; k++) {
+    double h = 2.0 * pow(1.01, k);
+    for (size_t i = 0; i < 40; i++)
+      y[10000 + i] = x[10000 + i] + h * sin(M_PI * (double)i / 40.0);
+    ride_metrics m;
+    char why[RIDE_WHY_MAX];
+    assert_int_equal(ride_compute(y, NULL, n, DT, 3.0, &m, why, sizeof why), RIDE_OK);
+    lo = fmin(lo, m.wk.crest), hi = fmax(hi, m.wk.crest);
+    assert_int_equal(m.wk.crest_above_9, m.wk.crest > 9.0);
+    below += m.wk.crest > 9.0 / 1.04 && m.wk.crest <= 9.0;
+    above += m.wk.crest > 9.0 && m.wk.crest < 9.0 * 1.04;
+  }
+  print_message("crest factors %.3g .. %.3g; within 4 %% of 9: %d below, %d above\n", lo, hi, below,
+                above);
+  assert_true(below > 0 && above > 0);
+  free(x);
+  free(y);
 }
 
 /* a sparse train of impulses: crest far above 9, flagged, and the MTVV / VDV ratios high */
@@ -290,6 +328,7 @@ int main(void) {
       cmocka_unit_test(test_single_burst),
       cmocka_unit_test(test_compute_sine),
       cmocka_unit_test(test_compute_mtvv_burst),
+      cmocka_unit_test(test_crest_limit),
       cmocka_unit_test(test_absorbed_power),
       cmocka_unit_test(test_absorbed_verdict),
       cmocka_unit_test(test_shock),
