@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.20)
 project(pitchx VERSION 0.1.0 LANGUAGES C
   DESCRIPTION "Cross-validation harness for a tracked vehicle's suspension station: the paper's 2-DOF pitch model against the same station in ODE"
-  HOMEPAGE_URL "https://example.invalid/pitchx")
+  HOMEPAGE_URL "https://github.com/pitchx/pitchx")
 
 set(CMAKE_C_STANDARD 11)
 set(CMAKE_C_STANDARD_REQUIRED ON)

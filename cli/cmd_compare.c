@@ -48,8 +48,9 @@ static const cli_option options[O_N] = {
     {"--floor", "X", "absolute floor below which a difference is noise (default 1e-9)"},
     {"--segment", "S", "Welch segment length, s (default 4)"},
     {"--key", "COLUMN",
-     "channel the criteria apply to (default theta_ddot_rad_s2 when "
-     "present, else every channel; '*' every channel)"},
+     "the one channel the six default criteria (peak, rms, nrmse, corr, tube, band) apply to, "
+     "instead of the default pair theta_ddot_rad_s2 and theta_rad (each that the traces have; "
+     "every channel when they have neither); '*' every channel"},
     {"--config", "CONFIG", "take the [compare] section (and nothing else) from CONFIG"},
     {"--deterministic", NULL, "write run times and timestamps as zero"},
     {"--gate", "CHANNEL:CRITERION=TOL",

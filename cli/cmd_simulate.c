@@ -1,4 +1,5 @@
-/* pitchx simulate: one model over the run, streamed as CSV in the shared 12-column schema.
+/* pitchx simulate: one model over the run, streamed as CSV in the shared 13-column schema
+ * (trace_columns, core.h).
  *
  * analytic: eq. (1)-(4) from the KINSOL settlement, integrated by [analytic] integrator;
  * ode:      the hinged rigid bodies in ODE, settled by their own relaxation, stepped at step_s.
@@ -22,7 +23,8 @@ static const cli_spec spec = {
     .operands = "CONFIG",
     .summary = "Settle and run one model over [run] duration_s and write its trace as CSV: "
                "t_s,terrain_m,theta_rad,phi_rad,theta_dot_rad_s,phi_dot_rad_s,"
-               "theta_ddot_rad_s2,phi_ddot_rad_s2,x1_m,z1_m,tire_force_N,torsion_torque_Nm.",
+               "theta_ddot_rad_s2,phi_ddot_rad_s2,x1_m,z1_m,tire_force_N,torsion_torque_Nm,"
+               "az_m_s2 (13 columns; az_m_s2 the vertical acceleration of the [ride] point).",
     .min_operands = 1,
     .max_operands = 1,
     .out_metavar = "FILE",
