@@ -47,7 +47,7 @@ static const cli_option options[O_N] = {
     {"--tube-shift", "S", "tube half-width in time, s (default 0.002)"},
     {"--floor", "X", "absolute floor below which a difference is noise (default 1e-9)"},
     {"--segment", "S", "Welch segment length, s (default 4)"},
-    {"--key", "COLUMN",
+    {"--key", "CHANNEL",
      "the one channel the six default criteria (peak, rms, nrmse, corr, tube, band) apply to, "
      "instead of the default pair theta_ddot_rad_s2 and theta_rad (each that the traces have; "
      "every channel when they have neither); '*' every channel"},
