@@ -9,8 +9,10 @@
 
 #include <dirent.h>
 #include <errno.h>
+#include <fcntl.h>
 #include <limits.h>
 #include <stdio.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -92,6 +94,29 @@ static int parse_count(const char *opt, const char *text, long lo, long hi, long
   return PX_OK;
 }
 
+/* a folder whose manifest says another command wrote it (run, compare, ...): a sweep would
+   mix its files with that output's, as `run` would with a sweep's */
+static int other_command(const char *dir, px_err *err) {
+  char path[4200], text[4096], cmd[600];
+  if (px_path_join(path, sizeof path, dir, PX_MANIFEST, err)) return PX_EINPUT;
+  int fd = open(path, O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) return PX_OK; /* no manifest: an older sweep's folder holds cases/ */
+  ssize_t n = read(fd, text, sizeof text - 1);
+  close(fd);
+  text[n > 0 ? n : 0] = '\0';
+  const char *c = strstr(text, "\ncommand: ");
+  if (!c || (strstr(text, "\ncommand: pitchx sweep\n") && strstr(text, "\nentry: cases/\n")))
+    return PX_OK;
+  c += 10;
+  snprintf(cmd, sizeof cmd, "%.*s", (int)strcspn(c, "\n"), c);
+  px_shorten(text, 200, cmd);
+  return px_errorf(err, PX_EINPUT,
+                   "--out: '%s' is the output folder of '%s' (its %s says so), not a sweep's; "
+                   "accepted: a new or empty folder, or the folder of an earlier sweep (choose "
+                   "another --out, or remove that output yourself)",
+                   dir, text, PX_MANIFEST);
+}
+
 /* dry_run: the checks only; a --dry-run writes nothing, not even the folder */
 static int check_out(const char *dir, const char *file, int dry_run, px_err *err) {
   struct stat sd, sf;
@@ -115,6 +140,7 @@ static int check_out(const char *dir, const char *file, int dry_run, px_err *err
     foreign = 1;
   }
   if (d) closedir(d);
+  if (own && other_command(dir, err)) return PX_EINPUT;
   if (foreign && !own)
     return px_errorf(err, PX_EINPUT,
                      "--out: '%s' holds files that no pitchx sweep wrote; accepted: a new or "
@@ -131,9 +157,10 @@ static int check_out(const char *dir, const char *file, int dry_run, px_err *err
   if (!rc) rc = px_out_open(&o, path, err);
   if (rc) return rc;
   fprintf(o.f,
-          "command: pitchx sweep\nversion: %s\nentry: cases/\nentry: runs/\nentry: slurm/\n"
+          "command: pitchx sweep\nversion: %s\nentry: %s\nentry: cases/\nentry: runs/\n"
+          "entry: slurm/\n"
           "entry: sweep.csv\nentry: sweep.json\nentry: junit.xml\nentry: sweep.html\n",
-          px_version());
+          px_version(), SWEEP_LOCK_FILE);
   return px_out_finish(&o, PX_OK, err);
 }
 
@@ -143,6 +170,38 @@ static void default_dir(const char *file, char *dir, size_t n) {
   size_t l = strlen(b);
   if (l > 4 && strcmp(b + l - 4, ".ini") == 0) l -= 4;
   snprintf(dir, n, "out/sweep/%.*s", (int)l, b);
+}
+
+/* ---------------------------------------------------------------- the lock */
+
+/* The folder's writer lock, DIR/.pitchx-lock (docs/hardening.md): exclusive for a sweep that
+ * runs or gathers the cases itself; shared for --shard and for a --slurm submission, with the
+ * sweep's key (FNV-1a 64 of the sweep file's bytes and the --set lines), so that the array
+ * tasks of one sweep write together while another sweep is refused. Under --mpi, rank 0 holds
+ * it exclusively (sweep/mpi). Held until the process ends; the kernel drops it then. */
+static px_lock lock;
+
+static int take_lock(const cli_args *a, const char *dir, px_err *err) {
+  if (a->values[O_DRY] || a->values[O_MPI]) return PX_OK;
+  char path[4200], key[40];
+  if (px_path_join(path, sizeof path, dir, SWEEP_LOCK_FILE, err)) return PX_EINPUT;
+  int shared = a->values[O_SHARD] || a->values[O_SLURM];
+  if (shared) {
+    char *buf = NULL;
+    size_t len = 0;
+    if (cfg_ini_read_file(a->operands[0], &buf, &len, err)) return err->code;
+    uint64_t h = 1469598103934665603ULL;
+    for (size_t i = 0; i < len; i++)
+      h = (h ^ (unsigned char)buf[i]) * 1099511628211ULL;
+    free(buf);
+    for (int k = 0; k < a->nsets; k++)
+      for (const char *c = a->sets[k];; c++) {
+        h = (h ^ (unsigned char)*c) * 1099511628211ULL;
+        if (!*c) break;
+      }
+    snprintf(key, sizeof key, "%016llx", (unsigned long long)h);
+  }
+  return px_lock_take(&lock, dir, path, shared ? key : NULL, 0, err);
 }
 
 /* ---------------------------------------------------------------- --slurm */
@@ -267,7 +326,9 @@ int cmd_sweep(int argc, char **argv) {
   else
     default_dir(a.operands[0], dir, sizeof dir);
   o.dir = dir;
+  if ((rc = sweep_dir_check(dir, &err))) goto cleanup;
   if ((rc = check_out(dir, a.operands[0], a.values[O_DRY] != NULL, &err))) goto cleanup;
+  if ((rc = take_lock(&a, dir, &err))) goto cleanup;
   if ((rc = sweep_plan_build(&s, &p, &err))) goto cleanup;
   if (a.values[O_SLURM]) {
     rc = slurm(&a, &s, &p, &o, &err);

@@ -136,6 +136,26 @@ int px_outdir_failure_path(const char *path, char *buf, size_t n, px_err *err);
  * file the user asked for. Returns buf. */
 const char *px_outdir_unmask(const char *msg, char *buf, size_t n);
 
+/* The writer lock of an output folder (docs/hardening.md, "Output folders of sweep and ride"):
+ * an open-file-description lock (fcntl F_OFD_SETLK) on lock file path, taken at once or
+ * refused. key NULL: exclusive, one writer. key given: shared with every holder of the same key
+ * (the shards of one sweep: Slurm array tasks), refused while an exclusive holder or holders of
+ * another key have it. The file (opened with O_NOFOLLOW | O_NONBLOCK, refused when it is a
+ * link, FIFO or device) records the holder's pid, host, key and command line; a refusal is
+ * PX_EINPUT "output folder 'FOLDER' is being written by pid N on HOST ('pitchx ...'); accepted:
+ * one writer at a time ...". remove: the lock file is removed again at release (a file beside
+ * the output, which must not stay). The kernel releases the lock when the process ends, even
+ * by kill -9; forked children share it until they end. */
+typedef struct px_lock {
+  int fd; /* -1 when none is held */
+  pid_t owner;
+  int remove;
+  char path[4200];
+} px_lock;
+int px_lock_take(px_lock *l, const char *folder, const char *path, const char *key, int remove,
+                 px_err *err);
+void px_lock_release(px_lock *l); /* only the owner removes the file */
+
 /* What exit status `status` means, in one short phrase: "success", "a verification failed its
  * tolerances", "bad input or usage", "the run could not complete (solver failure, I/O error,
  * full disk)", "interrupted" (128 + signal). The one place these meanings are written. */

@@ -36,6 +36,10 @@ void px_set_invocation(int argc, char **argv) {
   }
 }
 
+const char *px__invocation(void) {
+  return invocation;
+}
+
 mode_t px__umask(void) {
   static int known;
   static mode_t mask;
@@ -210,16 +214,24 @@ cleanup:
   return rc;
 }
 
-/* the manifest of dir as "\n" + its text, NULL when it has none */
+/* the manifest of dir as "\n" + its text, NULL when it has none; a link, FIFO or device in
+   its place is no manifest (opened without following or blocking), and only its first MiB is
+   read */
 static char *read_manifest(const char *dir) {
   char path[4400];
   snprintf(path, sizeof path, "%s/%s", dir, PX_MANIFEST);
-  FILE *f = fopen(path, "rb");
-  if (!f) return NULL;
-  size_t cap = 1 << 20;
-  char *buf = malloc(cap + 2);
-  size_t n = buf ? fread(buf + 1, 1, cap, f) : 0;
-  fclose(f);
+  int fd = open(path, O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
+  struct stat st;
+  if (fd < 0) return NULL;
+  size_t cap = 1 << 20, n = 0;
+  char *buf = fstat(fd, &st) == 0 && S_ISREG(st.st_mode) ? malloc(cap + 2) : NULL;
+  while (buf && n < cap) {
+    ssize_t k = read(fd, buf + 1 + n, cap - n);
+    if (k < 0 && errno == EINTR) continue;
+    if (k <= 0) break;
+    n += (size_t)k;
+  }
+  close(fd);
   if (!buf) return NULL;
   buf[0] = '\n';
   buf[n + 1] = '\0';
@@ -248,6 +260,15 @@ int px__dir_is_ours(const char *dir, px_err *err) {
                      "write it and will not replace it; accepted: a new or empty folder, or one "
                      "pitchx wrote (choose another --out, or move the folder away yourself)",
                      dir, PX_MANIFEST);
+  if (strstr(m, "\ncommand: pitchx sweep") && strstr(m, "\nentry: cases/\n")) {
+    free(m);
+    return px_errorf(err, PX_EINPUT,
+                     "output folder '%s' holds a sweep's results (its %s says 'pitchx sweep' "
+                     "wrote it), which only 'pitchx sweep' writes into; accepted: a new or empty "
+                     "folder, or one this command wrote (choose another --out, or remove the "
+                     "sweep's folder yourself)",
+                     dir, PX_MANIFEST);
+  }
   l.manifest = m;
   int w = walk(dir, "", 0, collect, &l);
   free(m);

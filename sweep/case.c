@@ -181,14 +181,19 @@ int sweep_case_run(const sweep_plan *p, const char *base, int id, const sweep_ex
   if (!ran) snprintf(message, sizeof message, "%s", why.msg);
   for (size_t i = 0; ran && i < r.cmp.ncrit && !message[0]; i++)
     if (!r.cmp.crit[i].pass) snprintf(message, sizeof message, "%s", r.cmp.crit[i].message);
-  int keep = keep_run || status != PX_OK;
+  int keep = keep_run || o->report_only || status != PX_OK;
   /* a passing case that may be the worst keeps its report now (sweep/worst.c); its result
      says run_report false, and the gathering keeps or removes the report */
   int maybe_worst = !keep && status == PX_OK && sweep_worst_claim(o->dir, case_margin(&r));
   int rc = PX_OK;
   if ((keep || maybe_worst) && (status == PX_OK || status == PX_FAIL || status == PX_ERUN))
     rc = case_keep(ran ? &r : NULL, o->dir, id, &why, o->deterministic, err);
-  if (maybe_worst && rc) rc = PX_OK; /* only a report kept ahead of time: gathering re-runs */
+  if (maybe_worst && rc) { /* only a report kept ahead of time: the gathering re-runs it, and
+                              says so when that fails too */
+    rc = PX_OK;
+    err->code = 0;
+    err->msg[0] = '\0';
+  }
   case_out c = {id,
                 status,
                 message,
@@ -196,6 +201,8 @@ int sweep_case_run(const sweep_plan *p, const char *base, int id, const sweep_ex
                 keep && rc == PX_OK && status != PX_EINPUT,
                 o->deterministic,
                 t0};
+  if (o->report_only) /* the gathering's re-run: the report, never the result */
+    return rc ? PX_ERUN : status;
   if (rc == PX_OK) rc = case_write(p, o->dir, &c, err);
   if (began) run_free(&r);
   return rc ? PX_ERUN : status;

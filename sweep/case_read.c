@@ -1,36 +1,48 @@
 /* Reading DIR/cases/ID.json back for the gathering step and for --resume. */
 #include "exec_internal.h"
 
+#include <errno.h>
+#include <fcntl.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
+/* the case file, opened without following a link or blocking on a FIFO, and only when it is
+   a regular file of at most SWEEP_CASE_FILE_MAX bytes (PX_EINPUT otherwise: not a result) */
 static int read_file(const char *path, char **text, size_t *len, px_err *err) {
-  FILE *f = fopen(path, "rb");
-  if (!f) return px_errorf(err, PX_EINPUT, "%s: cannot open", path);
+  int fd = open(path, O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) return px_errorf(err, PX_EINPUT, "%s: cannot open: %s", path, strerror(errno));
+  struct stat st;
   char *buf = NULL;
-  size_t n = 0, cap = 0;
+  size_t n = 0, cap = (size_t)SWEEP_CASE_FILE_MAX + 1;
   int rc = PX_OK;
-  for (;;) {
-    if (n + 4096 > cap) {
-      char *b = realloc(buf, cap = 2 * cap + 8192);
-      if (!b) {
-        rc = px_errorf(err, PX_ERUN, "%s: no memory", path);
-        goto cleanup;
-      }
-      buf = b;
-    }
-    size_t got = fread(buf + n, 1, cap - n, f);
-    n += got;
-    if (got == 0) break;
+  if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    rc = px_errorf(err, PX_EINPUT, "%s: not a regular file", path);
+    goto cleanup;
   }
-  if (ferror(f)) rc = px_errorf(err, PX_EINPUT, "%s: read error", path);
+  if (!(buf = malloc(cap + 1))) {
+    rc = px_errorf(err, PX_ERUN, "%s: no memory", path);
+    goto cleanup;
+  }
+  while (n < cap) {
+    ssize_t k = read(fd, buf + n, cap - n);
+    if (k < 0 && errno == EINTR) continue;
+    if (k < 0) rc = px_errorf(err, PX_EINPUT, "%s: read error: %s", path, strerror(errno));
+    if (k <= 0) break;
+    n += (size_t)k;
+  }
+  if (!rc && n > (size_t)SWEEP_CASE_FILE_MAX)
+    rc = px_errorf(err, PX_EINPUT, "%s: larger than %ld bytes; not a case file", path,
+                   SWEEP_CASE_FILE_MAX);
 cleanup:
-  fclose(f);
+  close(fd);
   if (rc) {
     free(buf);
     return rc;
   }
+  buf[n] = '\0';
   *text = buf;
   *len = n;
   return PX_OK;

@@ -80,8 +80,9 @@ typedef struct sweep_table {
   sweep_case *cases;
   int ncol; /* criteria columns: the union over the cases, in first-seen order */
   sweep_crit *col;
-  int *colidx; /* ncases * ncol: the case's criterion index for each column, -1 none */
-  int worst;   /* case id with the smallest margin among the completed, -1 none */
+  int *colidx;      /* ncases * ncol: the case's criterion index for each column, -1 none */
+  int worst;        /* case id with the smallest margin among the completed, -1 none */
+  int worst_report; /* 1 when DIR/runs/WORST/report.html is there (sweep_gather) */
   int npass, nfail, nerror;
   int det;
 } sweep_table;

@@ -65,8 +65,9 @@ static int case_table(report_html *h, const sweep_table *t) {
     sweep_case_name(t->plan, i, cells[5 * i + 1], 1024);
     snprintf(cells[5 * i + 2], 1024, "%s", c->present ? sweep_status_name(c->status) : "missing");
     snprintf(cells[5 * i + 3], 1024, "%s", c->message);
-    snprintf(cells[5 * i + 4], 1024, "%s", c->has_run || i == t->worst ? "runs/ID/" : "");
-    if (c->has_run || i == t->worst) snprintf(cells[5 * i + 4], 1024, "runs/%d/report.html", i);
+    int linked = c->has_run || (i == t->worst && t->worst_report);
+    snprintf(cells[5 * i + 4], 1024, "%s", "");
+    if (linked) snprintf(cells[5 * i + 4], 1024, "runs/%d/report.html", i);
     for (int k = 0; k < 5; k++)
       ptr[5 * i + k] = cells[5 * i + k];
   }
@@ -94,10 +95,16 @@ int sweep_write_html(const sweep_table *t, const char *path, const char *axes, p
   if (t->worst >= 0) {
     char name[1024];
     sweep_case_name(t->plan, t->worst, name, sizeof name);
-    fprintf(o.f,
-            "<p>The worst case (smallest margin): case %d, %s: "
-            "<a href=\"runs/%d/report.html\">its full run report</a>.</p>\n",
-            t->worst, name, t->worst);
+    if (t->worst_report)
+      fprintf(o.f,
+              "<p>The worst case (smallest margin): case %d, %s: "
+              "<a href=\"runs/%d/report.html\">its full run report</a>.</p>\n",
+              t->worst, name, t->worst);
+    else
+      fprintf(o.f,
+              "<p>The worst case (smallest margin): case %d, %s: its full run report could "
+              "not be written (the sweep ends with exit status 3).</p>\n",
+              t->worst, name);
   }
   if (!y || sweep_html_envelope(&h, t, axes, err)) rc = PX_ERUN;
   for (int c = 0; rc == PX_OK && t->plan->design == SWEEP_MORRIS && c < t->ncol; c++)

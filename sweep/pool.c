@@ -5,6 +5,7 @@
 
 #include <dirent.h>
 #include <errno.h>
+#include <fcntl.h>
 #include <signal.h>
 #include <stdlib.h>
 #include <string.h>
@@ -23,9 +24,14 @@ static pid_t worker_start(const sweep_spec *s, const sweep_plan *p, const sweep_
     return -1;
   }
   if (pid == 0) {
+    /* past a file size limit a write fails (EFBIG) and the case says so, instead of the
+       process dying half way through a report that was optional (the worst so far) */
+    signal(SIGXFSZ, SIG_IGN);
     px_err e = {0};
     int rc = sweep_case_run(p, s->base, id, o, o->keep_runs, &e);
-    if (e.code) px_eprintf("pitchx: case %d: %s\n", id, e.msg);
+    static char shown[sizeof e.msg];
+    if (e.code)
+      px_eprintf("pitchx: case %d: %s\n", id, px_outdir_unmask(e.msg, shown, sizeof shown));
     fflush(stderr);
     _exit(rc);
   }
@@ -36,6 +42,7 @@ static pid_t worker_start(const sweep_spec *s, const sweep_plan *p, const sweep_
  * error file when the worker could not (killed, crashed, or its write failed). */
 static int worker_end(const sweep_plan *p, const sweep_exec_opts *o, int id, int ws) {
   int code = WIFEXITED(ws) ? WEXITSTATUS(ws) : -1;
+  if (o->report_only) return code >= PX_OK && code <= PX_ERUN ? code : PX_ERUN; /* no result */
   if (code >= PX_OK && code <= PX_ERUN && sweep_case_done(p, o->dir, id)) return code;
   char msg[256];
   if (WIFSIGNALED(ws))
@@ -162,16 +169,21 @@ int sweep_exec_case(const sweep_spec *s, const sweep_plan *p, const sweep_exec_o
 }
 
 void sweep_clear_cases(const char *dir) {
-  char folder[4200], path[4400];
+  char folder[4200];
   snprintf(folder, sizeof folder, "%s/cases", dir);
-  sweep_worst_forget(dir);
-  DIR *d = opendir(folder);
-  if (!d) return;
+  /* cases/ itself is not followed when it is a link (sweep_dir_check refuses that first), and
+     an entry is removed with unlinkat, which never follows one either */
+  int fd = open(folder, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+  if (fd < 0) return;
+  unlinkat(fd, ".worst-margin", 0);
+  DIR *d = fdopendir(fd);
+  if (!d) {
+    close(fd);
+    return;
+  }
   struct dirent *e;
   while ((e = readdir(d)))
-    if (e->d_name[0] >= '0' && e->d_name[0] <= '9' && strstr(e->d_name, ".json")) {
-      snprintf(path, sizeof path, "%s/%s", folder, e->d_name);
-      unlink(path);
-    }
+    if (e->d_name[0] >= '0' && e->d_name[0] <= '9' && strstr(e->d_name, ".json"))
+      unlinkat(dirfd(d), e->d_name, 0);
   closedir(d);
 }

@@ -5,6 +5,7 @@
 
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 static int missing_check(const sweep_table *t, int partial, int *nmissing, px_err *err) {
@@ -24,18 +25,22 @@ static int missing_check(const sweep_table *t, int partial, int *nmissing, px_er
   return PX_OK;
 }
 
-/* DIR/runs/ID/report.html exists (a report kept ahead of time by sweep/worst.c) */
+/* DIR/runs/ID/report.html is a regular file (a report kept as the case ran, ahead of time by
+   sweep/worst.c, or by the re-run); a link there is not the case's report */
 static int run_kept(const char *dir, int id) {
   char path[4400];
+  struct stat st;
   snprintf(path, sizeof path, "%s/runs/%d/report.html", dir, id);
-  return access(path, F_OK) == 0;
+  return lstat(path, &st) == 0 && S_ISREG(st.st_mode);
 }
 
 /* the worst case's full report under DIR/runs/ID/: kept as it ran (--keep-runs, a failed
- * case, or ahead of time as the worst so far), else re-run (a case is deterministic); the
- * reports kept ahead of time for passing cases that turned out not to be the worst are removed */
-static void keep_worst(const sweep_spec *s, const sweep_plan *p, const sweep_exec_opts *o,
-                       sweep_table *t) {
+ * case, or ahead of time as the worst so far), else re-run (a case is deterministic) into
+ * its report only, so that a re-run that cannot write never touches the case's result; the
+ * reports kept ahead of time for passing cases that turned out not to be the worst are
+ * removed. Returns 1 when the worst case's report is there at the end. */
+static int keep_worst(const sweep_spec *s, const sweep_plan *p, const sweep_exec_opts *o,
+                      const sweep_table *t) {
   for (int i = 0; i < t->ncases; i++) {
     const sweep_case *c = &t->cases[i];
     if (i == t->worst || !c->present || c->status != PX_OK || c->has_run) continue;
@@ -44,21 +49,14 @@ static void keep_worst(const sweep_spec *s, const sweep_plan *p, const sweep_exe
     snprintf(path, sizeof path, "%s/runs/%d", o->dir, i);
     if (px_outdir_remove(path, &e)) px_eprintf("pitchx: note: %s\n", e.msg);
   }
-  if (t->worst < 0 || t->cases[t->worst].has_run) return;
-  if (run_kept(o->dir, t->worst)) {
-    t->cases[t->worst].has_run = 1;
-    return;
-  }
+  if (t->worst < 0) return 0;
+  if (run_kept(o->dir, t->worst)) return 1;
   sweep_exec_opts k = *o;
   k.keep_runs = 1;
+  k.report_only = 1;
   sweep_exec_case(s, p, &k, t->worst);
-  sweep_case_free(&t->cases[t->worst]);
-  px_err e = {0};
-  if (sweep_case_read(p, t->worst, o->dir, &t->cases[t->worst], &e))
-    px_eprintf("pitchx: note: the worst case's re-run: %s\n", e.msg);
-  t->cases[t->worst].id = t->worst;
+  return run_kept(o->dir, t->worst);
 }
-
 static int write_all(const sweep_table *t, const char *dir, const char *axes, px_err *err) {
   static const char *const names[4] = {"sweep.csv", "sweep.json", "junit.xml", "sweep.html"};
   for (int k = 0; k < 4; k++) {
@@ -82,6 +80,14 @@ int sweep_gather(const sweep_spec *s, const sweep_plan *p, const sweep_exec_opts
   if (rc == PX_OK) rc = missing_check(&t, partial, nmissing, err);
   if (rc == PX_OK) {
     keep_worst(s, p, o, &t);
+    /* the summary from the case files as they are after the last write (the worst case's
+       re-run included), read once */
+    sweep_table_free(&t);
+    rc = sweep_table_gather(s, p, o->dir, o->deterministic, &t, err);
+  }
+  if (rc == PX_OK) {
+    t.worst_report = t.worst >= 0 && run_kept(o->dir, t.worst);
+    if (t.worst >= 0 && t.worst_report) t.cases[t.worst].has_run = 1;
     rc = write_all(&t, o->dir, axes, err);
   }
   if (rc == PX_OK) {
@@ -90,6 +96,11 @@ int sweep_gather(const sweep_spec *s, const sweep_plan *p, const sweep_exec_opts
     if (rc == PX_ERUN)
       px_errorf(err, PX_ERUN, "%d of %d cases could not complete%s", t.nerror + missing, t.ncases,
                 missing ? " or are missing" : "");
+    else if (t.worst >= 0 && !t.worst_report)
+      rc = px_errorf(err, PX_ERUN,
+                     "%s/runs/%d/report.html: the worst case's full run report could not be "
+                     "written (see the case's message above); sweep.json names no report",
+                     o->dir, t.worst);
   }
   sweep_table_free(&t);
   return rc;

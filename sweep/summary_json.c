@@ -99,7 +99,11 @@ static void json_summary(report_json *j, const sweep_table *t, double *y) {
     report_json_begin_object(j);
     report_json_kv_int(j, "id", t->worst);
     report_json_kv_string(j, "name", name);
-    report_json_kv_string(j, "run_report", link);
+    report_json_key(j, "run_report"); /* null: the report could not be written (exit 3) */
+    if (t->worst_report)
+      report_json_string(j, link);
+    else
+      report_json_null(j);
     report_json_end_object(j);
   }
   report_json_key(j, "criteria");

@@ -212,6 +212,8 @@ typedef struct sweep_exec_opts {
   int nsets;
   int shard_i, shard_n; /* run shard I of N only (shard_n 0: every case) */
   int progress;         /* 0 none, 1 a line per case, 2 one updating line (terminal) */
+  int report_only;      /* write the case's run report DIR/runs/ID/ only, never its result
+                           file (the gathering's re-run of the worst case) */
 } sweep_exec_opts;
 
 /* Runs every case of the plan (of the shard) that is not complete yet, o->jobs at a time,
@@ -232,6 +234,20 @@ int sweep_exec_case(const sweep_spec *s, const sweep_plan *p, const sweep_exec_o
  * returns the case's status as sweep_exec_case does. */
 pid_t sweep_exec_start(const sweep_spec *s, const sweep_plan *p, const sweep_exec_opts *o, int id);
 int sweep_exec_reap(const sweep_plan *p, const sweep_exec_opts *o, int id, pid_t pid, int ws);
+
+/* The results folder's own entries (docs/hardening.md, "Output folders of sweep and ride"):
+ * the case files are read only when they are regular files of at most SWEEP_CASE_FILE_MAX
+ * bytes (a case file is about 3 kB); the writer lock is DIR/SWEEP_LOCK_FILE. */
+#define SWEEP_CASE_FILE_MAX (1L << 20)
+#define SWEEP_LOCK_FILE ".pitchx-lock"
+
+/* Before any work: every entry of DIR that pitchx reads, writes, renames or removes (cases/,
+ * runs/, slurm/, the case files and cases/.worst-margin, runs/ID/ with its manifest and
+ * report.html, sweep.*, the manifest and the lock file) is absent or of its own kind, looked at
+ * without following links: a symbolic link, FIFO, device or folder where pitchx keeps a regular
+ * file (or anything but a folder where it keeps a folder), or a case file over the cap, is
+ * PX_EINPUT naming the path and what to do. A DIR that does not exist is PX_OK. */
+int sweep_dir_check(const char *dir, px_err *err);
 
 /* Removes every DIR/cases/ID.json (a run without --resume starts afresh). */
 void sweep_clear_cases(const char *dir);

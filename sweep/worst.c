@@ -15,6 +15,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 static void worst_path(const char *dir, char *buf, size_t n) {
@@ -24,9 +25,12 @@ static void worst_path(const char *dir, char *buf, size_t n) {
 int sweep_worst_claim(const char *dir, double margin) {
   char path[4400], text[64] = "";
   worst_path(dir, path, sizeof path);
-  int fd = open(path, O_RDWR | O_CREAT | O_CLOEXEC, 0666);
+  /* no link followed, no FIFO waited on: anything but a regular file is not ours to write */
+  int fd = open(path, O_RDWR | O_CREAT | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC, 0666);
   if (fd < 0) return 0;
   int claim = 0;
+  struct stat st;
+  if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) goto cleanup;
   if (flock(fd, LOCK_EX) != 0) goto cleanup;
   ssize_t n = pread(fd, text, sizeof text - 1, 0);
   char *end;

@@ -115,11 +115,16 @@ int sweep_mpi_main(int *argc, char ***argv, const sweep_spec *s, const sweep_pla
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   MPI_Comm_size(MPI_COMM_WORLD, &size);
   sweep_exec_opts mine = *o;
+  px_lock lock = {.fd = -1};
   if (rank == 0) {
+    /* the folder's writer lock (docs/hardening.md): rank 0 holds it for all ranks, which it
+       coordinates, until the sweep is gathered */
     char probe[4200];
+    snprintf(probe, sizeof probe, "%s/%s", o->dir, SWEEP_LOCK_FILE);
+    rc = px_lock_take(&lock, o->dir, probe, NULL, 0, err);
     snprintf(probe, sizeof probe, "%s/cases/0.json", o->dir);
-    rc = px_mkdir_parents(probe, err);
-    if (!o->resume) sweep_clear_cases(o->dir);
+    if (!rc) rc = px_mkdir_parents(probe, err);
+    if (!rc && !o->resume) sweep_clear_cases(o->dir);
   }
   MPI_Bcast(&rc, 1, MPI_INT, 0, MPI_COMM_WORLD);
   if (rc) goto done;
@@ -140,6 +145,7 @@ int sweep_mpi_main(int *argc, char ***argv, const sweep_spec *s, const sweep_pla
   }
   if (rank == 0 && rc == PX_OK) rc = sweep_gather(s, p, &mine, partial, axes, NULL, err);
 done:
+  px_lock_release(&lock);
   MPI_Finalize();
   return rank == 0 ? rc : -1; /* a worker rank: nothing to report */
 }

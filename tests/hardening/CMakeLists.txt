@@ -23,3 +23,12 @@ if(TARGET pitchx)
     $<TARGET_FILE:pitchx> ${PROJECT_SOURCE_DIR})
   set_tests_properties(hardening_oneline PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()
+# The output folder of pitchx sweep: links, FIFOs and devices in its place, the writer lock,
+# a worst-case report that cannot be written, another command's folder.
+if(TARGET pitchx)
+  foreach(m links lock disk other)
+    add_test(NAME hardening_sweepfs_${m} COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/sweepfs.sh ${m}
+      $<TARGET_FILE:pitchx>)
+    set_tests_properties(hardening_sweepfs_${m} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+  endforeach()
+endif()
