@@ -201,6 +201,8 @@ int cli_check_out(const cli_spec *spec, const char *path, int is_dir, const char
   px_err err = {0};
   if (!path || !strcmp(path, "-")) return PX_OK;
   if (px_out_check(path, is_dir, inputs, ninputs, &err)) return cli_usage_fail(spec, &err);
+  /* one writer at a time into an output folder (docs/hardening.md) */
+  if (is_dir && px_outdir_lock(path, &err)) return cli_usage_fail(spec, &err);
   return PX_OK;
 }
 

@@ -12,6 +12,7 @@
 #include <stddef.h>
 #include <stdio.h>
 #include <sys/types.h>
+#include <time.h>
 
 #ifdef __cplusplus
 extern "C" {
@@ -151,10 +152,21 @@ typedef struct px_lock {
   pid_t owner;
   int remove;
   char path[4200];
+  char dir[4200];                   /* the folder that holds the lock file */
+  struct timespec t_was[2], t_made; /* its times before and after the file came (remove) */
 } px_lock;
 int px_lock_take(px_lock *l, const char *folder, const char *path, const char *key, int remove,
                  px_err *err);
 void px_lock_release(px_lock *l); /* only the owner removes the file */
+
+/* The writer lock of an output folder written through px_outdir (run, paper, study, ride,
+ * compare), taken before any work and held until the process ends: the lock file is
+ * NEAREST/.pxl-HASH in the nearest existing folder of path (where px_outdir builds the new
+ * folder; HASH is FNV-1a 64 of the output's absolute path, so every spelling of one output
+ * meets the same file), removed again at exit or on a signal, and a leftover of kill -9 is
+ * removed by the next px_outdir_begin there once nobody holds it. A second writer into the
+ * same output is PX_EINPUT naming the holder. */
+int px_outdir_lock(const char *path, px_err *err);
 
 /* What exit status `status` means, in one short phrase: "success", "a verification failed its
  * tolerances", "bad input or usage", "the run could not complete (solver failure, I/O error,

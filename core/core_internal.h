@@ -33,6 +33,8 @@ int px__is_empty_dir(const char *path);
  * exist yet); PX_EINPUT when one on the way is not a folder */
 int px__nearest_folder(const char *path, char *anc, size_t n, struct px_err *err);
 
+/* removes the lock file name in dirfd when nobody holds it (core/lock.c) */
+void px__clean_stale_lock(int dirfd, const char *name);
 /* the command line as px_set_invocation recorded it */
 const char *px__invocation(void);
 

@@ -6,12 +6,14 @@
  * the last descriptor closes, kill -9 included, so a lock is never stale; the record only
  * names the holder.
  */
-#define _GNU_SOURCE /* F_OFD_SETLK */
+#define _GNU_SOURCE /* F_OFD_SETLK, realpath */
 #include "core.h"
 #include "core_internal.h"
 
 #include <errno.h>
 #include <fcntl.h>
+#include <limits.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -126,10 +128,25 @@ static int attempt(px_lock *l, const char *folder, const char *key, px_err *err)
   return 0;
 }
 
+/* the times of the folder that holds a lock file to be removed again, so that a command
+   refused after taking it leaves that folder's times as they were (as px_out_check's probe) */
+static void note_times(px_lock *l, int after) {
+  struct stat st;
+  if (stat(l->dir, &st) != 0) return;
+  if (after) {
+    l->t_made = st.st_mtim;
+    return;
+  }
+  l->t_was[0] = st.st_atim;
+  l->t_was[1] = st.st_mtim;
+}
+
 int px_lock_take(px_lock *l, const char *folder, const char *path, const char *key, int remove,
                  px_err *err) {
   memset(l, 0, sizeof *l);
   l->fd = -1;
+  px__parent(path, l->dir, sizeof l->dir);
+  if (remove) note_times(l, 0);
   if (snprintf(l->path, sizeof l->path, "%s", path) >= (int)sizeof l->path)
     return px_errorf(err, PX_EINPUT, "output folder '%.200s...': path too long", folder);
   for (int i = 0; i < 16; i++) {
@@ -138,7 +155,10 @@ int px_lock_take(px_lock *l, const char *folder, const char *path, const char *k
     if (rc == 0) {
       l->owner = getpid();
       l->remove = remove;
-      if (remove) px_signals_register_tmp(l->path);
+      if (remove) {
+        px_signals_register_tmp(l->path);
+        note_times(l, 1);
+      }
       return PX_OK;
     }
   }
@@ -148,9 +168,57 @@ int px_lock_take(px_lock *l, const char *folder, const char *path, const char *k
 void px_lock_release(px_lock *l) {
   if (!l || l->fd < 0) return;
   if (l->owner == getpid() && l->remove) {
+    struct stat st;
+    int untouched = stat(l->dir, &st) == 0 && st.st_mtim.tv_sec == l->t_made.tv_sec &&
+                    st.st_mtim.tv_nsec == l->t_made.tv_nsec;
     unlink(l->path); /* before the close: a taker that opened it sees nlink 0 and retries */
     px_signals_unregister_tmp(l->path);
+    if (untouched) utimensat(AT_FDCWD, l->dir, l->t_was, 0); /* nothing else came or went */
   }
   close(l->fd);
   l->fd = -1;
+}
+
+/* ---------------------------------------------------------------- the lock beside a folder */
+
+static px_lock beside;
+
+static void release_beside(void) {
+  px_lock_release(&beside);
+}
+
+int px_outdir_lock(const char *path, px_err *err) {
+  char p[4096], anc[4096], real[PATH_MAX], canon[PATH_MAX + 4200], name[4200];
+  if (beside.fd >= 0 && beside.owner == getpid()) return PX_OK; /* one output folder a process */
+  snprintf(p, sizeof p, "%s", path);
+  size_t n = strlen(p);
+  while (n > 1 && p[n - 1] == '/')
+    p[--n] = '\0';
+  int rc = px__nearest_folder(p, anc, sizeof anc, err);
+  if (rc) return rc;
+  const char *rest = p;
+  if (strcmp(anc, ".") != 0 && !strncmp(p, anc, strlen(anc))) rest = p + strlen(anc);
+  while (*rest == '/' || (rest[0] == '.' && rest[1] == '/'))
+    rest += rest[0] == '/' ? 1 : 2;
+  if (!realpath(anc, real)) snprintf(real, sizeof real, "%s", anc);
+  snprintf(canon, sizeof canon, "%s/%s", real, rest);
+  uint64_t h = 1469598103934665603ULL;
+  for (const char *c = canon; *c; c++)
+    h = (h ^ (unsigned char)*c) * 1099511628211ULL;
+  snprintf(name, sizeof name, "%s%s.pxl-%016llx", anc, anc[strlen(anc) - 1] == '/' ? "" : "/",
+           (unsigned long long)h);
+  static int registered;
+  if (!registered && atexit(release_beside) == 0) registered = 1;
+  return px_lock_take(&beside, path, name, NULL, 1, err);
+}
+
+/* a .pxl- lock file that nobody holds is a leftover of a process killed with SIGKILL */
+void px__clean_stale_lock(int dirfd, const char *name) {
+  int fd = openat(dirfd, name, O_RDWR | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
+  struct stat st;
+  if (fd < 0) return;
+  if (fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && ofd(fd, F_OFD_SETLK, F_WRLCK, 1) == 0 &&
+      ofd(fd, F_OFD_SETLK, F_WRLCK, 0) == 0)
+    unlinkat(dirfd, name, 0);
+  close(fd);
 }

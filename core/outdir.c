@@ -109,6 +109,10 @@ void px__clean_stale(const char *tmp_like, const char *target) {
   while ((de = readdir(dp))) {
     const char *nm = de->d_name;
     long pid = 0;
+    if (strncmp(nm, ".pxl-", 5) == 0) {
+      px__clean_stale_lock(dirfd(dp), nm);
+      continue;
+    }
     if (strncmp(nm, ".pxt-", 5) == 0 || strncmp(nm, ".pxo-", 5) == 0)
       pid = stale_pid(nm + 5, 1);
     else if (bl && strncmp(nm, b, bl) == 0 &&

@@ -26,7 +26,7 @@ endif()
 # The output folder of pitchx sweep: links, FIFOs and devices in its place, the writer lock,
 # a worst-case report that cannot be written, another command's folder.
 if(TARGET pitchx)
-  foreach(m links lock disk other)
+  foreach(m links lock disk other cmdlock)
     add_test(NAME hardening_sweepfs_${m} COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/sweepfs.sh ${m}
       $<TARGET_FILE:pitchx>)
     set_tests_properties(hardening_sweepfs_${m} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)

@@ -12,6 +12,9 @@
 #          it, sweep.json names no report, and every case's result and the summary still agree
 #   other: a sweep into run's output folder is refused (exit 2) and leaves it as it was; run
 #          into a sweep's folder says it is a sweep's
+#   cmdlock: run, ride and paper into a folder that run writes are refused at once (exit 2, the
+#          holder's pid); the lock file goes with its holder, and a leftover of kill -9 with the
+#          next writer
 set -u
 mode=$1 px=$2
 work=$(mktemp -d /tmp/pitchx-sweepfs.XXXXXX)
@@ -173,6 +176,39 @@ other)
   timeout 60 "$px" run paper-knm --set run.duration_s=0.3 --out o 2>err
   refused $? "run into a sweep's folder" "holds a sweep's results"
   grep -q "which pitchx did not write" err && fail "run says pitchx did not write its own file"
+  ;;
+cmdlock)
+  # run writes r/ (built beside it, the lock file .pxl-HASH in the folder that holds r)
+  "$px" run paper-knm --set run.duration_s=20 --out r 2>a.err &
+  bg=$!
+  i=0
+  until grep -qs "^pid $bg\$" .pxl-*; do
+    i=$((i + 1))
+    [ $i -lt 300 ] || fail "run: no lock file naming its pid $bg: $(ls -a) $(cat a.err)"
+    sleep 0.1
+  done
+  for cmd in "run paper-knm --set run.duration_s=0.2" "ride paper-knm" "paper --set run.duration_s=0.2"; do
+    timeout 60 $px $cmd --out ./r 2>err
+    refused $? "$cmd into a folder run writes" "being written by pid $bg "
+  done
+  wait $bg || fail "run: exit $? $(cat a.err)"
+  bg=
+  [ "$(ls -a | grep -c '^\.pxl-')" -eq 0 ] || fail "the lock file stayed: $(ls -a)"
+  # kill -9 leaves the lock file, which holds nothing: the next writer goes ahead and removes it
+  "$px" run paper-knm --set run.duration_s=8 --out r 2>a.err &
+  bg=$!
+  i=0
+  until grep -qs "^pid $bg\$" .pxl-*; do
+    i=$((i + 1))
+    [ $i -lt 300 ] || fail "run: no lock file naming its pid $bg"
+    sleep 0.1
+  done
+  kill -9 $bg
+  wait $bg 2>/dev/null
+  bg=
+  timeout 60 "$px" run paper-knm --set run.duration_s=0.2 --out r 2>err ||
+    fail "run after kill -9 of the holder: exit $? $(cat err)"
+  [ "$(ls -a | grep -c '^\.p')" -eq 0 ] || fail "leftovers of kill -9 stayed: $(ls -a)"
   ;;
 *) fail "unknown mode $mode" ;;
 esac
