@@ -74,14 +74,17 @@ static int refuse(const char *folder, const char *why, int fd, px_err *err) {
 static int open_lock(const char *folder, const char *path, px_err *err) {
   int fd = open(path, O_RDWR | O_CREAT | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC, 0666 & ~px__umask());
   struct stat st;
-  if (fd >= 0 && fstat(fd, &st) == 0 && S_ISREG(st.st_mode)) return fd;
+  /* written in place: a second name of another file (a hard link) would be overwritten */
+  if (fd >= 0 && fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_nlink == 1) return fd;
   int e = fd >= 0 ? NOT_REGULAR : errno;
   if (fd >= 0) close(fd);
   if (e == ELOOP || e == NOT_REGULAR)
     px_errorf(err, PX_EINPUT,
               "output folder '%s': its lock file '%s' is %s; pitchx follows no link and opens "
-              "no device or FIFO there; accepted: a regular file or none (remove '%s' yourself)",
-              folder, path, e == ELOOP ? "a symbolic link" : "not a regular file", path);
+              "no device or FIFO there; accepted: a regular file without other names (hard "
+              "links) or none (remove '%s' yourself)",
+              folder, path, e == ELOOP ? "a symbolic link" : "not a regular file of one name",
+              path);
   else
     px_errorf(err, e == EACCES || e == EROFS ? PX_EINPUT : PX_ERUN,
               "output folder '%s': cannot create its lock file '%s': %s", folder, path,

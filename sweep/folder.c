@@ -44,6 +44,17 @@ static int entry_ok(int at, const char *dir, const char *shown, const char *rel,
                            shown, strerror(errno));
   if (want_dir ? !S_ISDIR(st.st_mode) : !S_ISREG(st.st_mode))
     return refuse(dir, shown, st.st_mode, want_dir, err);
+  /* a file pitchx writes in place (not by a rename) must not be a second name (a hard link)
+     of a file outside: the worst margin and the lock */
+  size_t nr = strlen(rel), nw = strlen(".worst-margin");
+  int in_place =
+      (nr >= nw && !strcmp(rel + nr - nw, ".worst-margin")) || !strcmp(rel, SWEEP_LOCK_FILE);
+  if (!want_dir && in_place && st.st_nlink != 1)
+    return px_errorf(err, PX_EINPUT,
+                     "output folder '%s': '%s' has %ld names (hard links): pitchx writes it in "
+                     "place and would change the other names' file too; accepted: a file of "
+                     "one name or nothing there (remove '%s' yourself, or choose another --out)",
+                     dir, shown, (long)st.st_nlink, shown);
   if (!want_dir && max > 0 && st.st_size > max)
     return px_errorf(err, PX_EINPUT,
                      "output folder '%s': '%s' holds %lld bytes, more than any case file pitchx "

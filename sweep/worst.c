@@ -30,7 +30,7 @@ int sweep_worst_claim(const char *dir, double margin) {
   if (fd < 0) return 0;
   int claim = 0;
   struct stat st;
-  if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) goto cleanup;
+  if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode) || st.st_nlink != 1) goto cleanup;
   if (flock(fd, LOCK_EX) != 0) goto cleanup;
   ssize_t n = pread(fd, text, sizeof text - 1, 0);
   char *end;

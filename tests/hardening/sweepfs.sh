@@ -102,6 +102,18 @@ links)
   refused $? "a link as the lock file" "'o/.pitchx-lock' is a symbolic link"
   [ "$(digest user)" = "$before" ] || fail "the lock file a link: the user's file changed"
   rm o/.pitchx-lock
+  # a hard link to a user's file as a file written in place (the worst margin, the lock)
+  rm -f o/cases/1.json
+  ln user/5.json o/cases/.worst-margin
+  sw o --resume
+  refused $? ".worst-margin a hard link" "'o/cases/.worst-margin' has 2 names"
+  rm o/cases/.worst-margin
+  rm -f o/.pitchx-lock
+  ln user/5.json o/.pitchx-lock
+  sw o --resume
+  refused $? "the lock file a hard link" "'o/.pitchx-lock' has 2 names"
+  rm o/.pitchx-lock
+  [ "$(digest user)" = "$before" ] || fail "a hard link: the user's file changed"
   # once the folder holds only its own kinds again, the sweep completes it
   sw o --resume || fail "--resume after the repairs: exit $? $(cat err)"
   [ -f o/cases/1.json ] || fail "--resume did not run case 1"
