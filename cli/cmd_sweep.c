@@ -11,6 +11,7 @@
 #include <errno.h>
 #include <fcntl.h>
 #include <limits.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -308,6 +309,9 @@ static int report(int rc, const px_err *err, const sweep_exec_opts *o) {
 int cmd_sweep(int argc, char **argv) {
   cli_args a;
   px_err err = {0};
+  /* past a file size limit (ulimit -f) a write fails with EFBIG, is named and ends the sweep
+     with exit 3, instead of SIGXFSZ killing it without a word and leaving its temporaries */
+  signal(SIGXFSZ, SIG_IGN);
   int started = cli_start(&spec, argc, argv, &a);
   if (started >= 0) return started;
   sweep_exec_opts o = {0};

@@ -161,8 +161,9 @@ lock)
   [ "$(grep -c ',pass,0,' o/sweep.csv)" -eq 2 ] || fail "the shards' sweep: $(cat o/sweep.csv)"
   ;;
 disk)
-  # 200 kB per file: a case's result fits, its full run report (the traces) does not
-  (ulimit -f 400 && exec timeout 120 "$px" sweep s.ini --set run.duration_s=3 --deterministic \
+  # 400 blocks per file (200 or 400 kB, as the shell counts them): a case's result fits, its
+  # full run report (10 s of traces, about 650 kB) does not
+  (ulimit -f 400 && exec timeout 120 "$px" sweep s.ini --set run.duration_s=10 --deterministic \
     --out o --jobs 1) 2>err
   rc=$?
   [ $rc -eq 3 ] || fail "a worst case whose report cannot be written: exit $rc, not 3: $(cat err)"
@@ -176,6 +177,14 @@ disk)
   grep -q '"run_report": "runs/' o/sweep.json && fail "sweep.json links a missing report"
   grep -q '"pass": 2,' o/sweep.json || fail "sweep.json's summary: $(grep -A5 summary o/sweep.json)"
   [ "$(grep -c ',pass,0,' o/sweep.csv)" -eq 2 ] || fail "sweep.csv: $(cat o/sweep.csv)"
+  # 24 blocks: sweep.json or sweep.html cannot be written either; the sweep says which (it
+  # used to die of SIGXFSZ without a word, a temporary left behind)
+  (ulimit -f 24 && exec timeout 120 "$px" sweep s.ini --set run.duration_s=0.5 --deterministic \
+    --out q --jobs 1) 2>err
+  rc=$?
+  [ $rc -eq 3 ] || fail "a summary past the file size limit: exit $rc, not 3: $(cat err)"
+  grep -q "q/sweep\.\(json\|html\).*File too large" err || fail "no summary named: $(cat err)"
+  [ "$(ls -a q | grep -c '^\.pxt-')" -eq 0 ] || fail "a temporary stayed: $(ls -a q)"
   ;;
 other)
   timeout 60 "$px" run paper-knm --set run.duration_s=0.3 --out r 2>err ||
