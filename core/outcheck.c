@@ -158,6 +158,13 @@ int px_out_check(const char *path, int is_dir, const char *const *inputs, int ni
                      "output path '%s' is a file; accepted: a folder (new, "
                      "empty, or one pitchx wrote)",
                      path);
+  struct stat ls;
+  if (exists && is_dir && lstat(p, &ls) == 0 && S_ISLNK(ls.st_mode))
+    return px_errorf(err, PX_EINPUT,
+                     "output path '%s' is a symbolic link; pitchx swaps a whole new folder in by "
+                     "renaming it, which would replace the link, not the folder it names; "
+                     "accepted: the folder's own path, or a new name",
+                     path);
   if (exists && !is_dir && S_ISDIR(st.st_mode))
     return px_errorf(err, PX_EINPUT, "output path '%s' is a folder; accepted: a file path", path);
   char anc[4096];

@@ -193,6 +193,12 @@ other)
   sw r
   refused $? "a sweep into run's folder" "'r' is the output folder of 'pitchx run"
   [ "$(digest r)" = "$before" ] || fail "the refused sweep changed run's folder"
+  # --out a link to run's folder: refused before the run (it used to fail after the work,
+  # "exists and is not a folder")
+  ln -s r lnk
+  timeout 60 "$px" run paper-knm --set run.duration_s=0.3 --out lnk 2>err
+  refused $? "run --out a link to a folder" "'lnk' is a symbolic link"
+  [ "$(digest r)" = "$before" ] || fail "run --out a link changed the folder"
   sw o || fail "sweep: exit $? $(cat err)"
   timeout 60 "$px" run paper-knm --set run.duration_s=0.3 --out o 2>err
   refused $? "run into a sweep's folder" "holds a sweep's results"
