@@ -111,7 +111,8 @@ static int case_path(char *buf, size_t n, const char *dir, const char *sub, int 
 static int case_write(const sweep_plan *p, const char *dir, const case_out *c, px_err *err) {
   char path[4400];
   int rc = case_path(path, sizeof path, dir, "cases", c->id, ".json", err);
-  if (rc || (rc = px_mkdir_parents(path, err))) return rc;
+  if (rc || (rc = sweep_own_folder(dir, "cases", err)) || (rc = px_mkdir_parents(path, err)))
+    return rc;
   px_out o;
   if ((rc = px_out_open(&o, path, err))) return rc;
   report_json j;
@@ -138,7 +139,8 @@ static int case_keep(const run_result *r, const char *dir, int id, const px_err 
                      px_err *err) {
   char path[4400];
   int rc = case_path(path, sizeof path, dir, "runs", id, "", err);
-  if (rc || (rc = px_mkdir_parents(path, err))) return rc;
+  if (rc || (rc = sweep_own_folder(dir, "runs", err)) || (rc = px_mkdir_parents(path, err)))
+    return rc;
   px_outdir od;
   if ((rc = px_outdir_begin(&od, path, err))) return rc;
   if (r)

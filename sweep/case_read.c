@@ -11,8 +11,11 @@
 
 /* the case file, opened without following a link or blocking on a FIFO, and only when it is
    a regular file of at most SWEEP_CASE_FILE_MAX bytes (PX_EINPUT otherwise: not a result) */
-static int read_file(const char *path, char **text, size_t *len, px_err *err) {
-  int fd = open(path, O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
+static int read_file(const char *dir, int id, const char *path, char **text, size_t *len,
+                     px_err *err) {
+  char name[64];
+  snprintf(name, sizeof name, "%d.json", id);
+  int fd = sweep_open_in(dir, "cases", name, O_RDONLY, 0);
   if (fd < 0) return px_errorf(err, PX_EINPUT, "%s: cannot open: %s", path, strerror(errno));
   struct stat st;
   char *buf = NULL;
@@ -112,7 +115,7 @@ int sweep_case_read(const sweep_plan *p, int id, const char *dir, sweep_case *c,
     return PX_EINPUT;
   char *text = NULL;
   size_t len = 0;
-  int rc = read_file(path, &text, &len, err);
+  int rc = read_file(dir, id, path, &text, &len, err);
   if (rc) return rc;
   sweep_jv v;
   rc = sweep_jv_parse(path, text, len, &v, err);

@@ -5,6 +5,7 @@
 #include "sweep.h"
 
 #include <stdio.h>
+#include <sys/types.h>
 
 /* ---------------------------------------------------------------- a small JSON reader */
 
@@ -101,9 +102,17 @@ int sweep_write_html(const sweep_table *t, const char *path, const char *axes, p
 /* The case's name: its swept values, "terrain.speed_kmh=10 terrain.profile=krc-1in" */
 void sweep_case_name(const sweep_plan *p, int id, char *buf, size_t n);
 
+/* PX_OK when DIR/SUB is absent or a folder (not a link to one); else PX_ERUN: looked at again
+   just before a case's files are written, so that a link made while the sweep runs is not
+   followed (sweep_dir_check looked before the start) */
+int sweep_own_folder(const char *dir, const char *sub, px_err *err);
+
+/* open(DIR/SUB/NAME) without following a link at SUB or NAME, nor blocking on a FIFO
+   (O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC added); the descriptor, or -1 with errno */
+int sweep_open_in(const char *dir, const char *sub, const char *name, int flags, mode_t mode);
+
 /* sweep/worst.c: 1 when margin is at or below the smallest margin of the passing cases
  * finished so far in dir (and records it), 0 otherwise or on any error */
 int sweep_worst_claim(const char *dir, double margin);
-void sweep_worst_forget(const char *dir); /* a new sweep: no case finished yet */
 
 #endif

@@ -120,3 +120,26 @@ int sweep_dir_check(const char *dir, px_err *err) {
   close(top);
   return rc;
 }
+
+int sweep_own_folder(const char *dir, const char *sub, px_err *err) {
+  char path[4400];
+  struct stat st;
+  snprintf(path, sizeof path, "%s/%s", dir, sub);
+  if (lstat(path, &st) != 0 || S_ISDIR(st.st_mode)) return PX_OK; /* absent: made as a folder */
+  return px_errorf(err, PX_ERUN,
+                   "%s: became %s while the sweep ran; nothing was written through it (put the "
+                   "folder back and run the sweep again with --resume)",
+                   path, kind(st.st_mode));
+}
+
+int sweep_open_in(const char *dir, const char *sub, const char *name, int flags, mode_t mode) {
+  char path[4400];
+  snprintf(path, sizeof path, "%s/%s", dir, sub);
+  int at = open(path, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+  if (at < 0) return -1;
+  int fd = openat(at, name, flags | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC, mode);
+  int e = errno;
+  close(at);
+  errno = e;
+  return fd;
+}

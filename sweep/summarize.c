@@ -41,6 +41,11 @@ static int run_kept(const char *dir, int id) {
  * removed. Returns 1 when the worst case's report is there at the end. */
 static int keep_worst(const sweep_spec *s, const sweep_plan *p, const sweep_exec_opts *o,
                       const sweep_table *t) {
+  px_err own = {0};
+  if (sweep_own_folder(o->dir, "runs", &own)) { /* a link made meanwhile: nothing through it */
+    px_eprintf("pitchx: %s\n", own.msg);
+    return 0;
+  }
   for (int i = 0; i < t->ncases; i++) {
     const sweep_case *c = &t->cases[i];
     if (i == t->worst || !c->present || c->status != PX_OK || c->has_run) continue;

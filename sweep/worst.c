@@ -18,15 +18,10 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-static void worst_path(const char *dir, char *buf, size_t n) {
-  snprintf(buf, n, "%s/cases/.worst-margin", dir);
-}
-
 int sweep_worst_claim(const char *dir, double margin) {
-  char path[4400], text[64] = "";
-  worst_path(dir, path, sizeof path);
+  char text[64] = "";
   /* no link followed, no FIFO waited on: anything but a regular file is not ours to write */
-  int fd = open(path, O_RDWR | O_CREAT | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC, 0666);
+  int fd = sweep_open_in(dir, "cases", ".worst-margin", O_RDWR | O_CREAT, 0666);
   if (fd < 0) return 0;
   int claim = 0;
   struct stat st;
@@ -43,10 +38,4 @@ int sweep_worst_claim(const char *dir, double margin) {
 cleanup:
   close(fd); /* releases the lock */
   return claim;
-}
-
-void sweep_worst_forget(const char *dir) {
-  char path[4400];
-  worst_path(dir, path, sizeof path);
-  unlink(path);
 }

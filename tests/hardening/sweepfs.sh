@@ -4,7 +4,8 @@
 #   links: a symbolic link, FIFO, device or oversized file where the sweep keeps its own entry
 #          (cases/, runs/, a case file, cases/.worst-margin, sweep.csv, the lock file) is
 #          refused with exit 2 before any work, naming the path, and nothing outside --out
-#          changes; nothing hangs (every command under a 60 s timeout)
+#          changes; nothing hangs (every command under a 60 s timeout); a link made in place
+#          of cases/ while a sweep runs is not followed either
 #   lock:  a second sweep into a folder being written is refused at once (exit 2, the holder's
 #          pid named); shards of one sweep write together, a shard of another sweep is refused;
 #          after kill -9 of the holder the folder is free again
@@ -117,6 +118,24 @@ links)
   # once the folder holds only its own kinds again, the sweep completes it
   sw o --resume || fail "--resume after the repairs: exit $? $(cat err)"
   [ -f o/cases/1.json ] || fail "--resume did not run case 1"
+  # cases/ replaced by a link while the sweep runs (after its first case): the later cases
+  # write nothing through it (they are errors; the user's folder stays empty)
+  mkdir mid
+  printf '[sweep]\nbase = paper-knm\nterrain.speed_kmh = 10, 20, 30\n' >s3.ini
+  timeout 120 "$px" sweep s3.ini --set run.duration_s=3 --out w --jobs 1 2>w.err &
+  bg=$!
+  i=0
+  until ls w/cases 2>/dev/null | grep -q '^[0-9]*\.json$'; do
+    i=$((i + 1))
+    [ $i -lt 1200 ] || fail "the 3-case sweep wrote no case: $(cat w.err)"
+    sleep 0.05
+  done
+  mv w/cases w/cases.real
+  ln -s ../mid w/cases
+  wait $bg
+  bg=
+  [ -z "$(ls -A mid)" ] || fail "a link made while the sweep ran was followed: $(ls -A mid)"
+  grep -q "w/cases: became a symbolic link while the sweep ran" w.err || fail "$(cat w.err)"
   ;;
 lock)
   # A: the 2 cases of 4 s one after the other; B, another sweep (other --set), meanwhile
