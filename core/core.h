@@ -13,6 +13,7 @@
 #include <stdint.h>
 #include <stdio.h>
 #include <sys/types.h>
+#include <time.h>
 
 #ifdef __cplusplus
 extern "C" {
@@ -136,6 +137,37 @@ int px_outdir_failure_path(const char *path, char *buf, size_t n, px_err *err);
  * of its parent before a fork) replaced by its final path, so that a write error names the
  * file the user asked for. Returns buf. */
 const char *px_outdir_unmask(const char *msg, char *buf, size_t n);
+
+/* The writer lock of an output folder (docs/hardening.md, "Output folders of sweep and ride"):
+ * an open-file-description lock (fcntl F_OFD_SETLK) on lock file path, taken at once or
+ * refused. key NULL: exclusive, one writer. key given: shared with every holder of the same key
+ * (the shards of one sweep: Slurm array tasks), refused while an exclusive holder or holders of
+ * another key have it. The file (opened with O_NOFOLLOW | O_NONBLOCK, refused when it is a
+ * link, FIFO or device) records the holder's pid, host, key and command line; a refusal is
+ * PX_EINPUT "output folder 'FOLDER' is being written by pid N on HOST ('pitchx ...'); accepted:
+ * one writer at a time ...". remove: the lock file is removed again at release (a file beside
+ * the output, which must not stay). The kernel releases the lock when the process ends, even
+ * by kill -9; forked children share it until they end. */
+typedef struct px_lock {
+  int fd; /* -1 when none is held */
+  pid_t owner;
+  int remove;
+  char path[4200];
+  char dir[4200];                   /* the folder that holds the lock file */
+  struct timespec t_was[2], t_made; /* its times before and after the file came (remove) */
+} px_lock;
+int px_lock_take(px_lock *l, const char *folder, const char *path, const char *key, int remove,
+                 px_err *err);
+void px_lock_release(px_lock *l); /* only the owner removes the file */
+
+/* The writer lock of an output folder written through px_outdir (run, paper, study, ride,
+ * compare), taken before any work and held until the process ends: the lock file is
+ * NEAREST/.pxl-HASH in the nearest existing folder of path (where px_outdir builds the new
+ * folder; HASH is FNV-1a 64 of the output's absolute path, so every spelling of one output
+ * meets the same file), removed again at exit or on a signal, and a leftover of kill -9 is
+ * removed by the next px_outdir_begin there once nobody holds it. A second writer into the
+ * same output is PX_EINPUT naming the holder. */
+int px_outdir_lock(const char *path, px_err *err);
 
 /* What exit status `status` means, in one short phrase: "success", "a verification failed its
  * tolerances", "bad input or usage", "the run could not complete (solver failure, I/O error,

@@ -116,7 +116,8 @@ static int case_path(char *buf, size_t n, const char *dir, const char *sub, int 
 static int case_write(const sweep_plan *p, const char *dir, const case_out *c, px_err *err) {
   char path[4400];
   int rc = case_path(path, sizeof path, dir, "cases", c->id, ".json", err);
-  if (rc || (rc = px_mkdir_parents(path, err))) return rc;
+  if (rc || (rc = sweep_own_folder(dir, "cases", err)) || (rc = px_mkdir_parents(path, err)))
+    return rc;
   px_out o;
   if ((rc = px_out_open(&o, path, err))) return rc;
   report_json j;
@@ -145,7 +146,8 @@ static int case_keep(const run_result *r, const char *dir, int id, const px_err 
                      px_err *err) {
   char path[4400];
   int rc = case_path(path, sizeof path, dir, "runs", id, "", err);
-  if (rc || (rc = px_mkdir_parents(path, err))) return rc;
+  if (rc || (rc = sweep_own_folder(dir, "runs", err)) || (rc = px_mkdir_parents(path, err)))
+    return rc;
   px_outdir od;
   if ((rc = px_outdir_begin(&od, path, err))) return rc;
   if (r)
@@ -191,14 +193,19 @@ int sweep_case_run(const sweep_plan *p, const char *base, int id, const sweep_ex
   if (!ran) snprintf(message, sizeof message, "%s", why.msg);
   for (size_t i = 0; ran && i < r.cmp.ncrit && !message[0]; i++)
     if (!r.cmp.crit[i].pass) snprintf(message, sizeof message, "%s", r.cmp.crit[i].message);
-  int keep = keep_run || status != PX_OK;
+  int keep = keep_run || o->report_only || status != PX_OK;
   /* a passing case that may be the worst keeps its report now (sweep/worst.c); its result
      says run_report false, and the gathering keeps or removes the report */
   int maybe_worst = !keep && status == PX_OK && sweep_worst_claim(o->dir, case_margin(&r));
   int rc = PX_OK;
   if ((keep || maybe_worst) && (status == PX_OK || status == PX_FAIL || status == PX_ERUN))
     rc = case_keep(ran ? &r : NULL, o->dir, id, &why, o->deterministic, err);
-  if (maybe_worst && rc) rc = PX_OK; /* only a report kept ahead of time: gathering re-runs */
+  if (maybe_worst && rc) { /* only a report kept ahead of time: the gathering re-runs it, and
+                              says so when that fails too */
+    rc = PX_OK;
+    err->code = 0;
+    err->msg[0] = '\0';
+  }
   case_out c = {id,
                 status,
                 message,
@@ -208,7 +215,8 @@ int sweep_case_run(const sweep_plan *p, const char *base, int id, const sweep_ex
                 t0,
                 digest,
                 has_digest};
-  if (rc == PX_OK) rc = case_write(p, o->dir, &c, err);
+  /* the gathering's re-run writes the report, never the result */
+  if (rc == PX_OK && !o->report_only) rc = case_write(p, o->dir, &c, err);
   if (began) run_free(&r);
   return rc ? PX_ERUN : status;
 }
