@@ -5,6 +5,7 @@
 #include <dirent.h>
 #include <errno.h>
 #include <fcntl.h>
+#include <grp.h>
 #include <ftw.h>
 #include <signal.h>
 #include <stdio.h>
@@ -127,11 +128,19 @@ int hx_start(hx_proc *p) {
     dup2(fo, 1);
     dup2(fe, 2);
     if (p->cwd && chdir(p->cwd) != 0) _exit(96);
+    if (p->as_nobody) { /* the binary held by a path handle: its folders may be root's 0700 */
+      int fx = open(PITCHX_EXE, O_PATH | O_CLOEXEC);
+      if (fx < 0 || setgroups(0, NULL) != 0 || setgid(65534) != 0 || setuid(65534) != 0) _exit(95);
+      fexecve(fx, (char *const *)p->argv, environ);
+      _exit(98);
+    }
     execv(PITCHX_EXE, (char *const *)p->argv);
     _exit(98);
   }
   return 0;
 }
+
+extern char **environ;
 
 static void slurp_into(const char *path, char *buf, size_t n) {
   buf[0] = '\0';

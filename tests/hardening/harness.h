@@ -16,6 +16,8 @@ typedef struct hx_proc {
   double timeout_s;        /* killed with SIGKILL after this, 0: 120 s */
   long fsize_limit;        /* > 0: RLIMIT_FSIZE in bytes and SIGXFSZ ignored in the child */
   int ignore_sigint;       /* 1: SIGINT ignored in the child, as for `cmd &` in a script */
+  int as_nobody;           /* 1 (as root): the child drops to uid/gid 65534 before exec, so that
+                    permission bits stop it as they stop a user */
   /* outputs */
   pid_t pid;
   int status;       /* raw wait status */

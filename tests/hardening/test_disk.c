@@ -178,19 +178,18 @@ static void full_and_unwritable(void **state) {
   assert_int_equal(failed, 0);
 }
 
-/* a folder without write permission stops only a user who is not root */
+/* a folder without write permission: permission bits do not stop root, so as root (CI) the
+   binary runs as uid 65534 */
 static void unwritable_folder(void **state) {
   (void)state;
-  if (geteuid() == 0) {
-    printf("running as root: permission bits do not stop root; covered by RLIMIT_FSIZE and "
-           "sysfs above\n");
-    skip();
-  }
   char ro[4400];
   snprintf(ro, sizeof ro, "%s/ro", T);
   assert_int_equal(mkdir(ro, 0555), 0);
+  assert_int_equal(chmod(ro, 0555), 0); /* whatever the umask */
+  assert_int_equal(chmod(T, 0755), 0);  /* the working folder: searchable for 65534 */
   static hx_proc p;
   memset(&p, 0, sizeof p);
+  p.as_nobody = geteuid() == 0;
   hx_args(&p, "run paper-knm --set run.duration_s=1 --out ro/new", T);
   p.cwd = T;
   char *before = hx_snapshot(T);
