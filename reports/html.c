@@ -9,51 +9,76 @@
 /* ---------------------------------------------------------------- escaping */
 
 /* & < > " ' as entities; control characters other than tab and newline, and invalid UTF-8,
- * become U+FFFD (HTML forbids the former, and the latter would make the page undecodable). */
+ * become U+FFFD (HTML forbids the former, and the latter would make the page undecodable).
+ * One character (or UTF-8 sequence) at p: its escaped text into out (at most 8 bytes, not
+ * terminated); returns its length and sets *used to the bytes of p it stands for. */
+static size_t esc_one(const unsigned char *p, char out[8], size_t *used) {
+  static const char bad[] = "\xEF\xBF\xBD";
+  const char *ent = NULL;
+  unsigned c = *p, cp;
+  *used = 1;
+  switch (c) {
+  case '&':
+    ent = "&amp;";
+    break;
+  case '<':
+    ent = "&lt;";
+    break;
+  case '>':
+    ent = "&gt;";
+    break;
+  case '"':
+    ent = "&quot;";
+    break;
+  case '\'':
+    ent = "&#39;";
+    break;
+  default:
+    break;
+  }
+  if (!ent && c < 0x20 && c != '\t' && c != '\n') ent = bad;
+  if (!ent && c >= 0x80) {
+    int n = report_utf8_len(p, &cp);
+    if (n == 0) {
+      ent = bad;
+    } else {
+      memcpy(out, p, (size_t)n);
+      *used = (size_t)n;
+      return (size_t)n;
+    }
+  }
+  if (ent) {
+    size_t n = strlen(ent);
+    memcpy(out, ent, n);
+    return n;
+  }
+  out[0] = (char)c;
+  return 1;
+}
+
 static void esc(FILE *f, const char *s) {
   const unsigned char *p = (const unsigned char *)(s ? s : "");
   while (*p) {
-    unsigned c = *p, cp;
-    const char *ent = NULL;
-    switch (c) {
-    case '&':
-      ent = "&amp;";
-      break;
-    case '<':
-      ent = "&lt;";
-      break;
-    case '>':
-      ent = "&gt;";
-      break;
-    case '"':
-      ent = "&quot;";
-      break;
-    case '\'':
-      ent = "&#39;";
-      break;
-    default:
-      break;
-    }
-    if (ent) {
-      fputs(ent, f);
-      p++;
-    } else if (c < 0x20 && c != '\t' && c != '\n') {
-      fputs("\xEF\xBF\xBD", f);
-      p++;
-    } else if (c < 0x80) {
-      fputc((int)c, f);
-      p++;
-    } else {
-      int n = report_utf8_len(p, &cp);
-      if (n == 0) {
-        fputs("\xEF\xBF\xBD", f);
-        p++;
-      } else {
-        fwrite(p, 1, (size_t)n, f);
-        p += n;
-      }
-    }
+    char one[8];
+    size_t used, n = esc_one(p, one, &used);
+    fwrite(one, 1, n, f);
+    p += used;
   }
+}
+
+const char *report_html_escape(const char *s, char *buf, size_t n) {
+  const unsigned char *p = (const unsigned char *)(s ? s : "");
+  size_t k = 0;
+  while (*p) {
+    char one[8];
+    size_t used, m = esc_one(p, one, &used);
+    if (k + m + 1 > n) break; /* cut between characters, never inside an entity */
+    memcpy(buf + k, one, m);
+    k += m;
+    p += used;
+  }
+  if (n) buf[k] = '\0';
+  return buf;
 }
 
 /* ---------------------------------------------------------------- page */

@@ -212,6 +212,10 @@ typedef struct report_html {
 } report_html;
 
 void report_html_begin(report_html *h, FILE *f, const char *title);
+/* s as HTML text into buf (size n > 0, always terminated; cut between characters, never inside
+ * an entity), by the page's own rules, for a caller that writes markup of its own (an SVG of
+ * its own, a link): every value from a user's file must go through it. Returns buf. */
+const char *report_html_escape(const char *s, char *buf, size_t n);
 void report_html_heading(report_html *h, int level, const char *text); /* level 1..4 */
 void report_html_paragraph(report_html *h, const char *text);
 /* A verdict banner: "PASS" in green or "FAIL" in red, followed by text. */

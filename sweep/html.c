@@ -121,8 +121,10 @@ static void heat_svg(FILE *f, const sweep_table *t, const axis *ax, int col, con
           w, h);
   for (int r = 0; r < ax[1].n; r++) {
     int y = HM_Y0 + (ax[1].n - 1 - r) * HM_H;
+    char vr[1024], vc[1024]; /* level texts come from the user's sweep file: escaped */
+    report_html_escape(ax[1].v[r], vr, sizeof vr);
     fprintf(f, "<text x=\"%d\" y=\"%d\" text-anchor=\"end\">%s</text>\n", HM_X0 - 4,
-            y + HM_H / 2 + 4, ax[1].v[r]);
+            y + HM_H / 2 + 4, vr);
     for (int c = 0; c < ax[0].n; c++) {
       char col_[16];
       double u = cell[r * ax[0].n + c];
@@ -130,8 +132,8 @@ static void heat_svg(FILE *f, const sweep_table *t, const axis *ax, int col, con
       fprintf(f,
               "<rect x=\"%d\" y=\"%d\" width=\"%d\" height=\"%d\" fill=\"%s\"><title>%s=%s %s=%s: "
               "u %.3g</title></rect>\n",
-              HM_X0 + c * HM_W, y, HM_W, HM_H, col_, t->plan->keys[ax[0].f], ax[0].v[c],
-              t->plan->keys[ax[1].f], ax[1].v[r], u);
+              HM_X0 + c * HM_W, y, HM_W, HM_H, col_, t->plan->keys[ax[0].f],
+              report_html_escape(ax[0].v[c], vc, sizeof vc), t->plan->keys[ax[1].f], vr, u);
     }
   }
   /* the tolerance contour u = 1: the edges between a passing and a failing cell */
@@ -152,9 +154,12 @@ static void heat_svg(FILE *f, const sweep_table *t, const axis *ax, int col, con
                 "stroke-width=\"3\"/>\n",
                 x, y, x + HM_W, y);
     }
-  for (int c = 0; c < ax[0].n; c++)
+  for (int c = 0; c < ax[0].n; c++) {
+    char vc[1024];
     fprintf(f, "<text x=\"%d\" y=\"%d\" text-anchor=\"middle\">%s</text>\n",
-            HM_X0 + c * HM_W + HM_W / 2, HM_Y0 + ax[1].n * HM_H + 14, ax[0].v[c]);
+            HM_X0 + c * HM_W + HM_W / 2, HM_Y0 + ax[1].n * HM_H + 14,
+            report_html_escape(ax[0].v[c], vc, sizeof vc));
+  }
   fprintf(f, "<text x=\"%d\" y=\"%d\" text-anchor=\"middle\">%s</text>\n",
           HM_X0 + ax[0].n * HM_W / 2, HM_Y0 + ax[1].n * HM_H + 34, t->plan->keys[ax[0].f]);
   fprintf(f, "<text x=\"4\" y=\"12\">%s (rows)</text>\n</svg>\n", t->plan->keys[ax[1].f]);

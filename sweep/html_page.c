@@ -93,8 +93,9 @@ int sweep_write_html(const sweep_table *t, const char *path, const char *axes, p
            t->nfail, t->nerror, missing);
   report_html_verdict(&h, t->nfail + t->nerror + missing == 0, line);
   if (t->worst >= 0) {
-    char name[1024];
-    sweep_case_name(t->plan, t->worst, name, sizeof name);
+    char raw[1024], name[4096]; /* the case's values come from the user's sweep file */
+    sweep_case_name(t->plan, t->worst, raw, sizeof raw);
+    report_html_escape(raw, name, sizeof name);
     if (t->worst_report)
       fprintf(o.f,
               "<p>The worst case (smallest margin): case %d, %s: "

@@ -117,6 +117,20 @@ static void test_html_errors(void **state) {
   fclose(f);
 }
 
+/* the string form: every special character as its entity (written out here), invalid UTF-8
+   and control bytes as U+FFFD, and a cut only between characters */
+static void test_html_escape(void **state) {
+  (void)state;
+  char buf[64];
+  assert_string_equal(report_html_escape("a<b>&\"c'", buf, sizeof buf),
+                      "a&lt;b&gt;&amp;&quot;c&#39;");
+  assert_string_equal(report_html_escape("x\x01y\xff\xc3\xa9", buf, sizeof buf),
+                      "x\xef\xbf\xbdy\xef\xbf\xbd\xc3\xa9");
+  assert_string_equal(report_html_escape("ab<c", buf, 6), "ab"); /* "&lt;" does not fit */
+  assert_string_equal(report_html_escape("ab<c", buf, 7), "ab&lt;");
+  assert_string_equal(report_html_escape(NULL, buf, sizeof buf), "");
+}
+
 /* splits a GFM row on the pipes that are not escaped */
 static int md_cells(const char *line, char cells[][64], int max) {
   int n = -1, k = 0;
@@ -171,6 +185,7 @@ int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_html_page),
       cmocka_unit_test(test_html_errors),
+      cmocka_unit_test(test_html_escape),
       cmocka_unit_test(test_markdown),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

@@ -30,3 +30,9 @@ if(TARGET pitchx)
     set_tests_properties(sweep_cli_mpi PROPERTIES ENVIRONMENT "PITCHX_MPI_NO_LEAK_CHECK=1")
   endif()
 endif()
+# sweep.html escapes the level texts of the user's sweep file
+if(TARGET pitchx)
+  add_test(NAME sweep_html_escape COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/sweep_html.sh
+    $<TARGET_FILE:pitchx>)
+  set_tests_properties(sweep_html_escape PROPERTIES TIMEOUT 300)
+endif()
