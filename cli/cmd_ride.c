@@ -178,11 +178,12 @@ int cmd_ride(int argc, char **argv) {
     if (!rc && !(rc = px_outdir_commit(&od, &err))) od_open = 0;
   }
   for (size_t i = 0; i < n && !rc; i++)
-    for (int k = 0; k < 2; k++)
-      px_eprintf("pitchx: ride %s: %s: ride-limiting speed %.4g km/h (bracket %.4g..%.4g)%s\n",
-                 courses[i].profile, k ? "ode" : "analytic", courses[i].limit_kmh[k],
-                 courses[i].lo_kmh[k], courses[i].hi_kmh[k],
+    for (int k = 0; k < 2; k++) {
+      char why[512];
+      run_ride_explain(&courses[i], k, &o, why, sizeof why);
+      px_eprintf("pitchx: ride %s: %s: %s%s\n", courses[i].profile, k ? "ode" : "analytic", why,
                  courses[i].monotonic[k] ? "" : "; absorbed power is NOT monotonic in speed");
+    }
   if (!rc)
     px_eprintf("pitchx: ride: %zu course(s), reports in %s/ (%.1f s)\n", n, dir, px_now() - t0);
   if (od_open) px_outdir_abort(&od);

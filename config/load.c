@@ -388,6 +388,17 @@ static int finish(loader *L, px_err *err) {
                       "inertia about it must stay positive)",
                       L->text[iI], bound);
   }
+  /* the ride point lies on the hull: at most twice its length from the hinge, the length
+   * being L or that of a uniform body of inertia I about its end, sqrt(3 I / m) (P grows as
+   * x^2: x = 1e6 m gave 1.4e13 W) */
+  double hull = fmax(s->L, sqrt(3.0 * s->I / s->m));
+  int ipx = key_index("ride", "point_x_m");
+  if (!(c->ride.point_x_m <= 2.0 * hull))
+    return key_fail(L, ipx, err,
+                    "[ride] point_x_m: read '%s', off the hull; accepted: 0 (the station, x = "
+                    "L) to %.6g m, twice the hull length max(L, sqrt(3 I / m)) = %.6g m (L = "
+                    "%.6g m, I = %.6g kg m^2, m = %.6g kg)",
+                    L->text[ipx], 2.0 * hull, hull, s->L, s->I, s->m);
 
   int iprof = key_index("terrain", "profile"), ifile = key_index("terrain", "file");
   int csv = c->terrain.profile == CFG_PROF_CSV;

@@ -15,17 +15,32 @@ static const char *const model_name[2] = {"analytic", "ode"};
 
 /* ---------------------------------------------------------------- ride.json */
 
-static void json_course(report_json *j, const run_ride_course *rc, int det) {
+/* a number, or null when there is none (status and explanation say why; never "nan") */
+static void kv_or_null(report_json *j, const char *key, double v) {
+  if (isfinite(v)) {
+    report_json_kv_number(j, key, v);
+  } else {
+    report_json_key(j, key);
+    report_json_null(j);
+  }
+}
+
+static void json_course(report_json *j, const run_ride_course *rc, const run_ride_opts *o,
+                        int det) {
   report_json_begin_object(j);
   report_json_kv_string(j, "profile", rc->profile);
-  report_json_kv_number(j, "course_rms_m", rc->course_rms_m);
+  kv_or_null(j, "course_rms_m", rc->course_rms_m);
   report_json_kv_bool(j, "whole_course", rc->whole_course);
   for (int k = 0; k < 2; k++) {
+    char why[512];
+    run_ride_explain(rc, k, o, why, sizeof why);
     report_json_key(j, model_name[k]);
     report_json_begin_object(j);
-    report_json_kv_number(j, "ride_limiting_speed_kmh", rc->limit_kmh[k]);
-    report_json_kv_number(j, "bracket_lo_kmh", rc->lo_kmh[k]);
-    report_json_kv_number(j, "bracket_hi_kmh", rc->hi_kmh[k]);
+    report_json_kv_string(j, "status", run_ride_status_names[rc->status[k]]);
+    report_json_kv_string(j, "explanation", why);
+    kv_or_null(j, "ride_limiting_speed_kmh", rc->limit_kmh[k]);
+    kv_or_null(j, "bracket_lo_kmh", rc->lo_kmh[k]);
+    kv_or_null(j, "bracket_hi_kmh", rc->hi_kmh[k]);
     report_json_kv_bool(j, "limit_below_start_speed", rc->below_from[k]);
     report_json_kv_bool(j, "monotonic", rc->monotonic[k]);
     report_json_key(j, "crossings");
@@ -40,7 +55,7 @@ static void json_course(report_json *j, const run_ride_course *rc, int det) {
     report_json_end_array(j);
     report_json_end_object(j);
   }
-  report_json_kv_number(j, "limit_speed_difference_kmh", rc->limit_kmh[1] - rc->limit_kmh[0]);
+  kv_or_null(j, "limit_speed_difference_kmh", rc->limit_kmh[1] - rc->limit_kmh[0]);
   report_json_key(j, "evaluations");
   report_json_begin_array(j);
   for (size_t i = 0; i < rc->nev; i++) {
@@ -80,7 +95,7 @@ static int write_json(const run_ride_course *rc, size_t n, const run_ride_opts *
   report_json_key(&j, "courses");
   report_json_begin_array(&j);
   for (size_t i = 0; i < n; i++)
-    json_course(&j, &rc[i], det);
+    json_course(&j, &rc[i], o, det);
   report_json_end_array(&j);
   report_json_end_object(&j);
   st = report_json_finish(&j, err);
@@ -94,14 +109,23 @@ static int write_csv(const run_ride_course *rc, size_t n, const char *path, px_e
   int st = px_out_open(&out, path, err);
   if (st) return st;
   fprintf(out.f, "profile,course_rms_m,speed_kmh,distance_m,absorbed_power_analytic_W,"
-                 "absorbed_power_ode_W,wk_rms_analytic_m_s2,wk_rms_ode_m_s2\n");
-  for (size_t i = 0; i < n; i++)
+                 "absorbed_power_ode_W,wk_rms_analytic_m_s2,wk_rms_ode_m_s2,"
+                 "ride_limiting_speed_analytic_kmh,ride_limiting_speed_ode_kmh,"
+                 "status_analytic,status_ode\n");
+  for (size_t i = 0; i < n; i++) {
+    /* the course's figures on each of its rows; an empty cell where there is none */
+    char rms[32] = "", lim[2][32] = {"", ""};
+    if (isfinite(rc[i].course_rms_m)) snprintf(rms, sizeof rms, "%.17g", rc[i].course_rms_m);
+    for (int m = 0; m < 2; m++)
+      if (isfinite(rc[i].limit_kmh[m])) snprintf(lim[m], 32, "%.17g", rc[i].limit_kmh[m]);
     for (size_t k = 0; k < rc[i].nev; k++) {
       const run_ride_eval *e = &rc[i].ev[k];
-      fprintf(out.f, "%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", rc[i].profile,
-              rc[i].course_rms_m, e->speed_kmh, e->distance_m, e->p_w[0], e->p_w[1], e->wk_rms[0],
-              e->wk_rms[1]);
+      fprintf(out.f, "%s,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%s,%s,%s,%s\n", rc[i].profile, rms,
+              e->speed_kmh, e->distance_m, e->p_w[0], e->p_w[1], e->wk_rms[0], e->wk_rms[1], lim[0],
+              lim[1], run_ride_status_names[rc[i].status[0]],
+              run_ride_status_names[rc[i].status[1]]);
     }
+  }
   return px_out_finish(&out, PX_OK, err);
 }
 
@@ -170,10 +194,21 @@ static void course_table(report_html *h, const run_ride_course *rc, size_t n) {
   for (size_t i = 0; i < n; i++) {
     char(*c)[64] = cell + NC * i;
     snprintf(c[0], 64, "%s", rc[i].profile);
-    snprintf(c[1], 64, "%.4g", 1000 * rc[i].course_rms_m);
+    if (isfinite(rc[i].course_rms_m))
+      snprintf(c[1], 64, "%.4g", 1000 * rc[i].course_rms_m);
+    else
+      snprintf(c[1], 64, "(generated)");
     for (int k = 0; k < 2; k++)
-      snprintf(c[2 + k], 64, "%.4g", rc[i].limit_kmh[k]);
-    snprintf(c[4], 64, "%.3g", rc[i].limit_kmh[1] - rc[i].limit_kmh[0]);
+      if (rc[i].status[k] == RUN_RIDE_FOUND)
+        snprintf(c[2 + k], 64, "%.4g", rc[i].limit_kmh[k]);
+      else if (rc[i].status[k] == RUN_RIDE_NOT_REACHED)
+        snprintf(c[2 + k], 64, "none: never reached");
+      else
+        snprintf(c[2 + k], 64, "none: exceeded at the first speed");
+    if (isfinite(rc[i].limit_kmh[1] - rc[i].limit_kmh[0]))
+      snprintf(c[4], 64, "%.3g", rc[i].limit_kmh[1] - rc[i].limit_kmh[0]);
+    else
+      snprintf(c[4], 64, "(no speed)");
     snprintf(c[5], 64, "%s", rc[i].monotonic[0] && rc[i].monotonic[1] ? "yes" : "NO");
     for (int j = 0; j < NC; j++)
       cp[NC * i + j] = c[j];
@@ -207,7 +242,13 @@ static int write_html(const run_ride_course *rc, size_t n, const run_ride_opts *
     st = power_figure(&rc[i], o, (int)i, &svg, err);
     if (!st) report_html_figure(&h, svg, "Absorbed power against speed; dashed: the limit.");
     free(svg);
-    for (int k = 0; k < 2 && !st; k++)
+    for (int k = 0; k < 2 && !st; k++) {
+      if (rc[i].status[k] != RUN_RIDE_FOUND) {
+        char why[512];
+        run_ride_explain(&rc[i], k, o, why, sizeof why);
+        snprintf(p, sizeof p, "%s, %s: %s.", rc[i].profile, model_name[k], why);
+        report_html_paragraph(&h, p);
+      }
       if (!rc[i].monotonic[k]) {
         snprintf(p, sizeof p,
                  "%s, %s: absorbed power is not monotonic in speed: %d crossings "
@@ -215,6 +256,7 @@ static int write_html(const run_ride_course *rc, size_t n, const run_ride_opts *
                  rc[i].profile, model_name[k], rc[i].ncross[k]);
         report_html_paragraph(&h, p);
       }
+    }
   }
   if (!st) st = report_html_end(&h, err);
   return px_out_finish(&out, st, err);

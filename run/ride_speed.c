@@ -182,14 +182,47 @@ int run_ride_course_search(const cfg_config *c, const run_ride_opts *o, run_ride
   st = bisect(c, o, whole, rc, lo, hi, err);
   if (st) return st;
   for (int k = 0; k < 2; k++) {
-    rc->lo_kmh[k] = lo[k];
-    rc->hi_kmh[k] = hi[k];
-    rc->limit_kmh[k] = isfinite(lo[k]) ? 0.5 * (lo[k] + hi[k]) : NAN;
     rc->below_from[k] = rc->nev > 0 && rc->ev[0].p_w[k] >= o->limit_w;
+    /* P >= limit at the first speed: the lowest such speed is at or below it, whatever a later
+     * upward crossing (after a dip, listed in crossings) says */
+    rc->status[k] = rc->below_from[k] ? RUN_RIDE_ABOVE_AT_START
+                    : isfinite(lo[k]) ? RUN_RIDE_FOUND
+                                      : RUN_RIDE_NOT_REACHED;
+    int found = rc->status[k] == RUN_RIDE_FOUND;
+    rc->lo_kmh[k] = found ? lo[k] : NAN;
+    rc->hi_kmh[k] = found ? hi[k] : NAN;
+    rc->limit_kmh[k] = found ? 0.5 * (lo[k] + hi[k]) : NAN;
   }
   rc->nstep = nstep;
   qsort(rc->ev, rc->nev, sizeof *rc->ev, by_speed);
   return PX_OK;
+}
+
+const char *const run_ride_status_names[3] = {"found", "not_reached", "exceeded_at_start"};
+
+void run_ride_explain(const run_ride_course *rc, int k, const run_ride_opts *o, char *buf,
+                      size_t n) {
+  double pmax = -INFINITY, vmax = NAN;
+  for (size_t i = 0; i < rc->nev; i++)
+    if (rc->ev[i].p_w[k] > pmax) {
+      pmax = rc->ev[i].p_w[k];
+      vmax = rc->ev[i].speed_kmh;
+    }
+  if (rc->status[k] == RUN_RIDE_FOUND)
+    snprintf(buf, n, "ride-limiting speed %.4g km/h (bracket %.4g..%.4g km/h)", rc->limit_kmh[k],
+             rc->lo_kmh[k], rc->hi_kmh[k]);
+  else if (rc->status[k] == RUN_RIDE_NOT_REACHED)
+    snprintf(buf, n,
+             "no ride-limiting speed: the limit %.4g W is never reached, absorbed power stays "
+             "below it up to --speed-max %.4g km/h (at most %.4g W, at %.4g km/h); raise "
+             "--speed-max (or lower --limit-w)",
+             o->limit_w, o->max_kmh, pmax, vmax);
+  else
+    snprintf(buf, n,
+             "no ride-limiting speed: the limit %.4g W is already exceeded at the first speed, "
+             "%.4g W at --speed-from %.4g km/h, so the ride-limiting speed is at or below %.4g "
+             "km/h; lower --speed-from",
+             o->limit_w, rc->nev ? rc->ev[0].p_w[k] : NAN, o->from_kmh, o->from_kmh);
 }
 
 void run_ride_course_free(run_ride_course *rc) {
@@ -199,6 +232,38 @@ void run_ride_course_free(run_ride_course *rc) {
 }
 
 /* ---------------------------------------------------------------- the cost before the work */
+
+/* the ride metrics need start_s plus 1 s (MTVV's window) of trace, n rows at 1/output_hz
+ * (ride_compute's own test, ride/metrics.c): 1 when the run of cv holds them */
+static int ride_fits(const cfg_config *cv) {
+  double dt = 1.0 / cv->run.output_hz, rows = (double)llround(cv->run.duration_s / dt) + 1;
+  return rows * dt - cv->ride.start_s >= 1.0;
+}
+
+/* the run at the first speed (the longest) or at a later stepped speed v cannot hold the ride
+ * metrics: which key to change, the figures, what is accepted */
+static int ride_too_short(const cfg_config *c, const cfg_config *cv, const run_ride_opts *o,
+                          double v, double vlast, px_err *err) {
+  double d = cv->run.distance_m, need = c->ride.start_s + 1.0 - 1.0 / c->run.output_hz;
+  double vfit = 3.6 * d / need; /* the fastest speed whose run lasts start_s + 1 s */
+  if (v == o->from_kmh)
+    return px_errorf(err, PX_EINPUT,
+                     "%s: [ride] start_s = %g s needs a run of start_s + 1 s (MTVV's window), "
+                     "but at --speed-from %g km/h, the slowest and longest run of the search, "
+                     "the course (%.6g m%s) lasts %.4g s; accepted: [ride] start_s <= %.4g s, "
+                     "a --speed-from of at most %.4g km/h, or a longer course (run.distance_m)",
+                     c->source, c->ride.start_s, v, d, cv->run.whole_course ? ", whole" : "",
+                     cv->run.duration_s, fmax(0.0, cv->run.duration_s + 1.0 / c->run.output_hz - 1),
+                     vfit);
+  return px_errorf(err, PX_EINPUT,
+                   "--speed-max: read %g km/h; at %g km/h the course (%.6g m%s) lasts %.4g s, "
+                   "less than [ride] start_s = %g s + 1 s (MTVV's window), so the search could "
+                   "not evaluate it; accepted: --speed-max below %.4g km/h (the last stepped speed "
+                   "that fits is %g km/h), a lower [ride] start_s (%s gives %g s), or a longer "
+                   "course (run.distance_m)",
+                   o->max_kmh, v, d, cv->run.whole_course ? ", whole" : "", cv->run.duration_s,
+                   c->ride.start_s, vfit, vlast, c->source, c->ride.start_s);
+}
 
 int run_ride_guard(const cfg_config *c, const run_ride_opts *o, int allow_long, run_ride_cost *cost,
                    px_err *err) {
@@ -229,6 +294,7 @@ int run_ride_guard(const cfg_config *c, const run_ride_opts *o, int allow_long, 
                        c->name, v, cv.run.duration_s, why);
     }
     if (rc) break;
+    if (!ride_fits(&cv)) return ride_too_short(c, &cv, o, v, v - o->step_kmh, err);
     run_guard_estimate(&cv, RUN_GUARD_RUN, &e);
     if (i == 0) first_s = e.wall_s;
     cost->runs++;

@@ -133,12 +133,24 @@ typedef struct run_ride_course {
   run_ride_eval *ev;           /* every evaluation, sorted by speed */
   size_t nev, cap, nstep;      /* nstep: how many were steps (the rest bisection) */
   double lo_kmh[2], hi_kmh[2]; /* per model: the final bracket of the first crossing */
-  double limit_kmh[2];         /* its midpoint; NaN when no upward crossing was found */
+  double limit_kmh[2];         /* its midpoint; NaN unless status is RUN_RIDE_FOUND */
   int below_from[2];           /* 1: P >= limit already at from_kmh (the limit is below it) */
+  int status[2];               /* enum run_ride_status: how the search of each model ended */
   run_ride_cross cross[2][RUN_RIDE_MAX_CROSS];
   int ncross[2];
   int monotonic[2]; /* 0: several crossings, or a downward one, over the step grid */
 } run_ride_course;
+
+/* How one model's search ended: a crossing bisected (the speed and bracket are finite); P below
+ * the limit at every speed up to max_kmh (no speed: raise --speed-max); P at or above it
+ * already at from_kmh (the speed is at or below it: lower --speed-from). Names as in ride.json's
+ * and ride.csv's "status": run_ride_status_names[status]. */
+enum run_ride_status { RUN_RIDE_FOUND = 0, RUN_RIDE_NOT_REACHED = 1, RUN_RIDE_ABOVE_AT_START = 2 };
+extern const char *const run_ride_status_names[3];
+/* One sentence for model k of rc (no trailing period): the speed and bracket, or which of the
+ * two other endings happened with the powers read and what to change, in words. */
+void run_ride_explain(const run_ride_course *rc, int k, const run_ride_opts *o, char *buf,
+                      size_t n);
 
 /* Both models' absorbed power and Wk RMS over the whole course (whole = 1) or c's distance at
  * speed v. PX_OK, PX_EINPUT (e.g. the run too short for the metrics), PX_ERUN. */

@@ -59,7 +59,9 @@ static void ride_bisection_brackets_known_crossing(void **state) {
   char *csv = th_slurp(path, NULL);
   assert_non_null(csv);
   assert_non_null(strstr(csv, "speed_kmh,distance_m,absorbed_power_analytic_W,"
-                              "absorbed_power_ode_W,wk_rms_analytic_m_s2,wk_rms_ode_m_s2\n"));
+                              "absorbed_power_ode_W,wk_rms_analytic_m_s2,wk_rms_ode_m_s2,"
+                              "ride_limiting_speed_analytic_kmh,ride_limiting_speed_ode_kmh,"
+                              "status_analytic,status_ode\n"));
   free(csv);
   snprintf(path, sizeof path, "%s/ride/ride.json", e2e_dir);
   char expr[2048];

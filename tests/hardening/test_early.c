@@ -1,0 +1,165 @@
+/* Refusals before any work, and endings said in words (the binary; docs/hardening.md, "Ride
+ * and terrain: refusals before work"):
+ *
+ *  - pitchx ride on a 20 m sine course whose runs above 36 km/h are shorter than [ride] start_s
+ *    + 1 s: exit 2 naming --speed-max before the first run (it ran three speeds, then exit 2);
+ *    [ride] start_s beyond the longest run: exit 2 naming the key (it ran one, key unnamed);
+ *  - pitchx ride whose limit is never reached, or already exceeded at the first speed: exit 0
+ *    and every format says which, with the option to change (it printed "nan km/h");
+ *  - [ride] point_x_m = 1e6 m, off any hull: exit 2 with the bound (it ran, 1.4e13 W).
+ */
+#include "harness.h"
+
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include <cmocka.h>
+
+static char T[4096];
+
+static hx_proc *run(const char *args) {
+  return hx_run_in(args, T, 240);
+}
+
+static char *slurp(const char *rel) {
+  char path[4200];
+  snprintf(path, sizeof path, "%s/%s", T, rel);
+  char *s = hx_slurp(path, NULL);
+  if (!s) fail_msg("cannot read %s", path);
+  return s;
+}
+
+static int out_exists(const char *rel) {
+  char path[4200];
+  snprintf(path, sizeof path, "%s/%s", T, rel);
+  return hx_exists(path);
+}
+
+/* exit 2, one line (notes aside) holding each of the n strings and "accepted", no output */
+static void refused(const char *args, const char *out, int n, const char *const *has) {
+  hx_proc *p = run(args);
+  char last[8192];
+  int lines = hx_error_lines(p, last, sizeof last);
+  printf("%s\n  -> exit %d: %s\n", args, p->code, last);
+  assert_int_equal(p->code, 2);
+  assert_int_equal(lines, 1);
+  for (int i = 0; i < n; i++)
+    if (!strstr(last, has[i])) fail_msg("'%s' not in the refusal", has[i]);
+  assert_non_null(strstr(last, "accepted"));
+  if (out) assert_false(out_exists(out));
+}
+
+/* a 20 m sine course, 1 m waves of 5 mm: at v km/h a run lasts 72 / v s */
+#define SINE                                                                                       \
+  "ride paper-knm --set terrain.profile=sine --set terrain.sine_wavelength_m=1 "                   \
+  "--set terrain.sine_amplitude_m=0.005 --set run.distance_m=20 "
+
+static void ride_refuses_what_it_cannot_run(void **state) {
+  (void)state;
+  /* start_s 1 s needs 2 s of run: 20 m at 36 km/h; 40 km/h (the 5th speed) is 1.8 s */
+  const char *a[] = {"--speed-max: read 48 km/h", "at 40 km/h", "1.8 s", "below 36.0",
+                     "[ride] start_s"};
+  refused(SINE "--set ride.start_s=1 --speed-from 8 --speed-step 8 --speed-max 48 --out r1", "r1",
+          5, a);
+  /* start_s 50 s: the longest run, at --speed-from 5 km/h, lasts 14.4 s */
+  const char *b[] = {"[ride] start_s = 50 s", "--speed-from 5 km/h", "14.4 s", "start_s <= 13.4 s"};
+  refused(SINE "--set ride.start_s=50 --out r2", "r2", 4, b);
+  /* the whole KRC 1-inch course, 304.8 m: 219.5 s at 5 km/h */
+  const char *c[] = {"[ride] start_s = 300 s", "219.", "whole"};
+  refused("ride paper-knm --set terrain.profile=krc-1in --set ride.start_s=300 --out r3", "r3", 3,
+          c);
+  /* no evaluation line was printed: nothing ran */
+  hx_proc *p = run(SINE "--set ride.start_s=1 --speed-from 8 --speed-step 8 --speed-max 48 "
+                        "--out r1");
+  assert_null(strstr(p->err, "W (analytic / ode)"));
+}
+
+/* status and words in stderr, ride.json, ride.csv and ride.html; never nan */
+static void ride_says_how_it_ended(const char *limit, const char *out, const char *status,
+                                   const char *words, const char *option) {
+  char args[1024];
+  snprintf(args, sizeof args,
+           SINE "--set ride.start_s=1 --limit-w %s --speed-from 8 --speed-step 8 --speed-max 24 "
+                "--out %s",
+           limit, out);
+  hx_proc *p = run(args);
+  printf("%s\n  -> exit %d\n%s", args, p->code, p->err);
+  assert_int_equal(p->code, 0);
+  assert_null(strstr(p->err, "nan"));
+  assert_non_null(strstr(p->err, words));
+  assert_non_null(strstr(p->err, option));
+  char rel[256], expect[256];
+  snprintf(rel, sizeof rel, "%s/ride.json", out);
+  char *j = slurp(rel);
+  assert_null(strstr(j, "nan"));
+  snprintf(expect, sizeof expect, "\"status\": \"%s\"", status);
+  assert_non_null(strstr(j, expect));
+  assert_non_null(strstr(j, "\"ride_limiting_speed_kmh\": null"));
+  assert_non_null(strstr(j, words));
+  free(j);
+  snprintf(rel, sizeof rel, "%s/ride.csv", out);
+  char *csv = slurp(rel);
+  assert_null(strstr(csv, "nan"));
+  assert_non_null(strstr(csv, ",status_analytic,status_ode\n"));
+  snprintf(expect, sizeof expect, ",,%s,%s\n", status, status);
+  assert_non_null(strstr(csv, expect));
+  free(csv);
+  snprintf(rel, sizeof rel, "%s/ride.html", out);
+  char *h = slurp(rel);
+  assert_null(strstr(h, ">nan<"));
+  assert_null(strstr(h, "nan nan"));
+  assert_non_null(strstr(h, words));
+  assert_non_null(strstr(h, option));
+  free(h);
+}
+
+static void ride_limit_never_reached(void **state) {
+  (void)state;
+  /* measured: at most 10.0 W at 24 km/h on this road, far below 1000 W */
+  ride_says_how_it_ended("1000", "n1", "not_reached", "never reached", "raise --speed-max");
+}
+
+static void ride_limit_exceeded_at_start(void **state) {
+  (void)state;
+  /* measured: 0.27 W at 8 km/h, above 0.1 W */
+  ride_says_how_it_ended("0.1", "n2", "exceeded_at_start", "already exceeded at the first speed",
+                         "lower --speed-from");
+}
+
+static void ride_point_on_the_hull(void **state) {
+  (void)state;
+  /* paper-knm: L = 3 m, I = m L^2/3, so the hull is 3 m and the bound 6 m */
+  const char *a[] = {"point_x_m: read '1e6'", "to 6 m"};
+  refused("run paper-knm --set ride.point_x_m=1e6 --out p1", "p1", 2, a);
+  const char *b[] = {"point_x_m: read '6.1'", "to 6 m"};
+  refused("ride paper-knm --set ride.point_x_m=6.1 --out p2", "p2", 2, b);
+  /* I = 24000 kg m^2 = m (6 m)^2 / 3: a uniform hull of 6 m, bound 12 m */
+  const char *c[] = {"point_x_m: read '12.5'", "to 12 m"};
+  refused("run paper-knm --set station.pitch_inertia_kgm2=24000 --set ride.point_x_m=12.5 --out "
+          "p3",
+          "p3", 2, c);
+  hx_proc *p = run("run paper-knm --set ride.point_x_m=6 --set run.duration_s=4 --out p4");
+  assert_true(p->code == 0 || p->code == 1);
+}
+
+static int setup(void **state) {
+  (void)state;
+  snprintf(T, sizeof T, "%s/early", hx_scratch());
+  return mkdir(T, 0777);
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(ride_refuses_what_it_cannot_run),
+      cmocka_unit_test(ride_limit_never_reached),
+      cmocka_unit_test(ride_limit_exceeded_at_start),
+      cmocka_unit_test(ride_point_on_the_hull),
+  };
+  return cmocka_run_group_tests(tests, setup, NULL);
+}
