@@ -51,6 +51,15 @@ static int grid(const char *what, double lo, double hi, double dx, long long *k0
   return PX_OK;
 }
 
+const char *terrain_sample_fault(double x0, double z0, double x1, double z1, int first) {
+  if (!(fabs(z1) <= TERRAIN_MAX_ABS_Z_M)) return "a height beyond +-1e5 m (ten times any on Earth)";
+  if (first) return NULL;
+  double dx = x1 - x0;
+  if (!isfinite(dx)) return "the step in x from the previous sample overflows";
+  if (!isfinite((z1 - z0) / dx)) return "the slope from the previous sample overflows";
+  return NULL;
+}
+
 int terrain_covers(const char *what, const double *x, size_t n, const cfg_terrain *cfg, double lo,
                    double hi, double duration_s, px_err *err) {
   double v = cfg->speed_kmh / 3.6, tol = 1e-9 * (1 + fabs(hi));

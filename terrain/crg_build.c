@@ -5,6 +5,7 @@
  * with v_m beyond the outer long sections held at them (OpenCRG's border mode "keep last").
  */
 #include "crg_internal.h"
+#include "terrain_internal.h"
 
 #include <errno.h>
 #include <math.h>
@@ -129,6 +130,18 @@ int terrain_crg_line(const terrain_crg *g, double v_m, const char *name, double 
     }
     xs[i] = g->u[i];
     zs[i] = g->bank ? zi + g->bank[i] * v_m : zi;
+    const char *fault =
+        terrain_sample_fault(i ? xs[i - 1] : 0, i ? zs[i - 1] : 0, xs[i], zs[i], i == 0);
+    if (fault) {
+      double zz = zs[i];
+      free(xs);
+      free(zs);
+      return px_errorf(err, PX_EINPUT,
+                       "%s: row %zu (u = %.9g m) reads the elevation %.9g m at v = %g m: %s; "
+                       "accepted: elevations (with banking) within +-1e5 m whose slopes along u "
+                       "are finite",
+                       name, i + 1, g->u[i], zz, v_m, fault);
+    }
   }
   *x = xs;
   *z = zs;

@@ -5,6 +5,7 @@
  * 1-based byte columns.
  */
 #include "terrain.h"
+#include "terrain_internal.h"
 
 #include <ctype.h>
 #include <errno.h>
@@ -181,6 +182,13 @@ static int append_sample(const char *name, size_t line, samples *sa, double xv, 
                      "%s:%zu:1: x_m %s is not greater than x_m %s on line %zu; "
                      "accepted: x strictly increasing",
                      name, line, num(xv, n1), num(sa->xs[sa->rows - 1], n2), line - 1);
+  const char *fault = terrain_sample_fault(sa->rows ? sa->xs[sa->rows - 1] : 0,
+                                           sa->rows ? sa->zs[sa->rows - 1] : 0, xv, zv, !sa->rows);
+  if (fault)
+    return px_errorf(err, PX_EINPUT,
+                     "%s:%zu:1: x_m %s, z_m %s: %s; accepted: heights within +-%g m whose steps "
+                     "and slopes between rows are finite",
+                     name, line, num(xv, n1), num(zv, n2), fault, TERRAIN_MAX_ABS_Z_M);
   if (sa->rows == sa->cap) {
     size_t nc = sa->cap ? 2 * sa->cap : 1024;
     double *nx = realloc(sa->xs, nc * sizeof *nx);

@@ -7,6 +7,15 @@
 /* Largest table a generated profile may have (about 0.5 GB of samples). */
 #define TERRAIN_MAX_SAMPLES ((size_t)1 << 25)
 
+/* The largest |height| a measured table (csv, crg) may hold, m: ten times the highest and the
+ * deepest point on Earth (8.8 km, 11 km), and far from overflow, so that the differences and
+ * slopes the interpolation and the tyre envelope take stay finite (1e308 gave inf and -nan). */
+#define TERRAIN_MAX_ABS_Z_M 1e5
+/* Sample (x1, z1) of a measured table after (x0, z0) (the first when first = 1): NULL when it
+ * holds, else what is wrong, in words, for the reader to locate ("height ... above ...", "the
+ * slope from the previous sample overflows", ...); terrain/build.c */
+const char *terrain_sample_fault(double x0, double z0, double x1, double z1, int first);
+
 /* A measured table must cover [lo, hi] = [start_m, start_m + v duration_s]; PX_EINPUT with a
  * message (what is the table's name) that says how far it goes and the longest duration it
  * covers at this speed. terrain/build.c */

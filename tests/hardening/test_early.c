@@ -6,7 +6,9 @@
  *    [ride] start_s beyond the longest run: exit 2 naming the key (it ran one, key unnamed);
  *  - pitchx ride whose limit is never reached, or already exceeded at the first speed: exit 0
  *    and every format says which, with the option to change (it printed "nan km/h");
- *  - [ride] point_x_m = 1e6 m, off any hull: exit 2 with the bound (it ran, 1.4e13 W).
+ *  - [ride] point_x_m = 1e6 m, off any hull: exit 2 with the bound (it ran, 1.4e13 W);
+ *  - pitchx terrain on a CSV or CRG of finite samples (+-1e308) whose differences overflow:
+ *    exit 2 with the file, line or row and the bound +-1e5 m (it wrote inf and -nan rows).
  */
 #include "harness.h"
 
@@ -148,6 +150,47 @@ static void ride_point_on_the_hull(void **state) {
   assert_true(p->code == 0 || p->code == 1);
 }
 
+/* heights that overflow: +-1e308 are finite, but their difference is not (inf and -nan rows
+ * came out); the bound 1e5 m pinned from both sides */
+static void terrain_heights_that_overflow(void **state) {
+  (void)state;
+  char path[4200];
+  snprintf(path, sizeof path, "%s/big.csv", T);
+  assert_int_equal(hx_write_str(path, "x_m,z_m\n0,1e308\n1,-1e308\n2,1e308\n3,0\n"), 0);
+  const char *a[] = {"big.csv:2:1:", "z_m 1e+308", "1e5 m"};
+  refused("terrain paper-knm --set terrain.profile=csv --set terrain.file={T}/big.csv --set "
+          "run.duration_s=0.5 --out t1.csv",
+          "t1.csv", 3, a);
+  /* x from -1e308 to 1e308: the step overflows */
+  snprintf(path, sizeof path, "%s/dx.csv", T);
+  assert_int_equal(hx_write_str(path, "x_m,z_m\n-1e308,0\n1e308,0\n"), 0);
+  const char *b[] = {"dx.csv:3:1:", "step in x"};
+  refused("terrain paper-knm --set terrain.profile=csv --set terrain.file={T}/dx.csv --set "
+          "run.duration_s=0.5 --out t2.csv",
+          "t2.csv", 2, b);
+  snprintf(path, sizeof path, "%s/edge.csv", T);
+  assert_int_equal(hx_write_str(path, "x_m,z_m\n0,0\n1,1.01e5\n9,0\n"), 0);
+  const char *c[] = {"edge.csv:3:1:", "1e5 m"};
+  refused("terrain paper-knm --set terrain.profile=csv --set terrain.file={T}/edge.csv --set "
+          "run.duration_s=0.5 --out t3.csv",
+          "t3.csv", 2, c);
+  assert_int_equal(hx_write_str(path, "x_m,z_m\n0,0\n1,0.99e5\n9,0\n"), 0);
+  hx_proc *p = run("terrain paper-knm --set terrain.profile=csv --set terrain.file={T}/edge.csv "
+                   "--set run.duration_s=0.5 --out t3.csv");
+  assert_int_equal(p->code, 0);
+  /* an OpenCRG text file (LRFI, 10-character fields) with 1e308 and -1e308 in rows 1 and 2 */
+  char crg[4096] = "$ROAD_CRG\nREFERENCE_LINE_INCREMENT = 1\n$\n$KD_DEFINITION\n#:LRFI\n"
+                   "D:long section at v = 0,m\n$\n$$$$\n     1e308\n    -1e308\n";
+  for (int i = 2; i < 50; i++)
+    strcat(crg, "  0.000000\n");
+  snprintf(path, sizeof path, "%s/big.crg", T);
+  assert_int_equal(hx_write_str(path, crg), 0);
+  const char *d[] = {"big.crg: row 1 (u = 0 m)", "1e+308", "1e5 m"};
+  refused("terrain paper-knm --set terrain.profile=crg --set terrain.file={T}/big.crg --set "
+          "run.duration_s=0.5 --out t4.csv",
+          "t4.csv", 3, d);
+}
+
 static int setup(void **state) {
   (void)state;
   snprintf(T, sizeof T, "%s/early", hx_scratch());
@@ -156,10 +199,9 @@ static int setup(void **state) {
 
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(ride_refuses_what_it_cannot_run),
-      cmocka_unit_test(ride_limit_never_reached),
-      cmocka_unit_test(ride_limit_exceeded_at_start),
-      cmocka_unit_test(ride_point_on_the_hull),
+      cmocka_unit_test(ride_refuses_what_it_cannot_run), cmocka_unit_test(ride_limit_never_reached),
+      cmocka_unit_test(ride_limit_exceeded_at_start),    cmocka_unit_test(ride_point_on_the_hull),
+      cmocka_unit_test(terrain_heights_that_overflow),
   };
   return cmocka_run_group_tests(tests, setup, NULL);
 }
