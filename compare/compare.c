@@ -157,8 +157,16 @@ int cmp_compare(const cmp_table *ref, const cmp_table *test, const cmp_options *
 int cmp_compare_many(const cmp_table *ref, const cmp_table *const *tests, size_t ntest,
                      const cmp_options *opt, cmp_result *res, px_err *err) {
   int verdict = PX_OK;
+  cmp_options dflt;
+  if (!opt) {
+    cmp_options_init(&dflt, NULL);
+    opt = &dflt;
+  }
   for (size_t i = 0; i < ntest; i++)
     cmp_result_init(&res[i]);
+  for (size_t i = 0; i < ntest && ref; i++) /* every window before any work */
+    if (tests[i] && ref->n && tests[i]->n && cmp_window_check(ref, tests[i], &opt->cfg, err))
+      return PX_EINPUT;
   for (size_t i = 0; i < ntest; i++) {
     int st = cmp_compare(ref, tests[i], opt, &res[i], err);
     if (st == PX_FAIL) verdict = PX_FAIL;

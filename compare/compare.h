@@ -41,6 +41,11 @@ extern "C" {
 #define CMP_MAX_MAP 64              /* map and scale entries each */
 #define CMP_NPEAK 5                 /* dominant PSD peaks kept per trace and channel */
 #define CMP_DEFAULT_KEY "theta_ddot_rad_s2"
+/* Samples of its own that each trace must hold in the comparison window: the run's verdict
+ * floor (CFG_MIN_VERDICT_ROWS); the spectra, the tube and the RMS of fewer are noise, and a
+ * trace with one sample there (a test scaled by --time-scale 1e-5) was compared by
+ * interpolating it. */
+#define CMP_MIN_WINDOW_SAMPLES 64
 
 /* ---------------------------------------------------------------- table */
 

@@ -69,6 +69,11 @@ typedef struct cmp_grid {
 } cmp_grid;
 
 /* the common window (res->t0_s, t1_s) and grid at the coarser rate (res->n, dt_s, resampled) */
+/* Each trace holds at least CMP_MIN_WINDOW_SAMPLES of its own samples in the window both
+ * cover (start_s, end_s applied): PX_OK, or PX_EINPUT naming the trace. Every test is checked
+ * before the first comparison (cmp_compare_many), and again by cmp_grid_build. */
+int cmp_window_check(const cmp_table *ref, const cmp_table *test, const cfg_compare *cfg,
+                     px_err *err);
 int cmp_grid_build(const cmp_table *ref, const cmp_table *test, const cfg_compare *cfg,
                    cmp_result *res, cmp_grid *g, px_err *err);
 /* column j of tab (side 0 ref, 1 test) on the grid, times scale */

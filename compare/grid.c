@@ -59,6 +59,30 @@ static int coincide(const double *t, size_t nt, size_t a, const cmp_grid *g) {
   return 1;
 }
 
+int cmp_window_check(const cmp_table *ref, const cmp_table *test, const cfg_compare *cfg,
+                     px_err *err) {
+  const cmp_table *tab[2] = {ref, test};
+  double t0 = fmax(fmax(ref->col[0][0], test->col[0][0]), cfg->start_s);
+  double t1 = fmin(ref->col[0][ref->n - 1], test->col[0][test->n - 1]);
+  if (cfg->end_s > 0) t1 = fmin(t1, cfg->end_s);
+  for (int s = 0; s < 2; s++) {
+    const cmp_table *x = tab[s], *o = tab[1 - s];
+    double dt = x->n > 1 ? (x->col[0][x->n - 1] - x->col[0][0]) / (double)(x->n - 1) : 0;
+    size_t a, b;
+    span(x->col[0], x->n, t0, t1, 1e-9 * dt, &a, &b);
+    if (t1 > t0 && b - a >= CMP_MIN_WINDOW_SAMPLES) continue;
+    return px_errorf(err, PX_EINPUT,
+                     "%s: the window [%.9g, %.9g] s that both traces cover holds %zu of its "
+                     "samples (it spans %.9g..%.9g s in %zu samples, the %s %.9g..%.9g s, "
+                     "start_s %.9g, end_s %.9g); accepted: at least %d samples of each trace in "
+                     "the window (check --time-scale, start_s and end_s)",
+                     x->source, t0, t1, t1 > t0 ? b - a : 0, x->col[0][0], x->col[0][x->n - 1],
+                     x->n, s ? "reference" : "test", o->col[0][0], o->col[0][o->n - 1],
+                     cfg->start_s, cfg->end_s, CMP_MIN_WINDOW_SAMPLES);
+  }
+  return PX_OK;
+}
+
 int cmp_grid_build(const cmp_table *ref, const cmp_table *test, const cfg_compare *cfg,
                    cmp_result *res, cmp_grid *g, px_err *err) {
   const cmp_table *tab[2] = {ref, test};
@@ -89,6 +113,7 @@ int cmp_grid_build(const cmp_table *ref, const cmp_table *test, const cfg_compar
                      t0, t1, nc, tr[0], tr[ref->n - 1], tt[0], tt[test->n - 1], cfg->start_s,
                      cfg->end_s);
   }
+  if (cmp_window_check(ref, test, cfg, err)) return PX_EINPUT;
   res->t0_s = t0;
   res->t1_s = t1;
   if (uni[0] && uni[1]) {

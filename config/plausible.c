@@ -28,5 +28,18 @@ int cfg_plausible_verdict(const cfg_config *c, px_err *err) {
                      "%s: run.duration_s = %g at run.output_hz = %g gives %.0f output samples, "
                      "too few for a verdict; accepted: duration_s * output_hz + 1 >= %d",
                      c->name, c->run.duration_s, c->run.output_hz, rows, CFG_MIN_VERDICT_ROWS);
+  /* and the compared window [start_s, end_s] of it, as compare refuses it after the run */
+  double end = c->compare.end_s > 0 ? fmin(c->compare.end_s, c->run.duration_s) : c->run.duration_s;
+  double wrows = end > c->compare.start_s
+                     ? floor((end - c->compare.start_s) * c->run.output_hz + 1e-9) + 1.0
+                     : 0.0;
+  if (!(wrows >= CFG_MIN_VERDICT_ROWS))
+    return px_errorf(err, PX_EINPUT,
+                     "%s: [compare] start_s = %g s, end_s = %g s on a run of %g s at "
+                     "run.output_hz = %g leave %.0f output samples to compare, too few for a "
+                     "verdict; accepted: (end - start_s) * output_hz + 1 >= %d (end: end_s, or "
+                     "the run's end when end_s is 0)",
+                     c->name, c->compare.start_s, c->compare.end_s, c->run.duration_s,
+                     c->run.output_hz, wrows, CFG_MIN_VERDICT_ROWS);
   return PX_OK;
 }

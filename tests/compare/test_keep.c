@@ -111,7 +111,7 @@ static void missing_gated_located(void **state) {
   assert_non_null(b);
   fprintf(a, "# vehicle: test\n# speed_kmh: 20\nt_s,theta_ddot_rad_s2,z_m\n");
   fprintf(b, "t_s,theta_ddot_rad_s2,theta_rad\n");
-  for (int i = 0; i < 20; i++)
+  for (int i = 0; i < 100; i++)
     fprintf(a, "%g,%g,%g\n", 1e-3 * i, 0.5 * i, 0.1 * i),
         fprintf(b, "%g,%g,%g\n", 1e-3 * i, 0.5 * i, 0.2 * i);
   fclose(a);

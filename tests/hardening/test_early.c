@@ -8,7 +8,9 @@
  *    and every format says which, with the option to change (it printed "nan km/h");
  *  - [ride] point_x_m = 1e6 m, off any hull: exit 2 with the bound (it ran, 1.4e13 W);
  *  - pitchx terrain on a CSV or CRG of finite samples (+-1e308) whose differences overflow:
- *    exit 2 with the file, line or row and the bound +-1e5 m (it wrote inf and -nan rows).
+ *    exit 2 with the file, line or row and the bound +-1e5 m (it wrote inf and -nan rows);
+ *  - compare --time-scale 1e-5: a window holding one reference sample, refused (it compared);
+ *    a run's [compare] window of 11 samples, refused before the models run (it ran them).
  */
 #include "harness.h"
 
@@ -191,6 +193,32 @@ static void terrain_heights_that_overflow(void **state) {
           "t4.csv", 3, d);
 }
 
+/* a comparison window with too few samples of a trace: refused before any comparison; the
+ * floor, 64 samples of each trace, pinned from both sides */
+static void compare_window_too_few_samples(void **state) {
+  (void)state;
+  hx_proc *p = run("run paper-knm --set run.duration_s=2 --out w");
+  assert_true(p->code == 0 || p->code == 1);
+  /* the test's 2 s scaled to 2e-5 s: the reference's 1 ms samples hold one there */
+  const char *a[] = {"w/analytic.csv: the window [0, 2e-05] s", "holds 1 of its samples",
+                     "at least 64 samples of each trace", "--time-scale"};
+  refused("compare w/analytic.csv w/ode.csv --time-scale 1e-5 --out c1", "c1", 4, a);
+  /* the second test's window is refused before the first is compared */
+  refused("compare w/analytic.csv w/ode.csv w/ode.csv --time-scale 1e-5 --out c1", "c1", 4, a);
+  /* 2 s x 0.031 = 0.062 s: 63 samples of 1 ms; 0.0315: 64 */
+  const char *b[] = {"holds 63 of its samples"};
+  refused("compare w/analytic.csv w/ode.csv --time-scale 0.031 --out c2", "c2", 1, b);
+  p = run("compare w/analytic.csv w/ode.csv --time-scale 0.0315 --out c3");
+  assert_true(p->code == 0 || p->code == 1);
+  /* a run whose [compare] window holds 11 samples: refused before the models run */
+  const char *c[] = {"[compare] start_s = 0.99 s", "leave 11 output samples", ">= 64"};
+  refused("run paper-knm --set run.duration_s=1 --set compare.start_s=0.99 --out c4", "c4", 3, c);
+  const char *d[] = {"leave 63 output samples"};
+  refused("run paper-knm --set run.duration_s=1 --set compare.start_s=0.938 --out c5", "c5", 1, d);
+  p = run("run paper-knm --set run.duration_s=1 --set compare.start_s=0.937 --out c6");
+  assert_true(p->code == 0 || p->code == 1);
+}
+
 static int setup(void **state) {
   (void)state;
   snprintf(T, sizeof T, "%s/early", hx_scratch());
@@ -199,9 +227,12 @@ static int setup(void **state) {
 
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(ride_refuses_what_it_cannot_run), cmocka_unit_test(ride_limit_never_reached),
-      cmocka_unit_test(ride_limit_exceeded_at_start),    cmocka_unit_test(ride_point_on_the_hull),
+      cmocka_unit_test(ride_refuses_what_it_cannot_run),
+      cmocka_unit_test(ride_limit_never_reached),
+      cmocka_unit_test(ride_limit_exceeded_at_start),
+      cmocka_unit_test(ride_point_on_the_hull),
       cmocka_unit_test(terrain_heights_that_overflow),
+      cmocka_unit_test(compare_window_too_few_samples),
   };
   return cmocka_run_group_tests(tests, setup, NULL);
 }
