@@ -10,7 +10,9 @@
  *  - pitchx terrain on a CSV or CRG of finite samples (+-1e308) whose differences overflow:
  *    exit 2 with the file, line or row and the bound +-1e5 m (it wrote inf and -nan rows);
  *  - compare --time-scale 1e-5: a window holding one reference sample, refused (it compared);
- *    a run's [compare] window of 11 samples, refused before the models run (it ran them).
+ *    a run's [compare] window of 11 samples, refused before the models run (it ran them);
+ *  - --out with a 300-byte component: exit 2 at once for every command (it was exit 3 after
+ *    the work).
  */
 #include "harness.h"
 
@@ -219,6 +221,41 @@ static void compare_window_too_few_samples(void **state) {
   assert_true(p->code == 0 || p->code == 1);
 }
 
+/* an --out component longer than the file system's name limit (255 bytes here): exit 2 at
+ * once for every command with --out (it was exit 3 after the work); 249 bytes (255 less
+ * ".error") for the last one is accepted, 250 refused */
+static void out_name_too_long(void **state) {
+  (void)state;
+  char name[301], args[1024];
+  memset(name, 'a', 300);
+  name[300] = 0;
+  const char *cmds[] = {"run paper-knm --set run.duration_s=1",
+                        "paper --set run.duration_s=1",
+                        "ride paper-knm",
+                        "simulate paper-knm --set run.duration_s=1",
+                        "terrain paper-knm --set run.duration_s=1",
+                        "study paper-knm --set run.duration_s=1",
+                        "equilibrium paper-knm",
+                        "modes paper-knm",
+                        "compare w/analytic.csv w/ode.csv"};
+  const char *a[] = {"is 300 bytes", "at most 255 bytes"};
+  for (size_t i = 0; i < sizeof cmds / sizeof cmds[0]; i++) {
+    snprintf(args, sizeof args, "%s --out %s", cmds[i], name);
+    refused(args, name, 2, a);
+    snprintf(args, sizeof args, "%s --out d/%s/x", cmds[i], name);
+    refused(args, "d", 2, a);
+  }
+  name[250] = 0;
+  const char *b[] = {"is 250 bytes", "the last at most 249"};
+  snprintf(args, sizeof args, "run paper-knm --set run.duration_s=1 --out %s", name);
+  refused(args, name, 2, b);
+  name[249] = 0;
+  snprintf(args, sizeof args, "run paper-knm --set run.duration_s=1 --out %s", name);
+  hx_proc *p = run(args);
+  assert_true(p->code == 0 || p->code == 1);
+  assert_true(out_exists(name));
+}
+
 static int setup(void **state) {
   (void)state;
   snprintf(T, sizeof T, "%s/early", hx_scratch());
@@ -233,6 +270,7 @@ int main(void) {
       cmocka_unit_test(ride_point_on_the_hull),
       cmocka_unit_test(terrain_heights_that_overflow),
       cmocka_unit_test(compare_window_too_few_samples),
+      cmocka_unit_test(out_name_too_long),
   };
   return cmocka_run_group_tests(tests, setup, NULL);
 }
