@@ -140,8 +140,8 @@ int integ_rk4(integ_run *r, const double x0[4], px_err *err) {
     }
     rc = integ_emit(r, tb, x);
     if (rc) {
-      px_errorf(err, rc, "analytic: the trace sink stopped the run at t = %.9g s (status %d)", tb,
-                rc);
+      px_errorf(err, rc, "analytic: the trace sink stopped the run at t = %.9g s (status %d%s%s)",
+                tb, rc, trace_sink_why()[0] ? ": " : "", trace_sink_why());
       goto cleanup;
     }
   }

@@ -377,8 +377,8 @@ int integ_sundials(integ_run *r, const double x0[4], px_err *err) {
     if (at_out) {
       rc = integ_emit(r, tout, x);
       if (rc) {
-        px_errorf(err, rc, "analytic: the trace sink stopped the run at t = %.9g s (status %d)",
-                  tout, rc);
+        px_errorf(err, rc, "analytic: the trace sink stopped the run at t = %.9g s (status %d%s%s)",
+                  tout, rc, trace_sink_why()[0] ? ": " : "", trace_sink_why());
         goto cleanup;
       }
       k++;

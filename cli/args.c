@@ -251,7 +251,7 @@ int cli_out_commit(cli_out *o, px_err *err) {
   errno = 0;
   if (fflush(stdout) != 0 || ferror(stdout))
     return px_errorf(err, PX_ERUN, "stdout: cannot write: %s",
-                     errno ? strerror(errno) : "write error");
+                     errno ? px_write_strerror(errno) : "write error");
   return PX_OK;
 }
 

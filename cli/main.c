@@ -4,6 +4,7 @@
 #include "core.h"
 
 #include <stdio.h>
+#include <signal.h>
 #include <string.h>
 
 typedef struct command {
@@ -50,6 +51,7 @@ static void command_list(char *buf, size_t n) {
 int main(int argc, char **argv) {
   px_stderr_lines();             /* every line of stderr leaves in one write() */
   px_signals_install();          /* an interrupt removes temporaries and exits 128 + signal */
+  signal(SIGXFSZ, SIG_IGN);      /* past ulimit -f a write fails with EFBIG, said as one line */
   px_set_invocation(argc, argv); /* for the manifest of every output folder */
   char list[512];
   command_list(list, sizeof list);

@@ -142,7 +142,7 @@ int px_out_commit(px_out *o, px_err *err) {
   free(w);
   o->priv = NULL;
   if (e) {
-    rc = px_errorf(err, PX_ERUN, "%s: cannot write: %s", o->path, strerror(e));
+    rc = px_errorf(err, PX_ERUN, "%s: cannot write: %s", o->path, px_write_strerror(e));
     if (o->tmp[0]) {
       unlink(o->tmp);
       tmp_unregister(o->tmp);

@@ -140,6 +140,10 @@ const char *px_outdir_unmask(const char *msg, char *buf, size_t n);
  * tolerances", "bad input or usage", "the run could not complete (solver failure, I/O error,
  * full disk)", "interrupted" (128 + signal). The one place these meanings are written. */
 const char *px_strerror(int status);
+/* strerror(e) of a failed write with what a person can act on: for EFBIG the file size limit
+ * (RLIMIT_FSIZE, `ulimit -f`) in bytes, which main makes a write error instead of SIGXFSZ. A
+ * per-thread buffer, valid until the next call. */
+const char *px_write_strerror(int e);
 
 /* ---------------------------------------------------------------- paths */
 
@@ -240,6 +244,17 @@ void trace_init(trace *tr);
 void trace_free(trace *tr);
 int trace_append(trace *tr, const double row[TR_NCOL]); /* PX_OK or PX_ERUN (no memory) */
 trace_sink trace_sink_memory(trace *tr);                /* sink that appends to tr */
+/* Why the last sink of this thread that failed stopped, "" when none said: trace_append sets
+ * "out of memory: the trace's 13 columns could not grow to N rows (M MB)", so that a model's
+ * "the trace sink stopped the run" message names the cause. trace_sink_set_why sets it (a
+ * sink of another kind), trace_sink_clear_why clears it before a run. */
+const char *trace_sink_why(void);
+void trace_sink_set_why(const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 1, 2)))
+#endif
+    ;
+void trace_sink_clear_why(void);
 
 /* Lift-off bookkeeping over output rows (both models, identical definition). */
 typedef struct tire_summary {

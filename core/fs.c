@@ -5,6 +5,7 @@
 #include <errno.h>
 #include <stdio.h>
 #include <string.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 
 void px__parent(const char *path, char *buf, size_t n) {
@@ -88,4 +89,16 @@ int px_path_join(char *buf, size_t n, const char *dir, const char *name, px_err 
     return px_errorf(err, PX_EINPUT, "output path '%s/%s' is too long (limit %zu bytes)", dir, name,
                      n - 1);
   return PX_OK;
+}
+
+const char *px_write_strerror(int e) {
+  static _Thread_local char buf[256];
+  struct rlimit rl;
+  if (e == EFBIG && getrlimit(RLIMIT_FSIZE, &rl) == 0 && rl.rlim_cur != RLIM_INFINITY) {
+    snprintf(buf, sizeof buf, "%s: the file size limit (ulimit -f) is %llu bytes", strerror(e),
+             (unsigned long long)rl.rlim_cur);
+    return buf;
+  }
+  snprintf(buf, sizeof buf, "%s", strerror(e));
+  return buf;
 }

@@ -2,6 +2,8 @@
 #include "core.h"
 
 #include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -14,6 +16,7 @@ const char *const trace_columns[TR_NCOL] = {
 
 void trace_init(trace *tr) {
   memset(tr, 0, sizeof *tr);
+  trace_sink_clear_why(); /* a new trace: no earlier failure's cause */
 }
 
 void trace_free(trace *tr) {
@@ -22,12 +25,34 @@ void trace_free(trace *tr) {
   memset(tr, 0, sizeof *tr);
 }
 
+static _Thread_local char sink_why[256];
+
+const char *trace_sink_why(void) {
+  return sink_why;
+}
+
+void trace_sink_set_why(const char *fmt, ...) {
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(sink_why, sizeof sink_why, fmt, ap);
+  va_end(ap);
+}
+
+void trace_sink_clear_why(void) {
+  sink_why[0] = '\0';
+}
+
 int trace_append(trace *tr, const double row[TR_NCOL]) {
   if (tr->n == tr->cap) {
     size_t cap = tr->cap ? 2 * tr->cap : 1024;
     for (int j = 0; j < TR_NCOL; j++) {
       double *p = realloc(tr->col[j], cap * sizeof *p);
-      if (!p) return PX_ERUN;
+      if (!p) {
+        trace_sink_set_why("out of memory: the trace's %d columns could not grow from %zu to %zu "
+                           "rows (%.0f MB in all)",
+                           TR_NCOL, tr->cap, cap, (double)cap * TR_NCOL * sizeof *p / 1e6);
+        return PX_ERUN;
+      }
       tr->col[j] = p;
     }
     tr->cap = cap;

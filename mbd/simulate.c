@@ -58,7 +58,8 @@ static int run_fn(mbd_station *s, void *argp) {
     if (a->sink.fn) {
       rc = a->sink.fn(a->sink.user, row);
       if (rc != 0)
-        return px_errorf(a->err, rc, "mbd: the trace sink stopped the run at t = %g s", t);
+        return px_errorf(a->err, rc, "mbd: the trace sink stopped the run at t = %g s%s%s", t,
+                         trace_sink_why()[0] ? ": " : "", trace_sink_why());
     }
     if (k + 1 == a->nrows) break;
     for (long j = 1; j < a->nper; j++) {

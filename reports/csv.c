@@ -56,7 +56,7 @@ int report_write_trace_csv(const char *path, const trace *tr, px_err *err) {
   return status;
 
 write_failed:
-  status = px_errorf(err, PX_ERUN, "%s: write failed: %s", path, strerror(errno));
+  status = px_errorf(err, PX_ERUN, "%s: write failed: %s", path, px_write_strerror(errno));
   px_out_abort(&out);
   return status;
 }
@@ -68,14 +68,14 @@ static int sink_row(void *user, const double row[TR_NCOL]) {
   if (s->err.code != PX_OK) return s->err.code;
   if (put_row(s->f, row) < 0)
     return px_errorf(&s->err, PX_ERUN, "%s: write failed after %zu rows: %s", s->name, s->rows,
-                     strerror(errno));
+                     px_write_strerror(errno));
   s->rows++;
   return PX_OK;
 }
 
 static int sink_start(report_csv_sink *s, trace_sink *sink, px_err *err) {
   if (put_header(s->f) < 0)
-    px_errorf(&s->err, PX_ERUN, "%s: write failed: %s", s->name, strerror(errno));
+    px_errorf(&s->err, PX_ERUN, "%s: write failed: %s", s->name, px_write_strerror(errno));
   if (sink) {
     sink->fn = sink_row;
     sink->user = s;
@@ -120,7 +120,7 @@ int report_csv_sink_close(report_csv_sink *s, int commit, px_err *err) {
     if (px_out_commit(&s->out, &e) != PX_OK) status = commit_error(s->name, &e, err);
   } else if (fflush(s->f) != 0 || ferror(s->f)) {
     status = px_errorf(err, PX_ERUN, "%s: write failed after %zu rows: %s", s->name, s->rows,
-                       strerror(errno));
+                       px_write_strerror(errno));
   }
   s->f = NULL;
   return status;

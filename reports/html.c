@@ -213,6 +213,6 @@ int report_html_end(report_html *h, px_err *err) {
   if (!h || !h->f) return px_errorf(err, PX_EINPUT, "report_html_end: page not begun");
   fputs("</main>\n</body>\n</html>\n", h->f);
   if (fflush(h->f) != 0 || ferror(h->f))
-    return px_errorf(err, PX_ERUN, "html: write failed: %s", strerror(errno));
+    return px_errorf(err, PX_ERUN, "html: write failed: %s", px_write_strerror(errno));
   return PX_OK;
 }

@@ -235,6 +235,6 @@ int report_json_finish(report_json *j, px_err *err) {
                      j->depth);
   fputc('\n', j->f);
   if (fflush(j->f) != 0 || ferror(j->f))
-    return px_errorf(err, PX_ERUN, "JSON write failed: %s", strerror(errno));
+    return px_errorf(err, PX_ERUN, "JSON write failed: %s", px_write_strerror(errno));
   return PX_OK;
 }

@@ -218,7 +218,7 @@ int report_junit_write_suites(FILE *f, const char *name, const report_suite *sui
     write_suite(f, &suites[s], stamp, deterministic);
   fputs("</testsuites>\n", f);
   if (fflush(f) != 0 || ferror(f))
-    return px_errorf(err, PX_ERUN, "junit: write failed: %s", strerror(errno));
+    return px_errorf(err, PX_ERUN, "junit: write failed: %s", px_write_strerror(errno));
   return PX_OK;
 }
 

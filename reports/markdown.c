@@ -42,6 +42,6 @@ int report_md_table(FILE *f, size_t ncols, const char *const *header, const char
     fputc('\n', f);
   }
   if (fflush(f) != 0 || ferror(f))
-    return px_errorf(err, PX_ERUN, "markdown: write failed: %s", strerror(errno));
+    return px_errorf(err, PX_ERUN, "markdown: write failed: %s", px_write_strerror(errno));
   return PX_OK;
 }

@@ -12,7 +12,9 @@
  *  - compare --time-scale 1e-5: a window holding one reference sample, refused (it compared);
  *    a run's [compare] window of 11 samples, refused before the models run (it ran them);
  *  - --out with a 300-byte component: exit 2 at once for every command (it was exit 3 after
- *    the work).
+ *    the work);
+ *  - ulimit -f: exit 3 and one line naming the file and the limit (SIGXFSZ killed it, silent);
+ *    ulimit -v: the trace sink's stop says out of memory and how much (it gave only a status).
  */
 #include "harness.h"
 
@@ -23,7 +25,12 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <cmocka.h>
 
@@ -256,6 +263,84 @@ static void out_name_too_long(void **state) {
   assert_true(out_exists(name));
 }
 
+/* pitchx with args (space-separated) in T under one resource limit, SIGXFSZ at its default
+ * (death, as in a shell after ulimit -f): the wait status; stderr into err */
+static int run_limited(const char *args, int res, rlim_t lim, char *err, size_t n) {
+  char buf[1024], *argv[64] = {PITCHX_EXE};
+  snprintf(buf, sizeof buf, "%s", args);
+  int k = 1;
+  for (char *save = NULL, *t = strtok_r(buf, " ", &save); t && k < 63;
+       t = strtok_r(NULL, " ", &save))
+    argv[k++] = t;
+  argv[k] = NULL;
+  char ep[4200];
+  snprintf(ep, sizeof ep, "%s/limited.err", T);
+  pid_t pid = fork();
+  if (pid == 0) {
+    struct rlimit rl = {lim, lim};
+    int fd = open(ep, O_WRONLY | O_CREAT | O_TRUNC, 0644), nul = open("/dev/null", O_WRONLY);
+    if (fd < 0 || nul < 0 || chdir(T) != 0 || setrlimit(res, &rl) != 0) _exit(97);
+    signal(SIGXFSZ, SIG_DFL);
+    dup2(fd, 2);
+    dup2(nul, 1);
+    execv(PITCHX_EXE, argv);
+    _exit(98);
+  }
+  int status = 0;
+  assert_true(pid > 0);
+  assert_int_equal(waitpid(pid, &status, 0), pid);
+  char *e = hx_slurp(ep, NULL);
+  snprintf(err, n, "%s", e ? e : "");
+  free(e);
+  printf("%s (limit %llu)\n  -> %s %d: %s", args, (unsigned long long)lim,
+         WIFEXITED(status) ? "exit" : "signal",
+         WIFEXITED(status) ? WEXITSTATUS(status) : WTERMSIG(status), err);
+  return status;
+}
+
+/* the last line of text (without its newline) */
+static const char *last_line(char *text) {
+  size_t n = strlen(text);
+  while (n && text[n - 1] == '\n')
+    text[--n] = 0;
+  char *l = strrchr(text, '\n');
+  return l ? l + 1 : text;
+}
+
+/* ulimit -f: one line naming the file and the limit, exit 3 (it died of SIGXFSZ, silent);
+ * ulimit -v: the cause of the trace sink's stop, out of memory and how much */
+static void limits_said(void **state) {
+  (void)state;
+  static char err[65536];
+  const char *cmds[] = {"run paper-knm --set run.duration_s=5 --out f1",
+                        "simulate paper-knm --set run.duration_s=5 --out f2.csv",
+                        "terrain paper-knm --set run.duration_s=50 --out f3.csv"};
+  const char *files[] = {"f1/analytic.csv", "f2.csv", "f3.csv"};
+  for (int i = 0; i < 3; i++) {
+    int st = run_limited(cmds[i], RLIMIT_FSIZE, 100 * 1024, err, sizeof err);
+    assert_true(WIFEXITED(st));
+    assert_int_equal(WEXITSTATUS(st), 3);
+    const char *l = last_line(err);
+    assert_non_null(strstr(l, files[i]));
+    assert_non_null(strstr(l, "the file size limit (ulimit -f) is 102400 bytes"));
+  }
+#if defined(__SANITIZE_ADDRESS__)
+  printf("address sanitizer: RLIMIT_AS would stop its shadow memory; the memory case is skipped\n");
+#else
+  /* 60 s at 20 kHz: 1.2e6 rows, the analytic trace's 13 columns double past 1048576 rows */
+  int st = run_limited("run paper-knm --set terrain.profile=sine --set run.output_hz=20000 --set "
+                       "run.duration_s=60 --allow-long --out m1",
+                       RLIMIT_AS, (rlim_t)300 << 20, err, sizeof err);
+  assert_true(WIFEXITED(st));
+  assert_int_equal(WEXITSTATUS(st), 3);
+  const char *l = last_line(err);
+  assert_non_null(strstr(l, "the trace sink stopped the run"));
+  assert_non_null(strstr(l, "out of memory"));
+  assert_non_null(strstr(l, "rows ("));
+  assert_non_null(strstr(l, " MB in all)"));
+#endif
+}
+
 static int setup(void **state) {
   (void)state;
   snprintf(T, sizeof T, "%s/early", hx_scratch());
@@ -271,6 +356,7 @@ int main(void) {
       cmocka_unit_test(terrain_heights_that_overflow),
       cmocka_unit_test(compare_window_too_few_samples),
       cmocka_unit_test(out_name_too_long),
+      cmocka_unit_test(limits_said),
   };
   return cmocka_run_group_tests(tests, setup, NULL);
 }
