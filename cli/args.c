@@ -74,9 +74,15 @@ int cli_parse(const cli_spec *spec, int argc, char **argv, cli_args *a, px_err *
   for (int i = 1; i < argc; i++) {
     const char *arg = argv[i], *iv = NULL;
     if (only_operands || arg[0] != '-' || strcmp(arg, "-") == 0) {
-      if (a->noperands >= spec->max_operands || a->noperands >= CLI_MAX_OPERANDS)
-        return px_errorf(err, PX_EINPUT, "unexpected operand '%.200s'; accepted: %s%s%s", arg,
-                         spec->operands && spec->operands[0] ? spec->operands : "no operands",
+      int max = spec->max_operands < CLI_MAX_OPERANDS ? spec->max_operands : CLI_MAX_OPERANDS;
+      char lim[160] = "";
+      if (max > 1)
+        snprintf(lim, sizeof lim, ", beyond the limit of %d operands%s%s%s", max,
+                 spec->operand_limit ? " (" : "", spec->operand_limit ? spec->operand_limit : "",
+                 spec->operand_limit ? ")" : "");
+      if (a->noperands >= max)
+        return px_errorf(err, PX_EINPUT, "unexpected operand '%.200s'%s; accepted: %s%s%s", arg,
+                         lim, spec->operands && spec->operands[0] ? spec->operands : "no operands",
                          spec->operands && spec->operands[0] ? " and options " : ", options ", acc);
       a->operands[a->noperands++] = arg;
       continue;

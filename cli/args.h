@@ -33,6 +33,8 @@ typedef struct cli_spec {
   const char *operands; /* operands in the usage line, "CONFIG" */
   const char *summary;  /* one line: what the command does */
   int min_operands, max_operands;
+  const char *operand_limit; /* what max_operands means, for a list ("the reference and at most 15
+                                tests"); NULL: said as a count */
   const char *out_metavar;   /* "FILE" or "DIR" when --out is accepted, NULL when not */
   const char *out_help;      /* one line for --out */
   const cli_option *options; /* may be NULL */

@@ -59,6 +59,7 @@ static const cli_option options[O_N] = {
     {"--skip-rows", "N", "skip exactly N lines before the header (default: detect metadata)"},
 };
 
+_Static_assert(CLI_MAX_OPERANDS == 16, "operand_limit below says 15 tests");
 static const cli_spec spec = {
     .name = "compare",
     .operands = "REFERENCE.csv TEST.csv [TEST.csv...]",
@@ -68,6 +69,7 @@ static const cli_spec spec = {
                "verdict. Writes report.json, junit.xml, report.md and report.html.",
     .min_operands = 2,
     .max_operands = CLI_MAX_OPERANDS,
+    .operand_limit = "the reference and at most 15 tests",
     .out_metavar = "DIR",
     .out_help = "output directory (default out/compare): new, empty, or one pitchx wrote; "
                 "replaced as a whole; never one that holds a compared trace",

@@ -13,6 +13,7 @@
  *    a run's [compare] window of 11 samples, refused before the models run (it ran them);
  *  - --out with a 300-byte component: exit 2 at once for every command (it was exit 3 after
  *    the work);
+ *  - compare with 16 tests: the limit of 15 said (it said only "unexpected operand");
  *  - ulimit -f: exit 3 and one line naming the file and the limit (SIGXFSZ killed it, silent);
  *    ulimit -v: the trace sink's stop says out of memory and how much (it gave only a status).
  */
@@ -228,6 +229,24 @@ static void compare_window_too_few_samples(void **state) {
   assert_true(p->code == 0 || p->code == 1);
 }
 
+/* compare with 16 tests: the limit said (it said only "unexpected operand") */
+static void compare_operand_limit(void **state) {
+  (void)state;
+  char args[2048] = "compare w/analytic.csv";
+  for (int i = 0; i < 16; i++)
+    strcat(args, " w/ode.csv");
+  strcat(args, " --out c16");
+  const char *a[] = {"unexpected operand 'w/ode.csv', beyond the limit of 16 operands",
+                     "(the reference and at most 15 tests)"};
+  refused(args, "c16", 2, a);
+  /* 15 tests are compared */
+  char *cut = strstr(args, " w/ode.csv --out");
+  memmove(cut, cut + strlen(" w/ode.csv"), strlen(cut + strlen(" w/ode.csv")) + 1);
+  hx_proc *p = run(args);
+  printf("%s\n  -> exit %d\n", args, p->code);
+  assert_true(p->code == 0 || p->code == 1);
+}
+
 /* an --out component longer than the file system's name limit (255 bytes here): exit 2 at
  * once for every command with --out (it was exit 3 after the work); 249 bytes (255 less
  * ".error") for the last one is accepted, 250 refused */
@@ -355,6 +374,7 @@ int main(void) {
       cmocka_unit_test(ride_point_on_the_hull),
       cmocka_unit_test(terrain_heights_that_overflow),
       cmocka_unit_test(compare_window_too_few_samples),
+      cmocka_unit_test(compare_operand_limit),
       cmocka_unit_test(out_name_too_long),
       cmocka_unit_test(limits_said),
   };
