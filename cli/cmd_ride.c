@@ -5,6 +5,7 @@
 #include "commands.h"
 
 #include <errno.h>
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -51,9 +52,12 @@ static int number(const cli_args *a, int i, double dflt, double *v, px_err *err)
   char *end = NULL;
   errno = 0;
   *v = strtod(a->values[i], &end);
-  if (end == a->values[i] || *end || errno || !isfinite(*v) || !(*v > 0))
-    return px_errorf(err, PX_EINPUT, "%s: read '%s'; accepted: a finite number > 0",
-                     options[i].name, a->values[i]);
+  if (end == a->values[i] || *end || errno || !isfinite(*v) || !(*v >= DBL_MIN))
+    return px_errorf(err, PX_EINPUT,
+                     "%s: read '%s'%s; accepted: a finite number > 0 (from %g, the smallest "
+                     "normal double)",
+                     options[i].name, a->values[i],
+                     errno == ERANGE ? ", out of a double's range" : "", DBL_MIN);
   return PX_OK;
 }
 

@@ -100,8 +100,9 @@ const cfg_key cfg_keys[] = {
     ENUM("terrain", "profile", terrain.profile, cfg_profile_names, "apg", "base excitation"),
     POS("terrain", "speed_kmh", terrain.speed_kmh, "km/h", "20", "forward speed"),
     ANY("terrain", "start_m", terrain.start_m, "m", "0", "course position at t = 0"),
-    NONNEG("terrain", "envelope_m", terrain.envelope_m, "m", "0",
-           "moving-average base length (0: point contact)"),
+    NUM("terrain", "envelope_m", terrain.envelope_m, "m", 0, 10, 0, 0, 0, "0",
+        "moving-average base length (0: point contact); at most 10 m, ten times a large road "
+        "wheel's diameter (1e300 m flattened every course to its mean and passed)"),
     {"terrain", "file", CFG_K_PATH, OFF(terrain.file), "", NONE_LO, NONE_HI, 0, 0, 0, NULL, 0, "",
      "profile = csv: CSV file with header x_m,z_m; profile = crg: an OpenCRG file; relative to "
      "the config file's folder"},

@@ -278,6 +278,11 @@ int run_ride_guard(const cfg_config *c, const run_ride_opts *o, int allow_long, 
     return px_errorf(err, PX_EINPUT,
                      "--tol-kmh: read %g km/h; accepted: from %g km/h to the speed step (%g km/h)",
                      o->tol_kmh, RUN_RIDE_MIN_TOL_KMH, o->step_kmh);
+  if (!(c->run.output_hz >= RIDE_MIN_RATE_HZ))
+    return px_errorf(err, PX_EINPUT,
+                     "%s: [run] output_hz = %g Hz: the ride metrics need a trace sampled at %g Hz "
+                     "or more (ride_compute); accepted: run.output_hz >= %g",
+                     c->source, c->run.output_hz, RIDE_MIN_RATE_HZ, RIDE_MIN_RATE_HZ);
   static cfg_config cv;
   int whole = search_whole(c), rc = PX_OK;
   double first_s = 0;
@@ -286,12 +291,16 @@ int run_ride_guard(const cfg_config *c, const run_ride_opts *o, int allow_long, 
     run_estimate e;
     rc = at_speed(c, v, whole, &cv, err);
     if (!rc && (rc = run_guard_check(&cv, RUN_GUARD_RUN, allow_long, err))) {
-      char why[sizeof err->msg];
+      char why[sizeof err->msg], alt[96];
       snprintf(why, sizeof why, "%s", err->msg);
+      if (i == 0)
+        snprintf(alt, sizeof alt, "the first stepped speed, --speed-from");
+      else
+        snprintf(alt, sizeof alt, "a --speed-max below %g km/h avoids it", v);
       return px_errorf(err, rc,
                        "%s: the ride search's run at %g km/h (%g s) would take what pitchx run "
-                       "refuses (a higher --speed-from avoids it): %s",
-                       c->name, v, cv.run.duration_s, why);
+                       "refuses (%s): %s",
+                       c->name, v, cv.run.duration_s, alt, why);
     }
     if (rc) break;
     if (!ride_fits(&cv)) return ride_too_short(c, &cv, o, v, v - o->step_kmh, err);
@@ -301,8 +310,12 @@ int run_ride_guard(const cfg_config *c, const run_ride_opts *o, int allow_long, 
     cost->wall_s += e.wall_s;
   }
   if (rc) return rc;
-  /* each model's bracket of one step halves until tol; the slowest run (the first speed's) each */
-  int nb = o->step_kmh > o->tol_kmh ? 2 * (int)ceil(log2(o->step_kmh / o->tol_kmh)) : 0;
+  /* each model's bracket of one step halves until tol; the slowest run (the first speed's) each;
+   * with one stepped speed there is no bracket (log2 of each, so that step / tol cannot
+   * overflow) */
+  int nb = cost->runs >= 2 && o->step_kmh > o->tol_kmh
+               ? 2 * (int)ceil(log2(o->step_kmh) - log2(o->tol_kmh))
+               : 0;
   cost->runs += nb;
   cost->wall_s += nb * first_s;
   run_progress_enable(first_s >= RUN_PROGRESS_MIN_S); /* within a run, as pitchx run does */

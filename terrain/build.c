@@ -286,12 +286,22 @@ int terrain_build(const cfg_terrain *cfg, double duration_s, terrain *out, px_er
   if (!rc && out->n < 2)
     rc = px_errorf(err, PX_EINPUT, "terrain %s: the settings give %zu samples; accepted: >= 2",
                    cfg_profile_names[cfg->profile], out->n);
-  for (size_t i = 0; !rc && i < out->n; i++)
+  for (size_t i = 0; !rc && i < out->n; i++) {
+    const char *fault =
+        i ? terrain_sample_fault(out->x[i - 1], out->z[i - 1], out->x[i], out->z[i], 0)
+          : terrain_sample_fault(0, 0, out->x[i], out->z[i], 1);
     if (!isfinite(out->x[i]) || !isfinite(out->z[i]) || (i && !(out->x[i] > out->x[i - 1])))
       rc = px_errorf(err, PX_EINPUT,
                      "terrain %s: the settings give a degenerate table (sample %zu at x %g m); "
                      "accepted: lengths and positions that doubles resolve",
                      cfg_profile_names[cfg->profile], i, out->x[i]);
+    else if (fault) /* heights whose differences overflow gave inf and -nan (bump 1e308 m) */
+      rc = px_errorf(err, PX_EINPUT,
+                     "terrain %s: sample %zu (x %g m, z %g m): %s; accepted: heights within "
+                     "+-1e5 m (bump_height_m, step_height_m, sine_amplitude_m) whose slopes "
+                     "are finite (a step_ramp_m that is not vanishingly small)",
+                     cfg_profile_names[cfg->profile], i, out->x[i], out->z[i], fault);
+  }
   if (!rc) {
     out->v = v;
     out->start_m = cfg->start_m;

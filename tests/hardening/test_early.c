@@ -203,6 +203,54 @@ static void terrain_heights_that_overflow(void **state) {
           "t4.csv", 3, d);
 }
 
+/* the hostile pass (docs/hardening.md): generated heights whose differences overflow, an
+ * envelope longer than any wheel, a ride trace too coarse for the metrics, an estimate of
+ * bisections that cannot happen, a --limit-w below the doubles' normal range */
+static void hostile_ride_and_terrain(void **state) {
+  (void)state;
+  const char *a[] = {"terrain bump: sample", "1e5 m", "bump_height_m"};
+  refused("terrain paper-knm --set terrain.profile=bump --set terrain.bump_height_m=-1e308 --set "
+          "terrain.bump_at_m=0 --set terrain.envelope_m=0.3 --set run.duration_s=0.1 --out g1.csv",
+          "g1.csv", 3, a);
+  const char *b[] = {"terrain step: sample 2", "z 1e+308 m"};
+  refused("terrain paper-knm --set terrain.profile=step --set terrain.step_height_m=1e308 --set "
+          "terrain.step_at_m=0 --set run.duration_s=0.1 --out g2.csv",
+          "g2.csv", 2, b);
+  const char *c[] = {"terrain sine: sample", "sine_amplitude_m"};
+  refused("terrain paper-knm --set terrain.profile=sine --set terrain.sine_amplitude_m=1e308 --set "
+          "run.duration_s=0.1 --out g3.csv",
+          "g3.csv", 2, c);
+  const char *d[] = {"slope from the previous sample overflows"};
+  refused("terrain paper-knm --set terrain.profile=step --set terrain.step_height_m=1e4 --set "
+          "terrain.step_ramp_m=1e-310 --set terrain.step_at_m=0 --set run.duration_s=0.1 --out "
+          "g4.csv",
+          "g4.csv", 1, d);
+  const char *e[] = {"envelope_m: read '1e300'", "[0, 10]"};
+  refused("run paper-knm --set terrain.envelope_m=1e300 --set run.duration_s=1 --out g5", "g5", 2,
+          e);
+  const char *f[] = {"[run] output_hz = 100 Hz", "run.output_hz >= 250"};
+  refused(SINE "--set ride.start_s=1 --set run.output_hz=100 --speed-from 8 --speed-step 8 "
+               "--speed-max 24 --out g6",
+          "g6", 2, f);
+  const char *g[] = {"--limit-w: read '1e-308', out of a double's range"};
+  refused(SINE "--limit-w 1e-308 --out g7", "g7", 1, g);
+  /* one stepped speed (8 km/h; the next, 158, is beyond --speed-max 100): no bracket to
+   * bisect, so the estimate is that one run (it counted 2 ceil(log2(150 / 0.001)) = 36 more) */
+  hx_proc *p = run(SINE "--set ride.start_s=1 --limit-w 1000 --speed-from 8 --speed-step 150 "
+                        "--tol-kmh 0.001 --out g8");
+  assert_int_equal(p->code, 0);
+  assert_non_null(strstr(p->err, "at most 1 runs of both models"));
+  /* a step of 1e308 km/h: log2 of step / tol overflowed into a negative count */
+  p = run(SINE "--set ride.start_s=1 --speed-from 8 --speed-step 1e308 --tol-kmh 0.001 --out g9");
+  assert_int_equal(p->code, 0);
+  assert_non_null(strstr(p->err, "at most 1 runs of both models"));
+  /* a Nyquist refusal at a later stepped speed advises a lower --speed-max */
+  const char *h[] = {"a --speed-max below 1e+306 km/h avoids it", "Nyquist"};
+  refused(SINE "--set ride.start_s=1 --speed-from 8 --speed-step 1e306 --speed-max 1e308 --out "
+               "g10",
+          "g10", 2, h);
+}
+
 /* a comparison window with too few samples of a trace: refused before any comparison; the
  * floor, 64 samples of each trace, pinned from both sides */
 static void compare_window_too_few_samples(void **state) {
@@ -373,6 +421,7 @@ int main(void) {
       cmocka_unit_test(ride_limit_exceeded_at_start),
       cmocka_unit_test(ride_point_on_the_hull),
       cmocka_unit_test(terrain_heights_that_overflow),
+      cmocka_unit_test(hostile_ride_and_terrain),
       cmocka_unit_test(compare_window_too_few_samples),
       cmocka_unit_test(compare_operand_limit),
       cmocka_unit_test(out_name_too_long),
