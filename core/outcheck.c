@@ -71,21 +71,23 @@ static int new_part(const char *path, const char *anc, const char **rest, px_err
 }
 
 /* every component of p within the file system's name limit (pathconf of the nearest folder,
- * NAME_MAX when it does not say), the last with room for the ".error" of a failure report
- * (px_outdir_failure_path): a longer name was refused by rename only after the work */
-static int names_fit(const char *path, const char *p, const char *anc, px_err *err) {
+ * NAME_MAX when it does not say), the last, when it is an existing folder (whose failure
+ * report goes beside it, px_outdir_failure_path), with room for ".error": a longer name was
+ * refused by rename only after the work */
+static int names_fit(const char *path, const char *p, const char *anc, int beside, px_err *err) {
   long lim = pathconf(anc, _PC_NAME_MAX);
   if (lim <= 0) lim = NAME_MAX;
   for (const char *c = p; *c;) {
     size_t len = strcspn(c, "/");
     int last = c[len] == '\0';
-    size_t max = (size_t)lim - (last ? strlen(".error") : 0);
-    if (len > max)
+    size_t room = last && beside ? strlen(".error") : 0;
+    if (len > (size_t)lim - room)
       return px_errorf(err, PX_EINPUT,
                        "output path '%.200s...': the component '%.40s...' is %zu bytes; "
                        "accepted: components of at most %ld bytes (this file system's name "
-                       "limit), the last at most %zu (room for '.error')",
-                       path, c, len, lim, (size_t)lim - strlen(".error"));
+                       "limit)%s",
+                       path, c, len, lim,
+                       room ? ", less 6 for the existing folder's failure report '.error'" : "");
     c += len;
     while (*c == '/')
       c++;
@@ -187,7 +189,7 @@ int px_out_check(const char *path, int is_dir, const char *const *inputs, int ni
   const char *rest;
   if ((rc = px__nearest_folder(p, anc, sizeof anc, err))) return rc;
   if ((rc = new_part(p, anc, &rest, err))) return rc;
-  if ((rc = names_fit(path, p, anc, err))) return rc;
+  if ((rc = names_fit(path, p, anc, exists && is_dir, err))) return rc;
   if ((rc = apart(p, anc, rest, exists, inputs, ninputs, err))) return rc;
   if (exists && is_dir && (rc = px__dir_is_ours(p, err))) return rc;
   int in_place = exists && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode); /* a device, a FIFO */

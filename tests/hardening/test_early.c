@@ -296,8 +296,8 @@ static void compare_operand_limit(void **state) {
 }
 
 /* an --out component longer than the file system's name limit (255 bytes here): exit 2 at
- * once for every command with --out (it was exit 3 after the work); 249 bytes (255 less
- * ".error") for the last one is accepted, 250 refused */
+ * once for every command with --out (it was exit 3 after the work); 255 bytes accepted, 256
+ * refused; an existing folder of 250 bytes, whose failure report would be NAME.error, refused */
 static void out_name_too_long(void **state) {
   (void)state;
   char name[301], args[1024];
@@ -319,15 +319,24 @@ static void out_name_too_long(void **state) {
     snprintf(args, sizeof args, "%s --out d/%s/x", cmds[i], name);
     refused(args, "d", 2, a);
   }
-  name[250] = 0;
-  const char *b[] = {"is 250 bytes", "the last at most 249"};
+  name[256] = 0;
+  const char *b[] = {"is 256 bytes", "at most 255 bytes"};
   snprintf(args, sizeof args, "run paper-knm --set run.duration_s=1 --out %s", name);
   refused(args, name, 2, b);
-  name[249] = 0;
+  name[255] = 0;
   snprintf(args, sizeof args, "run paper-knm --set run.duration_s=1 --out %s", name);
   hx_proc *p = run(args);
   assert_true(p->code == 0 || p->code == 1);
   assert_true(out_exists(name));
+  name[250] = 0;
+  char path[4400];
+  snprintf(path, sizeof path, "%s/%s", T, name);
+  assert_int_equal(mkdir(path, 0777), 0);
+  snprintf(path, sizeof path, "%s/%s/x", T, name);
+  assert_int_equal(hx_write_str(path, "x"), 0);
+  const char *c[] = {"is 250 bytes", "less 6 for the existing folder's failure report"};
+  snprintf(args, sizeof args, "run paper-knm --set run.duration_s=1 --out %s", name);
+  refused(args, NULL, 2, c);
 }
 
 /* pitchx with args (space-separated) in T under one resource limit, SIGXFSZ at its default

@@ -392,7 +392,11 @@ static void messages(void **state) {
   refused("run paper-knm --set run.output_hz=1e6", "--set #1: [run] output_hz", "accepted:");
   refused("run paper-knm --set run.duration_s=1e-9", "--set #1: [run] duration_s", "accepted:");
   refused("simulate paper-knm --model ode --model analytic", "'--model' given twice", NULL);
-  put("tr.csv", "t_s,a\n0,0\n1,1\n2,0\n3,1\n4,0\n5,1\n6,0\n7,1\n8,0\n9,1\n");
+  /* 100 rows: a compared window holds at least 64 samples of each trace */
+  static char tr[4096] = "t_s,a\n";
+  for (int i = 0; i < 100; i++)
+    snprintf(tr + strlen(tr), sizeof tr - strlen(tr), "%d,%d\n", i, i % 2);
+  put("tr.csv", tr);
   refused("compare tr.csv tr.csv --from -1 --out c1", "--from: read '-1'", "accepted:");
   refused("compare tr.csv tr.csv --segment 1e9 --out c2", "--segment: read '1e9'",
           "of at most the compared window");
