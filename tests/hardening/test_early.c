@@ -37,6 +37,12 @@
 
 static char T[4096];
 
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define EARLY_CLANG_ASAN 1
+#endif
+#endif
+
 static hx_proc *run(const char *args) {
   return hx_run_in(args, T, 240);
 }
@@ -400,7 +406,7 @@ static void limits_said(void **state) {
     assert_non_null(strstr(l, files[i]));
     assert_non_null(strstr(l, "the file size limit (ulimit -f) is 102400 bytes"));
   }
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(__SANITIZE_ADDRESS__) || defined(EARLY_CLANG_ASAN)
   printf("address sanitizer: RLIMIT_AS would stop its shadow memory; the memory case is skipped\n");
 #else
   /* 60 s at 20 kHz: 1.2e6 rows, the analytic trace's 13 columns double past 1048576 rows */
