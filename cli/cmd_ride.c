@@ -5,6 +5,7 @@
 #include "commands.h"
 
 #include <errno.h>
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -51,9 +52,12 @@ static int number(const cli_args *a, int i, double dflt, double *v, px_err *err)
   char *end = NULL;
   errno = 0;
   *v = strtod(a->values[i], &end);
-  if (end == a->values[i] || *end || errno || !isfinite(*v) || !(*v > 0))
-    return px_errorf(err, PX_EINPUT, "%s: read '%s'; accepted: a finite number > 0",
-                     options[i].name, a->values[i]);
+  if (end == a->values[i] || *end || errno || !isfinite(*v) || !(*v >= DBL_MIN))
+    return px_errorf(err, PX_EINPUT,
+                     "%s: read '%s'%s; accepted: a finite number > 0 (from %g, the smallest "
+                     "normal double)",
+                     options[i].name, a->values[i],
+                     errno == ERANGE ? ", out of a double's range" : "", DBL_MIN);
   return PX_OK;
 }
 
@@ -178,11 +182,12 @@ int cmd_ride(int argc, char **argv) {
     if (!rc && !(rc = px_outdir_commit(&od, &err))) od_open = 0;
   }
   for (size_t i = 0; i < n && !rc; i++)
-    for (int k = 0; k < 2; k++)
-      px_eprintf("pitchx: ride %s: %s: ride-limiting speed %.4g km/h (bracket %.4g..%.4g)%s\n",
-                 courses[i].profile, k ? "ode" : "analytic", courses[i].limit_kmh[k],
-                 courses[i].lo_kmh[k], courses[i].hi_kmh[k],
+    for (int k = 0; k < 2; k++) {
+      char why[512];
+      run_ride_explain(&courses[i], k, &o, why, sizeof why);
+      px_eprintf("pitchx: ride %s: %s: %s%s\n", courses[i].profile, k ? "ode" : "analytic", why,
                  courses[i].monotonic[k] ? "" : "; absorbed power is NOT monotonic in speed");
+    }
   if (!rc)
     px_eprintf("pitchx: ride: %zu course(s), reports in %s/ (%.1f s)\n", n, dir, px_now() - t0);
   if (od_open) px_outdir_abort(&od);
