@@ -132,11 +132,14 @@ static int other_command(const char *dir, px_err *err) {
 /* dry_run: the checks only; a --dry-run writes nothing, not even the folder */
 static int check_out(const char *dir, const char *file, int dry_run, px_err *err) {
   struct stat sd, sf;
+  int rc0 = px_out_names_fit(dir, err); /* a name too long was refused only by the lock file */
+  if (rc0) return rc0;
   if (stat(dir, &sd) == 0 && !S_ISDIR(sd.st_mode)) {
     if (stat(file, &sf) == 0 && sd.st_ino == sf.st_ino && sd.st_dev == sf.st_dev)
       return px_errorf(err, PX_EINPUT, "--out: '%s' is the sweep file itself; accepted: a folder",
                        dir);
-    return px_errorf(err, PX_EINPUT, "--out: '%s' is a file; accepted: a folder", dir);
+    return px_errorf(err, PX_EINPUT, "--out: '%s' is %s; accepted: a folder", dir,
+                     px_kind_name(sd.st_mode));
   }
   /* a sweep adds to its folder case by case (--resume), so it never replaces one; but it
      writes only into a folder that is new, empty, or a sweep's own (PX_MANIFEST or cases/) */

@@ -107,6 +107,13 @@ void px_set_invocation(int argc, char **argv);
  * a folder that is not empty and is not pitchx's own, see PX_MANIFEST); else a file output
  * (refused onto a folder). */
 int px_out_check(const char *path, int is_dir, const char *const *inputs, int ninputs, px_err *err);
+/* Every component of path within the file system's name limit: PX_EINPUT naming the component
+ * and the limit otherwise (px_out_check does this too; for a command that checks its folder
+ * itself, as pitchx sweep does). */
+int px_out_names_fit(const char *path, px_err *err);
+/* "a file", "a folder", "a FIFO (named pipe)", "a symbolic link", "a socket", "a character
+ * device", ...: what an entry of that st_mode is, for a message */
+const char *px_kind_name(mode_t mode);
 
 /* A whole output directory built under a short temporary folder (.pxt-PID-XXXXXX in the
  * nearest existing folder of the path, so that no parent is created before the commit and a

@@ -95,6 +95,26 @@ static int names_fit(const char *path, const char *p, const char *anc, int besid
   return PX_OK;
 }
 
+const char *px_kind_name(mode_t mode) {
+  return S_ISREG(mode)    ? "a file"
+         : S_ISDIR(mode)  ? "a folder"
+         : S_ISFIFO(mode) ? "a FIFO (named pipe)"
+         : S_ISLNK(mode)  ? "a symbolic link"
+         : S_ISSOCK(mode) ? "a socket"
+         : S_ISCHR(mode)  ? "a character device"
+         : S_ISBLK(mode)  ? "a block device"
+                          : "not a file or a folder";
+}
+
+int px_out_names_fit(const char *path, px_err *err) {
+  char p[4096], anc[4096];
+  if (snprintf(p, sizeof p, "%s", path) >= (int)sizeof p)
+    return px_errorf(err, PX_EINPUT, "output path '%.200s...' is longer than %zu bytes", path,
+                     sizeof p - 1);
+  int rc = px__nearest_folder(p, anc, sizeof anc, err);
+  return rc ? rc : names_fit(path, p, anc, 0, err);
+}
+
 /* the folder that receives the output can take new entries */
 /* access(W_OK) says yes for root on /sys and alike, where mkdir still fails: create (and
  * remove) a temporary folder in anc, named as px_outdir's are (so a stale one is cleaned),
@@ -180,9 +200,9 @@ int px_out_check(const char *path, int is_dir, const char *const *inputs, int ni
   int exists = stat(p, &st) == 0, rc;
   if (exists && is_dir && !S_ISDIR(st.st_mode))
     return px_errorf(err, PX_EINPUT,
-                     "output path '%s' is a file; accepted: a folder (new, "
+                     "output path '%s' is %s; accepted: a folder (new, "
                      "empty, or one pitchx wrote)",
-                     path);
+                     path, px_kind_name(st.st_mode));
   struct stat ls;
   if (exists && is_dir && lstat(p, &ls) == 0 && S_ISLNK(ls.st_mode))
     return px_errorf(err, PX_EINPUT,

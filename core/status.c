@@ -153,7 +153,7 @@ const char *px_strerror(int status) {
   case PX_ERUN:
     return "the run could not complete (solver failure, I/O error, full disk)";
   default:
-    return status > 128 ? "interrupted (128 + the signal: 130 SIGINT, 143 SIGTERM)"
+    return status > 128 ? "interrupted (128 + the signal: 130 SIGINT, 143 SIGTERM, 129 SIGHUP)"
                         : "unknown status";
   }
 }

@@ -317,7 +317,14 @@ static void out_name_too_long(void **state) {
                         "study paper-knm --set run.duration_s=1",
                         "equilibrium paper-knm",
                         "modes paper-knm",
-                        "compare w/analytic.csv w/ode.csv"};
+                        "compare w/analytic.csv w/ode.csv",
+                        "sweep s.ini"}; /* the sweep checks its folder itself */
+  char sp[4400];
+  snprintf(sp, sizeof sp, "%s/s.ini", T);
+  assert_int_equal(
+      hx_write_str(sp,
+                   "[sweep]\nbase = paper-knm\nrun.duration_s = 1\nterrain.speed_kmh = 10, 20\n"),
+      0);
   const char *a[] = {"is 300 bytes", "at most 255 bytes"};
   for (size_t i = 0; i < sizeof cmds / sizeof cmds[0]; i++) {
     snprintf(args, sizeof args, "%s --out %s", cmds[i], name);
@@ -343,6 +350,12 @@ static void out_name_too_long(void **state) {
   const char *c[] = {"is 250 bytes", "less 6 for the existing folder's failure report"};
   snprintf(args, sizeof args, "run paper-knm --set run.duration_s=1 --out %s", name);
   refused(args, NULL, 2, c);
+  /* a FIFO as --out is named as what it is, not "a file" */
+  snprintf(path, sizeof path, "%s/fifo", T);
+  assert_int_equal(mkfifo(path, 0600), 0);
+  const char *d[] = {"'fifo' is a FIFO (named pipe)"};
+  refused("run paper-knm --set run.duration_s=1 --out fifo", NULL, 1, d);
+  refused("sweep s.ini --out fifo", NULL, 1, d);
 }
 
 /* pitchx with args (space-separated) in T under one resource limit, SIGXFSZ at its default
