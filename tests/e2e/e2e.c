@@ -107,7 +107,16 @@ int e2e_rendered_plots(const char *html_path) {
            "--no-first-run --user-data-dir='%s/profile' --dump-dom 'file://%s' > '%s' "
            "2>/dev/null",
            dir, html_path, dom);
-  int rc = system(cmd);
+  /* chromium itself (not the page) can fail to start under load: up to three tries, each
+     with a fresh profile; what the page shows is judged only on a DOM it dumped */
+  int rc = -1;
+  for (int k = 0; k < 3 && rc != 0; k++) {
+    if (k) fprintf(stderr, "e2e: chromium exited with %d; trying again (%d of 3)\n", rc, k + 1);
+    char rm[4300];
+    snprintf(rm, sizeof rm, "rm -rf '%s/profile'", dir);
+    if (k) th_run(rm, NULL);
+    rc = system(cmd);
+  }
   int n = -1;
   if (rc == 0) {
     /* count svg elements that contain a drawn path or polyline, in the rendered DOM */
