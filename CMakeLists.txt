@@ -71,6 +71,7 @@ set(PITCHX_MODULES
   vehicle    # the constitutive laws (tyre, torsion bar and damper), written once for every engine
   analytic   # the paper's equations (SUNDIALS, KINSOL, LAPACKE)
   mbd        # the same station as rigid bodies in ODE
+  models     # every engine as a versioned table of operations, and the registry of them
   compare    # two traces in time and frequency, with a verdict
   ride       # ISO 2631-1 weightings, absorbed power, shock: ride metrics of a trace
   reports    # writers: JSON, JUnit, Markdown, HTML, CSV, plots

@@ -8,6 +8,7 @@
 #include "config.h"
 #include "core.h"
 #include "mbd.h"
+#include "models.h"
 #include "report.h"
 #include "ride.h"
 #include "run.h"

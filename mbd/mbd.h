@@ -102,6 +102,10 @@ void mbd_bodies(const mbd_station *s, mbd_body b[2]);
  * arm by theta + phi about the moved pivot) and sets the time. PX_EINPUT when not finite. */
 int mbd_set_state(mbd_station *s, double t, const double x[4], px_err *err);
 
+/* The checks mbd_run and mbd_simulate make of c's output grid before any work: PX_EINPUT when
+ * step_s does not divide 1 / output_hz or the run's length is not positive. */
+int mbd_check_run(const cfg_config *c, px_err *err);
+
 /* Runs c->run.duration_s from the station's current state and time 0 (after mbd_settle, or
  * a pose placed with mbd_set_state), emitting the rows of mbd_simulate. c must be the config
  * the station was created with. st->steps gets the engine steps of the run (the last row's

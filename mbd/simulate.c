@@ -92,6 +92,11 @@ static int grid(const cfg_config *c, long *nper, long *nrows, px_err *err) {
   return PX_OK;
 }
 
+int mbd_check_run(const cfg_config *c, px_err *err) {
+  long nper = 0, nrows = 0;
+  return grid(c, &nper, &nrows, err);
+}
+
 int mbd_run(mbd_station *s, const cfg_config *c, trace_sink sink, run_stats *st, px_err *err) {
   long nper = 0, nrows = 0;
   int rc = grid(c, &nper, &nrows, err);

@@ -12,17 +12,13 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sundials/sundials_config.h>
 
-#ifndef PITCHX_ODE_VERSION
-#define PITCHX_ODE_VERSION "unknown"
-#endif
-
+/* the engines' own versions, from their tables (models/) */
 const char *run_sundials_version(void) {
-  return SUNDIALS_VERSION;
+  return model_analytic_ops.engine_version();
 }
 const char *run_ode_version(void) {
-  return PITCHX_ODE_VERSION;
+  return model_ode_ops.engine_version();
 }
 
 const cmp_channel *run_channel(const run_result *r, const char *name) {

@@ -12,6 +12,7 @@
 #include "compare.h"
 #include "config.h"
 #include "mbd.h"
+#include "models.h"
 #include "ride.h"
 #include "terrain.h"
 

@@ -1,0 +1,104 @@
+/* pitchx models: every engine behind one versioned table of operations, and the registry that
+ * lists them.
+ *
+ * An engine is a const model_ops (in the style of SUNDIALS' N_Vector ops and SQLite's
+ * sqlite3_module with its iVersion): its name, its engine's version, a line for help texts and
+ * four operations, create from the config and terrain, settle, simulate into a trace_sink,
+ * free. A caller holds an opaque instance and never knows which engine it drives:
+ *
+ *   void *m = NULL;
+ *   int rc = ops->create(c, tr, &m, err);         the config is copied, tr is borrowed
+ *   if (!rc) rc = ops->settle(m, &eq, err);        static equilibrium on Y(0)
+ *   if (!rc) rc = ops->simulate(m, sink, &st, err); from the settled state over duration_s
+ *   ops->free(m);
+ *
+ * Naming: a table's `name` is the engine's name wherever the engine is meant: the trace name,
+ * NAME.csv, `--model NAME`, "NAME: ..." messages. The folder that builds the model in that
+ * engine keeps its own name (analytic/, mbd/ for ODE; a second multibody engine is its own
+ * folder and its own table, for example mujoco/ with the name "mujoco").
+ */
+#ifndef PITCHX_MODELS_H
+#define PITCHX_MODELS_H
+
+#include "config.h"
+#include "terrain.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* The version of model_ops this header describes. A table says which version it was written
+ * for in its first field; fields are only ever added at the end, and a caller reads a field of
+ * version v only from tables whose version >= v. model_register refuses a table of a newer
+ * version than this build knows, or an older one than 1. */
+#define MODEL_OPS_VERSION 1
+
+/* The engine's own equilibrium record, kept whole for the engine's reports: at most this many
+ * bytes (analytic: analytic_equilibrium; ode: mbd_equilibrium). */
+#define MODEL_EQ_DETAIL_MAX 1024
+
+/* The static settlement every engine gives, in the same terms. */
+typedef struct model_eq {
+  double theta, phi;         /* settled angles from rebound, rad */
+  double residual;           /* how far from static, in residual_unit (>= 0) */
+  const char *residual_unit; /* "N m" (a generalized force), "rad" (a step's motion), ... */
+  char note[512];            /* a plain warning for people ("" when none) */
+  size_t detail_size;        /* bytes of detail used (0: none) */
+  union {                    /* the engine's own record, as its header declares it */
+    unsigned char bytes[MODEL_EQ_DETAIL_MAX];
+    double align_d;
+    long align_l;
+    void *align_p;
+  } detail;
+} model_eq;
+
+typedef struct model_ops {
+  int version;         /* MODEL_OPS_VERSION the table was written for */
+  const char *name;    /* "analytic", "ode": lower case, [a-z0-9-], unique in the registry */
+  const char *summary; /* one line for help texts: "the paper's equations, SUNDIALS" */
+  const char *(*engine_version)(void); /* the engine library's version, "7.1.1" */
+  /* exit status of an engine that exits on its own error (run in a forked child): what says so
+   * and the fix, as "(WHY); hint: HINT" */
+  const char *exit_why, *exit_hint;
+
+  /* A model instance of the config c (copied) on the terrain tr (borrowed: it must outlive the
+   * instance). PX_EINPUT naming the key, PX_ERUN (no memory, the engine refused). *out NULL on
+   * an error. */
+  int (*create)(const cfg_config *c, const terrain *tr, void **out, px_err *err);
+  /* The static equilibrium under gravity on Y(0), from rebound, by the engine's own method;
+   * the instance then rests there at t = 0. PX_ERUN when none is found. */
+  int (*settle)(void *m, model_eq *eq, px_err *err);
+  /* Runs duration_s from the settled state, emitting one row per output time k / output_hz
+   * (row 0 the settled state) through sink; st gets the run's statistics (st is initialized
+   * here). Called once, after settle. */
+  int (*simulate)(void *m, trace_sink sink, run_stats *st, px_err *err);
+  /* Frees the instance; NULL is accepted. */
+  void (*free)(void *m);
+} model_ops;
+
+/* The engines built in (models/registry.c lists them, one line each). */
+extern const model_ops model_analytic_ops;
+extern const model_ops model_ode_ops;
+
+/* Adds ops to the registry (not copied: it must stay valid). PX_EINPUT when its version is not
+ * in [1, MODEL_OPS_VERSION], an operation or the name is missing, the name is not
+ * [a-z0-9-]+ or already taken; PX_ERUN when the registry is full (MODEL_MAX tables). Not
+ * thread-safe: register before starting threads. */
+#define MODEL_MAX 16
+int model_register(const model_ops *ops, px_err *err);
+
+/* The table named name, or NULL. */
+const model_ops *model_find(const char *name);
+
+/* Iteration in registration order, the built-in engines first: model_at(i) for i <
+ * model_count(); the first is the reference (analytic), the default of `--model`. */
+size_t model_count(void);
+const model_ops *model_at(size_t i);
+
+/* The registered names joined by sep ("analytic, ode"), truncated to n - 1 bytes. Returns buf. */
+char *model_names(char *buf, size_t n, const char *sep);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

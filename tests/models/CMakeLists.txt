@@ -1,0 +1,3 @@
+# models/: the registry (lookups, iteration, the refusals of model_register) and the built-in
+# tables, each against the engine's own functions called directly
+pitchx_test(models_registry SOURCES test_models.c LIBS pitchx_models)

@@ -1,0 +1,185 @@
+/* The registry and the built-in engine tables.
+ *
+ * Lookups and iteration: the two built-in engines, in order, by name; model_register's
+ * refusals (version, name, duplicates, missing operations) and an accepted table found by
+ * name. The tables wrap, and change nothing: the analytic table's settle and simulate give
+ * bit for bit what analytic_equilibrium_solve and analytic_simulate give called directly, the
+ * ODE table's what mbd_simulate gives (rows, steps, settlement). Oracle: the engines' own
+ * public functions, over 0.3 s of paper-knm. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <cmocka.h>
+
+#include "analytic.h"
+#include "mbd.h"
+#include "models.h"
+
+#include <string.h>
+
+static cfg_config cfg;
+static terrain road;
+
+static int setup(void **state) {
+  (void)state;
+  px_err err = {0};
+  if (cfg_preset("paper-knm", &cfg, &err)) return -1;
+  cfg.run.duration_s = 0.3;
+  return terrain_build(&cfg.terrain, cfg.run.duration_s, &road, &err);
+}
+
+static int teardown(void **state) {
+  (void)state;
+  terrain_free(&road);
+  return 0;
+}
+
+static void test_builtin(void **state) {
+  (void)state;
+  assert_true(model_count() >= 2);
+  assert_string_equal(model_at(0)->name, "analytic");
+  assert_string_equal(model_at(1)->name, "ode");
+  assert_ptr_equal(model_find("analytic"), &model_analytic_ops);
+  assert_ptr_equal(model_find("ode"), &model_ode_ops);
+  assert_null(model_find("adams"));
+  assert_null(model_find(""));
+  assert_null(model_find(NULL));
+  assert_null(model_at(model_count()));
+  for (size_t i = 0; i < model_count(); i++) {
+    const model_ops *m = model_at(i);
+    assert_int_equal(m->version, 1);
+    assert_true(strlen(m->summary) > 5);
+    const char *v = m->engine_version(); /* "7.1.1", "0.16.2": digits and dots */
+    assert_true(v[0] >= '0' && v[0] <= '9' && strchr(v, '.'));
+  }
+  char buf[64];
+  assert_string_equal(model_names(buf, sizeof buf, ", "), "analytic, ode");
+  assert_string_equal(model_names(buf, 6, "|"), "analy");
+}
+
+static int no_create(const cfg_config *c, const terrain *tr, void **out, px_err *err) {
+  (void)c, (void)tr, (void)err;
+  *out = NULL;
+  return PX_ERUN;
+}
+
+static void test_register(void **state) {
+  (void)state;
+  px_err err = {0};
+  static model_ops t; /* the registry keeps the pointer */
+  t = model_analytic_ops;
+  t.name = "twin";
+  t.version = 0;
+  assert_int_equal(model_register(&t, &err), PX_EINPUT);
+  assert_non_null(strstr(err.msg, "version: read 0; accepted: 1 to 1"));
+  t.version = 2; /* a table of a newer interface than this build's */
+  assert_int_equal(model_register(&t, &err), PX_EINPUT);
+  t.version = 1;
+  t.name = "Twin Model";
+  assert_int_equal(model_register(&t, &err), PX_EINPUT);
+  assert_non_null(strstr(err.msg, "name: read 'Twin Model'"));
+  t.name = "ode";
+  assert_int_equal(model_register(&t, &err), PX_EINPUT);
+  assert_non_null(strstr(err.msg, "not yet registered"));
+  t.name = "twin";
+  t.settle = NULL;
+  assert_int_equal(model_register(&t, &err), PX_EINPUT);
+  assert_null(model_find("twin"));
+  size_t n = model_count();
+  t = model_analytic_ops;
+  t.name = "twin";
+  t.create = no_create;
+  assert_int_equal(model_register(&t, &err), PX_OK);
+  assert_int_equal(model_count(), n + 1);
+  assert_ptr_equal(model_at(n), &t); /* the pointer as given */
+  assert_ptr_equal(model_find("twin"), &t);
+}
+
+/* both traces' rows, bit for bit */
+static void assert_same_rows(const trace *a, const trace *b) {
+  assert_int_equal(a->n, b->n);
+  for (int k = 0; k < TR_NCOL; k++)
+    assert_memory_equal(a->col[k], b->col[k], a->n * sizeof(double));
+}
+
+static void run_ops(const model_ops *ops, const cfg_config *c, trace *out, model_eq *eq,
+                    run_stats *st) {
+  px_err err = {0};
+  void *m = NULL;
+  int rc = ops->create(c, &road, &m, &err);
+  if (!rc) rc = ops->settle(m, eq, &err);
+  if (!rc) rc = ops->simulate(m, trace_sink_memory(out), st, &err);
+  ops->free(m);
+  if (rc) fail_msg("%s: %s", ops->name, err.msg);
+}
+
+static void test_analytic_table(void **state) {
+  (void)state;
+  px_err err = {0};
+  double Y0;
+  terrain_eval(&road, 0.0, &Y0, NULL, NULL);
+  analytic_equilibrium eq;
+  assert_int_equal(analytic_equilibrium_solve(&cfg.station, Y0, &eq, &err), PX_OK);
+  double x0[4] = {eq.theta, eq.phi, 0.0, 0.0};
+  trace direct, viaops;
+  trace_init(&direct);
+  trace_init(&viaops);
+  run_stats st0, st1;
+  run_stats_init(&st0);
+  assert_int_equal(analytic_simulate(&cfg, &road, x0, trace_sink_memory(&direct), &st0, &err),
+                   PX_OK);
+  model_eq meq;
+  run_ops(&model_analytic_ops, &cfg, &viaops, &meq, &st1);
+  assert_true(meq.theta == eq.theta && meq.phi == eq.phi && meq.residual == eq.residual_Nm);
+  assert_string_equal(meq.residual_unit, "N m");
+  assert_int_equal(meq.detail_size, sizeof eq);
+  assert_memory_equal(meq.detail.bytes, &eq, sizeof eq);
+  assert_int_equal(direct.n, 301); /* 0.3 s at 1 kHz, both ends */
+  assert_same_rows(&direct, &viaops);
+  assert_int_equal(st0.steps, st1.steps);
+  assert_int_equal(st0.rhs_evals, st1.rhs_evals);
+  trace_free(&direct);
+  trace_free(&viaops);
+}
+
+static void test_ode_table(void **state) {
+  (void)state;
+  px_err err = {0};
+  trace direct, viaops;
+  trace_init(&direct);
+  trace_init(&viaops);
+  run_stats st0, st1;
+  mbd_equilibrium eq;
+  assert_int_equal(mbd_simulate(&cfg, &road, trace_sink_memory(&direct), &st0, &eq, &err), PX_OK);
+  model_eq meq;
+  run_ops(&model_ode_ops, &cfg, &viaops, &meq, &st1);
+  assert_true(meq.theta == eq.theta && meq.phi == eq.phi && meq.residual == eq.residual_rad);
+  assert_int_equal(meq.detail_size, sizeof eq);
+  assert_memory_equal(meq.detail.bytes, &eq, sizeof eq);
+  assert_int_equal(direct.n, 301);
+  assert_same_rows(&direct, &viaops);
+  assert_int_equal(st0.steps, st1.steps);
+  assert_int_equal(st1.rhs_evals, -1); /* an engine: nothing adaptive to count */
+  assert_true(st0.settle_s == st1.settle_s && st1.settle_s > 0);
+  assert_true(st1.wall_s > 0);
+  trace_free(&direct);
+  trace_free(&viaops);
+
+  /* the grid is checked before any work, as mbd_simulate does */
+  cfg_config bad = cfg;
+  bad.mbd.step_s = 3e-4; /* no whole fraction of 1 ms */
+  void *m = (void *)&bad;
+  assert_int_equal(model_ode_ops.create(&bad, &road, &m, &err), PX_EINPUT);
+  assert_null(m);
+  assert_non_null(strstr(err.msg, "step_s: read 0.00029999999999999997"));
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_builtin),
+      cmocka_unit_test(test_register),
+      cmocka_unit_test(test_analytic_table),
+      cmocka_unit_test(test_ode_table),
+  };
+  return cmocka_run_group_tests(tests, setup, teardown);
+}
