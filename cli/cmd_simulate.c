@@ -1,22 +1,38 @@
 /* pitchx simulate: one model over the run, streamed as CSV in the shared 13-column schema
  * (trace_columns, core.h).
  *
- * analytic: eq. (1)-(4) from the KINSOL settlement, integrated by [analytic] integrator;
- * ode:      the hinged rigid bodies in ODE, settled by their own relaxation, stepped at step_s.
- * Both write rows at t_k = k / output_hz, row 0 the settled state at t = 0.
+ * The model is any table of the registry (models.h), chosen by --model NAME: the terrain is
+ * built, the model created from the config, settled by its own method and run from there;
+ * every model writes rows at t_k = k / output_hz, row 0 the settled state at t = 0. The
+ * choices, the help line and the "accepted:" list are the registry's.
  */
 #include "run.h"
 #include "args.h"
 #include "commands.h"
 #include "report.h"
 
+#include <stdio.h>
 #include <string.h>
 
-static const cli_option options[] = {
-    {"--model", "MODEL",
-     "analytic (the paper's equations, SUNDIALS) or ode (rigid bodies in "
-     "ODE); default analytic"},
+/* "NAME (SUMMARY), ... or NAME (SUMMARY); default NAME" of the registry */
+static char model_help[1024];
+static cli_option options[] = {
+    {"--model", "MODEL", model_help},
 };
+
+static void build_help(void) {
+  size_t n = model_count(), used = 0;
+  model_help[0] = '\0';
+  for (size_t i = 0; i < n && used < sizeof model_help; i++) {
+    const model_ops *m = model_at(i);
+    int w = snprintf(model_help + used, sizeof model_help - used, "%s%s (%s)",
+                     i == 0 ? "" : (i + 1 == n ? " or " : ", "), m->name, m->summary);
+    if (w < 0) break;
+    used += (size_t)w;
+  }
+  if (used < sizeof model_help)
+    snprintf(model_help + used, sizeof model_help - used, "; default %s", model_at(0)->name);
+}
 
 static const cli_spec spec = {
     .name = "simulate",
@@ -40,12 +56,15 @@ static const cli_spec spec = {
 int cmd_simulate(int argc, char **argv) {
   cli_args a;
   px_err err = {0};
+  build_help();
   int started = cli_start(&spec, argc, argv, &a);
   if (started >= 0) return started;
-  const char *model = a.values[0] ? a.values[0] : "analytic";
-  int ode = strcmp(model, "ode") == 0;
-  if (!ode && strcmp(model, "analytic") != 0) {
-    px_errorf(&err, PX_EINPUT, "--model: read '%s'; accepted: analytic, ode", model);
+  const char *name = a.values[0] ? a.values[0] : model_at(0)->name;
+  const model_ops *ops = model_find(name);
+  if (!ops) {
+    char list[512];
+    px_errorf(&err, PX_EINPUT, "--model: read '%s'; accepted: %s", name,
+              model_names(list, sizeof list, ", "));
     return cli_usage_fail(&spec, &err);
   }
   static cfg_config c;
@@ -54,11 +73,11 @@ int cmd_simulate(int argc, char **argv) {
   const char *in[2];
   int nin = cli_config_inputs(&a, 0, &c, in);
   if (cli_check_out(&spec, a.out, 0, in, nin)) return PX_EINPUT;
-  rc = run_guard_check(&c, ode ? RUN_GUARD_SIMULATE_ODE : RUN_GUARD_SIMULATE_ANALYTIC, a.allow_long,
-                       &err);
+  rc = run_guard_check(&c, run_guard_simulate_kind(ops), a.allow_long, &err);
   if (rc) return cli_fail(&err);
   terrain tr = {0};
-  analytic_equilibrium eq;
+  void *m = NULL;
+  model_eq eq;
   report_csv_sink cs;
   memset(&cs, 0, sizeof cs);
   trace_sink sink;
@@ -66,12 +85,11 @@ int cmd_simulate(int argc, char **argv) {
   run_stats_init(&st);
   int open = 0;
   run_progress pr;
-  if (ode) {
-    rc = terrain_build(&c.terrain, c.run.duration_s, &tr, &err);
-  } else {
-    rc = run_settle(&c, &tr, &eq, &err);
-    if (!rc && eq.implausible) px_eprintf("pitchx: warning: %s\n", eq.note);
-  }
+  rc = terrain_build(&c.terrain, c.run.duration_s, &tr, &err);
+  if (!rc) rc = run_terrain_plausible(&c, &tr, &err);
+  if (!rc) rc = ops->create(&c, &tr, &m, &err);
+  if (!rc) rc = ops->settle(m, &eq, &err);
+  if (!rc && eq.note[0]) px_eprintf("pitchx: warning: %s\n", eq.note);
   if (rc) goto cleanup;
   if (a.out && strcmp(a.out, "-") != 0)
     rc = report_csv_sink_open(&cs, a.out, &sink, &err);
@@ -79,25 +97,20 @@ int cmd_simulate(int argc, char **argv) {
     rc = report_csv_sink_stream(&cs, stdout, "stdout", &sink, &err);
   if (rc) goto cleanup;
   open = 1;
-  sink = run_progress_sink(&pr, sink, model, c.run.duration_s);
-  if (ode) {
-    mbd_equilibrium meq;
-    rc = mbd_simulate(&c, &tr, sink, &st, &meq, &err);
-  } else {
-    double x0[4] = {eq.theta, eq.phi, 0.0, 0.0};
-    rc = analytic_simulate(&c, &tr, x0, sink, &st, &err);
-  }
+  sink = run_progress_sink(&pr, sink, ops->name, c.run.duration_s);
+  rc = ops->simulate(m, sink, &st, &err);
   if (rc && cs.err.code) err = cs.err; /* a write error stopped the run */
   if (!rc) {
     open = 0;
     rc = report_csv_sink_close(&cs, 1, &err);
   }
-  if (!rc) run_print_stats(stderr, model, &c, &st);
+  if (!rc) run_print_stats(stderr, ops->name, &c, &st);
 cleanup:
   if (open) {
     px_err ignore;
     report_csv_sink_close(&cs, 0, &ignore);
   }
+  ops->free(m);
   terrain_free(&tr);
   return rc ? cli_fail(&err) : PX_OK;
 }

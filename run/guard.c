@@ -70,6 +70,10 @@ static void human_time(double s, char *buf, size_t n) {
     snprintf(buf, n, "%.2g s", s);
 }
 
+run_guard_kind run_guard_simulate_kind(const model_ops *m) {
+  return m == &model_ode_ops ? RUN_GUARD_SIMULATE_ODE : RUN_GUARD_SIMULATE_ANALYTIC;
+}
+
 int run_guard_check(const cfg_config *c, run_guard_kind k, int allow_long, px_err *err) {
   run_estimate e;
   if (k == RUN_GUARD_RUN || k == RUN_GUARD_PAPER || k == RUN_GUARD_STUDY) {

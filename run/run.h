@@ -340,6 +340,9 @@ typedef struct run_estimate {
 #define RUN_GUARD_MAX_OUTPUT_B 4e9 /* 4 GB written */
 #define RUN_PROGRESS_MIN_S 10.0    /* progress lines for runs estimated longer than this */
 void run_guard_estimate(const cfg_config *c, run_guard_kind k, run_estimate *e);
+/* The kind of `pitchx simulate --model NAME` for the model m: the ODE estimate for ODE's
+ * table, the analytic one for every other (not yet an estimate of each engine's own). */
+run_guard_kind run_guard_simulate_kind(const model_ops *m);
 /* PX_EINPUT (with the estimate, the limit and how to proceed) when an estimate exceeds its
  * limit and allow_long is 0; turns the progress lines on when the run is estimated long. */
 int run_guard_check(const cfg_config *c, run_guard_kind k, int allow_long, px_err *err);
