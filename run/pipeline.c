@@ -1,7 +1,8 @@
 /* The pipeline: settle, run both models on the same terrain samples, compare.
  *
- * The ODE model runs in a forked child (run/child.c) that writes its rows into shared memory,
- * so that
+ * The engine beside the reference runs in a forked child (run/child.c) that writes its rows
+ * into shared memory: one generic child that drives any registered model through its table
+ * (models.h), create, settle, simulate, so that
  *  - it runs beside the analytic model on the second core, and
  *  - an abort or exit inside the engine (ODE's dDebug aborts, dError exits) cannot take the
  *    harness down: a child that dies is reported as a run that could not complete.
@@ -15,12 +16,13 @@
 #endif
 #include <math.h>
 #include <signal.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
-/* ---------------------------------------------------------------- the ODE child */
+/* ---------------------------------------------------------------- a model in its own process */
 
 typedef struct shared_run {
   volatile size_t rows; /* rows written so far */
@@ -28,7 +30,7 @@ typedef struct shared_run {
   int rc;
   px_err err;
   run_stats st;
-  mbd_equilibrium eq;
+  model_eq eq;
   double data[]; /* cap rows of TR_NCOL */
 } shared_run;
 
@@ -40,48 +42,63 @@ static int shared_sink(void *user, const double row[TR_NCOL]) {
   return PX_OK;
 }
 
-typedef struct ode_input {
+typedef struct model_input {
+  const model_ops *ops;
   const cfg_config *c;
   const terrain *tr;
   size_t cap;
-} ode_input;
+} model_input;
 
-static int ode_child(void *shared, void *user) {
+/* the child: the model's create, settle and simulate into the shared rows */
+static int model_child(void *shared, void *user) {
   shared_run *sh = shared;
-  const ode_input *in = user;
+  const model_input *in = user;
   sh->cap = in->cap;
   trace_sink sink = {shared_sink, sh};
   run_stats_init(&sh->st);
-  sh->rc = mbd_simulate(in->c, in->tr, sink, &sh->st, &sh->eq, &sh->err);
-  return 0; /* sh->rc says how it went; a nonzero exit is ODE's own error handler */
+  void *m = NULL;
+  sh->rc = in->ops->create(in->c, in->tr, &m, &sh->err);
+  if (!sh->rc) sh->rc = in->ops->settle(m, &sh->eq, &sh->err);
+  if (!sh->rc) sh->rc = in->ops->simulate(m, sink, &sh->st, &sh->err);
+  in->ops->free(m);
+  return 0; /* sh->rc says how it went; a nonzero exit is the engine's own error handler */
 }
 
-static int ode_start(const cfg_config *c, const terrain *tr, run_child *ch, px_err *err) {
-  ode_input in = {c, tr, (size_t)llround(c->run.duration_s * c->run.output_hz) + 2};
+int run_model_start(const model_ops *m, const cfg_config *c, const terrain *tr, run_child *ch,
+                    px_err *err) {
+  model_input in = {m, c, tr, (size_t)llround(c->run.duration_s * c->run.output_hz) + 2};
   size_t bytes = sizeof(shared_run) + in.cap * TR_NCOL * sizeof(double);
-  return run_child_start(ch, "ode: the engine", bytes, ode_child, &in, err);
+  char what[96];
+  snprintf(what, sizeof what, "%s: the engine", m->name);
+  return run_child_start(ch, what, bytes, model_child, &in, err);
 }
 
-static int ode_finish(run_child *ch, const int *reaped_status, trace *out, run_stats *st,
-                      mbd_equilibrium *eq, px_err *err) {
+size_t run_model_rows(const run_child *ch) {
+  const shared_run *sh = ch->shared;
+  return sh ? sh->rows : 0;
+}
+
+int run_model_finish(const model_ops *m, run_child *ch, const int *reaped_status, trace *out,
+                     run_stats *st, model_eq *eq, px_err *err) {
   int status = 0;
-  int rc = run_child_wait(ch, "ode: the engine", reaped_status, &status, err);
+  char what[96];
+  snprintf(what, sizeof what, "%s: the engine", m->name);
+  int rc = run_child_wait(ch, what, reaped_status, &status, err);
   if (rc) goto cleanup;
   shared_run *sh = ch->shared;
   size_t rows = sh->rows;
   double tlast = rows ? sh->data[(rows - 1) * TR_NCOL + TR_T] : 0.0;
   if (WIFSIGNALED(status)) {
     rc = px_errorf(err, PX_ERUN,
-                   "ode: the engine process died of signal %d (%s) after t = %.6g s: %s",
+                   "%s: the engine process died of signal %d (%s) after t = %.6g s: %s", m->name,
                    WTERMSIG(status), strsignal(WTERMSIG(status)), tlast,
                    run_child_signal_hint(WTERMSIG(status)));
     goto cleanup;
   }
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     rc = px_errorf(err, PX_ERUN,
-                   "ode: the engine exited with status %d after t = %.6g s (ODE's own error "
-                   "handler); hint: reduce step_s",
-                   WEXITSTATUS(status), tlast);
+                   "%s: the engine exited with status %d after t = %.6g s (%s); hint: %s", m->name,
+                   WEXITSTATUS(status), tlast, m->exit_why, m->exit_hint);
     goto cleanup;
   }
   if (sh->rc) {
@@ -91,7 +108,7 @@ static int ode_finish(run_child *ch, const int *reaped_status, trace *out, run_s
   }
   for (size_t i = 0; i < rows && !rc; i++)
     rc = trace_append(out, sh->data + i * TR_NCOL);
-  if (rc) px_errorf(err, PX_ERUN, "ode: out of memory for %zu rows", rows);
+  if (rc) px_errorf(err, PX_ERUN, "%s: out of memory for %zu rows", m->name, rows);
   *st = sh->st;
   *eq = sh->eq;
 cleanup:
@@ -131,14 +148,18 @@ int run_begin(const cfg_config *c, run_result *r, px_err *err) {
   r->t_settle_s = px_now() - t0;
   if (rc) return rc;
   r->t_begin = px_now();
-  return ode_start(&r->cfg, &r->tr, &r->ode_child, err);
+  r->engine = &model_ode_ops; /* the one engine beside the reference, for now */
+  return run_model_start(r->engine, &r->cfg, &r->tr, &r->ode_child, err);
 }
 
 static int collect(run_result *r, int killit, px_err *err) {
   if (!r->ode_child.shared) return PX_OK;
   if (killit && !r->ode_reaped) kill(r->ode_child.pid, SIGKILL);
-  return ode_finish(&r->ode_child, r->ode_reaped ? &r->ode_status : NULL, &r->ode, &r->st_ode,
-                    &r->meq, err);
+  model_eq eq;
+  int rc = run_model_finish(r->engine, &r->ode_child, r->ode_reaped ? &r->ode_status : NULL,
+                            &r->ode, &r->st_ode, &eq, err);
+  if (!rc && eq.detail_size == sizeof r->meq) memcpy(&r->meq, eq.detail.bytes, sizeof r->meq);
+  return rc;
 }
 
 int run_ode_done(run_result *r) {
@@ -175,11 +196,10 @@ int run_finish(run_result *r, px_err *err) {
   cmp_table_init(&to);
   if (run_progress_enabled() && r->ode_child.shared) { /* the engine's progress while waited for */
     run_progress pr;
-    run_progress_sink(&pr, (trace_sink){0}, "ode", c->run.duration_s);
+    run_progress_sink(&pr, (trace_sink){0}, r->engine->name, c->run.duration_s);
     pr.t0 = pr.last = r->t_begin; /* the engine's time so far counts from its start */
     while (!run_ode_done(r)) {
-      const shared_run *sh = r->ode_child.shared;
-      run_progress_note(&pr, (double)sh->rows / c->run.output_hz);
+      run_progress_note(&pr, (double)run_model_rows(&r->ode_child) / c->run.output_hz);
       usleep(200000);
     }
   }

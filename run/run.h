@@ -43,6 +43,23 @@ void run_child_release(run_child *ch);
  * out-of-memory killer or a job limit, SIGXCPU a CPU-time limit, a crash signal the step. */
 const char *run_child_signal_hint(int sig);
 
+/* ---------------------------------------------------------------- a model in its own process */
+
+/* Runs the model m of c on tr (create, settle, simulate: its table, models.h) in a forked
+ * child (run_child_start) that writes its rows into shared memory, for up to
+ * duration_s * output_hz + 2 rows. The engine's abort or exit cannot take the caller down. */
+int run_model_start(const model_ops *m, const cfg_config *c, const terrain *tr, run_child *ch,
+                    px_err *err);
+/* Rows the child has written so far (for progress lines). */
+size_t run_model_rows(const run_child *ch);
+/* Waits for it (unless reaped_status gives its status already) and appends its rows to out,
+ * its statistics to st and its settlement to eq. PX_ERUN naming the model when the child died
+ * of a signal (with run_child_signal_hint), exited on the engine's own error (m's exit_why
+ * and exit_hint) or the rows did not fit in memory; the model's own error (its err and
+ * status) otherwise. Releases the shared memory. */
+int run_model_finish(const model_ops *m, run_child *ch, const int *reaped_status, trace *out,
+                     run_stats *st, model_eq *eq, px_err *err);
+
 /* ---------------------------------------------------------------- the pipeline */
 
 /* Builds the terrain and settles the analytic station on Y(0). */
@@ -199,7 +216,9 @@ typedef struct run_result {
   double t_ode_s;
   double t_compare_s;
   double t_report_s;
-  /* the ODE engine process while it runs (run_begin .. run_end) */
+  /* the engine process while it runs (run_begin .. run_end): the table it runs (ODE's, the
+     one engine beside the reference for now) in the generic child run_model_start */
+  const model_ops *engine;
   run_child ode_child;
   int ode_reaped; /* 1 when run_ode_done has reaped the process; ode_status holds */
   int ode_status; /* its wait status */
