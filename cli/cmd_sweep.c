@@ -236,15 +236,10 @@ static int take_lock(const cli_args *a, const char *dir, px_err *err) {
     char *buf = NULL;
     size_t len = 0;
     if (cfg_ini_read_file(a->operands[0], &buf, &len, err)) return err->code;
-    uint64_t h = 1469598103934665603ULL;
-    for (size_t i = 0; i < len; i++)
-      h = (h ^ (unsigned char)buf[i]) * 1099511628211ULL;
+    uint64_t h = px_fnv1a64(PX_FNV1A64_OFFSET, buf, len);
     free(buf);
-    for (int k = 0; k < a->nsets; k++)
-      for (const char *c = a->sets[k];; c++) {
-        h = (h ^ (unsigned char)*c) * 1099511628211ULL;
-        if (!*c) break;
-      }
+    for (int k = 0; k < a->nsets; k++) /* each line with its terminating NUL */
+      h = px_fnv1a64(h, a->sets[k], strlen(a->sets[k]) + 1);
     snprintf(key, sizeof key, "%016llx", (unsigned long long)h);
   }
   return px_lock_take(&lock, dir, path, shared ? key : NULL, 0, err);

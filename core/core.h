@@ -223,6 +223,12 @@ uint64_t px_rng_below(px_rng *g, uint64_t n);
  * px_rng_below(i + 1) for element i). */
 void px_rng_permute(px_rng *g, int *a, int n);
 
+/* FNV-1a 64: h continued over n bytes of data (h = PX_FNV1A64_OFFSET to begin; prime
+ * 0x100000001b3). "" gives the offset, "a" 0xaf63dc4c8601ec8c. The one hash of pitchx: the
+ * sweep's config digest, its lock key, and the name of a command's lock file. */
+#define PX_FNV1A64_OFFSET 0xcbf29ce484222325ULL
+uint64_t px_fnv1a64(uint64_t h, const void *data, size_t n);
+
 /* ---------------------------------------------------------------- paths */
 
 /* Joins dir and name as "dir/name" into buf (PX_EINPUT when it does not fit). */

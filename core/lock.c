@@ -205,9 +205,7 @@ int px_outdir_lock(const char *path, px_err *err) {
     rest += rest[0] == '/' ? 1 : 2;
   if (!realpath(anc, real)) snprintf(real, sizeof real, "%s", anc);
   snprintf(canon, sizeof canon, "%s/%s", real, rest);
-  uint64_t h = 1469598103934665603ULL;
-  for (const char *c = canon; *c; c++)
-    h = (h ^ (unsigned char)*c) * 1099511628211ULL;
+  uint64_t h = px_fnv1a64(PX_FNV1A64_OFFSET, canon, strlen(canon));
   snprintf(name, sizeof name, "%s%s.pxl-%016llx", anc, anc[strlen(anc) - 1] == '/' ? "" : "/",
            (unsigned long long)h);
   static int registered;

@@ -1,5 +1,5 @@
 /* The PRNG (core.h): splitmix64 to seed, xoshiro256** to draw (prng.di.unimi.it, public domain
- * reference code by Sebastiano Vigna and David Blackman). */
+ * reference code by Sebastiano Vigna and David Blackman); and FNV-1a 64, the one hash. */
 #include "core.h"
 
 #include <stdint.h>
@@ -59,4 +59,11 @@ void px_rng_permute(px_rng *g, int *a, int n) {
     a[i] = a[j];
     a[j] = t;
   }
+}
+
+uint64_t px_fnv1a64(uint64_t h, const void *data, size_t n) {
+  const unsigned char *b = data;
+  for (size_t i = 0; i < n; i++)
+    h = (h ^ b[i]) * 0x100000001b3ULL;
+  return h;
 }

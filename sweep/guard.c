@@ -20,30 +20,20 @@
 
 /* ---------------------------------------------------------------- FNV-1a 64 */
 
-#define FNV_OFFSET 0xcbf29ce484222325ULL
-#define FNV_PRIME 0x100000001b3ULL
-
-static uint64_t fnv(uint64_t h, const void *data, size_t n) {
-  const unsigned char *b = data;
-  for (size_t i = 0; i < n; i++)
-    h = (h ^ b[i]) * FNV_PRIME;
-  return h;
-}
-
 uint64_t sweep_fnv1a64(const void *data, size_t n) {
-  return fnv(FNV_OFFSET, data, n);
+  return px_fnv1a64(PX_FNV1A64_OFFSET, data, n);
 }
 
 static void visit_key(void *user, const char *section, const char *key, const char *value,
                       int is_default) {
   (void)is_default; /* a default set explicitly is the same config */
   uint64_t *h = user;
-  *h = fnv(*h, section, strlen(section));
-  *h = fnv(*h, ".", 1);
-  *h = fnv(*h, key, strlen(key));
-  *h = fnv(*h, "=", 1);
-  *h = fnv(*h, value, strlen(value));
-  *h = fnv(*h, "\n", 1);
+  *h = px_fnv1a64(*h, section, strlen(section));
+  *h = px_fnv1a64(*h, ".", 1);
+  *h = px_fnv1a64(*h, key, strlen(key));
+  *h = px_fnv1a64(*h, "=", 1);
+  *h = px_fnv1a64(*h, value, strlen(value));
+  *h = px_fnv1a64(*h, "\n", 1);
 }
 
 /* the terrain file's bytes, hashed once per (path, size, mtime, inode) */
@@ -52,27 +42,27 @@ static uint64_t file_digest(const char *path, uint64_t h) {
   static struct stat last_st;
   static uint64_t last_h;
   struct stat st;
-  if (stat(path, &st) != 0 || !S_ISREG(st.st_mode)) return fnv(h, "(unreadable)", 12);
+  if (stat(path, &st) != 0 || !S_ISREG(st.st_mode)) return px_fnv1a64(h, "(unreadable)", 12);
   if (!strcmp(last, path) && st.st_size == last_st.st_size && st.st_ino == last_st.st_ino &&
       st.st_mtim.tv_sec == last_st.st_mtim.tv_sec && st.st_mtim.tv_nsec == last_st.st_mtim.tv_nsec)
-    return fnv(h, &last_h, sizeof last_h);
-  uint64_t f = FNV_OFFSET;
+    return px_fnv1a64(h, &last_h, sizeof last_h);
+  uint64_t f = PX_FNV1A64_OFFSET;
   FILE *in = fopen(path, "rb");
   char buf[65536];
   for (size_t got; in && (got = fread(buf, 1, sizeof buf, in)) > 0;)
-    f = fnv(f, buf, got);
+    f = px_fnv1a64(f, buf, got);
   if (in) fclose(in);
   snprintf(last, sizeof last, "%s", path);
   last_st = st, last_h = f;
-  return fnv(h, &f, sizeof f);
+  return px_fnv1a64(h, &f, sizeof f);
 }
 
 uint64_t sweep_config_digest(const cfg_config *c) {
-  uint64_t h = FNV_OFFSET;
+  uint64_t h = PX_FNV1A64_OFFSET;
   const char *v = px_version();
-  h = fnv(h, "pitchx ", 7);
-  h = fnv(h, v, strlen(v));
-  h = fnv(h, "\n", 1);
+  h = px_fnv1a64(h, "pitchx ", 7);
+  h = px_fnv1a64(h, v, strlen(v));
+  h = px_fnv1a64(h, "\n", 1);
   cfg_visit(c, visit_key, &h);
   if ((c->terrain.profile == CFG_PROF_CSV || c->terrain.profile == CFG_PROF_CRG) &&
       c->terrain.file[0])
