@@ -116,12 +116,12 @@ static int stages(const cfg_config *c, const char *dir, double s[S_N + 1], px_er
   s[S_SETTLE] = bench_cpu_now() - c0;
   if (rc) goto done;
   c0 = bench_cpu_now();
-  rc = run_analytic(&r, err);
+  rc = run_reference(&r, err);
   s[S_ANALYTIC] = bench_cpu_now() - c0;
   if (rc) goto done;
   /* the wait for the engine process is not this process's CPU; the reaped child's is */
   double k0 = bench_children_cpu();
-  while (!run_ode_done(&r))
+  while (!run_engines_done(&r))
     nanosleep(&(struct timespec){0, 2000000}, NULL);
   s[S_ODE] = bench_children_cpu() - k0;
   c0 = bench_cpu_now();
@@ -130,9 +130,9 @@ static int stages(const cfg_config *c, const char *dir, double s[S_N + 1], px_er
   if (rc != PX_OK && rc != PX_FAIL) goto done;
   c0 = bench_cpu_now();
   if ((rc = px_path_join(path, sizeof path, dir, "analytic.csv", err)) ||
-      (rc = report_write_trace_csv(path, &r.analytic, err)) ||
+      (rc = report_write_trace_csv(path, &r.model[0].out, err)) ||
       (rc = px_path_join(path, sizeof path, dir, "ode.csv", err)) ||
-      (rc = report_write_trace_csv(path, &r.ode, err)) ||
+      (rc = report_write_trace_csv(path, &r.model[1].out, err)) ||
       (rc = px_path_join(path, sizeof path, dir, "terrain.csv", err)) ||
       (rc = run_write_terrain_csv(&r, path, err)))
     goto done;

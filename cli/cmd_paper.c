@@ -41,29 +41,40 @@ static const cli_spec spec = {
 static void print_summary(const run_result r[2], const int verdict[2], const run_paper_times *t,
                           double total, const char *dir) {
   static const char *names[2] = {"paper", "paper-knm"};
-  for (int k = 1; k >= 0; k--) {
-    const cmp_channel *h = run_channel(&r[k], "theta_ddot_rad_s2");
-    if (h)
-      px_eprintf("pitchx: %-9s analytic vs ode: peak %.4f vs %.4f rad/s^2 (%+.4f %%), RMS %.4f vs "
-                 "%.4f rad/s^2 (%+.4f %%)\n",
-                 names[k], h->ref_peak_abs, h->test_peak_abs, 100 * h->peak_rel, h->ref_rms,
-                 h->test_rms, 100 * h->rms_rel);
-    /* the verdict is every criterion's, not only peak and RMS */
-    char words[2048];
-    run_verdict_words(&r[k].cmp, words, sizeof words);
-    px_eprintf("pitchx: %-9s %s: %s, %s\n", names[k], k ? "gated verdict" : "information",
-               verdict[k] == PX_OK ? "PASS" : "FAIL", words);
-    if (run_divergence_sentence(&r[k].cmp, "analytic", "ode", words, sizeof words))
-      px_eprintf("pitchx: %-9s %s\n", names[k], words);
-  }
+  for (int k = 1; k >= 0; k--)
+    for (size_t p = 0; p < r[k].npair; p++) {
+      const run_pair *q = &r[k].pair[p];
+      const char *rn = r[k].model[q->ref].ops->name, *tn = r[k].model[q->test].ops->name;
+      const cmp_channel *h = NULL;
+      for (size_t i = 0; i < q->cmp.nchan && !h; i++)
+        if (!strcmp(q->cmp.chan[i].name, "theta_ddot_rad_s2")) h = &q->cmp.chan[i];
+      if (h)
+        px_eprintf("pitchx: %-9s %s vs %s: peak %.4f vs %.4f rad/s^2 (%+.4f %%), RMS %.4f vs "
+                   "%.4f rad/s^2 (%+.4f %%)\n",
+                   names[k], rn, tn, h->ref_peak_abs, h->test_peak_abs, 100 * h->peak_rel,
+                   h->ref_rms, h->test_rms, 100 * h->rms_rel);
+      /* the verdict is every criterion's, not only peak and RMS */
+      char words[2048];
+      run_verdict_words(&q->cmp, words, sizeof words);
+      if (p == 0)
+        px_eprintf("pitchx: %-9s %s: %s, %s\n", names[k], k ? "gated verdict" : "information",
+                   verdict[k] == PX_OK ? "PASS" : "FAIL", words);
+      else
+        px_eprintf("pitchx: %-9s %s vs %s (%s): %s, %s\n", names[k], tn, rn,
+                   k && q->gated ? "gated" : "information",
+                   q->cmp.status == PX_OK ? "PASS" : "FAIL", words);
+      if (run_divergence_sentence(&q->cmp, rn, tn, words, sizeof words))
+        px_eprintf("pitchx: %-9s %s\n", names[k], words);
+    }
   px_eprintf("pitchx: the paper (MATLAB vs ADAMS): peak 42.04 vs 42.23 rad/s^2 (+0.45 %%), "
              "RMS 5.99 vs 6.01 rad/s^2 (+0.33 %%)\n");
   px_eprintf("pitchx: time %.2f s: settle %.3f s, analytic %.3f s, ode processes %.2f s and %.2f s "
              "(%.2f s waited for), compare %.3f s, reading reports %.3f s and %.3f s, combined "
              "report %.3f s, total after the models %.3f s; reports in %s/\n",
-             total, r[0].t_settle_s + r[1].t_settle_s, r[0].t_analytic_s + r[1].t_analytic_s,
-             r[0].t_ode_s, r[1].t_ode_s, t->wait_s, r[0].t_compare_s + r[1].t_compare_s,
-             t->write_s[0], t->write_s[1], t->combined_s, total - t->models_s, dir);
+             total, r[0].t_settle_s + r[1].t_settle_s,
+             r[0].model[0].t_run_s + r[1].model[0].t_run_s, r[0].model[1].t_run_s,
+             r[1].model[1].t_run_s, t->wait_s, r[0].t_compare_s + r[1].t_compare_s, t->write_s[0],
+             t->write_s[1], t->combined_s, total - t->models_s, dir);
 }
 
 int cmd_paper(int argc, char **argv) {

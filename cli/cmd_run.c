@@ -66,16 +66,22 @@ int cmd_run(int argc, char **argv) {
   if ((rc = px_outdir_commit(&od, &err))) goto cleanup;
   od_open = 0;
   r.t_report_s = px_now() - tr0;
-  run_print_stats(stderr, "analytic", &c, &r.st_analytic);
-  run_print_stats(stderr, "ode", &c, &r.st_ode);
+  for (size_t k = 0; k < r.nmodel; k++)
+    run_print_stats(stderr, r.model[k].ops->name, &c, &r.model[k].st);
   run_print_ride(stderr, &r);
-  for (size_t i = 0; i < r.cmp.ncrit; i++)
-    px_eprintf("pitchx: %s\n", r.cmp.crit[i].message);
   char words[2048];
-  if (run_divergence_sentence(&r.cmp, "analytic", "ode", words, sizeof words))
-    px_eprintf("pitchx: %s: %s\n", c.name, words);
-  run_verdict_words(&r.cmp, words, sizeof words);
-  px_eprintf("pitchx: %s: %s\n", c.name, words);
+  for (size_t p = 0; p < r.npair; p++) {
+    const run_pair *q = &r.pair[p];
+    const char *rn = r.model[q->ref].ops->name, *tn = r.model[q->test].ops->name;
+    char who[160] = ""; /* the first pair as before; the others named */
+    if (p) snprintf(who, sizeof who, "%s vs %s%s: ", tn, rn, q->gated ? "" : " (information)");
+    for (size_t i = 0; i < q->cmp.ncrit; i++)
+      px_eprintf("pitchx: %s%s\n", who, q->cmp.crit[i].message);
+    if (run_divergence_sentence(&q->cmp, rn, tn, words, sizeof words))
+      px_eprintf("pitchx: %s: %s%s\n", c.name, who, words);
+    run_verdict_words(&q->cmp, words, sizeof words);
+    px_eprintf("pitchx: %s: %s%s\n", c.name, who, words);
+  }
   px_eprintf("pitchx: %s: %s; reports in %s/ (%.2f s)\n", c.name,
              verdict == PX_OK ? "PASS" : "FAIL", cli_show(dir), px_now() - t0);
   rc = verdict;

@@ -82,7 +82,7 @@ int run_paper(const cfg_config c[2], const char *dir, int det, run_result r[2], 
   if ((rc = run_begin(&c[1], &r[1], err))) goto cleanup;
   /* both analytic runs while the engine processes run beside them */
   for (int k = 0; k < 2; k++)
-    if ((rc = run_analytic(&r[k], err))) goto cleanup;
+    if ((rc = run_reference(&r[k], err))) goto cleanup;
   if ((rc = px_outdir_begin(&od, dir, err))) goto cleanup;
   od_open = 1;
   /* each reading is compared as soon as its engine process has ended, so the first one's
@@ -96,7 +96,7 @@ int run_paper(const cfg_config c[2], const char *dir, int det, run_result r[2], 
     double tw = px_now();
     while (k < 0) {
       for (int j = 0; j < 2 && k < 0; j++)
-        if (!done[j] && (n == 1 || run_ode_done(&r[j]))) k = j;
+        if (!done[j] && (n == 1 || run_engines_done(&r[j]))) k = j;
       if (k < 0) nanosleep(&(struct timespec){0, 1000000}, NULL);
     }
     t->wait_s += px_now() - tw;

@@ -132,102 +132,176 @@ static void keep_large_allocations(void) {
 #endif
 }
 
+/* the reference's instance (run in this process) and every engine's process */
+static int start_models(run_result *r, px_err *err) {
+  const model_ops *ref = r->model[0].ops;
+  int rc = ref->create(&r->cfg, &r->tr, &r->ref_instance, err);
+  if (!rc) rc = ref->settle(r->ref_instance, &r->model[0].eq, err);
+  if (rc) return rc;
+  if (r->model[0].eq.detail_size == sizeof r->eq) /* the analytic record: the modes need it */
+    memcpy(&r->eq, r->model[0].eq.detail.bytes, sizeof r->eq);
+  rc = analytic_modes_compute(&r->cfg.station, &r->eq, &r->modes, err);
+  if (!rc) run_warn_modes(stderr, &r->cfg, &r->modes);
+  return rc;
+}
+
+/* the pairs: every engine against the reference (gated), then every pair of engines */
+static void make_pairs(run_result *r) {
+  r->npair = 0;
+  for (size_t i = 0; i < r->nmodel; i++)
+    for (size_t k = i + 1; k < r->nmodel; k++)
+      if (i == 0) r->pair[r->npair++] = (run_pair){.ref = 0, .test = k, .gated = 1};
+  for (size_t i = 1; i < r->nmodel; i++)
+    for (size_t k = i + 1; k < r->nmodel; k++)
+      r->pair[r->npair++] = (run_pair){.ref = i, .test = k, .gated = 0};
+  for (size_t p = 0; p < r->npair; p++)
+    cmp_result_init(&r->pair[p].cmp);
+}
+
 int run_begin(const cfg_config *c, run_result *r, px_err *err) {
   keep_large_allocations();
   memset(r, 0, sizeof *r);
   r->cfg = *c;
-  trace_init(&r->analytic);
-  trace_init(&r->ode);
-  cmp_result_init(&r->cmp);
-  run_stats_init(&r->st_analytic);
-  run_stats_init(&r->st_ode);
+  r->nmodel = model_count() < RUN_MODEL_MAX ? model_count() : RUN_MODEL_MAX;
+  for (size_t k = 0; k < r->nmodel; k++) {
+    run_model *m = &r->model[k];
+    m->ops = model_at(k);
+    m->child = (run_child){-1, NULL, 0};
+    trace_init(&m->out);
+    run_stats_init(&m->st);
+  }
+  make_pairs(r);
   double t0 = px_now();
-  int rc = run_settle(&r->cfg, &r->tr, &r->eq, err);
-  if (!rc) rc = analytic_modes_compute(&r->cfg.station, &r->eq, &r->modes, err);
-  if (!rc) run_warn_modes(stderr, &r->cfg, &r->modes);
+  int rc = terrain_build(&r->cfg.terrain, r->cfg.run.duration_s, &r->tr, err);
+  if (!rc) rc = run_terrain_plausible(&r->cfg, &r->tr, err);
+  if (!rc) rc = start_models(r, err);
   r->t_settle_s = px_now() - t0;
   if (rc) return rc;
   r->t_begin = px_now();
-  r->engine = &model_ode_ops; /* the one engine beside the reference, for now */
-  return run_model_start(r->engine, &r->cfg, &r->tr, &r->ode_child, err);
-}
-
-static int collect(run_result *r, int killit, px_err *err) {
-  if (!r->ode_child.shared) return PX_OK;
-  if (killit && !r->ode_reaped) kill(r->ode_child.pid, SIGKILL);
-  model_eq eq;
-  int rc = run_model_finish(r->engine, &r->ode_child, r->ode_reaped ? &r->ode_status : NULL,
-                            &r->ode, &r->st_ode, &eq, err);
-  if (!rc && eq.detail_size == sizeof r->meq) memcpy(&r->meq, eq.detail.bytes, sizeof r->meq);
+  for (size_t k = 1; k < r->nmodel && !rc; k++) /* all at once, beside the reference */
+    rc = run_model_start(r->model[k].ops, &r->cfg, &r->tr, &r->model[k].child, err);
   return rc;
 }
 
-int run_ode_done(run_result *r) {
-  if (!r->ode_child.shared || r->ode_reaped) return 1;
+static int collect_one(run_model *m, int killit, px_err *err) {
+  if (!m->child.shared) return PX_OK;
+  if (killit && !m->reaped) kill(m->child.pid, SIGKILL);
+  return run_model_finish(m->ops, &m->child, m->reaped ? &m->status : NULL, &m->out, &m->st, &m->eq,
+                          err);
+}
+
+/* every engine's rows, in order; the first error wins and the rest are stopped */
+static int collect(run_result *r, int killit, double t_begin, px_err *err) {
+  int rc = PX_OK;
+  for (size_t k = 1; k < r->nmodel; k++) {
+    run_model *m = &r->model[k];
+    int reaped = m->reaped, running = m->child.shared != NULL;
+    px_err ignore;
+    int e = collect_one(m, killit || rc, rc ? &ignore : err);
+    if (running) m->t_run_s = (reaped ? m->t_end : px_now()) - t_begin;
+    if (!rc) rc = e;
+  }
+  return rc;
+}
+
+static int engine_done(run_model *m) {
+  if (!m->child.shared || m->reaped) return 1;
   int status = 0;
-  pid_t p = waitpid(r->ode_child.pid, &status, WNOHANG);
+  pid_t p = waitpid(m->child.pid, &status, WNOHANG);
   if (p == 0 || (p < 0 && errno == EINTR)) return 0;
   if (p < 0) return 1; /* lost: run_finish's wait reports it */
-  r->ode_reaped = 1;
-  r->ode_status = status;
-  r->t_ode_end = px_now();
+  m->reaped = 1;
+  m->status = status;
+  m->t_end = px_now();
   return 1;
 }
 
-int run_analytic(run_result *r, px_err *err) {
-  double x0[4] = {r->eq.theta, r->eq.phi, 0.0, 0.0};
+int run_engines_done(run_result *r) {
+  int done = 1;
+  for (size_t k = 1; k < r->nmodel; k++)
+    done &= engine_done(&r->model[k]);
+  return done;
+}
+
+static void free_reference(run_result *r) {
+  if (r->nmodel && r->ref_instance) r->model[0].ops->free(r->ref_instance);
+  r->ref_instance = NULL;
+}
+
+int run_reference(run_result *r, px_err *err) {
+  run_model *m = &r->model[0];
   double t0 = px_now();
   run_progress pr;
   trace_sink sink =
-      run_progress_sink(&pr, trace_sink_memory(&r->analytic), "analytic", r->cfg.run.duration_s);
-  int rc = analytic_simulate(&r->cfg, &r->tr, x0, sink, &r->st_analytic, err);
-  r->t_analytic_s = px_now() - t0;
+      run_progress_sink(&pr, trace_sink_memory(&m->out), m->ops->name, r->cfg.run.duration_s);
+  int rc = m->ops->simulate(r->ref_instance, sink, &m->st, err);
+  free_reference(r);
+  m->t_run_s = px_now() - t0;
   if (rc) {
     px_err ignore;
-    collect(r, 1, &ignore);
+    collect(r, 1, r->t_begin, &ignore);
   }
   return rc;
 }
 
-int run_finish(run_result *r, px_err *err) {
-  const cfg_config *c = &r->cfg;
-  cmp_table ta, to;
-  cmp_table_init(&ta);
-  cmp_table_init(&to);
-  if (run_progress_enabled() && r->ode_child.shared) { /* the engine's progress while waited for */
+/* the engines' progress while waited for */
+static void wait_progress(run_result *r) {
+  size_t k = 1;
+  while (k < r->nmodel) {
+    run_model *m = &r->model[k];
+    if (!m->child.shared || engine_done(m)) {
+      k++;
+      continue;
+    }
     run_progress pr;
-    run_progress_sink(&pr, (trace_sink){0}, r->engine->name, c->run.duration_s);
+    run_progress_sink(&pr, (trace_sink){0}, m->ops->name, r->cfg.run.duration_s);
     pr.t0 = pr.last = r->t_begin; /* the engine's time so far counts from its start */
-    while (!run_ode_done(r)) {
-      run_progress_note(&pr, (double)run_model_rows(&r->ode_child) / c->run.output_hz);
+    while (!engine_done(m)) {
+      run_progress_note(&pr, (double)run_model_rows(&m->child) / r->cfg.run.output_hz);
       usleep(200000);
     }
   }
-  int reaped = r->ode_reaped;
-  int rc = collect(r, 0, err);
-  r->t_ode_s = (reaped ? r->t_ode_end : px_now()) - r->t_begin;
-  if (rc) goto cleanup;
+}
 
-  double t0 = px_now();
-  rc = cmp_table_from_trace(&r->analytic, "analytic", &ta, err);
-  if (!rc) rc = cmp_table_from_trace(&r->ode, "ode", &to, err);
-  if (rc) goto cleanup;
+/* every pair's comparison; the verdict is the gated pairs' */
+static int compare_pairs(run_result *r, px_err *err) {
+  const cfg_config *c = &r->cfg;
+  cmp_table tab[RUN_MODEL_MAX];
+  for (size_t k = 0; k < r->nmodel; k++)
+    cmp_table_init(&tab[k]);
+  int rc = PX_OK;
+  for (size_t k = 0; k < r->nmodel && !rc; k++)
+    rc = cmp_table_from_trace(&r->model[k].out, r->model[k].ops->name, &tab[k], err);
   cmp_options o;
   cmp_options_init(&o, &c->compare);
   o.arm_alpha_rad = c->station.alpha; /* for "the arm past the horizontal" at a divergence */
   run_noise_floors(c, &r->modes, &o); /* the models' noise (docs/compare.md, the noise floor) */
-  rc = cmp_compare(&ta, &to, &o, &r->cmp, err);
+  int verdict = PX_OK;
+  for (size_t p = 0; p < r->npair && !rc; p++) {
+    run_pair *q = &r->pair[p];
+    int v = cmp_compare(&tab[q->ref], &tab[q->test], &o, &q->cmp, err);
+    if (v == PX_FAIL && q->gated) verdict = PX_FAIL;
+    if (v != PX_OK && v != PX_FAIL) rc = v;
+  }
+  for (size_t k = 0; k < r->nmodel; k++)
+    cmp_table_free(&tab[k]);
+  if (!rc) r->verdict = verdict;
+  return rc ? rc : verdict;
+}
+
+int run_finish(run_result *r, px_err *err) {
+  if (run_progress_enabled()) wait_progress(r);
+  int rc = collect(r, 0, r->t_begin, err);
+  if (rc) return rc;
+  double t0 = px_now();
+  rc = compare_pairs(r, err);
   r->t_compare_s = px_now() - t0;
-  if (rc == PX_OK || rc == PX_FAIL) r->verdict = rc;
   if (rc == PX_OK || rc == PX_FAIL) rc = run_ride_evaluate(r, err) ? PX_ERUN : r->verdict;
-cleanup:
-  cmp_table_free(&ta);
-  cmp_table_free(&to);
   return rc;
 }
 
 int run_end(run_result *r, px_err *err) {
-  int rc = run_analytic(r, err);
+  int rc = run_reference(r, err);
   return rc ? rc : run_finish(r, err);
 }
 
@@ -238,9 +312,11 @@ int run_both(const cfg_config *c, run_result *r, px_err *err) {
 
 void run_free(run_result *r) {
   px_err ignore;
-  collect(r, 1, &ignore);
+  collect(r, 1, r->t_begin, &ignore);
+  free_reference(r);
   terrain_free(&r->tr);
-  trace_free(&r->analytic);
-  trace_free(&r->ode);
-  cmp_result_free(&r->cmp);
+  for (size_t k = 0; k < r->nmodel; k++)
+    trace_free(&r->model[k].out);
+  for (size_t p = 0; p < r->npair; p++)
+    cmp_result_free(&r->pair[p].cmp);
 }

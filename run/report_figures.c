@@ -38,7 +38,7 @@ const char *const run_fig_captions[RUN_NFIG] = {
 /* two trace columns overlaid over [i0, i1) of the run (the analytic time) */
 static char *overlay(const run_result *r, int col, size_t i0, size_t i1, int zoom,
                      const char *title, const char *ylabel, int fig, px_err *err) {
-  const trace *a = &r->analytic, *o = &r->ode;
+  const trace *a = &r->model[0].out, *o = &r->model[1].out;
   report_plot p = {.title = title,
                    .xlabel = "time t (s)",
                    .ylabel = ylabel,
@@ -53,7 +53,7 @@ static char *overlay(const run_result *r, int col, size_t i0, size_t i1, int zoo
 /* the samples within ZOOM_HALF_S of the reference's peak of pitch acceleration */
 static int zoom_range(const run_result *r, size_t n, size_t *i0, size_t *i1, double *tp) {
   const cmp_channel *h = run_channel(r, "theta_ddot_rad_s2");
-  const double *t = r->analytic.col[TR_T];
+  const double *t = r->model[0].out.col[TR_T];
   if (!h || !isfinite(h->t_ref_peak_s) || n < 2) return 0;
   *tp = h->t_ref_peak_s;
   *i0 = 0, *i1 = n;
@@ -66,7 +66,7 @@ static int zoom_range(const run_result *r, size_t n, size_t *i0, size_t *i1, dou
 
 /* the tyre force with the intervals where the analytic tyre does not push (F <= 0) shaded */
 static char *tyre(const run_result *r, size_t n, const char *title, int fig, px_err *err) {
-  const trace *a = &r->analytic, *o = &r->ode;
+  const trace *a = &r->model[0].out, *o = &r->model[1].out;
   const double *t = a->col[TR_T], *F = a->col[TR_FT];
   report_span *sp = malloc((n / 2 + 1) * sizeof *sp);
   size_t ns = 0;
@@ -123,15 +123,15 @@ static char *psd(const run_result *r, const cmp_channel *h, char *note, size_t n
     mk[nm] = (report_marker){m->fn_hz, lab[nm], 0x6E7781, 1};
     nm++;
   }
-  double flim = run_psd_limit(&r->cmp, top);
+  double flim = run_psd_limit(&r->pair[0].cmp, top);
   double kink = terrain_kink_rate_hz(&r->tr);
   snprintf(title, sizeof title, "Fig. 6c/d: PSD of pitch acceleration, Welch %.3g s Hann (%s)",
-           r->cmp.welch_seg_s, r->cfg.name);
+           r->pair[0].cmp.welch_seg_s, r->cfg.name);
   snprintf(note, nn, "The frequency axis ends at %.4g Hz: %s (Nyquist %.4g Hz).", flim,
-           isfinite(top) && 2 * top <= r->cmp.freq_Hz[r->cmp.npsd - 1]
+           isfinite(top) && 2 * top <= r->pair[0].cmp.freq_Hz[r->pair[0].cmp.npsd - 1]
                ? "twice the highest linear mode"
                : "the Nyquist frequency of the compared grid",
-           r->cmp.freq_Hz[r->cmp.npsd - 1]);
+           r->pair[0].cmp.freq_Hz[r->pair[0].cmp.npsd - 1]);
   if (isfinite(kink)) {
     size_t k = strlen(note);
     snprintf(note + k, nn - k,
@@ -142,7 +142,7 @@ static char *psd(const run_result *r, const cmp_channel *h, char *note, size_t n
   run_fig_spec s = {
       r->cfg.name, 4, title, "pitch acceleration", REF_LABEL " (Fig. 6c)", TEST_LABEL " (Fig. 6d)",
       NULL};
-  return run_fig_psd(&r->cmp, h, &s, flim, mk, nm, err);
+  return run_fig_psd(&r->pair[0].cmp, h, &s, flim, mk, nm, err);
 }
 
 /* ---------------------------------------------------------------- all of them */
@@ -150,7 +150,7 @@ static char *psd(const run_result *r, const cmp_channel *h, char *note, size_t n
 static int fig_time(const run_result *r, run_figs *f, size_t n, px_err *err) {
   char title[400];
   const char *cn = r->cfg.name;
-  const trace *a = &r->analytic;
+  const trace *a = &r->model[0].out;
   snprintf(title, sizeof title, "Fig. 5: base excitation at the wheel (%s)", cn);
   report_plot p = {.title = title, .xlabel = "time t (s)", .ylabel = "terrain Y (m)", .nseries = 1};
   p.series[0] = (report_series){a->col[TR_T], a->col[TR_Y], a->n, 0, "terrain Y(t)", 0, 0};
@@ -180,35 +180,37 @@ static int fig_compare(const run_result *r, run_figs *f, px_err *err) {
   char title[400];
   const char *cn = r->cfg.name;
   const cmp_channel *h = run_channel(r, "theta_ddot_rad_s2"), *th = run_channel(r, "theta_rad");
-  if (h && r->cmp.npsd > 1 && !(f->svg[4] = psd(r, h, f->note[4], sizeof f->note[4], err)))
+  if (h && r->pair[0].cmp.npsd > 1 && !(f->svg[4] = psd(r, h, f->note[4], sizeof f->note[4], err)))
     return 1;
   const cmp_channel *d[2] = {h, th};
   const char *q[2] = {"pitch acceleration", "pitch angle"};
   for (int k = 0; k < 2; k++) {
-    if (!d[k] || !d[k]->ref_y || !r->cmp.t_s) continue;
+    if (!d[k] || !d[k]->ref_y || !r->pair[0].cmp.t_s) continue;
     snprintf(title, sizeof title, "Difference of the models' %s: ode - analytic, in its tube (%s)",
              q[k], cn);
     run_fig_spec s = {cn, 5 + k, title, q[k], NULL, NULL, "ode - analytic"};
-    if (!(f->svg[5 + k] =
-              run_fig_difference(&r->cmp, d[k], &s, f->note[5 + k], sizeof f->note[5 + k], err)))
+    if (!(f->svg[5 + k] = run_fig_difference(&r->pair[0].cmp, d[k], &s, f->note[5 + k],
+                                             sizeof f->note[5 + k], err)))
       return 1;
   }
-  if (!h || r->cmp.npsd <= 1) return 0;
+  if (!h || r->pair[0].cmp.npsd <= 1) return 0;
   const cmp_channel *hh = h;
-  double flim = run_psd_limit(&r->cmp, highest_mode(&r->modes));
+  double flim = run_psd_limit(&r->pair[0].cmp, highest_mode(&r->modes));
   snprintf(title, sizeof title, "Coherence of the models' pitch acceleration (%s)", cn);
   run_fig_spec s = {cn, 9, title, "pitch acceleration", REF_LABEL, TEST_LABEL, NULL};
-  if (hh->coherence && !(f->svg[9] = run_fig_coherence(&r->cmp, hh, &s, flim, err))) return 1;
+  if (hh->coherence && !(f->svg[9] = run_fig_coherence(&r->pair[0].cmp, hh, &s, flim, err)))
+    return 1;
   snprintf(title, sizeof title, "One-third-octave bands of pitch acceleration (%s)", cn);
   s.fig = 10, s.title = title;
-  if (hh->ref_band_rms && r->cmp.nband && !(f->svg[10] = run_fig_bands(&r->cmp, hh, &s, flim, err)))
+  if (hh->ref_band_rms && r->pair[0].cmp.nband &&
+      !(f->svg[10] = run_fig_bands(&r->pair[0].cmp, hh, &s, flim, err)))
     return 1;
   return 0;
 }
 
 int run_figures(const run_result *r, run_figs *f, px_err *err) {
   memset(f, 0, sizeof *f);
-  size_t n = r->analytic.n < r->ode.n ? r->analytic.n : r->ode.n;
+  size_t n = r->model[0].out.n < r->model[1].out.n ? r->model[0].out.n : r->model[1].out.n;
   if (fig_time(r, f, n, err) || fig_compare(r, f, err)) {
     run_figs_free(f);
     return err->code ? err->code : PX_ERUN;

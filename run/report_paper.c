@@ -3,6 +3,8 @@
 #include "run_internal.h"
 
 #include <math.h>
+#include <stdlib.h>
+#include <string.h>
 #include <time.h>
 
 /* the paper's own figures: equations (MATLAB) against MSC.ADAMS, Section 5 */
@@ -61,23 +63,28 @@ static size_t table_rows(const run_result *r[2], row_cells *rows) {
   }
   for (int k = 1; k >= 0; k--) {
     const run_result *x = r[k];
-    const cmp_channel *h = run_channel(x, "theta_ddot_rad_s2");
-    for (int q = 0; q < 2; q++) {
-      row_cells *p = &rows[n++];
-      snprintf(p->c[0], 96, "pitchx %s: analytic vs ode%s", x->cfg.name,
-               k == 0 ? " (information)" : "");
-      snprintf(p->c[1], 96, "%s",
-               q == 0 ? "peak |theta_ddot| (rad/s^2)" : "RMS theta_ddot (rad/s^2)");
-      double a = h ? (q == 0 ? h->ref_peak_abs : h->ref_rms) : NAN;
-      double o = h ? (q == 0 ? h->test_peak_abs : h->test_rms) : NAN;
-      double d = h ? (q == 0 ? h->peak_rel : h->rms_rel) : NAN;
-      snprintf(p->c[2], 96, "%.4f", a);
-      snprintf(p->c[3], 96, "%.4f", o);
-      snprintf(p->c[4], 96, "%+.4f %%", 100 * d);
-      snprintf(p->c[5], 96, "%.2f %%",
-               100 * (q == 0 ? x->cfg.compare.peak_tol_rel : x->cfg.compare.rms_tol_rel));
-      int pass = fabs(d) <= (q == 0 ? x->cfg.compare.peak_tol_rel : x->cfg.compare.rms_tol_rel);
-      snprintf(p->c[6], 96, "%s", pass ? "pass" : "fail");
+    for (size_t pi = 0; pi < x->npair; pi++) {
+      const run_pair *pr = &x->pair[pi];
+      const cmp_channel *h = NULL;
+      for (size_t i = 0; i < pr->cmp.nchan && !h; i++)
+        if (strcmp(pr->cmp.chan[i].name, "theta_ddot_rad_s2") == 0) h = &pr->cmp.chan[i];
+      for (int q = 0; q < 2; q++) {
+        row_cells *p = &rows[n++];
+        snprintf(p->c[0], 96, "pitchx %s: %s vs %s%s", x->cfg.name, x->model[pr->ref].ops->name,
+                 x->model[pr->test].ops->name, k == 0 || !pr->gated ? " (information)" : "");
+        snprintf(p->c[1], 96, "%s",
+                 q == 0 ? "peak |theta_ddot| (rad/s^2)" : "RMS theta_ddot (rad/s^2)");
+        double a = h ? (q == 0 ? h->ref_peak_abs : h->ref_rms) : NAN;
+        double o = h ? (q == 0 ? h->test_peak_abs : h->test_rms) : NAN;
+        double d = h ? (q == 0 ? h->peak_rel : h->rms_rel) : NAN;
+        snprintf(p->c[2], 96, "%.4f", a);
+        snprintf(p->c[3], 96, "%.4f", o);
+        snprintf(p->c[4], 96, "%+.4f %%", 100 * d);
+        snprintf(p->c[5], 96, "%.2f %%",
+                 100 * (q == 0 ? x->cfg.compare.peak_tol_rel : x->cfg.compare.rms_tol_rel));
+        int pass = fabs(d) <= (q == 0 ? x->cfg.compare.peak_tol_rel : x->cfg.compare.rms_tol_rel);
+        snprintf(p->c[6], 96, "%s", pass ? "pass" : "fail");
+      }
     }
   }
   return n;
@@ -100,10 +107,15 @@ static int write_md(const run_result *r[2], const char *dir, const char *const *
   if (rc) return px_out_finish(&o, rc, err);
   for (int k = 1; k >= 0; k--) {
     char words[2048];
-    run_verdict_words(&r[k]->cmp, words, sizeof words);
-    fprintf(o.f, "\n- %s%s: %s.", r[k]->cfg.name, k ? "" : " (information)", words);
-    if (run_divergence_sentence(&r[k]->cmp, "analytic", "ode", words, sizeof words))
-      fprintf(o.f, " %s", words);
+    for (size_t p = 0; p < r[k]->npair; p++) {
+      const run_pair *q = &r[k]->pair[p];
+      const char *rn = r[k]->model[q->ref].ops->name, *tn = r[k]->model[q->test].ops->name;
+      char who[160] = ""; /* the first pair as before; the others named */
+      if (p) snprintf(who, sizeof who, " %s vs %s%s", tn, rn, q->gated ? "" : " (information)");
+      run_verdict_words(&q->cmp, words, sizeof words);
+      fprintf(o.f, "\n- %s%s%s: %s.", r[k]->cfg.name, k ? "" : " (information)", who, words);
+      if (run_divergence_sentence(&q->cmp, rn, tn, words, sizeof words)) fprintf(o.f, " %s", words);
+    }
   }
   fputc('\n', o.f);
   fprintf(o.f, "\npitchx %s, SUNDIALS %s, ODE %s. Per reading: `paper/`, `paper-knm/`.\n",
@@ -114,21 +126,34 @@ static int write_md(const run_result *r[2], const char *dir, const char *const *
 /* junit.xml: paper-knm gated; the printed reading as information: every case <skipped>, its
  * real verdict in the sentence, so no consumer counts it as passed */
 static int write_junit(const run_result *r[2], const char *dir, int det, px_err *err) {
-  static run_case_text text[2][64];
-  report_case cases[2][64];
-  size_t nc[2];
-  for (int k = 0; k < 2; k++)
-    nc[k] = run_junit_cases(r[k], cases[k], 64, text[k], k == 0, det);
+  run_case_text *text[2] = {NULL, NULL};
+  report_case *cases[2] = {NULL, NULL};
+  size_t nc[2] = {0, 0};
+  int rc = PX_OK;
+  for (int k = 0; k < 2 && !rc; k++) {
+    size_t max = RUN_JUNIT_PAIR_CASES * (r[k]->npair ? r[k]->npair : 1);
+    text[k] = calloc(max, sizeof *text[k]);
+    cases[k] = calloc(max, sizeof *cases[k]);
+    if (!text[k] || !cases[k])
+      rc = px_errorf(err, PX_ERUN, "report: out of memory");
+    else
+      nc[k] = run_junit_cases(r[k], cases[k], max, text[k], k == 0, det);
+  }
   report_kv props[] = {{"pitchx_version", px_version()},
                        {"sundials_version", run_sundials_version()},
                        {"ode_version", run_ode_version()}};
   report_suite suites[2] = {{"paper-knm", cases[1], nc[1], props, 3},
                             {"paper (information)", cases[0], nc[0], props, 3}};
   px_out o;
-  int rc = run_out_open(&o, dir, "junit.xml", err);
-  if (rc) return rc;
-  rc = report_junit_write_suites(o.f, "pitchx paper", suites, 2, det ? 0 : time(NULL), det, err);
-  return px_out_finish(&o, rc, err);
+  if (!rc && !(rc = run_out_open(&o, dir, "junit.xml", err))) {
+    rc = report_junit_write_suites(o.f, "pitchx paper", suites, 2, det ? 0 : time(NULL), det, err);
+    rc = px_out_finish(&o, rc, err);
+  }
+  for (int k = 0; k < 2; k++) {
+    free(text[k]);
+    free(cases[k]);
+  }
+  return rc;
 }
 
 /* report.json: paper-knm's report, plus both readings' comparisons */
@@ -146,9 +171,10 @@ static int write_json(const run_result *r[2], const char *dir, int det, px_err *
     report_json_begin_object(&j);
     report_json_kv_string(&j, "name", r[k]->cfg.name);
     report_json_kv_bool(&j, "gated", k == 1);
-    report_json_kv_string(&j, "verdict", r[k]->cmp.status == PX_OK ? "pass" : "fail");
+    report_json_kv_string(&j, "verdict", r[k]->pair[0].cmp.status == PX_OK ? "pass" : "fail");
     report_json_key(&j, "comparison");
-    run_json_comparison(&j, &r[k]->cmp);
+    run_json_comparison(&j, &r[k]->pair[0].cmp);
+    if (r[k]->nmodel > 2) run_json_more_comparisons(&j, r[k]);
     report_json_end_object(&j);
   }
   report_json_end_array(&j);
@@ -172,7 +198,7 @@ static int write_html(const run_result *r[2], const char *dir, const char *const
   int rc = run_html_open(&o, &h, dir, "pitchx paper: the validation reproduced", err);
   if (rc) return rc;
   char words[2048], banner[2200];
-  run_verdict_words(&r[1]->cmp, words, sizeof words);
+  run_verdict_words(&r[1]->pair[0].cmp, words, sizeof words);
   snprintf(banner, sizeof banner, "paper-knm (gated): %s%s", words,
            r[1]->verdict == PX_OK ? ", the paper's peak and RMS agreement among them" : "");
   report_html_verdict(&h, r[1]->verdict == PX_OK, banner);
@@ -206,9 +232,15 @@ static int write_html(const run_result *r[2], const char *dir, const char *const
 int run_write_paper(const run_result *printed, const run_result *knm, const char *dir, int det,
                     px_err *err) {
   const run_result *r[2] = {printed, knm};
-  row_cells rows[6];
+  size_t maxrows = 2 + 2 * (printed->npair + knm->npair);
+  row_cells *rows = calloc(maxrows, sizeof *rows);
+  const char **cells = calloc(maxrows * 7, sizeof *cells);
+  if (!rows || !cells) {
+    free(rows);
+    free(cells);
+    return px_errorf(err, PX_ERUN, "paper: out of memory for the table");
+  }
   size_t nrows = table_rows(r, rows);
-  const char *cells[6 * 7];
   for (size_t i = 0; i < nrows; i++)
     for (int k = 0; k < 7; k++)
       cells[i * 7 + k] = rows[i].c[k];
@@ -216,5 +248,7 @@ int run_write_paper(const run_result *printed, const run_result *knm, const char
   if (!rc) rc = write_junit(r, dir, det, err);
   if (!rc) rc = write_json(r, dir, det, err);
   if (!rc) rc = write_html(r, dir, cells, nrows, err);
+  free(rows);
+  free(cells);
   return rc;
 }

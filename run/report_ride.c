@@ -1,6 +1,6 @@
 /* The ride part of a run's reports: report.json's "ride" object, the ride table of report.md
- * and report.html, and the stderr summary. Each row: a metric of both models, the deviation
- * (ode - analytic) / |analytic|, and the verdicts against limit_w and 2.5 g. */
+ * and report.html, and the stderr summary. Each row: a metric of every model, each engine's
+ * deviation (test - reference) / |reference|, and the verdicts against limit_w and 2.5 g. */
 #include "run.h"
 #include "run_internal.h"
 
@@ -11,35 +11,60 @@
 /* ---------------------------------------------------------------- cells */
 
 #define RIDE_ROWS (RUN_RIDE_N + 2)
+#define RIDE_COLS (2 * RUN_MODEL_MAX)
 
-static void verdict_cells(const run_ride *d, int row, char (*cell)[64]) {
+/* the table's columns: the metric, each model, each gated pair's deviation (2 nmodel) */
+static size_t ride_ncol(const run_result *r) {
+  return 2 * r->nmodel;
+}
+
+static void ride_header(const run_result *r, char (*text)[64], const char **hdr) {
+  size_t n = 0;
+  snprintf(text[n++], 64, "ride metric");
+  for (size_t k = 0; k < r->nmodel; k++)
+    snprintf(text[n++], 64, "%s", r->model[k].ops->name);
+  for (size_t p = 0; p + 1 < r->nmodel; p++) /* the gated pairs come first */
+    if (r->nmodel == 2)
+      snprintf(text[n++], 64, "deviation");
+    else
+      snprintf(text[n++], 64, "%s deviation", r->model[r->pair[p].test].ops->name);
+  for (size_t k = 0; k < n; k++)
+    hdr[k] = text[k];
+}
+
+static void verdict_cells(const run_result *r, int row, char (*cell)[64]) {
+  const run_ride *d = &r->ride;
   int shock = row == 1;
   const int *above = shock ? d->above_shock : d->above_limit;
   if (shock)
     snprintf(cell[0], 64, "verdict: NRMM shock against %.3g g", RIDE_SHOCK_LIMIT_G);
   else
     snprintf(cell[0], 64, "verdict: absorbed power against %.3g W", d->limit_w);
-  snprintf(cell[1], 64, "%s", above[0] ? "above" : "below");
-  snprintf(cell[2], 64, "%s", above[1] ? "above" : "below");
-  snprintf(cell[3], 64, "%s", above[0] == above[1] ? "same verdict" : "DIFFERENT");
+  size_t n = 1;
+  for (size_t k = 0; k < r->nmodel; k++)
+    snprintf(cell[n++], 64, "%s", above[k] ? "above" : "below");
+  for (size_t p = 0; p + 1 < r->nmodel; p++)
+    snprintf(cell[n++], 64, "%s",
+             above[r->pair[p].ref] == above[r->pair[p].test] ? "same verdict" : "DIFFERENT");
 }
 
-/* rows of 4 cells: metric, analytic, ode, deviation */
-static size_t ride_rows(const run_ride *d, char (*cell)[64]) {
-  size_t n = 0;
+/* rows of ride_ncol cells: metric, each model, each gated pair's deviation */
+static size_t ride_rows(const run_result *r, char (*cell)[64]) {
+  const run_ride *d = &r->ride;
+  size_t nc = ride_ncol(r), n = 0;
   for (int i = 0; i < RUN_RIDE_N; i++, n++) {
-    char(*c)[64] = cell + 4 * n;
-    snprintf(c[0], 64, "%s", run_ride_metrics[i].label);
-    snprintf(c[1], 64, "%.6g", d->value[0][i]);
-    snprintf(c[2], 64, "%.6g", d->value[1][i]);
-    snprintf(c[3], 64, "%+.4f %%", 100 * d->dev_rel[i]);
+    char(*c)[64] = cell + nc * n;
+    size_t m = 0;
+    snprintf(c[m++], 64, "%s", run_ride_metrics[i].label);
+    for (size_t k = 0; k < r->nmodel; k++)
+      snprintf(c[m++], 64, "%.6g", d->value[k][i]);
+    for (size_t p = 0; p + 1 < r->nmodel; p++)
+      snprintf(c[m++], 64, "%+.4f %%", 100 * r->pair[p].ride_dev_rel[i]);
   }
   for (int v = 0; v < 2; v++, n++)
-    verdict_cells(d, v, cell + 4 * n);
+    verdict_cells(r, v, cell + nc * n);
   return n;
 }
-
-static const char *const ride_header[4] = {"ride metric", "analytic", "ode", "deviation"};
 
 static void ride_caption(const run_ride *d, char *buf, size_t n) {
   snprintf(buf, n,
@@ -50,7 +75,7 @@ static void ride_caption(const run_ride *d, char *buf, size_t n) {
 
 /* ---------------------------------------------------------------- JSON */
 
-static void json_model(report_json *j, const run_ride *d, int k) {
+static void json_model(report_json *j, const run_ride *d, size_t k) {
   report_json_begin_object(j);
   for (int i = 0; i < RUN_RIDE_N; i++)
     report_json_kv_number(j, run_ride_metrics[i].json, d->value[k][i]);
@@ -63,6 +88,38 @@ static void json_model(report_json *j, const run_ride *d, int k) {
   report_json_kv_bool(j, "absorbed_above_limit", d->above_limit[k]);
   report_json_kv_bool(j, "shock_above_limit", d->above_shock[k]);
   report_json_end_object(j);
+}
+
+static void json_deviation(report_json *j, const run_pair *q) {
+  report_json_key(j, "deviation_rel");
+  report_json_begin_object(j);
+  for (int i = 0; i < RUN_RIDE_N; i++)
+    report_json_kv_number(j, run_ride_metrics[i].json, q->ride_dev_rel[i]);
+  report_json_end_object(j);
+}
+
+/* 1 when every model is on the same side of the limit (shock: of 2.5 g) */
+static int all_same(const run_result *r, const int *above) {
+  for (size_t k = 1; k < r->nmodel; k++)
+    if (above[k] != above[0]) return 0;
+  return 1;
+}
+
+/* the pairs after the first (only with more than two models): their deviations */
+static void json_more_pairs(report_json *j, const run_result *r) {
+  report_json_key(j, "more_pairs");
+  report_json_begin_array(j);
+  for (size_t p = 1; p < r->npair; p++) {
+    const run_pair *q = &r->pair[p];
+    report_json_begin_object(j);
+    report_json_kv_string(j, "reference", r->model[q->ref].ops->name);
+    report_json_kv_string(j, "test", r->model[q->test].ops->name);
+    report_json_kv_bool(j, "gated", q->gated);
+    json_deviation(j, q);
+    report_json_kv_bool(j, "same_verdict", q->ride_same_verdict);
+    report_json_end_object(j);
+  }
+  report_json_end_array(j);
 }
 
 void run_json_ride(report_json *j, const run_result *r) {
@@ -78,21 +135,16 @@ void run_json_ride(report_json *j, const run_result *r) {
   report_json_kv_number(j, "shock_limit_g", RIDE_SHOCK_LIMIT_G);
   report_json_kv_number(j, "k_pitch_m_rad", RIDE_K_PITCH_M_RAD);
   if (d->evaluated) {
-    report_json_key(j, "analytic");
-    json_model(j, d, 0);
-    report_json_key(j, "ode");
-    json_model(j, d, 1);
-    report_json_key(j, "deviation_rel");
-    report_json_begin_object(j);
-    for (int i = 0; i < RUN_RIDE_N; i++)
-      report_json_kv_number(j, run_ride_metrics[i].json, d->dev_rel[i]);
-    report_json_end_object(j);
+    for (size_t k = 0; k < r->nmodel; k++) {
+      report_json_key(j, r->model[k].ops->name);
+      json_model(j, d, k);
+    }
+    if (r->npair) json_deviation(j, &r->pair[0]);
   }
-  report_json_kv_bool(j, "same_absorbed_verdict",
-                      d->evaluated && d->above_limit[0] == d->above_limit[1]);
-  report_json_kv_bool(j, "same_shock_verdict",
-                      d->evaluated && d->above_shock[0] == d->above_shock[1]);
+  report_json_kv_bool(j, "same_absorbed_verdict", d->evaluated && all_same(r, d->above_limit));
+  report_json_kv_bool(j, "same_shock_verdict", d->evaluated && all_same(r, d->above_shock));
   report_json_kv_bool(j, "same_verdict", d->evaluated && d->same_verdict);
+  if (d->evaluated && r->npair > 1) json_more_pairs(j, r);
   report_json_end_object(j);
 }
 
@@ -107,20 +159,20 @@ int run_md_ride(FILE *f, const run_result *r, px_err *err) {
     fprintf(f, "Ride metrics not evaluated: %s.\n", d->why);
     return PX_OK;
   }
-  char cell[4 * RIDE_ROWS][64];
-  const char *cp[4 * RIDE_ROWS];
-  size_t n = ride_rows(d, cell);
-  for (size_t i = 0; i < 4 * n; i++)
+  char cell[RIDE_COLS * RIDE_ROWS][64], htext[RIDE_COLS][64];
+  const char *cp[RIDE_COLS * RIDE_ROWS], *hdr[RIDE_COLS];
+  size_t nc = ride_ncol(r), n = ride_rows(r, cell);
+  for (size_t i = 0; i < nc * n; i++)
     cp[i] = cell[i];
-  int rc = report_md_table(f, 4, ride_header, cp, n, err);
-  for (int k = 0; k < 2 && !rc; k++)
+  ride_header(r, htext, hdr);
+  int rc = report_md_table(f, nc, hdr, cp, n, err);
+  for (size_t k = 0; k < r->nmodel && !rc; k++)
     if (d->m[k].wk.crest_above_9)
       fprintf(f,
               "\n- %s: crest factor %.3g > 9: ISO 2631-1 6.2.2, the basic RMS method may "
               "underestimate; MTVV / a_w = %.3g (6.3.3: > 1.5), VDV / (a_w T^1/4) = %.3g "
               "(> 1.75).\n",
-              k ? "ode" : "analytic", d->m[k].wk.crest, d->m[k].wk.mtvv_ratio,
-              d->m[k].wk.vdv_ratio);
+              r->model[k].ops->name, d->m[k].wk.crest, d->m[k].wk.mtvv_ratio, d->m[k].wk.vdv_ratio);
   return rc;
 }
 
@@ -134,12 +186,22 @@ void run_html_ride(report_html *h, const run_result *r) {
     report_html_paragraph(h, p);
     return;
   }
-  char cell[4 * RIDE_ROWS][64];
-  const char *cp[4 * RIDE_ROWS];
-  size_t n = ride_rows(d, cell);
-  for (size_t i = 0; i < 4 * n; i++)
+  char cell[RIDE_COLS * RIDE_ROWS][64], htext[RIDE_COLS][64];
+  const char *cp[RIDE_COLS * RIDE_ROWS], *hdr[RIDE_COLS];
+  size_t nc = ride_ncol(r), n = ride_rows(r, cell);
+  for (size_t i = 0; i < nc * n; i++)
     cp[i] = cell[i];
-  report_html_table(h, cap, 4, ride_header, cp, n);
+  ride_header(r, htext, hdr);
+  report_html_table(h, cap, nc, hdr, cp, n);
+}
+
+/* "a / b / c" of each model's side of a limit */
+static void sides(const run_result *r, const int *above, char *buf, size_t n) {
+  size_t used = 0;
+  buf[0] = '\0';
+  for (size_t k = 0; k < r->nmodel && used < n; k++)
+    used += (size_t)snprintf(buf + used, n - used, "%s%s", k ? " / " : "",
+                             above[k] ? "above" : "below");
 }
 
 void run_print_ride(FILE *f, const run_result *r) {
@@ -148,14 +210,26 @@ void run_print_ride(FILE *f, const run_result *r) {
     fprintf(f, "pitchx: ride: not evaluated: %s\n", d->why);
     return;
   }
-  fprintf(f, "pitchx: ride at x = %.4g m, t >= %.4g s (analytic, ode, deviation):\n", d->point_x_m,
-          d->start_s);
-  for (int i = 0; i < RUN_RIDE_N; i++)
-    fprintf(f, "pitchx:   %-34s %12.6g %12.6g %+9.4f %%\n", run_ride_metrics[i].label,
-            d->value[0][i], d->value[1][i], 100 * d->dev_rel[i]);
-  fprintf(f, "pitchx:   ride verdict: %s (absorbed power %s / %s %.3g W, shock %s / %s %.3g g)\n",
-          d->same_verdict ? "the same in both models" : "the models DISAGREE",
-          d->above_limit[0] ? "above" : "below", d->above_limit[1] ? "above" : "below", d->limit_w,
-          d->above_shock[0] ? "above" : "below", d->above_shock[1] ? "above" : "below",
-          RIDE_SHOCK_LIMIT_G);
+  char line[1024];
+  size_t u = 0;
+  for (size_t k = 0; k < r->nmodel && u < sizeof line; k++)
+    u += (size_t)snprintf(line + u, sizeof line - u, "%s, ", r->model[k].ops->name);
+  fprintf(f, "pitchx: ride at x = %.4g m, t >= %.4g s (%sdeviation):\n", d->point_x_m, d->start_s,
+          line);
+  for (int i = 0; i < RUN_RIDE_N; i++) {
+    u = (size_t)snprintf(line, sizeof line, "pitchx:   %-34s", run_ride_metrics[i].label);
+    for (size_t k = 0; k < r->nmodel && u < sizeof line; k++)
+      u += (size_t)snprintf(line + u, sizeof line - u, " %12.6g", d->value[k][i]);
+    for (size_t p = 0; p + 1 < r->nmodel && u < sizeof line; p++)
+      u += (size_t)snprintf(line + u, sizeof line - u, " %+9.4f %%",
+                            100 * r->pair[p].ride_dev_rel[i]);
+    fprintf(f, "%s\n", line);
+  }
+  char sa[256], ss[256];
+  sides(r, d->above_limit, sa, sizeof sa);
+  sides(r, d->above_shock, ss, sizeof ss);
+  fprintf(f, "pitchx:   ride verdict: %s (absorbed power %s %.3g W, shock %s %.3g g)\n",
+          d->same_verdict ? (r->nmodel == 2 ? "the same in both models" : "the same in every model")
+                          : "the models DISAGREE",
+          sa, d->limit_w, ss, RIDE_SHOCK_LIMIT_G);
 }

@@ -22,8 +22,8 @@ const char *run_ode_version(void) {
 }
 
 const cmp_channel *run_channel(const run_result *r, const char *name) {
-  for (size_t i = 0; i < r->cmp.nchan; i++)
-    if (strcmp(r->cmp.chan[i].name, name) == 0) return &r->cmp.chan[i];
+  for (size_t i = 0; i < r->pair[0].cmp.nchan; i++)
+    if (strcmp(r->pair[0].cmp.chan[i].name, name) == 0) return &r->pair[0].cmp.chan[i];
   return NULL;
 }
 
@@ -350,6 +350,98 @@ int run_html_open(px_out *o, report_html *h, const char *dir, const char *title,
   return PX_OK;
 }
 
+/* ---------------------------------------------------------------- the models of a run */
+
+/* The engine's own settlement record, when the table is one whose record this file knows:
+ * a table whose settle is the analytic (ODE) table's writes an analytic_equilibrium
+ * (mbd_equilibrium) into model_eq's detail (models.h). NULL for any other table. */
+static const analytic_equilibrium *analytic_detail(const run_model *m) {
+  return m->ops->settle == model_analytic_ops.settle &&
+                 m->eq.detail_size == sizeof(analytic_equilibrium)
+             ? (const analytic_equilibrium *)(const void *)m->eq.detail.bytes
+             : NULL;
+}
+static const mbd_equilibrium *mbd_detail(const run_model *m) {
+  return m->ops->settle == model_ode_ops.settle && m->eq.detail_size == sizeof(mbd_equilibrium)
+             ? (const mbd_equilibrium *)(const void *)m->eq.detail.bytes
+             : NULL;
+}
+
+/* the method a model ran with, for "runs": the built-in tables' own, else the table's name */
+const char *run_model_method(const run_model *m, const cfg_config *c) {
+  if (m->ops->create == model_analytic_ops.create)
+    return cfg_integrator_names[c->analytic.integrator];
+  if (m->ops->create == model_ode_ops.create)
+    return c->mbd.stepper == CFG_STEPPER_WORLD ? "world" : "quick";
+  return m->ops->name;
+}
+
+/* one model's settlement object in "equilibrium" */
+static void json_model_eq(report_json *j, const run_result *r, size_t k) {
+  const run_model *m = &r->model[k];
+  const analytic_equilibrium *ae = analytic_detail(m);
+  const mbd_equilibrium *me = mbd_detail(m);
+  if (ae) {
+    run_json_equilibrium(j, ae);
+    return;
+  }
+  report_json_begin_object(j);
+  report_json_kv_number(j, "theta_rad", m->eq.theta);
+  report_json_kv_number(j, "theta_deg", m->eq.theta * 180 / M_PI);
+  report_json_kv_number(j, "phi_rad", m->eq.phi);
+  report_json_kv_number(j, "phi_deg", m->eq.phi * 180 / M_PI);
+  if (me) {
+    report_json_kv_number(j, "residual_rad_s2", me->residual_rad_s2);
+    report_json_kv_int(j, "settle_steps", me->steps);
+    report_json_kv_number(j, "settle_simulated_s", me->settle_s);
+  } else {
+    report_json_kv_number(j, "residual", m->eq.residual);
+    report_json_kv_string(j, "residual_unit", m->eq.residual_unit ? m->eq.residual_unit : "");
+    report_json_kv_string(j, "note", m->eq.note);
+  }
+  report_json_end_object(j);
+}
+
+static void json_eq_difference(report_json *j, const model_eq *e, const model_eq *ref) {
+  report_json_begin_object(j);
+  report_json_kv_number(j, "theta_rad", e->theta - ref->theta);
+  report_json_kv_number(j, "phi_rad", e->phi - ref->phi);
+  report_json_kv_number(j, "theta_deg", (e->theta - ref->theta) * 180 / M_PI);
+  report_json_kv_number(j, "phi_deg", (e->phi - ref->phi) * 180 / M_PI);
+  report_json_end_object(j);
+}
+
+/* "models" (with more than two): each model's name, engine version and role */
+static void json_models(report_json *j, const run_result *r) {
+  report_json_key(j, "models");
+  report_json_begin_array(j);
+  for (size_t k = 0; k < r->nmodel; k++) {
+    report_json_begin_object(j);
+    report_json_kv_string(j, "name", r->model[k].ops->name);
+    report_json_kv_string(j, "engine_version", r->model[k].ops->engine_version());
+    report_json_kv_string(j, "role", k ? "test" : "reference");
+    report_json_end_object(j);
+  }
+  report_json_end_array(j);
+}
+
+/* "more_comparisons" (with more than two models): every pair after the first */
+void run_json_more_comparisons(report_json *j, const run_result *r) {
+  report_json_key(j, "more_comparisons");
+  report_json_begin_array(j);
+  for (size_t p = 1; p < r->npair; p++) {
+    const run_pair *q = &r->pair[p];
+    report_json_begin_object(j);
+    report_json_kv_string(j, "reference", r->model[q->ref].ops->name);
+    report_json_kv_string(j, "test", r->model[q->test].ops->name);
+    report_json_kv_bool(j, "gated", q->gated);
+    report_json_key(j, "comparison");
+    run_json_comparison(j, &q->cmp);
+    report_json_end_object(j);
+  }
+  report_json_end_array(j);
+}
+
 /* the members of one reading's report, inside an open object */
 void run_json_run_members(report_json *j, const run_result *r, int det) {
   const cfg_config *c = &r->cfg;
@@ -403,25 +495,19 @@ void run_json_run_members(report_json *j, const run_result *r, int det) {
 
   report_json_key(j, "equilibrium");
   report_json_begin_object(j);
-  report_json_key(j, "analytic");
-  run_json_equilibrium(j, &r->eq);
-  report_json_key(j, "ode");
-  report_json_begin_object(j);
-  report_json_kv_number(j, "theta_rad", r->meq.theta);
-  report_json_kv_number(j, "theta_deg", r->meq.theta * 180 / M_PI);
-  report_json_kv_number(j, "phi_rad", r->meq.phi);
-  report_json_kv_number(j, "phi_deg", r->meq.phi * 180 / M_PI);
-  report_json_kv_number(j, "residual_rad_s2", r->meq.residual_rad_s2);
-  report_json_kv_int(j, "settle_steps", r->meq.steps);
-  report_json_kv_number(j, "settle_simulated_s", r->meq.settle_s);
-  report_json_end_object(j);
-  report_json_key(j, "difference");
-  report_json_begin_object(j);
-  report_json_kv_number(j, "theta_rad", r->meq.theta - r->eq.theta);
-  report_json_kv_number(j, "phi_rad", r->meq.phi - r->eq.phi);
-  report_json_kv_number(j, "theta_deg", (r->meq.theta - r->eq.theta) * 180 / M_PI);
-  report_json_kv_number(j, "phi_deg", (r->meq.phi - r->eq.phi) * 180 / M_PI);
-  report_json_end_object(j);
+  for (size_t k = 0; k < r->nmodel; k++) {
+    report_json_key(j, r->model[k].ops->name);
+    json_model_eq(j, r, k);
+  }
+  for (size_t k = 1; k < r->nmodel; k++) { /* each engine's against the reference's */
+    if (k == 2) {
+      report_json_key(j, "differences");
+      report_json_begin_object(j);
+    }
+    report_json_key(j, k == 1 ? "difference" : r->model[k].ops->name);
+    json_eq_difference(j, &r->model[k].eq, &r->model[0].eq);
+  }
+  if (r->nmodel > 2) report_json_end_object(j);
   report_json_end_object(j);
 
   report_json_kv_bool(j, "modes_stable", r->modes.stable);
@@ -430,23 +516,28 @@ void run_json_run_members(report_json *j, const run_result *r, int det) {
 
   report_json_key(j, "runs");
   report_json_begin_object(j);
-  report_json_key(j, "analytic");
-  json_stats(j, cfg_integrator_names[c->analytic.integrator], &r->st_analytic, r->analytic.n, det,
-             c->station.tire == CFG_TIRE_UNILATERAL, c->station.kt);
-  report_json_key(j, "ode");
-  json_stats(j, c->mbd.stepper == CFG_STEPPER_WORLD ? "world" : "quick", &r->st_ode, r->ode.n, det,
-             c->station.tire == CFG_TIRE_UNILATERAL, c->station.kt);
+  for (size_t k = 0; k < r->nmodel; k++) {
+    const run_model *m = &r->model[k];
+    report_json_key(j, m->ops->name);
+    json_stats(j, run_model_method(m, c), &m->st, m->out.n, det,
+               c->station.tire == CFG_TIRE_UNILATERAL, c->station.kt);
+  }
   report_json_end_object(j);
 
+  if (r->nmodel > 2) json_models(j, r);
   report_json_key(j, "comparison");
-  run_json_comparison(j, &r->cmp);
+  run_json_comparison(j, &r->pair[0].cmp);
+  if (r->nmodel > 2) run_json_more_comparisons(j, r);
   run_json_ride(j, r);
 
   report_json_key(j, "timing");
   report_json_begin_object(j);
   report_json_kv_number(j, "settle_s", det ? 0 : r->t_settle_s);
-  report_json_kv_number(j, "analytic_run_s", det ? 0 : r->t_analytic_s);
-  report_json_kv_number(j, "ode_run_s", det ? 0 : r->t_ode_s);
+  for (size_t k = 0; k < r->nmodel; k++) {
+    char key[64];
+    snprintf(key, sizeof key, "%s_run_s", r->model[k].ops->name);
+    report_json_kv_number(j, key, det ? 0 : r->model[k].t_run_s);
+  }
   report_json_kv_number(j, "compare_s", det ? 0 : r->t_compare_s);
   report_json_end_object(j);
 }
@@ -490,25 +581,44 @@ size_t run_junit_cmp_cases(const cmp_result *c, const char *cls, report_case *ca
   return n;
 }
 
+/* every pair's cases, the first pair's first: the engines against the reference under
+   pitchx.CONFIG.TEST_vs_REF (gated unless info), the pairs of engines the same way, always
+   information only */
 size_t run_junit_cases(const run_result *r, report_case *cases, size_t max, run_case_text *text,
                        int info, int det) {
-  char cls[256];
-  snprintf(cls, sizeof cls, "pitchx.%s.ode_vs_analytic", r->cfg.name);
-  return run_junit_cmp_cases(&r->cmp, cls, cases, max, text, info, det ? 0 : r->t_compare_s);
+  size_t n = 0;
+  for (size_t p = 0; p < r->npair && n < max; p++) {
+    const run_pair *q = &r->pair[p];
+    char cls[256];
+    snprintf(cls, sizeof cls, "pitchx.%s.%s_vs_%s", r->cfg.name, r->model[q->test].ops->name,
+             r->model[q->ref].ops->name);
+    n += run_junit_cmp_cases(&q->cmp, cls, cases + n, max - n, text + n, info || !q->gated,
+                             det ? 0 : r->t_compare_s);
+  }
+  return n;
 }
 
 static int write_junit(const run_result *r, const char *path, int det, px_err *err) {
-  report_case cases[64];
-  static run_case_text text[64];
-  size_t n = run_junit_cases(r, cases, 64, text, 0, det);
+  size_t max = RUN_JUNIT_PAIR_CASES * (r->npair ? r->npair : 1);
+  report_case *cases = calloc(max, sizeof *cases);
+  run_case_text *text = calloc(max, sizeof *text);
+  int rc = PX_OK;
+  px_out o;
+  if (!cases || !text) {
+    rc = px_errorf(err, PX_ERUN, "report: out of memory");
+    goto done;
+  }
+  size_t n = run_junit_cases(r, cases, max, text, 0, det);
   report_kv props[RUN_JUNIT_NPROPS];
   run_junit_props(props, r->cfg.name, r->cfg.source);
   report_suite s = {r->cfg.name, cases, n, props, RUN_JUNIT_NPROPS};
-  px_out o;
-  int rc = px_out_open(&o, path, err);
-  if (rc) return rc;
+  if ((rc = px_out_open(&o, path, err))) goto done;
   rc = report_junit_write_suites(o.f, "pitchx", &s, 1, det ? 0 : time(NULL), det, err);
-  return px_out_finish(&o, rc, err);
+  rc = px_out_finish(&o, rc, err);
+done:
+  free(cases);
+  free(text);
+  return rc;
 }
 
 /* ---------------------------------------------------------------- tables shared by md/html */
@@ -522,8 +632,10 @@ static void fmt(char *b, size_t n, const char *f, double v) {
 
 /* rows: quantity, analytic, ode, deviation; cells out[nrows][4][64], cells[k] = cell[k] for
  * each of the 4 maxrows cells (a table's cells) */
-size_t run_summary_rows(const run_result *r, char (*cell)[64], const char **cells, size_t maxrows) {
-  const cmp_channel *h = run_channel(r, "theta_ddot_rad_s2");
+size_t run_summary_rows(const cmp_result *c, char (*cell)[64], const char **cells, size_t maxrows) {
+  const cmp_channel *h = NULL;
+  for (size_t i = 0; i < c->nchan && !h; i++)
+    if (strcmp(c->chan[i].name, "theta_ddot_rad_s2") == 0) h = &c->chan[i];
   size_t n = 0;
   for (size_t k = 0; k < 4 * maxrows; k++)
     cells[k] = cell[k];
@@ -576,6 +688,56 @@ static void criteria_free(criteria_cells *t) {
   t->cells = NULL;
 }
 
+/* the name of pair p's reference (side 0) or test (side 1) */
+static const char *pair_name(const run_result *r, size_t p, int side) {
+  return r->model[side ? r->pair[p].test : r->pair[p].ref].ops->name;
+}
+
+/* "REF vs TEST" and whether it is gated */
+static void pair_title(const run_result *r, size_t p, char *buf, size_t n) {
+  snprintf(buf, n, "%s vs %s (%s)", pair_name(r, p, 1), pair_name(r, p, 0),
+           r->pair[p].gated ? "gated: an engine against the reference"
+                            : "information only: two engines, not gated");
+}
+
+/* with more than two models: which run, and what is gated */
+static void models_sentence(const run_result *r, char *buf, size_t n) {
+  size_t u = (size_t)snprintf(buf, n, "Models:");
+  for (size_t k = 0; k < r->nmodel && u < n; k++)
+    u += (size_t)snprintf(buf + u, n - u, "%s %s (%s %s)", k ? "," : "", r->model[k].ops->name,
+                          k ? "engine" : "the reference,", r->model[k].ops->engine_version());
+  if (u < n)
+    snprintf(buf + u, n - u,
+             ". Every engine is compared with the reference and gated; every pair of engines is "
+             "compared too, as information.");
+}
+
+/* a pair after the first (more than two models): its section of report.md */
+static int md_pair(FILE *f, const run_result *r, size_t p, px_err *err) {
+  const cmp_result *c = &r->pair[p].cmp;
+  char title[256];
+  pair_title(r, p, title, sizeof title);
+  fprintf(f, "\n### %s\n\n", title);
+  char cell[8][64];
+  const char *cells[8];
+  size_t nr = run_summary_rows(c, cell, cells, 2);
+  const char *hdr[4] = {"quantity", pair_name(r, p, 0), pair_name(r, p, 1), "deviation"};
+  int rc = report_md_table(f, 4, hdr, cells, nr, err);
+  if (rc) return rc;
+  fprintf(f, "\n");
+  criteria_cells cc;
+  if (!criteria_table(c, &cc)) return px_errorf(err, PX_ERUN, "report: out of memory");
+  rc = report_md_table(f, 4, criteria_header, cc.cells, c->ncrit, err);
+  criteria_free(&cc);
+  if (rc) return rc;
+  char words[2048];
+  run_verdict_words(c, words, sizeof words);
+  fprintf(f, "\nVerdict: %s%s.\n", words, r->pair[p].gated ? "" : " (information only)");
+  if (run_divergence_sentence(c, pair_name(r, p, 0), pair_name(r, p, 1), words, sizeof words))
+    fprintf(f, "\n%s\n", words);
+  return PX_OK;
+}
+
 static int write_md(const run_result *r, const char *path, px_err *err) {
   px_out o;
   int rc = px_out_open(&o, path, err);
@@ -587,26 +749,35 @@ static int write_md(const run_result *r, const char *path, px_err *err) {
           "(reference), %g s (%g m) at %g km/h; pitchx %s, SUNDIALS %s, ODE %s; config `%s`.\n\n",
           r->cfg.run.duration_s, r->cfg.run.distance_m, r->cfg.terrain.speed_kmh, px_version(),
           run_sundials_version(), run_ode_version(), r->cfg.source);
+  if (r->nmodel > 2) {
+    char line[1024];
+    models_sentence(r, line, sizeof line);
+    fprintf(f, "%s\n\n", line);
+  }
   char cell[8][64];
   const char *cells[8];
-  size_t nr = run_summary_rows(r, cell, cells, 2);
-  const char *hdr[4] = {"quantity", "analytic", "ode", "deviation"};
+  size_t nr = run_summary_rows(&r->pair[0].cmp, cell, cells, 2);
+  const char *hdr[4] = {"quantity", pair_name(r, 0, 0), pair_name(r, 0, 1), "deviation"};
   rc = report_md_table(f, 4, hdr, cells, nr, err);
   if (rc || (rc = run_md_ride(f, r, err))) goto fail;
   fprintf(f, "\n");
   criteria_cells cc;
-  if (!criteria_table(&r->cmp, &cc)) {
+  if (!criteria_table(&r->pair[0].cmp, &cc)) {
     rc = px_errorf(err, PX_ERUN, "report: out of memory");
     goto fail;
   }
-  rc = report_md_table(f, 4, criteria_header, cc.cells, r->cmp.ncrit, err);
+  rc = report_md_table(f, 4, criteria_header, cc.cells, r->pair[0].cmp.ncrit, err);
   criteria_free(&cc);
   if (rc) goto fail;
   char words[2048];
-  run_verdict_words(&r->cmp, words, sizeof words);
+  run_verdict_words(&r->pair[0].cmp, words, sizeof words);
   fprintf(f, "\nVerdict: %s.\n", words);
-  if (run_divergence_sentence(&r->cmp, "analytic", "ode", words, sizeof words))
+  if (run_divergence_sentence(&r->pair[0].cmp, pair_name(r, 0, 0), pair_name(r, 0, 1), words,
+                              sizeof words))
     fprintf(f, "\n%s\n", words);
+  for (size_t p = 1; p < r->npair && !rc; p++)
+    rc = md_pair(f, r, p, err);
+  if (rc) goto fail;
   for (int i = 0; i < r->cfg.nwarnings; i++)
     fprintf(f, "\n- note: %s", r->cfg.warnings[i]);
   fprintf(f, "\n");
@@ -616,6 +787,60 @@ fail:
 }
 
 /* ---------------------------------------------------------------- report.html */
+
+/* one model's row of the settlement table: name (method), theta, phi, residual */
+static void eq_cells(const run_model *m, char (*row)[64]) {
+  const analytic_equilibrium *ae = analytic_detail(m);
+  const mbd_equilibrium *me = mbd_detail(m);
+  snprintf(row[0], 64, "%s (%s)", m->ops->name, ae ? "KINSOL" : me ? "relaxation" : "its own");
+  fmt(row[1], 64, "%.6f", m->eq.theta * 180 / M_PI);
+  fmt(row[2], 64, "%.6f", m->eq.phi * 180 / M_PI);
+  if (ae)
+    snprintf(row[3], 64, "residual %.2g of gravity moment", ae->residual_rel);
+  else if (me)
+    snprintf(row[3], 64, "residual %.2g rad/s^2", me->residual_rad_s2);
+  else
+    snprintf(row[3], 64, "residual %.2g %s", m->eq.residual,
+             m->eq.residual_unit ? m->eq.residual_unit : "");
+}
+
+/* one model's row of the runs table */
+static void run_cells(const run_model *m, const cfg_config *c, char (*row)[96]) {
+  if (m->ops->create == model_ode_ops.create) {
+    snprintf(row[0], 96, "%s: %s, step %.3g s", m->ops->name, c->mbd.stepper ? "quick" : "world",
+             c->mbd.step_s);
+    snprintf(row[1], 96, "%ld steps", m->st.steps);
+    return;
+  }
+  snprintf(row[0], 96, "%s: %s", m->ops->name, run_model_method(m, c));
+  if (m->st.rhs_evals >= 0)
+    snprintf(row[1], 96, "%ld steps, %ld rhs evaluations", m->st.steps, m->st.rhs_evals);
+  else
+    snprintf(row[1], 96, "%ld steps", m->st.steps);
+}
+
+/* a pair after the first (more than two models): its part of report.html */
+static void html_pair(report_html *h, const run_result *r, size_t p, int level) {
+  const cmp_result *c = &r->pair[p].cmp;
+  char title[256], words[2048];
+  pair_title(r, p, title, sizeof title);
+  report_html_heading(h, level, title);
+  run_verdict_words(c, words, sizeof words);
+  report_html_paragraph(h, words);
+  if (run_divergence_sentence(c, pair_name(r, p, 0), pair_name(r, p, 1), words, sizeof words))
+    report_html_paragraph(h, words);
+  char cell[8][64], href[80], htest[80];
+  const char *cells[8];
+  size_t nr = run_summary_rows(c, cell, cells, 2);
+  snprintf(href, sizeof href, "%s (reference)", pair_name(r, p, 0));
+  snprintf(htest, sizeof htest, "%s (test)", pair_name(r, p, 1));
+  const char *hdr[4] = {"quantity", href, htest, "deviation"};
+  report_html_table(h, "Pitch acceleration", 4, hdr, cells, nr);
+  criteria_cells cc;
+  if (criteria_table(c, &cc))
+    report_html_table(h, "Criteria", 4, criteria_header, cc.cells, c->ncrit);
+  criteria_free(&cc);
+}
 
 void run_html_reading(report_html *h, const run_result *r, const run_figs *figs, int level) {
   char buf[1024];
@@ -631,38 +856,42 @@ void run_html_reading(report_html *h, const run_result *r, const run_figs *figs,
            100 * c->compare.peak_tol_rel, 100 * c->compare.rms_tol_rel);
   report_html_verdict(h, r->verdict == PX_OK, buf);
   char words[2048];
-  run_verdict_words(&r->cmp, words, sizeof words);
+  run_verdict_words(&r->pair[0].cmp, words, sizeof words);
   report_html_paragraph(h, words);
-  if (run_divergence_sentence(&r->cmp, "analytic", "ode", words, sizeof words))
+  if (run_divergence_sentence(&r->pair[0].cmp, pair_name(r, 0, 0), pair_name(r, 0, 1), words,
+                              sizeof words))
     report_html_paragraph(h, words);
+  if (r->nmodel > 2) {
+    models_sentence(r, words, sizeof words);
+    report_html_paragraph(h, words);
+  }
   for (int i = 0; i < c->nwarnings; i++)
     report_html_paragraph(h, c->warnings[i]);
   if (r->eq.implausible) report_html_paragraph(h, r->eq.note);
 
   char cell[8][64];
   const char *cells[8];
-  size_t nr = run_summary_rows(r, cell, cells, 2);
-  const char *hdr[4] = {"quantity", "analytic (reference)", "ode (test)", "deviation"};
+  size_t nr = run_summary_rows(&r->pair[0].cmp, cell, cells, 2);
+  char href[80], htest[80];
+  snprintf(href, sizeof href, "%s (reference)", pair_name(r, 0, 0));
+  snprintf(htest, sizeof htest, "%s (test)", pair_name(r, 0, 1));
+  const char *hdr[4] = {"quantity", href, htest, "deviation"};
   report_html_table(h, "Pitch acceleration, the paper's two figures of merit", 4, hdr, cells, nr);
 
-  char eqc[3][4][64];
+  char eqc[RUN_MODEL_MAX + 1][4][64];
   const char *eh[4] = {"equilibrium", "theta (deg)", "phi (deg)", "note"};
-  snprintf(eqc[0][0], 64, "analytic (KINSOL)");
-  fmt(eqc[0][1], 64, "%.6f", r->eq.theta * 180 / M_PI);
-  fmt(eqc[0][2], 64, "%.6f", r->eq.phi * 180 / M_PI);
-  snprintf(eqc[0][3], 64, "residual %.2g of gravity moment", r->eq.residual_rel);
-  snprintf(eqc[1][0], 64, "ode (relaxation)");
-  fmt(eqc[1][1], 64, "%.6f", r->meq.theta * 180 / M_PI);
-  fmt(eqc[1][2], 64, "%.6f", r->meq.phi * 180 / M_PI);
-  snprintf(eqc[1][3], 64, "residual %.2g rad/s^2", r->meq.residual_rad_s2);
-  snprintf(eqc[2][0], 64, "difference");
-  fmt(eqc[2][1], 64, "%.3g", (r->meq.theta - r->eq.theta) * 180 / M_PI);
-  fmt(eqc[2][2], 64, "%.3g", (r->meq.phi - r->eq.phi) * 180 / M_PI);
-  snprintf(eqc[2][3], 64, "ode - analytic");
-  const char *ec[12];
-  for (int i = 0; i < 12; i++)
+  size_t ne = 0;
+  for (size_t k = 0; k < r->nmodel; k++, ne++)
+    eq_cells(&r->model[k], eqc[ne]);
+  snprintf(eqc[ne][0], 64, "difference");
+  fmt(eqc[ne][1], 64, "%.3g", (r->model[1].eq.theta - r->model[0].eq.theta) * 180 / M_PI);
+  fmt(eqc[ne][2], 64, "%.3g", (r->model[1].eq.phi - r->model[0].eq.phi) * 180 / M_PI);
+  snprintf(eqc[ne][3], 64, "%s - %s", pair_name(r, 0, 1), pair_name(r, 0, 0));
+  ne++;
+  const char *ec[4 * (RUN_MODEL_MAX + 1)];
+  for (size_t i = 0; i < 4 * ne; i++)
     ec[i] = eqc[i / 4][i % 4];
-  report_html_table(h, "Static settlement", 4, eh, ec, 3);
+  report_html_table(h, "Static settlement", 4, eh, ec, ne);
 
   char mc[4][5][64];
   const char *mh[5] = {"mode", "natural frequency (Hz)", "damping ratio", "damped frequency (Hz)",
@@ -683,34 +912,35 @@ void run_html_reading(report_html *h, const run_result *r, const run_figs *figs,
 
   run_html_ride(h, r);
   criteria_cells cc;
-  if (criteria_table(&r->cmp, &cc))
-    report_html_table(h, "Criteria", 4, criteria_header, cc.cells, r->cmp.ncrit);
+  if (criteria_table(&r->pair[0].cmp, &cc))
+    report_html_table(h, "Criteria", 4, criteria_header, cc.cells, r->pair[0].cmp.ncrit);
   criteria_free(&cc);
+  for (size_t p = 1; p < r->npair; p++)
+    html_pair(h, r, p, level);
 
-  char tcell[4][2][96];
+  char tcell[RUN_MODEL_MAX + 2][2][96];
   const char *th[2] = {"model run", "figures"};
-  snprintf(tcell[0][0], 96, "analytic: %s", cfg_integrator_names[c->analytic.integrator]);
-  snprintf(tcell[0][1], 96, "%ld steps, %ld rhs evaluations", r->st_analytic.steps,
-           r->st_analytic.rhs_evals);
-  snprintf(tcell[1][0], 96, "ode: %s, step %.3g s", c->mbd.stepper ? "quick" : "world",
-           c->mbd.step_s);
-  snprintf(tcell[1][1], 96, "%ld steps", r->st_ode.steps);
+  size_t nt = 0;
+  for (size_t k = 0; k < r->nmodel; k++, nt++)
+    run_cells(&r->model[k], c, tcell[nt]);
   if (c->station.tire == CFG_TIRE_UNILATERAL) {
-    snprintf(tcell[2][0], 96, "wheel lifted off (unilateral tyre)");
-    snprintf(tcell[2][1], 96, "%.2f %% of the time, largest gap %.4g m",
-             100 * tire_summary_fraction(&r->st_analytic.tire),
-             fmax(0.0, -r->st_analytic.tire.min_force_N) / c->station.kt);
+    snprintf(tcell[nt][0], 96, "wheel lifted off (unilateral tyre)");
+    snprintf(tcell[nt][1], 96, "%.2f %% of the time, largest gap %.4g m",
+             100 * tire_summary_fraction(&r->model[0].st.tire),
+             fmax(0.0, -r->model[0].st.tire.min_force_N) / c->station.kt);
   } else {
-    snprintf(tcell[2][0], 96, "tyre in tension (lift-off)");
-    snprintf(tcell[2][1], 96, "%.2f %% of the time, most tensile %.4g N",
-             100 * tire_summary_fraction(&r->st_analytic.tire), r->st_analytic.tire.min_force_N);
+    snprintf(tcell[nt][0], 96, "tyre in tension (lift-off)");
+    snprintf(tcell[nt][1], 96, "%.2f %% of the time, most tensile %.4g N",
+             100 * tire_summary_fraction(&r->model[0].st.tire), r->model[0].st.tire.min_force_N);
   }
-  snprintf(tcell[3][0], 96, "terrain");
-  snprintf(tcell[3][1], 96, "%zu samples at %.4g m/s", r->tr.n, r->tr.v);
-  const char *tcp[8];
-  for (int i = 0; i < 8; i++)
+  nt++;
+  snprintf(tcell[nt][0], 96, "terrain");
+  snprintf(tcell[nt][1], 96, "%zu samples at %.4g m/s", r->tr.n, r->tr.v);
+  nt++;
+  const char *tcp[2 * (RUN_MODEL_MAX + 2)];
+  for (size_t i = 0; i < 2 * nt; i++)
     tcp[i] = tcell[i / 2][i % 2];
-  report_html_table(h, "Runs", 2, th, tcp, 4);
+  report_html_table(h, "Runs", 2, th, tcp, nt);
   report_html_paragraph(h, r->tr.description);
 
   for (int i = 0; i < RUN_NFIG; i++) {
@@ -721,7 +951,6 @@ void run_html_reading(report_html *h, const run_result *r, const run_figs *figs,
              px_version(), run_sundials_version(), run_ode_version());
     report_html_figure(h, figs->svg[i], cap);
   }
-  (void)level;
 }
 
 static int write_html(const run_result *r, const run_figs *figs, const char *path, px_err *err) {
@@ -745,7 +974,7 @@ int run_write_terrain_csv(const run_result *r, const char *path, px_err *err) {
   int rc = px_out_open(&o, path, err);
   if (rc) return rc;
   fprintf(o.f, "t_s,x_m,terrain_m\n");
-  const trace *a = &r->analytic;
+  const trace *a = &r->model[0].out;
   for (size_t i = 0; i < a->n; i++) {
     /* %.17g each (report_fmt_g17 writes the same bytes without printf) */
     char line[3 * 32];
@@ -767,10 +996,12 @@ int run_write_reports(const run_result *r, const char *dir, int det, px_err *err
   int rc;
 #define PATH(name)                                                                                 \
   if ((rc = px_path_join(path, sizeof path, dir, name, err))) return rc
-  PATH("analytic.csv");
-  if ((rc = report_write_trace_csv(path, &r->analytic, err))) return rc;
-  PATH("ode.csv");
-  if ((rc = report_write_trace_csv(path, &r->ode, err))) return rc;
+  for (size_t k = 0; k < r->nmodel; k++) { /* NAME.csv, each model's trace */
+    char name[96];
+    snprintf(name, sizeof name, "%s.csv", r->model[k].ops->name);
+    PATH(name);
+    if ((rc = report_write_trace_csv(path, &r->model[k].out, err))) return rc;
+  }
   PATH("terrain.csv");
   if ((rc = run_write_terrain_csv(r, path, err))) return rc;
   PATH("report.json");

@@ -2,8 +2,8 @@
  * from its own trace (docs/ride.md), their deviation, the ride verdicts, and the [ride] gates
  * as criteria of the run's comparison (so that they flow into the verdict and JUnit).
  *
- *   dev_rel = (M_ode - M_analytic) / |M_analytic|, gated |dev_rel| <= [ride] *_tol_rel
- *   same verdict: (P_analytic >= limit_w) == (P_ode >= limit_w) and likewise for 2.5 g
+ *   per pair: dev_rel = (M_test - M_ref) / |M_ref|, gated |dev_rel| <= [ride] *_tol_rel
+ *   same verdict: (P_ref >= limit_w) == (P_test >= limit_w) and likewise for 2.5 g
  */
 #include "run.h"
 
@@ -95,39 +95,41 @@ static int add_crit(cmp_result *res, const char *name, const char *chan, double 
   return PX_OK;
 }
 
-static int gate_metrics(run_result *r) {
+/* the [ride] gates of pair q onto its criteria */
+static int gate_metrics(run_result *r, run_pair *q) {
   const run_ride *d = &r->ride;
+  const char *rn = r->model[q->ref].ops->name, *tn = r->model[q->test].ops->name;
+  size_t a = q->ref, b = q->test;
   for (int i = 0; i < RUN_RIDE_N; i++) {
     const char *chan;
     double tol = metric_tol(&r->cfg.ride, i, &chan);
     if (!(tol > 0)) continue;
-    double v = d->dev_rel[i];
+    double v = q->ride_dev_rel[i];
     int noise = 0; /* the channel agrees within its noise floor at every sample */
-    for (size_t c = 0; c < r->cmp.nchan; c++)
-      if (!strcmp(r->cmp.chan[c].name, chan)) noise = r->cmp.chan[c].within_floor;
+    for (size_t c = 0; c < q->cmp.nchan; c++)
+      if (!strcmp(q->cmp.chan[c].name, chan)) noise = q->cmp.chan[c].within_floor;
     int pass = (isfinite(v) && fabs(v) <= tol) || noise;
     char name[32], msg[512];
     snprintf(name, sizeof name, "%.24s_rel", run_ride_metrics[i].json);
-    snprintf(msg, sizeof msg,
-             "ride: %s: analytic %.6g, ode %.6g, deviation %+.4g %% (tolerance %.4g %%)%s: %s",
-             run_ride_metrics[i].label, d->value[0][i], d->value[1][i], 100 * v, 100 * tol,
-             noise && !(fabs(v) <= tol) ? " (the channel differs by less than its noise floor)"
-                                        : "",
-             pass ? "pass" : "FAIL");
-    if (add_crit(&r->cmp, name, chan, v, tol, pass, msg)) return PX_ERUN;
+    snprintf(
+        msg, sizeof msg, "ride: %s: %s %.6g, %s %.6g, deviation %+.4g %% (tolerance %.4g %%)%s: %s",
+        run_ride_metrics[i].label, rn, d->value[a][i], tn, d->value[b][i], 100 * v, 100 * tol,
+        noise && !(fabs(v) <= tol) ? " (the channel differs by less than its noise floor)" : "",
+        pass ? "pass" : "FAIL");
+    if (add_crit(&q->cmp, name, chan, v, tol, pass, msg)) return PX_ERUN;
   }
   if (!r->cfg.ride.gate_verdict) return PX_OK;
-  int differ = (d->above_limit[0] != d->above_limit[1]) + (d->above_shock[0] != d->above_shock[1]);
+  int differ = (d->above_limit[a] != d->above_limit[b]) + (d->above_shock[a] != d->above_shock[b]);
   char msg[512];
   snprintf(msg, sizeof msg,
            "ride: verdicts: absorbed power %.4g / %.4g W against %.4g W (%s / %s), shock %.4g / "
-           "%.4g g against %.4g g (%s / %s), analytic / ode: %s",
-           d->value[0][RUN_RIDE_ABSORBED], d->value[1][RUN_RIDE_ABSORBED], d->limit_w,
-           d->above_limit[0] ? "above" : "below", d->above_limit[1] ? "above" : "below",
-           d->value[0][RUN_RIDE_SHOCK], d->value[1][RUN_RIDE_SHOCK], RIDE_SHOCK_LIMIT_G,
-           d->above_shock[0] ? "above" : "below", d->above_shock[1] ? "above" : "below",
+           "%.4g g against %.4g g (%s / %s), %s / %s: %s",
+           d->value[a][RUN_RIDE_ABSORBED], d->value[b][RUN_RIDE_ABSORBED], d->limit_w,
+           d->above_limit[a] ? "above" : "below", d->above_limit[b] ? "above" : "below",
+           d->value[a][RUN_RIDE_SHOCK], d->value[b][RUN_RIDE_SHOCK], RIDE_SHOCK_LIMIT_G,
+           d->above_shock[a] ? "above" : "below", d->above_shock[b] ? "above" : "below", rn, tn,
            differ ? "the models DISAGREE" : "the same verdict");
-  return add_crit(&r->cmp, "ride_same_verdict", "az_m_s2", differ, 0.0, differ == 0, msg);
+  return add_crit(&q->cmp, "ride_same_verdict", "az_m_s2", differ, 0.0, differ == 0, msg);
 }
 
 /* ---------------------------------------------------------------- a run */
@@ -139,13 +141,12 @@ int run_ride_evaluate(run_result *r, px_err *err) {
   d->point_x_m = cfg_ride_point_x(c);
   d->start_s = c->ride.start_s;
   d->limit_w = c->ride.limit_w;
-  const trace *tr[2] = {&r->analytic, &r->ode};
-  for (int k = 0; k < 2; k++) {
+  for (size_t k = 0; k < r->nmodel; k++) {
     char why[RIDE_WHY_MAX];
-    int st = run_ride_trace(tr[k], c, &d->m[k], why, sizeof why);
+    int st = run_ride_trace(&r->model[k].out, c, &d->m[k], why, sizeof why);
     if (st == RIDE_ERUN) return px_errorf(err, PX_ERUN, "ride: %s", why);
     if (st != RIDE_OK) {
-      snprintf(d->why, sizeof d->why, "%s trace: %s", k ? "ode" : "analytic", why);
+      snprintf(d->why, sizeof d->why, "%s trace: %s", r->model[k].ops->name, why);
       return PX_OK;
     }
     for (int i = 0; i < RUN_RIDE_N; i++)
@@ -153,12 +154,22 @@ int run_ride_evaluate(run_result *r, px_err *err) {
     d->above_limit[k] = d->m[k].absorbed_w >= d->limit_w;
     d->above_shock[k] = d->m[k].shock_above_limit;
   }
-  for (int i = 0; i < RUN_RIDE_N; i++)
-    d->dev_rel[i] = (d->value[1][i] - d->value[0][i]) / fabs(d->value[0][i]);
-  d->same_verdict =
-      d->above_limit[0] == d->above_limit[1] && d->above_shock[0] == d->above_shock[1];
+  d->same_verdict = 1;
+  for (size_t p = 0; p < r->npair; p++) {
+    run_pair *q = &r->pair[p];
+    for (int i = 0; i < RUN_RIDE_N; i++)
+      q->ride_dev_rel[i] = (d->value[q->test][i] - d->value[q->ref][i]) / fabs(d->value[q->ref][i]);
+    q->ride_same_verdict = d->above_limit[q->ref] == d->above_limit[q->test] &&
+                           d->above_shock[q->ref] == d->above_shock[q->test];
+    d->same_verdict &= q->ride_same_verdict;
+  }
   d->evaluated = 1;
-  if (gate_metrics(r)) return px_errorf(err, PX_ERUN, "ride: no memory for the gates");
-  r->verdict = r->cmp.status;
+  int verdict = PX_OK;
+  for (size_t p = 0; p < r->npair; p++) {
+    if (gate_metrics(r, &r->pair[p]))
+      return px_errorf(err, PX_ERUN, "ride: no memory for the gates");
+    if (r->pair[p].gated && r->pair[p].cmp.status != PX_OK) verdict = PX_FAIL;
+  }
+  r->verdict = verdict;
   return PX_OK;
 }

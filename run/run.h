@@ -90,24 +90,28 @@ typedef struct run_ride_info {
 } run_ride_info;
 extern const run_ride_info run_ride_metrics[RUN_RIDE_N];
 
+/* models in one run: the reference and up to RUN_MODEL_MAX - 1 engines beside it */
+#define RUN_MODEL_MAX 8
+/* every engine against the reference, then every pair of engines */
+#define RUN_PAIR_MAX (RUN_MODEL_MAX * (RUN_MODEL_MAX - 1) / 2)
+
 typedef struct run_ride {
-  int evaluated;               /* 1: both models' metrics computed */
+  int evaluated;               /* 1: every model's metrics computed */
   char why[RIDE_WHY_MAX + 64]; /* when not evaluated: why (e.g. the span is too short) */
   double point_x_m, start_s, limit_w;
-  ride_metrics m[2]; /* 0 analytic, 1 ode */
-  double value[2][RUN_RIDE_N];
-  double dev_rel[RUN_RIDE_N]; /* (ode - analytic) / |analytic| */
-  int above_limit[2];         /* absorbed power >= limit_w */
-  int above_shock[2];         /* shock >= 2.5 g */
-  int same_verdict;           /* both models on the same side of limit_w and of 2.5 g */
+  ride_metrics m[RUN_MODEL_MAX]; /* per model, in run_result.model's order */
+  double value[RUN_MODEL_MAX][RUN_RIDE_N];
+  int above_limit[RUN_MODEL_MAX]; /* absorbed power >= limit_w */
+  int above_shock[RUN_MODEL_MAX]; /* shock >= 2.5 g */
+  int same_verdict;               /* every model on the same side of limit_w and of 2.5 g */
 } run_ride;
 
 /* The metric value of m (RUN_RIDE_*). */
 double run_ride_value(const ride_metrics *m, int metric);
 
-/* Computes both models' ride metrics of r into r->ride and appends the [ride] gates (the
- * *_tol_rel that are > 0, and gate_verdict) to r->cmp's criteria, updating r->cmp.status and
- * r->verdict. A span too short for the metrics leaves r->ride.evaluated 0 with the reason and
+/* Computes every model's ride metrics of r into r->ride, each pair's deviations into its
+ * run_pair, and appends the [ride] gates (the *_tol_rel that are > 0, and gate_verdict) to
+ * each pair's criteria, updating its cmp.status and r->verdict (the gated pairs'). A span too short for the metrics leaves r->ride.evaluated 0 with the reason and
  * gates nothing. PX_OK, or PX_ERUN (no memory). */
 struct run_result;
 int run_ride_evaluate(struct run_result *r, px_err *err);
@@ -199,54 +203,73 @@ int run_ride_guard(const cfg_config *c, const run_ride_opts *o, int allow_long, 
 int run_write_ride(const run_ride_course *rc, size_t n, const run_ride_opts *o, const cfg_config *c,
                    const char *dir, int det, px_err *err);
 
+/* One model of a run: slot 0 is the reference (model_at(0)), run in this process; every
+ * other runs in its own generic child (run_model_start), all started at once. */
+typedef struct run_model {
+  const model_ops *ops;
+  trace out;       /* its rows */
+  run_stats st;    /* its statistics */
+  model_eq eq;     /* its own settlement (the engine's record in eq.detail) */
+  double t_run_s;  /* wall time of its run, s (a child's: from its start to its end) */
+  run_child child; /* an engine's process while it runs (run_begin .. run_finish) */
+  int reaped;      /* 1 when run_engines_done has reaped the process; status holds */
+  int status;      /* its wait status */
+  double t_end;    /* px_now() when the process was seen to have ended */
+} run_model;
+
+/* One comparison of a run: model test against model ref (indices into run_result.model).
+ * The first nmodel - 1 pairs are every engine against the reference (gated: the verdict is
+ * theirs), then every pair of engines (ref < test; information, not gated). */
+typedef struct run_pair {
+  size_t ref, test;
+  int gated;
+  cmp_result cmp;
+  double ride_dev_rel[RUN_RIDE_N]; /* (M_test - M_ref) / |M_ref| */
+  int ride_same_verdict;           /* both on the same side of limit_w and of 2.5 g */
+} run_pair;
+
 /* Everything one `pitchx run` produces for one config. */
 typedef struct run_result {
   cfg_config cfg;
   terrain tr;
-  analytic_equilibrium eq;
-  analytic_modes modes;
-  mbd_equilibrium meq;
-  trace analytic, ode;
-  run_stats st_analytic, st_ode;
-  cmp_result cmp;
-  run_ride ride;     /* both models' ride metrics (run_ride_evaluate, in run_finish) */
-  int verdict;       /* PX_OK or PX_FAIL (cmp.status) */
+  analytic_equilibrium eq; /* the reference's settlement (its model_eq detail) */
+  analytic_modes modes;    /* linearized about it */
+  size_t nmodel;           /* every registered model, the reference first (at most
+                              RUN_MODEL_MAX) */
+  run_model model[RUN_MODEL_MAX];
+  size_t npair;
+  run_pair pair[RUN_PAIR_MAX];
+  run_ride ride;     /* every model's ride metrics (run_ride_evaluate, in run_finish) */
+  int verdict;       /* PX_OK or PX_FAIL: every gated pair's cmp.status */
   double t_settle_s; /* wall time per stage, s */
-  double t_analytic_s;
-  double t_ode_s;
   double t_compare_s;
   double t_report_s;
-  /* the engine process while it runs (run_begin .. run_end): the table it runs (ODE's, the
-     one engine beside the reference for now) in the generic child run_model_start */
-  const model_ops *engine;
-  run_child ode_child;
-  int ode_reaped; /* 1 when run_ode_done has reaped the process; ode_status holds */
-  int ode_status; /* its wait status */
   double t_begin;
-  double t_ode_end; /* px_now() when the ODE process was seen to have ended */
+  void *ref_instance; /* the reference's instance between run_begin and run_reference */
 } run_result;
 
-/* Settles, runs both models on the same terrain samples and compares them (reference: the
- * analytic model). Returns PX_OK/PX_FAIL (the verdict) or PX_EINPUT/PX_ERUN. r must be
- * released with run_free in every case. */
+/* Settles, runs every model on the same terrain samples and compares them (every engine
+ * against the reference, every pair of engines). Returns PX_OK/PX_FAIL (the verdict) or
+ * PX_EINPUT/PX_ERUN. r must be released with run_free in every case. */
 int run_both(const cfg_config *c, run_result *r, px_err *err);
 
 /* The same in two halves, so that several configs' engine processes run at once:
- * begin settles and starts the ODE model in its own process; end runs the analytic model,
- * collects the ODE trace and compares. Call run_end (or run_free) after a begin. */
+ * begin builds the terrain, settles the reference and starts every engine in its own
+ * process; end runs the reference, collects the engines' traces and compares. Call run_end (or
+ * run_free) after a begin. */
 int run_begin(const cfg_config *c, run_result *r, px_err *err);
 int run_end(run_result *r, px_err *err);
 
 /* run_end in two halves, so that a caller with several runs can compare (and write) the
- * first whose engine process has ended while another still runs: run_analytic runs the
- * analytic model (on failure it stops the ODE process); run_finish collects the ODE trace
- * (waiting for the process) and compares. run_end is the two in a row. */
-int run_analytic(run_result *r, px_err *err);
+ * first whose engine processes have ended while another still runs: run_reference runs the
+ * reference model (on failure it stops the engine processes); run_finish collects the
+ * engines' traces (waiting for the processes) and compares. run_end is the two in a row. */
+int run_reference(run_result *r, px_err *err);
 int run_finish(run_result *r, px_err *err);
 
-/* 1 when r's ODE process has ended (reaped without blocking; run_finish then does not
- * wait), 0 while it runs. */
-int run_ode_done(run_result *r);
+/* 1 when every engine process of r has ended (reaped without blocking; run_finish then does
+ * not wait), 0 while one runs. */
+int run_engines_done(run_result *r);
 void run_free(run_result *r);
 
 /* Writes analytic.csv, ode.csv, terrain.csv, report.json, junit.xml, report.md and

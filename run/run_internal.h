@@ -28,6 +28,8 @@ int run_html_open(px_out *o, report_html *h, const char *dir, const char *title,
 void run_json_header(report_json *j, const char *command, int det);
 void run_json_run_members(report_json *j, const run_result *r, int det);
 void run_json_comparison(report_json *j, const cmp_result *c);
+/* "more_comparisons": every pair of r after the first (written only with more than two models) */
+void run_json_more_comparisons(report_json *j, const run_result *r);
 /* "status": "ok" and "verdict": "pass" | "fail" (PX_OK or not) */
 void run_json_outcome(report_json *j, int verdict);
 /* the text behind one JUnit case: classname, name and the sentence */
@@ -41,12 +43,17 @@ size_t run_junit_cases(const run_result *r, report_case *cases, size_t max, run_
 /* the same for any comparison, under classname cls */
 size_t run_junit_cmp_cases(const cmp_result *c, const char *cls, report_case *cases, size_t max,
                            run_case_text *text, int info, double time_s);
+/* the method model m ran with ("cvode-bdf", "world"; another table: its name) */
+const char *run_model_method(const run_model *m, const cfg_config *c);
+/* JUnit cases of every pair: at most this many per pair */
+#define RUN_JUNIT_PAIR_CASES 64
 void run_html_reading(report_html *h, const run_result *r, const run_figs *figs, int level);
 /* the ride part of the reports (run/report_ride.c) */
 void run_json_ride(report_json *j, const run_result *r);
 int run_md_ride(FILE *f, const run_result *r, px_err *err);
 void run_html_ride(report_html *h, const run_result *r);
-size_t run_summary_rows(const run_result *r, char (*cell)[64], const char **cells, size_t maxrows);
+/* quantity, reference, test, deviation of theta_ddot: peak and RMS (2 rows) */
+size_t run_summary_rows(const cmp_result *c, char (*cell)[64], const char **cells, size_t maxrows);
 
 /* ---------------------------------------------------------------- figures (report_figlib.c) */
 

@@ -62,8 +62,8 @@ static void case_json_body(report_json *j, const sweep_plan *p, const case_out *
   report_json_end_array(j);
   report_json_key(j, "criteria");
   report_json_begin_array(j);
-  for (size_t i = 0; c->r && i < c->r->cmp.ncrit; i++) {
-    const cmp_criterion *k = &c->r->cmp.crit[i];
+  for (size_t i = 0; c->r && i < c->r->pair[0].cmp.ncrit; i++) {
+    const cmp_criterion *k = &c->r->pair[0].cmp.crit[i];
     report_json_begin_object(j);
     report_json_kv_string(j, "channel", k->channel);
     report_json_kv_string(j, "name", k->name);
@@ -78,8 +78,8 @@ static void case_json_body(report_json *j, const sweep_plan *p, const case_out *
 }
 
 static void case_json_stats(report_json *j, const case_out *c) {
-  const run_stats *a = c->r ? &c->r->st_analytic : NULL;
-  const run_stats *o = c->r ? &c->r->st_ode : NULL;
+  const run_stats *a = c->r ? &c->r->model[0].st : NULL;
+  const run_stats *o = c->r ? &c->r->model[1].st : NULL;
   long v[SWEEP_NSTAT] = {-1, -1, -1, -1, -1, -1, -1, -1};
   if (a) {
     long w[SWEEP_NSTAT] = {a->steps,      a->rhs_evals,   a->jac_evals, a->err_fails,
@@ -93,7 +93,7 @@ static void case_json_stats(report_json *j, const case_out *c) {
   report_json_end_object(j);
   double t[SWEEP_NTIME] = {0};
   if (c->r && !c->det) {
-    t[0] = c->r->t_settle_s, t[1] = c->r->t_analytic_s, t[2] = c->r->t_ode_s;
+    t[0] = c->r->t_settle_s, t[1] = c->r->model[0].t_run_s, t[2] = c->r->model[1].t_run_s;
     t[3] = c->r->t_compare_s;
     t[4] = px_now() - c->t0;
   }
@@ -161,8 +161,8 @@ static int case_keep(const run_result *r, const char *dir, int id, const px_err 
 /* the smallest margin over the case's criteria, as the gathering step ranks the cases */
 static double case_margin(const run_result *r) {
   double m = INFINITY;
-  for (size_t i = 0; i < r->cmp.ncrit; i++)
-    if (r->cmp.crit[i].margin < m) m = r->cmp.crit[i].margin;
+  for (size_t i = 0; i < r->pair[0].cmp.ncrit; i++)
+    if (r->pair[0].cmp.crit[i].margin < m) m = r->pair[0].cmp.crit[i].margin;
   return m;
 }
 
@@ -191,8 +191,9 @@ int sweep_case_run(const sweep_plan *p, const char *base, int id, const sweep_ex
   }
   char message[1024] = "";
   if (!ran) snprintf(message, sizeof message, "%s", why.msg);
-  for (size_t i = 0; ran && i < r.cmp.ncrit && !message[0]; i++)
-    if (!r.cmp.crit[i].pass) snprintf(message, sizeof message, "%s", r.cmp.crit[i].message);
+  for (size_t i = 0; ran && i < r.pair[0].cmp.ncrit && !message[0]; i++)
+    if (!r.pair[0].cmp.crit[i].pass)
+      snprintf(message, sizeof message, "%s", r.pair[0].cmp.crit[i].message);
   int keep = keep_run || o->report_only || status != PX_OK;
   /* a passing case that may be the worst keeps its report now (sweep/worst.c); its result
      says run_report false, and the gathering keeps or removes the report */

@@ -46,10 +46,10 @@ static void test_flat_road_passes(void **state) {
   run_result r;
   px_err e = {0};
   int v = run_both(&c, &r, &e);
-  for (size_t i = 0; i < r.cmp.ncrit; i++)
-    if (!r.cmp.crit[i].pass) print_message("failing: %s\n", r.cmp.crit[i].message);
+  for (size_t i = 0; i < r.pair[0].cmp.ncrit; i++)
+    if (!r.pair[0].cmp.crit[i].pass) print_message("failing: %s\n", r.pair[0].cmp.crit[i].message);
   assert_int_equal(v, PX_OK);
-  const cmp_channel *h = chan(&r.cmp, "theta_ddot_rad_s2");
+  const cmp_channel *h = chan(&r.pair[0].cmp, "theta_ddot_rad_s2");
   assert_true(h->within_floor);
   assert_true(h->max_abs_err > c.compare.abs_floor); /* the old floor alone would fail it */
   assert_true(h->max_abs_err <= h->abs_floor);
@@ -62,11 +62,11 @@ static void test_flat_road_passes(void **state) {
   }
   assert_float_equal(h->abs_floor, want, 1e-12 * want);
   /* every trace column but the forces and torques is within its floor on a flat road */
-  for (size_t i = 0; i < r.cmp.nchan; i++) {
-    const char *nm = r.cmp.chan[i].name;
+  for (size_t i = 0; i < r.pair[0].cmp.nchan; i++) {
+    const char *nm = r.pair[0].cmp.chan[i].name;
     if (strstr(nm, "_N")) continue;
-    if (!r.cmp.chan[i].within_floor) print_message("%s above its floor\n", nm);
-    assert_true(r.cmp.chan[i].within_floor);
+    if (!r.pair[0].cmp.chan[i].within_floor) print_message("%s above its floor\n", nm);
+    assert_true(r.pair[0].cmp.chan[i].within_floor);
   }
   run_free(&r);
 }
@@ -86,8 +86,8 @@ static void tables(const run_result *r, cmp_table *a, cmp_table *b, cmp_options 
   px_err e = {0};
   cmp_table_init(a);
   cmp_table_init(b);
-  assert_int_equal(cmp_table_from_trace(&r->analytic, "analytic", a, &e), PX_OK);
-  assert_int_equal(cmp_table_from_trace(&r->ode, "ode", b, &e), PX_OK);
+  assert_int_equal(cmp_table_from_trace(&r->model[0].out, "analytic", a, &e), PX_OK);
+  assert_int_equal(cmp_table_from_trace(&r->model[1].out, "ode", b, &e), PX_OK);
   cmp_options_init(o, &r->cfg.compare);
   run_noise_floors(&r->cfg, &r->modes, o);
 }

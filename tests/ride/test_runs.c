@@ -47,7 +47,7 @@ static void point_acceleration_both_models(void **state) {
   assert_int_equal(cfg_load("paper-knm", sets, 2, &c, &e), PX_OK);
   int st = run_both(&c, &r, &e);
   assert_true(st == PX_OK || st == PX_FAIL);
-  double ea = rel_err(&r.analytic, 2.0), eo = rel_err(&r.ode, 2.0);
+  double ea = rel_err(&r.model[0].out, 2.0), eo = rel_err(&r.model[1].out, 2.0);
   print_message("a_z against the formula at x = 2 m: analytic %.3g, ode %.3g (relative RMS)\n", ea,
                 eo);
   assert_true(ea < 1e-12);
@@ -67,16 +67,18 @@ static void ride_metrics_within_default_gates(void **state) {
   assert_int_equal(cfg_load("paper-knm", sets, 1, &c, &e), PX_OK);
   assert_int_equal(run_both(&c, &r, &e), PX_OK);
   assert_true(r.ride.evaluated && r.ride.same_verdict);
-  print_message("paper-knm 8 s: Wk RMS %+.4f %%, We RMS %+.4f %%, VDV %+.4f %%, MTVV %+.4f %%, "
-                "P %+.4f %%, shock %+.4f %%\n",
-                100 * r.ride.dev_rel[RUN_RIDE_WK_RMS], 100 * r.ride.dev_rel[RUN_RIDE_WE_RMS],
-                100 * r.ride.dev_rel[RUN_RIDE_VDV], 100 * r.ride.dev_rel[RUN_RIDE_MTVV],
-                100 * r.ride.dev_rel[RUN_RIDE_ABSORBED], 100 * r.ride.dev_rel[RUN_RIDE_SHOCK]);
+  print_message(
+      "paper-knm 8 s: Wk RMS %+.4f %%, We RMS %+.4f %%, VDV %+.4f %%, MTVV %+.4f %%, "
+      "P %+.4f %%, shock %+.4f %%\n",
+      100 * r.pair[0].ride_dev_rel[RUN_RIDE_WK_RMS], 100 * r.pair[0].ride_dev_rel[RUN_RIDE_WE_RMS],
+      100 * r.pair[0].ride_dev_rel[RUN_RIDE_VDV], 100 * r.pair[0].ride_dev_rel[RUN_RIDE_MTVV],
+      100 * r.pair[0].ride_dev_rel[RUN_RIDE_ABSORBED],
+      100 * r.pair[0].ride_dev_rel[RUN_RIDE_SHOCK]);
   int nride = 0;
-  for (size_t i = 0; i < r.cmp.ncrit; i++)
-    if (!strncmp(r.cmp.crit[i].name, "ride_", 5)) {
+  for (size_t i = 0; i < r.pair[0].cmp.ncrit; i++)
+    if (!strncmp(r.pair[0].cmp.crit[i].name, "ride_", 5)) {
       nride++;
-      assert_true(r.cmp.crit[i].pass);
+      assert_true(r.pair[0].cmp.crit[i].pass);
     }
   assert_int_equal(nride, 7);
   /* a gate tighter than the measured deviation fails the run's verdict */
