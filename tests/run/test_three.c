@@ -1,0 +1,224 @@
+/* A third model registered at run time is run, compared and reported by `pitchx run` and
+ * `pitchx paper` (their library pipelines: run_both + run_write_reports, run_paper) with no
+ * other change.
+ *
+ * The model is the analytic table under the name "analytic-rk4" whose create forces the rk4
+ * integrator (1 ms steps). Expected, independently of the reports' code:
+ *  - three models in registry order, and three pairs: ode against analytic and analytic-rk4
+ *    against analytic (gated), analytic-rk4 against ode (information);
+ *  - NAME.csv for each model, 1.5 s at 1 kHz: a header and rows 0..1500;
+ *  - report.json names the model in "models", in "runs", in "equilibrium", in the ride metrics
+ *    and in "more_comparisons" (both of its pairs, the engine pair not gated);
+ *  - junit.xml has its cases under pitchx.paper-knm.analytic-rk4_vs_analytic and, skipped
+ *    (information only), under pitchx.paper-knm.analytic-rk4_vs_ode; report.md a section each;
+ *  - the verdict is every gated pair's: with the third model's tyre stiffer by 5 % its pair
+ *    fails (peak and RMS of theta_ddot move by more than the 0.45 % / 0.33 % gates) and so
+ *    does the run, while ode against analytic still passes;
+ *  - `pitchx paper`: both readings' folders hold analytic-rk4.csv, the combined report.json
+ *    and junit.xml carry its pairs. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <cmocka.h>
+
+#include "run.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+static char dir[] = "/tmp/pitchx-three-XXXXXX";
+static int stiffer; /* 1: the third model's tyre is 5 % stiffer (read in the child after fork) */
+
+static int rk4_create(const cfg_config *c, const terrain *tr, void **out, px_err *err) {
+  cfg_config k = *c;
+  k.analytic.integrator = CFG_INT_RK4;
+  if (stiffer) k.station.kt *= 1.05;
+  return model_analytic_ops.create(&k, tr, out, err);
+}
+
+static model_ops rk4_ops;
+
+static char *slurp(const char *path) {
+  FILE *f = fopen(path, "rb");
+  if (!f) fail_msg("%s: cannot open", path);
+  fseek(f, 0, SEEK_END);
+  long n = ftell(f);
+  fseek(f, 0, SEEK_SET);
+  char *s = malloc((size_t)n + 1);
+  assert_non_null(s);
+  assert_int_equal(fread(s, 1, (size_t)n, f), (size_t)n);
+  s[n] = '\0';
+  fclose(f);
+  return s;
+}
+
+static size_t count(const char *s, const char *what) {
+  size_t n = 0;
+  for (const char *p = s; (p = strstr(p, what)); p += strlen(what))
+    n++;
+  return n;
+}
+
+static void want(const char *text, const char *file, const char *what) {
+  if (!strstr(text, what)) fail_msg("%s lacks '%s'", file, what);
+}
+
+static void check_csv(const char *folder, const char *name, size_t rows) {
+  char path[512];
+  snprintf(path, sizeof path, "%s/%s.csv", folder, name);
+  char *s = slurp(path);
+  assert_int_equal(count(s, "\n"), rows + 1);
+  free(s);
+}
+
+static void short_config(const char *preset, cfg_config *c) {
+  px_err err = {0};
+  if (cfg_preset(preset, c, &err)) fail_msg("%s", err.msg);
+  c->run.duration_s = 1.5;
+  c->ride.start_s = 0.2; /* the ride metrics too, on this short run */
+}
+
+/* the files of one run's folder: each model's trace, report.json, junit.xml, report.md */
+static void check_run_folder(const char *folder, const char *cfgname, size_t rows) {
+  static const char *const names[3] = {"analytic", "ode", "analytic-rk4"};
+  for (int k = 0; k < 3; k++)
+    check_csv(folder, names[k], rows);
+  char path[512], cls[128];
+  snprintf(path, sizeof path, "%s/report.json", folder);
+  char *json = slurp(path);
+  want(json, path, "\"models\": [");
+  want(json, path, "\"name\": \"analytic-rk4\"");
+  want(json, path, "\"more_comparisons\": [");
+  want(json, path, "\"more_pairs\": [");
+  assert_int_equal(count(json, "\"test\": \"analytic-rk4\""), 4); /* 2 pairs x (cmp, ride) */
+  want(json, path,
+       "\"reference\": \"ode\",\n      \"test\": \"analytic-rk4\",\n      \"gated\": "
+       "false");
+  want(json, path, "\"analytic-rk4_run_s\"");
+  /* runs, equilibrium and ride: an object each */
+  assert_true(count(json, "\"analytic-rk4\": {") >= 3);
+  free(json);
+  snprintf(path, sizeof path, "%s/junit.xml", folder);
+  char *xml = slurp(path);
+  snprintf(cls, sizeof cls, "classname=\"pitchx.%s.analytic-rk4_vs_analytic\"", cfgname);
+  want(xml, path, cls);
+  snprintf(cls, sizeof cls, "classname=\"pitchx.%s.analytic-rk4_vs_ode\"", cfgname);
+  want(xml, path, cls);
+  free(xml);
+  snprintf(path, sizeof path, "%s/report.md", folder);
+  char *md = slurp(path);
+  want(md, path, "### analytic-rk4 vs analytic (gated");
+  want(md, path, "### analytic-rk4 vs ode (information only");
+  free(md);
+}
+
+static void test_run_reports_three_models(void **state) {
+  (void)state;
+  static cfg_config c;
+  static run_result r;
+  short_config("paper-knm", &c);
+  px_err err = {0};
+  int rc = run_both(&c, &r, &err);
+  if (rc != PX_OK) fail_msg("run: %d: %s", rc, err.msg);
+  assert_int_equal(r.nmodel, 3);
+  assert_ptr_equal(r.model[2].ops, &rk4_ops);
+  assert_int_equal(r.npair, 3);
+  size_t want_pairs[3][3] = {{0, 1, 1}, {0, 2, 1}, {1, 2, 0}};
+  for (int p = 0; p < 3; p++) {
+    assert_int_equal(r.pair[p].ref, want_pairs[p][0]);
+    assert_int_equal(r.pair[p].test, want_pairs[p][1]);
+    assert_int_equal(r.pair[p].gated, (int)want_pairs[p][2]);
+    assert_true(r.pair[p].cmp.ncrit > 0);
+  }
+  /* rk4 at 1 ms against CVODE: the same answer well within the gates */
+  assert_int_equal(r.pair[1].cmp.status, PX_OK);
+  char folder[256];
+  snprintf(folder, sizeof folder, "%s/run", dir);
+  assert_int_equal(mkdir(folder, 0777), 0);
+  if (run_write_reports(&r, folder, 1, &err)) fail_msg("%s", err.msg);
+  check_run_folder(folder, "paper-knm", 1501);
+  run_free(&r);
+}
+
+static void test_third_model_gates_the_verdict(void **state) {
+  (void)state;
+  static cfg_config c;
+  static run_result r;
+  short_config("paper-knm", &c);
+  px_err err = {0};
+  stiffer = 1;
+  int rc = run_both(&c, &r, &err);
+  stiffer = 0;
+  assert_int_equal(rc, PX_FAIL);
+  assert_int_equal(r.verdict, PX_FAIL);
+  assert_int_equal(r.pair[0].cmp.status, PX_OK);   /* ode against analytic */
+  assert_int_equal(r.pair[1].cmp.status, PX_FAIL); /* the stiffer model against analytic */
+  run_free(&r);
+}
+
+static void test_paper_reports_three_models(void **state) {
+  (void)state;
+  static cfg_config c[2];
+  static run_result r[2];
+  short_config("paper", &c[0]);
+  short_config("paper-knm", &c[1]);
+  char out[256];
+  snprintf(out, sizeof out, "%s/paper", dir);
+  px_err err = {0};
+  int verdict[2];
+  run_paper_times t;
+  int rc = run_paper(c, out, 1, r, verdict, &t, &err);
+  if (rc != PX_OK && rc != PX_FAIL) fail_msg("paper: %d: %s", rc, err.msg);
+  char folder[512];
+  snprintf(folder, sizeof folder, "%s/paper-knm", out);
+  check_run_folder(folder, "paper-knm", 1501);
+  snprintf(folder, sizeof folder, "%s/paper", out);
+  check_run_folder(folder, "paper", 1501);
+  char path[512];
+  snprintf(path, sizeof path, "%s/report.json", out);
+  char *json = slurp(path);
+  /* paper-knm's members, then each reading's more_comparisons */
+  assert_int_equal(count(json, "\"more_comparisons\": ["), 3);
+  free(json);
+  snprintf(path, sizeof path, "%s/junit.xml", out);
+  char *xml = slurp(path);
+  want(xml, path, "classname=\"pitchx.paper-knm.analytic-rk4_vs_analytic\"");
+  want(xml, path, "classname=\"pitchx.paper.analytic-rk4_vs_ode\"");
+  free(xml);
+  snprintf(path, sizeof path, "%s/report.md", out);
+  char *md = slurp(path);
+  want(md, path, "pitchx paper-knm: analytic vs analytic-rk4");
+  free(md);
+  for (int k = 0; k < 2; k++)
+    run_free(&r[k]);
+}
+
+static int setup(void **state) {
+  (void)state;
+  rk4_ops = model_analytic_ops;
+  rk4_ops.name = "analytic-rk4";
+  rk4_ops.summary = "the paper's equations, fixed-step RK4";
+  rk4_ops.create = rk4_create;
+  px_err err = {0};
+  if (model_register(&rk4_ops, &err)) return -1;
+  return mkdtemp(dir) ? 0 : -1;
+}
+
+static int teardown(void **state) {
+  (void)state;
+  char cmd[128];
+  snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
+  return system(cmd) == 0 ? 0 : -1;
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_run_reports_three_models),
+      cmocka_unit_test(test_third_model_gates_the_verdict),
+      cmocka_unit_test(test_paper_reports_three_models),
+  };
+  return cmocka_run_group_tests(tests, setup, teardown);
+}
