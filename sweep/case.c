@@ -46,6 +46,9 @@ static const char *crit_unit(const cmp_criterion *k) {
   return k->kind == CMP_K_BAND ? "dB" : "1";
 }
 
+static void case_json_criteria(report_json *j, const cmp_result *res);
+static void case_json_more_pairs(report_json *j, const run_result *r);
+
 static void case_json_body(report_json *j, const sweep_plan *p, const case_out *c) {
   report_json_kv_int(j, "id", c->id);
   report_json_kv_string(j, "status", sweep_status_name(c->status));
@@ -61,9 +64,15 @@ static void case_json_body(report_json *j, const sweep_plan *p, const case_out *
     report_json_string(j, sets[f]);
   report_json_end_array(j);
   report_json_key(j, "criteria");
+  case_json_criteria(j, c->r ? &c->r->pair[0].cmp : NULL);
+  if (c->r && c->r->nmodel > 2) case_json_more_pairs(j, c->r);
+}
+
+/* the criteria of one pair (none without a run) */
+static void case_json_criteria(report_json *j, const cmp_result *res) {
   report_json_begin_array(j);
-  for (size_t i = 0; c->r && i < c->r->pair[0].cmp.ncrit; i++) {
-    const cmp_criterion *k = &c->r->pair[0].cmp.crit[i];
+  for (size_t i = 0; res && i < res->ncrit; i++) {
+    const cmp_criterion *k = &res->crit[i];
     report_json_begin_object(j);
     report_json_kv_string(j, "channel", k->channel);
     report_json_kv_string(j, "name", k->name);
@@ -72,6 +81,24 @@ static void case_json_body(report_json *j, const sweep_plan *p, const case_out *
     report_json_kv_string(j, "unit", crit_unit(k));
     report_json_kv_number(j, "margin", k->margin);
     report_json_kv_bool(j, "passed", k->pass);
+    report_json_end_object(j);
+  }
+  report_json_end_array(j);
+}
+
+/* with more than two models: every pair after the first, with its criteria */
+static void case_json_more_pairs(report_json *j, const run_result *r) {
+  report_json_key(j, "more_pairs");
+  report_json_begin_array(j);
+  for (size_t p = 1; p < r->npair; p++) {
+    const run_pair *q = &r->pair[p];
+    report_json_begin_object(j);
+    report_json_kv_string(j, "reference", r->model[q->ref].ops->name);
+    report_json_kv_string(j, "test", r->model[q->test].ops->name);
+    report_json_kv_bool(j, "gated", q->gated);
+    report_json_kv_string(j, "verdict", q->cmp.status == PX_OK ? "pass" : "fail");
+    report_json_key(j, "criteria");
+    case_json_criteria(j, &q->cmp);
     report_json_end_object(j);
   }
   report_json_end_array(j);
@@ -161,8 +188,9 @@ static int case_keep(const run_result *r, const char *dir, int id, const px_err 
 /* the smallest margin over the case's criteria, as the gathering step ranks the cases */
 static double case_margin(const run_result *r) {
   double m = INFINITY;
-  for (size_t i = 0; i < r->pair[0].cmp.ncrit; i++)
-    if (r->pair[0].cmp.crit[i].margin < m) m = r->pair[0].cmp.crit[i].margin;
+  for (size_t p = 0; p < r->npair; p++) /* every gated pair's (every engine's) */
+    for (size_t i = 0; r->pair[p].gated && i < r->pair[p].cmp.ncrit; i++)
+      if (r->pair[p].cmp.crit[i].margin < m) m = r->pair[p].cmp.crit[i].margin;
   return m;
 }
 
@@ -191,9 +219,15 @@ int sweep_case_run(const sweep_plan *p, const char *base, int id, const sweep_ex
   }
   char message[1024] = "";
   if (!ran) snprintf(message, sizeof message, "%s", why.msg);
-  for (size_t i = 0; ran && i < r.pair[0].cmp.ncrit && !message[0]; i++)
-    if (!r.pair[0].cmp.crit[i].pass)
-      snprintf(message, sizeof message, "%s", r.pair[0].cmp.crit[i].message);
+  for (size_t p = 0; ran && p < r.npair && !message[0]; p++) { /* the first gated failure */
+    const run_pair *q = &r.pair[p];
+    for (size_t i = 0; q->gated && i < q->cmp.ncrit && !message[0]; i++)
+      if (!q->cmp.crit[i].pass && p)
+        snprintf(message, sizeof message, "%s vs %s: %s", r.model[q->test].ops->name,
+                 r.model[q->ref].ops->name, q->cmp.crit[i].message);
+      else if (!q->cmp.crit[i].pass)
+        snprintf(message, sizeof message, "%s", q->cmp.crit[i].message);
+  }
   int keep = keep_run || o->report_only || status != PX_OK;
   /* a passing case that may be the worst keeps its report now (sweep/worst.c); its result
      says run_report false, and the gathering keeps or removes the report */

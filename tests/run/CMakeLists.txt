@@ -5,4 +5,4 @@ pitchx_test(run_provenance SOURCES test_provenance.c LIBS pitchx_run)
 pitchx_test(run_registry SOURCES test_registry.c LIBS pitchx_run)
 # run/: a third model registered at run time ("analytic-rk4") run, compared (every pair) and
 # reported by the run and paper pipelines with no other change; its failing pair fails the run
-pitchx_test(run_three SOURCES test_three.c LIBS pitchx_run)
+pitchx_test(run_three SOURCES test_three.c LIBS pitchx_sweep)

@@ -15,13 +15,16 @@
  *    fails (peak and RMS of theta_ddot move by more than the 0.45 % / 0.33 % gates) and so
  *    does the run, while ode against analytic still passes;
  *  - `pitchx paper`: both readings' folders hold analytic-rk4.csv, the combined report.json
- *    and junit.xml carry its pairs. */
+ *    and junit.xml carry its pairs;
+ *  - `pitchx sweep` (sweep_exec + sweep_gather, a 2-case grid, --keep-runs): each case file
+ *    lists its two further pairs with their criteria, each kept run holds analytic-rk4.csv. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
 #include <cmocka.h>
 
 #include "run.h"
+#include "sweep.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -196,6 +199,37 @@ static void test_paper_reports_three_models(void **state) {
     run_free(&r[k]);
 }
 
+static void test_sweep_reports_three_models(void **state) {
+  (void)state;
+  static const char text[] = "[sweep]\nbase = paper-knm\nterrain.speed_kmh = 20, 30\n";
+  static sweep_spec spec;
+  sweep_plan plan;
+  px_err err = {0};
+  if (sweep_load_buffer("three.ini", text, strlen(text), 0, &spec, &err)) fail_msg("%s", err.msg);
+  if (sweep_plan_build(&spec, &plan, &err)) fail_msg("%s", err.msg);
+  static const char *const sets[] = {"run.duration_s=1.5", "ride.start_s=0.2"};
+  sweep_plan_user_sets(&plan, sets, 2);
+  char out[256];
+  snprintf(out, sizeof out, "%s/sweep", dir);
+  sweep_exec_opts o = {
+      .dir = out, .jobs = 1, .deterministic = 1, .keep_runs = 1, .sets = sets, .nsets = 2};
+  if (sweep_exec(&spec, &plan, &o, &err)) fail_msg("sweep: %s", err.msg);
+  int rc = sweep_gather(&spec, &plan, &o, 0, NULL, NULL, &err);
+  if (rc != PX_OK && rc != PX_FAIL) fail_msg("gather: %d: %s", rc, err.msg);
+  for (int id = 0; id < 2; id++) {
+    char path[512];
+    snprintf(path, sizeof path, "%s/cases/%d.json", out, id);
+    char *json = slurp(path);
+    want(json, path, "\"more_pairs\": [");
+    assert_int_equal(count(json, "\"test\": \"analytic-rk4\""), 2);
+    free(json);
+    snprintf(path, sizeof path, "%s/runs/%d", out, id);
+    check_run_folder(path, "paper-knm", 1501);
+  }
+  sweep_plan_free(&plan);
+  sweep_spec_free(&spec);
+}
+
 static int setup(void **state) {
   (void)state;
   rk4_ops = model_analytic_ops;
@@ -219,6 +253,7 @@ int main(void) {
       cmocka_unit_test(test_run_reports_three_models),
       cmocka_unit_test(test_third_model_gates_the_verdict),
       cmocka_unit_test(test_paper_reports_three_models),
+      cmocka_unit_test(test_sweep_reports_three_models),
   };
   return cmocka_run_group_tests(tests, setup, teardown);
 }
