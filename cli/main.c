@@ -2,6 +2,7 @@
 #include "commands.h"
 #include "config.h"
 #include "core.h"
+#include "models.h"
 
 #include <stdio.h>
 #include <signal.h>
@@ -18,7 +19,8 @@ static const command commands[] = {
     {"terrain", cmd_terrain, "write the base excitation Y(t) on the output grid as CSV"},
     {"equilibrium", cmd_equilibrium, "static settlement under gravity, as JSON"},
     {"modes", cmd_modes, "linearized modes about the equilibrium, as JSON"},
-    {"simulate", cmd_simulate, "run one model (analytic or ode) and write its trace as CSV"},
+    {"simulate", cmd_simulate,
+     "run one model (%s) and write its trace as CSV"}, /* the registry's */
     {"run", cmd_run, "run both models, compare them and write every report"},
     {"compare", cmd_compare, "compare any two traces in time and frequency, with a verdict"},
     {"paper", cmd_paper, "reproduce the paper's validation (both readings, both models)"},
@@ -32,8 +34,19 @@ static void usage(FILE *f) {
   fprintf(f, "usage: pitchx COMMAND [options]   (pitchx COMMAND --help for each)\n"
              "       pitchx --version | --help\n\n"
              "commands:\n");
-  for (int i = 0; i < ncommands; i++)
-    fprintf(f, "  %-12s %s\n", commands[i].name, commands[i].summary);
+  for (int i = 0; i < ncommands; i++) {
+    char line[512], models[256] = "";
+    for (size_t k = 0, n = model_count(); k < n; k++) { /* "analytic or ode", "a, b or c" */
+      size_t u = strlen(models);
+      snprintf(models + u, sizeof models - u, "%s%s",
+               k == 0       ? ""
+               : k + 1 == n ? " or "
+                            : ", ",
+               model_at(k)->name);
+    }
+    snprintf(line, sizeof line, commands[i].summary, models);
+    fprintf(f, "  %-12s %s\n", commands[i].name, line);
+  }
   fprintf(f, "\nexit status:\n");
   for (int s = PX_OK; s <= PX_ERUN; s++)
     fprintf(f, "  %-3d %s\n", s, px_strerror(s));

@@ -4,6 +4,8 @@
 #include "models.h"
 #include "analytic.h"
 
+#include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sundials/sundials_config.h>
@@ -62,6 +64,46 @@ static void model_free(void *m) {
   free(m);
 }
 
+/* ---------------------------------------------------------------- for the reports */
+
+static const char *method(const cfg_config *c) {
+  return cfg_integrator_names[c->analytic.integrator];
+}
+
+static void settings(const cfg_config *c, char *buf, size_t n) {
+  snprintf(buf, n, "%s", method(c));
+}
+
+static const analytic_equilibrium *record(const model_eq *eq) {
+  return eq->detail_size == sizeof(analytic_equilibrium)
+             ? (const analytic_equilibrium *)(const void *)eq->detail.bytes
+             : NULL;
+}
+
+/* the fields of `pitchx equilibrium`'s JSON, in its order */
+static int eq_fields(const model_eq *eq, model_field *f, int max) {
+  const analytic_equilibrium *e = record(eq);
+  if (!e || max < 11) return 0;
+  f[0] = (model_field){"Y0_m", MODEL_FIELD_NUMBER, e->Y0, 0, NULL};
+  f[1] = (model_field){"theta_rad", MODEL_FIELD_NUMBER, e->theta, 0, NULL};
+  f[2] = (model_field){"theta_deg", MODEL_FIELD_NUMBER, e->theta * 180.0 / M_PI, 0, NULL};
+  f[3] = (model_field){"phi_rad", MODEL_FIELD_NUMBER, e->phi, 0, NULL};
+  f[4] = (model_field){"phi_deg", MODEL_FIELD_NUMBER, e->phi * 180.0 / M_PI, 0, NULL};
+  f[5] = (model_field){"residual_Nm", MODEL_FIELD_NUMBER, e->residual_Nm, 0, NULL};
+  f[6] = (model_field){"residual_rel", MODEL_FIELD_NUMBER, e->residual_rel, 0, NULL};
+  f[7] = (model_field){"iterations", MODEL_FIELD_INT, 0, e->iterations, NULL};
+  f[8] = (model_field){"stable", MODEL_FIELD_BOOL, 0, e->stable, NULL};
+  f[9] = (model_field){"implausible", MODEL_FIELD_BOOL, 0, e->implausible, NULL};
+  f[10] = (model_field){"note", MODEL_FIELD_STRING, 0, 0, e->note};
+  return 11;
+}
+
+static void eq_words(const model_eq *eq, char *how, char *residual, size_t n) {
+  const analytic_equilibrium *e = record(eq);
+  snprintf(how, n, "KINSOL");
+  snprintf(residual, n, "residual %.2g of gravity moment", e ? e->residual_rel : NAN);
+}
+
 const model_ops model_analytic_ops = {
     .version = MODEL_OPS_VERSION,
     .name = "analytic",
@@ -73,4 +115,9 @@ const model_ops model_analytic_ops = {
     .settle = settle,
     .simulate = simulate,
     .free = model_free,
+    .method = method,
+    .settings = settings,
+    .eq_fields = eq_fields,
+    .eq_words = eq_words,
+    .library = "SUNDIALS",
 };

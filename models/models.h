@@ -31,7 +31,7 @@ extern "C" {
  * for in its first field; fields are only ever added at the end, and a caller reads a field of
  * version v only from tables whose version >= v. model_register refuses a table of a newer
  * version than this build knows, or an older one than 1. */
-#define MODEL_OPS_VERSION 1
+#define MODEL_OPS_VERSION 2
 
 /* The engine's own equilibrium record, kept whole for the engine's reports: at most this many
  * bytes (analytic: analytic_equilibrium; ode: mbd_equilibrium). */
@@ -51,6 +51,23 @@ typedef struct model_eq {
     void *align_p;
   } detail;
 } model_eq;
+
+/* One field of an engine's own record for the reports (report.json's "equilibrium"): a key
+ * with its unit in the name and a value of one kind. s points into the record. */
+typedef enum model_field_kind {
+  MODEL_FIELD_NUMBER,
+  MODEL_FIELD_INT,
+  MODEL_FIELD_BOOL,
+  MODEL_FIELD_STRING
+} model_field_kind;
+typedef struct model_field {
+  const char *key;
+  model_field_kind kind;
+  double x;      /* NUMBER */
+  long long i;   /* INT, BOOL (0 or 1) */
+  const char *s; /* STRING */
+} model_field;
+#define MODEL_FIELD_MAX 32
 
 typedef struct model_ops {
   int version;         /* MODEL_OPS_VERSION the table was written for */
@@ -74,7 +91,27 @@ typedef struct model_ops {
   int (*simulate)(void *m, trace_sink sink, run_stats *st, px_err *err);
   /* Frees the instance; NULL is accepted. */
   void (*free)(void *m);
+
+  /* ---- version 2: optional, each may be NULL (the reports then say it generically: the
+   * table's name, model_eq's angles and residual); read only from tables of version >= 2 */
+  /* How c runs the engine, a word for report.json's "runs" ("cvode-bdf", "world"). */
+  const char *(*method)(const cfg_config *c);
+  /* The same for people, with its settings ("world, step 5e-05 s"), at most n bytes. */
+  void (*settings)(const cfg_config *c, char *buf, size_t n);
+  /* The engine's own settlement record (eq->detail, as settle wrote it) as report fields in
+   * order, at most max (MODEL_FIELD_MAX); returns their number. */
+  int (*eq_fields)(const model_eq *eq, model_field *out, int max);
+  /* The settlement in words: how it was found ("KINSOL") and its residual ("residual 3e-13 of
+   * gravity moment"), each at most n bytes. */
+  void (*eq_words)(const model_eq *eq, char *how, char *residual, size_t n);
+  /* The engine library's name for people ("SUNDIALS", "ODE"): the reports say "NAME VERSION"
+   * and key its version as lower-case "name_version" (sundials_version), each library once;
+   * NULL: the table's name. */
+  const char *library;
 } model_ops;
+
+/* The version-2 operation op of table m, or NULL when m predates it. */
+#define MODEL_OP2(m, op) ((m)->version >= 2 ? (m)->op : NULL)
 
 /* The engines built in (models/registry.c lists them, one line each). */
 extern const model_ops model_analytic_ops;

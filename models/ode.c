@@ -4,6 +4,8 @@
 #include "models.h"
 #include "mbd.h"
 
+#include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -78,6 +80,41 @@ static int simulate(void *mp, trace_sink sink, run_stats *st, px_err *err) {
   return rc;
 }
 
+/* ---------------------------------------------------------------- for the reports */
+
+static const char *method(const cfg_config *c) {
+  return c->mbd.stepper == CFG_STEPPER_WORLD ? "world" : "quick";
+}
+
+static void settings(const cfg_config *c, char *buf, size_t n) {
+  snprintf(buf, n, "%s, step %.3g s", c->mbd.stepper ? "quick" : "world", c->mbd.step_s);
+}
+
+static const mbd_equilibrium *record(const model_eq *eq) {
+  return eq->detail_size == sizeof(mbd_equilibrium)
+             ? (const mbd_equilibrium *)(const void *)eq->detail.bytes
+             : NULL;
+}
+
+static int eq_fields(const model_eq *eq, model_field *f, int max) {
+  const mbd_equilibrium *e = record(eq);
+  if (!e || max < 7) return 0;
+  f[0] = (model_field){"theta_rad", MODEL_FIELD_NUMBER, e->theta, 0, NULL};
+  f[1] = (model_field){"theta_deg", MODEL_FIELD_NUMBER, e->theta * 180 / M_PI, 0, NULL};
+  f[2] = (model_field){"phi_rad", MODEL_FIELD_NUMBER, e->phi, 0, NULL};
+  f[3] = (model_field){"phi_deg", MODEL_FIELD_NUMBER, e->phi * 180 / M_PI, 0, NULL};
+  f[4] = (model_field){"residual_rad_s2", MODEL_FIELD_NUMBER, e->residual_rad_s2, 0, NULL};
+  f[5] = (model_field){"settle_steps", MODEL_FIELD_INT, 0, e->steps, NULL};
+  f[6] = (model_field){"settle_simulated_s", MODEL_FIELD_NUMBER, e->settle_s, 0, NULL};
+  return 7;
+}
+
+static void eq_words(const model_eq *eq, char *how, char *residual, size_t n) {
+  const mbd_equilibrium *e = record(eq);
+  snprintf(how, n, "relaxation");
+  snprintf(residual, n, "residual %.2g rad/s^2", e ? e->residual_rad_s2 : NAN);
+}
+
 const model_ops model_ode_ops = {
     .version = MODEL_OPS_VERSION,
     .name = "ode",
@@ -89,4 +126,9 @@ const model_ops model_ode_ops = {
     .settle = settle,
     .simulate = simulate,
     .free = model_free,
+    .method = method,
+    .settings = settings,
+    .eq_fields = eq_fields,
+    .eq_words = eq_words,
+    .library = "ODE",
 };

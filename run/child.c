@@ -1,5 +1,5 @@
-/* A function run in a forked child process with memory shared with the parent: the ODE
- * engine of a run (run/pipeline.c), and the report writer of `pitchx paper`'s second reading.
+/* A function run in a forked child process with memory shared with the parent: each engine
+ * of a run (run/pipeline.c), and the report writer of `pitchx paper`'s second reading.
  * An abort or exit inside the child cannot take the harness down, and the child runs beside
  * the parent on the second core. */
 #include "run.h"
@@ -64,7 +64,7 @@ const char *run_child_signal_hint(int sig) {
            "trace is held in memory), or raise the memory limit";
   case SIGXCPU:
     return "the CPU-time limit (ulimit -t, a batch system) was reached; hint: raise the limit, "
-           "or shorten run.duration_s or lengthen mbd.step_s";
+           "or shorten run.duration_s or lengthen the engine's step_s";
   case SIGXFSZ:
     return "the file-size limit (ulimit -f) was reached; hint: raise it";
   case SIGSEGV:
@@ -72,7 +72,8 @@ const char *run_child_signal_hint(int sig) {
   case SIGFPE:
   case SIGABRT:
   case SIGILL:
-    return "the engine crashed; hint: reduce step_s, or use stepper = world";
+    return "the engine crashed; hint: reduce its step_s, or try its other integrator or "
+           "stepper";
   default:
     return "sent from outside the engine (a user or the system); hint: run it again";
   }

@@ -41,17 +41,18 @@ int run_write_failure(const char *dir, const char *command, const char *name, co
   char cls[300];
   snprintf(cls, sizeof cls, "pitchx.%s", name);
   report_case c = {cls, "run_completed", 0, NAN, NAN, NULL, why->msg, 0.0, 0, 1, why->msg};
-  report_kv props[RUN_JUNIT_NPROPS];
-  run_junit_props(props, name, source);
-  report_suite s = {name, &c, 1, props, RUN_JUNIT_NPROPS};
+  report_kv props[RUN_JUNIT_MAXPROPS];
+  size_t np = run_junit_props(props, name, source);
+  report_suite s = {name, &c, 1, props, np};
   rc = report_junit_write_suites(o.f, "pitchx", &s, 1, det ? 0 : time(NULL), det, err);
   if ((rc = px_out_finish(&o, rc, err))) return rc;
 
   /* report.md: the heading, the reason, and a run's provenance line */
+  char ver[512];
   if ((rc = run_out_open(&o, dir, "report.md", err))) return rc;
   fprintf(o.f,
-          "## pitchx %s `%s`: ERROR, the run could not complete\n\n%s\n\npitchx %s, SUNDIALS %s, "
-          "ODE %s; config `%s`.\n\nNo verdict: nothing was compared.\n",
-          command, name, why->msg, px_version(), run_sundials_version(), run_ode_version(), source);
+          "## pitchx %s `%s`: ERROR, the run could not complete\n\n%s\n\npitchx %s, %s; config "
+          "`%s`.\n\nNo verdict: nothing was compared.\n",
+          command, name, why->msg, px_version(), run_versions_words(ver, sizeof ver), source);
   return px_out_commit(&o, err);
 }

@@ -118,8 +118,9 @@ static int write_md(const run_result *r[2], const char *dir, const char *const *
     }
   }
   fputc('\n', o.f);
-  fprintf(o.f, "\npitchx %s, SUNDIALS %s, ODE %s. Per reading: `paper/`, `paper-knm/`.\n",
-          px_version(), run_sundials_version(), run_ode_version());
+  char ver[512];
+  fprintf(o.f, "\npitchx %s, %s. Per reading: `paper/`, `paper-knm/`.\n", px_version(),
+          run_versions_words(ver, sizeof ver));
   return px_out_commit(&o, err);
 }
 
@@ -139,11 +140,11 @@ static int write_junit(const run_result *r[2], const char *dir, int det, px_err 
     else
       nc[k] = run_junit_cases(r[k], cases[k], max, text[k], k == 0, det);
   }
-  report_kv props[] = {{"pitchx_version", px_version()},
-                       {"sundials_version", run_sundials_version()},
-                       {"ode_version", run_ode_version()}};
-  report_suite suites[2] = {{"paper-knm", cases[1], nc[1], props, 3},
-                            {"paper (information)", cases[0], nc[0], props, 3}};
+  report_kv all[RUN_JUNIT_MAXPROPS];
+  size_t np = run_junit_props(all, "", ""); /* config and source are the readings' own */
+  const report_kv *props = all + 2;
+  report_suite suites[2] = {{"paper-knm", cases[1], nc[1], props, np - 2},
+                            {"paper (information)", cases[0], nc[0], props, np - 2}};
   px_out o;
   if (!rc && !(rc = run_out_open(&o, dir, "junit.xml", err))) {
     rc = report_junit_write_suites(o.f, "pitchx paper", suites, 2, det ? 0 : time(NULL), det, err);
@@ -207,8 +208,8 @@ static int write_html(const run_result *r[2], const char *dir, const char *const
   report_html_paragraph(&h, intro);
   report_html_table(&h, "The paper's figures beside ours", 7, thead, cells, nrows);
   char ver[512];
-  snprintf(ver, sizeof ver, "pitchx %s, SUNDIALS %s, ODE %s.", px_version(), run_sundials_version(),
-           run_ode_version());
+  char libs[400];
+  snprintf(ver, sizeof ver, "pitchx %s, %s.", px_version(), run_versions_words(libs, sizeof libs));
   report_html_paragraph(&h, ver);
   for (int k = 1; k >= 0; k--) {
     run_figs figs;

@@ -13,12 +13,34 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* the engines' own versions, from their tables (models/) */
-const char *run_sundials_version(void) {
-  return model_analytic_ops.engine_version();
+/* the engines' own libraries and versions, from the registry's tables (models/) */
+void run_libraries(run_libs *l) {
+  l->n = 0;
+  for (size_t k = 0; k < model_count() && l->n < sizeof l->name / sizeof l->name[0]; k++) {
+    const model_ops *m = model_at(k);
+    const char *lib = MODEL_OP2(m, library) ? m->library : m->name;
+    int seen = 0;
+    for (size_t i = 0; i < l->n && !seen; i++)
+      seen = strcmp(l->name[i], lib) == 0;
+    if (seen) continue;
+    l->name[l->n] = lib;
+    l->version[l->n] = m->engine_version();
+    size_t u = 0;
+    for (const char *c = lib; *c && u + 1 < sizeof l->key[0]; c++)
+      l->key[l->n][u++] = (char)tolower((unsigned char)*c);
+    snprintf(l->key[l->n] + u, sizeof l->key[0] - u, "_version");
+    l->n++;
+  }
 }
-const char *run_ode_version(void) {
-  return model_ode_ops.engine_version();
+
+char *run_versions_words(char *buf, size_t n) {
+  run_libs l;
+  run_libraries(&l);
+  size_t u = 0;
+  buf[0] = '\0';
+  for (size_t i = 0; i < l.n && u < n; i++)
+    u += (size_t)snprintf(buf + u, n - u, "%s%s %s", i ? ", " : "", l.name[i], l.version[i]);
+  return buf;
 }
 
 const cmp_channel *run_channel(const run_result *r, const char *name) {
@@ -299,8 +321,10 @@ void run_json_outcome(report_json *j, int verdict) {
 void run_json_header(report_json *j, const char *command, int det) {
   report_json_kv_string(j, "schema_version", "pitchx-report/2");
   report_json_kv_string(j, "pitchx_version", px_version());
-  report_json_kv_string(j, "sundials_version", run_sundials_version());
-  report_json_kv_string(j, "ode_version", run_ode_version());
+  run_libs l;
+  run_libraries(&l);
+  for (size_t i = 0; i < l.n; i++)
+    report_json_kv_string(j, l.key[i], l.version[i]);
   report_json_kv_bool(j, "deterministic", det);
   report_json_kv_string(j, "command", command);
 }
@@ -333,12 +357,16 @@ void run_json_config_ref(report_json *j, const char *name, const char *source) {
   report_json_end_object(j);
 }
 
-void run_junit_props(report_kv props[RUN_JUNIT_NPROPS], const char *name, const char *source) {
-  props[0] = (report_kv){"config", name};
-  props[1] = (report_kv){"source", source};
-  props[2] = (report_kv){"pitchx_version", px_version()};
-  props[3] = (report_kv){"sundials_version", run_sundials_version()};
-  props[4] = (report_kv){"ode_version", run_ode_version()};
+size_t run_junit_props(report_kv props[RUN_JUNIT_MAXPROPS], const char *name, const char *source) {
+  static run_libs l; /* the strings the props point to */
+  run_libraries(&l);
+  size_t n = 0;
+  props[n++] = (report_kv){"config", name};
+  props[n++] = (report_kv){"source", source};
+  props[n++] = (report_kv){"pitchx_version", px_version()};
+  for (size_t i = 0; i < l.n && n < RUN_JUNIT_MAXPROPS; i++)
+    props[n++] = (report_kv){l.key[i], l.version[i]};
+  return n;
 }
 
 /* DIR/report.html opened through px_out, the page begun with title as its title and heading */
@@ -352,49 +380,39 @@ int run_html_open(px_out *o, report_html *h, const char *dir, const char *title,
 
 /* ---------------------------------------------------------------- the models of a run */
 
-/* The engine's own settlement record, when the table is one whose record this file knows:
- * a table whose settle is the analytic (ODE) table's writes an analytic_equilibrium
- * (mbd_equilibrium) into model_eq's detail (models.h). NULL for any other table. */
-static const analytic_equilibrium *analytic_detail(const run_model *m) {
-  return m->ops->settle == model_analytic_ops.settle &&
-                 m->eq.detail_size == sizeof(analytic_equilibrium)
-             ? (const analytic_equilibrium *)(const void *)m->eq.detail.bytes
-             : NULL;
-}
-static const mbd_equilibrium *mbd_detail(const run_model *m) {
-  return m->ops->settle == model_ode_ops.settle && m->eq.detail_size == sizeof(mbd_equilibrium)
-             ? (const mbd_equilibrium *)(const void *)m->eq.detail.bytes
-             : NULL;
-}
-
-/* the method a model ran with, for "runs": the built-in tables' own, else the table's name */
+/* the method a model ran with, for "runs": its table's word, else the table's name */
 const char *run_model_method(const run_model *m, const cfg_config *c) {
-  if (m->ops->create == model_analytic_ops.create)
-    return cfg_integrator_names[c->analytic.integrator];
-  if (m->ops->create == model_ode_ops.create)
-    return c->mbd.stepper == CFG_STEPPER_WORLD ? "world" : "quick";
-  return m->ops->name;
+  const char *(*method)(const cfg_config *) = MODEL_OP2(m->ops, method);
+  return method ? method(c) : m->ops->name;
 }
 
-/* one model's settlement object in "equilibrium" */
+/* one model's settlement object in "equilibrium": the engine's own record as its table gives
+ * it, else the angles and the residual every engine gives */
 static void json_model_eq(report_json *j, const run_result *r, size_t k) {
   const run_model *m = &r->model[k];
-  const analytic_equilibrium *ae = analytic_detail(m);
-  const mbd_equilibrium *me = mbd_detail(m);
-  if (ae) {
-    run_json_equilibrium(j, ae);
-    return;
-  }
+  int (*fields)(const model_eq *, model_field *, int) = MODEL_OP2(m->ops, eq_fields);
+  model_field f[MODEL_FIELD_MAX];
+  int n = fields ? fields(&m->eq, f, MODEL_FIELD_MAX) : 0;
   report_json_begin_object(j);
-  report_json_kv_number(j, "theta_rad", m->eq.theta);
-  report_json_kv_number(j, "theta_deg", m->eq.theta * 180 / M_PI);
-  report_json_kv_number(j, "phi_rad", m->eq.phi);
-  report_json_kv_number(j, "phi_deg", m->eq.phi * 180 / M_PI);
-  if (me) {
-    report_json_kv_number(j, "residual_rad_s2", me->residual_rad_s2);
-    report_json_kv_int(j, "settle_steps", me->steps);
-    report_json_kv_number(j, "settle_simulated_s", me->settle_s);
-  } else {
+  for (int i = 0; i < n; i++)
+    switch (f[i].kind) {
+    case MODEL_FIELD_INT:
+      report_json_kv_int(j, f[i].key, f[i].i);
+      break;
+    case MODEL_FIELD_BOOL:
+      report_json_kv_bool(j, f[i].key, (int)f[i].i);
+      break;
+    case MODEL_FIELD_STRING:
+      report_json_kv_string(j, f[i].key, f[i].s);
+      break;
+    default:
+      report_json_kv_number(j, f[i].key, f[i].x);
+    }
+  if (n == 0) {
+    report_json_kv_number(j, "theta_rad", m->eq.theta);
+    report_json_kv_number(j, "theta_deg", m->eq.theta * 180 / M_PI);
+    report_json_kv_number(j, "phi_rad", m->eq.phi);
+    report_json_kv_number(j, "phi_deg", m->eq.phi * 180 / M_PI);
     report_json_kv_number(j, "residual", m->eq.residual);
     report_json_kv_string(j, "residual_unit", m->eq.residual_unit ? m->eq.residual_unit : "");
     report_json_kv_string(j, "note", m->eq.note);
@@ -609,9 +627,9 @@ static int write_junit(const run_result *r, const char *path, int det, px_err *e
     goto done;
   }
   size_t n = run_junit_cases(r, cases, max, text, 0, det);
-  report_kv props[RUN_JUNIT_NPROPS];
-  run_junit_props(props, r->cfg.name, r->cfg.source);
-  report_suite s = {r->cfg.name, cases, n, props, RUN_JUNIT_NPROPS};
+  report_kv props[RUN_JUNIT_MAXPROPS];
+  size_t np = run_junit_props(props, r->cfg.name, r->cfg.source);
+  report_suite s = {r->cfg.name, cases, n, props, np};
   if ((rc = px_out_open(&o, path, err))) goto done;
   rc = report_junit_write_suites(o.f, "pitchx", &s, 1, det ? 0 : time(NULL), det, err);
   rc = px_out_finish(&o, rc, err);
@@ -744,11 +762,12 @@ static int write_md(const run_result *r, const char *path, px_err *err) {
   if (rc) return rc;
   FILE *f = o.f;
   fprintf(f, "## pitchx run `%s`: %s\n\n", r->cfg.name, r->verdict == PX_OK ? "PASS" : "FAIL");
+  char ver[512];
   fprintf(f,
           "ODE rigid-body model (test) against the paper's equations on SUNDIALS "
-          "(reference), %g s (%g m) at %g km/h; pitchx %s, SUNDIALS %s, ODE %s; config `%s`.\n\n",
+          "(reference), %g s (%g m) at %g km/h; pitchx %s, %s; config `%s`.\n\n",
           r->cfg.run.duration_s, r->cfg.run.distance_m, r->cfg.terrain.speed_kmh, px_version(),
-          run_sundials_version(), run_ode_version(), r->cfg.source);
+          run_versions_words(ver, sizeof ver), r->cfg.source);
   if (r->nmodel > 2) {
     char line[1024];
     models_sentence(r, line, sizeof line);
@@ -790,29 +809,29 @@ fail:
 
 /* one model's row of the settlement table: name (method), theta, phi, residual */
 static void eq_cells(const run_model *m, char (*row)[64]) {
-  const analytic_equilibrium *ae = analytic_detail(m);
-  const mbd_equilibrium *me = mbd_detail(m);
-  snprintf(row[0], 64, "%s (%s)", m->ops->name, ae ? "KINSOL" : me ? "relaxation" : "its own");
+  void (*words)(const model_eq *, char *, char *, size_t) = MODEL_OP2(m->ops, eq_words);
+  char how[64] = "its own method", res[64];
+  if (words)
+    words(&m->eq, how, res, sizeof res);
+  else
+    snprintf(res, sizeof res, "residual %.2g %s", m->eq.residual,
+             m->eq.residual_unit ? m->eq.residual_unit : "");
+  snprintf(row[0], 64, "%s (%.40s)", m->ops->name, how);
   fmt(row[1], 64, "%.6f", m->eq.theta * 180 / M_PI);
   fmt(row[2], 64, "%.6f", m->eq.phi * 180 / M_PI);
-  if (ae)
-    snprintf(row[3], 64, "residual %.2g of gravity moment", ae->residual_rel);
-  else if (me)
-    snprintf(row[3], 64, "residual %.2g rad/s^2", me->residual_rad_s2);
-  else
-    snprintf(row[3], 64, "residual %.2g %s", m->eq.residual,
-             m->eq.residual_unit ? m->eq.residual_unit : "");
+  snprintf(row[3], 64, "%s", res);
 }
 
-/* one model's row of the runs table */
+/* one model's row of the runs table: its settings and its figures (an adaptive integrator's
+   right-hand sides besides the steps) */
 static void run_cells(const run_model *m, const cfg_config *c, char (*row)[96]) {
-  if (m->ops->create == model_ode_ops.create) {
-    snprintf(row[0], 96, "%s: %s, step %.3g s", m->ops->name, c->mbd.stepper ? "quick" : "world",
-             c->mbd.step_s);
-    snprintf(row[1], 96, "%ld steps", m->st.steps);
-    return;
-  }
-  snprintf(row[0], 96, "%s: %s", m->ops->name, run_model_method(m, c));
+  void (*settings)(const cfg_config *, char *, size_t) = MODEL_OP2(m->ops, settings);
+  char set[80];
+  if (settings)
+    settings(c, set, sizeof set);
+  else
+    snprintf(set, sizeof set, "%s", run_model_method(m, c));
+  snprintf(row[0], 96, "%s: %s", m->ops->name, set);
   if (m->st.rhs_evals >= 0)
     snprintf(row[1], 96, "%ld steps, %ld rhs evaluations", m->st.steps, m->st.rhs_evals);
   else
@@ -943,12 +962,13 @@ void run_html_reading(report_html *h, const run_result *r, const run_figs *figs,
   report_html_table(h, "Runs", 2, th, tcp, nt);
   report_html_paragraph(h, r->tr.description);
 
+  run_versions_words(words, sizeof words);
+  const char *ver = words;
   for (int i = 0; i < RUN_NFIG; i++) {
     if (!figs->svg[i]) continue;
     char cap[1024];
-    snprintf(cap, sizeof cap, "%s%s%s Config %s (%s), pitchx %s, SUNDIALS %s, ODE %s.",
-             run_fig_captions[i], figs->note[i][0] ? " " : "", figs->note[i], c->name, c->source,
-             px_version(), run_sundials_version(), run_ode_version());
+    snprintf(cap, sizeof cap, "%s%s%s Config %s (%s), pitchx %s, %s.", run_fig_captions[i],
+             figs->note[i][0] ? " " : "", figs->note[i], c->name, c->source, px_version(), ver);
     report_html_figure(h, figs->svg[i], cap);
   }
 }

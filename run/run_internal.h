@@ -7,8 +7,16 @@
 
 extern const char *const run_fig_captions[RUN_NFIG];
 
-const char *run_sundials_version(void);
-const char *run_ode_version(void);
+/* The engine libraries of the registry's models, each once in registry order: the name for
+ * people ("SUNDIALS"), its report key ("sundials_version") and its version. */
+typedef struct run_libs {
+  size_t n;
+  const char *name[MODEL_MAX + 2], *version[MODEL_MAX + 2];
+  char key[MODEL_MAX + 2][48];
+} run_libs;
+void run_libraries(run_libs *l);
+/* "SUNDIALS 7.1.1, ODE 0.16.2" into buf; returns buf */
+char *run_versions_words(char *buf, size_t n);
 /* the equilibrium object and the modes array (run/report_static.c) */
 void run_json_equilibrium(report_json *j, const analytic_equilibrium *eq);
 void run_json_modes(report_json *j, const analytic_modes *md);
@@ -22,8 +30,9 @@ int run_json_open_named(px_out *o, report_json *j, const char *dir, const char *
 /* "config": {"name", "source"}: how every report names the config it ran */
 void run_json_config_ref(report_json *j, const char *name, const char *source);
 /* the <properties> of a run's JUnit suite: config, source and the three versions */
-#define RUN_JUNIT_NPROPS 5
-void run_junit_props(report_kv props[RUN_JUNIT_NPROPS], const char *name, const char *source);
+#define RUN_JUNIT_MAXPROPS (3 + MODEL_MAX + 2)
+/* returns their number */
+size_t run_junit_props(report_kv props[RUN_JUNIT_MAXPROPS], const char *name, const char *source);
 int run_html_open(px_out *o, report_html *h, const char *dir, const char *title, px_err *err);
 void run_json_header(report_json *j, const char *command, int det);
 void run_json_run_members(report_json *j, const run_result *r, int det);

@@ -15,6 +15,8 @@
 #include "mbd.h"
 #include "models.h"
 
+#include <math.h>
+#include <stdio.h>
 #include <string.h>
 
 static cfg_config cfg;
@@ -47,7 +49,7 @@ static void test_builtin(void **state) {
   assert_null(model_at(model_count()));
   for (size_t i = 0; i < model_count(); i++) {
     const model_ops *m = model_at(i);
-    assert_int_equal(m->version, 1);
+    assert_int_equal(m->version, 2);
     assert_true(strlen(m->summary) > 5);
     const char *v = m->engine_version(); /* "7.1.1", "0.16.2": digits and dots */
     assert_true(v[0] >= '0' && v[0] <= '9' && strchr(v, '.'));
@@ -55,6 +57,54 @@ static void test_builtin(void **state) {
   char buf[64];
   assert_string_equal(model_names(buf, sizeof buf, ", "), "analytic, ode");
   assert_string_equal(model_names(buf, 6, "|"), "analy");
+}
+
+/* the version-2 operations for the reports: the built-in tables' words and fields */
+static void test_report_ops(void **state) {
+  (void)state;
+  cfg_config c;
+  px_err err = {0};
+  assert_int_equal(cfg_preset("paper-knm", &c, &err), PX_OK);
+  c.analytic.integrator = CFG_INT_CVODE_BDF;
+  assert_string_equal(model_analytic_ops.method(&c), "cvode-bdf");
+  assert_string_equal(model_ode_ops.method(&c), "world");
+  char buf[128], res[128];
+  model_ode_ops.settings(&c, buf, sizeof buf);
+  assert_string_equal(buf, "world, step 5e-05 s");
+  assert_string_equal(model_analytic_ops.library, "SUNDIALS");
+  assert_string_equal(model_ode_ops.library, "ODE");
+  /* an analytic record of known values, its fields in `pitchx equilibrium`'s order */
+  analytic_equilibrium ae = {0};
+  ae.theta = 0.5;
+  ae.iterations = 7;
+  ae.stable = 1;
+  snprintf(ae.note, sizeof ae.note, "a note");
+  model_eq eq = {0};
+  eq.detail_size = sizeof ae;
+  memcpy(eq.detail.bytes, &ae, sizeof ae);
+  model_field f[MODEL_FIELD_MAX];
+  int n = model_analytic_ops.eq_fields(&eq, f, MODEL_FIELD_MAX);
+  assert_int_equal(n, 11);
+  assert_string_equal(f[0].key, "Y0_m");
+  assert_string_equal(f[2].key, "theta_deg");
+  assert_true(fabs(f[2].x - 28.64788975654116) < 1e-12); /* 0.5 rad in degrees */
+  assert_string_equal(f[7].key, "iterations");
+  assert_int_equal(f[7].kind, MODEL_FIELD_INT);
+  assert_int_equal(f[7].i, 7);
+  assert_int_equal(f[8].kind, MODEL_FIELD_BOOL);
+  assert_string_equal(f[10].s, "a note");
+  model_analytic_ops.eq_words(&eq, buf, res, sizeof buf);
+  assert_string_equal(buf, "KINSOL");
+  /* an ODE record read as an analytic one is refused (its size differs) */
+  mbd_equilibrium me = {0};
+  me.steps = 42;
+  eq.detail_size = sizeof me;
+  memcpy(eq.detail.bytes, &me, sizeof me);
+  assert_int_equal(model_analytic_ops.eq_fields(&eq, f, MODEL_FIELD_MAX), 0);
+  n = model_ode_ops.eq_fields(&eq, f, MODEL_FIELD_MAX);
+  assert_int_equal(n, 7);
+  assert_string_equal(f[5].key, "settle_steps");
+  assert_int_equal(f[5].i, 42);
 }
 
 static int no_create(const cfg_config *c, const terrain *tr, void **out, px_err *err) {
@@ -71,10 +121,15 @@ static void test_register(void **state) {
   t.name = "twin";
   t.version = 0;
   assert_int_equal(model_register(&t, &err), PX_EINPUT);
-  assert_non_null(strstr(err.msg, "version: read 0; accepted: 1 to 1"));
-  t.version = 2; /* a table of a newer interface than this build's */
+  assert_non_null(strstr(err.msg, "version: read 0; accepted: 1 to 2"));
+  t.version = 3; /* a table of a newer interface than this build's */
   assert_int_equal(model_register(&t, &err), PX_EINPUT);
-  t.version = 1;
+  t.version = 1; /* a version-1 table: its version-2 fields are never read */
+  assert_null(MODEL_OP2(&t, method));
+  assert_null(MODEL_OP2(&t, eq_fields));
+  assert_null(MODEL_OP2(&t, library));
+  t.version = 2;
+  assert_ptr_equal(MODEL_OP2(&t, method), model_analytic_ops.method);
   t.name = "Twin Model";
   assert_int_equal(model_register(&t, &err), PX_EINPUT);
   assert_non_null(strstr(err.msg, "name: read 'Twin Model'"));
@@ -176,9 +231,8 @@ static void test_ode_table(void **state) {
 
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_builtin),
-      cmocka_unit_test(test_register),
-      cmocka_unit_test(test_analytic_table),
+      cmocka_unit_test(test_builtin),    cmocka_unit_test(test_register),
+      cmocka_unit_test(test_report_ops), cmocka_unit_test(test_analytic_table),
       cmocka_unit_test(test_ode_table),
   };
   return cmocka_run_group_tests(tests, setup, teardown);

@@ -42,6 +42,14 @@ static int rk4_create(const cfg_config *c, const terrain *tr, void **out, px_err
   return model_analytic_ops.create(&k, tr, out, err);
 }
 
+static const char *rk4_method(const cfg_config *c) {
+  (void)c;
+  return "rk4";
+}
+static void rk4_settings(const cfg_config *c, char *buf, size_t n) {
+  snprintf(buf, n, "rk4, step %.3g s", c->analytic.max_step_s);
+}
+
 static model_ops rk4_ops;
 
 static char *slurp(const char *path) {
@@ -101,6 +109,7 @@ static void check_run_folder(const char *folder, const char *cfgname, size_t row
        "\"reference\": \"ode\",\n      \"test\": \"analytic-rk4\",\n      \"gated\": "
        "false");
   want(json, path, "\"analytic-rk4_run_s\"");
+  want(json, path, "\"analytic-rk4\": {\n      \"method\": \"rk4\"");
   /* runs, equilibrium and ride: an object each */
   assert_true(count(json, "\"analytic-rk4\": {") >= 3);
   free(json);
@@ -236,6 +245,8 @@ static int setup(void **state) {
   rk4_ops.name = "analytic-rk4";
   rk4_ops.summary = "the paper's equations, fixed-step RK4";
   rk4_ops.create = rk4_create;
+  rk4_ops.method = rk4_method; /* the table's own words in the reports */
+  rk4_ops.settings = rk4_settings;
   px_err err = {0};
   if (model_register(&rk4_ops, &err)) return -1;
   return mkdtemp(dir) ? 0 : -1;
