@@ -77,6 +77,19 @@ static void want(const char *text, const char *file, const char *what) {
   if (!strstr(text, what)) fail_msg("%s lacks '%s'", file, what);
 }
 
+/* report.json against reports/schema/report.schema.json where python3-jsonschema is found
+   (the e2e tests' check; skipped silently without it, the e2e tests say so) */
+static void check_schema(const char *folder) {
+  if (system("python3 -c 'import jsonschema' 2>/dev/null") != 0) return;
+  char cmd[1024];
+  snprintf(cmd, sizeof cmd,
+           "python3 -c 'import json,sys,jsonschema; s=json.load(open(sys.argv[1])); "
+           "jsonschema.validators.validator_for(s)(s).validate(json.load(open(sys.argv[2])))' "
+           "'%s/reports/schema/report.schema.json' '%s/report.json'",
+           PITCHX_SOURCE_DIR, folder);
+  if (system(cmd) != 0) fail_msg("%s/report.json does not validate against the schema", folder);
+}
+
 static void check_csv(const char *folder, const char *name, size_t rows) {
   char path[512];
   snprintf(path, sizeof path, "%s/%s.csv", folder, name);
@@ -125,6 +138,7 @@ static void check_run_folder(const char *folder, const char *cfgname, size_t row
   want(md, path, "### analytic-rk4 vs analytic (gated");
   want(md, path, "### analytic-rk4 vs ode (information only");
   free(md);
+  check_schema(folder);
 }
 
 static void test_run_reports_three_models(void **state) {
@@ -168,6 +182,11 @@ static void test_third_model_gates_the_verdict(void **state) {
   assert_int_equal(r.verdict, PX_FAIL);
   assert_int_equal(r.pair[0].cmp.status, PX_OK);   /* ode against analytic */
   assert_int_equal(r.pair[1].cmp.status, PX_FAIL); /* the stiffer model against analytic */
+  char folder[256]; /* its report.json: verdict fail with the first comparison's pass */
+  snprintf(folder, sizeof folder, "%s/fail", dir);
+  assert_int_equal(mkdir(folder, 0777), 0);
+  if (run_write_reports(&r, folder, 1, &err)) fail_msg("%s", err.msg);
+  check_schema(folder);
   run_free(&r);
 }
 
