@@ -182,10 +182,10 @@ int cmd_ride(int argc, char **argv) {
     if (!rc && !(rc = px_outdir_commit(&od, &err))) od_open = 0;
   }
   for (size_t i = 0; i < n && !rc; i++)
-    for (int k = 0; k < 2; k++) {
+    for (int k = 0; k < (int)courses[i].nmodel; k++) {
       char why[512];
       run_ride_explain(&courses[i], k, &o, why, sizeof why);
-      px_eprintf("pitchx: ride %s: %s: %s%s\n", courses[i].profile, k ? "ode" : "analytic", why,
+      px_eprintf("pitchx: ride %s: %s: %s%s\n", courses[i].profile, courses[i].name[k], why,
                  courses[i].monotonic[k] ? "" : "; absorbed power is NOT monotonic in speed");
     }
   if (!rc)

@@ -1,5 +1,5 @@
 /* The outputs of `pitchx ride`: ride.json (the limiting speeds, crossings, every evaluation),
- * ride.csv (one row per evaluation), ride.html (absorbed power against speed for both models
+ * ride.csv (one row per evaluation), ride.html (absorbed power against speed for every model
  * with the limit line; over several courses, the ride-limiting speed against course RMS) and,
  * over several courses, ride-roughness.svg. */
 #include "run.h"
@@ -11,7 +11,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-static const char *const model_name[2] = {"analytic", "ode"};
+/* the plots' series: every model, then the limit line (the first REPORT_PLOT_MAX_SERIES - 1) */
+static size_t plotted(const run_ride_course *rc) {
+  return rc->nmodel < REPORT_PLOT_MAX_SERIES - 1 ? rc->nmodel : REPORT_PLOT_MAX_SERIES - 1;
+}
 
 /* ---------------------------------------------------------------- ride.json */
 
@@ -31,10 +34,10 @@ static void json_course(report_json *j, const run_ride_course *rc, const run_rid
   report_json_kv_string(j, "profile", rc->profile);
   kv_or_null(j, "course_rms_m", rc->course_rms_m);
   report_json_kv_bool(j, "whole_course", rc->whole_course);
-  for (int k = 0; k < 2; k++) {
+  for (int k = 0; k < (int)rc->nmodel; k++) {
     char why[512];
     run_ride_explain(rc, k, o, why, sizeof why);
-    report_json_key(j, model_name[k]);
+    report_json_key(j, rc->name[k]);
     report_json_begin_object(j);
     report_json_kv_string(j, "status", run_ride_status_names[rc->status[k]]);
     report_json_kv_string(j, "explanation", why);
@@ -55,7 +58,15 @@ static void json_course(report_json *j, const run_ride_course *rc, const run_rid
     report_json_end_array(j);
     report_json_end_object(j);
   }
-  kv_or_null(j, "limit_speed_difference_kmh", rc->limit_kmh[1] - rc->limit_kmh[0]);
+  kv_or_null(j, "limit_speed_difference_kmh",
+             rc->nmodel > 1 ? rc->limit_kmh[1] - rc->limit_kmh[0] : NAN);
+  if (rc->nmodel > 2) { /* every further engine's against the reference */
+    report_json_key(j, "more_limit_speed_differences_kmh");
+    report_json_begin_object(j);
+    for (size_t k = 2; k < rc->nmodel; k++)
+      kv_or_null(j, rc->name[k], rc->limit_kmh[k] - rc->limit_kmh[0]);
+    report_json_end_object(j);
+  }
   report_json_key(j, "evaluations");
   report_json_begin_array(j);
   for (size_t i = 0; i < rc->nev; i++) {
@@ -63,10 +74,15 @@ static void json_course(report_json *j, const run_ride_course *rc, const run_rid
     report_json_begin_object(j);
     report_json_kv_number(j, "speed_kmh", e->speed_kmh);
     report_json_kv_number(j, "distance_m", e->distance_m);
-    report_json_kv_number(j, "absorbed_power_analytic_W", e->p_w[0]);
-    report_json_kv_number(j, "absorbed_power_ode_W", e->p_w[1]);
-    report_json_kv_number(j, "wk_rms_analytic_m_s2", e->wk_rms[0]);
-    report_json_kv_number(j, "wk_rms_ode_m_s2", e->wk_rms[1]);
+    char key[96];
+    for (size_t k = 0; k < rc->nmodel; k++) {
+      snprintf(key, sizeof key, "absorbed_power_%s_W", rc->name[k]);
+      report_json_kv_number(j, key, e->p_w[k]);
+    }
+    for (size_t k = 0; k < rc->nmodel; k++) {
+      snprintf(key, sizeof key, "wk_rms_%s_m_s2", rc->name[k]);
+      report_json_kv_number(j, key, e->wk_rms[k]);
+    }
     report_json_kv_string(j, "run_verdict", e->run_verdict == PX_OK ? "pass" : "fail");
     report_json_kv_number(j, "wall_s", det ? 0 : e->wall_s);
     report_json_end_object(j);
@@ -104,26 +120,43 @@ static int write_json(const run_ride_course *rc, size_t n, const run_ride_opts *
 
 /* ---------------------------------------------------------------- ride.csv */
 
+/* one group of ride.csv's header: PREFIX_NAME_SUFFIX for every model */
+static void csv_group(FILE *f, const run_ride_course *rc, const char *prefix, const char *suffix) {
+  for (size_t k = 0; k < rc->nmodel; k++)
+    fprintf(f, ",%s%s%s", prefix, rc->name[k], suffix);
+}
+
 static int write_csv(const run_ride_course *rc, size_t n, const char *path, px_err *err) {
   px_out out;
   int st = px_out_open(&out, path, err);
   if (st) return st;
-  fprintf(out.f, "profile,course_rms_m,speed_kmh,distance_m,absorbed_power_analytic_W,"
-                 "absorbed_power_ode_W,wk_rms_analytic_m_s2,wk_rms_ode_m_s2,"
-                 "ride_limiting_speed_analytic_kmh,ride_limiting_speed_ode_kmh,"
-                 "status_analytic,status_ode\n");
+  /* the models of the first course (every course's are the registry's) */
+  const run_ride_course none = {.nmodel = 0};
+  const run_ride_course *r0 = n ? &rc[0] : &none;
+  fprintf(out.f, "profile,course_rms_m,speed_kmh,distance_m");
+  csv_group(out.f, r0, "absorbed_power_", "_W");
+  csv_group(out.f, r0, "wk_rms_", "_m_s2");
+  csv_group(out.f, r0, "ride_limiting_speed_", "_kmh");
+  csv_group(out.f, r0, "status_", "");
+  fprintf(out.f, "\n");
   for (size_t i = 0; i < n; i++) {
     /* the course's figures on each of its rows; an empty cell where there is none */
-    char rms[32] = "", lim[2][32] = {"", ""};
+    char rms[32] = "", lim[RUN_MODEL_MAX][32] = {""};
     if (isfinite(rc[i].course_rms_m)) snprintf(rms, sizeof rms, "%.17g", rc[i].course_rms_m);
-    for (int m = 0; m < 2; m++)
+    for (size_t m = 0; m < rc[i].nmodel; m++)
       if (isfinite(rc[i].limit_kmh[m])) snprintf(lim[m], 32, "%.17g", rc[i].limit_kmh[m]);
     for (size_t k = 0; k < rc[i].nev; k++) {
       const run_ride_eval *e = &rc[i].ev[k];
-      fprintf(out.f, "%s,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%s,%s,%s,%s\n", rc[i].profile, rms,
-              e->speed_kmh, e->distance_m, e->p_w[0], e->p_w[1], e->wk_rms[0], e->wk_rms[1], lim[0],
-              lim[1], run_ride_status_names[rc[i].status[0]],
-              run_ride_status_names[rc[i].status[1]]);
+      fprintf(out.f, "%s,%s,%.17g,%.17g", rc[i].profile, rms, e->speed_kmh, e->distance_m);
+      for (size_t m = 0; m < rc[i].nmodel; m++)
+        fprintf(out.f, ",%.17g", e->p_w[m]);
+      for (size_t m = 0; m < rc[i].nmodel; m++)
+        fprintf(out.f, ",%.17g", e->wk_rms[m]);
+      for (size_t m = 0; m < rc[i].nmodel; m++)
+        fprintf(out.f, ",%s", lim[m]);
+      for (size_t m = 0; m < rc[i].nmodel; m++)
+        fprintf(out.f, ",%s", run_ride_status_names[rc[i].status[m]]);
+      fprintf(out.f, "\n");
     }
   }
   return px_out_finish(&out, PX_OK, err);
@@ -133,14 +166,14 @@ static int write_csv(const run_ride_course *rc, size_t n, const char *path, px_e
 
 static int power_figure(const run_ride_course *rc, const run_ride_opts *o, int idx, char **svg,
                         px_err *err) {
-  size_t n = rc->nev;
-  double *x = malloc((n + 1) * sizeof *x), *y = malloc(2 * (n + 1) * sizeof *y);
+  size_t n = rc->nev, nm = plotted(rc);
+  double *x = malloc((n + 1) * sizeof *x), *y = malloc((nm ? nm : 1) * (n + 1) * sizeof *y);
   int st = PX_ERUN;
   if (!x || !y) goto cleanup;
   for (size_t i = 0; i < n; i++) {
     x[i] = rc->ev[i].speed_kmh;
-    y[i] = rc->ev[i].p_w[0];
-    y[n + 1 + i] = rc->ev[i].p_w[1];
+    for (size_t k = 0; k < nm; k++)
+      y[k * (n + 1) + i] = rc->ev[i].p_w[k];
   }
   double lx[2] = {n ? x[0] : 0, n ? x[n - 1] : 1}, ly[2] = {o->limit_w, o->limit_w};
   char title[96], id[32];
@@ -149,12 +182,12 @@ static int power_figure(const run_ride_course *rc, const run_ride_opts *o, int i
   report_plot p = {.title = title,
                    .xlabel = "speed (km/h)",
                    .ylabel = "absorbed power (W)",
-                   .nseries = 3,
+                   .nseries = (int)nm + 1,
                    .logy = 1,
                    .id = id};
-  p.series[0] = (report_series){x, y, n, 0, "analytic", 0, 0};
-  p.series[1] = (report_series){x, y + n + 1, n, 0, "ode", 1, 0};
-  p.series[2] = (report_series){lx, ly, 2, 0x000000, "limit", 1, 0};
+  for (size_t k = 0; k < nm; k++) /* the reference solid, the engines dashed */
+    p.series[k] = (report_series){x, y + k * (n + 1), n, 0, rc->name[k], k > 0, 0};
+  p.series[nm] = (report_series){lx, ly, 2, 0x000000, "limit", 1, 0};
   st = report_plot_lines(&p, svg, err);
 cleanup:
   free(x);
@@ -164,10 +197,10 @@ cleanup:
 }
 
 int run_ride_roughness_svg(const run_ride_course *rc, size_t n, char **svg, px_err *err) {
-  double x[2][64], y[2][64];
-  size_t m[2] = {0, 0};
+  static double x[REPORT_PLOT_MAX_SERIES][64], y[REPORT_PLOT_MAX_SERIES][64];
+  size_t m[REPORT_PLOT_MAX_SERIES] = {0}, nm = n ? plotted(&rc[0]) : 0;
   for (size_t i = 0; i < n && i < 64; i++)
-    for (int k = 0; k < 2; k++)
+    for (size_t k = 0; k < nm; k++)
       if (isfinite(rc[i].limit_kmh[k])) {
         x[k][m[k]] = 1000 * rc[i].course_rms_m;
         y[k][m[k]++] = rc[i].limit_kmh[k];
@@ -175,46 +208,67 @@ int run_ride_roughness_svg(const run_ride_course *rc, size_t n, char **svg, px_e
   report_plot p = {.title = "ride-limiting speed (6 W) against course roughness",
                    .xlabel = "course RMS elevation (mm)",
                    .ylabel = "ride-limiting speed (km/h)",
-                   .nseries = 2,
+                   .nseries = (int)nm,
                    .id = "rideroughness"};
-  p.series[0] = (report_series){x[0], y[0], m[0], 0, "analytic", 0, 0};
-  p.series[1] = (report_series){x[1], y[1], m[1], 0, "ode", 1, 0};
+  for (size_t k = 0; k < nm; k++)
+    p.series[k] = (report_series){x[k], y[k], m[k], 0, rc[0].name[k], k > 0, 0};
   return report_plot_lines(&p, svg, err);
 }
 
 /* ---------------------------------------------------------------- ride.html */
 
+/* course, RMS, each model's limit, each engine's difference from the reference, monotonic */
 static void course_table(report_html *h, const run_ride_course *rc, size_t n) {
-  enum { NC = 6 };
-  const char *hdr[NC] = {"course",           "RMS (mm)",          "analytic limit (km/h)",
-                         "ode limit (km/h)", "difference (km/h)", "monotonic"};
-  char(*cell)[64] = calloc(n * NC, 64);
-  const char **cp = calloc(n * NC, sizeof *cp);
-  if (!cell || !cp) goto cleanup;
+  size_t nm = n ? rc[0].nmodel : 2, nc = 2 + nm + (nm > 1 ? nm - 1 : 0) + 1;
+  char(*hcell)[64] = calloc(nc, 64);
+  const char **hdr = calloc(nc, sizeof *hdr);
+  char(*cell)[64] = calloc(n * nc + 1, 64);
+  const char **cp = calloc(n * nc + 1, sizeof *cp);
+  if (!hcell || !hdr || !cell || !cp) goto cleanup;
+  size_t u = 0;
+  snprintf(hcell[u++], 64, "course");
+  snprintf(hcell[u++], 64, "RMS (mm)");
+  for (size_t k = 0; k < nm; k++)
+    snprintf(hcell[u++], 64, "%s limit (km/h)", n ? rc[0].name[k] : "");
+  for (size_t k = 1; k < nm; k++)
+    if (nm == 2)
+      snprintf(hcell[u++], 64, "difference (km/h)");
+    else
+      snprintf(hcell[u++], 64, "%s - %s (km/h)", rc[0].name[k], rc[0].name[0]);
+  snprintf(hcell[u++], 64, "monotonic");
+  for (size_t k = 0; k < nc; k++)
+    hdr[k] = hcell[k];
   for (size_t i = 0; i < n; i++) {
-    char(*c)[64] = cell + NC * i;
-    snprintf(c[0], 64, "%s", rc[i].profile);
+    char(*c)[64] = cell + nc * i;
+    size_t j = 0;
+    snprintf(c[j++], 64, "%s", rc[i].profile);
     if (isfinite(rc[i].course_rms_m))
-      snprintf(c[1], 64, "%.4g", 1000 * rc[i].course_rms_m);
+      snprintf(c[j++], 64, "%.4g", 1000 * rc[i].course_rms_m);
     else
-      snprintf(c[1], 64, "(generated)");
-    for (int k = 0; k < 2; k++)
+      snprintf(c[j++], 64, "(generated)");
+    for (size_t k = 0; k < nm; k++, j++)
       if (rc[i].status[k] == RUN_RIDE_FOUND)
-        snprintf(c[2 + k], 64, "%.4g", rc[i].limit_kmh[k]);
+        snprintf(c[j], 64, "%.4g", rc[i].limit_kmh[k]);
       else if (rc[i].status[k] == RUN_RIDE_NOT_REACHED)
-        snprintf(c[2 + k], 64, "none: never reached");
+        snprintf(c[j], 64, "none: never reached");
       else
-        snprintf(c[2 + k], 64, "none: exceeded at the first speed");
-    if (isfinite(rc[i].limit_kmh[1] - rc[i].limit_kmh[0]))
-      snprintf(c[4], 64, "%.3g", rc[i].limit_kmh[1] - rc[i].limit_kmh[0]);
-    else
-      snprintf(c[4], 64, "(no speed)");
-    snprintf(c[5], 64, "%s", rc[i].monotonic[0] && rc[i].monotonic[1] ? "yes" : "NO");
-    for (int j = 0; j < NC; j++)
-      cp[NC * i + j] = c[j];
+        snprintf(c[j], 64, "none: exceeded at the first speed");
+    for (size_t k = 1; k < nm; k++, j++)
+      if (isfinite(rc[i].limit_kmh[k] - rc[i].limit_kmh[0]))
+        snprintf(c[j], 64, "%.3g", rc[i].limit_kmh[k] - rc[i].limit_kmh[0]);
+      else
+        snprintf(c[j], 64, "(no speed)");
+    int mono = 1;
+    for (size_t k = 0; k < nm; k++)
+      mono &= rc[i].monotonic[k] != 0;
+    snprintf(c[j++], 64, "%s", mono ? "yes" : "NO");
+    for (size_t q = 0; q < nc; q++)
+      cp[nc * i + q] = c[q];
   }
-  report_html_table(h, "Ride-limiting speed per course", NC, hdr, cp, n);
+  report_html_table(h, "Ride-limiting speed per course", nc, hdr, cp, n);
 cleanup:
+  free(hcell);
+  free(hdr);
   free(cell);
   free(cp);
 }
@@ -235,24 +289,28 @@ static int write_html(const run_ride_course *rc, size_t n, const run_ride_opts *
            c->source, cfg_ride_point_x(c), o->limit_w, o->from_kmh, o->step_kmh, o->tol_kmh);
   report_html_paragraph(&h, p);
   course_table(&h, rc, n);
-  if (rough) report_html_figure(&h, rough, "Ride-limiting speed against course RMS, both models.");
+  if (rough)
+    report_html_figure(&h, rough,
+                       n && rc[0].nmodel > 2
+                           ? "Ride-limiting speed against course RMS, every model."
+                           : "Ride-limiting speed against course RMS, both models.");
   for (size_t i = 0; i < n && !st; i++) {
     char *svg = NULL;
     st = power_figure(&rc[i], o, (int)i, &svg, err);
     if (!st) report_html_figure(&h, svg, "Absorbed power against speed; dashed: the limit.");
     free(svg);
-    for (int k = 0; k < 2 && !st; k++) {
+    for (int k = 0; k < (int)rc[i].nmodel && !st; k++) {
       if (rc[i].status[k] != RUN_RIDE_FOUND) {
         char why[512];
         run_ride_explain(&rc[i], k, o, why, sizeof why);
-        snprintf(p, sizeof p, "%s, %s: %s.", rc[i].profile, model_name[k], why);
+        snprintf(p, sizeof p, "%s, %s: %s.", rc[i].profile, rc[i].name[k], why);
         report_html_paragraph(&h, p);
       }
       if (!rc[i].monotonic[k]) {
         snprintf(p, sizeof p,
                  "%s, %s: absorbed power is not monotonic in speed: %d crossings "
                  "over the step grid (ride.json lists them).",
-                 rc[i].profile, model_name[k], rc[i].ncross[k]);
+                 rc[i].profile, rc[i].name[k], rc[i].ncross[k]);
         report_html_paragraph(&h, p);
       }
     }

@@ -1,7 +1,7 @@
 /* The ride-limiting speed (NRMM style): the lowest speed v at which the absorbed power P(v)
  * at the [ride] point reaches limit_w, for each model.
  *
- *   1. step v = from, from + step, ... <= max, one full run (both models) per speed, until
+ *   1. step v = from, from + step, ... <= max, one full run (every model) per speed, until
  *      every model has P(v) >= limit_w (or max is passed);
  *   2. the first step bracket [v_i, v_i+1] with P(v_i) < limit <= P(v_i+1) of each model is
  *      refined by bisection until hi - lo <= tol: the midpoint is run and replaces the side
@@ -62,7 +62,8 @@ int run_ride_eval_at(const cfg_config *c0, double v, int whole, run_ride_eval *e
     if (!r.ride.evaluated) {
       rc = px_errorf(err, PX_EINPUT, "ride at %g km/h: %s", v, r.ride.why);
     } else {
-      for (int k = 0; k < 2; k++) {
+      e->nmodel = r.nmodel;
+      for (size_t k = 0; k < r.nmodel; k++) {
         e->p_w[k] = r.ride.m[k].absorbed_w;
         e->wk_rms[k] = r.ride.m[k].wk.rms;
       }
@@ -80,9 +81,16 @@ static int eval(const cfg_config *c, const run_ride_opts *o, int whole, double v
                 run_ride_course *rc, run_ride_eval *e, px_err *err) {
   int st = run_ride_eval_at(c, v, whole, e, err);
   if (st) return st;
-  if (o->progress)
-    fprintf(o->progress, "pitchx: ride %s %.4g km/h: %.4g / %.4g W (analytic / ode), %.1f s\n",
-            rc->profile, v, e->p_w[0], e->p_w[1], e->wall_s);
+  if (o->progress) { /* "a / b W (analytic / ode)" */
+    char pw[256] = "", names[256] = "";
+    for (size_t k = 0; k < e->nmodel; k++) {
+      size_t u = strlen(pw), w = strlen(names);
+      snprintf(pw + u, sizeof pw - u, "%s%.4g", k ? " / " : "", e->p_w[k]);
+      snprintf(names + w, sizeof names - w, "%s%s", k ? " / " : "", rc->name[k]);
+    }
+    fprintf(o->progress, "pitchx: ride %s %.4g km/h: %s W (%s), %.1f s\n", rc->profile, v, pw,
+            names, e->wall_s);
+  }
   return add_eval(rc, e);
 }
 
@@ -109,7 +117,9 @@ static void crossings(run_ride_course *rc, int k, double limit, double *lo, doub
 }
 
 static int all_above(const run_ride_eval *e, double limit) {
-  return e->p_w[0] >= limit && e->p_w[1] >= limit;
+  for (size_t k = 0; k < e->nmodel; k++)
+    if (!(e->p_w[k] >= limit)) return 0;
+  return 1;
 }
 
 static int step_up(const cfg_config *c, const run_ride_opts *o, int whole, run_ride_course *rc,
@@ -130,17 +140,17 @@ static int by_speed(const void *a, const void *b) {
 }
 
 static int bisect(const cfg_config *c, const run_ride_opts *o, int whole, run_ride_course *rc,
-                  double lo[2], double hi[2], px_err *err) {
+                  double *lo, double *hi, px_err *err) {
   run_ride_eval e;
   for (;;) {
-    int k = -1;
-    for (int m = 0; m < 2; m++)
+    int k = -1; /* the last model whose bracket is still wider than tol */
+    for (int m = 0; m < (int)rc->nmodel; m++)
       if (isfinite(lo[m]) && hi[m] - lo[m] > o->tol_kmh) k = m;
     if (k < 0) return PX_OK;
     double mid = 0.5 * (lo[k] + hi[k]);
     int st = eval(c, o, whole, mid, rc, &e, err);
     if (st) return st;
-    for (int m = 0; m < 2; m++) {
+    for (int m = 0; m < (int)rc->nmodel; m++) {
       if (!(isfinite(lo[m]) && mid > lo[m] && mid < hi[m])) continue;
       if (e.p_w[m] >= o->limit_w)
         hi[m] = mid;
@@ -173,15 +183,18 @@ int run_ride_course_search(const cfg_config *c, const run_ride_opts *o, run_ride
   rc->course_rms_m = tc ? tc->rms_m : NAN;
   int whole = search_whole(c);
   rc->whole_course = whole;
+  rc->nmodel = model_count() < RUN_MODEL_MAX ? model_count() : RUN_MODEL_MAX; /* run_begin's */
+  for (size_t k = 0; k < rc->nmodel; k++)
+    rc->name[k] = model_at(k)->name;
   int st = step_up(c, o, whole, rc, err);
   if (st) return st;
-  double lo[2], hi[2];
-  for (int k = 0; k < 2; k++)
+  double lo[RUN_MODEL_MAX], hi[RUN_MODEL_MAX];
+  for (int k = 0; k < (int)rc->nmodel; k++)
     crossings(rc, k, o->limit_w, &lo[k], &hi[k]);
   size_t nstep = rc->nev;
   st = bisect(c, o, whole, rc, lo, hi, err);
   if (st) return st;
-  for (int k = 0; k < 2; k++) {
+  for (int k = 0; k < (int)rc->nmodel; k++) {
     rc->below_from[k] = rc->nev > 0 && rc->ev[0].p_w[k] >= o->limit_w;
     /* P >= limit at the first speed: the lowest such speed is at or below it, whatever a later
      * upward crossing (after a dip, listed in crossings) says */

@@ -122,13 +122,14 @@ int run_ride_trace(const trace *tr, const cfg_config *c, ride_metrics *m, char *
 
 /* ---------------------------------------------------------------- ride-limiting speed */
 
-/* One evaluation of the search: both models over the whole course at speed_kmh. */
+/* One evaluation of the search: every model of a run over the whole course at speed_kmh. */
 typedef struct run_ride_eval {
   double speed_kmh;
-  double distance_m; /* what the run covered, m */
-  double p_w[2];     /* absorbed power, W: 0 analytic, 1 ode */
-  double wk_rms[2];  /* Wk RMS of a_z, m/s^2 */
-  int run_verdict;   /* the run's own comparison verdict, PX_OK or PX_FAIL */
+  double distance_m;            /* what the run covered, m */
+  size_t nmodel;                /* the run's models (run_result.nmodel) */
+  double p_w[RUN_MODEL_MAX];    /* absorbed power, W, per model: 0 the reference */
+  double wk_rms[RUN_MODEL_MAX]; /* Wk RMS of a_z, m/s^2 */
+  int run_verdict;              /* the run's own comparison verdict, PX_OK or PX_FAIL */
   double wall_s;
 } run_ride_eval;
 
@@ -147,20 +148,24 @@ typedef struct run_ride_opts {
   FILE *progress;            /* one line per evaluation, or NULL */
 } run_ride_opts;
 
-/* One course's search (run/ride_speed.c), a unit a sweep case can call. */
+/* One course's search (run/ride_speed.c), a unit a sweep case can call. Per model k <
+ * nmodel (the run's, in its order; name[k] its registered name): */
 typedef struct run_ride_course {
   char profile[32];
-  double course_rms_m;         /* the built-in course's RMS elevation, m (NaN for others) */
-  int whole_course;            /* 1: every run covered the course from start_m to its end */
-  run_ride_eval *ev;           /* every evaluation, sorted by speed */
-  size_t nev, cap, nstep;      /* nstep: how many were steps (the rest bisection) */
-  double lo_kmh[2], hi_kmh[2]; /* per model: the final bracket of the first crossing */
-  double limit_kmh[2];         /* its midpoint; NaN unless status is RUN_RIDE_FOUND */
-  int below_from[2];           /* 1: P >= limit already at from_kmh (the limit is below it) */
-  int status[2];               /* enum run_ride_status: how the search of each model ended */
-  run_ride_cross cross[2][RUN_RIDE_MAX_CROSS];
-  int ncross[2];
-  int monotonic[2]; /* 0: several crossings, or a downward one, over the step grid */
+  double course_rms_m;    /* the built-in course's RMS elevation, m (NaN for others) */
+  int whole_course;       /* 1: every run covered the course from start_m to its end */
+  run_ride_eval *ev;      /* every evaluation, sorted by speed */
+  size_t nev, cap, nstep; /* nstep: how many were steps (the rest bisection) */
+  size_t nmodel;
+  const char *name[RUN_MODEL_MAX];
+  double lo_kmh[RUN_MODEL_MAX], hi_kmh[RUN_MODEL_MAX]; /* the final bracket of the first
+                                                          crossing */
+  double limit_kmh[RUN_MODEL_MAX]; /* its midpoint; NaN unless status is RUN_RIDE_FOUND */
+  int below_from[RUN_MODEL_MAX];   /* 1: P >= limit already at from_kmh (the limit is below it) */
+  int status[RUN_MODEL_MAX];       /* enum run_ride_status: how the search of each model ended */
+  run_ride_cross cross[RUN_MODEL_MAX][RUN_RIDE_MAX_CROSS];
+  int ncross[RUN_MODEL_MAX];
+  int monotonic[RUN_MODEL_MAX]; /* 0: several crossings, or a downward one, over the step grid */
 } run_ride_course;
 
 /* How one model's search ended: a crossing bisected (the speed and bracket are finite); P below
@@ -174,7 +179,7 @@ extern const char *const run_ride_status_names[3];
 void run_ride_explain(const run_ride_course *rc, int k, const run_ride_opts *o, char *buf,
                       size_t n);
 
-/* Both models' absorbed power and Wk RMS over the whole course (whole = 1) or c's distance at
+/* Every model's absorbed power and Wk RMS over the whole course (whole = 1) or c's distance at
  * speed v. PX_OK, PX_EINPUT (e.g. the run too short for the metrics), PX_ERUN. */
 int run_ride_eval_at(const cfg_config *c, double v_kmh, int whole, run_ride_eval *e, px_err *err);
 /* The search on c's course (the top of run/ride_speed.c). rc freed by run_ride_course_free. */

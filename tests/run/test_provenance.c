@@ -115,9 +115,15 @@ static int write_fail(const char *tmp, void *user, px_err *err) {
 
 static int write_ride(const char *tmp, void *user, px_err *err) {
   const cfg_config *c = user;
-  run_ride_eval ev[2] = {{10, 100, {4, 4.1}, {0.5, 0.51}, PX_OK, 1},
-                         {15, 100, {7, 7.1}, {0.8, 0.81}, PX_OK, 1}};
-  run_ride_course rc = {.profile = "apg", .course_rms_m = NAN, .ev = ev, .nev = 2, .nstep = 2};
+  run_ride_eval ev[2] = {{10, 100, 2, {4, 4.1}, {0.5, 0.51}, PX_OK, 1},
+                         {15, 100, 2, {7, 7.1}, {0.8, 0.81}, PX_OK, 1}};
+  run_ride_course rc = {.profile = "apg",
+                        .course_rms_m = NAN,
+                        .ev = ev,
+                        .nev = 2,
+                        .nstep = 2,
+                        .nmodel = 2,
+                        .name = {"analytic", "ode"}};
   for (int k = 0; k < 2; k++)
     rc.lo_kmh[k] = 10, rc.hi_kmh[k] = 15, rc.limit_kmh[k] = 12.5, rc.monotonic[k] = 1;
   run_ride_opts o = {6, 10, 5, 15, 0.1, 0, NULL};

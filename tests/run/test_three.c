@@ -16,6 +16,9 @@
  *    does the run, while ode against analytic still passes;
  *  - `pitchx paper`: both readings' folders hold analytic-rk4.csv, the combined report.json
  *    and junit.xml carry its pairs;
+ *  - `pitchx ride` (run_ride_course_search + run_write_ride, 20 m at 5 and 10 km/h, no bisection): the
+ *    third model's absorbed power at every speed (within 0.1 % of the reference's: rk4 at 1 ms
+ *    against CVODE), its object, columns and table column in ride.json, ride.csv, ride.html;
  *  - `pitchx sweep` (sweep_exec + sweep_gather, a 2-case grid, --keep-runs): each case file
  *    lists its two further pairs with their criteria, each kept run holds analytic-rk4.csv. */
 #include <setjmp.h>
@@ -26,6 +29,7 @@
 #include "run.h"
 #include "sweep.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -227,6 +231,46 @@ static void test_paper_reports_three_models(void **state) {
     run_free(&r[k]);
 }
 
+static void test_ride_reports_three_models(void **state) {
+  (void)state;
+  static cfg_config c;
+  short_config("paper-knm", &c);
+  c.run.distance_m = 20; /* the same-output check's ride: 20 m at 5 to 10 km/h */
+  c.ride.start_s = 3;
+  run_ride_opts o = {c.ride.limit_w, 5, 5, 10, 5, 0, NULL}; /* two runs, no bisection */
+  static run_ride_course rc;
+  px_err err = {0};
+  if (run_ride_course_search(&c, &o, &rc, &err)) fail_msg("ride: %s", err.msg);
+  assert_int_equal(rc.nmodel, 3);
+  assert_string_equal(rc.name[2], "analytic-rk4");
+  assert_true(rc.nev >= 2);
+  for (size_t i = 0; i < rc.nev; i++) { /* rk4 at 1 ms gives the reference's power */
+    assert_int_equal(rc.ev[i].nmodel, 3);
+    assert_true(rc.ev[i].p_w[2] > 0);
+    assert_true(fabs(rc.ev[i].p_w[2] / rc.ev[i].p_w[0] - 1) < 1e-3);
+  }
+  char out[256], path[512];
+  snprintf(out, sizeof out, "%s/ride", dir);
+  assert_int_equal(mkdir(out, 0777), 0);
+  if (run_write_ride(&rc, 1, &o, &c, out, 1, &err)) fail_msg("%s", err.msg);
+  snprintf(path, sizeof path, "%s/ride.json", out);
+  char *json = slurp(path);
+  want(json, path, "\"analytic-rk4\": {");
+  want(json, path, "\"absorbed_power_analytic-rk4_W\"");
+  want(json, path, "\"more_limit_speed_differences_kmh\"");
+  free(json);
+  snprintf(path, sizeof path, "%s/ride.csv", out);
+  char *csv = slurp(path);
+  want(csv, path, ",wk_rms_ode_m_s2,wk_rms_analytic-rk4_m_s2,");
+  want(csv, path, ",status_ode,status_analytic-rk4\n");
+  free(csv);
+  snprintf(path, sizeof path, "%s/ride.html", out);
+  char *html = slurp(path);
+  want(html, path, "analytic-rk4 limit (km/h)");
+  free(html);
+  run_ride_course_free(&rc);
+}
+
 static void test_sweep_reports_three_models(void **state) {
   (void)state;
   static const char text[] = "[sweep]\nbase = paper-knm\nterrain.speed_kmh = 20, 30\n";
@@ -283,6 +327,7 @@ int main(void) {
       cmocka_unit_test(test_run_reports_three_models),
       cmocka_unit_test(test_third_model_gates_the_verdict),
       cmocka_unit_test(test_paper_reports_three_models),
+      cmocka_unit_test(test_ride_reports_three_models),
       cmocka_unit_test(test_sweep_reports_three_models),
   };
   return cmocka_run_group_tests(tests, setup, teardown);
