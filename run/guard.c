@@ -7,11 +7,13 @@
  *   analytic steps      at least duration_s / max_step_s (every method steps at most
  *                       max_step_s; rk4 steps exactly that), and the n output rows
  *   settlement          at most ANALYTIC_RELEASE_MAX_STEPS BDF steps (about a second)
- *   memory              run, paper (per reading), study: n * 512 B (both traces of 96 B a row
+ *   memory              run, paper (per reading), study: n * 512 B x (models / 2), the
+ *                       registry's models (both traces of 96 B a row
  *                       with the growth slack of the arrays, the engine's shared rows, the
  *                       comparison's tables and spectra; measured: +25.6 MB for 50 000 rows in
  *                       hardening_memory); simulate streams: a constant
- *   output              run: n * 530 B (analytic.csv, ode.csv at 244 B a row, terrain.csv);
+ *   output              run: n * 530 B (analytic.csv, ode.csv at 244 B a row, terrain.csv),
+ *                       244 B more per further model's NAME.csv;
  *                       simulate: n * 244 B
  *   wall                ODE 2.3 us a step, analytic 15 us a row or step (docs/hardening.md's
  *                       one-hour simulate runs), study: 100 engine runs of the ladder added
@@ -45,8 +47,12 @@ void run_guard_estimate(const cfg_config *c, run_guard_kind k, run_estimate *e) 
   if (k == RUN_GUARD_SIMULATE_ODE) e->analytic_steps = 0;
   double readings = k == RUN_GUARD_PAPER ? 2.0 : 1.0;
   int streamed = k == RUN_GUARD_SIMULATE_ANALYTIC || k == RUN_GUARD_SIMULATE_ODE;
-  e->memory_B = streamed ? 16e6 : readings * rows * MEMORY_ROW_B;
-  e->output_B = streamed ? rows * CSV_ROW_B : readings * rows * RUN_OUTPUT_ROW_B;
+  /* the per-row figures are two models'; every further model of the registry holds and
+     writes one more trace (NAME.csv) */
+  double models = (double)(model_count() < RUN_MODEL_MAX ? model_count() : RUN_MODEL_MAX);
+  e->memory_B = streamed ? 16e6 : readings * rows * MEMORY_ROW_B * (models / 2.0);
+  e->output_B = streamed ? rows * CSV_ROW_B
+                         : readings * rows * (RUN_OUTPUT_ROW_B + (models - 2.0) * CSV_ROW_B);
   if (k == RUN_GUARD_STUDY) e->output_B = 1e6;
   /* the two models run side by side, on two cores */
   double ode_s = e->ode_steps * ODE_STEP_S, an_s = e->analytic_steps * ANALYTIC_ROW_S;

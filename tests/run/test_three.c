@@ -173,6 +173,17 @@ static void test_run_reports_three_models(void **state) {
   run_free(&r);
 }
 
+/* the cost guard counts the third trace: 1501 rows x 512 B x 3/2 held, x (530 + 244) B written */
+static void test_guard_counts_three_models(void **state) {
+  (void)state;
+  static cfg_config c;
+  short_config("paper-knm", &c);
+  run_estimate e;
+  run_guard_estimate(&c, RUN_GUARD_RUN, &e);
+  assert_true(fabs(e.memory_B - 1152768.0) < 1e-6);
+  assert_true(fabs(e.output_B - 1161774.0) < 1e-6);
+}
+
 static void test_third_model_gates_the_verdict(void **state) {
   (void)state;
   static cfg_config c;
@@ -325,6 +336,7 @@ static int teardown(void **state) {
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_run_reports_three_models),
+      cmocka_unit_test(test_guard_counts_three_models),
       cmocka_unit_test(test_third_model_gates_the_verdict),
       cmocka_unit_test(test_paper_reports_three_models),
       cmocka_unit_test(test_ride_reports_three_models),
