@@ -35,6 +35,20 @@ const char *const run_fig_captions[RUN_NFIG] = {
 
 /* ---------------------------------------------------------------- time series */
 
+/* with more than two models: the further engines' column col on top, thin and dashed (as
+   many as the plot holds), their rows within [i0, i1) */
+static void more_series(report_plot *p, const run_result *r, int col, size_t i0, size_t i1,
+                        char (*label)[128]) {
+  for (size_t k = 2; k < r->nmodel && p->nseries < REPORT_PLOT_MAX_SERIES; k++) {
+    const trace *m = &r->model[k].out;
+    size_t end = i1 < m->n ? i1 : m->n;
+    if (end <= i0) continue;
+    snprintf(label[k], 128, "%s (%s), test", r->model[k].ops->name, r->model[k].ops->summary);
+    p->series[p->nseries++] =
+        (report_series){m->col[TR_T] + i0, m->col[col] + i0, end - i0, 0, label[k], 1, 0.9};
+  }
+}
+
 /* two trace columns overlaid over [i0, i1) of the run (the analytic time) */
 static char *overlay(const run_result *r, int col, size_t i0, size_t i1, int zoom,
                      const char *title, const char *ylabel, int fig, px_err *err) {
@@ -47,6 +61,8 @@ static char *overlay(const run_result *r, int col, size_t i0, size_t i1, int zoo
   p.series[0] = (report_series){a->col[TR_T] + i0, a->col[col] + i0, i1 - i0, 0, REF_LABEL, 0, 2.4};
   p.series[1] = (report_series){o->col[TR_T] + i0, o->col[col] + i0, i1 - i0, 0, TEST_LABEL, zoom,
                                 zoom ? 1.3 : 0.9};
+  char label[RUN_MODEL_MAX][128];
+  more_series(&p, r, col, i0, i1, label);
   return run_plot(&p, r->cfg.name, fig, err);
 }
 
@@ -93,6 +109,8 @@ static char *tyre(const run_result *r, size_t n, const char *title, int fig, px_
                    .span_label = "analytic tyre in tension or lifted off (F <= 0)"};
   p.series[0] = (report_series){t, F, n, 0, REF_LABEL, 0, 2.4};
   p.series[1] = (report_series){o->col[TR_T], o->col[TR_FT], n, 0, TEST_LABEL, 0, 0.9};
+  char label[RUN_MODEL_MAX][128];
+  more_series(&p, r, TR_FT, 0, n, label);
   char *svg = run_plot(&p, r->cfg.name, fig, err);
   free(sp);
   return svg;

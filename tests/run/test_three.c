@@ -142,6 +142,10 @@ static void check_run_folder(const char *folder, const char *cfgname, size_t row
   want(md, path, "### analytic-rk4 vs analytic (gated");
   want(md, path, "### analytic-rk4 vs ode (information only");
   free(md);
+  snprintf(path, sizeof path, "%s/report.html", folder);
+  char *html = slurp(path);
+  want(html, path, "analytic-rk4 vs ode (information only");
+  free(html);
   check_schema(folder);
 }
 
@@ -170,6 +174,19 @@ static void test_run_reports_three_models(void **state) {
   assert_int_equal(mkdir(folder, 0777), 0);
   if (run_write_reports(&r, folder, 1, &err)) fail_msg("%s", err.msg);
   check_run_folder(folder, "paper-knm", 1501);
+  /* the overlaid figures draw the third model's curve: the same figures of the same run seen
+     with two models are shorter; the terrain figure (no model) is the same */
+  static run_result two;
+  two = r;
+  two.nmodel = 2;
+  run_figs f3, f2;
+  if (run_figures(&r, &f3, &err) || run_figures(&two, &f2, &err)) fail_msg("%s", err.msg);
+  assert_string_equal(f3.svg[0], f2.svg[0]);
+  static const int overlaid[] = {1, 2, 3, 7, 8}; /* 6a, 6b, the zoom, phi, the tyre */
+  for (int i = 0; i < 5; i++)
+    assert_true(strlen(f3.svg[overlaid[i]]) > strlen(f2.svg[overlaid[i]]) + 1000);
+  run_figs_free(&f3);
+  run_figs_free(&f2);
   run_free(&r);
 }
 
