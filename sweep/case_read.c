@@ -55,21 +55,41 @@ static int status_of(const char *s) {
   return strcmp(s, "pass") == 0 ? PX_OK : strcmp(s, "fail") == 0 ? PX_FAIL : PX_ERUN;
 }
 
-/* the case's criteria from its "criteria" array */
-static int read_crit(const sweep_jv *arr, sweep_case *c) {
+/* the criteria of a "criteria" array appended to the case's, each channel after prefix ("" for
+ * the first pair's; "TEST_vs_REF:" for a further gated pair's) */
+static int read_crit(const sweep_jv *arr, sweep_case *c, const char *prefix) {
   if (!arr || arr->type != SJ_ARR) return -1;
-  c->crit = calloc((size_t)arr->n + 1, sizeof *c->crit);
-  if (!c->crit) return -1;
+  sweep_crit *all = realloc(c->crit, ((size_t)c->ncrit + (size_t)arr->n + 1) * sizeof *all);
+  if (!all) return -1;
+  c->crit = all;
   for (int i = 0; i < arr->n; i++) {
     const sweep_jv *k = &arr->items[i];
     sweep_crit *o = &c->crit[c->ncrit++];
-    snprintf(o->channel, sizeof o->channel, "%s", sweep_jv_str(k, "channel"));
+    memset(o, 0, sizeof *o);
+    snprintf(o->channel, sizeof o->channel, "%s%s", prefix, sweep_jv_str(k, "channel"));
     snprintf(o->name, sizeof o->name, "%s", sweep_jv_str(k, "name"));
     snprintf(o->unit, sizeof o->unit, "%s", sweep_jv_str(k, "unit"));
     o->measured = sweep_jv_num(k, "measured");
     o->tolerance = sweep_jv_num(k, "tolerance");
     o->margin = sweep_jv_num(k, "margin");
     o->pass = sweep_jv_num(k, "passed") == 1;
+  }
+  return 0;
+}
+
+/* with more than two models: every further gated pair's criteria (the case's verdict is
+ * theirs too), their channels prefixed "TEST_vs_REF:"; the pairs of engines are information
+ * and stay in the case file only */
+static int read_more_pairs(const sweep_jv *arr, sweep_case *c) {
+  if (!arr) return 0;
+  if (arr->type != SJ_ARR) return -1;
+  for (int i = 0; i < arr->n; i++) {
+    const sweep_jv *q = &arr->items[i];
+    if (sweep_jv_num(q, "gated") != 1) continue;
+    char prefix[96];
+    snprintf(prefix, sizeof prefix, "%.40s_vs_%.40s:", sweep_jv_str(q, "test"),
+             sweep_jv_str(q, "reference"));
+    if (read_crit(sweep_jv_get(q, "criteria"), c, prefix)) return -1;
   }
   return 0;
 }
@@ -108,8 +128,10 @@ static int fill(const sweep_plan *p, int id, const char *path, const sweep_jv *v
   double es = sweep_jv_num(v, "exit_status");
   if (c->status == PX_ERUN && es == PX_EINPUT) c->status = PX_EINPUT;
   snprintf(c->message, sizeof c->message, "%s", sweep_jv_str(v, "message"));
-  if (read_crit(sweep_jv_get(v, "criteria"), c))
+  if (read_crit(sweep_jv_get(v, "criteria"), c, ""))
     return px_errorf(err, PX_EINPUT, "%s: no criteria list", path);
+  if (read_more_pairs(sweep_jv_get(v, "more_pairs"), c))
+    return px_errorf(err, PX_EINPUT, "%s: more_pairs: not a list of pairs with criteria", path);
   const sweep_jv *st = sweep_jv_get(v, "stats"), *tm = sweep_jv_get(v, "times");
   for (int i = 0; i < SWEEP_NSTAT; i++)
     c->stat[i] = sweep_jv_num(st, sweep_stat_names[i]);

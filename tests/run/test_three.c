@@ -20,7 +20,9 @@
  *    third model's absorbed power at every speed (within 0.1 % of the reference's: rk4 at 1 ms
  *    against CVODE), its object, columns and table column in ride.json, ride.csv, ride.html;
  *  - `pitchx sweep` (sweep_exec + sweep_gather, a 2-case grid, --keep-runs): each case file
- *    lists its two further pairs with their criteria, each kept run holds analytic-rk4.csv. */
+ *    lists its two further pairs with their criteria, each kept run holds analytic-rk4.csv,
+ *    and the gathered sweep.csv has the gated pair's criteria as columns (not the engine
+ *    pair's). */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -316,8 +318,13 @@ static void test_sweep_reports_three_models(void **state) {
   if (sweep_exec(&spec, &plan, &o, &err)) fail_msg("sweep: %s", err.msg);
   int rc = sweep_gather(&spec, &plan, &o, 0, NULL, NULL, &err);
   if (rc != PX_OK && rc != PX_FAIL) fail_msg("gather: %d: %s", rc, err.msg);
+  char path[512];
+  snprintf(path, sizeof path, "%s/sweep.csv", out);
+  char *csv = slurp(path); /* the gated pair's criteria as columns, the engine pair's not */
+  want(csv, path, ",analytic-rk4_vs_analytic:theta_ddot_rad_s2.");
+  assert_null(strstr(csv, "analytic-rk4_vs_ode:"));
+  free(csv);
   for (int id = 0; id < 2; id++) {
-    char path[512];
     snprintf(path, sizeof path, "%s/cases/%d.json", out, id);
     char *json = slurp(path);
     want(json, path, "\"more_pairs\": [");
