@@ -42,6 +42,9 @@ find_package(PkgConfig REQUIRED)
 find_package(SUNDIALS 6.4 REQUIRED CONFIG
   COMPONENTS cvode arkode kinsol nvecserial sunmatrixdense sunlinsoldense)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
+# MuJoCo 2.2 (Debian's libmujoco-dev): its package config finds OpenGL and the qhull headers, so
+# libgl-dev and libqhull-dev must be installed too (scripts/install-deps)
+find_package(mujoco 2.2 REQUIRED CONFIG)
 pkg_check_modules(FFTW REQUIRED IMPORTED_TARGET fftw3)
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
 find_library(LAPACKE_LIB lapacke REQUIRED)
@@ -71,6 +74,7 @@ set(PITCHX_MODULES
   vehicle    # the constitutive laws (tyre, torsion bar and damper), written once for every engine
   analytic   # the paper's equations (SUNDIALS, KINSOL, LAPACKE)
   mbd        # the same station as rigid bodies in ODE
+  mujoco     # the same station in generalized coordinates in MuJoCo
   models     # every engine as a versioned table of operations, and the registry of them
   compare    # two traces in time and frequency, with a verdict
   ride       # ISO 2631-1 weightings, absorbed power, shock: ride metrics of a trace

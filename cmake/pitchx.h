@@ -9,6 +9,7 @@
 #include "core.h"
 #include "mbd.h"
 #include "models.h"
+#include "mujoco.h"
 #include "report.h"
 #include "ride.h"
 #include "run.h"

@@ -85,7 +85,7 @@ set(CPACK_DEBIAN_RUNTIME_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_DEV_PACKAGE_NAME libpitchx-dev)
 set(CPACK_DEBIAN_DEV_PACKAGE_SECTION libdevel)
 set(CPACK_DEBIAN_DEV_PACKAGE_DEPENDS
-  "libsundials-dev (>= 6.4), libode-dev, libfftw3-dev, liblapacke-dev, libplplot-dev, pkgconf | pkg-config")
+  "libsundials-dev (>= 6.4), libode-dev, libmujoco-dev (>= 2.2), libgl-dev, libqhull-dev, libfftw3-dev, liblapacke-dev, libplplot-dev, pkgconf | pkg-config")
 set(CPACK_DEBIAN_DEV_PACKAGE_SUGGESTS "pitchx (= ${PROJECT_VERSION})")
 set(CPACK_PROJECT_CONFIG_FILE ${PROJECT_SOURCE_DIR}/cmake/pitchx_cpack.cmake)
 include(CPack)

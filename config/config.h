@@ -187,6 +187,24 @@ typedef struct cfg_ride {
   int gate_verdict;        /* 1: the two models must give the same 6 W and 2.5 g verdicts */
 } cfg_ride;
 
+/* [mujoco]: the station in MuJoCo (mujoco/, docs/mujoco.md). */
+typedef enum cfg_mj_integrator {
+  CFG_MJ_RK4 = 0,     /* mjINT_RK4, classical 4th-order Runge-Kutta */
+  CFG_MJ_EULER = 1,   /* mjINT_EULER, semi-implicit Euler */
+  CFG_MJ_IMPLICIT = 2 /* mjINT_IMPLICIT, implicit in velocity */
+} cfg_mj_integrator;
+
+typedef struct cfg_mujoco {
+  cfg_mj_integrator integrator; /* default rk4 */
+  double step_s;                /* fixed engine step, s, > 0; must divide 1/output_hz */
+  double arm_inertia_kgm2;      /* rotary inertia of the arm+wheel body about the wheel centre,
+                                   kg m^2, >= 1e-15 (MuJoCo's mjMINVAL; the paper's point mass
+                                   is 0) */
+} cfg_mujoco;
+
+/* "rk4", "euler", "implicit". Indexed by cfg_mj_integrator. */
+extern const char *const cfg_mj_integrator_names[3];
+
 /* Slots in cfg_config.given: at least the number of config keys. */
 #define CFG_MAX_KEYS 96
 
@@ -202,6 +220,7 @@ typedef struct cfg_config {
   cfg_terrain terrain;
   cfg_compare compare;
   cfg_ride ride;
+  cfg_mujoco mujoco;
   int nwarnings;
   char warnings[16][512]; /* notes every output repeats (assumed inertia, printed k, ...) */
   unsigned char given[CFG_MAX_KEYS]; /* per key of the key table (cfg_visit order): 1 when the

@@ -15,9 +15,11 @@
 static const char *const tire_names[] = {"bilateral", "unilateral"};
 static const char *const stepper_names[] = {"world", "quick"};
 static const char *const onoff_names[] = {"off", "on"};
+const char *const cfg_mj_integrator_names[3] = {"rk4", "euler", "implicit"};
+static const char *const mj_integrator_names[] = {"rk4", "euler", "implicit"};
 
 const char *const cfg_sections[] = {"station", "run",     "analytic", "mbd",
-                                    "terrain", "compare", "ride"};
+                                    "terrain", "compare", "ride",     "mujoco"};
 const int cfg_nsections = (int)(sizeof cfg_sections / sizeof cfg_sections[0]);
 
 /* number with bounds: lo, hi, lo_open, hi_open */
@@ -171,6 +173,16 @@ const cfg_key cfg_keys[] = {
            "relative tolerance on the 30 Hz low-passed peak |a_z| (NRMM shock)"),
     ENUM("ride", "gate_verdict", ride.gate_verdict, onoff_names, "on",
          "on: the two models must agree on the limit_w and 2.5 g verdicts"),
+
+    /* [mujoco]: the station in MuJoCo 2.2 (docs/mujoco.md) */
+    ENUM("mujoco", "integrator", mujoco.integrator, mj_integrator_names, "rk4",
+         "MuJoCo's integrator: rk4 (mjINT_RK4), euler (semi-implicit), implicit (in velocity)"),
+    POS("mujoco", "step_s", mujoco.step_s, "s", "1e-3",
+        "fixed MuJoCo step; 1/output_hz must be an integer multiple of it"),
+    NUM("mujoco", "arm_inertia_kgm2", mujoco.arm_inertia_kgm2, "kg m^2", 1e-15, NONE_HI, 0, 0, 0,
+        "1e-15",
+        "rotary inertia of the arm+wheel body about the wheel centre; at least 1e-15 kg m^2 "
+        "(MuJoCo's mjMINVAL): the paper's point mass as nearly as MuJoCo permits"),
 };
 const int cfg_nkeys = (int)(sizeof cfg_keys / sizeof cfg_keys[0]);
 

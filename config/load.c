@@ -185,7 +185,7 @@ static int on_pair(void *user, const char *key, const char *value, int line, px_
     px_shorten(shown, sizeof shown, key);
     return px_errorf(err, PX_EINPUT,
                      "%s:%d: %s: key before any section header; accepted: a [section] line "
-                     "first (station, run, analytic, mbd, terrain, compare, ride)",
+                     "first (station, run, analytic, mbd, terrain, compare, ride, mujoco)",
                      L->name, line, shown);
   }
   return set_key(L, FROM_FILE, line, cfg_sections[L->section], key, value, err);

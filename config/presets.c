@@ -77,6 +77,10 @@ void cfg_defaults(cfg_config *c) {
   c->ride.absorbed_tol_rel = 0.0066; /* a mean square: twice the RMS tolerance */
   c->ride.shock_tol_rel = 0.0045;    /* a peak: the paper's peak tolerance */
   c->ride.gate_verdict = 1;
+
+  c->mujoco.integrator = CFG_MJ_RK4;
+  c->mujoco.step_s = 1e-3;
+  c->mujoco.arm_inertia_kgm2 = 1e-15;
 }
 
 /* Section 5: m = 2000 kg, m1 = 250 kg, alpha = 42 deg, k = 10.05 "Nm/rad", ct = 1000 N m s/rad,

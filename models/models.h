@@ -54,7 +54,7 @@ typedef struct model_eq {
 
 typedef struct model_ops {
   int version;         /* MODEL_OPS_VERSION the table was written for */
-  const char *name;    /* "analytic", "ode": lower case, [a-z0-9-], unique in the registry */
+  const char *name;    /* "analytic", "ode", "mujoco": lower case, [a-z0-9-], unique in the registry */
   const char *summary; /* one line for help texts: "the paper's equations, SUNDIALS" */
   const char *(*engine_version)(void); /* the engine library's version, "7.1.1" */
   /* exit status of an engine that exits on its own error (run in a forked child): what says so
@@ -79,6 +79,7 @@ typedef struct model_ops {
 /* The engines built in (models/registry.c lists them, one line each). */
 extern const model_ops model_analytic_ops;
 extern const model_ops model_ode_ops;
+extern const model_ops model_mujoco_ops;
 
 /* Adds ops to the registry (not copied: it must stay valid). PX_EINPUT when its version is not
  * in [1, MODEL_OPS_VERSION], an operation or the name is missing, the name is not

@@ -6,6 +6,7 @@
 static const model_ops *const builtin[] = {
     &model_analytic_ops, /* the reference: the paper's equations (analytic/) */
     &model_ode_ops,      /* the station as rigid bodies in ODE (mbd/) */
+    &model_mujoco_ops,   /* the station in generalized coordinates in MuJoCo (mujoco/) */
 };
 #define NBUILTIN (sizeof builtin / sizeof builtin[0])
 

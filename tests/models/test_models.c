@@ -14,6 +14,7 @@
 #include "analytic.h"
 #include "mbd.h"
 #include "models.h"
+#include "mujoco.h"
 
 #include <string.h>
 
@@ -36,11 +37,13 @@ static int teardown(void **state) {
 
 static void test_builtin(void **state) {
   (void)state;
-  assert_true(model_count() >= 2);
+  assert_true(model_count() >= 3);
   assert_string_equal(model_at(0)->name, "analytic");
   assert_string_equal(model_at(1)->name, "ode");
   assert_ptr_equal(model_find("analytic"), &model_analytic_ops);
   assert_ptr_equal(model_find("ode"), &model_ode_ops);
+  assert_string_equal(model_at(2)->name, "mujoco");
+  assert_ptr_equal(model_find("mujoco"), &model_mujoco_ops);
   assert_null(model_find("adams"));
   assert_null(model_find(""));
   assert_null(model_find(NULL));
@@ -53,7 +56,7 @@ static void test_builtin(void **state) {
     assert_true(v[0] >= '0' && v[0] <= '9' && strchr(v, '.'));
   }
   char buf[64];
-  assert_string_equal(model_names(buf, sizeof buf, ", "), "analytic, ode");
+  assert_string_equal(model_names(buf, sizeof buf, ", "), "analytic, ode, mujoco");
   assert_string_equal(model_names(buf, 6, "|"), "analy");
 }
 
@@ -174,12 +177,49 @@ static void test_ode_table(void **state) {
   assert_non_null(strstr(err.msg, "step_s: read 0.00029999999999999997"));
 }
 
+static void test_mujoco_table(void **state) {
+  (void)state;
+  px_err err = {0};
+  trace direct, viaops;
+  trace_init(&direct);
+  trace_init(&viaops);
+  run_stats st0, st1;
+  run_stats_init(&st0);
+  mujoco_equilibrium eq;
+  mujoco_station *s = NULL;
+  assert_int_equal(mujoco_create(&cfg, &road, &s, &err), PX_OK);
+  assert_int_equal(mujoco_settle(s, &eq, &err), PX_OK);
+  assert_int_equal(mujoco_run(s, &cfg, trace_sink_memory(&direct), &st0, &err), PX_OK);
+  mujoco_free(s);
+  model_eq meq;
+  run_ops(&model_mujoco_ops, &cfg, &viaops, &meq, &st1);
+  assert_true(meq.theta == eq.theta && meq.phi == eq.phi && meq.residual == eq.residual_Nm);
+  assert_string_equal(meq.residual_unit, "N m");
+  assert_int_equal(meq.detail_size, sizeof eq);
+  assert_memory_equal(meq.detail.bytes, &eq, sizeof eq);
+  assert_int_equal(direct.n, 301);
+  assert_same_rows(&direct, &viaops);
+  assert_int_equal(st0.steps, st1.steps);
+  assert_int_equal(st1.steps, 300); /* 1 ms steps, the last row a forward pass only */
+  assert_int_equal(st1.rhs_evals, -1);
+  assert_true(st1.settle_s == eq.settle_s && st1.settle_s > 0);
+  trace_free(&direct);
+  trace_free(&viaops);
+
+  /* the grid is checked before any work */
+  cfg_config bad = cfg;
+  bad.mujoco.step_s = 3e-4; /* no whole fraction of 1 ms */
+  void *m = (void *)&bad;
+  assert_int_equal(model_mujoco_ops.create(&bad, &road, &m, &err), PX_EINPUT);
+  assert_null(m);
+  assert_non_null(strstr(err.msg, "[mujoco] step_s: read 0.00029999999999999997"));
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_builtin),
-      cmocka_unit_test(test_register),
-      cmocka_unit_test(test_analytic_table),
-      cmocka_unit_test(test_ode_table),
+      cmocka_unit_test(test_builtin),        cmocka_unit_test(test_register),
+      cmocka_unit_test(test_analytic_table), cmocka_unit_test(test_ode_table),
+      cmocka_unit_test(test_mujoco_table),
   };
   return cmocka_run_group_tests(tests, setup, teardown);
 }

@@ -111,7 +111,7 @@ static void test_lookup(void **state) {
   assert_ptr_equal(model_find("analytic-rk4"), &rk4_ops);
   char list[256];
   assert_string_equal(model_names(list, sizeof list, ", "),
-                      "analytic, ode, analytic-rk4, broken, exits, aborts");
+                      "analytic, ode, mujoco, analytic-rk4, broken, exits, aborts");
 }
 
 static void test_rk4_in_the_child(void **state) {

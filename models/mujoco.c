@@ -1,0 +1,83 @@
+/* The MuJoCo model's table: the station in generalized coordinates in MuJoCo 2.2 (mujoco/),
+ * settled by its own relaxation and Newton on qacc = 0 (mujoco_settle) and stepped at
+ * [mujoco] step_s with [mujoco] integrator (mujoco_run). mjcb_passive and MuJoCo's error
+ * handlers are process-wide: run/ runs each engine in its own forked child. */
+#include "models.h"
+#include "mujoco.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+_Static_assert(sizeof(mujoco_equilibrium) <= MODEL_EQ_DETAIL_MAX,
+               "mujoco_equilibrium must fit model_eq's detail");
+
+typedef struct instance {
+  cfg_config c;
+  mujoco_station *s;
+  mujoco_equilibrium eq;
+  double w0; /* wall clock at create: the run's wall time counts building and settling */
+  int settled;
+} instance;
+
+static void model_free(void *mp) {
+  instance *m = mp;
+  if (!m) return;
+  mujoco_free(m->s);
+  free(m);
+}
+
+static int create(const cfg_config *c, const terrain *tr, void **out, px_err *err) {
+  *out = NULL;
+  double w0 = px_now();
+  if (!c || !tr) return px_errorf(err, PX_EINPUT, "mujoco: config or terrain is NULL");
+  instance *m = calloc(1, sizeof *m);
+  if (!m) return px_errorf(err, PX_ERUN, "mujoco: out of memory for the model");
+  m->c = *c;
+  m->w0 = w0;
+  int rc = mujoco_create(&m->c, tr, &m->s, err);
+  if (rc) {
+    model_free(m);
+    return rc;
+  }
+  *out = m;
+  return PX_OK;
+}
+
+static int settle(void *mp, model_eq *eq, px_err *err) {
+  instance *m = mp;
+  int rc = mujoco_settle(m->s, &m->eq, err);
+  memset(eq, 0, sizeof *eq);
+  eq->theta = m->eq.theta;
+  eq->phi = m->eq.phi;
+  eq->residual = m->eq.residual_Nm;
+  eq->residual_unit = "N m";
+  eq->detail_size = sizeof m->eq;
+  memcpy(eq->detail.bytes, &m->eq, sizeof m->eq);
+  m->settled = rc == PX_OK;
+  return rc;
+}
+
+static int simulate(void *mp, trace_sink sink, run_stats *st, px_err *err) {
+  instance *m = mp;
+  run_stats_init(st);
+  st->rhs_evals = st->jac_evals = st->err_fails = st->conv_fails = -1;
+  st->root_events = st->restarts = -1;
+  int rc = m->settled ? mujoco_run(m->s, &m->c, sink, st, err)
+                      : px_errorf(err, PX_ERUN, "mujoco: simulate before a settlement");
+  st->settle_s = m->eq.settle_s;
+  st->wall_s = px_now() - m->w0;
+  return rc;
+}
+
+const model_ops model_mujoco_ops = {
+    .version = MODEL_OPS_VERSION,
+    .name = "mujoco",
+    .summary = "generalized coordinates in MuJoCo",
+    .engine_version = mujoco_engine_version,
+    .exit_why = "MuJoCo's own error handler",
+    .exit_hint = "reduce [mujoco] step_s or use integrator = rk4",
+    .create = create,
+    .settle = settle,
+    .simulate = simulate,
+    .free = model_free,
+};

@@ -1,0 +1,6 @@
+# Oracles for the MuJoCo model: the analytic model (equilibrium, simulation) through the compare
+# module's default gates, the static equations of docs/model.md, energy, faults, and the
+# engine child's death with its parent.
+set(MJ_TEST_LIBS pitchx_mujoco pitchx_analytic pitchx_compare mujoco::mujoco m)
+pitchx_test(mujoco_static SOURCES test_static.c mjref.c LIBS ${MJ_TEST_LIBS})
+pitchx_test(mujoco_dynamic SOURCES test_dynamic.c mjref.c LIBS ${MJ_TEST_LIBS})

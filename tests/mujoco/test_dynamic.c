@@ -1,0 +1,74 @@
+/* mujoco_dynamic: MuJoCo at its defaults against the analytic model, through the compare
+ * module's default gates (the verdict pitchx run gives): the paper's point (paper-knm, 30 s
+ * over the built-in 1.5-inch course at 20 km/h), the KRC 1-inch course at 25 km/h whole (the
+ * case where ODE needs 6.25e-6 s steps) and a 50 mm bump. The default step_s is the largest
+ * that passes each of them with a margin of at least 2 on every criterion (docs/mujoco.md). */
+#include "mjref.h"
+
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <cmocka.h>
+#include <string.h>
+
+static void agree(const char *what, cfg_config *c, double min_margin) {
+  px_err e = {0};
+  terrain tr;
+  assert_int_equal(terrain_resolve_run(c, &e), PX_OK); /* the whole course when asked */
+  assert_int_equal(terrain_build(&c->terrain, c->run.duration_s, &tr, &e), PX_OK);
+  trace a, m;
+  trace_init(&a);
+  trace_init(&m);
+  if (mjref_analytic(c, &tr, &a, &e)) fail_msg("analytic: %s", e.msg);
+  run_stats st;
+  if (mjref_mujoco(c, &tr, &m, NULL, &st, &e)) fail_msg("mujoco: %s", e.msg);
+  cmp_result r;
+  int rc = mjref_compare(c, &a, &m, &r);
+  const char *which = "";
+  double mm = mjref_min_margin(&r, &which);
+  printf("  %s: %zu rows, %ld steps; theta'' NRMSE %.4g %%; smallest margin %.3g: %s\n", what, m.n,
+         st.steps, 100 * mjref_nrmse(&r, "theta_ddot_rad_s2"), mm, which);
+  assert_int_equal(rc, PX_OK);
+  assert_true(mm >= min_margin);
+  cmp_result_free(&r);
+  trace_free(&a);
+  trace_free(&m);
+  terrain_free(&tr);
+}
+
+static void paper_point(void **st) {
+  (void)st;
+  cfg_config c;
+  px_err e = {0};
+  assert_int_equal(cfg_preset("paper-knm", &c, &e), PX_OK);
+  agree("paper-knm 30 s", &c, 2.0);
+}
+
+static void krc_1in(void **st) {
+  (void)st;
+  cfg_config c;
+  px_err e = {0};
+  const char *sets[] = {"terrain.profile=krc-1in", "terrain.speed_kmh=25", "run.distance_m=0"};
+  assert_int_equal(cfg_load("paper-knm", sets, 3, &c, &e), PX_OK);
+  assert_true(c.run.whole_course);
+  agree("krc-1in 25 km/h whole course", &c, 2.0);
+}
+
+static void bump(void **st) {
+  (void)st;
+  cfg_config c;
+  px_err e = {0};
+  const char *sets[] = {"terrain.profile=bump", "run.duration_s=3"};
+  assert_int_equal(cfg_load("paper-knm", sets, 2, &c, &e), PX_OK);
+  agree("bump 50 mm, 3 s", &c, 2.0);
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(paper_point),
+      cmocka_unit_test(krc_1in),
+      cmocka_unit_test(bump),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}
