@@ -53,8 +53,8 @@ typedef struct model_eq {
 } model_eq;
 
 typedef struct model_ops {
-  int version;         /* MODEL_OPS_VERSION the table was written for */
-  const char *name;    /* "analytic", "ode", "mujoco": lower case, [a-z0-9-], unique in the registry */
+  int version;      /* MODEL_OPS_VERSION the table was written for */
+  const char *name; /* "analytic", "ode", "mujoco": lower case, [a-z0-9-], unique in the registry */
   const char *summary; /* one line for help texts: "the paper's equations, SUNDIALS" */
   const char *(*engine_version)(void); /* the engine library's version, "7.1.1" */
   /* exit status of an engine that exits on its own error (run in a forked child): what says so
