@@ -118,10 +118,11 @@ int mujoco__warned(const mujoco_station *s) {
 static int fail_at(const mujoco_station *s, px_err *err, double t, const double x[4],
                    const char *what) {
   return px_errorf(err, PX_ERUN,
-                   "mujoco: %s at t = %.9g s (theta = %.6g rad, phi = %.6g rad, theta_dot = %.6g "
-                   "rad/s, phi_dot = %.6g rad/s); reduce [mujoco] step_s (now %g s) or use "
-                   "integrator = rk4",
-                   what, t, x[0], x[1], x[2], x[3], s->e.step_s);
+                   "mujoco: %s at t = %.9g s%s (theta = %.6g rad, phi = %.6g rad, theta_dot = "
+                   "%.6g rad/s, phi_dot = %.6g rad/s); reduce [mujoco] step_s (now %g s)%s",
+                   what, t, s->hold_y ? " of the settling (Y held at Y(0))" : "", x[0], x[1], x[2],
+                   x[3], s->e.step_s,
+                   s->e.integrator == CFG_MJ_RK4 ? "" : " or use integrator = rk4");
 }
 
 int mujoco__fail(const mujoco_station *s, px_err *err, const char *what) {
@@ -414,6 +415,10 @@ int mujoco__step(mujoco_station *s, double row[TR_NCOL], px_err *err) {
     snprintf(what, sizeof what, "MuJoCo warned (%s)", g_lastwarn);
     return fail_at(s, err, t, x0, what);
   }
+  const double *q = d->qpos, *v = d->qvel;
+  if (!(isfinite(q[s->q_th]) && isfinite(q[s->q_ph]) && isfinite(v[s->v_th]) &&
+        isfinite(v[s->v_ph])))
+    return fail_at(s, err, t, x0, "the step from this state gave a state that is not finite");
   if (runaway(s)) return mujoco__fail(s, err, "the state ran away");
   return PX_OK;
 }
