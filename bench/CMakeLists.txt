@@ -11,6 +11,7 @@ endfunction()
 pitchx_bench(bench_analytic SOURCES bench_analytic.c LIBS pitchx_analytic pitchx_terrain pitchx_config)
 pitchx_bench(bench_terrain SOURCES bench_terrain.c LIBS pitchx_terrain pitchx_config)
 pitchx_bench(bench_mbd SOURCES bench_mbd.c LIBS pitchx_mbd PkgConfig::ODE)
+pitchx_bench(bench_mujoco SOURCES bench_mujoco.c LIBS pitchx_mujoco mujoco::mujoco)
 if(TARGET pitchx_run)
   # the paper pipeline: the pitchx binary end to end, and its stages through pitchx_run
   pitchx_bench(bench_paper SOURCES bench_paper.c LIBS pitchx_run ARGS $<TARGET_FILE:pitchx> 5)
