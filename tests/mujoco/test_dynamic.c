@@ -1,7 +1,7 @@
 /* mujoco_dynamic: MuJoCo at its defaults against the analytic model, through the compare
  * module's default gates (the verdict pitchx run gives): the paper's point (paper-knm, 30 s
  * over the built-in 1.5-inch course at 20 km/h), the KRC 1-inch course at 25 km/h whole (the
- * case where ODE needs 6.25e-6 s steps) and a 50 mm bump. The default step_s is the largest
+ * case where ODE needs 6.25e-6 s steps), a 50 mm bump, and the printed reading at 2.5e-4 s. The default step_s is the largest
  * that passes each of them with a margin of at least 2 on every criterion (docs/mujoco.md). */
 #include "mjref.h"
 
@@ -64,11 +64,25 @@ static void bump(void **st) {
   agree("bump 50 mm, 3 s", &c, 2.0);
 }
 
+/* The printed reading (k = 10.05 N m/rad, the arm swung over past the horizontal): at its
+ * default 1 ms MuJoCo leaves the analytic tube at 29.913 s (the ODE model at 29.891 s); at
+ * 2.5e-4 s the two agree over the whole 30 s, so a triangle can say the ODE model parts first
+ * (docs/mujoco.md). */
+static void printed_reading(void **st) {
+  (void)st;
+  cfg_config c;
+  px_err e = {0};
+  const char *sets[] = {"mujoco.step_s=2.5e-4"};
+  assert_int_equal(cfg_load("paper", sets, 1, &c, &e), PX_OK);
+  agree("paper (printed k) 30 s at 2.5e-4 s", &c, 2.0);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(paper_point),
       cmocka_unit_test(krc_1in),
       cmocka_unit_test(bump),
+      cmocka_unit_test(printed_reading),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
