@@ -15,7 +15,7 @@
  * Naming: a table's `name` is the engine's name wherever the engine is meant: the trace name,
  * NAME.csv, `--model NAME`, "NAME: ..." messages. The folder that builds the model in that
  * engine keeps its own name (analytic/, mbd/ for ODE; a second multibody engine is its own
- * folder and its own table, for example mujoco/ with the name "mujoco").
+ * folder and its own table: mujoco/ with the name "mujoco").
  */
 #ifndef PITCHX_MODELS_H
 #define PITCHX_MODELS_H

@@ -6,8 +6,8 @@
  *   F Lt sin beta - m1 g Lt sin beta - k phi = 0, F = kt (Y0 - z1), z1 from eq. (3).
  * - A row at a state away from rest, with velocities: theta'', phi'' against M(q) q'' = f of
  *   docs/model.md (the centripetal terms b_x, b_z included), x1 and z1 against eq. (2) and (3),
- *   the tyre force, the bar's torque, and a_z of the station point of a hull hinged at O,
- *   L (theta'' cos theta - theta'^2 sin theta).
+ *   the tyre force, the bar's torque, and a_z of the ride point x_p of a hull hinged at O,
+ *   x_p (theta'' cos theta - theta'^2 sin theta), at the station (x_p = L) and at 1.7 m.
  * Every expected value is computed here from the config's parameters, never from mujoco/. */
 #include "mjref.h"
 
@@ -117,9 +117,13 @@ static void row_columns(void **st) {
   terrain tr;
   double Y = 0.013;
   assert_int_equal(mjref_flat(Y, &tr), PX_OK);
-  const double states[3][4] = {
-      {0.05, -0.3, 0.4, -7.0}, {-0.02, 0.2, -1.1, 12.0}, {-0.2, 2.6, 0.3, 3.0}};
-  for (int k = 0; k < 3; k++) {
+  const double states[4][4] = {{0.05, -0.3, 0.4, -7.0},
+                               {-0.02, 0.2, -1.1, 12.0},
+                               {-0.2, 2.6, 0.3, 3.0},
+                               {0.05, -0.3, 0.4, -7.0}};
+  for (int k = 0; k < 4; k++) {
+    c.ride.point_x_m = k == 3 ? 1.7 : 0.0; /* the last: a ride point 1.7 m from O, not L */
+    double xp = k == 3 ? 1.7 : p->L;
     mujoco_station *s = NULL;
     assert_int_equal(mujoco_create(&c, &tr, &s, &e), PX_OK);
     assert_int_equal(mujoco_set_state(s, 0.0, states[k], &e), PX_OK);
@@ -129,8 +133,7 @@ static void row_columns(void **st) {
     assert_int_equal(mujoco_run(s, &c, sink, NULL, &e), PX_OK);
     double qdd[2], z1, x1;
     model_accel(p, states[k], Y, qdd, &z1, &x1);
-    double az =
-        p->L * (qdd[0] * cos(states[k][0]) - states[k][2] * states[k][2] * sin(states[k][0]));
+    double az = xp * (qdd[0] * cos(states[k][0]) - states[k][2] * states[k][2] * sin(states[k][0]));
     printf("  state %d: theta'' %.12g (model.md %.12g), phi'' %.12g (%.12g), a_z %.12g (%.12g)\n",
            k, row[TR_THETA_DD], qdd[0], row[TR_PHI_DD], qdd[1], row[TR_AZ], az);
     for (int i = 0; i < 4; i++)
