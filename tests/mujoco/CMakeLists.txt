@@ -3,7 +3,7 @@
 # engine child's death with its parent.
 set(MJ_TEST_LIBS pitchx_mujoco pitchx_analytic pitchx_compare mujoco::mujoco m)
 pitchx_test(mujoco_static SOURCES test_static.c mjref.c LIBS ${MJ_TEST_LIBS})
-pitchx_test(mujoco_dynamic SOURCES test_dynamic.c mjref.c LIBS ${MJ_TEST_LIBS})
+pitchx_test(mujoco_dynamic SOURCES test_dynamic.c mjref.c LIBS ${MJ_TEST_LIBS} pitchx_ride)
 pitchx_test(mujoco_fault SOURCES test_fault.c mjref.c LIBS ${MJ_TEST_LIBS})
 pitchx_test(mujoco_energy SOURCES test_energy.c mjref.c LIBS ${MJ_TEST_LIBS})
 pitchx_test(mujoco_orphan SOURCES test_orphan.c LIBS pitchx_run)
