@@ -210,7 +210,12 @@ static int compile(mujoco_station *s, void *arg) {
   if (!s->m) {
     for (char *p = msg; *p; p++)
       if (*p == '\n' || *p == '\r') *p = ' ';
-    rc = px_errorf(err, PX_ERUN, "mujoco: MuJoCo's compiler refused the station: %s", msg);
+    /* the config's values made a model MuJoCo does not accept (a mass or inertia at or below
+       mjMINVAL, 1e-15): bad input, found before any work */
+    rc = px_errorf(err, PX_EINPUT,
+                   "mujoco: MuJoCo's compiler refused the station made from [station] and "
+                   "[mujoco] (it accepts masses and inertias above 1e-15): %s",
+                   msg);
     goto done;
   }
   s->d = mj_makeData(s->m);

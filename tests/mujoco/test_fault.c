@@ -9,7 +9,8 @@
  * - mju_error called while the engine runs (from the trace sink, inside the run): the error
  *   handler jumps back, the station is then unusable;
  * - bad input before any work: a step that does not divide the output interval, an arm
- *   inertia below MuJoCo's floor, an unknown integrator in a hand-filled config. */
+ *   inertia below MuJoCo's floor, an unknown integrator in a hand-filled config, an unsprung
+ *   mass the key table accepts and MuJoCo's compiler does not (1e-16 kg). */
 #include "mjref.h"
 
 #include <math.h>
@@ -172,6 +173,13 @@ static void bad_input(void **st) {
   c.mujoco.integrator = (cfg_mj_integrator)7;
   assert_int_equal(mujoco_create(&c, &tr, &s, &e), PX_EINPUT);
   assert_non_null(strstr(e.msg, "[mujoco] integrator: read 7"));
+  preset(&c);
+  c.station.m1 = 1e-16; /* within the key's range, below what MuJoCo's compiler accepts */
+  assert_int_equal(mujoco_create(&c, &tr, &s, &e), PX_EINPUT);
+  printf("  %s\n", e.msg);
+  assert_non_null(strstr(e.msg, "compiler refused"));
+  assert_non_null(strstr(e.msg, "Object name = arm"));
+  assert_null(strchr(e.msg, '\n'));
   preset(&c);
   c.station.I = 4000.0; /* below m (L/2)^2 = 4500 */
   assert_int_equal(mujoco_create(&c, &tr, &s, &e), PX_EINPUT);
