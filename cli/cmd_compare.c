@@ -86,10 +86,8 @@ static const cli_spec spec = {
 };
 
 static int number(const char *opt, const char *s, double *v, px_err *err) {
-  char *end;
-  errno = 0;
-  double x = strtod(s, &end);
-  if (end == s || *end || errno || !isfinite(x))
+  double x = 0;
+  if (px_parse_number(s, &x, NULL) != PX_NUM_OK)
     return px_errorf(err, PX_EINPUT, "%s: read '%s'; accepted: a finite number", opt, s);
   if (x < 0) return px_errorf(err, PX_EINPUT, "%s: read '%s'; accepted: a number >= 0", opt, s);
   *v = x;

@@ -49,10 +49,8 @@ static const cli_spec spec = {
 static int number(const cli_args *a, int i, double dflt, double *v, px_err *err) {
   *v = dflt;
   if (!a->values[i]) return PX_OK;
-  char *end = NULL;
-  errno = 0;
-  *v = strtod(a->values[i], &end);
-  if (end == a->values[i] || *end || errno || !isfinite(*v) || !(*v >= DBL_MIN))
+  enum px_num_status st = px_parse_number(a->values[i], v, NULL);
+  if (st != PX_NUM_OK || !(*v >= DBL_MIN))
     return px_errorf(err, PX_EINPUT,
                      "%s: read '%s'%s; accepted: a finite number > 0 (from %g, the smallest "
                      "normal double)",

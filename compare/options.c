@@ -93,11 +93,11 @@ int cmp_options_add_map(cmp_options *o, const char *spec, px_err *err) {
 
 int cmp_options_add_scale(cmp_options *o, const char *spec, px_err *err) {
   cmp_scale s;
-  char num[CMP_NAME_MAX], *end = NULL;
+  char num[CMP_NAME_MAX];
   int st = split_spec("scale", spec, s.ours, num, err);
   if (st) return st;
-  s.factor = strtod(num, &end);
-  if (*end || !isfinite(s.factor) || s.factor == 0)
+  s.factor = 0;
+  if (!px_parse_finite(num, &s.factor) || s.factor == 0)
     return px_errorf(err, PX_EINPUT, "scale '%s': factor '%s'; accepted: a finite nonzero number",
                      spec, num);
   if (o->nscale >= CMP_MAX_MAP)
@@ -118,7 +118,7 @@ int cmp_kind_from_name(const char *name) {
 
 /* one "CHANNEL:CRITERION=TOL" in [s, e) */
 static int add_one_gate(cmp_options *o, const char *s, const char *e, px_err *err) {
-  char item[3 * CMP_NAME_MAX], chan[CMP_NAME_MAX], crit[32], num[64], *end = NULL;
+  char item[3 * CMP_NAME_MAX], chan[CMP_NAME_MAX], crit[32], num[64];
   if (trimmed(s, e, item, sizeof item) == (size_t)-1)
     return px_errorf(err, PX_EINPUT,
                      "gate '%.*s': empty or too long; accepted: CHANNEL:CRITERION=TOL",
@@ -140,8 +140,8 @@ static int add_one_gate(cmp_options *o, const char *s, const char *e, px_err *er
                      "gate '%s': criterion '%s'; accepted: peak, rms, nrmse, corr, "
                      "tube, band",
                      item, crit);
-  double tol = strtod(num, &end);
-  int bad = *end || !isfinite(tol) || tol < 0 || (kind == CMP_K_CORR && tol > 1) ||
+  double tol = -1;
+  int bad = !px_parse_finite(num, &tol) || tol < 0 || (kind == CMP_K_CORR && tol > 1) ||
             (kind == CMP_K_TUBE && tol > 1);
   if (bad)
     return px_errorf(err, PX_EINPUT, "gate '%s': tolerance '%s'; accepted: %s", item, num,

@@ -249,29 +249,22 @@ void cfg_key_accepted(const cfg_key *k, char *buf, size_t n) {
 
 /* ---------------------------------------------------------------- parsing values */
 
-/* strtod with a full-consumption check; rejects nan and inf and overflow. */
+/* core's strict reading (px_parse_number); an underflow reads as its value, 0 or subnormal */
 static int parse_double(const char *text, double *out, char *why, size_t nwhy) {
-  if (!text[0]) {
-    snprintf(why, nwhy, "empty value");
-    return PX_EINPUT;
-  }
-  char *end = NULL;
-  errno = 0;
-  double v = strtod(text, &end);
-  if (end == text) {
-    snprintf(why, nwhy, "not a number");
-    return PX_EINPUT;
-  }
-  if (*end) {
+  static const char *const reason[] = {
+      [PX_NUM_EMPTY] = "empty value",
+      [PX_NUM_NONE] = "not a number",
+      [PX_NUM_OVERFLOW] = "out of the range of a double",
+      [PX_NUM_NONFINITE] = "not finite",
+  };
+  const char *end = text;
+  enum px_num_status st = px_parse_number(text, out, &end);
+  if (st == PX_NUM_OK || st == PX_NUM_UNDERFLOW) return PX_OK;
+  if (st == PX_NUM_TRAILING)
     snprintf(why, nwhy, "trailing text '%.40s' after the number", end);
-    return PX_EINPUT;
-  }
-  if (!isfinite(v)) {
-    snprintf(why, nwhy, "%s", errno == ERANGE ? "out of the range of a double" : "not finite");
-    return PX_EINPUT;
-  }
-  *out = v;
-  return PX_OK;
+  else
+    snprintf(why, nwhy, "%s", reason[st]);
+  return PX_EINPUT;
 }
 
 static int in_bounds(const cfg_key *k, double v) {
@@ -407,6 +400,10 @@ int cfg_key_set(const cfg_key *k, const char *text, const char *dir, cfg_config 
 
 /* ---------------------------------------------------------------- formatting values */
 
+static double deg_to_rad(double deg) {
+  return deg * M_PI / 180.0; /* cfg_key_set's expression */
+}
+
 void cfg_key_format(const cfg_key *k, const cfg_config *c, char *buf, size_t n) {
   const char *field = (const char *)c + k->off;
   switch (k->type) {
@@ -414,17 +411,10 @@ void cfg_key_format(const cfg_key *k, const cfg_config *c, char *buf, size_t n) 
     snprintf(buf, n, "%.17g", *(const double *)field);
     break;
   case CFG_K_DEG: {
+    /* the shortest decimal that reads back to exactly these radians, as cfg_key_set reads */
     double rad = *(const double *)field;
-    snprintf(buf, n, "%.17g", rad * 180.0 / M_PI);
-    /* the shortest decimal that reads back to exactly these radians */
-    for (int prec = 1; prec <= 17; prec++) {
-      char t[64];
-      snprintf(t, sizeof t, "%.*g", prec, rad * 180.0 / M_PI);
-      if (strtod(t, NULL) * M_PI / 180.0 == rad) {
-        snprintf(buf, n, "%s", t);
-        break;
-      }
-    }
+    px_shortest rule = {.min_prec = 1, .back = deg_to_rad, .back_to = rad};
+    px_fmt_shortest(buf, n, rad * 180.0 / M_PI, &rule);
     break;
   }
   case CFG_K_INT:

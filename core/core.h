@@ -194,6 +194,48 @@ const char *px_write_strerror(int e);
  * that as well. */
 int px_parse_finite(const char *s, double *v);
 
+/* What px_parse_number found, in the order it checks: the whole of s read as one number
+ * (PX_NUM_OK), or one that underflowed (PX_NUM_UNDERFLOW: strtod's ERANGE with a finite value,
+ * 0 or subnormal, which is still written to *v: a caller that refuses it does so itself), or
+ * the first thing wrong: s empty, no number at its start, text after the number (*rest points
+ * at it; a trailing blank counts), a number too large for a double (ERANGE, +-HUGE_VAL), or
+ * "inf"/"nan" written out. Leading blanks are skipped, as strtod does, and hexadecimal
+ * ("0x10" = 16) is read, as strtod does; every strict reading of a number in pitchx (the key
+ * table, the command-line options, the compare's --scale and --gate, the environment) is
+ * this one, each with its own range and message. */
+enum px_num_status {
+  PX_NUM_OK = 0,
+  PX_NUM_UNDERFLOW,
+  PX_NUM_EMPTY,
+  PX_NUM_NONE,
+  PX_NUM_TRAILING,
+  PX_NUM_OVERFLOW,
+  PX_NUM_NONFINITE
+};
+/* *v is written for PX_NUM_OK and PX_NUM_UNDERFLOW only; rest may be NULL; errno is as strtod
+ * left it. */
+enum px_num_status px_parse_number(const char *s, double *v, const char **rest);
+
+/* The shortest %.Pg text of v that reads back to it, written once: P from min_prec (from 1
+ * for a subnormal v, whose few bits read back from fewer digits) up to 17, the first P whose
+ * text strtod reads back (with back: back(strtod(text)) == back_to, for a number shown in
+ * another unit than the one it is held in, as a key in degrees held in radians) and, with
+ * plain, that has no exponent where %g can do without one (1e-4 <= |v| < 1e16: "100000", not
+ * "1e+05"). %.17g when none does (and for infinite or NaN v). Writes buf (size n) and returns
+ * the length snprintf gave. The three uses differ on purpose: reports/ (JSON, JUnit) start at
+ * min_prec 15, so that %g prints 100000 and 1e+15 as %.15g does (the first of 15, 16, 17
+ * digits that reads back has the fewest digits); the sweep's factor values ask for plain
+ * text, since they become case folder names and --set values a person reads; the key
+ * table's degrees read back through deg * pi / 180 to the radians they are held in. */
+typedef struct px_shortest {
+  int min_prec;           /* 1 to 17 (below 1 taken as 1) */
+  int plain;              /* no exponent for 1e-4 <= |v| < 1e16 */
+  double (*back)(double); /* NULL: the text must read back to v itself */
+  double back_to;         /* what back(strtod(text)) must equal */
+} px_shortest;
+int px_fmt_shortest(char *buf, size_t n, double v, const px_shortest *rule); /* rule NULL: P
+                                                                                 from 1, %g */
+
 /* ---------------------------------------------------------------- random stream */
 
 /* The one PRNG of pitchx: the sweep's lhs and morris designs (sweep/) and the random phases of

@@ -146,12 +146,9 @@ int report_fmt_g17(char *buf, double v) {
 /* If some decimal D of p <= 15 significant digits reads back to a normal v, |v - D| is below
  * half a unit in v's last binary place (53 bits), far below half a unit in D's 15th digit, so
  * rounding v to 15 digits gives D (and %g drops the trailing zeros): the first of 15, 16, 17
- * that reads back is the shortest. Subnormals have fewer bits: every precision is tried. */
+ * that reads back is the shortest. Subnormals have fewer bits: every precision is tried
+ * (px_fmt_shortest does both). */
 int report_fmt_shortest(char *buf, double v) {
-  if (!isfinite(v)) return snprintf(buf, 32, "%.17g", v);
-  for (int p = fabs(v) < DBL_MIN ? 1 : 15; p <= 16; p++) {
-    int n = snprintf(buf, 32, "%.*g", p, v);
-    if (strtod(buf, NULL) == v) return n;
-  }
-  return report_fmt_g17(buf, v);
+  static const px_shortest from15 = {.min_prec = 15};
+  return px_fmt_shortest(buf, 32, v, &from15);
 }

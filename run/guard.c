@@ -134,9 +134,8 @@ static double progress_env(void) {
   read_once = 1;
   const char *v = getenv("PITCHX_PROGRESS_EVERY_S");
   if (!v || !*v) return every = 0.0;
-  char *end = NULL;
-  double x = strtod(v, &end);
-  if (end == v || *end || !(x >= 0.01 && x <= 3600.0)) {
+  double x = NAN;
+  if (!px_parse_finite(v, &x) || !(x >= 0.01 && x <= 3600.0)) {
     px_eprintf("pitchx: warning: PITCHX_PROGRESS_EVERY_S: '%.40s' ignored; accepted: a number of "
                "seconds in [0.01, 3600]\n",
                v);

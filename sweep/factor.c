@@ -9,11 +9,8 @@
 
 /* without an exponent where %g can do so (1e-4 <= |v| < 1e16): "10", not "1e+01" */
 void sweep_fmt_exact(double v, char *buf, size_t n) {
-  int plain_ok = fabs(v) >= 1e-4 && fabs(v) < 1e16;
-  for (int prec = 1; prec <= 17; prec++) {
-    snprintf(buf, n, "%.*g", prec, v);
-    if (strtod(buf, NULL) == v && (!plain_ok || !strchr(buf, 'e'))) return;
-  }
+  static const px_shortest plain = {.min_prec = 1, .plain = 1};
+  px_fmt_shortest(buf, n, v, &plain);
 }
 
 /* strtod over the whole of [b, e) after trimming blanks; finite only */

@@ -120,6 +120,20 @@ static void values(void **state) {
     expect(text, NULL, 0, "cases/t.ini:2: [station] sprung_mass_kg:", bad_mass[i][1],
            bad_mass[i][2], "accepted: a finite number > 0 (kg)", NULL);
   }
+  /* core's px_parse_number as the key table uses it: blanks around a value are trimmed before
+   * it (in the file and in --set), hexadecimal reads as strtod reads it, an underflow reads as
+   * its value (0 here), an overflow is refused with its own reason */
+  expect("[station]\nsprung_mass_kg = 1e400\n", NULL, 0,
+         "cases/t.ini:2: [station] sprung_mass_kg:", "read '1e400'", "out of the range of a double",
+         NULL);
+  expect("[station]\nsprung_mass_kg = 2000 kg\n", NULL, 0, "read '2000 kg'",
+         "trailing text ' kg' after the number", NULL);
+  const char *blank_sets[] = {"station.torsion_damping_Nms_per_rad= 0x10 "};
+  expect_ok(STATION "gravity_m_per_s2 =   0x10   \n", blank_sets, 1);
+  assert_true(cfg.station.g == 16.0 && cfg.station.ct == 16.0);
+  const char *tiny_sets[] = {"station.torsion_damping_Nms_per_rad=1e-400"};
+  expect_ok(STATION, tiny_sets, 1);
+  assert_true(cfg.station.ct == 0.0);
   expect(STATION "[run]\nduration_s = 2e6\n", NULL, 0, "cases/t.ini:12: [run] duration_s",
          "read '2e6'", "accepted: a finite number in (0, 1e+06] (s)", NULL);
   expect("[station]\nrebound_angle_deg = 90\n", NULL, 0, "[station] rebound_angle_deg", "read '90'",
