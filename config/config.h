@@ -245,6 +245,24 @@ int cfg_load(const char *arg, const char *const *sets, int nsets, cfg_config *c,
 #define CFG_MIN_VERDICT_ROWS 64
 int cfg_plausible_verdict(const cfg_config *c, px_err *err);
 
+/* plausible.c: the fixed steps against the station's fastest motion, from the config alone
+ * (docs/config.md, "Steps the station can run at"). The wheel hop as one mass on two springs
+ * and a damper: m_e = m1 (the analytic model's point mass; ODE adds the arm body's J / Lt^2,
+ * J = [mbd] arm_inertia_kgm2), k_e = kt + k / Lt^2, c_e = ct / Lt^2, omega = sqrt(k_e / m_e),
+ * zeta = c_e / (2 sqrt(k_e m_e)): an upper bound on the hop's rate (the arm's angle only
+ * lowers the tyre's share). The largest step each fixed-step integrator is stable at on it:
+ * ODE's semi-implicit Euler (the tyre and the bar are explicit forces)
+ * 2 / (omega (zeta + sqrt(zeta^2 + 1))); the analytic model's rk4 2.78 / |lambda|, |lambda| =
+ * omega (zeta + sqrt(zeta^2 - 1)) when zeta > 1, else omega. cfg_load refuses [mbd] step_s
+ * (and [analytic] max_step_s with integrator = rk4) at or above CFG_HOP_MARGIN of its bound:
+ * the estimate leaves the hull's coupling out, and a 0.01 m arm ran away in ODE at 0.96 of it. */
+#define CFG_HOP_MARGIN 0.8
+typedef struct cfg_hop {
+  double omega_ode, zeta_ode, bound_ode, h_ode; /* rad/s, 1, s (stability bound), s (accepted) */
+  double omega, zeta, bound_rk4, h_rk4;         /* the point mass's, for the analytic model */
+} cfg_hop;
+void cfg_hop_estimate(const cfg_config *c, cfg_hop *h);
+
 /* As cfg_load for an INI text held in memory (data[0..len), no NUL needed): name stands for
  * the file in messages, gives c->name (its base name without ".ini") and the folder that
  * relative paths resolve against. The same strict reader and limits as for a file. */

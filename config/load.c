@@ -308,6 +308,35 @@ static int check_step(loader *L, px_err *err) {
                   L->from[ih] != FROM_NONE ? L->text[ih] : stext, c->run.output_hz, period, near);
 }
 
+/* the fixed steps against the wheel hop (cfg_hop_estimate): near its stability bound a step
+ * runs away, so it is refused here, with a step at most half the bound that divides
+ * 1/output_hz */
+static int check_stable(loader *L, px_err *err) {
+  const cfg_config *c = L->c;
+  cfg_hop hp;
+  cfg_hop_estimate(c, &hp);
+  int ode = !(c->mbd.step_s < hp.h_ode);
+  if (!ode && !(c->analytic.integrator == CFG_INT_RK4 && !(c->analytic.max_step_s < hp.h_rk4)))
+    return PX_OK;
+  int i = ode ? key_index("mbd", "step_s") : key_index("analytic", "max_step_s");
+  double h = ode ? c->mbd.step_s : c->analytic.max_step_s, lim = ode ? hp.h_ode : hp.h_rk4;
+  double w = ode ? hp.omega_ode : hp.omega, period = 1.0 / c->run.output_hz;
+  double n = ceil(period / (0.5 * (ode ? hp.bound_ode : hp.bound_rk4)));
+  char shown[80];
+  px_fmt_shortest(shown, sizeof shown, h, NULL);
+  return key_fail(L, i, err,
+                  "%s: read '%s' s; the wheel hop, omega = sqrt((kt + k/Lt^2)/%s) = %.4g rad/s "
+                  "(%.4g Hz, damping ratio %.3g), makes %s unstable from about %.3g s; "
+                  "accepted: %s below %.3g s (%.0f %% of that), e.g. %.6g s (%.0f step%s per "
+                  "output interval 1/output_hz = %.6g s)",
+                  ode ? "[mbd] step_s" : "[analytic] max_step_s (integrator = rk4)",
+                  L->from[i] != FROM_NONE ? L->text[i] : shown, ode ? "(m1 + J/Lt^2)" : "m1", w,
+                  w / (2.0 * M_PI), ode ? hp.zeta_ode : hp.zeta,
+                  ode ? "ODE's semi-implicit Euler" : "rk4", ode ? hp.bound_ode : hp.bound_rk4,
+                  ode ? "step_s" : "max_step_s", lim, 100.0 * CFG_HOP_MARGIN, period / n, n,
+                  n == 1 ? "" : "s", period);
+}
+
 /* profiles whose table is a measured course of its own length (not generated on demand) */
 static int measured_profile(cfg_profile p) {
   return p == CFG_PROF_APG || p == CFG_PROF_CSV || p == CFG_PROF_CRG ||
@@ -445,7 +474,7 @@ static int finish(loader *L, px_err *err) {
                     "start_s = %.17g (s)",
                     L->text[iend], c->compare.start_s);
 
-  if (check_step(L, err)) return PX_EINPUT;
+  if (check_step(L, err) || check_stable(L, err)) return PX_EINPUT;
   int idur = key_index("run", "duration_s");
   if (L->from[idur] != FROM_NONE && llround(c->run.duration_s * c->run.output_hz) < 1)
     return key_fail(L, idur, err,

@@ -43,3 +43,21 @@ int cfg_plausible_verdict(const cfg_config *c, px_err *err) {
                      c->run.output_hz, wrows, CFG_MIN_VERDICT_ROWS);
   return PX_OK;
 }
+
+/* one mass on a spring and a damper: omega, zeta */
+static void hop(double m, double k, double c, double *omega, double *zeta) {
+  *omega = sqrt(k / m);
+  *zeta = c / (2.0 * sqrt(k * m));
+}
+
+void cfg_hop_estimate(const cfg_config *c, cfg_hop *h) {
+  const cfg_station *s = &c->station;
+  double lt2 = s->Lt * s->Lt, k = s->kt + s->k / lt2, d = s->ct / lt2;
+  hop(s->m1 + c->mbd.arm_inertia_kgm2 / lt2, k, d, &h->omega_ode, &h->zeta_ode);
+  h->bound_ode = 2.0 / (h->omega_ode * (h->zeta_ode + sqrt(h->zeta_ode * h->zeta_ode + 1.0)));
+  hop(s->m1, k, d, &h->omega, &h->zeta);
+  double z = h->zeta, lambda = z > 1.0 ? h->omega * (z + sqrt(z * z - 1.0)) : h->omega;
+  h->bound_rk4 = 2.78 / lambda;
+  h->h_ode = CFG_HOP_MARGIN * h->bound_ode;
+  h->h_rk4 = CFG_HOP_MARGIN * h->bound_rk4;
+}

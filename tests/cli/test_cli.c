@@ -88,7 +88,7 @@ static void bad_input(void **state) {
   assert_int_equal(
       run("terrain", "paper-knm", "--set", "station.sprung_mass_kg=-5", "--out", out, NULL), 2);
   one_line("pitchx: --set #1: [station] sprung_mass_kg: read '-5'; accepted: a finite number "
-           "> 0 (kg)\n");
+           "in [1, 1e+07] (kg)\n");
   assert_false(exists(out));
 
   assert_int_equal(run("terrain", "paper-knm", "--bogus", "--out", out, NULL), 2);

@@ -111,14 +111,14 @@ static void values(void **state) {
       {"-infinity", "read '-infinity'", "not finite"},
       {"1e999", "read '1e999'", "out of the range"},
       {"abc", "read 'abc'", "not a number"},
-      {"0", "read '0'", "accepted: a finite number > 0 (kg)"},
-      {"-5 # negative", "read '-5'", "accepted: a finite number > 0 (kg)"},
+      {"0", "read '0'", "accepted: a finite number in [1, 1e+07] (kg)"},
+      {"-5 # negative", "read '-5'", "accepted: a finite number in [1, 1e+07] (kg)"},
   };
   for (size_t i = 0; i < sizeof bad_mass / sizeof bad_mass[0]; i++) {
     char text[512];
     snprintf(text, sizeof text, "[station]\nsprung_mass_kg = %s\n", bad_mass[i][0]);
     expect(text, NULL, 0, "cases/t.ini:2: [station] sprung_mass_kg:", bad_mass[i][1],
-           bad_mass[i][2], "accepted: a finite number > 0 (kg)", NULL);
+           bad_mass[i][2], "accepted: a finite number in [1, 1e+07] (kg)", NULL);
   }
   /* core's px_parse_number as the key table uses it: blanks around a value are trimmed before
    * it (in the file and in --set), hexadecimal reads as strtod reads it, an underflow reads as
@@ -138,9 +138,10 @@ static void values(void **state) {
          "read '2e6'", "accepted: a finite number in (0, 1e+06] (s)", NULL);
   expect("[station]\nrebound_angle_deg = 90\n", NULL, 0, "[station] rebound_angle_deg", "read '90'",
          "in (0, 90) (deg)", NULL);
-  expect("[station]\ntorsion_damping_Nms_per_rad = -1\n", NULL, 0, ">= 0 (N m s/rad)", NULL);
+  expect("[station]\ntorsion_damping_Nms_per_rad = -1\n", NULL, 0, "in [0, 1e+06] (N m s/rad)",
+         NULL);
   expect("[mbd]\nerp = 1.5\n", NULL, 0, "[mbd] erp", "in [0, 1]", NULL);
-  expect("[analytic]\nrtol = 1\n", NULL, 0, "[analytic] rtol", "in (0, 1)", NULL);
+  expect("[analytic]\nrtol = 1\n", NULL, 0, "[analytic] rtol", "in [1e-15, 1)", NULL);
   expect("[station]\ntire_contact = sticky\n", NULL, 0, "[station] tire_contact", "read 'sticky'",
          "accepted: one of bilateral, unilateral", NULL);
   expect("[analytic]\nintegrator = cvode\n", NULL, 0,
@@ -195,7 +196,7 @@ static void sets(void **state) {
   px_err e = {0};
   assert_int_equal(cfg_load("paper-knm", s1, 2, &cfg, &e), PX_EINPUT);
   assert_string_equal(e.msg, "--set #2: [station] sprung_mass_kg: read '-5'; accepted: a finite "
-                             "number > 0 (kg)");
+                             "number in [1, 1e+07] (kg)");
   const char *s2[] = {"run.duration_s=5", "foo"};
   expect(STATION, s2, 2, "--set #2: read 'foo'; accepted: section.key=value", NULL);
   const char *s3[] = {"station.sprung_mass_g=5"};

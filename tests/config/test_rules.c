@@ -35,9 +35,11 @@ static void steps_per_output(void **state) {
 static void check_number_uses_the_key_table(void **state) {
   (void)state;
   px_err e = {0};
-  assert_int_equal(cfg_check_number("t", "mbd", "step_s", 2.0, &e), PX_OK); /* (0, inf) */
+  assert_int_equal(cfg_check_number("t", "mbd", "step_s", 1.0, &e), PX_OK); /* [1e-12, 1] */
+  assert_int_equal(cfg_check_number("t", "mbd", "step_s", 1.0000000000000002, &e), PX_EINPUT);
   assert_int_equal(cfg_check_number("t", "mbd", "step_s", 0.0, &e), PX_EINPUT);
-  assert_non_null(strstr(e.msg, "t: [mbd] step_s: read 0; accepted: a finite number > 0"));
+  assert_non_null(
+      strstr(e.msg, "t: [mbd] step_s: read 0; accepted: a finite number in [1e-12, 1] (s)"));
   assert_int_equal(cfg_check_number("t", "mbd", "erp", 1.0, &e), PX_OK);           /* [0, 1] */
   assert_int_equal(cfg_check_number("t", "mbd", "quick_sor", 2.0, &e), PX_EINPUT); /* (0, 2) */
   assert_int_equal(cfg_check_number("t", "mbd", "quick_iterations", 2.5, &e), PX_EINPUT);

@@ -10,4 +10,8 @@ if(TARGET pitchx)
     add_dependencies(e2e_${t} pitchx)
   endforeach()
   set_tests_properties(e2e_paper PROPERTIES TIMEOUT 600)
+  # the ends of the physical ranges through pitchx run: refused before work or run, never exit 3
+  add_test(NAME e2e_extremes COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/extremes.sh
+    $<TARGET_FILE:pitchx>)
+  set_tests_properties(e2e_extremes PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()

@@ -104,11 +104,11 @@ static void run_reports(void **state) {
 static void run_failure_is_reported(void **state) {
   (void)state;
   char args[8192], path[4400];
-  /* a step far too large for a stiff tyre: the engine runs away (4 s: 81 rows, a verdict needs
-   * 64) */
+  /* dWorldQuickStep over-relaxed: the engine runs away within 0.11 s (a step too large for the
+   * tyre is refused before work now, exit 2: tests/e2e/extremes.sh) */
   snprintf(args, sizeof args,
-           "run paper-knm --set run.duration_s=4 --set run.output_hz=20 --set mbd.step_s=0.05 "
-           "--set station.tire_stiffness_N_per_m=8e9 --out '%s/f'",
+           "run paper-knm --set run.duration_s=4 --set mbd.stepper=quick --set "
+           "mbd.quick_iterations=50 --set mbd.quick_sor=1.9 --set mbd.step_s=1e-4 --out '%s/f'",
            e2e_dir);
   snprintf(path, sizeof path, "%s/f.err", e2e_dir);
   assert_int_equal(e2e_pitchx(args, NULL, path), 3);

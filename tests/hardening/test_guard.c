@@ -6,8 +6,8 @@
  *  - --allow-long is one shared option of run, paper, simulate and study, refused elsewhere;
  *  - the memory estimate (rows x 512 B) against the measured growth of the peak RSS between two
  *    run lengths (the child's ru_maxrss): within a factor 0.5 .. 1.5;
- *  - the issue's absurd stations end `pitchx equilibrium` with 0 or 3 and one line, well
- *    inside the test's timeout (the old release took 68 s at kt = 1e12 and hours at 1e15).
+ *  - the issue's absurd stations (the old release took 68 s at kt = 1e12 and hours at 1e15)
+ *    are refused at load now, exit 2 in one line with the key's range.
  */
 #include "harness.h"
 
@@ -46,14 +46,14 @@ static void refused(const char *args, const char *n1, const char *n2) {
 
 static void refuses_tiny_steps(void **state) {
   (void)state;
-  refused("run paper-knm --set analytic.max_step_s=1e-300 --out gout", "analytic steps", "3e+301");
+  refused("run paper-knm --set analytic.max_step_s=1e-12 --out gout", "analytic steps", "3e+13");
   refused("run paper-knm --set mbd.step_s=1e-12 --out gout", "ODE engine steps", "6e+13");
   refused("simulate paper-knm --model ode --set mbd.step_s=1e-12 --out gout", "ODE engine steps",
           "mbd.step_s");
-  refused("simulate paper-knm --set analytic.max_step_s=1e-300 --out gout", "analytic steps",
+  refused("simulate paper-knm --set analytic.max_step_s=1e-12 --out gout", "analytic steps",
           "max_step_s");
   refused("paper --set mbd.step_s=1e-12 --out gout", "ODE engine steps", "pitchx paper");
-  refused("study paper-knm --set analytic.max_step_s=1e-300 --out gout", "analytic steps",
+  refused("study paper-knm --set analytic.max_step_s=1e-12 --out gout", "analytic steps",
           "pitchx study");
 }
 
@@ -99,27 +99,32 @@ static void memory_estimate_holds(void **state) {
   assert_true(growth > 0.5 * estimate && growth < 1.5 * estimate);
 }
 
-static void absurd_settlements_end(void **state) {
+/* stations far outside what a tracked vehicle could be (these used to reach the equilibrium
+ * solver, which had to end them with exit 0 or 3): refused at load now, exit 2 in one line
+ * naming the key, the value read and the accepted range (docs/config.md, "Physical ranges") */
+static void absurd_stations_refused(void **state) {
   (void)state;
-  static const char *sets[] = {
-      "station.tire_stiffness_N_per_m=1e15",
-      "station.tire_stiffness_N_per_m=1e12",
-      "station.unsprung_mass_kg=1e-12",
-      "station.sprung_mass_kg=1e-12",
-      "station.arm_length_m=1e6",
-      "station.hinge_to_station_m=1e-9",
+  static const char *sets[][3] = {
+      {"station.tire_stiffness_N_per_m=1e15", "tire_stiffness_N_per_m: read '1e15'",
+       "[1000, 1e+11] (N/m)"},
+      {"station.tire_stiffness_N_per_m=1e12", "read '1e12'", "[1000, 1e+11] (N/m)"},
+      {"station.unsprung_mass_kg=1e-12", "unsprung_mass_kg: read '1e-12'", "[0.1, 1e+06] (kg)"},
+      {"station.sprung_mass_kg=1e-12", "sprung_mass_kg: read '1e-12'", "[1, 1e+07] (kg)"},
+      {"station.arm_length_m=1e6", "arm_length_m: read '1e6'", "[0.01, 10] (m)"},
+      {"station.hinge_to_station_m=1e-9", "hinge_to_station_m: read '1e-9'", "[0.01, 100] (m)"},
   };
   for (size_t i = 0; i < sizeof sets / sizeof *sets; i++) {
     char a[256], last[8192];
-    snprintf(a, sizeof a, "equilibrium paper-knm --set %s", sets[i]);
+    snprintf(a, sizeof a, "equilibrium paper-knm --set %s", sets[i][0]);
     hx_proc *p = run(a, 60);
     int lines = hx_error_lines(p, last, sizeof last);
-    printf("%-55s exit %d (%.2f s)%s%s\n", a, p->code, p->wall_s, lines ? ": " : "",
-           lines ? last : "");
+    printf("%-55s exit %d: %s\n", a, p->code, last);
     assert_false(p->timed_out);
-    assert_true(p->code == 0 || p->code == 3);
-    if (p->code == 0) assert_non_null(strstr(p->out, "\"theta_rad\""));
-    if (p->code == 3) assert_int_equal(lines, 1);
+    assert_int_equal(p->code, 2);
+    assert_int_equal(lines, 1);
+    assert_non_null(strstr(last, "--set #1: [station] "));
+    assert_non_null(strstr(last, sets[i][1]));
+    assert_non_null(strstr(last, sets[i][2]));
   }
 }
 
@@ -131,9 +136,9 @@ static int setup(void **state) {
 
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(refuses_tiny_steps),     cmocka_unit_test(refuses_memory),
-      cmocka_unit_test(allow_long_is_shared),   cmocka_unit_test(memory_estimate_holds),
-      cmocka_unit_test(absurd_settlements_end),
+      cmocka_unit_test(refuses_tiny_steps),      cmocka_unit_test(refuses_memory),
+      cmocka_unit_test(allow_long_is_shared),    cmocka_unit_test(memory_estimate_holds),
+      cmocka_unit_test(absurd_stations_refused),
   };
   return cmocka_run_group_tests(tests, setup, NULL);
 }

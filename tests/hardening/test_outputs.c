@@ -27,10 +27,11 @@ static char T[4096];
 
 #define LONG "--set run.duration_s=3000"
 #define SHORT "--set run.duration_s=1"
-/* a step far too large for a stiff tyre: the engine runs away (exit 3) */
+/* dWorldQuickStep over-relaxed: the engine runs away (exit 3) within 0.11 s (a step too large
+ * for the tyre is refused before work now, exit 2) */
 #define RUNAWAY                                                                                    \
-  "--set run.duration_s=4 --set run.output_hz=20 --set mbd.step_s=0.05 "                           \
-  "--set station.tire_stiffness_N_per_m=8e9"
+  "--set run.duration_s=4 --set mbd.stepper=quick --set mbd.quick_iterations=50 "                  \
+  "--set mbd.quick_sor=1.9 --set mbd.step_s=1e-4"
 
 static void nap_ms(double ms) {
   struct timespec ts = {(time_t)(ms / 1000), (long)(ms * 1e6) % 1000000000L};
@@ -365,7 +366,7 @@ static void messages(void **state) {
   assert_int_equal(p.code, 2);
   assert_null(strstr(p.err, "ODE INTERNAL ERROR"));
   assert_int_equal(hx_error_lines(&p, last, sizeof last), 1);
-  assert_non_null(strstr(last, "accepted: a finite number >= 1e-09"));
+  assert_non_null(strstr(last, "accepted: a finite number in [1e-09, 100]"));
   /* control bytes of a file name are shown escaped */
   memset(&p, 0, sizeof p);
   p.cwd = T;

@@ -65,7 +65,7 @@ static void refusals(void **state) {
           "6 output samples", "too few for a verdict");
   /* ODE's "INTERNAL ERROR ... m_job_list == NULL" reached stderr below about 1e-16 kg m^2 */
   refused("simulate paper-knm --model ode --set mbd.arm_inertia_kgm2=1e-300 --out o.csv",
-          "arm_inertia_kgm2", ">= 1e-09");
+          "arm_inertia_kgm2", "in [1e-09, 100]");
   refused("paper --set run.output_hz=0.5 --set run.duration_s=10 --out o", "6 output samples",
           "verdict");
   char csv[4200];

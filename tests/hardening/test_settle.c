@@ -46,10 +46,10 @@ static double residual_ratio(const cfg_station *s, const analytic_equilibrium *e
   return fmax(fabs(f[0]), fabs(f[1])) / floor;
 }
 
+/* kt is set by hand past cfg_load: the solver is tested beyond the key table's 1e11 N/m */
 static void one(const char *preset, double kt, analytic_equilibrium *eq) {
-  char set[96];
-  snprintf(set, sizeof set, "station.tire_stiffness_N_per_m=%g", kt);
-  assert_int_equal(load(preset, set), 0);
+  assert_int_equal(load(preset, NULL), 0);
+  cfg.station.kt = kt;
   px_err err = {0};
   int rc = analytic_equilibrium_solve(&cfg.station, 0.0, eq, &err);
   if (rc) fprintf(stderr, "%s kt %g: %s\n", preset, kt, err.msg);
@@ -88,19 +88,25 @@ static void printed_stiff_tyre(void **state) {
   stiff_tyre_branch(state, "paper", 140.0, 160.0);
 }
 
+/* stations far outside the key table (which refuses them at load, tests/hardening/
+ * test_guard.c), set by hand: the solver still ends each with a rest state or one line */
 static void absurd_stations(void **state) {
   (void)state;
-  static const char *sets[] = {
-      "station.tire_stiffness_N_per_m=1e15", "station.unsprung_mass_kg=1e-12",
-      "station.sprung_mass_kg=1e-12",        "station.arm_length_m=1e6",
-      "station.hinge_to_station_m=1e-9",     "station.tire_stiffness_N_per_m=1e11",
+  static const struct {
+    const char *what;
+    double *field, value;
+  } sets[] = {
+      {"kt = 1e15 N/m", &cfg.station.kt, 1e15}, {"m1 = 1e-12 kg", &cfg.station.m1, 1e-12},
+      {"m = 1e-12 kg", &cfg.station.m, 1e-12},  {"Lt = 1e6 m", &cfg.station.Lt, 1e6},
+      {"L = 1e-9 m", &cfg.station.L, 1e-9},     {"kt = 1e11 N/m", &cfg.station.kt, 1e11},
   };
   for (size_t i = 0; i < sizeof sets / sizeof *sets; i++) {
-    assert_int_equal(load("paper-knm", sets[i]), 0);
+    assert_int_equal(load("paper-knm", NULL), 0);
+    *sets[i].field = sets[i].value;
     analytic_equilibrium eq;
     px_err err = {0};
     int rc = analytic_equilibrium_solve(&cfg.station, 0.0, &eq, &err);
-    printf("%-38s -> %s\n", sets[i], rc ? err.msg : "a stable rest state");
+    printf("%-38s -> %s\n", sets[i].what, rc ? err.msg : "a stable rest state");
     if (rc == PX_OK) {
       assert_true(residual_ratio(&cfg.station, &eq) < 1.0);
       assert_true(eq.stable);
@@ -110,7 +116,8 @@ static void absurd_stations(void **state) {
       assert_null(strchr(err.msg, '\n'));
     }
   }
-  /* kt = 1e11 used to fail "did not come to rest within 2000 s" at speeds of 1e-11 rad/s */
+  /* kt = 1e11 (the key table's largest) used to fail "did not come to rest within 2000 s" at
+   * speeds of 1e-11 rad/s */
   assert_int_equal(load("paper-knm", "station.tire_stiffness_N_per_m=1e11"), 0);
   analytic_equilibrium eq;
   assert_int_equal(analytic_equilibrium_solve(&cfg.station, 0.0, &eq, NULL), PX_OK);

@@ -123,7 +123,7 @@ static void bad_input(void **st) {
   assert_int_equal(mbd_create(&c, &tr, &s, &e), PX_EINPUT);
   assert_non_null(strstr(e.msg, "quick_sor"));
   preset(&c);
-  c.mbd.settle_max_s = 0.01; /* far too short to settle */
+  c.mbd.settle_max_s = 0.1; /* the least the key table takes: far too short to settle */
   assert_int_equal(mbd_create(&c, &tr, &s, &e), PX_OK);
   assert_int_equal(mbd_settle(s, NULL, &e), PX_ERUN);
   assert_non_null(strstr(e.msg, "settle_max_s"));
@@ -141,7 +141,7 @@ static void bounds_are_the_key_table(void **st) {
     const char *key;
     int want;
   } cases[] = {
-      {{"mbd.step_s=2", "run.output_hz=0.5"}, "step_s", PX_OK},
+      {{"mbd.step_s=2", "run.output_hz=0.5"}, "step_s", PX_EINPUT}, /* [1e-12, 1] s */
       {{"mbd.arm_inertia_kgm2=1e-12", "run.output_hz=1000"}, "arm_inertia_kgm2", PX_EINPUT},
       {{"station.hinge_to_station_m=0", "run.output_hz=1000"}, "hinge_to_station_m", PX_EINPUT},
       {{"station.rebound_angle_deg=90", "run.output_hz=1000"}, "rebound_angle_deg", PX_EINPUT},

@@ -16,7 +16,7 @@ static void several_turns(void **st) {
   px_err e = {0};
   assert_int_equal(cfg_preset("paper", &c, &e), PX_OK);
   c.station.I = 1e9;
-  c.station.kt = 1.0;
+  c.station.kt = 1e3; /* the key table's least: the arm still spins several turns */
   c.station.ct = 0.0;
   c.run.duration_s = 1.0;
   terrain tr;

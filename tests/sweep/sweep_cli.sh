@@ -4,8 +4,9 @@
 #           byte-identical sweep.csv and sweep.json; the outputs' shape; sweep.json against its
 #           schema (python3-jsonschema, skipped when missing); bad sweep files and usage exit 2
 #           with nothing written
-#   blowup: a case whose ODE engine runs away is that case's error (exit 3, its message, its
-#           failure report) while the others complete
+#   blowup: a case whose ODE engine cannot complete (settle_max_s at the key table's least:
+#           settling gives up) is that case's error (exit 3, its message, its failure report)
+#           while the others complete (a step that runs away is refused before work now)
 #   resume: a sweep killed with SIGKILL half way, then --resume: the complete cases are not
 #           run again and sweep.csv is byte-identical to an uninterrupted run's
 #   slurm:  the same sweep as a job array on the cluster of $SLURM_CONF (scripts/slurm-local;
@@ -150,11 +151,12 @@ PY
   echo ok
   ;;
 blowup)
-  printf '[sweep]\nbase = paper-knm\nstation.torsion_stiffness_Nm_per_rad = 20000, 1e12, 40000\n' >b.ini
+  printf '[sweep]\nbase = paper-knm\nmbd.settle_max_s = 30, 0.1, 20\n' >b.ini
   "$px" sweep b.ini --set run.duration_s=1 --deterministic --jobs 2 --out b 2>b.err
   rc=$?
   [ $rc -eq 3 ] || fail "exit $rc, expected 3: $(cat b.err)"
-  sed -n 3p b/sweep.csv | grep -q '^1,1e12,.*,error,3,.*ran away' || fail "case 1: $(sed -n 3p b/sweep.csv)"
+  sed -n 3p b/sweep.csv | grep -q '^1,0.1,.*,error,3,.*settling did not converge' ||
+    fail "case 1: $(sed -n 3p b/sweep.csv)"
   for r in 2 4; do
     sed -n ${r}p b/sweep.csv | grep -q ',pass,0,\|,fail,1,' || fail "row $r did not complete"
   done
