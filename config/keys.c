@@ -4,6 +4,7 @@
 
 #include <ctype.h>
 #include <errno.h>
+#include <limits.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -290,13 +291,6 @@ int cfg_check_number(const char *who, const char *section, const char *key, doub
                    shown, acc);
 }
 
-static int all_digits(const char *s) {
-  if (!*s) return 0;
-  for (; *s; s++)
-    if (!isdigit((unsigned char)*s)) return 0;
-  return 1;
-}
-
 int cfg_key_set(const cfg_key *k, const char *text, const char *dir, cfg_config *c, char *why,
                 size_t nwhy) {
   char *field = (char *)c + k->off;
@@ -311,39 +305,30 @@ int cfg_key_set(const cfg_key *k, const char *text, const char *dir, cfg_config 
     *(double *)field = k->type == CFG_K_DEG ? v * M_PI / 180.0 : v;
     return PX_OK;
   }
-  case CFG_K_INT: {
-    if (!text[0]) {
-      snprintf(why, nwhy, "empty value");
-      return PX_EINPUT;
-    }
-    const char *p = text[0] == '-' || text[0] == '+' ? text + 1 : text;
-    if (!all_digits(p)) {
-      snprintf(why, nwhy, "not a decimal integer");
-      return PX_EINPUT;
-    }
-    errno = 0;
-    long v = strtol(text, NULL, 10);
-    if (errno == ERANGE || !in_bounds(k, (double)v)) return PX_EINPUT;
-    *(int *)field = (int)v;
-    return PX_OK;
-  }
+  case CFG_K_INT:
   case CFG_K_ULONG: {
-    if (!text[0]) {
-      snprintf(why, nwhy, "empty value");
-      return PX_EINPUT;
+    /* core's strict reading (px_parse_decimal): a sign for INT only; past a long (INT) or an
+     * unsigned long (ULONG) is what strtol's and strtoul's ERANGE refused */
+    int sign = k->type == CFG_K_INT, neg = 0;
+    unsigned long long mag = 0, max = sign ? (unsigned long long)LONG_MAX : ULONG_MAX;
+    enum px_num_status st = px_parse_decimal(text, sign, &mag, &neg);
+    if (st == PX_NUM_OK && !(mag > max + (unsigned long long)neg)) {
+      double v = neg ? -(double)mag : (double)mag;
+      if (sign && !in_bounds(k, v)) return PX_EINPUT;
+      if (sign)
+        *(int *)field = (int)v;
+      else
+        *(unsigned long *)field = (unsigned long)mag;
+      return PX_OK;
     }
-    if (!all_digits(text)) {
-      snprintf(why, nwhy, "not an unsigned decimal integer");
-      return PX_EINPUT;
-    }
-    errno = 0;
-    unsigned long v = strtoul(text, NULL, 10);
-    if (errno == ERANGE) {
+    if (st == PX_NUM_EMPTY || st == PX_NUM_NONE)
+      snprintf(why, nwhy, "%s",
+               st == PX_NUM_EMPTY ? "empty value"
+               : sign             ? "not a decimal integer"
+                                  : "not an unsigned decimal integer");
+    else if (!sign)
       snprintf(why, nwhy, "too large");
-      return PX_EINPUT;
-    }
-    *(unsigned long *)field = v;
-    return PX_OK;
+    return PX_EINPUT;
   }
   case CFG_K_ENUM:
     for (int i = 0; i < k->nnames; i++) {

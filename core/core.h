@@ -216,6 +216,15 @@ enum px_num_status {
  * left it. */
 enum px_num_status px_parse_number(const char *s, double *v, const char **rest);
 
+/* The strict reading of a decimal integer, written once: s is an optional sign (only with
+ * sign_ok: '+' or '-') and one or more digits 0-9, nothing else (no blank, no "0x"); *mag gets
+ * its magnitude and *negative the sign. PX_NUM_OK, PX_NUM_EMPTY (s empty), PX_NUM_NONE
+ * (anything else in s, a lone sign included) or PX_NUM_OVERFLOW (the magnitude above
+ * ULLONG_MAX); *mag and *negative are written for PX_NUM_OK only. The key table's integers
+ * and the sweep file's counts read through it, each with its own range. */
+enum px_num_status px_parse_decimal(const char *s, int sign_ok, unsigned long long *mag,
+                                    int *negative);
+
 /* The shortest %.Pg text of v that reads back to it, written once: P from min_prec (from 1
  * for a subnormal v, whose few bits read back from fewer digits) up to 17, the first P whose
  * text strtod reads back (with back: back(strtod(text)) == back_to, for a number shown in

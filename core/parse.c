@@ -3,6 +3,7 @@
 
 #include <errno.h>
 #include <float.h>
+#include <limits.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -24,6 +25,26 @@ enum px_num_status px_parse_number(const char *s, double *v, const char **rest) 
 int px_parse_finite(const char *s, double *v) {
   enum px_num_status st = px_parse_number(s, v, NULL);
   return st == PX_NUM_OK || st == PX_NUM_UNDERFLOW;
+}
+
+enum px_num_status px_parse_decimal(const char *s, int sign_ok, unsigned long long *mag,
+                                    int *negative) {
+  if (!s[0]) return PX_NUM_EMPTY;
+  int neg = s[0] == '-';
+  const char *p = sign_ok && (s[0] == '-' || s[0] == '+') ? s + 1 : s;
+  if (!*p) return PX_NUM_NONE;
+  unsigned long long v = 0;
+  int over = 0;
+  for (; *p; p++) {
+    if (*p < '0' || *p > '9') return PX_NUM_NONE;
+    unsigned d = (unsigned)(*p - '0');
+    if (v > (ULLONG_MAX - d) / 10) over = 1;
+    v = v * 10 + d;
+  }
+  if (over) return PX_NUM_OVERFLOW;
+  *mag = v;
+  *negative = neg;
+  return PX_NUM_OK;
 }
 
 int px_fmt_shortest(char *buf, size_t n, double v, const px_shortest *rule) {

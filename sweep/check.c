@@ -10,12 +10,11 @@
 
 /* a decimal integer in [lo, hi] */
 static int integer(const char *t, long long lo, long long hi, long long *out) {
-  if (!t[0]) return 0;
-  for (const char *p = t; *p; p++)
-    if (*p < '0' || *p > '9') return 0;
-  errno = 0;
-  unsigned long long v = strtoull(t, NULL, 10);
-  if (errno == ERANGE || v > (unsigned long long)hi || (long long)v < lo) return 0;
+  unsigned long long v = 0;
+  int neg = 0;
+  if (px_parse_decimal(t, 0, &v, &neg) != PX_NUM_OK || v > (unsigned long long)hi ||
+      (long long)v < lo)
+    return 0;
   *out = (long long)v;
   return 1;
 }

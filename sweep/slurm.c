@@ -29,8 +29,10 @@ static int slurm_time(const char *t) {
 }
 
 static int small_int(const char *t, int lo, int hi, int *out) {
-  if (!all_in(t, "0123456789") || strlen(t) > 9) return 0;
-  int v = atoi(t);
+  unsigned long long mag = 0;
+  int neg = 0;
+  if (strlen(t) > 9 || px_parse_decimal(t, 0, &mag, &neg) != PX_NUM_OK) return 0;
+  int v = (int)mag;
   if (v < lo || v > hi) return 0;
   *out = v;
   return 1;

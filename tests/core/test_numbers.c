@@ -73,6 +73,46 @@ static void parse_number_rules(void **state) {
   assert_int_equal(px_parse_number("4e-320", &(double){0}, NULL), PX_NUM_UNDERFLOW); /* subnormal */
 }
 
+/* px_parse_decimal, the key table's integers and the sweep file's counts: by hand */
+static void parse_decimal_rules(void **state) {
+  (void)state;
+  static const struct {
+    const char *s;
+    int sign_ok;
+    enum px_num_status st;
+    unsigned long long mag;
+    int neg;
+  } cases[] = {
+      {"", 1, PX_NUM_EMPTY, 0, 0},
+      {"+", 1, PX_NUM_NONE, 0, 0},
+      {"-", 1, PX_NUM_NONE, 0, 0},
+      {"12", 0, PX_NUM_OK, 12, 0},
+      {"+12", 1, PX_NUM_OK, 12, 0},
+      {"-12", 1, PX_NUM_OK, 12, 1},
+      {"-12", 0, PX_NUM_NONE, 0, 0}, /* no sign where it is not asked for */
+      {"+-5", 1, PX_NUM_NONE, 0, 0},
+      {" 1", 1, PX_NUM_NONE, 0, 0}, /* unlike strtol, no blank */
+      {"1 ", 1, PX_NUM_NONE, 0, 0},
+      {"0x10", 1, PX_NUM_NONE, 0, 0},
+      {"1e3", 1, PX_NUM_NONE, 0, 0},
+      {"1.5", 1, PX_NUM_NONE, 0, 0},
+      {"007", 0, PX_NUM_OK, 7, 0},
+      {"18446744073709551615", 0, PX_NUM_OK, 18446744073709551615ULL, 0},
+      {"18446744073709551616", 0, PX_NUM_OVERFLOW, 0, 0},
+      {"-99999999999999999999999", 1, PX_NUM_OVERFLOW, 0, 0},
+  };
+  for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+    unsigned long long mag = 77;
+    int neg = 5;
+    enum px_num_status st = px_parse_decimal(cases[i].s, cases[i].sign_ok, &mag, &neg);
+    if (st != cases[i].st) fail_msg("'%s': status %d, expected %d", cases[i].s, st, cases[i].st);
+    if (st == PX_NUM_OK)
+      assert_true(mag == cases[i].mag && neg == cases[i].neg);
+    else
+      assert_true(mag == 77 && neg == 5); /* untouched */
+  }
+}
+
 static double deg_rad(double d) {
   return d * 3.14159265358979323846 / 180.0;
 }
@@ -135,9 +175,8 @@ static void rng_reference_values(void **state) {
 
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(parse_finite),
-      cmocka_unit_test(parse_number_rules),
-      cmocka_unit_test(fmt_shortest_rules),
+      cmocka_unit_test(parse_finite),         cmocka_unit_test(parse_number_rules),
+      cmocka_unit_test(parse_decimal_rules),  cmocka_unit_test(fmt_shortest_rules),
       cmocka_unit_test(rng_reference_values),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
