@@ -4,6 +4,7 @@
 
 #include <ctype.h>
 #include <errno.h>
+#include <limits.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -39,25 +40,27 @@ const int cfg_nsections = (int)(sizeof cfg_sections / sizeof cfg_sections[0]);
 
 const cfg_key cfg_keys[] = {
     /* [station]: Section 5 of the paper; all required except I, g and the tyre law */
-    NUM("station", "sprung_mass_kg", station.m, "kg", 0, NONE_HI, 1, 0, 1, "", "sprung mass m"),
-    NUM("station", "unsprung_mass_kg", station.m1, "kg", 0, NONE_HI, 1, 0, 1, "",
+    /* the physical ranges and the reason for each bound: docs/config.md, "Physical ranges" */
+    NUM("station", "sprung_mass_kg", station.m, "kg", 1, 1e7, 0, 0, 1, "", "sprung mass m"),
+    NUM("station", "unsprung_mass_kg", station.m1, "kg", 0.1, 1e6, 0, 0, 1, "",
         "unsprung mass m1, a point mass at the wheel centre"),
-    NUM("station", "pitch_inertia_kgm2", station.I, "kg m^2", 0, NONE_HI, 1, 0, 0, "",
+    NUM("station", "pitch_inertia_kgm2", station.I, "kg m^2", 1e-3, 1e12, 0, 0, 0, "",
         "sprung pitch inertia about the hinge O; > m (L/2)^2; omitted: m L^2/3 assumed"),
-    NUM("station", "tire_stiffness_N_per_m", station.kt, "N/m", 0, NONE_HI, 1, 0, 1, "",
+    NUM("station", "tire_stiffness_N_per_m", station.kt, "N/m", 1e3, 1e11, 0, 0, 1, "",
         "tyre vertical stiffness kt"),
-    NUM("station", "torsion_stiffness_Nm_per_rad", station.k, "N m/rad", 0, NONE_HI, 1, 0, 1, "",
+    NUM("station", "torsion_stiffness_Nm_per_rad", station.k, "N m/rad", 1, 1e9, 0, 0, 1, "",
         "torsion bar stiffness k"),
-    NUM("station", "torsion_damping_Nms_per_rad", station.ct, "N m s/rad", 0, NONE_HI, 0, 0, 1, "",
+    NUM("station", "torsion_damping_Nms_per_rad", station.ct, "N m s/rad", 0, 1e6, 0, 0, 1, "",
         "torsion bar viscous damping ct"),
-    NUM("station", "hinge_to_station_m", station.L, "m", 0, NONE_HI, 1, 0, 1, "",
+    NUM("station", "hinge_to_station_m", station.L, "m", 0.01, 100, 0, 0, 1, "",
         "hinge O to the arm pivot along the body, L"),
-    NUM("station", "arm_length_m", station.Lt, "m", 0, NONE_HI, 1, 0, 1, "", "road arm length Lt"),
+    NUM("station", "arm_length_m", station.Lt, "m", 0.01, 10, 0, 0, 1, "", "road arm length Lt"),
     {"station", "rebound_angle_deg", CFG_K_DEG, OFF(station.alpha), "deg", 0, 90, 1, 1, 1, NULL, 0,
      "", "rebound angle alpha of the arm from the vertical (stored in radians)"},
-    NUM("station", "pivot_drop_m", station.d, "m", 0, NONE_HI, 0, 0, 1, "",
+    NUM("station", "pivot_drop_m", station.d, "m", 0, 10, 0, 0, 1, "",
         "arm pivot drop d below the body line"),
-    POS("station", "gravity_m_per_s2", station.g, "m/s^2", "9.80665", "gravity g"),
+    NUM("station", "gravity_m_per_s2", station.g, "m/s^2", 0.1, 100, 0, 0, 0, "9.80665",
+        "gravity g"),
     ENUM("station", "tire_contact", station.tire, tire_names, "bilateral",
          "bilateral: the paper's linear spring; unilateral: the tyre only pushes"),
 
@@ -68,19 +71,19 @@ const cfg_key cfg_keys[] = {
     NUM("run", "distance_m", run.distance_m, "m", 0, 1e9, 0, 0, 0, "0",
         "course length the run covers, instead of duration_s (0: the whole measured course "
         "from start_m); echoed as v duration_s when duration_s was given"),
-    NUM("run", "output_hz", run.output_hz, "Hz", 0, 1e6, 1, 0, 0, "1000",
+    NUM("run", "output_hz", run.output_hz, "Hz", 1e-3, 1e6, 0, 0, 0, "1000",
         "output grid rate; t_k = k / output_hz"),
 
     /* [analytic] */
     ENUM("analytic", "integrator", analytic.integrator, cfg_integrator_names, "arkode-erk",
          "SUNDIALS method, or a fixed-step rk4"),
-    NUM("analytic", "rtol", analytic.rtol, "", 0, 1, 1, 1, 0, "1e-8", "relative tolerance"),
-    POS("analytic", "atol", analytic.atol, "", "1e-10", "absolute tolerance"),
-    POS("analytic", "max_step_s", analytic.max_step_s, "s", "1e-3",
+    NUM("analytic", "rtol", analytic.rtol, "", 1e-15, 1, 0, 1, 0, "1e-8", "relative tolerance"),
+    NUM("analytic", "atol", analytic.atol, "", 1e-20, 1, 0, 0, 0, "1e-10", "absolute tolerance"),
+    NUM("analytic", "max_step_s", analytic.max_step_s, "s", 1e-12, 1, 0, 0, 0, "1e-3",
         "largest step of the adaptive methods; the step of rk4"),
 
     /* [mbd] */
-    POS("mbd", "step_s", mbd.step_s, "s", "5e-5",
+    NUM("mbd", "step_s", mbd.step_s, "s", 1e-12, 1, 0, 0, 0, "5e-5",
         "fixed ODE step; 1/output_hz must be an integer multiple of it"),
     ENUM("mbd", "stepper", mbd.stepper, stepper_names, "world",
          "world: dWorldStep (direct); quick: dWorldQuickStep (iterative)"),
@@ -89,12 +92,12 @@ const cfg_key cfg_keys[] = {
     NUM("mbd", "quick_sor", mbd.quick_sor, "", 0, 2, 1, 1, 0, "1.3",
         "dWorldQuickStep over-relaxation"),
     NUM("mbd", "erp", mbd.erp, "", 0, 1, 0, 0, 0, "0.2", "error reduction parameter"),
-    NONNEG("mbd", "cfm", mbd.cfm, "", "1e-10", "constraint force mixing"),
-    POS("mbd", "settle_tol_rad", mbd.settle_tol_rad, "rad", "1e-10",
+    NUM("mbd", "cfm", mbd.cfm, "", 0, 1e-5, 0, 0, 0, "1e-10", "constraint force mixing"),
+    NUM("mbd", "settle_tol_rad", mbd.settle_tol_rad, "rad", 1e-16, 1e-2, 0, 0, 0, "1e-10",
         "settling stops when the angles move less than this per step"),
-    POS("mbd", "settle_max_s", mbd.settle_max_s, "s", "30",
+    NUM("mbd", "settle_max_s", mbd.settle_max_s, "s", 0.1, 1e4, 0, 0, 0, "30",
         "settling gives up after this much relaxation time"),
-    NUM("mbd", "arm_inertia_kgm2", mbd.arm_inertia_kgm2, "kg m^2", 1e-9, NONE_HI, 0, 0, 0, "1e-3",
+    NUM("mbd", "arm_inertia_kgm2", mbd.arm_inertia_kgm2, "kg m^2", 1e-9, 100, 0, 0, 0, "1e-3",
         "rotary inertia of the arm+wheel body about its centre of mass; at least 1e-9 kg m^2 "
         "(below about 1e-16 ODE's own assertions fail; docs/hardening.md)"),
 
@@ -261,29 +264,22 @@ void cfg_key_accepted(const cfg_key *k, char *buf, size_t n) {
 
 /* ---------------------------------------------------------------- parsing values */
 
-/* strtod with a full-consumption check; rejects nan and inf and overflow. */
+/* core's strict reading (px_parse_number); an underflow reads as its value, 0 or subnormal */
 static int parse_double(const char *text, double *out, char *why, size_t nwhy) {
-  if (!text[0]) {
-    snprintf(why, nwhy, "empty value");
-    return PX_EINPUT;
-  }
-  char *end = NULL;
-  errno = 0;
-  double v = strtod(text, &end);
-  if (end == text) {
-    snprintf(why, nwhy, "not a number");
-    return PX_EINPUT;
-  }
-  if (*end) {
+  static const char *const reason[] = {
+      [PX_NUM_EMPTY] = "empty value",
+      [PX_NUM_NONE] = "not a number",
+      [PX_NUM_OVERFLOW] = "out of the range of a double",
+      [PX_NUM_NONFINITE] = "not finite",
+  };
+  const char *end = text;
+  enum px_num_status st = px_parse_number(text, out, &end);
+  if (st == PX_NUM_OK || st == PX_NUM_UNDERFLOW) return PX_OK;
+  if (st == PX_NUM_TRAILING)
     snprintf(why, nwhy, "trailing text '%.40s' after the number", end);
-    return PX_EINPUT;
-  }
-  if (!isfinite(v)) {
-    snprintf(why, nwhy, "%s", errno == ERANGE ? "out of the range of a double" : "not finite");
-    return PX_EINPUT;
-  }
-  *out = v;
-  return PX_OK;
+  else
+    snprintf(why, nwhy, "%s", reason[st]);
+  return PX_EINPUT;
 }
 
 static int in_bounds(const cfg_key *k, double v) {
@@ -307,13 +303,6 @@ int cfg_check_number(const char *who, const char *section, const char *key, doub
                    shown, acc);
 }
 
-static int all_digits(const char *s) {
-  if (!*s) return 0;
-  for (; *s; s++)
-    if (!isdigit((unsigned char)*s)) return 0;
-  return 1;
-}
-
 int cfg_key_set(const cfg_key *k, const char *text, const char *dir, cfg_config *c, char *why,
                 size_t nwhy) {
   char *field = (char *)c + k->off;
@@ -328,39 +317,30 @@ int cfg_key_set(const cfg_key *k, const char *text, const char *dir, cfg_config 
     *(double *)field = k->type == CFG_K_DEG ? v * M_PI / 180.0 : v;
     return PX_OK;
   }
-  case CFG_K_INT: {
-    if (!text[0]) {
-      snprintf(why, nwhy, "empty value");
-      return PX_EINPUT;
-    }
-    const char *p = text[0] == '-' || text[0] == '+' ? text + 1 : text;
-    if (!all_digits(p)) {
-      snprintf(why, nwhy, "not a decimal integer");
-      return PX_EINPUT;
-    }
-    errno = 0;
-    long v = strtol(text, NULL, 10);
-    if (errno == ERANGE || !in_bounds(k, (double)v)) return PX_EINPUT;
-    *(int *)field = (int)v;
-    return PX_OK;
-  }
+  case CFG_K_INT:
   case CFG_K_ULONG: {
-    if (!text[0]) {
-      snprintf(why, nwhy, "empty value");
-      return PX_EINPUT;
+    /* core's strict reading (px_parse_decimal): a sign for INT only; past a long (INT) or an
+     * unsigned long (ULONG) is what strtol's and strtoul's ERANGE refused */
+    int sign = k->type == CFG_K_INT, neg = 0;
+    unsigned long long mag = 0, max = sign ? (unsigned long long)LONG_MAX : ULONG_MAX;
+    enum px_num_status st = px_parse_decimal(text, sign, &mag, &neg);
+    if (st == PX_NUM_OK && !(mag > max + (unsigned long long)neg)) {
+      double v = neg ? -(double)mag : (double)mag;
+      if (sign && !in_bounds(k, v)) return PX_EINPUT;
+      if (sign)
+        *(int *)field = (int)v;
+      else
+        *(unsigned long *)field = (unsigned long)mag;
+      return PX_OK;
     }
-    if (!all_digits(text)) {
-      snprintf(why, nwhy, "not an unsigned decimal integer");
-      return PX_EINPUT;
-    }
-    errno = 0;
-    unsigned long v = strtoul(text, NULL, 10);
-    if (errno == ERANGE) {
+    if (st == PX_NUM_EMPTY || st == PX_NUM_NONE)
+      snprintf(why, nwhy, "%s",
+               st == PX_NUM_EMPTY ? "empty value"
+               : sign             ? "not a decimal integer"
+                                  : "not an unsigned decimal integer");
+    else if (!sign)
       snprintf(why, nwhy, "too large");
-      return PX_EINPUT;
-    }
-    *(unsigned long *)field = v;
-    return PX_OK;
+    return PX_EINPUT;
   }
   case CFG_K_ENUM:
     for (int i = 0; i < k->nnames; i++) {
@@ -419,6 +399,10 @@ int cfg_key_set(const cfg_key *k, const char *text, const char *dir, cfg_config 
 
 /* ---------------------------------------------------------------- formatting values */
 
+static double deg_to_rad(double deg) {
+  return deg * M_PI / 180.0; /* cfg_key_set's expression */
+}
+
 void cfg_key_format(const cfg_key *k, const cfg_config *c, char *buf, size_t n) {
   const char *field = (const char *)c + k->off;
   switch (k->type) {
@@ -426,17 +410,10 @@ void cfg_key_format(const cfg_key *k, const cfg_config *c, char *buf, size_t n) 
     snprintf(buf, n, "%.17g", *(const double *)field);
     break;
   case CFG_K_DEG: {
+    /* the shortest decimal that reads back to exactly these radians, as cfg_key_set reads */
     double rad = *(const double *)field;
-    snprintf(buf, n, "%.17g", rad * 180.0 / M_PI);
-    /* the shortest decimal that reads back to exactly these radians */
-    for (int prec = 1; prec <= 17; prec++) {
-      char t[64];
-      snprintf(t, sizeof t, "%.*g", prec, rad * 180.0 / M_PI);
-      if (strtod(t, NULL) * M_PI / 180.0 == rad) {
-        snprintf(buf, n, "%s", t);
-        break;
-      }
-    }
+    px_shortest rule = {.min_prec = 1, .back = deg_to_rad, .back_to = rad};
+    px_fmt_shortest(buf, n, rad * 180.0 / M_PI, &rule);
     break;
   }
   case CFG_K_INT:
