@@ -137,8 +137,8 @@ static void pad_range(double *lo, double *hi, int is_log, double frac) {
 /* Inline-ready: drop the prolog and DOCTYPE, size in px instead of pt (PLplot writes the
  * page size as points, 4/3 larger on screen), add a class and an accessible name, and make
  * the clip-path ids unique on the page. */
-static char *finish_svg(char *svg, int w, int h, const report_plot *p, const plot_range *r,
-                        const char *id, px_err *err) {
+static char *finish_svg(char *svg, int w, int h, const double pad[4], const report_plot *p,
+                        const plot_range *r, const char *id, px_err *err) {
   const char *title = p->title;
   char *start = strstr(svg, "<svg");
   if (!start) {
@@ -174,8 +174,8 @@ static char *finish_svg(char *svg, int w, int h, const report_plot *p, const plo
   }
   double x0 = p->logx ? pow(10, r->xlo) : r->xlo, x1 = p->logx ? pow(10, r->xhi) : r->xhi;
   snprintf(attrs + k, sizeof attrs - k,
-           "\" data-xscale=\"%s\" data-xmin=\"%.6g\" data-xmax=\"%.6g\"", p->logx ? "log" : "lin",
-           x0, x1);
+           "\" data-xscale=\"%s\" data-xmin=\"%.6g\" data-xmax=\"%.6g\" data-frame=\"%g %g %g %g\"",
+           p->logx ? "log" : "lin", x0, x1, pad[0], pad[2], w - pad[1], h - pad[3]);
   k = strlen(attrs);
   char *out = malloc(strlen(svg) + k + 1);
   if (!out) goto oom;
@@ -445,7 +445,7 @@ int report_plot_lines(const report_plot *p, char **svg_out, px_err *err) {
   }
   char idbuf[64];
   if (!p->id) snprintf(idbuf, sizeof idbuf, "pxplot%lu", ++counter);
-  svg = finish_svg(svg, w, h, p, &r, p->id ? p->id : idbuf, err);
+  svg = finish_svg(svg, w, h, pad, p, &r, p->id ? p->id : idbuf, err);
   if (!svg) {
     status = PX_ERUN;
     goto cleanup;

@@ -11,3 +11,14 @@ if(TARGET pitchx)
   endforeach()
   set_tests_properties(e2e_paper PROPERTIES TIMEOUT 600)
 endif()
+# Every figure of every page legible as headless Chromium lays it out (issue 24): at least three
+# tick labels per numeric axis, no two text boxes overlapping, no text cut at the figure's edge,
+# the data inside the frame (tests/e2e/legible.py); skips (77) without chromium or python3.
+if(TARGET pitchx)
+  add_test(NAME e2e_legible
+    COMMAND sh -c "command -v python3 >/dev/null 2>&1 || exit 77; exec python3 \"$@\"" sh
+      ${CMAKE_CURRENT_SOURCE_DIR}/legible.py $<TARGET_FILE:pitchx>
+      ${CMAKE_CURRENT_BINARY_DIR}/legible-pages)
+  set_tests_properties(e2e_legible PROPERTIES SKIP_RETURN_CODE 77 LABELS "chromium;legible"
+    TIMEOUT 300)
+endif()
