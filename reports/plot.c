@@ -121,17 +121,6 @@ static int nondecreasing(const double *x, size_t n) {
   return 1;
 }
 
-/* A range with some air around it; a degenerate range is widened. */
-static void pad_range(double *lo, double *hi, int is_log, double frac) {
-  if (*hi <= *lo) {
-    double w = is_log ? 0.5 : (fabs(*lo) > 0 ? 0.1 * fabs(*lo) : 1.0);
-    *lo -= w, *hi += w;
-    return;
-  }
-  double d = frac * (*hi - *lo);
-  *lo -= d, *hi += d;
-}
-
 /* ---------------------------------------------------------------- SVG post-processing */
 
 /* Inline-ready: drop the prolog and DOCTYPE, size in px instead of pt (PLplot writes the
@@ -250,13 +239,10 @@ static int prepare_series(const report_plot *p, prepared *ser, plot_range *r, px
                      : p->xfixed        ? " in the x range"
                                         : "");
   band_range(p, xlo, xhi, &ylo, &yhi);
-  /* a range below 1e-9 of its values (a coherence of 1 to 12 digits) is widened as a
-   * degenerate one: PLplot's tick loop never ends when a tick step vanishes next to the
-   * values (x + step == x) */
-  if (yhi - ylo <= 1e-9 * fmax(fabs(ylo), fabs(yhi))) yhi = ylo;
-  if (!p->xfixed && xhi - xlo <= 1e-9 * fmax(fabs(xlo), fabs(xhi))) xhi = xlo;
-  if (xhi <= xlo) pad_range(&xlo, &xhi, p->logx, 0);
-  pad_range(&ylo, &yhi, p->logy, 0.05);
+  /* a single value, a range too narrow for a tick step, or values that are all zero to a
+   * reader are widened to a readable range (report_axis_range) */
+  if (!p->xfixed) report_axis_range(&xlo, &xhi, p->logx, 0);
+  report_axis_range(&ylo, &yhi, p->logy, 0.05);
   if (p->yfixed && p->ymax > p->ymin && (!p->logy || p->ymin > 0))
     ylo = p->logy ? log10(p->ymin) : p->ymin, yhi = p->logy ? log10(p->ymax) : p->ymax;
   *r = (plot_range){xlo, xhi, ylo, yhi};
@@ -328,51 +314,89 @@ static int start_device(const report_plot *p, const char *tmp, int w, int h, con
   return PX_OK;
 }
 
-/* grid under everything, then the frame and ticks */
-static void draw_axes(const report_plot *p, const plot_range *r) {
-  /* PLplot labels every decade of a log axis whatever the tick interval, so past 6 decades
-   * the box is drawn without numbers or minor ticks and every k-th decade is labelled here */
-  int many_x = p->logx && r->xhi - r->xlo > 6, many_y = p->logy && r->yhi - r->ylo > 6;
-  /* plain numbers up to 6 digits rather than a separate "(x10^-2)" scale note */
-  plsxax(9, 0);
-  plsyax(9, 0);
+/* characters of UTF-8 text */
+static size_t utf8_chars(const char *s) {
+  size_t c = 0;
+  for (const unsigned char *q = (const unsigned char *)s; q && *q; q++)
+    c += (*q & 0xC0) != 0x80;
+  return c;
+}
+
+/* a tick's text for PLplot: "^" starts a superscript exponent */
+static void tick_text(char *out, size_t n, const char *s) {
+  const char *c = strchr(s, '^');
+  if (c)
+    snprintf(out, n, "%.*s#u%s#d", (int)(c - s), s, c + 1);
+  else
+    snprintf(out, n, "%s", s);
+}
+
+/* grid under everything, then the frame and ticks, then the tick numbers (report_axis_ticks:
+ * at least three per axis; PLplot's own would label only the decades of a log axis, none on
+ * one spanning less than a decade); returns the width of the widest y number, px */
+static double draw_axes(const report_plot *p, const plot_range *r, int w, const double pad[4]) {
+  report_tick t[2][REPORT_AXIS_MAX_TICKS];
+  int n[2];
+  double step[2] = {0, 0};
+  for (int axis = 0; axis < 2; axis++) {
+    int lg = axis ? p->logy : p->logx;
+    double lo = axis ? r->ylo : r->xlo, hi = axis ? r->yhi : r->xhi;
+    n[axis] = report_axis_ticks(lg ? pow(10, lo) : lo, lg ? pow(10, hi) : hi, lg, t[axis],
+                                REPORT_AXIS_MAX_TICKS);
+    if (!lg && n[axis] >= 2) step[axis] = t[axis][1].v - t[axis][0].v;
+  }
   char xopt[16], yopt[16];
   snprintf(xopt, sizeof xopt, "g%s", p->logx ? "l" : "");
   snprintf(yopt, sizeof yopt, "g%s", p->logy ? "l" : "");
   plcol0(PLOT_COL_GRID);
   plwidth(0.6);
-  plbox(xopt, 0, 0, yopt, 0, 0);
-  snprintf(xopt, sizeof xopt, "bct%s%s", many_x ? "" : "ns", p->logx ? "l" : "");
-  snprintf(yopt, sizeof yopt, "bct%s%s", many_y ? "" : "nsv", p->logy ? "l" : "");
+  plbox(xopt, step[0], 0, yopt, step[1], 0);
+  snprintf(xopt, sizeof xopt, "bcts%s", p->logx ? "l" : "");
+  snprintf(yopt, sizeof yopt, "bcts%s", p->logy ? "l" : "");
   plcol0(PLOT_COL_AXIS);
   plwidth(1.0);
-  plbox(xopt, 0, 0, yopt, 0, 0);
+  plbox(xopt, step[0], 0, yopt, step[1], 0);
+  double widest = 0;
   for (int axis = 0; axis < 2; axis++) {
-    int many = axis ? many_y : many_x;
     double lo = axis ? r->ylo : r->xlo, hi = axis ? r->yhi : r->xhi;
-    if (!many) continue;
-    int k = (int)ceil((hi - lo) / 6);
-    for (int d = (int)ceil(lo); d <= (int)floor(hi); d++) {
-      if (d % k != 0) continue;
-      char lab[32];
-      snprintf(lab, sizeof lab, "10#u%d#d", d);
-      if (axis)
-        plmtex("lv", 0.5, (d - lo) / (hi - lo), 1.0, lab);
-      else
-        plmtex("b", 1.6, (d - lo) / (hi - lo), 0.5, lab);
+    for (int k = 0; k < n[axis]; k++) {
+      char lab[64];
+      tick_text(lab, sizeof lab, t[axis][k].text);
+      double f = (t[axis][k].pos - lo) / (hi - lo);
+      if (axis) {
+        plmtex("lv", 0.5, f, 1.0, lab);
+        widest = fmax(widest, 7.3 * (double)utf8_chars(t[axis][k].text));
+        continue;
+      }
+      /* a number at the frame's right end kept inside the figure: justified leftwards */
+      double x = pad[0] + f * (w - pad[0] - pad[1]), len = 7.3 * (double)utf8_chars(lab), j = 0.5;
+      if (x + 0.5 * len > w - 3) j = fmin(1.0, 1 - (w - 3 - x) / len);
+      plmtex("b", 1.5, f, j, lab);
     }
   }
+  return widest;
 }
 
-/* the axis labels and the title */
-static void draw_labels(const report_plot *p) {
+/* the axis labels and the title. The y label is centred on the frame, moved along it when
+ * it would run past the figure's top or bottom, and set smaller when it is longer than the
+ * figure is high (PLplot's sans-serif at scale 0.9 is about 7.3 px a character); it sits
+ * left of the widest y number (a character height is about 11.2 px at that scale) */
+static void draw_labels(const report_plot *p, int h, const double pad[4], double ytick_px) {
   char xl[512], yl[512], tl[512];
   plcol0(PLOT_COL_AXIS);
   plot_text(xl, sizeof xl, p->xlabel);
   plot_text(yl, sizeof yl, p->ylabel);
   plot_text(tl, sizeof tl, p->title);
-  plmtex("b", 3.0, 0.5, 0.5, xl);
-  plmtex("l", 6.8, 0.5, 0.5, yl);
+  plmtex("b", 3.2, 0.5, 0.5, xl);
+  double len = 7.3 * (double)utf8_chars(p->ylabel), room = h - 8.0, scale = 1.0;
+  if (len > room) scale = room / len, len = room;
+  double top = pad[2], bottom = h - pad[3], c = 0.5 * (top + bottom); /* y down, px */
+  if (c - 0.5 * len < 4) c = 4 + 0.5 * len;
+  if (c + 0.5 * len > h - 4) c = h - 4 - 0.5 * len;
+  plschr(0, 0.9 * scale);
+  double disp = fmin(9.0, fmax(6.8, (ytick_px + 26) / 11.2));
+  plmtex("l", disp / scale, (bottom - c) / (bottom - top), 0.5, yl);
+  plschr(0, 0.9);
   if (tl[0]) {
     plschr(0, 1.05);
     plmtex("t", 1.0, 0.0, 0.0, tl);
@@ -425,13 +449,13 @@ int report_plot_lines(const report_plot *p, char **svg_out, px_err *err) {
   plmkstrm(&strm);
   stream_open = 1;
   if ((status = start_device(p, tmp, w, h, pad, &r, err))) goto cleanup;
-  draw_axes(p, &r);
+  double ytick_px = draw_axes(p, &r, w, pad);
   plot_draw_spans(p, &r, (double)columns / (r.xhi - r.xlo));
   if ((status = plot_draw_band(p, &r, columns))) {
     px_errorf(err, status, "plot: out of memory for the band");
     goto cleanup;
   }
-  draw_labels(p);
+  draw_labels(p, h, pad, ytick_px);
   draw_lines(p, ser);
   plot_draw_markers(p, &r);
   plot_draw_legend(p, 46.0 / (h - pad[2] - pad[3]));

@@ -183,6 +183,31 @@ typedef struct report_plot {
 /* The default palette (colour-blind safe, Okabe-Ito), used when a series' rgb is 0. */
 extern const unsigned report_palette[REPORT_PLOT_MAX_SERIES];
 
+/* The numbers of an axis, as report_plot_lines draws them (public so that a test can hold the
+ * rules to account). report_axis_range pads the data range [*lo, *hi] by frac of its width on
+ * each side (in log10 units when logscale: pass log10 values); a range of one value (or below
+ * 1e-9 of its magnitude) becomes value +- 10 % (+- 1 at 0, +- half a decade on a log axis),
+ * and values all below 1e-200 in magnitude are zero to a reader: [-1, 1]. */
+void report_axis_range(double *lo, double *hi, int logscale, double frac);
+
+/* One tick label: the value (data units), its place on the axis (the value, or log10 of it on
+ * a log axis) and its text ("0.25", "1.5e+07", "10^-3", "2\u00d710^-5": "^" starts the
+ * exponent, which the figure sets as a superscript). */
+typedef struct report_tick {
+  double v, pos;
+  char text[32];
+} report_tick;
+#define REPORT_AXIS_MAX_TICKS 40
+/* The labelled ticks of an axis drawn over [lo, hi] (data units, 0 < lo on a log axis), up to
+ * max, in increasing order; returns how many. A linear axis: the multiples of the coarsest
+ * 1-2-5 step that gives at most 7 of them, or a finer one when that gives fewer than 3, each
+ * printed with the decimals its step needs (e-notation past 1e7, below 1e-3 or for a step
+ * under 1e-8). A log axis:
+ * every decade (every k-th, k = ceil(decades/6)) when that gives 3 or more; else 1, 2, 5 of
+ * each decade, then 1, 2, 3, 5, then 1 .. 9; and for a span under a factor of about 1.5 the
+ * linear ticks placed on it. So any lo < hi gets at least three distinct labels. */
+int report_axis_ticks(double lo, double hi, int logscale, report_tick *t, int max);
+
 /* Draws p with PLplot's svg device into a temporary file, reads it back and returns the SVG
  * element as a malloc'd string (free() it) ready for inline HTML: no XML prolog, no DOCTYPE,
  * width/height in px, class="pxplot", and the drawn x range as data-xscale="lin"|"log",

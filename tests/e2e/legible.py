@@ -1,6 +1,6 @@
 """Every figure of every page legible, as headless Chromium lays it out (issue 24).
 
-usage: legible.py PITCHX WORKDIR [--keep]
+usage: legible.py PITCHX WORKDIR [--keep] [--only=PAGE,PAGE]
 
 Builds the pages a reviewer reads (paper, run, a failing compare, a small grid sweep and a small
 Morris sweep, ride over two courses, study) with the built pitchx, gives each to headless
@@ -194,34 +194,57 @@ def check_figure(fig):
 
 
 def pages(pitchx, work):
-    """(name, path) of each page, built with pitchx in work"""
+    """(name, build) of each page: build() makes it with pitchx in work and returns its path"""
     def px(*args, ok=(0, 1)):
         r = run([pitchx, *args])
         if r.returncode not in ok:
             raise RuntimeError(f"pitchx {' '.join(args)}: exit {r.returncode}: {r.stderr[-300:]}")
     d = lambda *p: os.path.join(work, *p)
-    px("paper", "--out", d("paper"), "--deterministic")
-    px("run", "paper-knm", "--set", "run.duration_s=8", "--out", d("run"), "--deterministic")
-    px("compare", d("run", "analytic.csv"), d("run", "ode.csv"), "--peak-tol", "1e-6",
-       "--out", d("compare"), "--deterministic", ok=(1,))
-    sine = ["paper-knm", "--set", "run.distance_m=20", "--set", "ride.start_s=1"]
-    px("ride", *sine, "--courses", "krc-1in,krc-4in", "--speed-from", "8", "--speed-step", "8",
-       "--speed-max", "24", "--tol-kmh", "1", "--out", d("ride"), "--deterministic")
-    px("study", "paper-knm", "--set", "terrain.profile=bump", "--set", "run.duration_s=1",
-       "--out", d("study"), "--deterministic")
-    open(d("grid.ini"), "w").write(
-        "[sweep]\nbase = paper-knm\nrun.duration_s = 5\nterrain.speed_kmh = 10, 20, 40\n"
-        "terrain.profile = krc-1in, krc-4in\n")
-    px("sweep", d("grid.ini"), "--out", d("grid"), "--jobs", "2", "--deterministic",
-       "--set", "ride.wk_rms_tol_rel=0.0005")
-    open(d("morris.ini"), "w").write(
-        "[sweep]\nbase = paper-knm\ndesign = morris\nr = 2\nlevels = 4\nrun.duration_s = 2:1:3\n"
-        "terrain.speed_kmh = 5:1:20\nstation.torsion_damping_Nms_per_rad = 500:1:2000\n")
-    px("sweep", d("morris.ini"), "--out", d("morris"), "--jobs", "2", "--deterministic")
-    return [("paper", d("paper", "report.html")), ("run", d("run", "report.html")),
-            ("compare", d("compare", "report.html")), ("ride", d("ride", "ride.html")),
-            ("study", d("study", "study.html")), ("sweep-grid", d("grid", "sweep.html")),
-            ("sweep-morris", d("morris", "sweep.html"))]
+
+    def paper():
+        px("paper", "--out", d("paper"), "--deterministic")
+        return d("paper", "report.html")
+
+    def run_():
+        px("run", "paper-knm", "--set", "run.duration_s=8", "--out", d("run"), "--deterministic")
+        return d("run", "report.html")
+
+    def compare():
+        if not os.path.exists(d("run", "ode.csv")):
+            run_()
+        px("compare", d("run", "analytic.csv"), d("run", "ode.csv"), "--peak-tol", "1e-6",
+           "--out", d("compare"), "--deterministic", ok=(1,))
+        return d("compare", "report.html")
+
+    def ride():
+        px("ride", "paper-knm", "--set", "run.distance_m=20", "--set", "ride.start_s=1",
+           "--courses", "krc-1in,krc-4in", "--speed-from", "8", "--speed-step", "8",
+           "--speed-max", "24", "--tol-kmh", "1", "--out", d("ride"), "--deterministic")
+        return d("ride", "ride.html")
+
+    def study():
+        px("study", "paper-knm", "--set", "terrain.profile=bump", "--set", "run.duration_s=1",
+           "--out", d("study"), "--deterministic")
+        return d("study", "study.html")
+
+    def grid():
+        open(d("grid.ini"), "w").write(
+            "[sweep]\nbase = paper-knm\nrun.duration_s = 5\nterrain.speed_kmh = 10, 20, 40\n"
+            "terrain.profile = krc-1in, krc-4in\n")
+        px("sweep", d("grid.ini"), "--out", d("grid"), "--jobs", "2", "--deterministic",
+           "--set", "ride.wk_rms_tol_rel=0.0005")
+        return d("grid", "sweep.html")
+
+    def morris():
+        open(d("morris.ini"), "w").write(
+            "[sweep]\nbase = paper-knm\ndesign = morris\nr = 2\nlevels = 4\n"
+            "run.duration_s = 2:1:3\nterrain.speed_kmh = 5:1:20\n"
+            "station.torsion_damping_Nms_per_rad = 500:1:2000\n")
+        px("sweep", d("morris.ini"), "--out", d("morris"), "--jobs", "2", "--deterministic")
+        return d("morris", "sweep.html")
+
+    return [("paper", paper), ("run", run_), ("compare", compare), ("ride", ride),
+            ("study", study), ("sweep-grid", grid), ("sweep-morris", morris)]
 
 
 def main():
@@ -232,8 +255,11 @@ def main():
     shutil.rmtree(work, ignore_errors=True)
     os.makedirs(work)
     failures, seen = 0, set()
-    for name, path in pages(pitchx, work):
-        figs = measure(path, work)
+    only = [a[7:] for a in sys.argv[3:] if a.startswith("--only=")]
+    for name, build in pages(pitchx, work):
+        if only and name not in only[0].split(","):
+            continue
+        figs = measure(build(), work)
         nbad = 0
         for fig in figs:
             for check, why in check_figure(fig):
@@ -246,7 +272,7 @@ def main():
                 nbad += 0 if expected else 1
         print(f"legible: {name}: {len(figs)} figures, {nbad} failed checks")
         failures += nbad
-    for e in sorted(set(EXPECTED_FAIL) - seen):
+    for e in sorted(set(EXPECTED_FAIL) - seen) if not only else []:
         print(f"XPASS {e}: listed as failing but passes now: remove it from EXPECTED_FAIL")
         failures += 1
     if "--keep" not in sys.argv:

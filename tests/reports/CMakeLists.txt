@@ -1,4 +1,4 @@
-foreach(t json junit schema decimate plot html csv render fmt)
+foreach(t json junit schema decimate plot html csv render fmt axis)
   pitchx_test(reports_${t} SOURCES test_${t}.c helpers.c LIBS pitchx_reports)
 endforeach()
 # starts headless Chromium twice (about 2 s of CPU); skips when chromium is missing
