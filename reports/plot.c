@@ -96,11 +96,6 @@ fail:
 
 /* ---------------------------------------------------------------- data preparation */
 
-typedef struct prepared {
-  double *x, *y;
-  size_t n;
-} prepared;
-
 /* Keeps the finite points (positive where the axis is logarithmic), in plot coordinates
  * (log10 on log axes). */
 static size_t transform(const report_series *s, int logx, int logy, double *x, double *y) {
@@ -429,19 +424,24 @@ int report_plot_lines(const report_plot *p, char **svg_out, px_err *err) {
   *svg_out = NULL;
   int w = p->width_px > 0 ? p->width_px : 900, h = p->height_px > 0 ? p->height_px : 300;
   if ((status = check_plot(p, w, h, err))) return status;
-  int rows = p->legend == REPORT_LEGEND_BELOW ? plot_legend_rows(p) : 0;
-  double legend_px = rows ? PLOT_LEGEND_ROW_PX * rows + 10 : 0;
-  h += (int)legend_px;
-
-  /* layout in pixels: room for tick labels and axis labels left and below, the title above,
-   * and the legend's rows under the axis label when it sits below */
-  const double pad[4] = {104, 16, p->title && *p->title ? 34 : 14, 50 + legend_px}; /* l r t b */
-  size_t columns = (size_t)(w - pad[0] - pad[1]);
+  const double top = p->title && *p->title ? 34 : 14;
+  size_t columns = (size_t)(w - 104 - 16); /* the frame's width, px */
   plot_range r = {0, 0, 0, 0};
   if ((status = prepare_series(p, ser, &r, err)) ||
       (status = decimate_series(p, ser, &r, columns, err)) ||
       (status = make_tmp(tmp, sizeof tmp, err)))
     goto cleanup;
+  plot_marker_lane(p, &r, (double)columns);
+  /* inside: the corner that covers no data (or the fewest points), else below the axis */
+  int place = p->legend == REPORT_LEGEND_BELOW
+                  ? PLOT_LEGEND_OUT
+                  : plot_legend_place(p, ser, &r, (double)columns, h - top - 50.0);
+  int rows = place == PLOT_LEGEND_OUT ? plot_legend_rows(p) : 0;
+  double legend_px = rows ? PLOT_LEGEND_ROW_PX * rows + 10 : 0;
+  h += (int)legend_px;
+  /* layout in pixels: room for tick labels and axis labels left and below, the title above,
+   * and the legend's rows under the axis label when it sits below */
+  const double pad[4] = {104, 16, top, 50 + legend_px}; /* l r t b */
 
   /* a fresh stream per figure, so figures never share state */
   plgstrm(&old_stream);
@@ -457,8 +457,8 @@ int report_plot_lines(const report_plot *p, char **svg_out, px_err *err) {
   }
   draw_labels(p, h, pad, ytick_px);
   draw_lines(p, ser);
-  plot_draw_markers(p, &r);
-  plot_draw_legend(p, 46.0 / (h - pad[2] - pad[3]));
+  plot_draw_markers(p, &r, (double)columns);
+  plot_draw_legend(p, place, 46.0 / (h - pad[2] - pad[3]));
   plend1();
   stream_open = 0;
   plsstrm(old_stream);

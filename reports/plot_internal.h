@@ -24,15 +24,35 @@ typedef struct plot_range {
   double xlo, xhi, ylo, yhi;
 } plot_range;
 
+/* a series in plot coordinates (log10 on log axes), finite points only */
+typedef struct prepared {
+  double *x, *y;
+  size_t n;
+} prepared;
+
+/* where the legend goes: a corner inside the frame, or below the axis label */
+enum { PLOT_LEGEND_TR, PLOT_LEGEND_TL, PLOT_LEGEND_BR, PLOT_LEGEND_BL, PLOT_LEGEND_OUT };
+
 /* plain text for PLplot: '#' (its escape character) doubled */
 void plot_text(char *out, size_t n, const char *s);
 
 void plot_draw_spans(const report_plot *p, const plot_range *r, double px_per_x);
 int plot_draw_band(const report_plot *p, const plot_range *r, size_t columns);
-void plot_draw_markers(const report_plot *p, const plot_range *r);
+/* the markers' label rows (row[i] per marker, -1 unlabelled or off the axis); rows used */
+int plot_marker_rows(const report_plot *p, const plot_range *r, double frame_px, int *row);
+/* raises r->yhi so that the label rows sit in a lane above the data (not on a fixed range) */
+void plot_marker_lane(const report_plot *p, plot_range *r, double frame_px);
+void plot_draw_markers(const report_plot *p, const plot_range *r, double frame_px);
 /* rows a legend below the axis takes (0 when no entry has a label) */
 int plot_legend_rows(const report_plot *p);
-/* below_offset: the legend's distance under the viewport, in viewport heights */
-void plot_draw_legend(const report_plot *p, double below_offset);
+/* the corner of the frame (frame_w x frame_h px) whose legend box would cover the fewest
+ * points of the series (none: the first such of top right, top left, bottom right, bottom
+ * left; top corners only when no marker label lane is there), or PLOT_LEGEND_OUT when every
+ * corner would cover some */
+int plot_legend_place(const report_plot *p, const prepared *ser, const plot_range *r,
+                      double frame_w, double frame_h);
+/* place from plot_legend_place; below_offset: the legend's distance under the viewport, in
+ * viewport heights, when it sits below */
+void plot_draw_legend(const report_plot *p, int place, double below_offset);
 
 #endif

@@ -87,10 +87,52 @@ cleanup:
 
 /* ---------------------------------------------------------------- markers */
 
-/* vertical lines with their labels near the top, staggered in three rows so that close
- * markers do not overwrite each other; a label near the right edge goes left of its line */
-void plot_draw_markers(const report_plot *p, const plot_range *r) {
+/* the label rows of the markers (row[i], -1 for none) and how many rows they take: each label,
+ * in the order given, goes to the first of three rows where it overlaps no label placed
+ * before it (widths estimated at 6.2 px a character at the markers' text size); when none is
+ * free, the row i % 3. A label in the right fifth sits left of its line. */
+int plot_marker_rows(const report_plot *p, const plot_range *r, double frame_px, int *row) {
+  double a[3][REPORT_PLOT_MAX_MARKERS], b[3][REPORT_PLOT_MAX_MARKERS];
+  int n[3] = {0, 0, 0}, used = 0;
+  for (int i = 0; i < p->nmarkers && i < REPORT_PLOT_MAX_MARKERS; i++) {
+    const report_marker *mk = &p->markers[i];
+    double x = p->logx ? (mk->x > 0 ? log10(mk->x) : NAN) : mk->x;
+    row[i] = -1;
+    if (!isfinite(x) || x < r->xlo || x > r->xhi || !mk->label || !*mk->label) continue;
+    size_t chars = 0;
+    for (const unsigned char *q = (const unsigned char *)mk->label; *q; q++)
+      chars += (*q & 0xC0) != 0x80;
+    double fx = (x - r->xlo) / (r->xhi - r->xlo), px = fx * frame_px, len = 6.2 * (double)chars;
+    double lo = fx > 0.8 ? px - 5 - len : px + 1, hi = fx > 0.8 ? px - 1 : px + 5 + len;
+    int k = 0;
+    for (; k < 3; k++) {
+      int clash = 0;
+      for (int j = 0; j < n[k]; j++)
+        clash |= lo < b[k][j] + 4 && hi > a[k][j] - 4;
+      if (!clash) break;
+    }
+    if (k == 3) k = i % 3;
+    a[k][n[k]] = lo, b[k][n[k]] = hi, n[k]++;
+    row[i] = k;
+    used = k + 1 > used ? k + 1 : used;
+  }
+  return used;
+}
+
+/* the top of the y range raised so that the markers' label rows sit in a lane above the data
+ * (0.04 + 0.075 a row of the height), not over a curve; none on a fixed y range */
+void plot_marker_lane(const report_plot *p, plot_range *r, double frame_px) {
+  int row[REPORT_PLOT_MAX_MARKERS];
+  int rows = plot_marker_rows(p, r, frame_px, row);
+  if (!rows || p->yfixed) return;
+  r->yhi = r->ylo + (r->yhi - r->ylo) / (1 - (0.04 + 0.075 * rows));
+}
+
+/* vertical lines with their labels near the top, in the rows plot_marker_rows gives them */
+void plot_draw_markers(const report_plot *p, const plot_range *r, double frame_px) {
   PLINT mark = 1500, space = 1500;
+  int row[REPORT_PLOT_MAX_MARKERS];
+  plot_marker_rows(p, r, frame_px, row);
   for (int i = 0; i < p->nmarkers && i < REPORT_PLOT_MAX_MARKERS; i++) {
     const report_marker *mk = &p->markers[i];
     double x = p->logx ? (mk->x > 0 ? log10(mk->x) : NAN) : mk->x;
@@ -101,11 +143,11 @@ void plot_draw_markers(const report_plot *p, const plot_range *r) {
     PLFLT xs[2] = {x, x}, ys[2] = {r->ylo, r->yhi};
     plline(2, xs, ys);
     plstyl(0, NULL, NULL);
-    if (!mk->label || !*mk->label) continue;
+    if (row[i] < 0) continue;
     char lab[256];
     plot_text(lab, sizeof lab, mk->label);
     double fx = (x - r->xlo) / (r->xhi - r->xlo), dx = 0.006 * (r->xhi - r->xlo);
-    double y = r->yhi - (0.07 + 0.075 * (i % 3)) * (r->yhi - r->ylo);
+    double y = r->yhi - (0.06 + 0.075 * row[i]) * (r->yhi - r->ylo);
     plschr(0, 0.75);
     if (fx > 0.8)
       plptex(x - dx, y, 1, 0, 1.0, lab);
@@ -175,8 +217,42 @@ static void add_entry(legend_entries *e, const char *label, int box, int col, in
   e->syms[k] = "";
 }
 
+/* the legend box inside the frame, as fractions of it: width and height (PLplot's legend at
+ * text scale 0.8: about 6.6 px a character, 17 px a row, and the sample line) */
+static void legend_box(const report_plot *p, double frame_w, double frame_h, double *fw,
+                       double *fh) {
+  size_t longest = 0;
+  int n = legend_count(p, &longest);
+  *fw = (70 + 6.6 * (double)longest) / frame_w;
+  *fh = (17.0 * n + 10) / frame_h;
+}
+
+int plot_legend_place(const report_plot *p, const prepared *ser, const plot_range *r,
+                      double frame_w, double frame_h) {
+  size_t longest;
+  if (!legend_count(p, &longest)) return PLOT_LEGEND_TR;
+  double fw, fh;
+  legend_box(p, frame_w, frame_h, &fw, &fh);
+  int row[REPORT_PLOT_MAX_MARKERS], lane = plot_marker_rows(p, r, frame_w, row) > 0;
+  size_t count[4] = {0, 0, 0, 0};
+  for (int s = 0; s < p->nseries; s++)
+    for (size_t i = 0; i < ser[s].n; i++) {
+      double fx = (ser[s].x[i] - r->xlo) / (r->xhi - r->xlo);
+      double fy = (ser[s].y[i] - r->ylo) / (r->yhi - r->ylo);
+      int right = fx >= 1 - 0.01 - fw - 0.01, left = fx <= 0.01 + fw + 0.01;
+      int topp = fy >= 1 - 0.02 - fh - 0.02, bottom = fy <= 0.02 + fh + 0.02;
+      count[PLOT_LEGEND_TR] += right && topp;
+      count[PLOT_LEGEND_TL] += left && topp;
+      count[PLOT_LEGEND_BR] += right && bottom;
+      count[PLOT_LEGEND_BL] += left && bottom;
+    }
+  for (int c = lane ? PLOT_LEGEND_BR : PLOT_LEGEND_TR; c <= PLOT_LEGEND_BL; c++)
+    if (count[c] == 0) return c;
+  return PLOT_LEGEND_OUT;
+}
+
 /* the labelled series, then the band and the shaded state as colour boxes */
-void plot_draw_legend(const report_plot *p, double below_offset) {
+void plot_draw_legend(const report_plot *p, int place, double below_offset) {
   legend_entries e;
   e.n = 0;
   for (int s = 0; s < p->nseries; s++)
@@ -190,14 +266,16 @@ void plot_draw_legend(const report_plot *p, double below_offset) {
   if (!e.n) return;
   PLFLT lw, lh;
   plschr(0, 0.8);
-  int below = p->legend == REPORT_LEGEND_BELOW;
+  int below = place == PLOT_LEGEND_OUT;
   size_t longest = 0;
   int count = legend_count(p, &longest);
   int cols = legend_cols(p, count, longest);
   PLINT ncol = below ? cols : 1;
   PLINT nrow = below ? (e.n + ncol - 1) / ncol : e.n;
-  PLINT pos = below ? PL_POSITION_BOTTOM | PL_POSITION_OUTSIDE
-                    : PL_POSITION_TOP | PL_POSITION_RIGHT | PL_POSITION_INSIDE;
+  static const PLINT corner[4] = {
+      PL_POSITION_TOP | PL_POSITION_RIGHT, PL_POSITION_TOP | PL_POSITION_LEFT,
+      PL_POSITION_BOTTOM | PL_POSITION_RIGHT, PL_POSITION_BOTTOM | PL_POSITION_LEFT};
+  PLINT pos = below ? PL_POSITION_BOTTOM | PL_POSITION_OUTSIDE : corner[place] | PL_POSITION_INSIDE;
   PLINT o = PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX | (below ? PL_LEGEND_ROW_MAJOR : 0);
   pllegend(&lw, &lh, o, pos, below ? 0 : 0.01, below ? below_offset : 0.02, 0.05, PLOT_COL_BG,
            PLOT_COL_GRID, 1, nrow, ncol, e.n, e.opt, 0.6, 0.9, 1.8, 0.0, e.tcol, e.texts, e.bcol,

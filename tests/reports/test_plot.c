@@ -297,12 +297,13 @@ static void test_layers(void **state) {
   double x0, x1;
   assert_true(polyline_x(svg, "stroke=\"#112233\"", &x0, &x1) > 100);
   assert_true(x0 >= 104 - 0.5 && x1 <= 884 + 0.5);
-  /* the band spans y in [-1, 1] (the data range, then padded 5 %): top and bottom of the
-   * box minus the padding */
-  double ylo, yhi, bx = 78, by = 328 - 34;
+  /* the band spans y in [-1, 1] (the data range, then padded by 5 % of its width: [-1.1,
+   * 1.1]), and the marker's one label row takes a lane of 0.04 + 0.075 of the height above
+   * it, so the range drawn is [-1.1, -1.1 + 2.2 / (1 - 0.115)] */
+  double ylo, yhi, bx = 78, by = 328 - 34, span = 2.2 / (1 - 0.115);
   assert_true(polyline_xy(svg, "fill=\"#33AA55\"", &x0, &x1, &ylo, &yhi) > 100);
-  assert_true(fabs(yhi - (bx + (by - bx) * 1.05 / 1.1)) < 1.5);
-  assert_true(fabs(ylo - (bx + (by - bx) * 0.05 / 1.1)) < 1.5);
+  assert_true(fabs(yhi - (bx + (by - bx) * 2.1 / span)) < 1.5);
+  assert_true(fabs(ylo - (bx + (by - bx) * 0.1 / span)) < 1.5);
   /* the marker at 1 Hz: the middle of the two decades */
   assert_true(polyline_xy(svg, "stroke=\"#7700CC\"", &x0, &x1, &ylo, &yhi) == 0); /* dashes */
   for (const char *q = svg; (q = strstr(q, "stroke=\"#7700CC\"")); q++) {
@@ -322,12 +323,81 @@ static void test_layers(void **state) {
   free(svg);
 }
 
+/* where PLplot put the text holding `label` (the decoded SVG): the translation of its
+ * transform, in PLplot's frame (y up from the bottom); 0 when the label is not there */
+static int text_at(const char *text, const char *label, double *x, double *y) {
+  const char *at = strstr(text, label);
+  if (!at) return 0;
+  const char *m = NULL;
+  for (const char *q = text; (q = strstr(q, "matrix(")) && q < at; q++)
+    m = q;
+  if (!m) return 0;
+  double a, b, c, d;
+  return sscanf(m, "matrix(%lf %lf %lf %lf %lf %lf", &a, &b, &c, &d, x, y) == 6;
+}
+
+/* the legend inside takes a corner with no data: a line from bottom left to top right leaves
+ * the top left corner free; a curve over the whole frame sends it below the axis (the figure
+ * grows by a row). Marker labels sit in a lane above every data point, and two markers close
+ * together get different rows. */
+static void test_placement(void **state) {
+  (void)state;
+  enum { N = 400 };
+  static double x[N], up[N], noise[N];
+  uint64_t s = 3;
+  for (int i = 0; i < N; i++) {
+    x[i] = i / (double)(N - 1);
+    up[i] = x[i];
+    s = s * 6364136223846793005ULL + 1442695040888963407ULL;
+    noise[i] = (double)(s >> 11) / 9007199254740992.0;
+  }
+  report_plot p = {.xlabel = "x (m)", .ylabel = "y (m)", .nseries = 1};
+  p.series[0] = (report_series){x, up, N, 0x0000FF, "a rising line", 0, 0};
+  char *svg = NULL;
+  px_err e = {0, ""};
+  assert_int_equal(report_plot_lines(&p, &svg, &e), PX_OK);
+  char *text = svg_text(svg);
+  double lx, ly;
+  assert_true(text_at(text, "a rising line", &lx, &ly));
+  /* frame 104 .. 884 wide, 50 .. 286 high (no title, PLplot's y up): top left quarter */
+  assert_true(lx < 104 + 0.5 * 780);
+  assert_true(ly > 50 + 0.5 * 236);
+  assert_non_null(strstr(svg, "height=\"300\""));
+  free(text), free(svg);
+
+  p.series[0].y = noise;
+  assert_int_equal(report_plot_lines(&p, &svg, &e), PX_OK);
+  assert_non_null(strstr(svg, "height=\"328\"")); /* one legend row below: 18 + 10 px */
+  text = svg_text(svg);
+  assert_true(text_at(text, "a rising line", &lx, &ly));
+  assert_true(ly < 50);
+  free(text), free(svg);
+
+  /* markers 1 and 4, 0.01 apart (8 px): rows apart (a stagger by index, i % 3, put them on
+   * one), both above the data's highest point */
+  p.series[0].y = up;
+  p.series[0].label = NULL;
+  p.nmarkers = 4;
+  p.markers[0] = (report_marker){0.5, "mode 1: 0.5 Hz", 0, 1};
+  p.markers[1] = (report_marker){0.05, "start", 0, 1};
+  p.markers[2] = (report_marker){0.95, "end", 0, 1};
+  p.markers[3] = (report_marker){0.51, "mode 2: 0.51 Hz", 0, 1};
+  assert_int_equal(report_plot_lines(&p, &svg, &e), PX_OK);
+  text = svg_text(svg);
+  double x1, y1, x2, y2, a, b, ylo, yhi;
+  assert_true(text_at(text, "mode 1: 0.5 Hz", &x1, &y1));
+  assert_true(text_at(text, "mode 2: 0.51 Hz", &x2, &y2));
+  assert_true(fabs(y1 - y2) > 10);
+  assert_true(polyline_xy(svg, "stroke=\"#0000FF\"", &a, &b, &ylo, &yhi) > 100);
+  assert_true(fmin(y1, y2) - 6 > yhi);
+  free(text), free(svg);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_long_series),
-      cmocka_unit_test(test_log_axes_and_ids),
-      cmocka_unit_test(test_bad_input),
-      cmocka_unit_test(test_layers),
+      cmocka_unit_test(test_long_series), cmocka_unit_test(test_log_axes_and_ids),
+      cmocka_unit_test(test_bad_input),   cmocka_unit_test(test_layers),
+      cmocka_unit_test(test_placement),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
