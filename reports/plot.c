@@ -157,9 +157,11 @@ static char *finish_svg(char *svg, int w, int h, const double pad[4], const repo
     }
   }
   double x0 = p->logx ? pow(10, r->xlo) : r->xlo, x1 = p->logx ? pow(10, r->xhi) : r->xhi;
-  snprintf(attrs + k, sizeof attrs - k,
-           "\" data-xscale=\"%s\" data-xmin=\"%.6g\" data-xmax=\"%.6g\" data-frame=\"%g %g %g %g\"",
-           p->logx ? "log" : "lin", x0, x1, pad[0], pad[2], w - pad[1], h - pad[3]);
+  snprintf(
+      attrs + k, sizeof attrs - k,
+      "\" data-xscale=\"%s\" data-xmin=\"%.6g\" data-xmax=\"%.6g\" data-frame=\"%g %g %g %g\"%s",
+      p->logx ? "log" : "lin", x0, x1, pad[0], pad[2], w - pad[1], h - pad[3],
+      p->nxcats > 0 ? " data-xaxis=\"cat\"" : "");
   k = strlen(attrs);
   char *out = malloc(strlen(svg) + k + 1);
   if (!out) goto oom;
@@ -184,6 +186,10 @@ static int check_plot(const report_plot *p, int w, int h, px_err *err) {
   if (!p->xlabel || !p->ylabel || !*p->xlabel || !*p->ylabel)
     return px_errorf(err, PX_EINPUT, "plot '%s': axis labels (with units) are required",
                      p->title ? p->title : "");
+  if (p->nxcats < 0 || p->nxcats > 1000 || (p->nxcats > 0 && (!p->xcats || p->logx)))
+    return px_errorf(err, PX_EINPUT,
+                     "plot '%s': %d categories on x%s; accepted: 0..1000, named, on a linear axis",
+                     p->title ? p->title : "", p->nxcats, p->logx ? " (log axis)" : "");
   if (w < 200 || h < 120 || w > 4000 || h > 4000)
     return px_errorf(err, PX_EINPUT, "plot '%s': size %dx%d px; accepted: 200..4000 x 120..4000",
                      p->title ? p->title : "", w, h);
@@ -212,6 +218,8 @@ static int prepare_series(const report_plot *p, prepared *ser, plot_range *r, px
     return px_errorf(err, PX_EINPUT, "plot '%s': fixed x range [%g, %g]; accepted: xmin < xmax%s",
                      t, p->xmin, p->xmax, p->logx ? ", xmin > 0 on a log axis" : "");
   if (p->xfixed) xlo = p->logx ? log10(p->xmin) : p->xmin, xhi = p->logx ? log10(p->xmax) : p->xmax;
+  int fixed = p->xfixed || p->nxcats > 0;
+  if (p->nxcats > 0) xlo = -0.5, xhi = p->nxcats - 0.5;
   for (int s = 0; s < p->nseries; s++) {
     const report_series *rs = &p->series[s];
     if (rs->n && (!rs->x || !rs->y))
@@ -221,7 +229,7 @@ static int prepare_series(const report_plot *p, prepared *ser, plot_range *r, px
     if (!ser[s].x || !ser[s].y)
       return px_errorf(err, PX_ERUN, "plot: out of memory for %zu points", rs->n);
     ser[s].n = transform(rs, p->logx, p->logy, ser[s].x, ser[s].y);
-    for (size_t i = 0; i < ser[s].n && !p->xfixed; i++)
+    for (size_t i = 0; i < ser[s].n && !fixed; i++)
       xlo = fmin(xlo, ser[s].x[i]), xhi = fmax(xhi, ser[s].x[i]);
   }
   for (int s = 0; s < p->nseries; s++)
@@ -231,12 +239,12 @@ static int prepare_series(const report_plot *p, prepared *ser, plot_range *r, px
   if (!(ylo <= yhi))
     return px_errorf(err, PX_EINPUT, "plot '%s': no finite point to draw%s", t,
                      p->logx || p->logy ? " on the log axis"
-                     : p->xfixed        ? " in the x range"
+                     : fixed            ? " in the x range"
                                         : "");
   band_range(p, xlo, xhi, &ylo, &yhi);
   /* a single value, a range too narrow for a tick step, or values that are all zero to a
    * reader are widened to a readable range (report_axis_range) */
-  if (!p->xfixed) report_axis_range(&xlo, &xhi, p->logx, 0);
+  if (!fixed) report_axis_range(&xlo, &xhi, p->logx, 0);
   report_axis_range(&ylo, &yhi, p->logy, 0.05);
   if (p->yfixed && p->ymax > p->ymin && (!p->logy || p->ymin > 0))
     ylo = p->logy ? log10(p->ymin) : p->ymin, yhi = p->logy ? log10(p->ymax) : p->ymax;
@@ -340,13 +348,21 @@ static double draw_axes(const report_plot *p, const plot_range *r, int w, const 
                                 REPORT_AXIS_MAX_TICKS);
     if (!lg && n[axis] >= 2) step[axis] = t[axis][1].v - t[axis][0].v;
   }
+  if (p->nxcats > 0) { /* one tick per category, labelled by its name (drawn as plain text) */
+    n[0] = p->nxcats < REPORT_AXIS_MAX_TICKS ? p->nxcats : REPORT_AXIS_MAX_TICKS;
+    for (int k = 0; k < n[0]; k++) {
+      t[0][k].v = t[0][k].pos = k;
+      snprintf(t[0][k].text, sizeof t[0][k].text, "%s", p->xcats[k] ? p->xcats[k] : "");
+    }
+    step[0] = 1;
+  }
   char xopt[16], yopt[16];
   snprintf(xopt, sizeof xopt, "g%s", p->logx ? "l" : "");
   snprintf(yopt, sizeof yopt, "g%s", p->logy ? "l" : "");
   plcol0(PLOT_COL_GRID);
   plwidth(0.6);
   plbox(xopt, step[0], 0, yopt, step[1], 0);
-  snprintf(xopt, sizeof xopt, "bcts%s", p->logx ? "l" : "");
+  snprintf(xopt, sizeof xopt, "bct%s%s", p->nxcats > 0 ? "" : "s", p->logx ? "l" : "");
   snprintf(yopt, sizeof yopt, "bcts%s", p->logy ? "l" : "");
   plcol0(PLOT_COL_AXIS);
   plwidth(1.0);
@@ -355,8 +371,11 @@ static double draw_axes(const report_plot *p, const plot_range *r, int w, const 
   for (int axis = 0; axis < 2; axis++) {
     double lo = axis ? r->ylo : r->xlo, hi = axis ? r->yhi : r->xhi;
     for (int k = 0; k < n[axis]; k++) {
-      char lab[64];
-      tick_text(lab, sizeof lab, t[axis][k].text);
+      char lab[80];
+      if (axis == 0 && p->nxcats > 0)
+        plot_text(lab, sizeof lab, t[axis][k].text);
+      else
+        tick_text(lab, sizeof lab, t[axis][k].text);
       double f = (t[axis][k].pos - lo) / (hi - lo);
       if (axis) {
         plmtex("lv", 0.5, f, 1.0, lab);
@@ -399,16 +418,22 @@ static void draw_labels(const report_plot *p, int h, const double pad[4], double
   }
 }
 
-/* the lines, dashed where asked */
-static void draw_lines(const report_plot *p, const prepared *ser) {
+/* the lines, dashed where asked, and a filled diamond (4 px from its centre) at each point of a
+ * series drawn with points; px_x, px_y: pixels per plot unit */
+static void draw_lines(const report_plot *p, const prepared *ser, double px_x, double px_y) {
   PLINT mark = 3000, space = 2000;
   for (int s = 0; s < p->nseries; s++) {
     if (ser[s].n == 0) continue;
     plcol0(PLOT_COL_SERIES + s);
     plwidth(p->series[s].width > 0 ? p->series[s].width : 1.4);
     if (p->series[s].dashed) plstyl(1, &mark, &space);
-    plline((PLINT)ser[s].n, ser[s].x, ser[s].y);
+    if (!(p->nolines >> s & 1)) plline((PLINT)ser[s].n, ser[s].x, ser[s].y);
     plstyl(0, NULL, NULL);
+    for (size_t i = 0; (p->points >> s & 1) && i < ser[s].n; i++) {
+      double x = ser[s].x[i], y = ser[s].y[i], dx = 4 / px_x, dy = 4 / px_y;
+      PLFLT xs[4] = {x - dx, x, x + dx, x}, ys[4] = {y, y + dy, y, y - dy};
+      plfill(4, xs, ys);
+    }
   }
 }
 
@@ -456,7 +481,7 @@ int report_plot_lines(const report_plot *p, char **svg_out, px_err *err) {
     goto cleanup;
   }
   draw_labels(p, h, pad, ytick_px);
-  draw_lines(p, ser);
+  draw_lines(p, ser, (double)columns / (r.xhi - r.xlo), (h - pad[2] - pad[3]) / (r.yhi - r.ylo));
   plot_draw_markers(p, &r, (double)columns);
   plot_draw_legend(p, place, 46.0 / (h - pad[2] - pad[3]));
   plend1();

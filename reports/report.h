@@ -178,6 +178,12 @@ typedef struct report_plot {
   size_t nspans;
   unsigned span_rgb; /* 0 -> light red; drawn at 30 % opacity */
   const char *span_label;
+  const char *const *xcats; /* nxcats > 0: a categorical x axis, category i at x = i (the
+                               series' x are indices), labelled xcats[i]; never log */
+  int nxcats;
+  unsigned points;  /* bit s: series s gets a filled diamond at each of its points (a few
+                        measured points, categories) */
+  unsigned nolines; /* bit s: series s is drawn without its line (points only) */
 } report_plot;
 
 /* The default palette (colour-blind safe, Okabe-Ito), used when a series' rgb is 0. */

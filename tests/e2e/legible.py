@@ -230,7 +230,7 @@ def pages(pitchx, work):
     def grid():
         open(d("grid.ini"), "w").write(
             "[sweep]\nbase = paper-knm\nrun.duration_s = 5\nterrain.speed_kmh = 10, 20, 40\n"
-            "terrain.profile = krc-1in, krc-4in\n")
+            "terrain.profile = krc-1in, krc-4in\n")  # a one-level factor is no heat map axis
         px("sweep", d("grid.ini"), "--out", d("grid"), "--jobs", "2", "--deterministic",
            "--set", "ride.wk_rms_tol_rel=0.0005")
         return d("grid", "sweep.html")

@@ -36,3 +36,10 @@ if(TARGET pitchx)
     $<TARGET_FILE:pitchx>)
   set_tests_properties(sweep_html_escape PROPERTIES TIMEOUT 300)
 endif()
+# sweep.html's figures: colour bars, failing cells hatched, ride verdicts drawn, categories,
+# links, the SRC table, Morris rows sorted and rounded, tick numbers (about 10 s)
+if(TARGET pitchx)
+  add_test(NAME sweep_html_figures COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/sweep_html_figures.sh
+    $<TARGET_FILE:pitchx>)
+  set_tests_properties(sweep_html_figures PROPERTIES TIMEOUT 300)
+endif()
