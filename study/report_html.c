@@ -47,6 +47,7 @@ static int plot_work_precision(const study_result *r, int ode, char **svg, px_er
     wp.series[s - first] = (report_series){b->x, b->y, b->n, 0, wp_methods[s], 0, 0};
   }
   wp.nseries = last - first;
+  wp.points = (1u << wp.nseries) - 1; /* each run a diamond: a rung is a measurement */
   return report_plot_lines(&wp, svg, err);
 }
 
@@ -85,10 +86,33 @@ static int plot_convergence(const study_result *r, char **svg, px_err *err) {
   for (int s = 0; s < 4; s++)
     cv.series[s] = (report_series){cb[s].x, cb[s].y, cb[s].n, 0, cv_labels[s], s >= 2, 0};
   cv.nseries = 4;
+  cv.points = 0xF;
   return report_plot_lines(&cv, svg, err);
 }
 
 /* ---------------------------------------------------------------- the page's top */
+
+/* the study's conclusion in one sentence: how far the ODE model's peak |theta''| is from the
+ * reference at the user's step, and how much of it is step error and how much the model */
+static void html_headline(report_html *h, const study_result *r) {
+  const study_split *s = &r->split[0];
+  char buf[1024];
+  if (isfinite(s->step_part_rel) && isfinite(s->model_part_rel))
+    snprintf(buf, sizeof buf,
+             "Conclusion: at step_s = %g s the ODE model's peak |theta''| is %.6g rad/s^2 against "
+             "the reference's %.6g, a deviation of %+.4f %%: %+.4f %% is the engine's step error "
+             "(it goes as the step to the power %.2f) and %+.4f %% remains at h = 0, the "
+             "difference between the two models themselves.",
+             r->user_step_s, s->user_value, s->ref_value, 100 * s->dev_user_rel,
+             100 * s->step_part_rel, r->split_order, 100 * s->model_part_rel);
+  else
+    snprintf(buf, sizeof buf,
+             "Conclusion: at step_s = %g s the ODE model's peak |theta''| is %.6g rad/s^2 against "
+             "the reference's %.6g, a deviation of %+.4f %%; it is not split into step error and "
+             "model difference, because the ODE ladder is not in its asymptotic range.",
+             r->user_step_s, s->user_value, s->ref_value, 100 * s->dev_user_rel);
+  report_html_paragraph(h, buf);
+}
 
 /* title, what is held against what, the reference's self-check and the two figures */
 static void html_top(report_html *h, FILE *f, const study_result *r, const cfg_config *c,
@@ -97,6 +121,7 @@ static void html_top(report_html *h, FILE *f, const study_result *r, const cfg_c
   snprintf(title, sizeof title, "pitchx study: %s", r->config);
   report_html_begin(h, f, title);
   report_html_heading(h, 1, title);
+  html_headline(h, r);
   snprintf(buf, sizeof buf,
            "Every run of the analytic model (eq. (1)-(4)) and of the ODE model is held against "
            "one reference, the analytic model by cvode-bdf at rtol %.0e, atol %.0e, on the "
@@ -273,8 +298,14 @@ static int html_runs(report_html *h, const study_result *r, px_err *err) {
     else
       snprintf(t[5], 64, "-");
     const double *mv = &w->m.err_theta_max;
-    for (int k = 0; k < 8; k++)
-      study_fmt_g(t[6 + k], 64, mv[k]);
+    for (int k = 0; k < 8; k++) /* errors: 3 digits; the values themselves: 7, which show a
+                                   deviation of 1e-6 of them (67.5 hid one of 0.04 %) */
+      if (k < 6)
+        study_fmt_g(t[6 + k], 64, mv[k]);
+      else if (isfinite(mv[k]))
+        snprintf(t[6 + k], 64, "%.7g", mv[k]);
+      else
+        snprintf(t[6 + k], 64, "-");
     for (int k = 0; k < NC; k++) {
       cells[i * NC + k] = strdup(t[k]);
       if (!cells[i * NC + k]) {

@@ -142,6 +142,32 @@ static void test_files(void **state) {
   assert_int_equal(run(cmd), 0);
   free(csv);
 
+  /* study.html (issue 24): a conclusion sentence with the deviation of peak |theta''| at the
+   * user's step (from study.json, to 4 decimals of a percent); the run table's peak and RMS
+   * theta'' with the digits that show a deviation (each cell reads back within 1e-6 of the
+   * JSON's value: 3 digits, 67.5, did not); each run a marker (a filled diamond, 5 points, in
+   * a series colour) on the work-precision panels */
+  snprintf(cmd, sizeof cmd,
+           "python3 -c \"import json, re, sys; d = json.load(open(sys.argv[1] + '/study.json')); "
+           "h = open(sys.argv[1] + '/study.html').read(); "
+           "dev = 100 * d['split']['peak_thdd_rad_s2']['deviation_user_rel']; "
+           "assert re.search('Conclusion: .*deviation of %%+.4f %%%%' %% dev, h), dev; "
+           "t = h[h.index('every run against the reference'):]; "
+           "rows = re.findall('<tr>(.*?)</tr>', t); "
+           "vals = [[c for c in re.findall('<td[^>]*>([^<]*)</td>', r)] for r in rows]; "
+           "runs = [x for x in d['runs'] if x['completed']]; "
+           "done = [v for v in vals if v and 'did not complete' not in v[2]]; "
+           "assert len(done) == len(runs), (len(done), len(runs)); "
+           "assert all(abs(float(v[12]) - x['peak_thdd_rad_s2']) <= 1e-6 * x['peak_thdd_rad_s2'] "
+           "and abs(float(v[13]) - x['rms_thdd_rad_s2']) <= 1e-6 * x['rms_thdd_rad_s2'] "
+           "for v, x in zip(done, runs)); "
+           "wp = re.findall(r'<svg[^>]*aria-label=.work-precision.*?</svg>', h, re.S); "
+           "assert len(wp) == 2; "
+           "assert all(len(re.findall(r'fill=.#[0-9A-F]{6}.[^>]*points=.([^ ]+ ){4}[^ ]+.', w)) "
+           ">= 5 for w in wp)\" '%s'",
+           a);
+  assert_int_equal(run(cmd), 0);
+
   /* deterministic: the same bytes again */
   assert_int_equal(study(b), 0);
   static const char *const names[] = {"study.csv", "study.json", "study.html"};
