@@ -393,11 +393,45 @@ static void test_placement(void **state) {
   free(text), free(svg);
 }
 
+/* a categorical x axis: one tick per category at x = i, labelled by its name, stated on the
+ * root; a series drawn as points only has its diamonds (filled, 5 points) and no line */
+static void test_categories(void **state) {
+  (void)state;
+  double x[2] = {0, 1}, y[2] = {4.47, 4.72};
+  const char *const cats[2] = {"krc-1in", "krc-4in"};
+  report_plot p = {.xlabel = "course", .ylabel = "speed (km/h)", .nseries = 1};
+  p.series[0] = (report_series){x, y, 2, 0x0000FF, NULL, 0, 0};
+  p.xcats = cats, p.nxcats = 2, p.points = 1, p.nolines = 1;
+  char *svg = NULL;
+  px_err e = {0, ""};
+  assert_int_equal(report_plot_lines(&p, &svg, &e), PX_OK);
+  assert_non_null(strstr(svg, "data-xaxis=\"cat\""));
+  char *text = svg_text(svg);
+  double x1, y1, x2, y2;
+  assert_true(text_at(text, "krc-1in", &x1, &y1) && text_at(text, "krc-4in", &x2, &y2));
+  /* the frame spans x = -0.5 .. 1.5 over 104 .. 884 px: categories at 1/4 and 3/4 */
+  assert_true(fabs(x1 - (104 + 780 * 0.25)) < 1 && fabs(x2 - (104 + 780 * 0.75)) < 1);
+  size_t diamonds = 0;
+  for (const char *q = svg; (q = strstr(q, "fill=\"#0000FF\"")); q++)
+    diamonds++;
+  assert_int_equal(diamonds, 2);
+  size_t lines = 0; /* polylines stroked in the series colour and not filled: its line */
+  for (const char *q = svg; (q = strstr(q, "<polyline")); q++) {
+    const char *end = strstr(q, "/>"), *st = strstr(q, "stroke=\"#0000FF\""),
+               *fn = strstr(q, "fill=\"none\"");
+    lines += st && fn && st < end && fn < end;
+  }
+  assert_int_equal(lines, 0);
+  free(text), free(svg);
+  p.logx = 1; /* categories on a log axis: refused */
+  assert_int_equal(report_plot_lines(&p, &svg, &e), PX_EINPUT);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_long_series), cmocka_unit_test(test_log_axes_and_ids),
       cmocka_unit_test(test_bad_input),   cmocka_unit_test(test_layers),
-      cmocka_unit_test(test_placement),
+      cmocka_unit_test(test_placement),   cmocka_unit_test(test_categories),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
