@@ -35,21 +35,21 @@ void report_axis_range(double *lo, double *hi, int logscale, double frac) {
 
 /* ---------------------------------------------------------------- the labels */
 
-/* v as text with `dec` decimals, or in e-notation when it would be long; "-0" written "0" */
-static void fmt_tick(char *out, size_t n, double v, double step) {
+/* v as a tick number of an axis whose largest |value| is mag: the decimals the step needs, or
+ * e-notation for the whole axis when mag is past 1e7 or below 1e-3 or the step under 1e-8
+ * (one notation per axis: 5e-04 beside 0.0010 reads badly); "0" for zero */
+static void fmt_tick(char *out, size_t n, double v, double step, double mag) {
   if (fabs(v) < 1e-9 * step) v = 0;
   int e_step = (int)floor(log10(step) + 1e-9);
-  double mag = fabs(v) > 0 ? fabs(v) : step;
-  int e_mag = (int)floor(log10(mag) + 1e-9);
-  if (e_mag >= 7 || e_step < -8 || (e_mag < -3 && v != 0)) {
-    int digits = e_mag - e_step;
+  if (v == 0) {
+    snprintf(out, n, "0");
+  } else if (mag >= 1e7 || mag < 1e-3 || e_step < -8) {
+    int digits = (int)floor(log10(mag) + 1e-9) - e_step; /* the same for every tick */
     snprintf(out, n, "%.*e", digits < 0 ? 0 : digits > 12 ? 12 : digits, v);
   } else {
     int dec = e_step < 0 ? -e_step : 0;
-    /* a step of 2.5 10^k (not used) or rounding of 1, 2, 5 never needs more */
     snprintf(out, n, "%.*f", dec > 15 ? 15 : dec, v);
   }
-  if (v == 0 || !strcmp(out, "-0")) snprintf(out, n, "0");
 }
 
 /* the multiples of a 1-2-5 step in [lo, hi]: the coarsest step with at most 7, or 3 and more */
@@ -72,7 +72,7 @@ static int linear_ticks(double lo, double hi, report_tick *t, int max, int logpo
     double v = i * step;
     t[m].v = v;
     t[m].pos = logpos ? log10(v) : v;
-    fmt_tick(t[m].text, sizeof t[m].text, v, step);
+    fmt_tick(t[m].text, sizeof t[m].text, v, step, fmax(fabs(lo), fabs(hi)));
     m++;
   }
   return m;

@@ -47,11 +47,24 @@ static int axis_digits(const axis *a) {
   return 15;
 }
 
-/* a level as a reader sees it: a number with the digits that tell it apart (16.6666666666667
- * -> 16.7), a word as written (escaped for HTML) */
+/* a level as a reader sees it: a number with the digits that tell it apart, in plain
+ * notation between 1e-4 and 1e7 (16.6666666666667 -> 16.7, 2000 stays 2000), a word as written
+ * (escaped for HTML) */
 static const char *axis_label(const axis *a, int k, char *buf, size_t n) {
   if (!a->numeric) return report_html_escape(a->v[k], buf, n);
-  snprintf(buf, n, "%.*g", a->digits, strtod(a->v[k], NULL));
+  double v = strtod(a->v[k], NULL), m = fabs(v);
+  if (m == 0 || m < 1e-4 || m >= 1e7) {
+    snprintf(buf, n, "%.*g", a->digits, v);
+    return buf;
+  }
+  int dec = a->digits - 1 - (int)floor(log10(m));
+  snprintf(buf, n, "%.*f", dec < 0 ? 0 : dec > 15 ? 15 : dec, v);
+  if (strchr(buf, '.')) { /* trailing zeros say nothing: 3.00 -> 3 */
+    size_t l = strlen(buf);
+    while (l && buf[l - 1] == '0')
+      buf[--l] = '\0';
+    if (l && buf[l - 1] == '.') buf[--l] = '\0';
+  }
   return buf;
 }
 

@@ -79,6 +79,13 @@ static void test_linear(void **state) {
   assert_true(ticks(-3e12, 7e12, 0, t) >= 3);
   assert_string_equal(t[0].text, "-2e+12");
   assert_string_equal(t[1].text, "0");
+  /* one notation per axis: 0 .. 0.0018 plain (a 5e-04 beside 0.0010 read badly), 2e-6 .. 3e-5
+   * in e-notation with one mantissa digit each */
+  static const char *const w4[] = {"0", "0.0005", "0.0010", "0.0015"};
+  expect(t, ticks(-0.0001, 0.0018, 0, t), w4, 4);
+  static const char *const w5[] = {"5.0e-06", "1.0e-05", "1.5e-05",
+                                   "2.0e-05", "2.5e-05", "3.0e-05"};
+  expect(t, ticks(2e-6, 3e-5, 0, t), w5, 6);
   /* each span from 1e-12 to 1e12 at a few offsets: 3 to 17 labels */
   for (double s = 1e-12; s < 1e12; s *= 3.7)
     for (double off = -2; off <= 2; off += 1.3) {

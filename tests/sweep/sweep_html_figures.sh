@@ -75,6 +75,9 @@ svg = re.search(r'<svg[^>]*utilisation u over[^>]*>(.*?)</svg>', page, re.S).gro
 rows = [float(v) for v in re.findall(r'<text x="\d+" y="(\d+)" text-anchor="end">', svg)]
 labels = [float(v) for v in re.findall(r'<text x="\d+" y="\d+" text-anchor="end">([-\d.e+]+)</text>', svg)]
 order = [l for _, l in sorted(zip(rows, labels), reverse=True)]  # bottom row first
+texts = re.findall(r'<text x="\d+" y="\d+" text-anchor="end">([^<]+)</text>', svg)
+if any("e" in t for t in texts):
+    bad(f"heat map row labels in e-notation: {texts}")
 if order != sorted(order):
     bad(f"heat map rows not ascending from the bottom: {order}")
 charts = re.findall(r'<svg[^>]*aria-label="Morris mu\*-sigma[^>]*>(.*?)</svg>', page, re.S)
