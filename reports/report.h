@@ -207,8 +207,8 @@ typedef struct report_tick {
 /* The labelled ticks of an axis drawn over [lo, hi] (data units, 0 < lo on a log axis), up to
  * max, in increasing order; returns how many. A linear axis: the multiples of the coarsest
  * 1-2-5 step that gives at most 7 of them, or a finer one when that gives fewer than 3, each
- * printed with the decimals its step needs (e-notation past 1e7, below 1e-3 or for a step
- * under 1e-8). A log axis:
+ * printed with the decimals its step needs (the whole axis in e-notation when its largest
+ * |value| is past 1e7 or below 1e-3, or its step under 1e-8). A log axis:
  * every decade (every k-th, k = ceil(decades/6)) when that gives 3 or more; else 1, 2, 5 of
  * each decade, then 1, 2, 3, 5, then 1 .. 9; and for a span under a factor of about 1.5 the
  * linear ticks placed on it. So any lo < hi gets at least three distinct labels. */
