@@ -93,8 +93,17 @@ typedef enum cfg_stepper {
   CFG_STEPPER_QUICK = 1  /* dWorldQuickStep, iterative */
 } cfg_stepper;
 
+typedef enum cfg_mbd_step {
+  CFG_MBD_ADAPTIVE = 0, /* the step follows a local error estimate against tol_rad_s2 */
+  CFG_MBD_FIXED = 1     /* every step is step_s */
+} cfg_mbd_step;
+
 typedef struct cfg_mbd {
-  double step_s;           /* fixed engine step, s, > 0; must divide 1/output_hz */
+  cfg_mbd_step step;       /* default adaptive */
+  double step_s;           /* fixed: the engine step, s, > 0, dividing 1/output_hz; adaptive:
+                              the largest step */
+  double tol_rad_s2;       /* adaptive: local error per unit time of the hinge rates, rad/s^2 */
+  double min_step_s;       /* adaptive: the smallest step, s (a step there is accepted as is) */
   cfg_stepper stepper;     /* default world */
   int quick_iterations;    /* dWorldQuickStep iterations, >= 1 */
   double quick_sor;        /* dWorldQuickStep over-relaxation, in (0, 2) */

@@ -14,6 +14,7 @@
 
 static const char *const tire_names[] = {"bilateral", "unilateral"};
 static const char *const stepper_names[] = {"world", "quick"};
+static const char *const mbd_step_names[] = {"adaptive", "fixed"};
 static const char *const onoff_names[] = {"off", "on"};
 
 const char *const cfg_sections[] = {"station", "run",     "analytic", "mbd",
@@ -78,8 +79,18 @@ const cfg_key cfg_keys[] = {
         "largest step of the adaptive methods; the step of rk4"),
 
     /* [mbd] */
+    ENUM("mbd", "step", mbd.step, mbd_step_names, "fixed",
+         "adaptive: the step follows a local error estimate (tol_rad_s2) between min_step_s and "
+         "step_s, landing on every output time; fixed: every step is step_s (docs/mbd.md)"),
     POS("mbd", "step_s", mbd.step_s, "s", "5e-5",
-        "fixed ODE step; 1/output_hz must be an integer multiple of it"),
+        "step = fixed: the ODE step, 1/output_hz an integer multiple of it; step = adaptive: "
+        "the largest step"),
+    POS("mbd", "tol_rad_s2", mbd.tol_rad_s2, "rad/s^2", "1",
+        "step = adaptive: the local error of the hinge rates per unit time, |a(t+h) - a(t)| / 2 "
+        "(the distance between the engine's Euler step and the trapezoidal one, per second)"),
+    POS("mbd", "min_step_s", mbd.min_step_s, "s", "1e-7",
+        "step = adaptive: the smallest step; a step this small is accepted whatever its error "
+        "(counted in the statistics)"),
     ENUM("mbd", "stepper", mbd.stepper, stepper_names, "world",
          "world: dWorldStep (direct); quick: dWorldQuickStep (iterative)"),
     {"mbd", "quick_iterations", CFG_K_INT, OFF(mbd.quick_iterations), "", 1, 1e9, 0, 0, 0, NULL, 0,

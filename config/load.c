@@ -8,6 +8,7 @@
 #include <errno.h>
 #include <math.h>
 #include <stdarg.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -276,7 +277,8 @@ long cfg_steps_per_output(double output_hz, double step_s) {
   return 0;
 }
 
-/* 1/output_hz must hold a whole number of mbd steps */
+/* step = fixed: 1/output_hz must hold a whole number of mbd steps (an adaptive step lands on
+ * every output time by itself) */
 static int check_step(loader *L, px_err *err) {
   const cfg_config *c = L->c;
   double period = 1.0 / c->run.output_hz, h = c->mbd.step_s;
@@ -445,7 +447,19 @@ static int finish(loader *L, px_err *err) {
                     "start_s = %.17g (s)",
                     L->text[iend], c->compare.start_s);
 
-  if (check_step(L, err)) return PX_EINPUT;
+  if (c->mbd.step == CFG_MBD_FIXED && check_step(L, err)) return PX_EINPUT;
+  int ilo = key_index("mbd", "min_step_s"), ihi = key_index("mbd", "step_s");
+  if (c->mbd.step == CFG_MBD_ADAPTIVE && !(c->mbd.min_step_s <= c->mbd.step_s)) {
+    char lo[40], hi[40];
+    snprintf(lo, sizeof lo, "%.17g", c->mbd.min_step_s);
+    snprintf(hi, sizeof hi, "%.17g", c->mbd.step_s);
+    int blame_min = L->from[ilo] != FROM_NONE;
+    return key_fail(L, blame_min ? ilo : ihi, err,
+                    "[mbd] %s: read '%s' with [mbd] %s = %s s; accepted: step = adaptive needs "
+                    "min_step_s (the smallest step) <= step_s (the largest)",
+                    blame_min ? "min_step_s" : "step_s", blame_min ? L->text[ilo] : L->text[ihi],
+                    blame_min ? "step_s" : "min_step_s", blame_min ? hi : lo);
+  }
   int idur = key_index("run", "duration_s");
   if (L->from[idur] != FROM_NONE && llround(c->run.duration_s * c->run.output_hz) < 1)
     return key_fail(L, idur, err,

@@ -360,8 +360,12 @@ typedef struct run_stats {
   long conv_fails;  /* nonlinear-solver convergence failures */
   long root_events; /* located contact events */
   long restarts;    /* solver restarts (stop times at terrain kinks, events) */
-  double settle_s;  /* time spent settling (simulated s for mbd), -1 when n/a */
-  double wall_s;    /* wall time of the run, s */
+  long rejected;    /* an engine's adaptive step: steps taken again (rejected), -1 when n/a;
+                       steps counts every step, the rejected and the discarded ones too */
+  double step_min_s, step_max_s; /* an adaptive engine: smallest and largest accepted step, s;
+                                    -1 when n/a */
+  double settle_s;               /* time spent settling (simulated s for mbd), -1 when n/a */
+  double wall_s;                 /* wall time of the run, s */
   tire_summary tire;
 } run_stats;
 void run_stats_init(run_stats *s);

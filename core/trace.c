@@ -95,6 +95,8 @@ double tire_summary_fraction(const tire_summary *s) {
 void run_stats_init(run_stats *s) {
   s->steps = s->rhs_evals = s->jac_evals = s->err_fails = s->conv_fails = -1;
   s->root_events = s->restarts = -1;
+  s->rejected = -1;
+  s->step_min_s = s->step_max_s = -1;
   s->settle_s = -1;
   s->wall_s = 0;
   tire_summary_init(&s->tire);

@@ -18,6 +18,8 @@ struct mbd_station {
   double w_reb[3];           /* wheel centre in the rebound pose */
   long n;                    /* steps since t0; t = t0 + n h keeps the grid exact */
   double t0;
+  int var_time; /* 1: an adaptive run, the time is t (not t0 + n step_s) */
+  double t;
   double theta, phi;         /* unwrapped hinge angles */
   double raw_theta, raw_phi; /* last wrapped readings */
   int hold_y;                /* 1: Y held at Y0 (settling) */
@@ -32,8 +34,28 @@ struct mbd_station {
  * error, fn is abandoned, s->failed is set and PX_ERUN is returned with ODE's message. */
 int mbd__guard(mbd_station *s, int (*fn)(mbd_station *, void *), void *arg, px_err *err);
 
-/* One step without the guard (call inside mbd__guard). */
+/* One step of step_s from t0 + n step_s without the guard (call inside mbd__guard). */
 int mbd__step(mbd_station *s, px_err *err);
+
+/* One step of h from the time t (forces and Y at t), without the guard; n counts it, and the
+ * time becomes t + h when var_time is set. */
+int mbd__step_h(mbd_station *s, double t, double h, px_err *err);
+
+/* The engine state that a step reads and writes, saved and restored exactly: both bodies'
+ * positions, quaternions, linear and angular velocities (dWorldStep keeps no joint state, and
+ * the force accumulators are empty between steps), the unwrapped angles, the time and the
+ * terrain cache. */
+typedef struct mbd_snap {
+  double p[2][3], q[2][4], v[2][3], w[2][3];
+  double theta, phi, raw_theta, raw_phi, t;
+  size_t hint;
+} mbd_snap;
+void mbd__save(const mbd_station *s, mbd_snap *o);
+void mbd__restore(mbd_station *s, const mbd_snap *o);
+
+/* The adaptive run of mbd_run (adaptive.c): rows on the output grid, nrows of them. */
+int mbd__run_adaptive(mbd_station *s, const cfg_config *c, trace_sink sink, run_stats *st,
+                      long nrows, px_err *err);
 
 /* Reads the hinge angles and unwraps them against the previous readings. */
 void mbd__update_angles(mbd_station *s);

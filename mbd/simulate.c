@@ -80,6 +80,16 @@ static int grid(const cfg_config *c, long *nper, long *nrows, px_err *err) {
   if (rc != PX_OK) return rc;
   if (!(isfinite(dur) && dur > 0)) /* a derived length may pass the key's 1e6 s */
     return px_errorf(err, PX_EINPUT, "mbd: [run] duration_s: read %.17g; accepted: > 0", dur);
+  *nrows = (long)floor(dur * hz + 1e-9) + 1;
+  if (c->mbd.step == CFG_MBD_ADAPTIVE) { /* lands on every output time by itself */
+    *nper = 0;
+    if (!(c->mbd.min_step_s > 0 && c->mbd.min_step_s <= h && c->mbd.tol_rad_s2 > 0))
+      return px_errorf(err, PX_EINPUT,
+                       "mbd: [mbd] min_step_s: read %.17g with step_s = %.17g s and tol_rad_s2 "
+                       "= %.17g; accepted: 0 < min_step_s <= step_s, tol_rad_s2 > 0",
+                       c->mbd.min_step_s, h, c->mbd.tol_rad_s2);
+    return PX_OK;
+  }
   *nper = cfg_steps_per_output(hz, h);
   if (*nper < 1) {
     double r = round((1.0 / hz) / h);
@@ -88,7 +98,6 @@ static int grid(const cfg_config *c, long *nper, long *nrows, px_err *err) {
                      "interval 1/output_hz = %.17g s (for example %.17g)",
                      h, 1.0 / hz, 1.0 / (hz * (r < 1 ? 1 : r)));
   }
-  *nrows = (long)floor(dur * hz + 1e-9) + 1;
   return PX_OK;
 }
 
@@ -103,7 +112,10 @@ int mbd_run(mbd_station *s, const cfg_config *c, trace_sink sink, run_stats *st,
   if (rc != PX_OK) return rc;
   long n0 = s->n;
   run_arg a = {c, sink, st, nper, nrows, err};
-  rc = mbd__guard(s, run_fn, &a, err);
+  if (c->mbd.step == CFG_MBD_ADAPTIVE)
+    rc = mbd__run_adaptive(s, c, sink, st, nrows, err);
+  else
+    rc = mbd__guard(s, run_fn, &a, err);
   if (st) st->steps = s->n - n0;
   return rc;
 }

@@ -267,8 +267,8 @@ static int joint_check(const mbd_station *s) {
   return !(fabs(e1) < 1e-6 && fabs(e2) < 1e-6);
 }
 
-int mbd__step(mbd_station *s, px_err *err) {
-  double h = s->e.step_s, t = s->t0 + (double)s->n * h, Y;
+int mbd__step_h(mbd_station *s, double t, double h, px_err *err) {
+  double Y;
   if (s->hold_y)
     Y = s->y0;
   else
@@ -293,6 +293,7 @@ int mbd__step(mbd_station *s, px_err *err) {
     snprintf(s->odemsg, sizeof s->odemsg, "the step could not allocate its memory");
     return px_errorf(err, PX_ERUN, "mbd: the engine step failed at t = %.9g s (out of memory)", t);
   }
+  if (s->var_time) s->t = t + h;
   mbd__update_angles(s);
   if (runaway(s) || ((s->n & 63) == 0 && joint_check(s))) {
     double x[4];
@@ -303,6 +304,43 @@ int mbd__step(mbd_station *s, px_err *err) {
                      mbd_time(s), x[0], x[1], x[2], x[3], h);
   }
   return PX_OK;
+}
+
+int mbd__step(mbd_station *s, px_err *err) {
+  double h = s->e.step_s;
+  return mbd__step_h(s, s->t0 + (double)s->n * h, h, err);
+}
+
+void mbd__save(const mbd_station *s, mbd_snap *o) {
+  dBodyID b[2] = {s->hull, s->arm};
+  for (int i = 0; i < 2; i++) {
+    memcpy(o->p[i], dBodyGetPosition(b[i]), sizeof o->p[i]);
+    memcpy(o->q[i], dBodyGetQuaternion(b[i]), sizeof o->q[i]);
+    memcpy(o->v[i], dBodyGetLinearVel(b[i]), sizeof o->v[i]);
+    memcpy(o->w[i], dBodyGetAngularVel(b[i]), sizeof o->w[i]);
+  }
+  o->theta = s->theta;
+  o->phi = s->phi;
+  o->raw_theta = s->raw_theta;
+  o->raw_phi = s->raw_phi;
+  o->t = s->t;
+  o->hint = s->hint;
+}
+
+void mbd__restore(mbd_station *s, const mbd_snap *o) {
+  dBodyID b[2] = {s->hull, s->arm};
+  for (int i = 0; i < 2; i++) {
+    dBodySetPosition(b[i], o->p[i][0], o->p[i][1], o->p[i][2]);
+    dBodySetQuaternion(b[i], o->q[i]);
+    dBodySetLinearVel(b[i], o->v[i][0], o->v[i][1], o->v[i][2]);
+    dBodySetAngularVel(b[i], o->w[i][0], o->w[i][1], o->w[i][2]);
+  }
+  s->theta = o->theta;
+  s->phi = o->phi;
+  s->raw_theta = o->raw_theta;
+  s->raw_phi = o->raw_phi;
+  s->t = o->t;
+  s->hint = o->hint;
 }
 
 static int step_fn(mbd_station *s, void *arg) {
@@ -317,6 +355,7 @@ int mbd_step(mbd_station *s, px_err *err) {
 /* ---------------------------------------------------------------- state */
 
 double mbd_time(const mbd_station *s) {
+  if (s->var_time) return s->t;
   return s->t0 + (double)s->n * s->e.step_s;
 }
 
@@ -434,6 +473,7 @@ int mbd_set_state(mbd_station *s, double t, const double x[4], px_err *err) {
   s->theta = th;
   s->phi = x[1];
   s->t0 = t;
+  s->t = t;
   s->n = 0;
   s->hint = 0;
   return PX_OK;

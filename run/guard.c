@@ -3,7 +3,9 @@
  *
  * Estimates (docs/hardening.md, "The cost guard"), with n = duration_s * output_hz + 1 output
  * rows per model:
- *   ODE engine steps    settle_max_s / step_s (the settling's bound) + duration_s / step_s
+ *   ODE engine steps    settle_max_s / step_s (the settling's bound) + duration_s / step_s;
+ *                       with [mbd] step = adaptive step_s is the largest step, so this is a
+ *                       lower bound of the run's steps (the upper: duration_s / min_step_s)
  *   analytic steps      at least duration_s / max_step_s (every method steps at most
  *                       max_step_s; rk4 steps exactly that), and the n output rows
  *   settlement          at most ANALYTIC_RELEASE_MAX_STEPS BDF steps (about a second)
@@ -91,7 +93,11 @@ int run_guard_check(const cfg_config *c, run_guard_kind k, int allow_long, px_er
     value = e.memory_B;
     limit = RUN_GUARD_MAX_MEMORY_B;
   } else if (!(e.ode_steps <= RUN_GUARD_MAX_STEPS)) {
-    what = "ODE engine steps ((mbd.settle_max_s + run.duration_s) / mbd.step_s)";
+    what = c->mbd.step == CFG_MBD_ADAPTIVE
+               ? "ODE engine steps at the largest step ((mbd.settle_max_s + run.duration_s) / "
+                 "mbd.step_s; mbd.step = adaptive takes at least that many, at most "
+                 "run.duration_s / mbd.min_step_s)"
+               : "ODE engine steps ((mbd.settle_max_s + run.duration_s) / mbd.step_s)";
     fix = "a larger mbd.step_s or a shorter run.duration_s";
     value = e.ode_steps;
     limit = RUN_GUARD_MAX_STEPS;

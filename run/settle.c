@@ -49,6 +49,13 @@ void run_print_stats(FILE *f, const char *model, const cfg_config *c, const run_
             c->station.tire == CFG_TIRE_BILATERAL && frac > 0
                 ? "; the bilateral tyre pulls the wheel down there: that is wheel lift-off"
                 : "");
+  if (st->rhs_evals < 0 && st->rejected >= 0) { /* an engine with an adaptive step */
+    fprintf(f,
+            "pitchx: %s: engine steps %ld (%ld of them rejected and taken again), step %.3g to "
+            "%.3g s, wall %.3f s\n",
+            model, st->steps, st->rejected, st->step_min_s, st->step_max_s, st->wall_s);
+    return;
+  }
   if (st->rhs_evals < 0) { /* an engine: fixed steps, nothing adaptive to count */
     fprintf(f, "pitchx: %s: engine steps %ld, wall %.3f s\n", model, st->steps, st->wall_s);
     return;

@@ -1,0 +1,206 @@
+/* The adaptive run ([mbd] step = adaptive, EXPERIMENTAL, not the default: docs/mbd.md): one
+ * trajectory of the engine whose step is refined per output interval, landing on every
+ * output time t_k = k / output_hz.
+ *
+ * ODE's step is symplectic Euler: v+ = v + h a_n, with a_n = (v+ - v) / h the acceleration the
+ * engine applied from the state at t_n. The trapezoidal step would have used (a_n + a_n+1) / 2;
+ * the two differ in the velocity by h |a_n+1 - a_n| / 2, the leading local error of the Euler
+ * step (h^2 a' / 2). Per unit time that is
+ *   e_n = max(|theta''_n+1 - theta''_n|, |phi''_n+1 - phi''_n|) / 2      (rad/s^2),
+ * an error per unit step, held below [mbd] tol_rad_s2.
+ *
+ * Sub-stepping with rejection: each output interval [t_k, t_k+1) is taken in n equal steps
+ * from its saved state (bodies' positions, quaternions, velocities: dWorldStep keeps no joint
+ * state). e is the largest e_n over the consecutive pairs of steps in the interval's second
+ * half: the first steps after a change of size carry a transient of ODE's velocity-level
+ * joints (the constraint drift J v / h of the previous size), which no smaller step removes,
+ * so they are left out. e > tol: the interval is restored and taken again with 2n steps (every
+ * step counts, the discarded ones as "rejected"); e < 0.4 tol: the next interval halves n. n
+ * runs from the smallest count whose step is at most step_s (at least 3) to the largest whose
+ * step is at least min_step_s; at that end the interval is accepted whatever its error. The
+ * world's ERP is set to erp (h / step_s)^2 before each step, so that the joints' position
+ * correction erp e / h^2 is the same acceleration whatever the step. Every row comes from the
+ * step that starts at its output time, with the row's accelerations the forward differences
+ * over it, as in the fixed run (simulate.c). A fixed sequence of double operations: the run is
+ * the same, byte for byte, every time.
+ */
+#include "mbd_internal.h"
+#include "vehicle.h"
+
+#include <math.h>
+#include <string.h>
+
+/* one step taken: its start, size, acceleration and (when it starts on the grid) its row */
+typedef struct pend {
+  mbd_snap snap; /* state at the start */
+  double t, h;   /* start time and size */
+  double hprop;  /* the controller's proposal before the landing clip */
+  long kn;       /* index of the next output time after t */
+  long k;        /* row index when t is an output time, else -1 */
+  double a[2];   /* theta'', phi'' applied over the step */
+  double row[TR_NCOL];
+  double F; /* bilateral tyre force at the start, for the summary */
+} pend;
+
+typedef struct actx {
+  mbd_station *s;
+  const cfg_config *c;
+  double hz, hmin, hmax, tol, xp;
+  px_err *err;
+} actx;
+
+/* the step from t with the proposal h: shortened to land on the output time tout when it would
+ * pass it or end within half a step of it */
+static double clip(double t, double h, double tout, int *lands) {
+  double r = tout - t;
+  *lands = 0;
+  if (h >= r * (1 - 1e-6)) { /* the last step of an interval: lands exactly */
+    *lands = 1;
+    return r;
+  }
+  if (h > 0.5 * r) return 0.5 * r;
+  return h;
+}
+
+/* takes one step of the proposal hprop from the station's state at time t (next output kn) */
+static int take(actx *x, pend *P, double t, long kn, long k, double hprop) {
+  mbd_station *s = x->s;
+  int lands = 0;
+  double tout = (double)kn / x->hz;
+  double h = clip(t, hprop, tout, &lands);
+  mbd__save(s, &P->snap);
+  P->t = t;
+  P->h = h;
+  P->hprop = hprop;
+  P->kn = kn;
+  P->k = k;
+  double c0[4], x1 = 0, z1 = 0, Y = 0, vz0 = 0;
+  mbd_coords(s, c0);
+  if (k >= 0) {
+    mbd_wheel(s, &x1, &z1);
+    size_t hint = s->hint;
+    terrain_eval(s->tr, t, &Y, NULL, &hint);
+    vz0 = mbd_point_vz(s, x->xp);
+  }
+  /* the joints' position correction at the step's own size: ERP (h / step_s)^2 keeps its
+     acceleration ERP e / h^2 the same whatever h (docs/mbd.md) */
+  dWorldSetERP(s->world, s->e.erp * (h / x->hmax) * (h / x->hmax));
+  int rc = mbd__step_h(s, t, h, x->err);
+  if (rc != PX_OK) return rc;
+  if (lands) s->t = tout;
+  double rth = dJointGetHingeAngleRate(s->hinge_o), rph = dJointGetHingeAngleRate(s->hinge_p);
+  P->a[0] = (rth - c0[2]) / h;
+  P->a[1] = (rph - c0[3]) / h;
+  if (k < 0) return PX_OK;
+  const cfg_station *p = &s->p;
+  double *row = P->row;
+  row[TR_T] = t;
+  row[TR_Y] = Y;
+  row[TR_THETA] = c0[0];
+  row[TR_PHI] = c0[1];
+  row[TR_THETA_D] = c0[2];
+  row[TR_PHI_D] = c0[3];
+  row[TR_THETA_DD] = P->a[0];
+  row[TR_PHI_DD] = P->a[1];
+  row[TR_X1] = x1;
+  row[TR_Z1] = z1;
+  row[TR_FT] = vehicle_tire_force(p->kt, p->tire, Y - z1);
+  row[TR_TQ] = vehicle_torsion_torque(p->k, p->ct, c0[1], c0[3]);
+  row[TR_AZ] = (mbd_point_vz(s, x->xp) - vz0) / h;
+  P->F = vehicle_tire_force(p->kt, CFG_TIRE_BILATERAL, Y - z1);
+  return PX_OK;
+}
+
+typedef struct arun {
+  const cfg_config *c;
+  trace_sink sink;
+  run_stats *st;
+  long nrows;
+  px_err *err;
+} arun;
+
+static int emit(const arun *a, const pend *A) {
+  if (a->st) tire_summary_add(&a->st->tire, A->F);
+  if (!a->sink.fn) return PX_OK;
+  int rc = a->sink.fn(a->sink.user, A->row);
+  if (rc != 0)
+    return px_errorf(a->err, rc, "mbd: the trace sink stopped the run at t = %g s%s%s",
+                     A->row[TR_T], trace_sink_why()[0] ? ": " : "", trace_sink_why());
+  return PX_OK;
+}
+
+/* one output interval [t_k, t_k+1) in n equal steps from the station's state at t_k; *e gets
+ * the error estimate over the consecutive pairs of steps in the interval's second half (the
+ * first steps after a change of size carry the joints' correction transient, docs/mbd.md); the row of t_k into *R */
+static int interval(actx *x, long k, long n, pend *R, double *e) {
+  mbd_station *s = x->s;
+  double tk = (double)k / x->hz, h = (1.0 / x->hz) / (double)n, aprev[2] = {0, 0};
+  *e = 0.0;
+  for (long j = 0; j < n; j++) {
+    pend P;
+    double t = tk + (double)j * h;
+    int rc = take(x, j == 0 ? R : &P, t, k + 1, j == 0 ? k : -1, h);
+    if (rc != PX_OK) return rc;
+    const double *a = j == 0 ? R->a : P.a;
+    if (j >= 2 && 2 * j >= n)
+      *e = fmax(*e, 0.5 * fmax(fabs(a[0] - aprev[0]), fabs(a[1] - aprev[1])));
+    aprev[0] = a[0];
+    aprev[1] = a[1];
+  }
+  s->t = (double)(k + 1) / x->hz;
+  return PX_OK;
+}
+
+static int adaptive_fn(mbd_station *s, void *argp) {
+  arun *a = argp;
+  actx x = {s,
+            a->c,
+            a->c->run.output_hz,
+            s->e.min_step_s,
+            s->e.step_s,
+            s->e.tol_rad_s2,
+            mbd_point_x(s, a->c),
+            a->err};
+  double T = 1.0 / x.hz;
+  long nbase = (long)ceil(T / x.hmax * (1 - 1e-12)), nmax = (long)floor(T / x.hmin * (1 + 1e-12));
+  if (nbase < 3) nbase = 3;
+  if (nmax < nbase) nmax = nbase;
+  long rejected = 0, n = nbase;
+  double hlo = INFINITY, hhi = 0.0;
+  s->var_time = 1;
+  s->t = 0.0;
+  int rc = PX_OK;
+  for (long k = 0; k < a->nrows && rc == PX_OK; k++) {
+    mbd_snap S;
+    mbd__save(s, &S);
+    pend R;
+    double e = 0.0;
+    long n0 = s->n;
+    for (;;) {
+      rc = interval(&x, k, n, &R, &e);
+      if (rc != PX_OK || e <= x.tol || 2 * n > nmax) break;
+      rejected += s->n - n0;
+      n0 = s->n;
+      mbd__restore(s, &S);
+      n *= 2;
+    }
+    if (rc != PX_OK) break;
+    double h = T / (double)n;
+    hlo = fmin(hlo, h);
+    hhi = fmax(hhi, h);
+    rc = emit(a, &R);
+    if (e < 0.4 * x.tol && n / 2 >= nbase) n /= 2;
+  }
+  if (a->st) {
+    a->st->rejected = rejected;
+    a->st->step_min_s = hlo;
+    a->st->step_max_s = hhi;
+  }
+  return rc;
+}
+
+int mbd__run_adaptive(mbd_station *s, const cfg_config *c, trace_sink sink, run_stats *st,
+                      long nrows, px_err *err) {
+  arun a = {c, sink, st, nrows, err};
+  return mbd__guard(s, adaptive_fn, &a, err);
+}
