@@ -85,7 +85,7 @@ const cfg_key cfg_keys[] = {
     POS("mbd", "step_s", mbd.step_s, "s", "5e-5",
         "step = fixed: the ODE step, 1/output_hz an integer multiple of it; step = adaptive: "
         "the largest step"),
-    POS("mbd", "tol_rad_s2", mbd.tol_rad_s2, "rad/s^2", "1",
+    POS("mbd", "tol_rad_s2", mbd.tol_rad_s2, "rad/s^2", "10",
         "step = adaptive: the local error of the hinge rates per unit time, |a(t+h) - a(t)| / 2 "
         "(the distance between the engine's Euler step and the trapezoidal one, per second)"),
     POS("mbd", "min_step_s", mbd.min_step_s, "s", "1e-7",

@@ -30,7 +30,7 @@ void cfg_defaults(cfg_config *c) {
 
   c->mbd.step = CFG_MBD_FIXED;
   c->mbd.step_s = 5e-5;
-  c->mbd.tol_rad_s2 = 1.0;
+  c->mbd.tol_rad_s2 = 10.0;
   c->mbd.min_step_s = 1e-7;
   c->mbd.stepper = CFG_STEPPER_WORLD;
   c->mbd.quick_iterations = 100;

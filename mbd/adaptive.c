@@ -1,6 +1,11 @@
-/* The adaptive run ([mbd] step = adaptive, EXPERIMENTAL, not the default: docs/mbd.md): one
- * trajectory of the engine whose step is refined per output interval, landing on every
- * output time t_k = k / output_hz.
+/* The adaptive run ([mbd] step = adaptive, opt-in, docs/mbd.md): one trajectory of the engine
+ * whose step is refined per output interval, landing on every output time t_k = k / output_hz.
+ *
+ * Centred: x+ = x + h v+, v+ = v + h a is the leapfrog with the velocities at the half steps.
+ * Its only first-order term was the torsion damper reading the engine's rate, half a step
+ * old; in this run the damper reads the rate at the step's start, v + h_p a_p / 2 (station.c),
+ * the rows report that rate, and when the step size changes the bodies' velocities are moved
+ * to half the new step (mbd__restagger), so the scheme stays centred through every change.
  *
  * ODE's step is symplectic Euler: v+ = v + h a_n, with a_n = (v+ - v) / h the acceleration the
  * engine applied from the state at t_n. The trapezoidal step would have used (a_n + a_n+1) / 2;
@@ -38,6 +43,7 @@ typedef struct pend {
   long kn;       /* index of the next output time after t */
   long k;        /* row index when t is an output time, else -1 */
   double a[2];   /* theta'', phi'' applied over the step */
+  double az;     /* the ride point's vertical acceleration over the step (when wanted) */
   double row[TR_NCOL];
   double F; /* bilateral tyre force at the start, for the summary */
 } pend;
@@ -63,7 +69,7 @@ static double clip(double t, double h, double tout, int *lands) {
 }
 
 /* takes one step of the proposal hprop from the station's state at time t (next output kn) */
-static int take(actx *x, pend *P, double t, long kn, long k, double hprop) {
+static int take(actx *x, pend *P, double t, long kn, long k, double hprop, int want_az) {
   mbd_station *s = x->s;
   int lands = 0;
   double tout = (double)kn / x->hz;
@@ -76,12 +82,15 @@ static int take(actx *x, pend *P, double t, long kn, long k, double hprop) {
   P->k = k;
   double c0[4], x1 = 0, z1 = 0, Y = 0, vz0 = 0;
   mbd_coords(s, c0);
+  double eng[2] = {c0[2], c0[3]}; /* the engine's rates, half the previous step earlier */
+  c0[2] += 0.5 * s->last_h * s->last_a[0];
+  c0[3] += 0.5 * s->last_h * s->last_a[1];
   if (k >= 0) {
     mbd_wheel(s, &x1, &z1);
     size_t hint = s->hint;
     terrain_eval(s->tr, t, &Y, NULL, &hint);
-    vz0 = mbd_point_vz(s, x->xp);
   }
+  if (k >= 0 || want_az) vz0 = mbd_point_vz(s, x->xp);
   /* the joints' position correction at the step's own size: ERP (h / step_s)^2 keeps its
      acceleration ERP e / h^2 the same whatever h (docs/mbd.md) */
   dWorldSetERP(s->world, s->e.erp * (h / x->hmax) * (h / x->hmax));
@@ -89,8 +98,9 @@ static int take(actx *x, pend *P, double t, long kn, long k, double hprop) {
   if (rc != PX_OK) return rc;
   if (lands) s->t = tout;
   double rth = dJointGetHingeAngleRate(s->hinge_o), rph = dJointGetHingeAngleRate(s->hinge_p);
-  P->a[0] = (rth - c0[2]) / h;
-  P->a[1] = (rph - c0[3]) / h;
+  P->a[0] = (rth - eng[0]) / h;
+  P->a[1] = (rph - eng[1]) / h;
+  if (k >= 0 || want_az) P->az = (mbd_point_vz(s, x->xp) - vz0) / h;
   if (k < 0) return PX_OK;
   const cfg_station *p = &s->p;
   double *row = P->row;
@@ -106,7 +116,7 @@ static int take(actx *x, pend *P, double t, long kn, long k, double hprop) {
   row[TR_Z1] = z1;
   row[TR_FT] = vehicle_tire_force(p->kt, p->tire, Y - z1);
   row[TR_TQ] = vehicle_torsion_torque(p->k, p->ct, c0[1], c0[3]);
-  row[TR_AZ] = (mbd_point_vz(s, x->xp) - vz0) / h;
+  row[TR_AZ] = P->az;
   P->F = vehicle_tire_force(p->kt, CFG_TIRE_BILATERAL, Y - z1);
   return PX_OK;
 }
@@ -131,21 +141,36 @@ static int emit(const arun *a, const pend *A) {
 
 /* one output interval [t_k, t_k+1) in n equal steps from the station's state at t_k; *e gets
  * the error estimate over the consecutive pairs of steps in the interval's second half (the
- * first steps after a change of size carry the joints' correction transient, docs/mbd.md); the row of t_k into *R */
-static int interval(actx *x, long k, long n, pend *R, double *e) {
+ * first steps after a change of size carry the joints' correction transient, docs/mbd.md);
+ * the row of t_k into *R. When the step size changed at t_k (changed), the first step's
+ * accelerations carry the previous size's constraint drift (J v / h_prev-scaled, an O(1)
+ * error), so the row's accelerations are the linear extrapolation to t_k of the next two
+ * steps' (2 a_1 - a_2), which are free of it. */
+static int interval(actx *x, long k, long n, int changed, pend *R, double *e) {
   mbd_station *s = x->s;
   double tk = (double)k / x->hz, h = (1.0 / x->hz) / (double)n, aprev[2] = {0, 0};
+  double a1[3] = {0, 0, 0};
   *e = 0.0;
   for (long j = 0; j < n; j++) {
     pend P;
     double t = tk + (double)j * h;
-    int rc = take(x, j == 0 ? R : &P, t, k + 1, j == 0 ? k : -1, h);
+    int want = changed && (j == 1 || j == 2);
+    int rc = take(x, j == 0 ? R : &P, t, k + 1, j == 0 ? k : -1, h, want);
     if (rc != PX_OK) return rc;
     const double *a = j == 0 ? R->a : P.a;
     if (j >= 2 && 2 * j >= n)
       *e = fmax(*e, 0.5 * fmax(fabs(a[0] - aprev[0]), fabs(a[1] - aprev[1])));
     aprev[0] = a[0];
     aprev[1] = a[1];
+    if (want && j == 1) {
+      a1[0] = P.a[0];
+      a1[1] = P.a[1];
+      a1[2] = P.az;
+    } else if (want && j == 2) {
+      R->row[TR_THETA_DD] = 2.0 * a1[0] - P.a[0];
+      R->row[TR_PHI_DD] = 2.0 * a1[1] - P.a[1];
+      R->row[TR_AZ] = 2.0 * a1[2] - P.az;
+    }
   }
   s->t = (double)(k + 1) / x->hz;
   return PX_OK;
@@ -165,10 +190,13 @@ static int adaptive_fn(mbd_station *s, void *argp) {
   long nbase = (long)ceil(T / x.hmax * (1 - 1e-12)), nmax = (long)floor(T / x.hmin * (1 + 1e-12));
   if (nbase < 3) nbase = 3;
   if (nmax < nbase) nmax = nbase;
-  long rejected = 0, n = nbase;
+  long rejected = 0, n = nbase, nlast = nbase;
   double hlo = INFINITY, hhi = 0.0;
   s->var_time = 1;
   s->t = 0.0;
+  s->centred = 1;
+  s->last_a[0] = s->last_a[1] = s->last_h = 0.0; /* from rest */
+  memset(s->last_ab, 0, sizeof s->last_ab);
   int rc = PX_OK;
   for (long k = 0; k < a->nrows && rc == PX_OK; k++) {
     mbd_snap S;
@@ -177,7 +205,7 @@ static int adaptive_fn(mbd_station *s, void *argp) {
     double e = 0.0;
     long n0 = s->n;
     for (;;) {
-      rc = interval(&x, k, n, &R, &e);
+      rc = interval(&x, k, n, k > 0 && n != nlast, &R, &e);
       if (rc != PX_OK || e <= x.tol || 2 * n > nmax) break;
       rejected += s->n - n0;
       n0 = s->n;
@@ -188,6 +216,7 @@ static int adaptive_fn(mbd_station *s, void *argp) {
     double h = T / (double)n;
     hlo = fmin(hlo, h);
     hhi = fmax(hhi, h);
+    nlast = n;
     rc = emit(a, &R);
     if (e < 0.4 * x.tol && n / 2 >= nbase) n /= 2;
   }

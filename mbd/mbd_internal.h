@@ -20,6 +20,11 @@ struct mbd_station {
   double t0;
   int var_time; /* 1: an adaptive run, the time is t (not t0 + n step_s) */
   double t;
+  /* 1 (an adaptive run): the damper sees the hinge rate at the step's start time, the engine's
+     rate plus half the previous step's acceleration (docs/mbd.md, "the damper's rate") */
+  int centred;
+  double last_a[2], last_h;  /* the previous step's theta'', phi'' and size */
+  double last_ab[2][6];      /* and both bodies' linear and angular accelerations */
   double theta, phi;         /* unwrapped hinge angles */
   double raw_theta, raw_phi; /* last wrapped readings */
   int hold_y;                /* 1: Y held at Y0 (settling) */
@@ -49,7 +54,9 @@ typedef struct mbd_snap {
   double p[2][3], q[2][4], v[2][3], w[2][3];
   double theta, phi, raw_theta, raw_phi, t;
   size_t hint;
+  double last_a[2], last_h, last_ab[2][6];
 } mbd_snap;
+void mbd__restagger(mbd_station *s, double h, double vb[2][6]);
 void mbd__save(const mbd_station *s, mbd_snap *o);
 void mbd__restore(mbd_station *s, const mbd_snap *o);
 

@@ -275,8 +275,15 @@ int mbd__step_h(mbd_station *s, double t, double h, px_err *err) {
     terrain_eval(s->tr, t, &Y, NULL, &s->hint);
 
   /* torsion bar and damper on the arm (reaction on the hull), from the state at t */
-  double phid = dJointGetHingeAngleRate(s->hinge_p);
-  dJointAddHingeTorque(s->hinge_p, vehicle_torsion_torque(s->p.k, s->p.ct, s->phi, phid));
+  double vb[2][6];
+  if (s->centred) mbd__restagger(s, h, vb);
+  double phid = dJointGetHingeAngleRate(s->hinge_p), thd = 0.0;
+  double phic = phid; /* the rate the damper sees */
+  if (s->centred) {   /* the rate at t: the engine's is half the previous step earlier */
+    thd = dJointGetHingeAngleRate(s->hinge_o);
+    phic = phid + 0.5 * s->last_h * s->last_a[1];
+  }
+  dJointAddHingeTorque(s->hinge_p, vehicle_torsion_torque(s->p.k, s->p.ct, s->phi, phic));
 
   /* tyre: vertical spring between the wheel centre and the ground under it */
   double z1 = dBodyGetPosition(s->arm)[2] - s->w_reb[2];
@@ -294,6 +301,19 @@ int mbd__step_h(mbd_station *s, double t, double h, px_err *err) {
     return px_errorf(err, PX_ERUN, "mbd: the engine step failed at t = %.9g s (out of memory)", t);
   }
   if (s->var_time) s->t = t + h;
+  if (s->centred) {
+    s->last_a[0] = (dJointGetHingeAngleRate(s->hinge_o) - thd) / h;
+    s->last_a[1] = (dJointGetHingeAngleRate(s->hinge_p) - phid) / h;
+    s->last_h = h;
+    dBodyID b[2] = {s->hull, s->arm};
+    for (int i = 0; i < 2; i++) {
+      const dReal *v = dBodyGetLinearVel(b[i]), *w = dBodyGetAngularVel(b[i]);
+      for (int j = 0; j < 3; j++) {
+        s->last_ab[i][j] = (v[j] - vb[i][j]) / h;
+        s->last_ab[i][3 + j] = (w[j] - vb[i][3 + j]) / h;
+      }
+    }
+  }
   mbd__update_angles(s);
   if (runaway(s) || ((s->n & 63) == 0 && joint_check(s))) {
     double x[4];
@@ -304,6 +324,28 @@ int mbd__step_h(mbd_station *s, double t, double h, px_err *err) {
                      mbd_time(s), x[0], x[1], x[2], x[3], h);
   }
   return PX_OK;
+}
+
+/* A centred (adaptive) run: the engine's velocities lie half the previous step h_p before the
+ * step's start (v+ = v + h a, x+ = x + h v+ is the leapfrog with v at the half steps). Before
+ * a step of another size h they are moved to half of h before it, v += (h_p - h) / 2 a_p with
+ * the previous step's body accelerations, so that the next positions stay centred. vb gets the
+ * velocities the step starts from. */
+void mbd__restagger(mbd_station *s, double h, double vb[2][6]) {
+  dBodyID b[2] = {s->hull, s->arm};
+  double d = s->last_h > 0 && h != s->last_h ? 0.5 * (s->last_h - h) : 0.0;
+  for (int i = 0; i < 2; i++) {
+    const dReal *v = dBodyGetLinearVel(b[i]), *w = dBodyGetAngularVel(b[i]);
+    for (int j = 0; j < 3; j++) {
+      vb[i][j] = v[j] + d * s->last_ab[i][j];
+      vb[i][3 + j] = w[j] + d * s->last_ab[i][3 + j];
+    }
+    if (d != 0.0) {
+      dBodySetLinearVel(b[i], vb[i][0], vb[i][1], vb[i][2]);
+      dBodySetAngularVel(b[i], vb[i][3], vb[i][4], vb[i][5]);
+    }
+  }
+  if (d != 0.0) s->last_h = h;
 }
 
 int mbd__step(mbd_station *s, px_err *err) {
@@ -325,6 +367,10 @@ void mbd__save(const mbd_station *s, mbd_snap *o) {
   o->raw_phi = s->raw_phi;
   o->t = s->t;
   o->hint = s->hint;
+  o->last_a[0] = s->last_a[0];
+  o->last_a[1] = s->last_a[1];
+  o->last_h = s->last_h;
+  memcpy(o->last_ab, s->last_ab, sizeof o->last_ab);
 }
 
 void mbd__restore(mbd_station *s, const mbd_snap *o) {
@@ -341,6 +387,10 @@ void mbd__restore(mbd_station *s, const mbd_snap *o) {
   s->raw_phi = o->raw_phi;
   s->t = o->t;
   s->hint = o->hint;
+  s->last_a[0] = o->last_a[0];
+  s->last_a[1] = o->last_a[1];
+  s->last_h = o->last_h;
+  memcpy(s->last_ab, o->last_ab, sizeof s->last_ab);
 }
 
 static int step_fn(mbd_station *s, void *arg) {
