@@ -14,3 +14,8 @@ if(TARGET pitchx)
     $<TARGET_FILE:pitchx>)
   set_tests_properties(mbd_fixed_hash PROPERTIES SKIP_RETURN_CODE 77)
 endif()
+if(TARGET pitchx)
+  add_test(NAME mbd_worst_cases COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/worst_cases.sh
+    $<TARGET_FILE:pitchx> ${PROJECT_SOURCE_DIR}/examples/krc-ride-course.ini)
+  set_tests_properties(mbd_worst_cases PROPERTIES SKIP_RETURN_CODE 77 LABELS heavy)
+endif()
