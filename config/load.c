@@ -458,6 +458,14 @@ static int finish(loader *L, px_err *err) {
     c->terrain.iso_dx_m = step / (q < 1 ? 1 : q);
   }
 
+  /* [mujoco] step_s without a value: 1 ms with the paper's bilateral tyre, 0.25 ms with the
+   * unilateral one, whose force has a kink at lift-off that costs RK4 its order: at 1 ms the
+   * unilateral paper-knm fails three default gates against the analytic model (theta'' NRMSE
+   * 1.88 %), at 0.25 ms it passes all 19 (docs/mujoco.md, "Step") */
+  int imj = key_index("mujoco", "step_s");
+  if (L->from[imj] == FROM_NONE && c->station.tire == CFG_TIRE_UNILATERAL)
+    c->mujoco.step_s = 2.5e-4;
+
   int imin = key_index("terrain", "iso_n_min_cpm"), imax = key_index("terrain", "iso_n_max_cpm");
   if (!(c->terrain.iso_n_max_cpm > c->terrain.iso_n_min_cpm)) {
     int i = L->from[imax] != FROM_NONE ? imax : imin;
