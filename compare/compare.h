@@ -384,6 +384,46 @@ int cmp_compare(const cmp_table *ref, const cmp_table *test, const cmp_options *
 int cmp_compare_many(const cmp_table *ref, const cmp_table *const *tests, size_t ntest,
                      const cmp_options *opt, cmp_result *res, px_err *err);
 
+/* ---------------------------------------------------------------- the triangle */
+
+/* Which model stands apart, from the pairwise verdicts of n models (docs/compare.md, "The
+ * triangle"). Model 0 is the reference. A pair agrees when it passed its gates; its deviation
+ * is its representative deviation, a fraction (the theta_ddot NRMSE of the pair, CMP_DEFAULT_KEY,
+ * printed as a percentage; NaN when unknown). Pairs come in cmp_pair_index order: every model
+ * against the reference, then every pair of the others: (0,1), (0,2), ..., (0,n-1), (1,2), ...
+ * A pure function: no model runs, nothing is read or written. */
+#define CMP_TRIANGLE_MAX 8 /* models */
+typedef struct cmp_pair_outcome {
+  int pass;   /* 1: the pair passed its gates (the two agree) */
+  double dev; /* the pair's representative deviation, a fraction */
+} cmp_pair_outcome;
+typedef enum cmp_triangle_kind {
+  CMP_TRI_AGREE,   /* every pair agrees (n = 2: the one pair) */
+  CMP_TRI_DIFFER,  /* n = 2: the pair does not agree: two models cannot say which is off */
+  CMP_TRI_APART,   /* n >= 3: one model agrees with none of the others, which all agree */
+  CMP_TRI_BETWEEN, /* n = 3: two pairs agree, one does not: the model in both lies between */
+  CMP_TRI_MIXED,   /* n >= 4: some pairs agree, in no pattern above */
+  CMP_TRI_NONE     /* n >= 3: no pair agrees */
+} cmp_triangle_kind;
+typedef struct cmp_triangle {
+  cmp_triangle_kind kind;
+  int model;       /* APART: the model that stands apart; BETWEEN: the one between; else -1 */
+  int pair[2];     /* the pair the sentence names, i < j: AGREE, APART: of the agreeing pairs
+                      the one of largest deviation; DIFFER, BETWEEN: the pair that disagrees;
+                      NONE: the pair of smallest deviation; MIXED: -1 */
+  double dev;      /* that pair's deviation (NaN for MIXED) */
+  int near[2];     /* AGREE with n >= 3: the pair of smallest deviation; else -1 */
+  double near_dev; /* its deviation */
+  double apart_by; /* APART: the smallest deviation of the model apart from another */
+  char sentence[1024];
+} cmp_triangle;
+/* The index of pair (i, j), i < j < n, in the order above. */
+size_t cmp_pair_index(size_t n, size_t i, size_t j);
+/* Fills out from n (2 to CMP_TRIANGLE_MAX) names and n (n - 1) / 2 pairs; PX_OK, or PX_EINPUT
+ * (n out of range, a NULL or empty name, two names alike) with err filled. */
+int cmp_triangle_verdict(size_t n, const char *const *names, const cmp_pair_outcome *pairs,
+                         cmp_triangle *out, px_err *err);
+
 /* Refuses (PX_EINPUT, naming both spans and steps and the --time-scale that fixes it) two time
  * columns whose spans or mean steps differ by a ratio in [CMP_UNIT_LO, CMP_UNIT_HI] or 1000 x
  * that, either way round: ms (or us) read as s. A short excerpt (ratio 30) is not refused. */

@@ -1,4 +1,4 @@
-foreach(t csv time spectral tube keep)
+foreach(t csv time spectral tube keep triangle)
   pitchx_test(compare_${t} SOURCES test_${t}.c LIBS pitchx_compare)
 endforeach()
 pitchx_test(compare_discriminate SOURCES test_discriminate.c
