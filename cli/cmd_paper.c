@@ -1,7 +1,7 @@
 /* pitchx paper: the paper's validation reproduced in one command.
  *
  * Section 5's station at 20 km/h for 30 s over the built-in apg course, read twice: `paper`
- * (k = 10.05 N m/rad as printed) and `paper-knm` (10.05 kN m/rad). Both models, both readings,
+ * (k = 10.05 N m/rad as printed) and `paper-knm` (10.05 kN m/rad). Every model, both readings,
  * one combined report. The exit status is paper-knm's verdict; the printed reading's is shown
  * as information (its nearly undamped 14.5 Hz arm mode is a much harder case for a first-order
  * engine).
@@ -22,8 +22,9 @@ static const cli_spec spec = {
     .name = "paper",
     .operands = "",
     .summary = "Reproduce the paper's validation: both readings of its torsion stiffness "
-               "(paper: 10.05 N m/rad as printed; paper-knm: 10.05 kN m/rad), both models, "
-               "compared, with the paper's figures beside ours.",
+               "(paper: 10.05 N m/rad as printed; paper-knm: 10.05 kN m/rad), every registered "
+               "model, every pair compared, with the paper's figures beside ours and, with three "
+               "or more models, which model stands apart.",
     .min_operands = 0,
     .max_operands = 0,
     .out_metavar = "DIR",
@@ -37,44 +38,57 @@ static const cli_spec spec = {
     .verifies = "paper-knm fails a criterion (the printed reading is information only)",
 };
 
-/* the verdicts beside the paper's figures, and where the time went */
+/* the verdicts beside the paper's figures, and where the time went; every pair named alike,
+ * "TEST vs REF (gated|information)", the names from the models' tables */
+static void print_pairs(const run_result *x, const char *name, int gated) {
+  char words[2048];
+  for (size_t p = 0; p < x->npair; p++) {
+    const run_pair *q = &x->pair[p];
+    const char *rn = x->model[q->ref].ops->name, *tn = x->model[q->test].ops->name;
+    char who[160];
+    snprintf(who, sizeof who, "%s vs %s (%s)", tn, rn, gated && q->gated ? "gated" : "information");
+    const cmp_channel *h = NULL;
+    for (size_t i = 0; i < q->cmp.nchan && !h; i++)
+      if (!strcmp(q->cmp.chan[i].name, "theta_ddot_rad_s2")) h = &q->cmp.chan[i];
+    if (h)
+      px_eprintf("pitchx: %-9s %s: peak %.4f vs %.4f rad/s^2 (%+.4f %%), RMS %.4f vs %.4f "
+                 "rad/s^2 (%+.4f %%)\n",
+                 name, who, h->test_peak_abs, h->ref_peak_abs, 100 * h->peak_rel, h->test_rms,
+                 h->ref_rms, 100 * h->rms_rel);
+    /* the verdict is every criterion's, not only peak and RMS */
+    run_verdict_words(&q->cmp, words, sizeof words);
+    px_eprintf("pitchx: %-9s %s: %s, %s\n", name, who, q->cmp.status == PX_OK ? "PASS" : "FAIL",
+               words);
+    if (run_divergence_sentence(&q->cmp, rn, tn, words, sizeof words))
+      px_eprintf("pitchx: %-9s %s: %s\n", name, who, words);
+  }
+}
+
 static void print_summary(const run_result r[2], const int verdict[2], const run_paper_times *t,
                           double total, const char *dir) {
   static const char *names[2] = {"paper", "paper-knm"};
-  for (int k = 1; k >= 0; k--)
-    for (size_t p = 0; p < r[k].npair; p++) {
-      const run_pair *q = &r[k].pair[p];
-      const char *rn = r[k].model[q->ref].ops->name, *tn = r[k].model[q->test].ops->name;
-      const cmp_channel *h = NULL;
-      for (size_t i = 0; i < q->cmp.nchan && !h; i++)
-        if (!strcmp(q->cmp.chan[i].name, "theta_ddot_rad_s2")) h = &q->cmp.chan[i];
-      if (h)
-        px_eprintf("pitchx: %-9s %s vs %s: peak %.4f vs %.4f rad/s^2 (%+.4f %%), RMS %.4f vs "
-                   "%.4f rad/s^2 (%+.4f %%)\n",
-                   names[k], rn, tn, h->ref_peak_abs, h->test_peak_abs, 100 * h->peak_rel,
-                   h->ref_rms, h->test_rms, 100 * h->rms_rel);
-      /* the verdict is every criterion's, not only peak and RMS */
-      char words[2048];
-      run_verdict_words(&q->cmp, words, sizeof words);
-      if (p == 0)
-        px_eprintf("pitchx: %-9s %s: %s, %s\n", names[k], k ? "gated verdict" : "information",
-                   verdict[k] == PX_OK ? "PASS" : "FAIL", words);
-      else
-        px_eprintf("pitchx: %-9s %s vs %s (%s): %s, %s\n", names[k], tn, rn,
-                   k && q->gated ? "gated" : "information",
-                   q->cmp.status == PX_OK ? "PASS" : "FAIL", words);
-      if (run_divergence_sentence(&q->cmp, rn, tn, words, sizeof words))
-        px_eprintf("pitchx: %-9s %s\n", names[k], words);
-    }
+  for (int k = 1; k >= 0; k--) {
+    print_pairs(&r[k], names[k], k == 1);
+    run_triangle tri; /* three models or more: which stands apart */
+    if (run_triangle_of(&r[k], &tri))
+      px_eprintf("pitchx: %-9s triangle: %s\n", names[k], tri.t.sentence);
+    px_eprintf("pitchx: %-9s verdict (%s): %s\n", names[k], k ? "gated" : "information",
+               verdict[k] == PX_OK ? "PASS" : "FAIL");
+  }
   px_eprintf("pitchx: the paper (MATLAB vs ADAMS): peak 42.04 vs 42.23 rad/s^2 (+0.45 %%), "
              "RMS 5.99 vs 6.01 rad/s^2 (+0.33 %%)\n");
-  px_eprintf("pitchx: time %.2f s: settle %.3f s, analytic %.3f s, ode processes %.2f s and %.2f s "
-             "(%.2f s waited for), compare %.3f s, reading reports %.3f s and %.3f s, combined "
-             "report %.3f s, total after the models %.3f s; reports in %s/\n",
-             total, r[0].t_settle_s + r[1].t_settle_s,
-             r[0].model[0].t_run_s + r[1].model[0].t_run_s, r[0].model[1].t_run_s,
-             r[1].model[1].t_run_s, t->wait_s, r[0].t_compare_s + r[1].t_compare_s, t->write_s[0],
-             t->write_s[1], t->combined_s, total - t->models_s, dir);
+  char eng[1024] = ""; /* each engine's processes, by its table's name */
+  size_t u = 0;
+  for (size_t m = 1; m < r[0].nmodel && m < r[1].nmodel && u < sizeof eng; m++)
+    u += (size_t)snprintf(eng + u, sizeof eng - u, "%s%s %.2f s and %.2f s", m > 1 ? ", " : "",
+                          r[0].model[m].ops->name, r[0].model[m].t_run_s, r[1].model[m].t_run_s);
+  px_eprintf("pitchx: time %.2f s: settle %.3f s, %s %.3f s, engine processes: %s (%.2f s waited "
+             "for), compare %.3f s, reading reports %.3f s and %.3f s, combined report %.3f s, "
+             "total after the models %.3f s; reports in %s/\n",
+             total, r[0].t_settle_s + r[1].t_settle_s, r[0].model[0].ops->name,
+             r[0].model[0].t_run_s + r[1].model[0].t_run_s, eng, t->wait_s,
+             r[0].t_compare_s + r[1].t_compare_s, t->write_s[0], t->write_s[1], t->combined_s,
+             total - t->models_s, dir);
 }
 
 int cmd_paper(int argc, char **argv) {

@@ -1,4 +1,5 @@
-/* pitchx run: both models on the same terrain samples, compared, with every report. */
+/* pitchx run: every registered model on the same terrain samples, every pair compared, with
+ * every report. The models are named from their tables, never here. */
 #include "run.h"
 #include "args.h"
 #include "commands.h"
@@ -12,10 +13,11 @@ static const cli_option options[] = {
 static const cli_spec spec = {
     .name = "run",
     .operands = "CONFIG",
-    .summary = "Settle and run the analytic model and the ODE model on the same terrain, compare "
-               "them in time and frequency against [compare] tolerances, and write "
-               "analytic.csv, ode.csv, terrain.csv, report.json, junit.xml, report.md and "
-               "report.html.",
+    .summary = "Settle and run every registered model (the reference and each engine) on the "
+               "same terrain, compare every pair in time and frequency against [compare] "
+               "tolerances, and write NAME.csv for each model, terrain.csv, report.json, "
+               "junit.xml, report.md and report.html; with three or more models the reports "
+               "say which model stands apart.",
     .min_operands = 1,
     .max_operands = 1,
     .out_metavar = "DIR",
@@ -70,18 +72,21 @@ int cmd_run(int argc, char **argv) {
     run_print_stats(stderr, r.model[k].ops->name, &c, &r.model[k].st);
   run_print_ride(stderr, &r);
   char words[2048];
-  for (size_t p = 0; p < r.npair; p++) {
+  for (size_t p = 0; p < r.npair; p++) { /* every pair named alike: TEST vs REF (role) */
     const run_pair *q = &r.pair[p];
     const char *rn = r.model[q->ref].ops->name, *tn = r.model[q->test].ops->name;
-    char who[160] = ""; /* the first pair as before; the others named */
-    if (p) snprintf(who, sizeof who, "%s vs %s%s: ", tn, rn, q->gated ? "" : " (information)");
+    char who[160];
+    snprintf(who, sizeof who, "%s vs %s (%s)", tn, rn, q->gated ? "gated" : "information");
     for (size_t i = 0; i < q->cmp.ncrit; i++)
-      px_eprintf("pitchx: %s%s\n", who, q->cmp.crit[i].message);
+      px_eprintf("pitchx: %s: %s: %s\n", c.name, who, q->cmp.crit[i].message);
     if (run_divergence_sentence(&q->cmp, rn, tn, words, sizeof words))
-      px_eprintf("pitchx: %s: %s%s\n", c.name, who, words);
+      px_eprintf("pitchx: %s: %s: %s\n", c.name, who, words);
     run_verdict_words(&q->cmp, words, sizeof words);
-    px_eprintf("pitchx: %s: %s%s\n", c.name, who, words);
+    px_eprintf("pitchx: %s: %s: %s, %s\n", c.name, who, q->cmp.status == PX_OK ? "PASS" : "FAIL",
+               words);
   }
+  run_triangle tri; /* three models or more: which stands apart */
+  if (run_triangle_of(&r, &tri)) px_eprintf("pitchx: %s: triangle: %s\n", c.name, tri.t.sentence);
   px_eprintf("pitchx: %s: %s; reports in %s/ (%.2f s)\n", c.name,
              verdict == PX_OK ? "PASS" : "FAIL", cli_show(dir), px_now() - t0);
   rc = verdict;

@@ -116,6 +116,10 @@ static int write_md(const run_result *r[2], const char *dir, const char *const *
       fprintf(o.f, "\n- %s%s%s: %s.", r[k]->cfg.name, k ? "" : " (information)", who, words);
       if (run_divergence_sentence(&q->cmp, rn, tn, words, sizeof words)) fprintf(o.f, " %s", words);
     }
+    run_triangle t;
+    if (r[k]->nmodel > 2 && run_triangle_of(r[k], &t))
+      fprintf(o.f, "\n- %s%s triangle: %s.", r[k]->cfg.name, k ? "" : " (information)",
+              t.t.sentence);
   }
   fputc('\n', o.f);
   char ver[512];
@@ -140,11 +144,15 @@ static int write_junit(const run_result *r[2], const char *dir, int det, px_err 
     else
       nc[k] = run_junit_cases(r[k], cases[k], max, text[k], k == 0, det);
   }
-  report_kv all[RUN_JUNIT_MAXPROPS];
-  size_t np = run_junit_props(all, "", ""); /* config and source are the readings' own */
-  const report_kv *props = all + 2;
-  report_suite suites[2] = {{"paper-knm", cases[1], nc[1], props, np - 2},
-                            {"paper (information)", cases[0], nc[0], props, np - 2}};
+  report_kv all[2][RUN_JUNIT_MAXPROPS + RUN_JUNIT_TRIPROPS];
+  size_t np[2];
+  run_triangle tri[2];
+  for (int k = 0; k < 2; k++) { /* config and source are the readings' own */
+    np[k] = run_junit_props(all[k], "", "");
+    if (r[k]->nmodel > 2) np[k] += run_junit_triangle_props(r[k], &tri[k], all[k] + np[k]);
+  }
+  report_suite suites[2] = {{"paper-knm", cases[1], nc[1], all[1] + 2, np[1] - 2},
+                            {"paper (information)", cases[0], nc[0], all[0] + 2, np[0] - 2}};
   px_out o;
   if (!rc && !(rc = run_out_open(&o, dir, "junit.xml", err))) {
     rc = report_junit_write_suites(o.f, "pitchx paper", suites, 2, det ? 0 : time(NULL), det, err);
@@ -176,6 +184,8 @@ static int write_json(const run_result *r[2], const char *dir, int det, px_err *
     report_json_key(&j, "comparison");
     run_json_comparison(&j, &r[k]->pair[0].cmp);
     if (r[k]->nmodel > 2) run_json_more_comparisons(&j, r[k]);
+    run_triangle t;
+    if (r[k]->nmodel > 2 && run_triangle_of(r[k], &t)) run_json_triangle(&j, r[k], &t);
     report_json_end_object(&j);
   }
   report_json_end_array(&j);

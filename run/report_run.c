@@ -546,6 +546,8 @@ void run_json_run_members(report_json *j, const run_result *r, int det) {
   report_json_key(j, "comparison");
   run_json_comparison(j, &r->pair[0].cmp);
   if (r->nmodel > 2) run_json_more_comparisons(j, r);
+  run_triangle t;
+  if (r->nmodel > 2 && run_triangle_of(r, &t)) run_json_triangle(j, r, &t);
   run_json_ride(j, r);
 
   report_json_key(j, "timing");
@@ -627,8 +629,10 @@ static int write_junit(const run_result *r, const char *path, int det, px_err *e
     goto done;
   }
   size_t n = run_junit_cases(r, cases, max, text, 0, det);
-  report_kv props[RUN_JUNIT_MAXPROPS];
+  report_kv props[RUN_JUNIT_MAXPROPS + RUN_JUNIT_TRIPROPS];
   size_t np = run_junit_props(props, r->cfg.name, r->cfg.source);
+  run_triangle t;
+  if (r->nmodel > 2) np += run_junit_triangle_props(r, &t, props + np);
   report_suite s = {r->cfg.name, cases, n, props, np};
   if ((rc = px_out_open(&o, path, err))) goto done;
   rc = report_junit_write_suites(o.f, "pitchx", &s, 1, det ? 0 : time(NULL), det, err);
@@ -772,6 +776,7 @@ static int write_md(const run_result *r, const char *path, px_err *err) {
     char line[1024];
     models_sentence(r, line, sizeof line);
     fprintf(f, "%s\n\n", line);
+    if ((rc = run_md_triangle(f, r, err))) goto fail;
   }
   char cell[8][64];
   const char *cells[8];
@@ -883,6 +888,7 @@ void run_html_reading(report_html *h, const run_result *r, const run_figs *figs,
   if (r->nmodel > 2) {
     models_sentence(r, words, sizeof words);
     report_html_paragraph(h, words);
+    run_html_triangle(h, r);
   }
   for (int i = 0; i < c->nwarnings; i++)
     report_html_paragraph(h, c->warnings[i]);

@@ -292,6 +292,27 @@ void run_print_ride(FILE *f, const run_result *r);
 /* The comparison of channel `name` in r (NULL when it was not compared). */
 const cmp_channel *run_channel(const run_result *r, const char *name);
 
+/* ---------------------------------------------------------------- the triangle (triangle.c) */
+
+/* Which model stands apart (compare.h, cmp_triangle_verdict) in a run of three or more models
+ * (docs/reports.md, "The triangle"): a pair agrees when its cmp.status is PX_OK (every one of
+ * its criteria passed, the [ride] gates included); its deviation is its theta_ddot_rad_s2
+ * NRMSE (error RMS over the reference's SD), which names and ranks pairs but never decides
+ * agreement; its margin the smallest of its criteria's. pair[], margin[] in cmp_pair_index
+ * order, which is r->pair's (run_pair[i] the index into r->pair). */
+typedef struct run_triangle {
+  cmp_triangle t;
+  size_t npair;
+  cmp_pair_outcome pair[RUN_PAIR_MAX];
+  double margin[RUN_PAIR_MAX]; /* NaN: no criterion; infinite: nothing limits any */
+  size_t run_pair[RUN_PAIR_MAX];
+} run_triangle;
+/* 1 with t filled when r has more than two models (and at most CMP_TRIANGLE_MAX); 0 and no
+ * triangle otherwise: with two models every report stays as it was. */
+int run_triangle_of(const run_result *r, run_triangle *t);
+/* "agree", "differ", "apart", "between", "mixed", "none": by cmp_triangle_kind */
+extern const char *const run_triangle_kinds[6];
+
 /* ---------------------------------------------------------------- pitchx paper */
 
 typedef struct run_paper_times {

@@ -64,6 +64,26 @@ void run_html_ride(report_html *h, const run_result *r);
 /* quantity, reference, test, deviation of theta_ddot: peak and RMS (2 rows) */
 size_t run_summary_rows(const cmp_result *c, char (*cell)[64], const char **cells, size_t maxrows);
 
+/* the triangle's parts of the reports (run/triangle.c), each written only when
+   run_triangle_of gives one: "triangle" in report.json; a section with the sentence and the
+   pairs' table in report.md; the sentence and the table in report.html */
+void run_json_triangle(report_json *j, const run_result *r, const run_triangle *t);
+int run_md_triangle(FILE *f, const run_result *r, px_err *err);
+void run_html_triangle(report_html *h, const run_result *r);
+#define RUN_TRI_COLS 5
+extern const char *const run_triangle_header[RUN_TRI_COLS];
+typedef struct run_triangle_cells {
+  char text[RUN_PAIR_MAX][RUN_TRI_COLS][64];
+  const char *cells[RUN_PAIR_MAX * RUN_TRI_COLS];
+} run_triangle_cells;
+/* the triangle's <properties> of a run's JUnit suite: triangle (the sentence), triangle_kind
+   and triangle_apart (the model's name or "none"), into props; returns their number (0: no
+   triangle). The strings live in t. */
+#define RUN_JUNIT_TRIPROPS 3
+size_t run_junit_triangle_props(const run_result *r, run_triangle *t, report_kv *props);
+/* pair, role, theta_ddot NRMSE (%), smallest margin, verdict: one row per pair */
+size_t run_triangle_rows(const run_result *r, const run_triangle *t, run_triangle_cells *c);
+
 /* ---------------------------------------------------------------- figures (report_figlib.c) */
 
 /* what one figure of a compared channel shows and how it is named */

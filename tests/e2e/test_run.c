@@ -139,10 +139,56 @@ static void run_failure_is_reported(void **state) {
   assert_false(e2e_exists(path)); /* no half run left to be read as a result */
 }
 
+/* the triangle on stderr and in every report: the ODE model at 10 times its default step
+ * (first-order error: theta_ddot NRMSE 2.6 % against a 1 % gate) differs from the
+ * analytic and MuJoCo models, which agree; mbd.step_s is a key only the ODE model reads */
+static void run_names_the_model_apart(void **state) {
+  (void)state;
+  char args[8192], path[4400];
+  snprintf(args, sizeof args,
+           "run paper-knm --set run.duration_s=1.5 --set ride.start_s=0.2 --set mbd.step_s=5e-4 "
+           "--deterministic --out '%s/t'",
+           e2e_dir);
+  snprintf(path, sizeof path, "%s/t.err", e2e_dir);
+  assert_int_equal(e2e_pitchx(args, NULL, path), 1);
+  char *err = th_slurp(path, NULL);
+  assert_non_null(err);
+  if (!strstr(err, "\npitchx: paper-knm: triangle: ode differs from analytic and mujoco (by "))
+    fail_msg("stderr lacks the triangle naming ode:\n%s", err);
+  /* every pair named alike */
+  assert_non_null(strstr(err, "\npitchx: paper-knm: ode vs analytic (gated): FAIL, "));
+  assert_non_null(strstr(err, "\npitchx: paper-knm: mujoco vs analytic (gated): PASS, "));
+  assert_non_null(strstr(err, "\npitchx: paper-knm: mujoco vs ode (information): FAIL, "));
+  free(err);
+  snprintf(path, sizeof path, "%s/t/report.json", e2e_dir);
+  int v = e2e_json_true(path, "r['triangle']['kind']=='apart' and r['triangle']['apart']=='ode' "
+                              "and len(r['triangle']['pairs'])==3");
+  E2E_EXPECT(v, 0);
+  v = e2e_schema(path);
+  E2E_EXPECT(v, 0);
+  snprintf(path, sizeof path, "%s/t/junit.xml", e2e_dir);
+  char *x = th_slurp(path, NULL);
+  assert_non_null(x);
+  assert_non_null(strstr(x, "<property name=\"triangle_apart\" value=\"ode\"/>"));
+  free(x);
+  v = e2e_junit(path);
+  E2E_EXPECT(v, 0);
+  static const char *const pages[] = {"report.md", "report.html"};
+  for (int i = 0; i < 2; i++) {
+    snprintf(path, sizeof path, "%s/t/%s", e2e_dir, pages[i]);
+    char *s = th_slurp(path, NULL);
+    assert_non_null(s);
+    if (!strstr(s, "Triangle: ode differs from analytic and mujoco (by "))
+      fail_msg("%s lacks the triangle naming ode", path);
+    free(s);
+  }
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(run_reports),
       cmocka_unit_test(run_failure_is_reported),
+      cmocka_unit_test(run_names_the_model_apart),
   };
   return cmocka_run_group_tests(tests, e2e_setup, e2e_teardown);
 }
