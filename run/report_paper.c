@@ -90,28 +90,123 @@ static size_t table_rows(const run_result *r[2], row_cells *rows) {
   return n;
 }
 
+/* With more than two models: a column per engine beside the paper's MATLAB and ADAMS
+ * figures (the first engine's under ADAMS), a deviation column per engine, then tolerance and
+ * verdict (every engine's peak or RMS within it); rows: the paper's two, then two per reading
+ * from each engine's pair with the reference. The engine pairs are in the lines below the
+ * table and in the triangle. */
+#define WIDE_MAX (2 * RUN_MODEL_MAX + 3)
+typedef struct wide_cells {
+  char c[WIDE_MAX][96];
+} wide_cells;
+typedef struct wide_head {
+  char text[WIDE_MAX][96];
+  const char *head[WIDE_MAX];
+  size_t ncol;
+} wide_head;
+
+/* the pair of engine m against the reference in x, NULL when none */
+static const run_pair *ref_pair(const run_result *x, size_t m) {
+  for (size_t p = 0; p < x->npair; p++)
+    if (x->pair[p].ref == 0 && x->pair[p].test == m) return &x->pair[p];
+  return NULL;
+}
+
+static void wide_header(const run_result *x, wide_head *h) {
+  size_t n = x->nmodel, c = 0;
+  snprintf(h->text[c++], 96, "reading");
+  snprintf(h->text[c++], 96, "quantity");
+  snprintf(h->text[c++], 96, "equations (MATLAB / %s)", x->model[0].ops->name);
+  snprintf(h->text[c++], 96, "MBD (ADAMS / %s)", x->model[1].ops->name);
+  for (size_t m = 2; m < n; m++)
+    snprintf(h->text[c++], 96, "%s", x->model[m].ops->name);
+  snprintf(h->text[c++], 96, "deviation (ADAMS / %s)", x->model[1].ops->name);
+  for (size_t m = 2; m < n; m++)
+    snprintf(h->text[c++], 96, "deviation (%s)", x->model[m].ops->name);
+  snprintf(h->text[c++], 96, "tolerance");
+  snprintf(h->text[c++], 96, "verdict");
+  h->ncol = c;
+  for (size_t i = 0; i < c; i++)
+    h->head[i] = h->text[i];
+}
+
+static size_t wide_rows(const run_result *r[2], wide_cells *rows) {
+  size_t n = 0, nm = r[1]->nmodel;
+  for (int q = 0; q < 2; q++) {
+    wide_cells *p = &rows[n++];
+    size_t c = 0;
+    const double *v = q == 0 ? paper_peak : paper_rms;
+    snprintf(p->c[c++], 96, "the paper: MATLAB vs MSC.ADAMS");
+    snprintf(p->c[c++], 96, "%s",
+             q == 0 ? "peak |theta_ddot| (rad/s^2)" : "RMS theta_ddot (rad/s^2)");
+    snprintf(p->c[c++], 96, "%.2f", v[0]);
+    snprintf(p->c[c++], 96, "%.2f", v[1]);
+    for (size_t m = 2; m < nm; m++)
+      snprintf(p->c[c++], 96, "-");
+    snprintf(p->c[c++], 96, "%+.2f %%", 100 * (v[1] - v[0]) / v[0]);
+    for (size_t m = 2; m < nm; m++)
+      snprintf(p->c[c++], 96, "-");
+    snprintf(p->c[c++], 96, "%.2f %%", q == 0 ? 0.45 : 0.33);
+    snprintf(p->c[c++], 96, "published");
+  }
+  for (int k = 1; k >= 0; k--) {
+    const run_result *x = r[k];
+    double tol[2] = {x->cfg.compare.peak_tol_rel, x->cfg.compare.rms_tol_rel};
+    for (int q = 0; q < 2; q++) {
+      wide_cells *p = &rows[n++];
+      size_t c = 0;
+      double val[RUN_MODEL_MAX], dev[RUN_MODEL_MAX];
+      int pass = 1;
+      for (size_t m = 0; m < nm; m++)
+        val[m] = dev[m] = NAN;
+      for (size_t m = 1; m < nm; m++) {
+        const run_pair *pr = ref_pair(x, m);
+        const cmp_channel *h = NULL;
+        for (size_t i = 0; pr && i < pr->cmp.nchan && !h; i++)
+          if (strcmp(pr->cmp.chan[i].name, "theta_ddot_rad_s2") == 0) h = &pr->cmp.chan[i];
+        if (h && m == 1) val[0] = q == 0 ? h->ref_peak_abs : h->ref_rms;
+        if (h) val[m] = q == 0 ? h->test_peak_abs : h->test_rms;
+        if (h) dev[m] = q == 0 ? h->peak_rel : h->rms_rel;
+        pass = pass && fabs(dev[m]) <= tol[q];
+      }
+      snprintf(p->c[c++], 96, "pitchx %s%s", x->cfg.name, k == 0 ? " (information)" : " (gated)");
+      snprintf(p->c[c++], 96, "%s",
+               q == 0 ? "peak |theta_ddot| (rad/s^2)" : "RMS theta_ddot (rad/s^2)");
+      for (size_t m = 0; m < nm; m++)
+        snprintf(p->c[c++], 96, "%.4f", val[m]);
+      for (size_t m = 1; m < nm; m++)
+        snprintf(p->c[c++], 96, "%+.4f %%", 100 * dev[m]);
+      snprintf(p->c[c++], 96, "%.2f %%", 100 * tol[q]);
+      snprintf(p->c[c++], 96, "%s", pass ? "pass" : "fail");
+    }
+  }
+  return n;
+}
+
 static const char *const thead[7] = {
     "reading",   "quantity", "equations (MATLAB / analytic)", "MBD (ADAMS / ODE)", "deviation",
     "tolerance", "verdict"};
 
 /* report.md: the table of the paper's figures beside ours */
-static int write_md(const run_result *r[2], const char *dir, const char *const *cells, size_t nrows,
-                    px_err *err) {
+static int write_md(const run_result *r[2], const char *dir, size_t ncol, const char *const *head,
+                    const char *const *cells, size_t nrows, px_err *err) {
   px_out o;
   int rc = run_out_open(&o, dir, "report.md", err);
   if (rc) return rc;
   char intro[2048];
   paper_intro(r, intro, sizeof intro);
   fprintf(o.f, "## pitchx paper: %s\n\n%s\n\n", r[1]->verdict == PX_OK ? "PASS" : "FAIL", intro);
-  rc = report_md_table(o.f, 7, thead, cells, nrows, err);
+  rc = report_md_table(o.f, ncol, head, cells, nrows, err);
   if (rc) return px_out_finish(&o, rc, err);
   for (int k = 1; k >= 0; k--) {
     char words[2048];
     for (size_t p = 0; p < r[k]->npair; p++) {
       const run_pair *q = &r[k]->pair[p];
       const char *rn = r[k]->model[q->ref].ops->name, *tn = r[k]->model[q->test].ops->name;
-      char who[160] = ""; /* the first pair as before; the others named */
-      if (p) snprintf(who, sizeof who, " %s vs %s%s", tn, rn, q->gated ? "" : " (information)");
+      char who[160] = ""; /* two models: the pair as before; more: every pair named alike */
+      if (r[k]->nmodel > 2)
+        snprintf(who, sizeof who, " %s vs %s (%s)", tn, rn,
+                 k && q->gated ? "gated" : "information");
       run_verdict_words(&q->cmp, words, sizeof words);
       fprintf(o.f, "\n- %s%s%s: %s.", r[k]->cfg.name, k ? "" : " (information)", who, words);
       if (run_divergence_sentence(&q->cmp, rn, tn, words, sizeof words)) fprintf(o.f, " %s", words);
@@ -202,8 +297,8 @@ static int write_json(const run_result *r[2], const char *dir, int det, px_err *
 }
 
 /* report.html: the table, then each reading's page section with its figures */
-static int write_html(const run_result *r[2], const char *dir, const char *const *cells,
-                      size_t nrows, px_err *err) {
+static int write_html(const run_result *r[2], const char *dir, size_t ncol, const char *const *head,
+                      const char *const *cells, size_t nrows, px_err *err) {
   px_out o;
   report_html h;
   int rc = run_html_open(&o, &h, dir, "pitchx paper: the validation reproduced", err);
@@ -216,7 +311,14 @@ static int write_html(const run_result *r[2], const char *dir, const char *const
   char intro[2048];
   paper_intro(r, intro, sizeof intro);
   report_html_paragraph(&h, intro);
-  report_html_table(&h, "The paper's figures beside ours", 7, thead, cells, nrows);
+  report_html_table(&h, "The paper's figures beside ours", ncol, head, cells, nrows);
+  for (int k = 1; k >= 0; k--) { /* three models or more: each reading's triangle */
+    run_triangle t;
+    if (r[k]->nmodel <= 2 || !run_triangle_of(r[k], &t)) continue;
+    snprintf(banner, sizeof banner, "%s%s triangle: %s.", r[k]->cfg.name, k ? "" : " (information)",
+             t.t.sentence);
+    report_html_paragraph(&h, banner);
+  }
   char ver[512];
   char libs[400];
   snprintf(ver, sizeof ver, "pitchx %s, %s.", px_version(), run_versions_words(libs, sizeof libs));
@@ -243,23 +345,41 @@ static int write_html(const run_result *r[2], const char *dir, const char *const
 int run_write_paper(const run_result *printed, const run_result *knm, const char *dir, int det,
                     px_err *err) {
   const run_result *r[2] = {printed, knm};
-  size_t maxrows = 2 + 2 * (printed->npair + knm->npair);
-  row_cells *rows = calloc(maxrows, sizeof *rows);
-  const char **cells = calloc(maxrows * 7, sizeof *cells);
-  if (!rows || !cells) {
+  int wide = knm->nmodel > 2 && printed->nmodel == knm->nmodel; /* a column per engine */
+  size_t maxrows = wide ? 6 : 2 + 2 * (printed->npair + knm->npair);
+  size_t ncol = 7;
+  row_cells *rows = wide ? NULL : calloc(maxrows, sizeof *rows);
+  wide_cells *wrows = wide ? calloc(maxrows, sizeof *wrows) : NULL;
+  const char **cells = calloc(maxrows * WIDE_MAX, sizeof *cells);
+  static wide_head wh;
+  if ((!rows && !wrows) || !cells) {
     free(rows);
+    free(wrows);
     free(cells);
     return px_errorf(err, PX_ERUN, "paper: out of memory for the table");
   }
-  size_t nrows = table_rows(r, rows);
-  for (size_t i = 0; i < nrows; i++)
-    for (int k = 0; k < 7; k++)
-      cells[i * 7 + k] = rows[i].c[k];
-  int rc = write_md(r, dir, cells, nrows, err);
+  const char *const *head = thead;
+  size_t nrows;
+  if (wide) {
+    wide_header(knm, &wh);
+    ncol = wh.ncol;
+    head = wh.head;
+    nrows = wide_rows(r, wrows);
+    for (size_t i = 0; i < nrows; i++)
+      for (size_t k = 0; k < ncol; k++)
+        cells[i * ncol + k] = wrows[i].c[k];
+  } else {
+    nrows = table_rows(r, rows);
+    for (size_t i = 0; i < nrows; i++)
+      for (int k = 0; k < 7; k++)
+        cells[i * 7 + k] = rows[i].c[k];
+  }
+  int rc = write_md(r, dir, ncol, head, cells, nrows, err);
   if (!rc) rc = write_junit(r, dir, det, err);
   if (!rc) rc = write_json(r, dir, det, err);
-  if (!rc) rc = write_html(r, dir, cells, nrows, err);
+  if (!rc) rc = write_html(r, dir, ncol, head, cells, nrows, err);
   free(rows);
+  free(wrows);
   free(cells);
   return rc;
 }

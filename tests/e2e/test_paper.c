@@ -58,13 +58,15 @@ static void paper_full(void **state) {
   snprintf(path, sizeof path, "%s/p/junit.xml", e2e_dir);
   v = e2e_junit(path);
   E2E_EXPECT(v, 0);
-  /* read as a CI server does: paper-knm's 12 criteria (6 on each of the 2 default gated
-   * channels) pass, the printed reading's 12 are skipped, not passed */
-  v = th_junitparser_counts(path, 19, 0, 19, 0);
+  /* read as a CI server does, three models (analytic, ode, mujoco): paper-knm's two engines
+   * against the reference pass their 19 criteria each (38), its engine pair's 19 are skipped
+   * (information), and so are the printed reading's three pairs' 57: 76 skipped, not passed */
+  v = th_junitparser_counts(path, 38, 0, 76, 0);
   E2E_EXPECT(v, 0);
-  /* paper-knm's own folder is `pitchx run paper-knm`'s report: its 12 pass */
+  /* paper-knm's own folder is `pitchx run paper-knm`'s report: 38 pass, the engine pair's 19
+   * skipped */
   snprintf(path, sizeof path, "%s/p/paper-knm/junit.xml", e2e_dir);
-  v = th_junitparser_counts(path, 19, 0, 0, 0);
+  v = th_junitparser_counts(path, 38, 0, 19, 0);
   E2E_EXPECT(v, 0);
   snprintf(path, sizeof path, "%s/p/junit.xml", e2e_dir);
   char *x = th_slurp(path, NULL);
@@ -76,6 +78,12 @@ static void paper_full(void **state) {
   assert_non_null(md);
   assert_non_null(strstr(md, "42.04"));
   assert_non_null(strstr(md, "not published"));
+  /* a column per engine beside the paper's MATLAB and ADAMS figures, and each reading's
+   * triangle (MuJoCo and ODE both pass paper-knm: all three agree) */
+  assert_non_null(strstr(md, "| MBD (ADAMS / ode) | mujoco | deviation (ADAMS / ode) | "
+                             "deviation (mujoco) | tolerance | verdict |"));
+  assert_non_null(strstr(md, "\n- paper-knm triangle: all three agree (largest pair deviation "));
+  assert_non_null(strstr(md, "\n- paper (information) triangle: "));
   free(md);
   /* the printed reading's own report says in words where and why the models part */
   snprintf(path, sizeof path, "%s/p/paper/report.md", e2e_dir);
