@@ -173,6 +173,13 @@ static void test_paper_names_the_wrong_model(void **state) {
   free(json);
   char *md = file(out, "report.md");
   want(md, "- paper-knm triangle: analytic-stiff differs from analytic, ode and mujoco", out);
+  /* the table: a column per engine beside MATLAB and ADAMS, a deviation column per engine; the
+     gated reading's rows fail (the stiff model's peak and RMS are off by more than the gates) */
+  want(md,
+       "| MBD (ADAMS / ode) | mujoco | analytic-stiff | deviation (ADAMS / ode) | deviation "
+       "(mujoco) | deviation (analytic-stiff) | tolerance | verdict |",
+       out);
+  assert_int_equal(count(md, "| 0.45 % | fail |") + count(md, "| 0.33 % | fail |") >= 2, 1);
   free(md);
   char *xml = file(out, "junit.xml");
   assert_true(count(xml, "<property name=\"triangle\" value=") == 2);
