@@ -69,10 +69,14 @@ static void provenance(const char *json, char (*val)[512], char *command, char *
   json_value(cfg, "source", source, 512);
 }
 
-/* the <properties> block of a junit.xml */
+/* the provenance in the <properties> block of a junit.xml: the block up to its first result
+   property (triangle, triangle_kind, triangle_apart: with three or more models a completed
+   run's triangle, which a run that could not complete has not) */
 static char *properties(const char *xml) {
   const char *a = strstr(xml, "<properties>"), *b = a ? strstr(a, "</properties>") : NULL;
   if (!b) fail_msg("junit.xml without <properties>: %.200s", xml);
+  const char *t = strstr(a, "<property name=\"triangle");
+  if (t && t < b) b = t - 2; /* a property is indented by 6 spaces, "</properties>" by 4 */
   size_t n = (size_t)(b - a);
   char *s = malloc(n + 1);
   assert_non_null(s);
