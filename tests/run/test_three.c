@@ -3,7 +3,10 @@
  * other change.
  *
  * The model is the analytic table under the name "analytic-rk4" whose create forces the rk4
- * integrator (1 ms steps). Expected, independently of the reports' code:
+ * integrator (1 ms steps). With MuJoCo built in it is the fourth model (analytic, ode, mujoco,
+ * analytic-rk4: six pairs, three gated); the checks below count for four, except the cost
+ * guard's, which counts three (guard.c's per-engine estimate is another change's). Expected,
+ * independently of the reports' code:
  *  - three models in registry order, and three pairs: ode against analytic and analytic-rk4
  *    against analytic (gated), analytic-rk4 against ode (information);
  *  - NAME.csv for each model, 1.5 s at 1 kHz: a header and rows 0..1500;
@@ -113,8 +116,8 @@ static void short_config(const char *preset, cfg_config *c) {
 
 /* the files of one run's folder: each model's trace, report.json, junit.xml, report.md */
 static void check_run_folder(const char *folder, const char *cfgname, size_t rows) {
-  static const char *const names[3] = {"analytic", "ode", "analytic-rk4"};
-  for (int k = 0; k < 3; k++)
+  static const char *const names[4] = {"analytic", "ode", "mujoco", "analytic-rk4"};
+  for (int k = 0; k < 4; k++)
     check_csv(folder, names[k], rows);
   char path[512], cls[128];
   snprintf(path, sizeof path, "%s/report.json", folder);
@@ -123,7 +126,8 @@ static void check_run_folder(const char *folder, const char *cfgname, size_t row
   want(json, path, "\"name\": \"analytic-rk4\"");
   want(json, path, "\"more_comparisons\": [");
   want(json, path, "\"more_pairs\": [");
-  assert_int_equal(count(json, "\"test\": \"analytic-rk4\""), 4); /* 2 pairs x (cmp, ride) */
+  /* 3 pairs (against analytic, ode, mujoco) x (cmp, ride, triangle) */
+  assert_int_equal(count(json, "\"test\": \"analytic-rk4\""), 9);
   want(json, path,
        "\"reference\": \"ode\",\n      \"test\": \"analytic-rk4\",\n      \"gated\": "
        "false");
@@ -159,18 +163,18 @@ static void test_run_reports_three_models(void **state) {
   px_err err = {0};
   int rc = run_both(&c, &r, &err);
   if (rc != PX_OK) fail_msg("run: %d: %s", rc, err.msg);
-  assert_int_equal(r.nmodel, 3);
-  assert_ptr_equal(r.model[2].ops, &rk4_ops);
-  assert_int_equal(r.npair, 3);
-  size_t want_pairs[3][3] = {{0, 1, 1}, {0, 2, 1}, {1, 2, 0}};
-  for (int p = 0; p < 3; p++) {
+  assert_int_equal(r.nmodel, 4); /* analytic, ode, mujoco, then the registered one */
+  assert_ptr_equal(r.model[3].ops, &rk4_ops);
+  assert_int_equal(r.npair, 6);
+  size_t want_pairs[6][3] = {{0, 1, 1}, {0, 2, 1}, {0, 3, 1}, {1, 2, 0}, {1, 3, 0}, {2, 3, 0}};
+  for (int p = 0; p < 6; p++) {
     assert_int_equal(r.pair[p].ref, want_pairs[p][0]);
     assert_int_equal(r.pair[p].test, want_pairs[p][1]);
     assert_int_equal(r.pair[p].gated, (int)want_pairs[p][2]);
     assert_true(r.pair[p].cmp.ncrit > 0);
   }
   /* rk4 at 1 ms against CVODE: the same answer well within the gates */
-  assert_int_equal(r.pair[1].cmp.status, PX_OK);
+  assert_int_equal(r.pair[2].cmp.status, PX_OK);
   char folder[256];
   snprintf(folder, sizeof folder, "%s/run", dir);
   assert_int_equal(mkdir(folder, 0777), 0);
@@ -215,7 +219,7 @@ static void test_third_model_gates_the_verdict(void **state) {
   assert_int_equal(rc, PX_FAIL);
   assert_int_equal(r.verdict, PX_FAIL);
   assert_int_equal(r.pair[0].cmp.status, PX_OK);   /* ode against analytic */
-  assert_int_equal(r.pair[1].cmp.status, PX_FAIL); /* the stiffer model against analytic */
+  assert_int_equal(r.pair[2].cmp.status, PX_FAIL); /* the stiffer model against analytic */
   char folder[256]; /* its report.json: verdict fail with the first comparison's pass */
   snprintf(folder, sizeof folder, "%s/fail", dir);
   assert_int_equal(mkdir(folder, 0777), 0);
@@ -255,7 +259,7 @@ static void test_paper_reports_three_models(void **state) {
   free(xml);
   snprintf(path, sizeof path, "%s/report.md", out);
   char *md = slurp(path);
-  want(md, path, "pitchx paper-knm: analytic vs analytic-rk4");
+  want(md, path, "| mujoco | analytic-rk4 | deviation (ADAMS / ode) |");
   free(md);
   for (int k = 0; k < 2; k++)
     run_free(&r[k]);
@@ -271,13 +275,13 @@ static void test_ride_reports_three_models(void **state) {
   static run_ride_course rc;
   px_err err = {0};
   if (run_ride_course_search(&c, &o, &rc, &err)) fail_msg("ride: %s", err.msg);
-  assert_int_equal(rc.nmodel, 3);
-  assert_string_equal(rc.name[2], "analytic-rk4");
+  assert_int_equal(rc.nmodel, 4);
+  assert_string_equal(rc.name[3], "analytic-rk4");
   assert_true(rc.nev >= 2);
   for (size_t i = 0; i < rc.nev; i++) { /* rk4 at 1 ms gives the reference's power */
-    assert_int_equal(rc.ev[i].nmodel, 3);
-    assert_true(rc.ev[i].p_w[2] > 0);
-    assert_true(fabs(rc.ev[i].p_w[2] / rc.ev[i].p_w[0] - 1) < 1e-3);
+    assert_int_equal(rc.ev[i].nmodel, 4);
+    assert_true(rc.ev[i].p_w[3] > 0);
+    assert_true(fabs(rc.ev[i].p_w[3] / rc.ev[i].p_w[0] - 1) < 1e-3);
   }
   char out[256], path[512];
   snprintf(out, sizeof out, "%s/ride", dir);
@@ -291,8 +295,8 @@ static void test_ride_reports_three_models(void **state) {
   free(json);
   snprintf(path, sizeof path, "%s/ride.csv", out);
   char *csv = slurp(path);
-  want(csv, path, ",wk_rms_ode_m_s2,wk_rms_analytic-rk4_m_s2,");
-  want(csv, path, ",status_ode,status_analytic-rk4\n");
+  want(csv, path, ",wk_rms_mujoco_m_s2,wk_rms_analytic-rk4_m_s2,");
+  want(csv, path, ",status_mujoco,status_analytic-rk4\n");
   free(csv);
   snprintf(path, sizeof path, "%s/ride.html", out);
   char *html = slurp(path);
@@ -328,7 +332,7 @@ static void test_sweep_reports_three_models(void **state) {
     snprintf(path, sizeof path, "%s/cases/%d.json", out, id);
     char *json = slurp(path);
     want(json, path, "\"more_pairs\": [");
-    assert_int_equal(count(json, "\"test\": \"analytic-rk4\""), 2);
+    assert_int_equal(count(json, "\"test\": \"analytic-rk4\""), 3); /* vs analytic, ode, mujoco */
     free(json);
     snprintf(path, sizeof path, "%s/runs/%d", out, id);
     check_run_folder(path, "paper-knm", 1501);
