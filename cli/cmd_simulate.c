@@ -73,7 +73,7 @@ int cmd_simulate(int argc, char **argv) {
   const char *in[2];
   int nin = cli_config_inputs(&a, 0, &c, in);
   if (cli_check_out(&spec, a.out, 0, in, nin)) return PX_EINPUT;
-  rc = run_guard_check(&c, run_guard_simulate_kind(ops), a.allow_long, &err);
+  rc = run_guard_check_model(&c, ops, a.allow_long, &err);
   if (rc) return cli_fail(&err);
   terrain tr = {0};
   void *m = NULL;

@@ -104,6 +104,18 @@ static void eq_words(const model_eq *eq, char *how, char *residual, size_t n) {
   snprintf(residual, n, "residual %.2g of gravity moment", e ? e->residual_rel : NAN);
 }
 
+/* the cost guard's estimate: every method steps at most max_step_s (rk4 exactly that) and
+   gives every output row; 15 us a step or row (docs/hardening.md's one-hour simulate runs).
+   The settlement is bounded apart (ANALYTIC_RELEASE_MAX_STEPS, about a second). */
+static void cost(const cfg_config *c, model_cost *out) {
+  double rows = floor(c->run.duration_s * c->run.output_hz) + 1.0;
+  out->steps = fmax(c->run.duration_s / c->analytic.max_step_s, rows);
+  out->wall_s = out->steps * 1.5e-5;
+  out->what = "analytic steps (run.duration_s / analytic.max_step_s, or the output rows)";
+  out->short_name = "analytic steps";
+  out->fix = "a larger analytic.max_step_s, a lower run.output_hz or a shorter run.duration_s";
+}
+
 const model_ops model_analytic_ops = {
     .version = MODEL_OPS_VERSION,
     .name = "analytic",
@@ -120,4 +132,5 @@ const model_ops model_analytic_ops = {
     .eq_fields = eq_fields,
     .eq_words = eq_words,
     .library = "SUNDIALS",
+    .cost = cost,
 };

@@ -69,6 +69,18 @@ typedef struct model_field {
 } model_field;
 #define MODEL_FIELD_MAX 32
 
+/* What running a config through an engine will cost, from the config alone and before any
+ * work: the cost guard's estimate (run/guard.c, docs/hardening.md "The cost guard"). */
+typedef struct model_cost {
+  double steps;  /* engine steps (or evaluations) at most, the settlement's bound included */
+  double wall_s; /* wall time on one core, s, a rough figure (progress lines from 10 s) */
+  /* for the guard's refusal: the steps in words with the keys that set them ("ODE engine
+   * steps ((mbd.settle_max_s + run.duration_s) / mbd.step_s)"), their short name in the list
+   * of estimates ("ODE steps") and how to lower them ("a larger mbd.step_s or a shorter
+   * run.duration_s"); static strings */
+  const char *what, *short_name, *fix;
+} model_cost;
+
 typedef struct model_ops {
   int version;      /* MODEL_OPS_VERSION the table was written for */
   const char *name; /* "analytic", "ode", "mujoco": lower case, [a-z0-9-], unique in the registry */
@@ -108,6 +120,9 @@ typedef struct model_ops {
    * and key its version as lower-case "name_version" (sundials_version), each library once;
    * NULL: the table's name. */
   const char *library;
+  /* What running c costs in this engine (model_cost; every field set). NULL: the cost guard
+   * takes the largest estimate of the registered tables that give one, and says so. */
+  void (*cost)(const cfg_config *c, model_cost *out);
 } model_ops;
 
 /* The version-2 operation op of table m, or NULL when m predates it. */

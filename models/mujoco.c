@@ -69,6 +69,18 @@ static int simulate(void *mp, trace_sink sink, run_stats *st, px_err *err) {
   return rc;
 }
 
+/* the cost guard's estimate: the relaxation's bound and the run, at 3 us a step (rk4 at 1 ms
+   on paper-knm: 0.09 s of CPU for 30 000 steps, docs/mujoco.md "Speed"; euler and implicit
+   evaluate once a step, so less) */
+_Static_assert((int)MUJOCO_SETTLE_MAX_S == 60, "cost's words say 60 s of settling");
+static void cost(const cfg_config *c, model_cost *out) {
+  out->steps = (MUJOCO_SETTLE_MAX_S + c->run.duration_s) / c->mujoco.step_s;
+  out->wall_s = out->steps * 3e-6;
+  out->what = "MuJoCo engine steps ((60 s of settling at most + run.duration_s) / mujoco.step_s)";
+  out->short_name = "MuJoCo steps";
+  out->fix = "a larger mujoco.step_s or a shorter run.duration_s";
+}
+
 const model_ops model_mujoco_ops = {
     .version = MODEL_OPS_VERSION,
     .name = "mujoco",
@@ -80,4 +92,5 @@ const model_ops model_mujoco_ops = {
     .settle = settle,
     .simulate = simulate,
     .free = model_free,
+    .cost = cost,
 };

@@ -115,6 +115,16 @@ static void eq_words(const model_eq *eq, char *how, char *residual, size_t n) {
   snprintf(residual, n, "residual %.2g rad/s^2", e ? e->residual_rad_s2 : NAN);
 }
 
+/* the cost guard's estimate: the settling's bound and the run, at 2.3 us a step
+   (docs/hardening.md's one-hour simulate runs) */
+static void cost(const cfg_config *c, model_cost *out) {
+  out->steps = (c->mbd.settle_max_s + c->run.duration_s) / c->mbd.step_s;
+  out->wall_s = out->steps * 2.3e-6;
+  out->what = "ODE engine steps ((mbd.settle_max_s + run.duration_s) / mbd.step_s)";
+  out->short_name = "ODE steps";
+  out->fix = "a larger mbd.step_s or a shorter run.duration_s";
+}
+
 const model_ops model_ode_ops = {
     .version = MODEL_OPS_VERSION,
     .name = "ode",
@@ -131,4 +141,5 @@ const model_ops model_ode_ops = {
     .eq_fields = eq_fields,
     .eq_words = eq_words,
     .library = "ODE",
+    .cost = cost,
 };

@@ -75,8 +75,11 @@ const char *mujoco_xml(const mujoco_station *s);
  * divide 1 / output_hz or the run's length is not positive. */
 int mujoco_check_run(const cfg_config *c, px_err *err);
 
+/* The relaxation's bound: simulated time, s (MUJOCO_SETTLE_MAX_S / [mujoco] step_s steps). */
+#define MUJOCO_SETTLE_MAX_S 60.0
+
 /* Settles with Y held at Y(0), then leaves the station at rest at t = 0. PX_ERUN when the
- * relaxation does not come to rest in 60 s simulated, Newton does not converge, the result is
+ * relaxation does not come to rest in MUJOCO_SETTLE_MAX_S simulated, Newton does not converge, the result is
  * not a stable equilibrium, or the engine fails. eq may be NULL. */
 int mujoco_settle(mujoco_station *s, mujoco_equilibrium *eq, px_err *err);
 

@@ -24,12 +24,12 @@
 #include <math.h>
 #include <string.h>
 
-#define RELAX_MAX_S 60.0         /* simulated time the relaxation may take, s */
-#define RELAX_TOL_RAD 1e-7       /* a release cycle's travel that ends the relaxation */
-#define NEWTON_TOL_RAD 1e-12     /* a Newton step this small ends the polish */
-#define NEWTON_MAX_ITS 40        /* Newton iterations at most */
-#define NEWTON_DQ_RAD 1e-6       /* the central differences' step */
-#define NEWTON_MOVE_MAX_RAD 1e-3 /* Newton may not leave the relaxed state's neighbourhood */
+#define RELAX_MAX_S MUJOCO_SETTLE_MAX_S /* simulated time the relaxation may take, s */
+#define RELAX_TOL_RAD 1e-7              /* a release cycle's travel that ends the relaxation */
+#define NEWTON_TOL_RAD 1e-12            /* a Newton step this small ends the polish */
+#define NEWTON_MAX_ITS 40               /* Newton iterations at most */
+#define NEWTON_DQ_RAD 1e-6              /* the central differences' step */
+#define NEWTON_MOVE_MAX_RAD 1e-3        /* Newton may not leave the relaxed state's neighbourhood */
 
 typedef struct settle_arg {
   mujoco_equilibrium *eq;

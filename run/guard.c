@@ -3,10 +3,12 @@
  *
  * Estimates (docs/hardening.md, "The cost guard"), with n = duration_s * output_hz + 1 output
  * rows per model:
- *   ODE engine steps    settle_max_s / step_s (the settling's bound) + duration_s / step_s
- *   analytic steps      at least duration_s / max_step_s (every method steps at most
- *                       max_step_s; rk4 steps exactly that), and the n output rows
- *   settlement          at most ANALYTIC_RELEASE_MAX_STEPS BDF steps (about a second)
+ *   engine steps        each model's table's own (model_ops.cost, version 2): ODE
+ *                       (settle_max_s + duration_s) / step_s, analytic at least
+ *                       max(duration_s / max_step_s, n), MuJoCo (60 s + duration_s) /
+ *                       mujoco.step_s; a table without cost the largest of the others';
+ *                       simulate counts its one model, run, paper and study every model
+ *                       the run runs (run_begin's: the registry's, at most RUN_MODEL_MAX)
  *   memory              run, paper (per reading), study: n * 512 B x (models / 2), the
  *                       registry's models (both traces of 96 B a row
  *                       with the growth slack of the arrays, the engine's shared rows, the
@@ -15,8 +17,9 @@
  *   output              run: n * 530 B (analytic.csv, ode.csv at 244 B a row, terrain.csv),
  *                       244 B more per further model's NAME.csv;
  *                       simulate: n * 244 B
- *   wall                ODE 2.3 us a step, analytic 15 us a row or step (docs/hardening.md's
- *                       one-hour simulate runs), study: 100 engine runs of the ladder added
+ *   wall                each table's own (ODE 2.3 us a step, analytic 15 us a row or step,
+ *                       MuJoCo 3 us a step), the slowest model's (they run side by side);
+ *                       study: the reference's ladder of 20 and ODE's of 100 runs added
  * Limits (refused with PX_EINPUT unless allowed): RUN_GUARD_MAX_STEPS per model,
  * RUN_GUARD_MAX_MEMORY_B in memory, RUN_GUARD_MAX_OUTPUT_B written.
  */
@@ -28,36 +31,76 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define ODE_STEP_S 2.3e-6
-#define ANALYTIC_ROW_S 1.5e-5
+#define ODE_LADDER_STEP_S 2.3e-6 /* study's ladder of ODE runs at 1 ms: ODE's cost a step */
 #define MEMORY_ROW_B 512.0
 #define RUN_OUTPUT_ROW_B 530.0
 #define CSV_ROW_B 244.0
 #define PROGRESS_EVERY_S 5.0
 
-static const char *const kind_names[RUN_GUARD_COUNT] = {"run", "paper", "simulate",
-                                                        "simulate --model ode", "study"};
+static const char *const kind_names[RUN_GUARD_COUNT] = {"run", "paper", "simulate", "study"};
 
-void run_guard_estimate(const cfg_config *c, run_guard_kind k, run_estimate *e) {
+/* The cost of c in table m: its own estimate, or (a table without cost) the largest of the
+ * registered tables' estimates, in steps and in wall time, said so in the words. */
+static void model_estimate(const cfg_config *c, const model_ops *m, model_cost *out) {
+  void (*own)(const cfg_config *, model_cost *) = MODEL_OP2(m, cost);
+  if (own) {
+    own(c, out);
+    return;
+  }
+  model_cost most = {0, 0, NULL, NULL, NULL};
+  for (size_t i = 0; i < model_count(); i++) {
+    void (*f)(const cfg_config *, model_cost *) = MODEL_OP2(model_at(i), cost);
+    model_cost k;
+    if (!f) continue;
+    f(c, &k);
+    most.steps = fmax(most.steps, k.steps);
+    most.wall_s = fmax(most.wall_s, k.wall_s);
+  }
+  *out = most;
+  out->what = "engine steps (its table gives no cost: the largest of the other engines' "
+              "estimates)";
+  out->short_name = "steps (the other engines' largest)";
+  out->fix = "the engine's own step keys or a shorter run.duration_s";
+}
+
+static void estimate(const cfg_config *c, run_guard_kind k, const model_ops *sim, run_estimate *e) {
   double T = c->run.duration_s, rows = floor(T * c->run.output_hz) + 1.0;
+  memset(e, 0, sizeof *e);
   e->rows = rows;
-  e->ode_steps = (c->mbd.settle_max_s + T) / c->mbd.step_s;
-  e->analytic_steps = fmax(T / c->analytic.max_step_s, rows);
-  if (k == RUN_GUARD_SIMULATE_ANALYTIC) e->ode_steps = 0;
-  if (k == RUN_GUARD_SIMULATE_ODE) e->analytic_steps = 0;
+  /* simulate: the one model; run, paper, study: every model run_begin runs */
+  size_t n = model_count() < RUN_MODEL_MAX ? model_count() : RUN_MODEL_MAX;
+  e->nmodel = sim ? 1 : n;
+  for (size_t i = 0; i < e->nmodel; i++) {
+    e->model[i] = sim ? sim : model_at(i);
+    model_estimate(c, e->model[i], &e->cost[i]);
+  }
   double readings = k == RUN_GUARD_PAPER ? 2.0 : 1.0;
-  int streamed = k == RUN_GUARD_SIMULATE_ANALYTIC || k == RUN_GUARD_SIMULATE_ODE;
-  /* the per-row figures are two models'; every further model of the registry holds and
-     writes one more trace (NAME.csv) */
-  double models = (double)(model_count() < RUN_MODEL_MAX ? model_count() : RUN_MODEL_MAX);
+  int streamed = k == RUN_GUARD_SIMULATE;
+  /* the per-row figures are two models'; every further model holds and writes one more
+     trace (NAME.csv) */
+  double models = (double)n;
   e->memory_B = streamed ? 16e6 : readings * rows * MEMORY_ROW_B * (models / 2.0);
   e->output_B = streamed ? rows * CSV_ROW_B
                          : readings * rows * (RUN_OUTPUT_ROW_B + (models - 2.0) * CSV_ROW_B);
   if (k == RUN_GUARD_STUDY) e->output_B = 1e6;
-  /* the two models run side by side, on two cores */
-  double ode_s = e->ode_steps * ODE_STEP_S, an_s = e->analytic_steps * ANALYTIC_ROW_S;
-  e->wall_s = readings * fmax(ode_s, an_s);
-  if (k == RUN_GUARD_STUDY) e->wall_s = 20.0 * an_s + 100.0 * (T * 1e3) * ODE_STEP_S + ode_s;
+  /* the models run side by side, each in its own process */
+  double slowest = 0.0, engines = 0.0;
+  for (size_t i = 0; i < e->nmodel; i++) {
+    slowest = fmax(slowest, e->cost[i].wall_s);
+    if (i > 0) engines = fmax(engines, e->cost[i].wall_s);
+  }
+  e->wall_s = readings * slowest;
+  /* study: the run's engines, 20 reference runs and 100 ODE runs of 1 ms steps (its ladders) */
+  if (k == RUN_GUARD_STUDY)
+    e->wall_s = 20.0 * e->cost[0].wall_s + 100.0 * (T * 1e3) * ODE_LADDER_STEP_S + engines;
+}
+
+void run_guard_estimate(const cfg_config *c, run_guard_kind k, run_estimate *e) {
+  estimate(c, k, NULL, e);
+}
+
+void run_guard_estimate_model(const cfg_config *c, const model_ops *m, run_estimate *e) {
+  estimate(c, RUN_GUARD_SIMULATE, m, e);
 }
 
 static void human_bytes(double b, char *buf, size_t n) {
@@ -76,17 +119,14 @@ static void human_time(double s, char *buf, size_t n) {
     snprintf(buf, n, "%.2g s", s);
 }
 
-run_guard_kind run_guard_simulate_kind(const model_ops *m) {
-  return m == &model_ode_ops ? RUN_GUARD_SIMULATE_ODE : RUN_GUARD_SIMULATE_ANALYTIC;
-}
-
-int run_guard_check(const cfg_config *c, run_guard_kind k, int allow_long, px_err *err) {
+static int check(const cfg_config *c, run_guard_kind k, const model_ops *sim, int allow_long,
+                 px_err *err) {
   run_estimate e;
   if (k == RUN_GUARD_RUN || k == RUN_GUARD_PAPER || k == RUN_GUARD_STUDY) {
     int rc = cfg_plausible_verdict(c, err);
     if (rc) return rc;
   }
-  run_guard_estimate(c, k, &e);
+  estimate(c, k, sim, &e);
   run_progress_enable(e.wall_s >= RUN_PROGRESS_MIN_S);
   const char *what = NULL, *fix = NULL;
   double value = 0, limit = 0;
@@ -96,34 +136,45 @@ int run_guard_check(const cfg_config *c, run_guard_kind k, int allow_long, px_er
           "run to CSV at a constant memory)";
     value = e.memory_B;
     limit = RUN_GUARD_MAX_MEMORY_B;
-  } else if (!(e.ode_steps <= RUN_GUARD_MAX_STEPS)) {
-    what = "ODE engine steps ((mbd.settle_max_s + run.duration_s) / mbd.step_s)";
-    fix = "a larger mbd.step_s or a shorter run.duration_s";
-    value = e.ode_steps;
-    limit = RUN_GUARD_MAX_STEPS;
-  } else if (!(e.analytic_steps <= RUN_GUARD_MAX_STEPS)) {
-    what = "analytic steps (run.duration_s / analytic.max_step_s, or the output rows)";
-    fix = "a larger analytic.max_step_s, a lower run.output_hz or a shorter run.duration_s";
-    value = e.analytic_steps;
-    limit = RUN_GUARD_MAX_STEPS;
-  } else if (!(e.output_B <= RUN_GUARD_MAX_OUTPUT_B)) {
+  }
+  for (size_t i = 0; !what && i < e.nmodel; i++)
+    if (!(e.cost[i].steps <= RUN_GUARD_MAX_STEPS)) {
+      what = e.cost[i].what;
+      fix = e.cost[i].fix;
+      value = e.cost[i].steps;
+      limit = RUN_GUARD_MAX_STEPS;
+    }
+  if (!what && !(e.output_B <= RUN_GUARD_MAX_OUTPUT_B)) {
     what = "bytes written (output rows x 244 B per CSV)";
     fix = "a lower run.output_hz or a shorter run.duration_s";
     value = e.output_B;
     limit = RUN_GUARD_MAX_OUTPUT_B;
   }
   if (!what || allow_long) return PX_OK;
-  char mem[32], out[32], wall[32];
+  char mem[32], out[32], wall[32], steps[RUN_MODEL_MAX * 64] = "", cmd[96];
+  for (size_t i = 0, used = 0; i < e.nmodel && used < sizeof steps; i++)
+    used += (size_t)snprintf(steps + used, sizeof steps - used, "%.3g %s, ", e.cost[i].steps,
+                             e.cost[i].short_name);
   human_bytes(e.memory_B, mem, sizeof mem);
   human_bytes(e.output_B, out, sizeof out);
   human_time(e.wall_s, wall, sizeof wall);
+  if (sim && sim != model_at(0))
+    snprintf(cmd, sizeof cmd, "simulate --model %s", sim->name);
+  else
+    snprintf(cmd, sizeof cmd, "%s", kind_names[k]);
   return px_errorf(err, PX_EINPUT,
                    "%s: pitchx %s would take an estimated %.3g %s, above the limit of %.3g "
-                   "(estimates: %.3g output rows, %.3g ODE steps, %.3g analytic steps, %s in "
-                   "memory, %s written, about %s); to proceed: %s, or give --allow-long "
-                   "(docs/hardening.md, the cost guard)",
-                   c->name, kind_names[k], value, what, limit, e.rows, e.ode_steps,
-                   e.analytic_steps, mem, out, wall, fix);
+                   "(estimates: %.3g output rows, %s%s in memory, %s written, about %s); to "
+                   "proceed: %s, or give --allow-long (docs/hardening.md, the cost guard)",
+                   c->name, cmd, value, what, limit, e.rows, steps, mem, out, wall, fix);
+}
+
+int run_guard_check(const cfg_config *c, run_guard_kind k, int allow_long, px_err *err) {
+  return check(c, k, NULL, allow_long, err);
+}
+
+int run_guard_check_model(const cfg_config *c, const model_ops *m, int allow_long, px_err *err) {
+  return check(c, RUN_GUARD_SIMULATE, m, allow_long, err);
 }
 
 /* ---------------------------------------------------------------- progress */

@@ -367,32 +367,35 @@ int run_terrain_plausible(const cfg_config *c, const terrain *tr, px_err *err);
 /* What a command will cost, from the config alone (the formulas are guard.c's and
  * docs/hardening.md's). */
 typedef enum run_guard_kind {
-  RUN_GUARD_RUN,               /* pitchx run: both models, both traces in memory */
-  RUN_GUARD_PAPER,             /* pitchx paper: two such runs */
-  RUN_GUARD_SIMULATE_ANALYTIC, /* pitchx simulate: one model, streamed */
-  RUN_GUARD_SIMULATE_ODE,
-  RUN_GUARD_STUDY, /* pitchx study: the run plus the solver ladders */
+  RUN_GUARD_RUN,      /* pitchx run: every model, every trace in memory */
+  RUN_GUARD_PAPER,    /* pitchx paper: two such runs */
+  RUN_GUARD_SIMULATE, /* pitchx simulate: one model, streamed (run_guard_check_model) */
+  RUN_GUARD_STUDY,    /* pitchx study: the run plus the solver ladders */
   RUN_GUARD_COUNT
 } run_guard_kind;
 typedef struct run_estimate {
-  double rows;           /* output rows per model */
-  double ode_steps;      /* engine steps, the settling's bound included */
-  double analytic_steps; /* at least this many analytic steps or output rows */
-  double memory_B;       /* held in memory */
-  double output_B;       /* written */
-  double wall_s;         /* rough wall time on one core per model */
+  double rows;     /* output rows per model */
+  double memory_B; /* held in memory */
+  double output_B; /* written */
+  double wall_s;   /* rough wall time, the models side by side */
+  size_t nmodel;   /* the models estimated: simulate's one, or every model of the run */
+  const model_ops *model[RUN_MODEL_MAX];
+  model_cost cost[RUN_MODEL_MAX]; /* each one's steps (the settlement's bound included) */
 } run_estimate;
 #define RUN_GUARD_MAX_STEPS 2e8    /* per model: about 8 min of ODE steps */
 #define RUN_GUARD_MAX_MEMORY_B 2e9 /* 2 GB held in memory */
 #define RUN_GUARD_MAX_OUTPUT_B 4e9 /* 4 GB written */
 #define RUN_PROGRESS_MIN_S 10.0    /* progress lines for runs estimated longer than this */
+/* The estimate of a run, paper or study: every model the run runs (run_begin's), each by its
+ * table's cost operation. */
 void run_guard_estimate(const cfg_config *c, run_guard_kind k, run_estimate *e);
-/* The kind of `pitchx simulate --model NAME` for the model m: the ODE estimate for ODE's
- * table, the analytic one for every other (not yet an estimate of each engine's own). */
-run_guard_kind run_guard_simulate_kind(const model_ops *m);
-/* PX_EINPUT (with the estimate, the limit and how to proceed) when an estimate exceeds its
- * limit and allow_long is 0; turns the progress lines on when the run is estimated long. */
+/* The estimate of `pitchx simulate --model NAME` for the model m: its table's own. */
+void run_guard_estimate_model(const cfg_config *c, const model_ops *m, run_estimate *e);
+/* PX_EINPUT (with the estimate, the limit, the engine's words and how to proceed) when an
+ * estimate exceeds its limit and allow_long is 0; turns the progress lines on when the run is
+ * estimated long. run_guard_check: run, paper, study; run_guard_check_model: simulate of m. */
 int run_guard_check(const cfg_config *c, run_guard_kind k, int allow_long, px_err *err);
+int run_guard_check_model(const cfg_config *c, const model_ops *m, int allow_long, px_err *err);
 
 /* Progress on stderr, a line every 5 s: "pitchx: progress: MODEL 42.0 % (t = ...), ..." */
 typedef struct run_progress {

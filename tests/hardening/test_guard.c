@@ -57,11 +57,32 @@ static void refuses_tiny_steps(void **state) {
           "pitchx study");
 }
 
+/* MuJoCo's own estimate: (60 s of settling at most + 30 s) / 1e-9 s = 9e10 steps, 2e8 the
+ * limit; it ran silently for ever when MuJoCo was given the analytic model's estimate */
+static void refuses_tiny_mujoco_steps(void **state) {
+  (void)state;
+  refused("simulate paper-knm --model mujoco --set mujoco.step_s=1e-9 --out gout",
+          "pitchx simulate --model mujoco would take an estimated 9e+10 MuJoCo engine steps",
+          "mujoco.step_s");
+  refused("run paper-knm --set mujoco.step_s=1e-9 --out gout", "9e+10 MuJoCo engine steps",
+          "pitchx run");
+  refused("paper --set mujoco.step_s=1e-9 --out gout", "MuJoCo engine steps", "pitchx paper");
+  /* to stdout: nothing written there either */
+  hx_proc *p = run("simulate paper-knm --model mujoco --set mujoco.step_s=1e-9", 30);
+  assert_false(p->timed_out);
+  assert_int_equal(p->code, 2);
+  assert_int_equal(strlen(p->out), 0);
+  /* the other engines' refusals name their own steps and not MuJoCo's */
+  p = run("run paper-knm --set mbd.step_s=1e-12 --out gout", 30);
+  assert_non_null(strstr(p->err, "estimated 6e+13 ODE engine steps"));
+}
+
 static void refuses_memory(void **state) {
   (void)state;
-  /* 1e8 rows in memory: grew to 10.4 GB RSS before the guard */
+  /* 1e8 rows in memory: grew to 10.4 GB RSS before the guard; 512 B a row for two models,
+     x 3/2 with the three built in (analytic, ode, mujoco) */
   refused("run paper-knm --set run.duration_s=1e5 --set terrain.profile=flat --out gout",
-          "bytes held in memory", "51.2 GB");
+          "bytes held in memory", "76.8 GB");
 }
 
 static void allow_long_is_shared(void **state) {
@@ -93,7 +114,8 @@ static void memory_estimate_holds(void **state) {
   char a0[512], a1[512];
   snprintf(a0, sizeof a0, "%s10", base);
   snprintf(a1, sizeof a1, "%s60", base);
-  double growth = peak_rss(a1) - peak_rss(a0), estimate = 50000.0 * 512.0;
+  /* 50 000 rows more x 512 B for two models' traces, x 3/2: three models built in */
+  double growth = peak_rss(a1) - peak_rss(a0), estimate = 50000.0 * 512.0 * 1.5;
   printf("run 10 s -> 60 s: peak RSS grows %.1f MB; the guard's estimate %.1f MB\n", growth / 1e6,
          estimate / 1e6);
   assert_true(growth > 0.5 * estimate && growth < 1.5 * estimate);
@@ -131,9 +153,9 @@ static int setup(void **state) {
 
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(refuses_tiny_steps),     cmocka_unit_test(refuses_memory),
-      cmocka_unit_test(allow_long_is_shared),   cmocka_unit_test(memory_estimate_holds),
-      cmocka_unit_test(absurd_settlements_end),
+      cmocka_unit_test(refuses_tiny_steps),    cmocka_unit_test(refuses_tiny_mujoco_steps),
+      cmocka_unit_test(refuses_memory),        cmocka_unit_test(allow_long_is_shared),
+      cmocka_unit_test(memory_estimate_holds), cmocka_unit_test(absurd_settlements_end),
   };
   return cmocka_run_group_tests(tests, setup, NULL);
 }

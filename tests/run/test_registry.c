@@ -17,6 +17,7 @@
 
 #include "run.h"
 
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
@@ -193,11 +194,48 @@ static void test_failures_named(void **state) {
   trace_free(&t);
 }
 
+/* the cost guard takes each table's own estimate: paper-knm over 0.3 s, by hand:
+   ODE (30 s settle_max_s + 0.3 s) / 5e-5 s, MuJoCo (60 s + 0.3 s) / 1e-3 s, analytic
+   max(0.3 s / 1e-3 s, 301 rows); a table without cost (or of version 1) the largest */
+static void test_guard_costs(void **state) {
+  (void)state;
+  static run_estimate e;
+  run_guard_estimate(&cfg, RUN_GUARD_RUN, &e);
+  size_t n = model_count() < RUN_MODEL_MAX ? model_count() : RUN_MODEL_MAX;
+  assert_int_equal(e.nmodel, n);
+  int seen = 0;
+  for (size_t i = 0; i < e.nmodel; i++) {
+    const char *name = e.model[i]->name;
+    double want = !strcmp(name, "ode")        ? 606000.0
+                  : !strcmp(name, "mujoco")   ? 60300.0
+                  : !strcmp(name, "analytic") ? 301.0
+                                              : -1.0;
+    if (want < 0) continue;
+    seen++;
+    if (!(fabs(e.cost[i].steps - want) <= 1e-9 * want))
+      fail_msg("%s: %g steps, expected %g", name, e.cost[i].steps, want);
+  }
+  assert_int_equal(seen, 3);
+  static model_ops t;
+  t = model_analytic_ops;
+  t.name = "nocost";
+  t.cost = NULL;
+  run_guard_estimate_model(&cfg, &t, &e);
+  assert_int_equal(e.nmodel, 1);
+  assert_true(fabs(e.cost[0].steps - 606000.0) <= 1e-9 * 606000.0);
+  assert_non_null(strstr(e.cost[0].what, "gives no cost"));
+  t = model_analytic_ops;
+  t.version = 1; /* MODEL_OP2: its cost is not read */
+  run_guard_estimate_model(&cfg, &t, &e);
+  assert_true(fabs(e.cost[0].steps - 606000.0) <= 1e-9 * 606000.0);
+  run_guard_estimate_model(&cfg, &model_analytic_ops, &e);
+  assert_true(fabs(e.cost[0].steps - 301.0) <= 1e-9);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_lookup),
-      cmocka_unit_test(test_rk4_in_the_child),
-      cmocka_unit_test(test_ode_in_the_child),
+      cmocka_unit_test(test_lookup),           cmocka_unit_test(test_guard_costs),
+      cmocka_unit_test(test_rk4_in_the_child), cmocka_unit_test(test_ode_in_the_child),
       cmocka_unit_test(test_failures_named),
   };
   return cmocka_run_group_tests(tests, setup, teardown);
