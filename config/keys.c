@@ -179,10 +179,11 @@ const cfg_key cfg_keys[] = {
          "MuJoCo's integrator: rk4 (mjINT_RK4), euler (semi-implicit), implicit (in velocity)"),
     POS("mujoco", "step_s", mujoco.step_s, "s", "1e-3",
         "fixed MuJoCo step; 1/output_hz must be an integer multiple of it"),
-    NUM("mujoco", "arm_inertia_kgm2", mujoco.arm_inertia_kgm2, "kg m^2", 1e-15, NONE_HI, 0, 0, 0,
+    NUM("mujoco", "arm_inertia_kgm2", mujoco.arm_inertia_kgm2, "kg m^2", 1e-15, 1e3, 0, 0, 0,
         "1e-15",
         "rotary inertia of the arm+wheel body about the wheel centre; at least 1e-15 kg m^2 "
-        "(MuJoCo's mjMINVAL): the paper's point mass as nearly as MuJoCo permits"),
+        "(MuJoCo's mjMINVAL): the paper's point mass as nearly as MuJoCo permits; at most "
+        "1e3 kg m^2, a 1 t ring of 1 m radius (no road wheel; 1e9 does not settle in 60 s)"),
 };
 const int cfg_nkeys = (int)(sizeof cfg_keys / sizeof cfg_keys[0]);
 

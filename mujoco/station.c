@@ -155,6 +155,8 @@ int mujoco__guard(mujoco_station *s, int (*fn)(mujoco_station *, void *), void *
 
 /* ---------------------------------------------------------------- the model */
 
+#define MUJOCO_MAX_COND 1e12 /* the mass matrix's condition number accepted at create */
+
 static const char *const integrator_xml[] = {"RK4", "Euler", "implicit"};
 
 /* The MJCF text of the station (docs/mujoco.md has it for paper-knm). */
@@ -190,6 +192,28 @@ static char *make_xml(const cfg_station *p, const cfg_mujoco *e, double xp) {
     snprintf(x, (size_t)n + 1, fmt, e->step_s, integrator_xml[e->integrator], -p->g, 0.5 * p->L,
              p->m, 0.25 * ic, ic, ic, xp, p->L, -p->d, wx, wz, p->m1, ia, ia, ia);
   return x;
+}
+
+/* The mass matrix at rebound against MuJoCo's precision: its factorization (mj_factorM) warns
+ * "Inertia matrix is too close to singular" once a pivot falls below mjMINVAL, and the smaller
+ * body's motion is rounding noise well before that. A station whose condition number is above
+ * MUJOCO_MAX_COND is bad input (the stations of examples/ and the presets are below 1e5). */
+static int conditioned(const mujoco_station *s, px_err *err) {
+  mjtNum M[4];
+  mj_fullM(s->m, M, s->d->qM);
+  double a = M[0], b = M[1], c = M[3], tr = a + c, det = a * c - b * b;
+  double disc = sqrt(fmax(0.0, 0.25 * tr * tr - det));
+  double hi = 0.5 * tr + disc, lo = det / hi, cond = hi / lo; /* lo without cancellation */
+  if (isfinite(cond) && lo > 0 && cond <= MUJOCO_MAX_COND && !s->d->warning[mjWARN_INERTIA].number)
+    return PX_OK;
+  return px_errorf(err, PX_EINPUT,
+                   "mujoco: the station's mass matrix at rebound (MuJoCo's M: %.3g kg m^2 on "
+                   "theta, %.3g on phi, %.3g coupled) has a condition number of %.3g; accepted: "
+                   "at most %.0e (beyond it MuJoCo's factorization loses the arm's motion against "
+                   "the hull's): bring [station] unsprung_mass_kg, arm_length_m, pivot_drop_m, "
+                   "pitch_inertia_kgm2 or [mujoco] arm_inertia_kgm2 to a real station's "
+                   "proportions (docs/mujoco.md)",
+                   a, c, b, cond, MUJOCO_MAX_COND);
 }
 
 /* mj_loadXML from a VFS holding the one file: nothing touches the disk */
@@ -235,6 +259,7 @@ static int compile(mujoco_station *s, void *arg) {
   mj_forward(s->m, s->d);
   for (int i = 0; i < 3; i++)
     s->w_reb[i] = s->d->xipos[3 * s->arm + i];
+  rc = conditioned(s, err);
 done:
   mj_deleteVFS(vfs);
   free(vfs);

@@ -10,7 +10,9 @@
  *   handler jumps back, the station is then unusable;
  * - bad input before any work: a step that does not divide the output interval, an arm
  *   inertia below MuJoCo's floor, an unknown integrator in a hand-filled config, an unsprung
- *   mass the key table accepts and MuJoCo's compiler does not (1e-16 kg). */
+ *   mass the key table accepts and MuJoCo's compiler does not (1e-16 kg), an arm inertia above
+ *   its range (1e300 kg m^2), stations whose mass matrix MuJoCo cannot factor (condition
+ *   number above 1e12). */
 #include "mjref.h"
 
 #include <math.h>
@@ -180,6 +182,41 @@ static void bad_input(void **st) {
   assert_non_null(strstr(e.msg, "compiler refused"));
   assert_non_null(strstr(e.msg, "Object name = arm"));
   assert_null(strchr(e.msg, '\n'));
+  /* the arm inertia's range: 1e300 reached the settling and failed there (exit 3, "reduce
+     [mujoco] step_s"); at most 1e3 kg m^2 */
+  preset(&c);
+  c.mujoco.arm_inertia_kgm2 = 1e300;
+  assert_int_equal(mujoco_create(&c, &tr, &s, &e), PX_EINPUT);
+  printf("  %s\n", e.msg);
+  assert_non_null(strstr(e.msg, "[mujoco] arm_inertia_kgm2"));
+  assert_non_null(strstr(e.msg, "1000"));
+  preset(&c);
+  c.mujoco.arm_inertia_kgm2 = 1e3;
+  assert_int_equal(mujoco_create(&c, &tr, &s, &e), PX_OK);
+  mujoco_free(s);
+  s = NULL;
+  /* stations within every key's range whose mass matrix MuJoCo cannot factor to its precision
+     (each ended at settling with exit 3 and "reduce [mujoco] step_s"): paper-knm's M is
+     about 6000 kg m^2 on theta and m1 Lt^2 = 30.6 on phi; an arm of 1 nm gives 2.5e-16 on
+     phi, a pivot 1e9 m down 2.5e20 on theta, an unsprung mass of 1e-10 kg 1.2e-11 on phi:
+     condition numbers far above 1e12 */
+  const struct {
+    double *field, value;
+  } bad[] = {{&c.station.Lt, 1e-9}, {&c.station.d, 1e9}, {&c.station.m1, 1e-10}};
+  for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+    preset(&c);
+    *bad[i].field = bad[i].value;
+    assert_int_equal(mujoco_create(&c, &tr, &s, &e), PX_EINPUT);
+    printf("  %s\n", e.msg);
+    assert_non_null(strstr(e.msg, "condition number"));
+    assert_null(s);
+  }
+  /* a real unsprung mass 1e4 times lighter still passes (M on phi 3e-3: condition 2e6) */
+  preset(&c);
+  c.station.m1 = 0.025;
+  assert_int_equal(mujoco_create(&c, &tr, &s, &e), PX_OK);
+  mujoco_free(s);
+  s = NULL;
   preset(&c);
   c.station.I = 4000.0; /* below m (L/2)^2 = 4500 */
   assert_int_equal(mujoco_create(&c, &tr, &s, &e), PX_EINPUT);
