@@ -5,6 +5,8 @@
 #include "models.h"
 #include "mujoco.h"
 
+#include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -69,6 +71,50 @@ static int simulate(void *mp, trace_sink sink, run_stats *st, px_err *err) {
   return rc;
 }
 
+/* ---------------------------------------------------------------- for the reports */
+
+static const char *method(const cfg_config *c) {
+  int i = c->mujoco.integrator;
+  return i >= CFG_MJ_RK4 && i <= CFG_MJ_IMPLICIT ? cfg_mj_integrator_names[i] : "?";
+}
+
+static void settings(const cfg_config *c, char *buf, size_t n) {
+  snprintf(buf, n, "%s, step %.3g s", method(c), c->mujoco.step_s);
+}
+
+static const mujoco_equilibrium *record(const model_eq *eq) {
+  return eq->detail_size == sizeof(mujoco_equilibrium)
+             ? (const mujoco_equilibrium *)(const void *)eq->detail.bytes
+             : NULL;
+}
+
+/* mujoco_equilibrium's fields, units in the names */
+static int eq_fields(const model_eq *eq, model_field *f, int max) {
+  const mujoco_equilibrium *e = record(eq);
+  if (!e || max < 14) return 0;
+  f[0] = (model_field){"Y0_m", MODEL_FIELD_NUMBER, e->Y0, 0, NULL};
+  f[1] = (model_field){"theta_rad", MODEL_FIELD_NUMBER, e->theta, 0, NULL};
+  f[2] = (model_field){"theta_deg", MODEL_FIELD_NUMBER, e->theta * 180 / M_PI, 0, NULL};
+  f[3] = (model_field){"phi_rad", MODEL_FIELD_NUMBER, e->phi, 0, NULL};
+  f[4] = (model_field){"phi_deg", MODEL_FIELD_NUMBER, e->phi * 180 / M_PI, 0, NULL};
+  f[5] = (model_field){"residual_Nm", MODEL_FIELD_NUMBER, e->residual_Nm, 0, NULL};
+  f[6] = (model_field){"residual_rad_s2", MODEL_FIELD_NUMBER, e->residual_rad_s2, 0, NULL};
+  f[7] = (model_field){"relax_steps", MODEL_FIELD_INT, 0, e->relax_steps, NULL};
+  f[8] = (model_field){"settle_simulated_s", MODEL_FIELD_NUMBER, e->settle_s, 0, NULL};
+  f[9] = (model_field){"relax_resets", MODEL_FIELD_INT, 0, e->resets, NULL};
+  f[10] = (model_field){"newton_iterations", MODEL_FIELD_INT, 0, e->newton_its, NULL};
+  f[11] = (model_field){"newton_move_rad", MODEL_FIELD_NUMBER, e->newton_move_rad, 0, NULL};
+  f[12] = (model_field){"omega2_lo_s2", MODEL_FIELD_NUMBER, e->omega2_lo_s2, 0, NULL};
+  f[13] = (model_field){"omega2_hi_s2", MODEL_FIELD_NUMBER, e->omega2_hi_s2, 0, NULL};
+  return 14;
+}
+
+static void eq_words(const model_eq *eq, char *how, char *residual, size_t n) {
+  const mujoco_equilibrium *e = record(eq);
+  snprintf(how, n, "relaxation + Newton");
+  snprintf(residual, n, "residual %.2g N m", e ? e->residual_Nm : NAN);
+}
+
 /* the cost guard's estimate: the relaxation's bound and the run, at 3 us a step (rk4 at 1 ms
    on paper-knm: 0.09 s of CPU for 30 000 steps, docs/mujoco.md "Speed"; euler and implicit
    evaluate once a step, so less) */
@@ -92,5 +138,10 @@ const model_ops model_mujoco_ops = {
     .settle = settle,
     .simulate = simulate,
     .free = model_free,
+    .method = method,
+    .settings = settings,
+    .eq_fields = eq_fields,
+    .eq_words = eq_words,
+    .library = "MuJoCo",
     .cost = cost,
 };

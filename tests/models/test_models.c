@@ -108,6 +108,41 @@ static void test_report_ops(void **state) {
   assert_int_equal(n, 7);
   assert_string_equal(f[5].key, "settle_steps");
   assert_int_equal(f[5].i, 42);
+  /* MuJoCo's table: its integrator and step, its library, its own record */
+  assert_string_equal(model_mujoco_ops.method(&c), "rk4");
+  model_mujoco_ops.settings(&c, buf, sizeof buf);
+  assert_string_equal(buf, "rk4, step 0.001 s");
+  c.mujoco.integrator = CFG_MJ_EULER;
+  c.mujoco.step_s = 2.5e-4;
+  assert_string_equal(model_mujoco_ops.method(&c), "euler");
+  model_mujoco_ops.settings(&c, buf, sizeof buf);
+  assert_string_equal(buf, "euler, step 0.00025 s");
+  assert_string_equal(model_mujoco_ops.library, "MuJoCo");
+  assert_int_equal(model_mujoco_ops.eq_fields(&eq, f, MODEL_FIELD_MAX), 0); /* ODE's record */
+  mujoco_equilibrium je = {0};
+  je.phi = 1.0;
+  je.residual_Nm = 2e-13;
+  je.relax_steps = 1234;
+  je.newton_its = 3;
+  je.omega2_hi_s2 = 900.0;
+  eq.detail_size = sizeof je;
+  memcpy(eq.detail.bytes, &je, sizeof je);
+  n = model_mujoco_ops.eq_fields(&eq, f, MODEL_FIELD_MAX);
+  assert_int_equal(n, 14);
+  assert_string_equal(f[4].key, "phi_deg");
+  assert_true(fabs(f[4].x - 57.29577951308232) < 1e-12); /* 1 rad in degrees */
+  assert_string_equal(f[5].key, "residual_Nm");
+  assert_true(f[5].x == 2e-13);
+  assert_string_equal(f[7].key, "relax_steps");
+  assert_int_equal(f[7].kind, MODEL_FIELD_INT);
+  assert_int_equal(f[7].i, 1234);
+  assert_string_equal(f[10].key, "newton_iterations");
+  assert_int_equal(f[10].i, 3);
+  assert_string_equal(f[13].key, "omega2_hi_s2");
+  assert_true(f[13].x == 900.0);
+  model_mujoco_ops.eq_words(&eq, buf, res, sizeof buf);
+  assert_string_equal(buf, "relaxation + Newton");
+  assert_string_equal(res, "residual 2e-13 N m");
 }
 
 static int no_create(const cfg_config *c, const terrain *tr, void **out, px_err *err) {
