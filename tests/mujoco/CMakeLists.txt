@@ -9,3 +9,9 @@ pitchx_test(mujoco_energy SOURCES test_energy.c mjref.c LIBS ${MJ_TEST_LIBS})
 pitchx_test(mujoco_orphan SOURCES test_orphan.c LIBS pitchx_run)
 add_dependencies(mujoco_orphan pitchx)
 pitchx_test(mujoco_convergence SOURCES test_convergence.c mjref.c LIBS ${MJ_TEST_LIBS})
+# pitchx run with the engine failing in its child: exit 3, one line naming it and the fix
+if(TARGET pitchx)
+  add_test(NAME mujoco_run_fault COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_fault.sh
+    $<TARGET_FILE:pitchx> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(mujoco_run_fault PROPERTIES TIMEOUT 120)
+endif()
