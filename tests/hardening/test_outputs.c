@@ -25,7 +25,9 @@
 
 static char T[4096];
 
-#define LONG "--set run.duration_s=3000"
+/* long, yet under the cost guard's 2 GB of memory with the three models built in (2e6 rows x
+ * 512 B x 3/2 = 1.5 GB; 3000 s was refused by the guard before the outputs were checked) */
+#define LONG "--set run.duration_s=2000"
 #define SHORT "--set run.duration_s=1"
 /* a step far too large for a stiff tyre: the engine runs away (exit 3) */
 #define RUNAWAY                                                                                    \
@@ -294,7 +296,7 @@ static void engine_dies_with_pitchx(void **state) {
   (void)state;
   static hx_proc p;
   memset(&p, 0, sizeof p);
-  hx_args(&p, "run paper-knm --set run.duration_s=3000 --set terrain.profile=flat --out orphan", T);
+  hx_args(&p, "run paper-knm " LONG " --set terrain.profile=flat --out orphan", T);
   p.cwd = T;
   hx_start(&p);
   pid_t eng = engine_of(&p);
