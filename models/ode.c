@@ -115,6 +115,22 @@ static void eq_words(const model_eq *eq, char *how, char *residual, size_t n) {
   snprintf(residual, n, "residual %.2g rad/s^2", e ? e->residual_rad_s2 : NAN);
 }
 
+/* the cost guard's estimate: the settling's bound and the run, at 2.3 us a step
+   (docs/hardening.md's one-hour simulate runs) */
+static void cost(const cfg_config *c, model_cost *out) {
+  out->steps = (c->mbd.settle_max_s + c->run.duration_s) / c->mbd.step_s;
+  out->wall_s = out->steps * 2.3e-6;
+  /* with [mbd] step = adaptive step_s is the largest step: a lower bound of the run's steps
+     (the upper: duration_s / min_step_s) */
+  out->what = c->mbd.step == CFG_MBD_ADAPTIVE
+                  ? "ODE engine steps at the largest step ((mbd.settle_max_s + run.duration_s) / "
+                    "mbd.step_s; mbd.step = adaptive takes at least that many, at most "
+                    "run.duration_s / mbd.min_step_s)"
+                  : "ODE engine steps ((mbd.settle_max_s + run.duration_s) / mbd.step_s)";
+  out->short_name = "ODE steps";
+  out->fix = "a larger mbd.step_s or a shorter run.duration_s";
+}
+
 const model_ops model_ode_ops = {
     .version = MODEL_OPS_VERSION,
     .name = "ode",
@@ -131,4 +147,5 @@ const model_ops model_ode_ops = {
     .eq_fields = eq_fields,
     .eq_words = eq_words,
     .library = "ODE",
+    .cost = cost,
 };
