@@ -337,6 +337,40 @@ static int check_stable(loader *L, px_err *err) {
                   n == 1 ? "" : "s", period);
 }
 
+/* [mujoco] step_s against the same wheel hop: the MuJoCo model's wheel is the point mass m1
+ * (its arm's inertia, 1e-15 kg m^2 by default, adds J/Lt^2 and only lowers omega, so the bound
+ * from m1 alone is the conservative one); rk4 has the rk4 bound, euler and implicit (implicit in
+ * the velocity only, the tyre's spring still explicit) the semi-implicit Euler bound
+ * 2 / (omega (zeta + sqrt(zeta^2 + 1))). The engine ran away in its settling there (exit 3
+ * after the other engines' work) before this check. */
+static int check_stable_mujoco(loader *L, px_err *err) {
+  const cfg_config *c = L->c;
+  cfg_hop hp;
+  cfg_hop_estimate(c, &hp);
+  int rk4 = c->mujoco.integrator == CFG_MJ_RK4;
+  double bound = rk4 ? hp.bound_rk4 : 2.0 / (hp.omega * (hp.zeta + sqrt(hp.zeta * hp.zeta + 1.0)));
+  double h = c->mujoco.step_s, lim = CFG_HOP_MARGIN * bound;
+  if (h < lim) return PX_OK;
+  int i = key_index("mujoco", "step_s");
+  /* the example: the fewest steps of 1, 2, 4, 5 x 10^k per output interval at most half the
+   * bound, so that its printed value divides 1/output_hz exactly as [mujoco] step_s must */
+  double period = 1.0 / c->run.output_hz, n = 1;
+  static const double mant[4] = {1, 2, 4, 5};
+  for (int k = 0; period / n > 0.5 * bound && k < 80; k++)
+    n = mant[k % 4] * pow(10.0, k / 4);
+  char shown[80];
+  px_fmt_shortest(shown, sizeof shown, h, NULL);
+  return key_fail(L, i, err,
+                  "[mujoco] step_s (integrator = %s): read '%s' s; the wheel hop, omega = "
+                  "sqrt((kt + k/Lt^2)/m1) = %.4g rad/s (%.4g Hz, damping ratio %.3g), makes "
+                  "MuJoCo's %s unstable from about %.3g s; accepted: step_s below %.3g s (%.0f %% "
+                  "of that), e.g. %.6g s (%.0f step%s per output interval 1/output_hz = %.6g s)",
+                  cfg_mj_integrator_names[c->mujoco.integrator],
+                  L->from[i] != FROM_NONE ? L->text[i] : shown, hp.omega, hp.omega / (2.0 * M_PI),
+                  hp.zeta, rk4 ? "rk4" : "semi-implicit step", bound, lim, 100.0 * CFG_HOP_MARGIN,
+                  period / n, n, n == 1 ? "" : "s", period);
+}
+
 /* profiles whose table is a measured course of its own length (not generated on demand) */
 static int measured_profile(cfg_profile p) {
   return p == CFG_PROF_APG || p == CFG_PROF_CSV || p == CFG_PROF_CRG ||
@@ -474,7 +508,7 @@ static int finish(loader *L, px_err *err) {
                     "start_s = %.17g (s)",
                     L->text[iend], c->compare.start_s);
 
-  if (check_step(L, err) || check_stable(L, err)) return PX_EINPUT;
+  if (check_step(L, err) || check_stable(L, err) || check_stable_mujoco(L, err)) return PX_EINPUT;
   int idur = key_index("run", "duration_s");
   if (L->from[idur] != FROM_NONE && llround(c->run.duration_s * c->run.output_hz) < 1)
     return key_fail(L, idur, err,

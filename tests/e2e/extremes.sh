@@ -58,19 +58,27 @@ refused "[mbd] step_s: read '0.05' s; the wheel hop" run.output_hz=20 mbd.step_s
 refused "accepted: step_s below 4.16e-05 s" station.arm_length_m=0.01
 refused "[analytic] max_step_s (integrator = rk4): read '0.02' s" analytic.integrator=rk4 \
   analytic.max_step_s=0.02
+# the MuJoCo engine's fixed step against the same wheel hop (it ran away in its settling, exit 3,
+# after the other engines' work): refused at load with a step that divides 1/output_hz
+refused "[mujoco] step_s (integrator = rk4): read '0.001' s; the wheel hop" \
+  station.tire_stiffness_N_per_m=1e11
+refused "accepted: step_s below 0.000389 s (80 % of that), e.g. 0.0002 s" \
+  station.torsion_stiffness_Nm_per_rad=1e9
+refused "[mujoco] step_s (integrator = euler): read '2e-4' s" station.unsprung_mass_kg=0.1 \
+  mbd.step_s=1e-5 mujoco.integrator=euler mujoco.step_s=2e-4
 # the ends of the ranges that run at the default step, and those that run at the step the
 # refusal gives
 runs station.sprung_mass_kg=1e7
 runs station.sprung_mass_kg=1
-runs station.tire_stiffness_N_per_m=1e11
+runs station.tire_stiffness_N_per_m=1e11 mujoco.step_s=5e-5
 runs station.tire_stiffness_N_per_m=1e3
-runs station.torsion_stiffness_Nm_per_rad=1e9
+runs station.torsion_stiffness_Nm_per_rad=1e9 mujoco.step_s=2e-4
 runs station.torsion_stiffness_Nm_per_rad=1
 runs station.hinge_to_station_m=100
 runs station.hinge_to_station_m=0.01
 runs station.arm_length_m=10
-runs station.arm_length_m=0.01 mbd.step_s=2.5e-5
-runs station.unsprung_mass_kg=0.1 mbd.step_s=1e-5
+runs station.arm_length_m=0.01 mbd.step_s=2.5e-5 mujoco.step_s=2.5e-5
+runs station.unsprung_mass_kg=0.1 mbd.step_s=1e-5 mujoco.step_s=1e-5
 runs station.pivot_drop_m=10
 runs station.gravity_m_per_s2=100
 runs station.gravity_m_per_s2=0.1
