@@ -91,7 +91,7 @@ int run_guard_check(const cfg_config *c, run_guard_kind k, int allow_long, px_er
   const char *what = NULL, *fix = NULL;
   double value = 0, limit = 0;
   if (!(e.memory_B <= RUN_GUARD_MAX_MEMORY_B)) {
-    what = "bytes held in memory (output rows x 512 B per reading)";
+    what = "bytes held in memory (output rows x 256 B per model and reading)";
     fix = "a lower run.output_hz or a shorter run.duration_s (pitchx simulate streams a long "
           "run to CSV at a constant memory)";
     value = e.memory_B;

@@ -509,3 +509,25 @@ int hx_find_tmp(const char *dir, pid_t pid, char *out, size_t n) {
   closedir(d);
   return found;
 }
+
+/* the registered models as `pitchx --help` lists them on its simulate line ("run one model (a,
+ * b or c) ..."): the expected set of a run, read from the binary's usage text, not from the
+ * report or guard code under test */
+int hx_models(char names[][32], int max) {
+  hx_proc *p = hx_run_in("--help", NULL, 30);
+  const char *s = strstr(p->out, "run one model (");
+  if (!s) return 0;
+  s += strlen("run one model (");
+  int n = 0;
+  while (*s && *s != ')' && n < max) {
+    size_t k = strcspn(s, ",) ");
+    if (k > 0 && k < 32 && strncmp(s, "or", k) != 0) {
+      memcpy(names[n], s, k);
+      names[n++][k] = '\0';
+    }
+    s += k;
+    while (*s == ',' || *s == ' ')
+      s++;
+  }
+  return n;
+}

@@ -82,6 +82,10 @@ int hx_leftovers(const char *dir, char *buf, size_t n);
  * out, 0 when there is none. */
 int hx_find_tmp(const char *dir, pid_t pid, char *out, size_t n);
 
+/* The registered models as `pitchx --help` lists them (its simulate line), at most max names
+ * into names; returns their number (0 when the line is missing). */
+int hx_models(char names[][32], int max);
+
 /* rm -r */
 void hx_remove_tree(const char *path);
 /* writes len bytes to path; 0 or -1 */

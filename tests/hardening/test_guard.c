@@ -4,7 +4,7 @@
  *    line that gives the estimate, the limit and "--allow-long", nothing created, within
  *    seconds (before the guard they ran for hours or grew to 10 GB);
  *  - --allow-long is one shared option of run, paper, simulate and study, refused elsewhere;
- *  - the memory estimate (rows x 512 B) against the measured growth of the peak RSS between two
+ *  - the memory estimate (rows x 256 B x the models `pitchx --help` lists) against the measured growth of the peak RSS between two
  *    run lengths (the child's ru_maxrss): within a factor 0.5 .. 1.5;
  *  - the issue's absurd stations (the old release took 68 s at kt = 1e12 and hours at 1e15)
  *    are refused at load now, exit 2 in one line with the key's range.
@@ -57,11 +57,24 @@ static void refuses_tiny_steps(void **state) {
           "pitchx study");
 }
 
+/* the registered models (`pitchx --help`): every one holds a trace of the run in memory */
+static int nmodels(void) {
+  char names[16][32];
+  int n = hx_models(names, 16);
+  assert_true(n >= 2);
+  return n;
+}
+
 static void refuses_memory(void **state) {
   (void)state;
-  /* 1e8 rows in memory: grew to 10.4 GB RSS before the guard */
+  /* 1e8 rows in memory: grew to 10.4 GB RSS before the guard (two models); 256 B a row for
+   * each registered model (hardening_memory's measured 25.6 MB for 50 000 rows of two) */
+  char gb[64];
+  snprintf(gb, sizeof gb, "%.3g GB", 1e8 * 256.0 * nmodels() / 1e9);
   refused("run paper-knm --set run.duration_s=1e5 --set terrain.profile=flat --out gout",
-          "bytes held in memory", "51.2 GB");
+          "bytes held in memory", gb);
+  refused("run paper-knm --set run.duration_s=1e5 --set terrain.profile=flat --out gout",
+          "256 B per model", gb);
 }
 
 static void allow_long_is_shared(void **state) {
@@ -93,9 +106,11 @@ static void memory_estimate_holds(void **state) {
   char a0[512], a1[512];
   snprintf(a0, sizeof a0, "%s10", base);
   snprintf(a1, sizeof a1, "%s60", base);
-  double growth = peak_rss(a1) - peak_rss(a0), estimate = 50000.0 * 512.0;
-  printf("run 10 s -> 60 s: peak RSS grows %.1f MB; the guard's estimate %.1f MB\n", growth / 1e6,
-         estimate / 1e6);
+  /* 50 000 rows more, 256 B a row for each registered model */
+  int n = nmodels();
+  double growth = peak_rss(a1) - peak_rss(a0), estimate = 50000.0 * 256.0 * n;
+  printf("run 10 s -> 60 s, %d models: peak RSS grows %.1f MB; the guard's estimate %.1f MB\n", n,
+         growth / 1e6, estimate / 1e6);
   assert_true(growth > 0.5 * estimate && growth < 1.5 * estimate);
 }
 
