@@ -25,7 +25,10 @@
 
 static char T[4096];
 
-#define LONG "--set run.duration_s=3000"
+/* long enough that running the models first would meet the timeout; --allow-long so that the
+ * cost guard (whose memory estimate grows with the registered models: 3000 s of three is above
+ * its 2 GB) does not refuse it first */
+#define LONG "--set run.duration_s=3000 --allow-long"
 #define SHORT "--set run.duration_s=1"
 /* dWorldQuickStep over-relaxed: the engine runs away (exit 3) within 0.11 s (a step too large
  * for the tyre is refused before work now, exit 2) */
@@ -295,7 +298,7 @@ static void engine_dies_with_pitchx(void **state) {
   (void)state;
   static hx_proc p;
   memset(&p, 0, sizeof p);
-  hx_args(&p, "run paper-knm --set run.duration_s=3000 --set terrain.profile=flat --out orphan", T);
+  hx_args(&p, "run paper-knm " LONG " --set terrain.profile=flat --out orphan", T);
   p.cwd = T;
   hx_start(&p);
   pid_t eng = engine_of(&p);

@@ -26,6 +26,15 @@
 
 static char T[4096];
 
+/* the files of one reading's folder: report.json, junit.xml, report.md, report.html,
+ * terrain.csv and one NAME.csv for each model `pitchx --help` lists */
+static int reading_files(void) {
+  char names[16][32];
+  int n = hx_models(names, 16);
+  assert_true(n >= 2);
+  return 5 + n;
+}
+
 static void run_paper(const char *out, int det) {
   static hx_proc p;
   memset(&p, 0, sizeof p);
@@ -94,7 +103,7 @@ static void deterministic_paper(void **state) {
   int d1 = compare_trees(a, b, "", &na, 1);
   int d2 = compare_trees(b, a, "", &nb, 0); /* nothing only in b */
   printf("%d files, %d differ\n", na, d1 + d2);
-  assert_int_equal(na, 18); /* 4 combined + 7 per reading */
+  assert_int_equal(na, 4 + 2 * reading_files()); /* 4 combined + each reading's */
   assert_int_equal(d1 + d2, 0);
 
   run_paper("c", 0);
@@ -158,7 +167,7 @@ static void engine_order(void **state) {
   run_paper_held("second-held", 1);
   int n = 0, d = compare_both_ways("first-held", "second-held", &n);
   printf("%d files, %d differ\n", n, d);
-  assert_int_equal(n, 18);
+  assert_int_equal(n, 4 + 2 * reading_files());
   assert_int_equal(d, 0);
 }
 
@@ -186,7 +195,7 @@ static void paper_reading_is_run(void **state) {
     printf("pitchx run %s against paper's %s/:\n", names[k], names[k]);
     int n = 0, d = compare_both_ways(out, sub, &n);
     printf("%d files, %d differ\n", n, d);
-    assert_int_equal(n, 7);
+    assert_int_equal(n, reading_files());
     assert_int_equal(d, 0);
   }
 }
