@@ -131,3 +131,29 @@ int e2e_rendered_plots(const char *html_path) {
   th_rmtree(dir);
   return n;
 }
+
+int e2e_models(char names[][32], int max) {
+  char cmd[4400];
+  snprintf(cmd, sizeof cmd, "'%s' --help", PITCHX_EXE);
+  FILE *f = popen(cmd, "r");
+  if (!f) return 0;
+  char line[1024];
+  int n = 0;
+  while (fgets(line, sizeof line, f)) {
+    const char *s = strstr(line, "run one model (");
+    if (!s || n) continue;
+    s += strlen("run one model (");
+    while (*s && *s != ')' && n < max) {
+      size_t k = strcspn(s, ",) ");
+      if (k > 0 && k < 32 && strncmp(s, "or", k) != 0) {
+        memcpy(names[n], s, k);
+        names[n++][k] = '\0';
+      }
+      s += k;
+      while (*s == ',' || *s == ' ')
+        s++;
+    }
+  }
+  pclose(f);
+  return n;
+}

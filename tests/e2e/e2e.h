@@ -40,6 +40,10 @@ int e2e_json_true(const char *json_path, const char *expr);
       assert_int_equal(e2e_v_, (want));                                                            \
   } while (0)
 void e2e_tool_missing(const char *file, int line);
+/* The registered models as `pitchx --help` lists them on its simulate line ("run one model (a,
+ * b or c) ..."), at most max into names; returns their number. The expected set of a run, read
+ * from the binary's usage text rather than from the report code under test. */
+int e2e_models(char names[][32], int max);
 /* 1 when path exists */
 int e2e_exists(const char *path);
 

@@ -58,10 +58,20 @@ static void ride_bisection_brackets_known_crossing(void **state) {
   snprintf(path, sizeof path, "%s/ride/ride.csv", e2e_dir);
   char *csv = th_slurp(path, NULL);
   assert_non_null(csv);
-  assert_non_null(strstr(csv, "speed_kmh,distance_m,absorbed_power_analytic_W,"
-                              "absorbed_power_ode_W,wk_rms_analytic_m_s2,wk_rms_ode_m_s2,"
-                              "ride_limiting_speed_analytic_kmh,ride_limiting_speed_ode_kmh,"
-                              "status_analytic,status_ode\n"));
+  /* a column group per quantity, in it one column per model `pitchx --help` lists */
+  char names[16][32], head[4096] = "speed_kmh,distance_m";
+  int nm = e2e_models(names, 16);
+  assert_true(nm >= 2);
+  static const char *const group[4][2] = {{"absorbed_power_", "_W"},
+                                          {"wk_rms_", "_m_s2"},
+                                          {"ride_limiting_speed_", "_kmh"},
+                                          {"status_", ""}};
+  for (int g = 0; g < 4; g++)
+    for (int m = 0; m < nm; m++)
+      snprintf(head + strlen(head), sizeof head - strlen(head), ",%s%s%s", group[g][0], names[m],
+               group[g][1]);
+  strcat(head, "\n");
+  assert_non_null(strstr(csv, head));
   free(csv);
   snprintf(path, sizeof path, "%s/ride/ride.json", e2e_dir);
   char expr[2048];

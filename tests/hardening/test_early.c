@@ -126,8 +126,18 @@ static void ride_says_how_it_ended(const char *limit, const char *out, const cha
   snprintf(rel, sizeof rel, "%s/ride.csv", out);
   char *csv = slurp(rel);
   assert_null(strstr(csv, "nan"));
-  assert_non_null(strstr(csv, ",status_analytic,status_ode\n"));
-  snprintf(expect, sizeof expect, ",,%s,%s\n", status, status);
+  /* one status column per model `pitchx --help` lists, each with the same ending */
+  char names[16][32], head[1024] = "", row[1024] = ",";
+  int nm = hx_models(names, 16);
+  assert_true(nm >= 2);
+  for (int m = 0; m < nm; m++) {
+    snprintf(head + strlen(head), sizeof head - strlen(head), ",status_%s", names[m]);
+    snprintf(row + strlen(row), sizeof row - strlen(row), ",%s", status);
+  }
+  strcat(head, "\n");
+  strcat(row, "\n");
+  assert_non_null(strstr(csv, head));
+  snprintf(expect, sizeof expect, "%s", row);
   assert_non_null(strstr(csv, expect));
   free(csv);
   snprintf(rel, sizeof rel, "%s/ride.html", out);
