@@ -10,7 +10,7 @@
  *   handler jumps back, the station is then unusable;
  * - bad input before any work: a step that does not divide the output interval, an arm
  *   inertia below MuJoCo's floor, an unknown integrator in a hand-filled config, an unsprung
- *   mass the key table accepts and MuJoCo's compiler does not (1e-16 kg). */
+ *   mass below its key's range (1e-16 kg, which MuJoCo's compiler would refuse too). */
 #include "mjref.h"
 
 #include <math.h>
@@ -174,11 +174,15 @@ static void bad_input(void **st) {
   assert_int_equal(mujoco_create(&c, &tr, &s, &e), PX_EINPUT);
   assert_non_null(strstr(e.msg, "[mujoco] integrator: read 7"));
   preset(&c);
-  c.station.m1 = 1e-16; /* within the key's range, below what MuJoCo's compiler accepts */
+  /* below what MuJoCo's compiler accepts: once within the key's range (and refused by the
+   * compiler, "compiler refused ... Object name = arm"), now below its physical range (0.1 kg,
+   * docs/config.md), refused by the engine's own check of the hand-filled config first */
+  c.station.m1 = 1e-16;
   assert_int_equal(mujoco_create(&c, &tr, &s, &e), PX_EINPUT);
   printf("  %s\n", e.msg);
-  assert_non_null(strstr(e.msg, "compiler refused"));
-  assert_non_null(strstr(e.msg, "Object name = arm"));
+  assert_non_null(strstr(e.msg, "[station] unsprung_mass_kg: read 9.9999999999999998e-17"));
+  assert_non_null(strstr(e.msg, "[0.1, 1e+06] (kg)"));
+  assert_null(strstr(e.msg, "compiler refused"));
   assert_null(strchr(e.msg, '\n'));
   preset(&c);
   c.station.I = 4000.0; /* below m (L/2)^2 = 4500 */
