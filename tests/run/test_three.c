@@ -2,7 +2,8 @@
  * `pitchx paper` (their library pipelines: run_both + run_write_reports, run_paper) with no
  * other change.
  *
- * The model is the analytic table under the name "analytic-rk4" whose create forces the rk4
+ * The model is the analytic table under the name "analytic-rk4" (registered after the built-in
+ * engines, listed by hand below) whose create forces the rk4
  * integrator (1 ms steps). Expected, independently of the reports' code:
  *  - three models in registry order, and three pairs: ode against analytic and analytic-rk4
  *    against analytic (gated), analytic-rk4 against ode (information);
@@ -39,6 +40,12 @@
 #include <unistd.h>
 
 static char dir[] = "/tmp/pitchx-three-XXXXXX";
+/* the engines built into pitchx, in registry order (analytic/, mbd/, mujoco/: docs/architecture.md;
+ * written here by hand, not read from the registry under test); the test's model registers
+ * after them, so a run has NB + 1 models */
+static const char *const builtin[] = {"analytic", "ode", "mujoco"};
+#define NB (int)(sizeof builtin / sizeof builtin[0])
+#define NM (NB + 1)
 static int stiffer; /* 1: the third model's tyre is 5 % stiffer (read in the child after fork) */
 
 static int rk4_create(const cfg_config *c, const terrain *tr, void **out, px_err *err) {
@@ -113,9 +120,9 @@ static void short_config(const char *preset, cfg_config *c) {
 
 /* the files of one run's folder: each model's trace, report.json, junit.xml, report.md */
 static void check_run_folder(const char *folder, const char *cfgname, size_t rows) {
-  static const char *const names[3] = {"analytic", "ode", "analytic-rk4"};
-  for (int k = 0; k < 3; k++)
-    check_csv(folder, names[k], rows);
+  for (int k = 0; k < NB; k++)
+    check_csv(folder, builtin[k], rows);
+  check_csv(folder, "analytic-rk4", rows);
   char path[512], cls[128];
   snprintf(path, sizeof path, "%s/report.json", folder);
   char *json = slurp(path);
@@ -123,7 +130,8 @@ static void check_run_folder(const char *folder, const char *cfgname, size_t row
   want(json, path, "\"name\": \"analytic-rk4\"");
   want(json, path, "\"more_comparisons\": [");
   want(json, path, "\"more_pairs\": [");
-  assert_int_equal(count(json, "\"test\": \"analytic-rk4\""), 4); /* 2 pairs x (cmp, ride) */
+  /* its pairs, against each built-in model, x (cmp, ride) */
+  assert_int_equal(count(json, "\"test\": \"analytic-rk4\""), 2 * NB);
   want(json, path,
        "\"reference\": \"ode\",\n      \"test\": \"analytic-rk4\",\n      \"gated\": "
        "false");
@@ -159,18 +167,34 @@ static void test_run_reports_three_models(void **state) {
   px_err err = {0};
   int rc = run_both(&c, &r, &err);
   if (rc != PX_OK) fail_msg("run: %d: %s", rc, err.msg);
-  assert_int_equal(r.nmodel, 3);
-  assert_ptr_equal(r.model[2].ops, &rk4_ops);
-  assert_int_equal(r.npair, 3);
-  size_t want_pairs[3][3] = {{0, 1, 1}, {0, 2, 1}, {1, 2, 0}};
-  for (int p = 0; p < 3; p++) {
-    assert_int_equal(r.pair[p].ref, want_pairs[p][0]);
-    assert_int_equal(r.pair[p].test, want_pairs[p][1]);
-    assert_int_equal(r.pair[p].gated, (int)want_pairs[p][2]);
-    assert_true(r.pair[p].cmp.ncrit > 0);
-  }
+  assert_int_equal(r.nmodel, NM);
+  for (int k = 0; k < NB; k++)
+    assert_string_equal(r.model[k].ops->name, builtin[k]);
+  assert_ptr_equal(r.model[NM - 1].ops, &rk4_ops);
+  /* every engine against the reference (gated), then every pair of engines (information) */
+  assert_int_equal(r.npair, NM * (NM - 1) / 2);
+  int p = 0;
+  for (int i = 0; i < NM; i++)
+    for (int k = i + 1; k < NM; k++) {
+      int at = i == 0 ? k - 1 : p; /* gated pairs first */
+      if (i == 0) {
+        assert_int_equal(r.pair[at].ref, 0);
+        assert_int_equal(r.pair[at].test, k);
+        assert_int_equal(r.pair[at].gated, 1);
+      }
+      p++;
+    }
+  p = NM - 1;
+  for (int i = 1; i < NM; i++)
+    for (int k = i + 1; k < NM; k++, p++) {
+      assert_int_equal(r.pair[p].ref, i);
+      assert_int_equal(r.pair[p].test, k);
+      assert_int_equal(r.pair[p].gated, 0);
+    }
+  for (int q = 0; q < NM * (NM - 1) / 2; q++)
+    assert_true(r.pair[q].cmp.ncrit > 0);
   /* rk4 at 1 ms against CVODE: the same answer well within the gates */
-  assert_int_equal(r.pair[1].cmp.status, PX_OK);
+  assert_int_equal(r.pair[NM - 2].cmp.status, PX_OK);
   char folder[256];
   snprintf(folder, sizeof folder, "%s/run", dir);
   assert_int_equal(mkdir(folder, 0777), 0);
@@ -192,15 +216,16 @@ static void test_run_reports_three_models(void **state) {
   run_free(&r);
 }
 
-/* the cost guard counts the third trace: 1501 rows x 512 B x 3/2 held, x (530 + 244) B written */
+/* the cost guard counts every trace: 1501 rows x 256 B x NM held, x (530 + 244 (NM - 2)) B
+ * written */
 static void test_guard_counts_three_models(void **state) {
   (void)state;
   static cfg_config c;
   short_config("paper-knm", &c);
   run_estimate e;
   run_guard_estimate(&c, RUN_GUARD_RUN, &e);
-  assert_true(fabs(e.memory_B - 1152768.0) < 1e-6);
-  assert_true(fabs(e.output_B - 1161774.0) < 1e-6);
+  assert_true(fabs(e.memory_B - 1501.0 * 256.0 * NM) < 1e-6);
+  assert_true(fabs(e.output_B - 1501.0 * (530.0 + 244.0 * (NM - 2))) < 1e-6);
 }
 
 static void test_third_model_gates_the_verdict(void **state) {
@@ -214,8 +239,8 @@ static void test_third_model_gates_the_verdict(void **state) {
   stiffer = 0;
   assert_int_equal(rc, PX_FAIL);
   assert_int_equal(r.verdict, PX_FAIL);
-  assert_int_equal(r.pair[0].cmp.status, PX_OK);   /* ode against analytic */
-  assert_int_equal(r.pair[1].cmp.status, PX_FAIL); /* the stiffer model against analytic */
+  assert_int_equal(r.pair[0].cmp.status, PX_OK);        /* ode against analytic */
+  assert_int_equal(r.pair[NM - 2].cmp.status, PX_FAIL); /* the stiffer model against analytic */
   char folder[256]; /* its report.json: verdict fail with the first comparison's pass */
   snprintf(folder, sizeof folder, "%s/fail", dir);
   assert_int_equal(mkdir(folder, 0777), 0);
@@ -271,13 +296,13 @@ static void test_ride_reports_three_models(void **state) {
   static run_ride_course rc;
   px_err err = {0};
   if (run_ride_course_search(&c, &o, &rc, &err)) fail_msg("ride: %s", err.msg);
-  assert_int_equal(rc.nmodel, 3);
-  assert_string_equal(rc.name[2], "analytic-rk4");
+  assert_int_equal(rc.nmodel, NM);
+  assert_string_equal(rc.name[NM - 1], "analytic-rk4");
   assert_true(rc.nev >= 2);
   for (size_t i = 0; i < rc.nev; i++) { /* rk4 at 1 ms gives the reference's power */
-    assert_int_equal(rc.ev[i].nmodel, 3);
-    assert_true(rc.ev[i].p_w[2] > 0);
-    assert_true(fabs(rc.ev[i].p_w[2] / rc.ev[i].p_w[0] - 1) < 1e-3);
+    assert_int_equal(rc.ev[i].nmodel, NM);
+    assert_true(rc.ev[i].p_w[NM - 1] > 0);
+    assert_true(fabs(rc.ev[i].p_w[NM - 1] / rc.ev[i].p_w[0] - 1) < 1e-3);
   }
   char out[256], path[512];
   snprintf(out, sizeof out, "%s/ride", dir);
@@ -291,8 +316,11 @@ static void test_ride_reports_three_models(void **state) {
   free(json);
   snprintf(path, sizeof path, "%s/ride.csv", out);
   char *csv = slurp(path);
-  want(csv, path, ",wk_rms_ode_m_s2,wk_rms_analytic-rk4_m_s2,");
-  want(csv, path, ",status_ode,status_analytic-rk4\n");
+  char col[128];
+  snprintf(col, sizeof col, ",wk_rms_%s_m_s2,wk_rms_analytic-rk4_m_s2,", builtin[NB - 1]);
+  want(csv, path, col);
+  snprintf(col, sizeof col, ",status_%s,status_analytic-rk4\n", builtin[NB - 1]);
+  want(csv, path, col);
   free(csv);
   snprintf(path, sizeof path, "%s/ride.html", out);
   char *html = slurp(path);
@@ -328,7 +356,7 @@ static void test_sweep_reports_three_models(void **state) {
     snprintf(path, sizeof path, "%s/cases/%d.json", out, id);
     char *json = slurp(path);
     want(json, path, "\"more_pairs\": [");
-    assert_int_equal(count(json, "\"test\": \"analytic-rk4\""), 2);
+    assert_int_equal(count(json, "\"test\": \"analytic-rk4\""), NB); /* against each */
     free(json);
     snprintf(path, sizeof path, "%s/runs/%d", out, id);
     check_run_folder(path, "paper-knm", 1501);
