@@ -514,8 +514,12 @@ int hx_find_tmp(const char *dir, pid_t pid, char *out, size_t n) {
  * b or c) ..."): the expected set of a run, read from the binary's usage text, not from the
  * report or guard code under test */
 int hx_models(char names[][32], int max) {
-  hx_proc *p = hx_run_in("--help", NULL, 30);
-  const char *s = strstr(p->out, "run one model (");
+  static hx_proc p; /* its own: a caller may still hold hx_run_in's result */
+  memset(&p, 0, sizeof p);
+  hx_args(&p, "--help", NULL);
+  p.timeout_s = 30;
+  hx_run(&p);
+  const char *s = strstr(p.out, "run one model (");
   if (!s) return 0;
   s += strlen("run one model (");
   int n = 0;

@@ -35,7 +35,12 @@ static int count(const char *text, const char *needle) {
 /* every progress line well formed, monotone per model; returns their number */
 static int check_lines(const char *err, double duration_s) {
   int n = 0;
-  double last_pct[2] = {-1, -1}, last_spent[2] = {-1, -1};
+  char names[16][32]; /* every model `pitchx --help` lists runs and may report progress */
+  int nm = hx_models(names, 16);
+  assert_true(nm >= 2);
+  double last_pct[16], last_spent[16];
+  for (int k = 0; k < 16; k++)
+    last_pct[k] = last_spent[k] = -1;
   for (const char *s = strstr(err, "pitchx: progress: "); s;
        s = strstr(s + 1, "pitchx: progress: ")) {
     char model[32] = "", tail[128] = "";
@@ -44,7 +49,10 @@ static int check_lines(const char *err, double duration_s) {
                      model, &pct, &t, &of, &spent, tail);
     printf("  %.*s\n", (int)strcspn(s, "\n"), s);
     assert_true(got == 6 || (got == 5 && pct == 0)); /* no estimate before any progress */
-    assert_true(!strcmp(model, "analytic") || !strcmp(model, "ode"));
+    int m = 0;
+    while (m < nm && strcmp(model, names[m]) != 0)
+      m++;
+    if (m == nm) fail_msg("progress line of '%s', not a registered model", model);
     assert_true(pct >= 0 && pct <= 100);
     assert_true(t >= 0 && t <= of);
     assert_float_equal(of, duration_s, 1e-9);
@@ -58,7 +66,6 @@ static int check_lines(const char *err, double duration_s) {
         fail_msg("estimate %g s left, accepted [%g, %g] from %g s spent at f = %g", left, lo,
                  hi + 0.5, spent, f);
     }
-    int m = !strcmp(model, "ode");
     assert_true(pct >= last_pct[m] && spent >= last_spent[m]);
     last_pct[m] = pct, last_spent[m] = spent;
     n++;
