@@ -58,13 +58,19 @@ static void paper_full(void **state) {
   snprintf(path, sizeof path, "%s/p/junit.xml", e2e_dir);
   v = e2e_junit(path);
   E2E_EXPECT(v, 0);
-  /* read as a CI server does: paper-knm's 12 criteria (6 on each of the 2 default gated
-   * channels) pass, the printed reading's 12 are skipped, not passed */
-  v = th_junitparser_counts(path, 19, 0, 19, 0);
+  /* read as a CI server does, with the models `pitchx --help` lists (N): a pair's 19 criteria
+   * for each of the N (N - 1) / 2 pairs of a reading, the N - 1 against the reference gated,
+   * the engine pairs information only (skipped); paper-knm's gated pairs pass, every case of
+   * the printed reading is skipped, not passed */
+  char names[16][32];
+  int nm = e2e_models(names, 16);
+  assert_true(nm >= 2);
+  int pairs = nm * (nm - 1) / 2, gated = nm - 1;
+  v = th_junitparser_counts(path, 19 * gated, 0, 19 * (pairs - gated) + 19 * pairs, 0);
   E2E_EXPECT(v, 0);
-  /* paper-knm's own folder is `pitchx run paper-knm`'s report: its 12 pass */
+  /* paper-knm's own folder is `pitchx run paper-knm`'s report: its gated pairs pass */
   snprintf(path, sizeof path, "%s/p/paper-knm/junit.xml", e2e_dir);
-  v = th_junitparser_counts(path, 19, 0, 0, 0);
+  v = th_junitparser_counts(path, 19 * gated, 0, 19 * (pairs - gated), 0);
   E2E_EXPECT(v, 0);
   snprintf(path, sizeof path, "%s/p/junit.xml", e2e_dir);
   char *x = th_slurp(path, NULL);
