@@ -128,11 +128,11 @@ static int guard_all(const cli_args *a, const cfg_config *cc, size_t n, const ru
   }
   if (all.wall_s > RUN_RIDE_MAX_WALL_S && !a->allow_long)
     return px_errorf(err, PX_EINPUT,
-                     "%s: the ride search would take at most %d runs of both models, estimated "
+                     "%s: the ride search would take at most %d runs of every model, estimated "
                      "%.0f min, above the limit of %.0f min; to proceed: fewer courses, a larger "
                      "--speed-step or --tol-kmh, a lower --speed-max, or --allow-long",
                      cc[0].name, all.runs, all.wall_s / 60, RUN_RIDE_MAX_WALL_S / 60);
-  px_eprintf("pitchx: ride: %zu course(s), at most %d runs of both models, estimated at "
+  px_eprintf("pitchx: ride: %zu course(s), at most %d runs of every model, estimated at "
              "most %.0f s\n",
              n, all.runs, all.wall_s);
   return PX_OK;

@@ -255,11 +255,11 @@ static void hostile_ride_and_terrain(void **state) {
   hx_proc *p = run(SINE "--set ride.start_s=1 --limit-w 1000 --speed-from 8 --speed-step 150 "
                         "--tol-kmh 0.001 --out g8");
   assert_int_equal(p->code, 0);
-  assert_non_null(strstr(p->err, "at most 1 runs of both models"));
+  assert_non_null(strstr(p->err, "at most 1 runs of every model"));
   /* a step of 1e308 km/h: log2 of step / tol overflowed into a negative count */
   p = run(SINE "--set ride.start_s=1 --speed-from 8 --speed-step 1e308 --tol-kmh 0.001 --out g9");
   assert_int_equal(p->code, 0);
-  assert_non_null(strstr(p->err, "at most 1 runs of both models"));
+  assert_non_null(strstr(p->err, "at most 1 runs of every model"));
   /* a Nyquist refusal at a later stepped speed advises a lower --speed-max */
   const char *h[] = {"a --speed-max below 1e+306 km/h avoids it", "Nyquist"};
   refused(SINE "--set ride.start_s=1 --speed-from 8 --speed-step 1e306 --speed-max 1e308 --out "
