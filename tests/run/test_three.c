@@ -5,8 +5,8 @@
  * The model is the analytic table under the name "analytic-rk4" (registered after the built-in
  * engines, listed by hand below) whose create forces the rk4
  * integrator (1 ms steps). Expected, independently of the reports' code:
- *  - three models in registry order, and three pairs: ode against analytic and analytic-rk4
- *    against analytic (gated), analytic-rk4 against ode (information);
+ *  - the built-in engines and then the test's model in registry order, every engine against
+ *    the analytic reference (gated), then every pair of engines (information);
  *  - NAME.csv for each model, 1.5 s at 1 kHz: a header and rows 0..1500;
  *  - report.json names the model in "models", in "runs", in "equilibrium", in the ride metrics
  *    and in "more_comparisons" (both of its pairs, the engine pair not gated);
