@@ -28,12 +28,16 @@
 
 static cfg_config cfg;
 
-static int load(const char *preset, const char *set1) {
+static int load2(const char *preset, const char *set1, const char *set2) {
   px_err err = {0};
-  const char *sets[1] = {set1};
-  int rc = cfg_load(preset, sets, set1 ? 1 : 0, &cfg, &err);
+  const char *sets[2] = {set1, set2};
+  int rc = cfg_load(preset, sets, set2 ? 2 : set1 ? 1 : 0, &cfg, &err);
   if (rc) fprintf(stderr, "load %s %s: %s\n", preset, set1 ? set1 : "", err.msg);
   return rc;
+}
+
+static int load(const char *preset, const char *set1) {
+  return load2(preset, set1, NULL);
 }
 
 /* max |f| at rest over its rounding floor plus the solver's relative acceptance */
@@ -117,8 +121,10 @@ static void absurd_stations(void **state) {
     }
   }
   /* kt = 1e11 (the key table's largest) used to fail "did not come to rest within 2000 s" at
-   * speeds of 1e-11 rad/s */
-  assert_int_equal(load("paper-knm", "station.tire_stiffness_N_per_m=1e11"), 0);
+   * speeds of 1e-11 rad/s; it loads with a [mujoco] step_s MuJoCo's rk4 holds on that hop (the
+   * default 1 ms is refused at load, docs/config.md "Steps the station can run at") */
+  assert_int_equal(load2("paper-knm", "station.tire_stiffness_N_per_m=1e11", "mujoco.step_s=5e-5"),
+                   0);
   analytic_equilibrium eq;
   assert_int_equal(analytic_equilibrium_solve(&cfg.station, 0.0, &eq, NULL), PX_OK);
 }
