@@ -126,8 +126,18 @@ static void ride_says_how_it_ended(const char *limit, const char *out, const cha
   snprintf(rel, sizeof rel, "%s/ride.csv", out);
   char *csv = slurp(rel);
   assert_null(strstr(csv, "nan"));
-  assert_non_null(strstr(csv, ",status_analytic,status_ode\n"));
-  snprintf(expect, sizeof expect, ",,%s,%s\n", status, status);
+  /* one status column per model `pitchx --help` lists, each with the same ending */
+  char names[16][32], head[1024] = "", row[1024] = ",";
+  int nm = hx_models(names, 16);
+  assert_true(nm >= 2);
+  for (int m = 0; m < nm; m++) {
+    snprintf(head + strlen(head), sizeof head - strlen(head), ",status_%s", names[m]);
+    snprintf(row + strlen(row), sizeof row - strlen(row), ",%s", status);
+  }
+  strcat(head, "\n");
+  strcat(row, "\n");
+  assert_non_null(strstr(csv, head));
+  snprintf(expect, sizeof expect, "%s", row);
   assert_non_null(strstr(csv, expect));
   free(csv);
   snprintf(rel, sizeof rel, "%s/ride.html", out);
@@ -245,11 +255,11 @@ static void hostile_ride_and_terrain(void **state) {
   hx_proc *p = run(SINE "--set ride.start_s=1 --limit-w 1000 --speed-from 8 --speed-step 150 "
                         "--tol-kmh 0.001 --out g8");
   assert_int_equal(p->code, 0);
-  assert_non_null(strstr(p->err, "at most 1 runs of both models"));
+  assert_non_null(strstr(p->err, "at most 1 runs of every model"));
   /* a step of 1e308 km/h: log2 of step / tol overflowed into a negative count */
   p = run(SINE "--set ride.start_s=1 --speed-from 8 --speed-step 1e308 --tol-kmh 0.001 --out g9");
   assert_int_equal(p->code, 0);
-  assert_non_null(strstr(p->err, "at most 1 runs of both models"));
+  assert_non_null(strstr(p->err, "at most 1 runs of every model"));
   /* a Nyquist refusal at a later stepped speed advises a lower --speed-max */
   const char *h[] = {"a --speed-max below 1e+306 km/h avoids it", "Nyquist"};
   refused(SINE "--set ride.start_s=1 --speed-from 8 --speed-step 1e306 --speed-max 1e308 --out "

@@ -25,9 +25,10 @@
 
 static char T[4096];
 
-/* long, yet under the cost guard's 2 GB of memory with the three models built in (2e6 rows x
- * 512 B x 3/2 = 1.5 GB; 3000 s was refused by the guard before the outputs were checked) */
-#define LONG "--set run.duration_s=2000"
+/* long enough that running the models first would meet the timeout; --allow-long so that the
+ * cost guard (whose memory estimate grows with the registered models: 3000 s of three is above
+ * its 2 GB) does not refuse it first */
+#define LONG "--set run.duration_s=3000 --allow-long"
 #define SHORT "--set run.duration_s=1"
 /* dWorldQuickStep over-relaxed: the engine runs away (exit 3) within 0.11 s (a step too large
  * for the tyre is refused before work now, exit 2) */

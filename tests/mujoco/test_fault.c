@@ -10,9 +10,9 @@
  *   handler jumps back, the station is then unusable;
  * - bad input before any work: a step that does not divide the output interval, an arm
  *   inertia below MuJoCo's floor, an unknown integrator in a hand-filled config, an unsprung
- *   mass the key table accepts and MuJoCo's compiler does not (1e-16 kg), an arm inertia above
- *   its range (1e300 kg m^2), stations whose mass matrix MuJoCo cannot factor (condition
- *   number above 1e12). */
+ *   mass below its key's range (1e-16 kg, which MuJoCo's compiler would refuse too), an arm
+ *   inertia above its range (1e300 kg m^2), a station within every key's range whose mass
+ *   matrix MuJoCo cannot factor (condition number above 1e12). */
 #include "mjref.h"
 
 #include <math.h>
@@ -176,11 +176,15 @@ static void bad_input(void **st) {
   assert_int_equal(mujoco_create(&c, &tr, &s, &e), PX_EINPUT);
   assert_non_null(strstr(e.msg, "[mujoco] integrator: read 7"));
   preset(&c);
-  c.station.m1 = 1e-16; /* within the key's range, below what MuJoCo's compiler accepts */
+  /* below what MuJoCo's compiler accepts: once within the key's range (and refused by the
+   * compiler, "compiler refused ... Object name = arm"), now below its physical range (0.1 kg,
+   * docs/config.md), refused by the engine's own check of the hand-filled config first */
+  c.station.m1 = 1e-16;
   assert_int_equal(mujoco_create(&c, &tr, &s, &e), PX_EINPUT);
   printf("  %s\n", e.msg);
-  assert_non_null(strstr(e.msg, "compiler refused"));
-  assert_non_null(strstr(e.msg, "Object name = arm"));
+  assert_non_null(strstr(e.msg, "[station] unsprung_mass_kg: read 9.9999999999999998e-17"));
+  assert_non_null(strstr(e.msg, "[0.1, 1e+06] (kg)"));
+  assert_null(strstr(e.msg, "compiler refused"));
   assert_null(strchr(e.msg, '\n'));
   /* the arm inertia's range: 1e300 reached the settling and failed there (exit 3, "reduce
      [mujoco] step_s"); at most 1e3 kg m^2 */
@@ -195,25 +199,23 @@ static void bad_input(void **st) {
   assert_int_equal(mujoco_create(&c, &tr, &s, &e), PX_OK);
   mujoco_free(s);
   s = NULL;
-  /* stations within every key's range whose mass matrix MuJoCo cannot factor to its precision
-     (each ended at settling with exit 3 and "reduce [mujoco] step_s"): paper-knm's M is
-     about 6000 kg m^2 on theta and m1 Lt^2 = 30.6 on phi; an arm of 1 nm gives 2.5e-16 on
-     phi, a pivot 1e9 m down 2.5e20 on theta, an unsprung mass of 1e-10 kg 1.2e-11 on phi:
-     condition numbers far above 1e12 */
-  const struct {
-    double *field, value;
-  } bad[] = {{&c.station.Lt, 1e-9}, {&c.station.d, 1e9}, {&c.station.m1, 1e-10}};
-  for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
-    preset(&c);
-    *bad[i].field = bad[i].value;
-    assert_int_equal(mujoco_create(&c, &tr, &s, &e), PX_EINPUT);
-    printf("  %s\n", e.msg);
-    assert_non_null(strstr(e.msg, "condition number"));
-    assert_null(s);
-  }
-  /* a real unsprung mass 1e4 times lighter still passes (M on phi 3e-3: condition 2e6) */
+  /* a station within every key's range (docs/config.md) whose mass matrix MuJoCo cannot factor
+     to its precision: the heaviest pitch inertia (1e12 kg m^2) over the lightest arm, 0.1 kg at
+     0.01 m (m1 Lt^2 = 1e-5 kg m^2 on phi): a condition number near 1e17, far above 1e12. An arm
+     of 1 nm or a pivot 1e9 m down, within the ranges of before, ended at settling with exit 3
+     and "reduce [mujoco] step_s" */
   preset(&c);
-  c.station.m1 = 0.025;
+  c.station.I = 1e12;
+  c.station.m1 = 0.1;
+  c.station.Lt = 0.01;
+  assert_int_equal(mujoco_create(&c, &tr, &s, &e), PX_EINPUT);
+  printf("  %s\n", e.msg);
+  assert_non_null(strstr(e.msg, "condition number"));
+  assert_null(s);
+  /* the lightest arm on paper-knm's hull still passes (condition about 6e8) */
+  preset(&c);
+  c.station.m1 = 0.1;
+  c.station.Lt = 0.01;
   assert_int_equal(mujoco_create(&c, &tr, &s, &e), PX_OK);
   mujoco_free(s);
   s = NULL;
