@@ -139,6 +139,22 @@ static void run_failure_is_reported(void **state) {
   assert_false(e2e_exists(path)); /* no half run left to be read as a result */
 }
 
+/* a run too short for the ride metrics (2 s with [ride] start_s 3 s): ride.duration_s is
+ * written as null with duration_s_nonfinite "nan", which the schema refused */
+static void short_run_schema(void **state) {
+  (void)state;
+  char args[8192], path[4400];
+  snprintf(args, sizeof args, "run paper-knm --set run.duration_s=2 --deterministic --out '%s/s'",
+           e2e_dir);
+  snprintf(path, sizeof path, "%s/s.err", e2e_dir);
+  assert_int_equal(e2e_pitchx(args, NULL, path), 0);
+  snprintf(path, sizeof path, "%s/s/report.json", e2e_dir);
+  int v = e2e_json_true(path, "r['ride']['evaluated']==False and r['ride']['duration_s'] is None");
+  E2E_EXPECT(v, 0);
+  v = e2e_schema(path);
+  E2E_EXPECT(v, 0);
+}
+
 /* the triangle on stderr and in every report: the ODE model at 10 times its default step
  * (first-order error: theta_ddot NRMSE 2.6 % against a 1 % gate) differs from the
  * analytic and MuJoCo models, which agree; mbd.step_s is a key only the ODE model reads */
@@ -189,6 +205,7 @@ int main(void) {
       cmocka_unit_test(run_reports),
       cmocka_unit_test(run_failure_is_reported),
       cmocka_unit_test(run_names_the_model_apart),
+      cmocka_unit_test(short_run_schema),
   };
   return cmocka_run_group_tests(tests, e2e_setup, e2e_teardown);
 }
