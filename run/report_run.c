@@ -97,6 +97,11 @@ static void json_stats(report_json *j, const char *method, const run_stats *st, 
   report_json_kv_int(j, "conv_fails", st->conv_fails);
   report_json_kv_int(j, "root_events", st->root_events);
   report_json_kv_int(j, "restarts", st->restarts);
+  if (st->rejected >= 0) { /* an engine with an adaptive step ([mbd] step = adaptive) */
+    report_json_kv_int(j, "rejected_steps", st->rejected);
+    report_json_kv_number(j, "step_min_s", st->step_min_s);
+    report_json_kv_number(j, "step_max_s", st->step_max_s);
+  }
   report_json_kv_number(j, "settle_s", st->settle_s);
   report_json_kv_number(j, "wall_s", det ? 0.0 : st->wall_s);
   report_json_kv_int(j, "rows", (long long)rows);

@@ -155,6 +155,36 @@ static void short_run_schema(void **state) {
   E2E_EXPECT(v, 0);
 }
 
+/* an adaptive ODE run reports its step statistics in report.json (runs.ode: rejected_steps,
+ * step_min_s <= step_max_s <= [mbd] step_s); a fixed-step run has none of them */
+static void adaptive_stats_reported(void **state) {
+  (void)state;
+  char args[8192], path[4400];
+  snprintf(args, sizeof args,
+           "run paper-knm --set run.duration_s=1.5 --set ride.start_s=0.2 --set mbd.step=adaptive "
+           "--set mbd.step_s=1e-4 --deterministic --out '%s/ad'",
+           e2e_dir);
+  snprintf(path, sizeof path, "%s/ad.err", e2e_dir);
+  assert_int_equal(e2e_pitchx(args, NULL, path), 0);
+  snprintf(path, sizeof path, "%s/ad/report.json", e2e_dir);
+  int v = e2e_json_true(path, "r['runs']['ode']['rejected_steps']>=0 and "
+                              "0<r['runs']['ode']['step_min_s']<=r['runs']['ode']['step_max_s']"
+                              "<=1e-4*(1+1e-12) and r['runs']['ode']['steps']>=15000 and "
+                              "'rejected_steps' not in r['runs']['analytic']");
+  E2E_EXPECT(v, 0);
+  v = e2e_schema(path);
+  E2E_EXPECT(v, 0);
+  snprintf(args, sizeof args,
+           "run paper-knm --set run.duration_s=1.5 --set ride.start_s=0.2 --deterministic "
+           "--out '%s/fx'",
+           e2e_dir);
+  snprintf(path, sizeof path, "%s/fx.err", e2e_dir);
+  assert_int_equal(e2e_pitchx(args, NULL, path), 0);
+  snprintf(path, sizeof path, "%s/fx/report.json", e2e_dir);
+  v = e2e_json_true(path, "'rejected_steps' not in r['runs']['ode']");
+  E2E_EXPECT(v, 0);
+}
+
 /* the triangle on stderr and in every report: the ODE model at 10 times its default step
  * (first-order error: theta_ddot NRMSE 2.6 % against a 1 % gate) differs from the
  * analytic and MuJoCo models, which agree; mbd.step_s is a key only the ODE model reads */
@@ -206,6 +236,7 @@ int main(void) {
       cmocka_unit_test(run_failure_is_reported),
       cmocka_unit_test(run_names_the_model_apart),
       cmocka_unit_test(short_run_schema),
+      cmocka_unit_test(adaptive_stats_reported),
   };
   return cmocka_run_group_tests(tests, e2e_setup, e2e_teardown);
 }
