@@ -54,12 +54,13 @@ if(PITCHX_TESTS)
 endif()
 
 set(PITCHX_VERSION "${PROJECT_VERSION}")
-execute_process(COMMAND git describe --always --dirty --tags
-  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE PITCHX_GIT
-  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT PITCHX_GIT)
-  set(PITCHX_GIT "unknown")
-endif()
+# the git commit in `pitchx --version` and every report: read at every build, not only when
+# cmake configures (cmake/git_version.cmake writes generated/pitchx_git.h for core/status.c)
+set(PITCHX_GIT_HEADER ${CMAKE_BINARY_DIR}/generated/pitchx_git.h)
+add_custom_target(pitchx_git_version ALL
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${PITCHX_GIT_HEADER}
+    -P ${PROJECT_SOURCE_DIR}/cmake/git_version.cmake
+  BYPRODUCTS ${PITCHX_GIT_HEADER} VERBATIM)
 
 include(GNUInstallDirs)
 include(${PROJECT_SOURCE_DIR}/cmake/pitchx_module.cmake)

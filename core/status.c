@@ -11,6 +11,11 @@
 #ifndef PITCHX_VERSION
 #define PITCHX_VERSION "0.0.0"
 #endif
+#if defined(__has_include)
+#if __has_include("pitchx_git.h")
+#include "pitchx_git.h" /* PITCHX_GIT, written at every build (cmake/git_version.cmake) */
+#endif
+#endif
 #ifndef PITCHX_GIT
 #define PITCHX_GIT "unknown"
 #endif
