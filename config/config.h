@@ -251,6 +251,13 @@ double cfg_ride_point_x(const cfg_config *c);
  * hand (cfg_load checks each value as it reads it). An unknown or non-numeric key is PX_EINPUT. */
 int cfg_check_number(const char *who, const char *section, const char *key, double v, px_err *err);
 
+/* Every [station] value an engine reads (m, m1, L, I, kt, k, ct, Lt, alpha, d, g) against the
+ * key table's range (cfg_check_number, messages "who: [station] KEY: read V; accepted: ..."),
+ * then the one bound that joins two keys: the hull's inertia about its centre of mass must be
+ * positive, I > m (L/2)^2. For an engine that checks a cfg_config filled by hand; the first
+ * value out of range is PX_EINPUT. */
+int cfg_check_station(const char *who, const cfg_station *p, px_err *err);
+
 /* The number of [mbd] step_s steps in one output interval 1/output_hz when that is a whole
  * number, within 1e-9 relative; 0 when it is not (or either value is not positive and finite).
  * The rule cfg_load enforces and the ODE engine steps by. */

@@ -315,6 +315,31 @@ int cfg_check_number(const char *who, const char *section, const char *key, doub
                    shown, acc);
 }
 
+int cfg_check_station(const char *who, const cfg_station *p, px_err *err) {
+  static const char *const keys[] = {"sprung_mass_kg",
+                                     "unsprung_mass_kg",
+                                     "hinge_to_station_m",
+                                     "pitch_inertia_kgm2",
+                                     "tire_stiffness_N_per_m",
+                                     "torsion_stiffness_Nm_per_rad",
+                                     "torsion_damping_Nms_per_rad",
+                                     "arm_length_m",
+                                     "rebound_angle_deg",
+                                     "pivot_drop_m",
+                                     "gravity_m_per_s2"};
+  const double vals[] = {p->m, p->m1, p->L, p->I, p->kt, p->k, p->ct, p->Lt, p->alpha, p->d, p->g};
+  for (size_t i = 0; i < sizeof keys / sizeof keys[0]; i++) {
+    int rc = cfg_check_number(who, "station", keys[i], vals[i], err);
+    if (rc != PX_OK) return rc;
+  }
+  if (!(p->I > p->m * 0.25 * p->L * p->L))
+    return px_errorf(err, PX_EINPUT,
+                     "%s: [station] pitch_inertia_kgm2: read %.17g; accepted: > m (L/2)^2 = "
+                     "%.17g kg m^2 (the hull needs a positive inertia about its centre of mass)",
+                     who, p->I, p->m * 0.25 * p->L * p->L);
+  return PX_OK;
+}
+
 int cfg_key_set(const cfg_key *k, const char *text, const char *dir, cfg_config *c, char *why,
                 size_t nwhy) {
   char *field = (char *)c + k->off;

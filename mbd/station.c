@@ -83,29 +83,8 @@ int mbd__guard(mbd_station *s, int (*fn)(mbd_station *, void *), void *arg, px_e
  * for them), for a caller that fills a cfg_config by hand; plus the one bound that joins two
  * keys: the hull's inertia about its centre of mass must be positive. */
 static int check_input(const cfg_config *c, px_err *err) {
-  static const char *const station_keys[] = {"sprung_mass_kg",
-                                             "unsprung_mass_kg",
-                                             "hinge_to_station_m",
-                                             "pitch_inertia_kgm2",
-                                             "tire_stiffness_N_per_m",
-                                             "torsion_stiffness_Nm_per_rad",
-                                             "torsion_damping_Nms_per_rad",
-                                             "arm_length_m",
-                                             "rebound_angle_deg",
-                                             "pivot_drop_m",
-                                             "gravity_m_per_s2"};
-  const cfg_station *p = &c->station;
-  const double station_vals[] = {p->m,  p->m1, p->L,     p->I, p->kt, p->k,
-                                 p->ct, p->Lt, p->alpha, p->d, p->g};
-  for (size_t i = 0; i < sizeof station_keys / sizeof station_keys[0]; i++) {
-    int rc = cfg_check_number("mbd", "station", station_keys[i], station_vals[i], err);
-    if (rc != PX_OK) return rc;
-  }
-  if (!(p->I > p->m * 0.25 * p->L * p->L))
-    return px_errorf(err, PX_EINPUT,
-                     "mbd: [station] pitch_inertia_kgm2: read %.17g; accepted: > m (L/2)^2 = "
-                     "%.17g kg m^2 (the hull needs a positive inertia about its centre of mass)",
-                     p->I, p->m * 0.25 * p->L * p->L);
+  int rc0 = cfg_check_station("mbd", &c->station, err); /* [station]: config's own check */
+  if (rc0 != PX_OK) return rc0;
   const cfg_mbd *e = &c->mbd;
   static const char *const mbd_keys[] = {
       "step_s", "quick_iterations", "quick_sor",    "erp",

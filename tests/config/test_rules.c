@@ -53,11 +53,33 @@ static void check_number_uses_the_key_table(void **state) {
   assert_int_equal(cfg_check_number("t", "station", "no_such_key", 1, &e), PX_EINPUT);
 }
 
+/* cfg_check_station: every [station] value against the key table, then the parallel-axis
+ * bound I > m (L/2)^2 worked out by hand: m = 1000 kg, L = 2 m gives 1000 kg m^2 */
+static void check_station_ranges_and_inertia(void **state) {
+  (void)state;
+  cfg_config c;
+  px_err e = {0};
+  assert_int_equal(cfg_preset("paper-knm", &c, &e), PX_OK);
+  assert_int_equal(cfg_check_station("t", &c.station, &e), PX_OK);
+  c.station.m = 1000.0;
+  c.station.L = 2.0;
+  c.station.I = 1000.0; /* equal to m (L/2)^2: no inertia left about the centre of mass */
+  assert_int_equal(cfg_check_station("t", &c.station, &e), PX_EINPUT);
+  assert_non_null(
+      strstr(e.msg, "t: [station] pitch_inertia_kgm2: read 1000; accepted: > m (L/2)^2"));
+  c.station.I = 1000.5;
+  assert_int_equal(cfg_check_station("t", &c.station, &e), PX_OK);
+  c.station.m1 = 1e-16; /* below the key's range, 0.1 kg */
+  assert_int_equal(cfg_check_station("t", &c.station, &e), PX_EINPUT);
+  assert_non_null(strstr(e.msg, "t: [station] unsprung_mass_kg: read 9.9999999999999998e-17"));
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(ride_point_is_the_station_unless_given),
       cmocka_unit_test(steps_per_output),
       cmocka_unit_test(check_number_uses_the_key_table),
+      cmocka_unit_test(check_station_ranges_and_inertia),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
