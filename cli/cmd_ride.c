@@ -1,4 +1,4 @@
-/* pitchx ride: the ride-limiting speed of both models (run/ride_speed.c), on the config's
+/* pitchx ride: the ride-limiting speed of every model (run/ride_speed.c), on the config's
  * course or on each of a list of courses. */
 #include "run.h"
 #include "args.h"
@@ -31,7 +31,7 @@ static const cli_spec spec = {
     .operands = "CONFIG",
     .summary = "Find each model's ride-limiting speed: the lowest speed at which the absorbed "
                "power at the [ride] point reaches the limit, stepping the speed up and bisecting "
-               "the first crossing; every evaluation runs both models over the whole course. "
+               "the first crossing; every evaluation runs every model over the whole course. "
                "Writes ride.json, ride.csv and ride.html (and ride-roughness.svg for several "
                "courses).",
     .min_operands = 1,

@@ -1,4 +1,4 @@
-/* pitchx sweep: every case of a sweep file a complete run (settle, both models, compare,
+/* pitchx sweep: every case of a sweep file a complete run (settle, every model, compare,
  * verdict), on this machine (--jobs), as a Slurm job array (--slurm) or under MPI (--mpi);
  * each case's result in DIR/cases/ID.json as it finishes, then sweep.csv, sweep.json,
  * junit.xml and sweep.html (sweep/, docs/sweep.md). */

@@ -21,10 +21,10 @@ static const command commands[] = {
     {"modes", cmd_modes, "linearized modes about the equilibrium, as JSON"},
     {"simulate", cmd_simulate,
      "run one model (%s) and write its trace as CSV"}, /* the registry's */
-    {"run", cmd_run, "run both models, compare them and write every report"},
+    {"run", cmd_run, "run every model, compare them with the reference, write every report"},
     {"compare", cmd_compare, "compare any two traces in time and frequency, with a verdict"},
-    {"paper", cmd_paper, "reproduce the paper's validation (both readings, both models)"},
-    {"ride", cmd_ride, "the ride-limiting speed (absorbed power at the limit) of both models"},
+    {"paper", cmd_paper, "reproduce the paper's validation (both readings, every model)"},
+    {"ride", cmd_ride, "the ride-limiting speed (absorbed power at the limit) of every model"},
     {"study", cmd_study, "split the model deviation into integrator, step and model parts"},
     {"sweep", cmd_sweep, "run a sweep of cases (grid, lhs, morris) and write the envelope"},
 };
