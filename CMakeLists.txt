@@ -80,7 +80,9 @@ set(PITCHX_MODULES
   compare    # two traces in time and frequency, with a verdict
   ride       # ISO 2631-1 weightings, absorbed power, shock: ride metrics of a trace
   reports    # writers: JSON, JUnit, Markdown, HTML, CSV, plots
-  run        # the pipeline: settle, both models, compare, report contents
+  pages      # the report contents: the run's result type, its sentences, figures and pages
+  run        # the pipeline: settle, every model, compare
+  speed      # the ride-limiting-speed search of `pitchx ride`
   study      # the solver-difference study
   sweep      # sweep designs (grid, lhs, morris), sensitivity, shards, Slurm batch scripts
 )

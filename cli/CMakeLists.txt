@@ -5,7 +5,7 @@ file(GLOB SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c)
 list(REMOVE_ITEM SRC ${CMAKE_CURRENT_SOURCE_DIR}/main.c)
 add_library(pitchx_cli STATIC ${SRC})
 target_include_directories(pitchx_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(pitchx_cli PUBLIC pitchx_sweep_mpi pitchx_sweep pitchx_study pitchx_run)
+target_link_libraries(pitchx_cli PUBLIC pitchx_sweep_mpi pitchx_sweep pitchx_study pitchx_speed pitchx_run pitchx_pages)
 
 add_executable(pitchx main.c)
 target_link_libraries(pitchx PRIVATE pitchx_cli)

@@ -1,6 +1,6 @@
 /* The shared option parser and printing helpers of the pitchx subcommands. */
 #include "args.h"
-#include "run.h"
+#include "pages.h"
 #include "terrain.h"
 
 #include <errno.h>

@@ -1,7 +1,7 @@
 /* pitchx compare: any two traces, the first the reference, in time and frequency, against
  * tolerances, with a verdict and reports. Relative differences are (test - ref)/|ref|; a
  * positive lag means the test lags. */
-#include "run.h"
+#include "pages.h"
 #include "args.h"
 #include "commands.h"
 

@@ -1,6 +1,6 @@
-/* pitchx ride: the ride-limiting speed of every model (run/ride_speed.c), on the config's
+/* pitchx ride: the ride-limiting speed of every model (speed/ride_speed.c), on the config's
  * course or on each of a list of courses. */
-#include "run.h"
+#include "speed.h"
 #include "args.h"
 #include "commands.h"
 

@@ -3,13 +3,12 @@
  *
  * Both engine processes start first, then both analytic runs; each reading is compared as
  * soon as its engine process has ended. The first reading's folder is written here and the
- * second's by a forked writer (run/child.c) beside the combined report. */
+ * second's by a forked writer (run/child.c) beside the combined report; what they write is
+ * pages/'s (run_write_reading, run_write_paper). */
 #include "run.h"
 
-#include <errno.h>
 #include <signal.h>
 #include <string.h>
-#include <sys/stat.h>
 #include <sys/wait.h>
 #include <time.h>
 
@@ -24,24 +23,9 @@ typedef struct reading_job {
   int det;
 } reading_job;
 
-static int reading_dir(const char *dir, const char *name, char *sub, size_t n, px_err *err) {
-  int rc = px_path_join(sub, n, dir, name, err);
-  if (rc) return rc;
-  if (mkdir(sub, 0777) != 0)
-    return px_errorf(err, PX_ERUN, "cannot create '%s': %s", sub, strerror(errno));
-  return PX_OK;
-}
-
-static int write_reading(const run_result *r, const char *dir, const char *name, int det,
-                         px_err *err) {
-  char sub[4400];
-  int rc = reading_dir(dir, name, sub, sizeof sub, err);
-  return rc ? rc : run_write_reports(r, sub, det, err);
-}
-
 static int reading_child(void *shared, void *user) {
   const reading_job *job = user;
-  return write_reading(job->r, job->dir, job->name, job->det, shared);
+  return run_write_reading(job->r, job->dir, job->name, job->det, shared);
 }
 
 /* starts the writer of r's folder, or writes it here when no process can be started */
@@ -50,7 +34,7 @@ static int writer_start(run_child *w, const run_result *r, const char *dir, cons
   reading_job job = {r, dir, name, det};
   px_err why;
   if (run_child_start(w, "paper: the report writer", sizeof(px_err), reading_child, &job, &why))
-    return write_reading(r, dir, name, det, err);
+    return run_write_reading(r, dir, name, det, err);
   return PX_OK;
 }
 
@@ -108,7 +92,7 @@ int run_paper(const cfg_config c[2], const char *dir, int det, run_result r[2], 
     }
     double t1 = px_now();
     if (k == 0)
-      rc = write_reading(&r[0], od.tmp, names[0], det, err);
+      rc = run_write_reading(&r[0], od.tmp, names[0], det, err);
     else
       rc = writer_start(&w, &r[1], od.tmp, names[1], det, err);
     t->write_s[k] = px_now() - t1;

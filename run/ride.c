@@ -12,17 +12,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-const run_ride_info run_ride_metrics[RUN_RIDE_N] = {
-    {"ride_awz_rms_m_s2", "Wk RMS a_z (m/s^2)"},
-    {"ride_aw_pitch_rms_rad_s2", "We RMS theta_ddot (rad/s^2)"},
-    {"ride_aw_pitch_equiv_m_s2", "0.4 m/rad x We RMS (m/s^2)"},
-    {"ride_vdv_z_m_s175", "Wk VDV a_z (m/s^1.75)"},
-    {"ride_mtvv_z_m_s2", "Wk MTVV a_z (m/s^2)"},
-    {"ride_crest_z", "Wk crest factor a_z (1)"},
-    {"ride_absorbed_power_w", "absorbed power (W)"},
-    {"ride_shock_peak_g", "NRMM shock, 30 Hz peak |a_z| (g)"},
-};
-
 double run_ride_value(const ride_metrics *m, int metric) {
   switch (metric) {
   case RUN_RIDE_WK_RMS:

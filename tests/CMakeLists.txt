@@ -25,8 +25,9 @@ foreach(child ${children})
 endforeach()
 
 # The tree's own rules (tests/tree_rules.cmake): no module includes another module's internal
-# header, tests/ and bench/ use public headers only, and section dividers are block comments.
-foreach(rule includes dividers)
+# header, tests/ and bench/ use public headers only, section dividers are block comments, and
+# no module includes or links a module above it (layers).
+foreach(rule includes dividers layers)
   add_test(NAME tree_${rule}
     COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DRULE=${rule}
       -P ${CMAKE_CURRENT_SOURCE_DIR}/tree_rules.cmake)

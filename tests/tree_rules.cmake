@@ -5,11 +5,80 @@
 #                  their build files (tests/ and bench/ CMakeLists.txt and *.cmake, the fuzz
 #                  targets' too) compile no module's source and add no module's folder to an
 #                  include path: they link the module's library (pitchx_NAME);
-#   RULE=dividers  section dividers are block comments, /* ---...--- name */, not // lines.
-# usage: cmake -DSRC=<source dir> -DRULE=includes|dividers -P tree_rules.cmake
+#   RULE=dividers  section dividers are block comments, /* ---...--- name */, not // lines;
+#   RULE=layers    no back edges: each module's DEPS (its pitchx_module() call) name only
+#                  modules before it in PITCHX_MODULES (the top CMakeLists.txt), and a module's
+#                  files include the public header of no module outside what its DEPS reach
+#                  (so pages/, which run/ uses, never includes run.h: `pitchx compare` links
+#                  pages/ without the pipeline).
+# usage: cmake -DSRC=<source dir> -DRULE=includes|dividers|layers -P tree_rules.cmake
 # Every violation is listed with its file and line text; the script fails when there is one.
 if(NOT SRC OR NOT RULE)
-  message(FATAL_ERROR "usage: cmake -DSRC=<source dir> -DRULE=includes|dividers -P tree_rules.cmake")
+  message(FATAL_ERROR "usage: cmake -DSRC=<source dir> -DRULE=includes|dividers|layers -P tree_rules.cmake")
+endif()
+
+if(RULE STREQUAL "layers")
+  cmake_policy(SET CMP0057 NEW) # if(IN_LIST)
+  # the modules in order, from the top CMakeLists.txt (its comments left out)
+  file(READ ${SRC}/CMakeLists.txt top)
+  string(REGEX REPLACE "#[^\n]*" "" top "${top}")
+  if(NOT top MATCHES "set\\(PITCHX_MODULES([^)]*)\\)")
+    message(FATAL_ERROR "tree_rules: no set(PITCHX_MODULES ...) in ${SRC}/CMakeLists.txt")
+  endif()
+  string(REGEX MATCHALL "[a-z_]+" order "${CMAKE_MATCH_1}")
+  set(bad "")
+  set(seen "")
+  foreach(m ${order})
+    file(READ ${SRC}/${m}/CMakeLists.txt text)
+    string(REGEX REPLACE "#[^\n]*" "" text "${text}")
+    if(NOT text MATCHES "pitchx_module\\(${m}([^)]*)\\)")
+      message(FATAL_ERROR "tree_rules: ${m}/CMakeLists.txt has no pitchx_module(${m} ...)")
+    endif()
+    set(args "${CMAKE_MATCH_1}")
+    set(deps "")
+    set(hdr_${m} "${m}.h")
+    if(args MATCHES "PUBLIC_HEADERS[ \t\n]+([a-z_]+\\.h)")
+      set(hdr_${m} "${CMAKE_MATCH_1}")
+    endif()
+    string(REGEX MATCHALL "pitchx_[a-z_]+" targets "${args}")
+    set(reach "")
+    foreach(t ${targets})
+      string(REGEX REPLACE "^pitchx_" "" d "${t}")
+      if(NOT d IN_LIST order)
+        continue()
+      endif()
+      if(NOT d IN_LIST seen)
+        list(APPEND bad "${m}/CMakeLists.txt: DEPS ${t}, a module at or after ${m} in PITCHX_MODULES (a back edge)")
+        continue()
+      endif()
+      list(APPEND reach ${d} ${reach_${d}})
+    endforeach()
+    list(REMOVE_DUPLICATES reach)
+    set(reach_${m} ${reach})
+    list(APPEND seen ${m})
+  endforeach()
+  foreach(m ${order})
+    file(GLOB_RECURSE mfiles RELATIVE ${SRC} ${SRC}/${m}/*.c ${SRC}/${m}/*.h)
+    foreach(f ${mfiles})
+      file(STRINGS ${SRC}/${f} lines REGEX "^[ \t]*#[ \t]*include[ \t]*\"[a-z_]+\\.h\"")
+      foreach(line ${lines})
+        string(REGEX REPLACE "^[ \t]*#[ \t]*include[ \t]*\"([a-z_]+\\.h)\".*$" "\\1" inc "${line}")
+        foreach(o ${order})
+          if(NOT o STREQUAL m AND inc STREQUAL hdr_${o} AND NOT EXISTS ${SRC}/${m}/${inc}
+             AND NOT o IN_LIST reach_${m})
+            list(APPEND bad "${f}: includes ${inc} (${o}/), which ${m}/'s DEPS do not reach")
+          endif()
+        endforeach()
+      endforeach()
+    endforeach()
+  endforeach()
+  list(LENGTH order nmod)
+  if(bad)
+    string(REPLACE ";" "\n  " text "${bad}")
+    message(FATAL_ERROR "tree_rules layers: violation(s):\n  ${text}")
+  endif()
+  message(STATUS "tree_rules layers: ${nmod} modules, no back edge")
+  return()
 endif()
 
 # the source folders: every top-level folder but hidden ones and build trees

@@ -5,7 +5,7 @@ pitchx_test(run_provenance SOURCES test_provenance.c LIBS pitchx_run)
 pitchx_test(run_registry SOURCES test_registry.c LIBS pitchx_run)
 # run/: a third model registered at run time ("analytic-rk4") run, compared (every pair) and
 # reported by the run and paper pipelines with no other change; its failing pair fails the run
-pitchx_test(run_three SOURCES test_three.c LIBS pitchx_sweep)
+pitchx_test(run_three SOURCES test_three.c LIBS pitchx_sweep pitchx_speed)
 # run/: the triangle in every report of run and of each paper reading: a model made wrong on
 # purpose (the analytic table with a 5 % stiffer tyre) named as the one that stands apart; no
 # triangle with two models

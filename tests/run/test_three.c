@@ -30,6 +30,7 @@
 #include <cmocka.h>
 
 #include "run.h"
+#include "speed.h"
 #include "sweep.h"
 
 #include <math.h>

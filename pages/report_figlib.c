@@ -1,7 +1,7 @@
 /* Figures that the run, paper and compare reports share: a channel's unit from its name, the
  * figure ids, and the figures of one compared channel (the two traces overlaid, the
  * difference in its tube, the PSD on log axes, coherence, the one-third-octave bands). */
-#include "run_internal.h"
+#include "pages_internal.h"
 
 #include <ctype.h>
 #include <math.h>

@@ -1,10 +1,10 @@
 /* The reports of `pitchx run`: traces, report.json (schema pitchx-report/2, see
  * reports/schema/report.schema.json), junit.xml, report.md and report.html with the figures
- * of run/report_figures.c (the paper's Fig. 5, 6a, 6b, 6c/d and what a reviewer needs
+ * of pages/report_figures.c (the paper's Fig. 5, 6a, 6b, 6c/d and what a reviewer needs
  * besides: the peak zoomed, the differences in their tubes, phi, the tyre, coherence and
  * the one-third-octave bands). */
-#include "run.h"
-#include "run_internal.h"
+#include "pages.h"
+#include "pages_internal.h"
 #include "report.h"
 
 #include <ctype.h>

@@ -1,8 +1,8 @@
 /* The triangle of a run (issue 20; docs/reports.md "The triangle"): which model stands apart,
  * from every pair of a run of three or more models, for every report format. With two models
  * there is no triangle (two models cannot say which one is off) and nothing here is written. */
-#include "run.h"
-#include "run_internal.h"
+#include "pages.h"
+#include "pages_internal.h"
 
 #include <math.h>
 #include <stdio.h>

@@ -1,10 +1,12 @@
 /* The combined page of `pitchx paper`: both readings of the torsion stiffness side by side
  * with the paper's own figures, as report.md, junit.xml, report.json and report.html. */
-#include "run_internal.h"
+#include "pages_internal.h"
 
+#include <errno.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <time.h>
 
 /* the paper's own figures: equations (MATLAB) against MSC.ADAMS, Section 5 */
@@ -382,4 +384,20 @@ int run_write_paper(const run_result *printed, const run_result *knm, const char
   free(wrows);
   free(cells);
   return rc;
+}
+/* ---------------------------------------------------------------- a reading's folder */
+
+static int reading_dir(const char *dir, const char *name, char *sub, size_t n, px_err *err) {
+  int rc = px_path_join(sub, n, dir, name, err);
+  if (rc) return rc;
+  if (mkdir(sub, 0777) != 0)
+    return px_errorf(err, PX_ERUN, "cannot create '%s': %s", sub, strerror(errno));
+  return PX_OK;
+}
+
+int run_write_reading(const run_result *r, const char *dir, const char *name, int det,
+                      px_err *err) {
+  char sub[4400];
+  int rc = reading_dir(dir, name, sub, sizeof sub, err);
+  return rc ? rc : run_write_reports(r, sub, det, err);
 }

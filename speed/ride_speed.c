@@ -14,7 +14,7 @@
  * config's distance (duration_s = distance_m / v). run_ride_course is one course's search, so
  * that a sweep case can call it.
  */
-#include "run.h"
+#include "speed.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -209,33 +209,6 @@ int run_ride_course_search(const cfg_config *c, const run_ride_opts *o, run_ride
   rc->nstep = nstep;
   qsort(rc->ev, rc->nev, sizeof *rc->ev, by_speed);
   return PX_OK;
-}
-
-const char *const run_ride_status_names[3] = {"found", "not_reached", "exceeded_at_start"};
-
-void run_ride_explain(const run_ride_course *rc, int k, const run_ride_opts *o, char *buf,
-                      size_t n) {
-  double pmax = -INFINITY, vmax = NAN;
-  for (size_t i = 0; i < rc->nev; i++)
-    if (rc->ev[i].p_w[k] > pmax) {
-      pmax = rc->ev[i].p_w[k];
-      vmax = rc->ev[i].speed_kmh;
-    }
-  if (rc->status[k] == RUN_RIDE_FOUND)
-    snprintf(buf, n, "ride-limiting speed %.4g km/h (bracket %.4g..%.4g km/h)", rc->limit_kmh[k],
-             rc->lo_kmh[k], rc->hi_kmh[k]);
-  else if (rc->status[k] == RUN_RIDE_NOT_REACHED)
-    snprintf(buf, n,
-             "no ride-limiting speed: the limit %.4g W is never reached, absorbed power stays "
-             "below it up to --speed-max %.4g km/h (at most %.4g W, at %.4g km/h); raise "
-             "--speed-max (or lower --limit-w)",
-             o->limit_w, o->max_kmh, pmax, vmax);
-  else
-    snprintf(buf, n,
-             "no ride-limiting speed: the limit %.4g W is already exceeded at the first speed, "
-             "%.4g W at --speed-from %.4g km/h, so the ride-limiting speed is at or below %.4g "
-             "km/h; lower --speed-from",
-             o->limit_w, rc->nev ? rc->ev[0].p_w[k] : NAN, o->from_kmh, o->from_kmh);
 }
 
 void run_ride_course_free(run_ride_course *rc) {

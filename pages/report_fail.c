@@ -1,6 +1,6 @@
 /* The report of a run that could not complete: it says so, and never passes. */
-#include "run.h"
-#include "run_internal.h"
+#include "pages.h"
+#include "pages_internal.h"
 #include "report.h"
 
 #include <math.h>

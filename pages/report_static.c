@@ -1,5 +1,5 @@
 /* The JSON of `pitchx equilibrium` and `pitchx modes`: the settled pose and the modes. */
-#include "run_internal.h"
+#include "pages_internal.h"
 
 #include <math.h>
 

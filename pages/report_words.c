@@ -1,7 +1,7 @@
 /* Words for the reports: each criterion, the verdict and the divergence of the models as
  * sentences, built only from what was compared (no number is written here by hand). */
-#include "run.h"
-#include "run_internal.h"
+#include "pages.h"
+#include "pages_internal.h"
 
 #include <math.h>
 #include <stdarg.h>

@@ -1,8 +1,8 @@
-/* Pieces of the run report that the other report assemblers reuse. Private to run/. */
-#ifndef PITCHX_RUN_INTERNAL_H
-#define PITCHX_RUN_INTERNAL_H
+/* Pieces of the run report that the other report assemblers reuse. Private to pages/. */
+#ifndef PITCHX_PAGES_INTERNAL_H
+#define PITCHX_PAGES_INTERNAL_H
 
-#include "run.h"
+#include "pages.h"
 #include "report.h"
 
 extern const char *const run_fig_captions[RUN_NFIG];
@@ -17,7 +17,7 @@ typedef struct run_libs {
 void run_libraries(run_libs *l);
 /* "SUNDIALS 7.1.1, ODE 0.16.2" into buf; returns buf */
 char *run_versions_words(char *buf, size_t n);
-/* the equilibrium object and the modes array (run/report_static.c) */
+/* the equilibrium object and the modes array (pages/report_static.c) */
 void run_json_equilibrium(report_json *j, const analytic_equilibrium *eq);
 void run_json_modes(report_json *j, const analytic_modes *md);
 /* DIR/NAME opened through px_out (px_path_join, px_out_open); DIR/report.json the same, with
@@ -57,14 +57,14 @@ const char *run_model_method(const run_model *m, const cfg_config *c);
 /* JUnit cases of every pair: at most this many per pair */
 #define RUN_JUNIT_PAIR_CASES 64
 void run_html_reading(report_html *h, const run_result *r, const run_figs *figs, int level);
-/* the ride part of the reports (run/report_ride.c) */
+/* the ride part of the reports (pages/report_ride.c) */
 void run_json_ride(report_json *j, const run_result *r);
 int run_md_ride(FILE *f, const run_result *r, px_err *err);
 void run_html_ride(report_html *h, const run_result *r);
 /* quantity, reference, test, deviation of theta_ddot: peak and RMS (2 rows) */
 size_t run_summary_rows(const cmp_result *c, char (*cell)[64], const char **cells, size_t maxrows);
 
-/* the triangle's parts of the reports (run/triangle.c), each written only when
+/* the triangle's parts of the reports (pages/triangle.c), each written only when
    run_triangle_of gives one: "triangle" in report.json; a section with the sentence and the
    pairs' table in report.md; the sentence and the table in report.html */
 void run_json_triangle(report_json *j, const run_result *r, const run_triangle *t);

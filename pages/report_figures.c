@@ -4,7 +4,7 @@
  * the divergence marked, phi, the tyre force with its tension shaded, coherence and the
  * one-third-octave bands. The reference (analytic) is drawn wide and first, the test (ODE)
  * thin on top, dashed where the curves are smooth enough for dashes to read. */
-#include "run_internal.h"
+#include "pages_internal.h"
 
 #include <math.h>
 #include <stdlib.h>

@@ -1,5 +1,5 @@
 /* The reports of `pitchx compare`: two traces read from files, compared. */
-#include "run_internal.h"
+#include "pages_internal.h"
 
 #include <math.h>
 #include <stdlib.h>
