@@ -38,7 +38,8 @@ static const cli_spec modes_spec = {
     .out_help = "write the JSON atomically to FILE (default: stdout)",
 };
 
-/* both commands: parse, load, settle (and linearize), print one JSON object */
+/* both commands: parse, load, settle the reference model (and linearize), print one JSON
+   object */
 static int settle_json(const cli_spec *spec, int with_modes, int argc, char **argv) {
   cli_args a;
   px_err err = {0};
@@ -51,19 +52,33 @@ static int settle_json(const cli_spec *spec, int with_modes, int argc, char **ar
   int nin = cli_config_inputs(&a, 0, &c, in);
   if (cli_check_out(spec, a.out, 0, in, nin)) return PX_EINPUT;
   terrain tr = {0};
-  analytic_equilibrium eq;
-  analytic_modes md;
+  const model_ops *ref = model_at(0); /* the reference: its settlement and its modes */
+  void *m = NULL;
+  model_eq eq;
+  model_modes md;
   cli_out out = {0};
-  rc = run_settle(&c, &tr, &eq, &err);
-  if (!rc && with_modes) rc = analytic_modes_compute(&c.station, &eq, &md, &err);
+  int (*modes)(void *, model_modes *, px_err *) = MODEL_OP3(ref, linear_modes);
+  if (with_modes && !modes) { /* before any work */
+    px_errorf(&err, PX_EINPUT,
+              "modes: the reference model '%s' gives no linearized modes (its table has no "
+              "linear_modes operation)",
+              ref->name);
+    return cli_fail(&err);
+  }
+  rc = terrain_build(&c.terrain, c.run.duration_s, &tr, &err);
+  if (!rc) rc = run_terrain_plausible(&c, &tr, &err);
+  if (!rc) rc = ref->create(&c, &tr, &m, &err);
+  if (!rc) rc = ref->settle(m, &eq, &err);
+  if (!rc && with_modes) rc = modes(m, &md, &err);
   if (rc) goto cleanup;
-  if (eq.implausible) px_eprintf("pitchx: warning: %s\n", eq.note);
+  if (eq.note[0]) px_eprintf("pitchx: warning: %s\n", eq.note);
   rc = cli_out_open(&out, a.out, &err);
   if (rc) goto cleanup;
-  rc = run_write_static_json(out.f, &c, &eq, with_modes ? &md : NULL, &err);
+  rc = run_write_static_json(out.f, &c, ref, &eq, with_modes ? &md : NULL, &err);
   if (!rc) rc = cli_out_commit(&out, &err);
 cleanup:
   if (rc) cli_out_abort(&out);
+  if (m) ref->free(m);
   terrain_free(&tr);
   return rc ? cli_fail(&err) : PX_OK;
 }

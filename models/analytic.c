@@ -116,6 +116,32 @@ static void cost(const cfg_config *c, model_cost *out) {
   out->fix = "a larger analytic.max_step_s, a lower run.output_hz or a shorter run.duration_s";
 }
 
+/* analytic_modes_compute about the settlement, its modes in model_mode's terms */
+static int linear_modes(void *mp, model_modes *out, px_err *err) {
+  instance *m = mp;
+  if (!m->settled) return px_errorf(err, PX_ERUN, "analytic: modes before a settlement");
+  analytic_modes md;
+  int rc = analytic_modes_compute(&m->c.station, &m->eq, &md, err);
+  memset(out, 0, sizeof *out);
+  if (rc) return rc;
+  _Static_assert(sizeof md.mode / sizeof md.mode[0] <= MODEL_MODES_MAX,
+                 "analytic_modes must fit model_modes");
+  out->n = md.n;
+  out->stable = md.stable;
+  for (int i = 0; i < md.n; i++) {
+    const analytic_mode *a = &md.mode[i];
+    out->mode[i] = (model_mode){.oscillatory = a->oscillatory,
+                                .re = a->re,
+                                .im = a->im,
+                                .fn_hz = a->fn_hz,
+                                .zeta = a->zeta,
+                                .fd_hz = a->fd_hz,
+                                .tau_s = a->tau_s,
+                                .shape = {a->shape[0], a->shape[1]}};
+  }
+  return PX_OK;
+}
+
 const model_ops model_analytic_ops = {
     .version = MODEL_OPS_VERSION,
     .name = "analytic",
@@ -133,4 +159,5 @@ const model_ops model_analytic_ops = {
     .eq_words = eq_words,
     .library = "SUNDIALS",
     .cost = cost,
+    .linear_modes = linear_modes,
 };

@@ -31,7 +31,7 @@ extern "C" {
  * for in its first field; fields are only ever added at the end, and a caller reads a field of
  * version v only from tables whose version >= v. model_register refuses a table of a newer
  * version than this build knows, or an older one than 1. */
-#define MODEL_OPS_VERSION 2
+#define MODEL_OPS_VERSION 3
 
 /* The engine's own equilibrium record, kept whole for the engine's reports: at most this many
  * bytes (analytic: analytic_equilibrium; ode: mbd_equilibrium). */
@@ -81,6 +81,24 @@ typedef struct model_cost {
   const char *what, *short_name, *fix;
 } model_cost;
 
+/* The linearized modes of an engine's station about its settlement (the optional linear_modes
+ * operation): x' = A x with x = (theta, phi, theta', phi'); a complex pair counts once. */
+#define MODEL_MODES_MAX 8
+typedef struct model_mode {
+  int oscillatory; /* 1: a complex pair; 0: a real (overdamped) eigenvalue */
+  double re, im;   /* the eigenvalue, 1/s (im >= 0 for a pair) */
+  double fn_hz;    /* |lambda| / 2 pi */
+  double zeta;     /* -re / |lambda| */
+  double fd_hz;    /* im / 2 pi (0 for a real eigenvalue) */
+  double tau_s;    /* -1 / re for a real eigenvalue, 0 for a pair */
+  double shape[2]; /* |theta|, |phi| parts of the eigenvector, normalized to max 1 */
+} model_mode;
+typedef struct model_modes {
+  int n;                            /* modes listed, <= MODEL_MODES_MAX */
+  model_mode mode[MODEL_MODES_MAX]; /* sorted by fn_hz */
+  int stable;                       /* 1: every eigenvalue has a negative real part */
+} model_modes;
+
 typedef struct model_ops {
   int version;      /* MODEL_OPS_VERSION the table was written for */
   const char *name; /* "analytic", "ode", "mujoco": lower case, [a-z0-9-], unique in the registry */
@@ -123,10 +141,18 @@ typedef struct model_ops {
   /* What running c costs in this engine (model_cost; every field set). NULL: the cost guard
    * takes the largest estimate of the registered tables that give one, and says so. */
   void (*cost)(const cfg_config *c, model_cost *out);
+
+  /* ---- version 3: optional, NULL-able; read only from tables of version >= 3 */
+  /* The station linearized about the instance's settlement (after settle): its modes into
+   * out. PX_ERUN when they cannot be computed. NULL: the engine gives no modes; the reports
+   * then say so, the noise floors are abs_floor alone and the PSD figure marks no mode. */
+  int (*linear_modes)(void *m, model_modes *out, px_err *err);
 } model_ops;
 
 /* The version-2 operation op of table m, or NULL when m predates it. */
 #define MODEL_OP2(m, op) ((m)->version >= 2 ? (m)->op : NULL)
+/* The version-3 operation op of table m, or NULL when m predates it. */
+#define MODEL_OP3(m, op) ((m)->version >= 3 ? (m)->op : NULL)
 
 /* The engines built in (models/registry.c lists them, one line each). */
 extern const model_ops model_analytic_ops;

@@ -9,7 +9,6 @@
 #ifndef PITCHX_PAGES_H
 #define PITCHX_PAGES_H
 
-#include "analytic.h"
 #include "compare.h"
 #include "config.h"
 #include "models.h"
@@ -160,9 +159,9 @@ typedef struct run_pair {
 typedef struct run_result {
   cfg_config cfg;
   terrain tr;
-  analytic_equilibrium eq; /* the reference's settlement (its model_eq detail) */
-  analytic_modes modes;    /* linearized about it */
-  size_t nmodel;           /* every registered model, the reference first (at most
+  model_modes modes; /* the reference's, linearized about its settlement (linear_modes) */
+  int has_modes;     /* 0: the reference's table has no linear_modes (modes.n is 0) */
+  size_t nmodel;     /* every registered model, the reference first (at most
                               RUN_MODEL_MAX) */
   run_model model[RUN_MODEL_MAX];
   size_t npair;
@@ -258,9 +257,10 @@ typedef struct run_figs {
 int run_figures(const run_result *r, run_figs *f, px_err *err);
 void run_figs_free(run_figs *f);
 
-/* The JSON of `pitchx equilibrium` (md NULL) and `pitchx modes` into f. */
-int run_write_static_json(FILE *f, const cfg_config *c, const analytic_equilibrium *eq,
-                          const analytic_modes *md, px_err *err);
+/* The JSON of `pitchx equilibrium` (md NULL) and `pitchx modes` into f: the settlement eq of
+ * model m (its eq_fields) and its linear modes. */
+int run_write_static_json(FILE *f, const cfg_config *c, const model_ops *m, const model_eq *eq,
+                          const model_modes *md, px_err *err);
 
 /* settle.c: the road's height span under the run, refused above this (a unit mistake) */
 #ifdef __cplusplus

@@ -17,9 +17,10 @@ typedef struct run_libs {
 void run_libraries(run_libs *l);
 /* "SUNDIALS 7.1.1, ODE 0.16.2" into buf; returns buf */
 char *run_versions_words(char *buf, size_t n);
-/* the equilibrium object and the modes array (pages/report_static.c) */
-void run_json_equilibrium(report_json *j, const analytic_equilibrium *eq);
-void run_json_modes(report_json *j, const analytic_modes *md);
+/* an engine's settlement object (its eq_fields, else model_eq's own) and the modes array
+   (pages/report_static.c) */
+void run_json_model_eq(report_json *j, const model_ops *ops, const model_eq *eq);
+void run_json_modes(report_json *j, const model_modes *md);
 /* DIR/NAME opened through px_out (px_path_join, px_out_open); DIR/report.json the same, with
  * j on it and its top-level object begun; DIR/report.html with h on it, the page begun with
  * title as its title and level-1 heading */

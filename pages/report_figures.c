@@ -119,7 +119,7 @@ static char *tyre(const run_result *r, size_t n, const char *title, int fig, px_
 /* ---------------------------------------------------------------- spectra */
 
 /* the highest natural frequency of the linearized modes, Hz (NaN: none) */
-static double highest_mode(const analytic_modes *md) {
+static double highest_mode(const model_modes *md) {
   double f = NAN;
   for (int i = 0; i < md->n; i++)
     if (isfinite(md->mode[i].fn_hz) && md->mode[i].fn_hz > 0)
@@ -134,7 +134,7 @@ static char *psd(const run_result *r, const cmp_channel *h, char *note, size_t n
   double top = highest_mode(&r->modes);
   int nm = 0;
   for (int i = 0; i < r->modes.n && nm < 4; i++) {
-    const analytic_mode *m = &r->modes.mode[i];
+    const model_mode *m = &r->modes.mode[i];
     if (!isfinite(m->fn_hz) || m->fn_hz <= 0) continue;
     snprintf(lab[nm], sizeof lab[nm], "mode %d: %.4g Hz%s", i + 1, m->fn_hz,
              m->oscillatory ? "" : " (overdamped)");
@@ -150,6 +150,12 @@ static char *psd(const run_result *r, const cmp_channel *h, char *note, size_t n
                ? "twice the highest linear mode"
                : "the Nyquist frequency of the compared grid",
            r->pair[0].cmp.freq_Hz[r->pair[0].cmp.npsd - 1]);
+  if (!r->has_modes) {
+    size_t k = strlen(note);
+    snprintf(note + k, nn - k,
+             " No mode is marked: the reference model %s gives no linearized modes.",
+             r->model[0].ops->name);
+  }
   if (isfinite(kink)) {
     size_t k = strlen(note);
     snprintf(note + k, nn - k,

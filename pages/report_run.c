@@ -393,36 +393,17 @@ const char *run_model_method(const run_model *m, const cfg_config *c) {
 
 /* one model's settlement object in "equilibrium": the engine's own record as its table gives
  * it, else the angles and the residual every engine gives */
+/* why a run has no modes: its reference's table has no linear_modes operation */
+static void no_modes_words(const run_result *r, char *buf, size_t n) {
+  snprintf(buf, n,
+           "No linearized modes: the reference model %s gives none (its table has no "
+           "linear_modes operation), so no mode is listed or marked on the spectrum, and the "
+           "noise floors are abs_floor alone.",
+           r->model[0].ops->name);
+}
+
 static void json_model_eq(report_json *j, const run_result *r, size_t k) {
-  const run_model *m = &r->model[k];
-  int (*fields)(const model_eq *, model_field *, int) = MODEL_OP2(m->ops, eq_fields);
-  model_field f[MODEL_FIELD_MAX];
-  int n = fields ? fields(&m->eq, f, MODEL_FIELD_MAX) : 0;
-  report_json_begin_object(j);
-  for (int i = 0; i < n; i++)
-    switch (f[i].kind) {
-    case MODEL_FIELD_INT:
-      report_json_kv_int(j, f[i].key, f[i].i);
-      break;
-    case MODEL_FIELD_BOOL:
-      report_json_kv_bool(j, f[i].key, (int)f[i].i);
-      break;
-    case MODEL_FIELD_STRING:
-      report_json_kv_string(j, f[i].key, f[i].s);
-      break;
-    default:
-      report_json_kv_number(j, f[i].key, f[i].x);
-    }
-  if (n == 0) {
-    report_json_kv_number(j, "theta_rad", m->eq.theta);
-    report_json_kv_number(j, "theta_deg", m->eq.theta * 180 / M_PI);
-    report_json_kv_number(j, "phi_rad", m->eq.phi);
-    report_json_kv_number(j, "phi_deg", m->eq.phi * 180 / M_PI);
-    report_json_kv_number(j, "residual", m->eq.residual);
-    report_json_kv_string(j, "residual_unit", m->eq.residual_unit ? m->eq.residual_unit : "");
-    report_json_kv_string(j, "note", m->eq.note);
-  }
-  report_json_end_object(j);
+  run_json_model_eq(j, r->model[k].ops, &r->model[k].eq);
 }
 
 static void json_eq_difference(report_json *j, const model_eq *e, const model_eq *ref) {
@@ -504,7 +485,7 @@ void run_json_run_members(report_json *j, const run_result *r, int det) {
   report_json_begin_array(j);
   for (int i = 0; i < c->nwarnings; i++)
     report_json_string(j, c->warnings[i]);
-  if (r->eq.implausible) report_json_string(j, r->eq.note);
+  if (r->model[0].eq.note[0]) report_json_string(j, r->model[0].eq.note);
   report_json_end_array(j);
   report_json_end_object(j);
 
@@ -533,9 +514,14 @@ void run_json_run_members(report_json *j, const run_result *r, int det) {
   if (r->nmodel > 2) report_json_end_object(j);
   report_json_end_object(j);
 
-  report_json_kv_bool(j, "modes_stable", r->modes.stable);
+  if (r->has_modes) report_json_kv_bool(j, "modes_stable", r->modes.stable);
   report_json_key(j, "modes");
-  run_json_modes(j, &r->modes);
+  run_json_modes(j, &r->modes); /* [] without them, and modes_note says why */
+  if (!r->has_modes) {
+    char why[256];
+    no_modes_words(r, why, sizeof why);
+    report_json_kv_string(j, "modes_note", why);
+  }
 
   report_json_key(j, "runs");
   report_json_begin_object(j);
@@ -897,7 +883,7 @@ void run_html_reading(report_html *h, const run_result *r, const run_figs *figs,
   }
   for (int i = 0; i < c->nwarnings; i++)
     report_html_paragraph(h, c->warnings[i]);
-  if (r->eq.implausible) report_html_paragraph(h, r->eq.note);
+  if (r->model[0].eq.note[0]) report_html_paragraph(h, r->model[0].eq.note);
 
   char cell[8][64];
   const char *cells[8];
@@ -923,12 +909,12 @@ void run_html_reading(report_html *h, const run_result *r, const run_figs *figs,
     ec[i] = eqc[i / 4][i % 4];
   report_html_table(h, "Static settlement", 4, eh, ec, ne);
 
-  char mc[4][5][64];
+  char mc[MODEL_MODES_MAX][5][64];
   const char *mh[5] = {"mode", "natural frequency (Hz)", "damping ratio", "damped frequency (Hz)",
                        "decay time constant 1/(zeta omega_n) (s)"};
-  const char *mcp[20];
+  const char *mcp[5 * MODEL_MODES_MAX];
   for (int i = 0; i < r->modes.n; i++) {
-    const analytic_mode *m = &r->modes.mode[i];
+    const model_mode *m = &r->modes.mode[i];
     snprintf(mc[i][0], 64, "%d (%s)", i + 1, m->oscillatory ? "oscillatory" : "overdamped");
     fmt(mc[i][1], 64, "%.4f", m->fn_hz);
     fmt(mc[i][2], 64, "%.4f", m->zeta);
@@ -937,8 +923,13 @@ void run_html_reading(report_html *h, const run_result *r, const run_figs *figs,
     for (int k = 0; k < 5; k++)
       mcp[5 * i + k] = mc[i][k];
   }
-  report_html_table(h, "Linearized modes about the analytic equilibrium", 5, mh, mcp,
-                    (size_t)r->modes.n);
+  if (r->has_modes) {
+    report_html_table(h, "Linearized modes about the analytic equilibrium", 5, mh, mcp,
+                      (size_t)r->modes.n);
+  } else {
+    no_modes_words(r, words, sizeof words);
+    report_html_paragraph(h, words);
+  }
 
   run_html_ride(h, r);
   criteria_cells cc;

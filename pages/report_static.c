@@ -1,29 +1,45 @@
-/* The JSON of `pitchx equilibrium` and `pitchx modes`: the settled pose and the modes. */
+/* The JSON of `pitchx equilibrium` and `pitchx modes`: the settled pose and the modes, and the
+ * pieces report.json shares with them (an engine's settlement record, the modes array). */
 #include "pages_internal.h"
 
 #include <math.h>
 
-/* the equilibrium object (also in report.json) */
-void run_json_equilibrium(report_json *j, const analytic_equilibrium *eq) {
+/* an engine's settlement: its own record's fields (eq_fields), else model_eq's generic ones */
+void run_json_model_eq(report_json *j, const model_ops *ops, const model_eq *eq) {
+  int (*fields)(const model_eq *, model_field *, int) = MODEL_OP2(ops, eq_fields);
+  model_field f[MODEL_FIELD_MAX];
+  int n = fields ? fields(eq, f, MODEL_FIELD_MAX) : 0;
   report_json_begin_object(j);
-  report_json_kv_number(j, "Y0_m", eq->Y0);
-  report_json_kv_number(j, "theta_rad", eq->theta);
-  report_json_kv_number(j, "theta_deg", eq->theta * 180.0 / M_PI);
-  report_json_kv_number(j, "phi_rad", eq->phi);
-  report_json_kv_number(j, "phi_deg", eq->phi * 180.0 / M_PI);
-  report_json_kv_number(j, "residual_Nm", eq->residual_Nm);
-  report_json_kv_number(j, "residual_rel", eq->residual_rel);
-  report_json_kv_int(j, "iterations", eq->iterations);
-  report_json_kv_bool(j, "stable", eq->stable);
-  report_json_kv_bool(j, "implausible", eq->implausible);
-  report_json_kv_string(j, "note", eq->note);
+  for (int i = 0; i < n; i++)
+    switch (f[i].kind) {
+    case MODEL_FIELD_INT:
+      report_json_kv_int(j, f[i].key, f[i].i);
+      break;
+    case MODEL_FIELD_BOOL:
+      report_json_kv_bool(j, f[i].key, (int)f[i].i);
+      break;
+    case MODEL_FIELD_STRING:
+      report_json_kv_string(j, f[i].key, f[i].s);
+      break;
+    default:
+      report_json_kv_number(j, f[i].key, f[i].x);
+    }
+  if (n == 0) {
+    report_json_kv_number(j, "theta_rad", eq->theta);
+    report_json_kv_number(j, "theta_deg", eq->theta * 180 / M_PI);
+    report_json_kv_number(j, "phi_rad", eq->phi);
+    report_json_kv_number(j, "phi_deg", eq->phi * 180 / M_PI);
+    report_json_kv_number(j, "residual", eq->residual);
+    report_json_kv_string(j, "residual_unit", eq->residual_unit ? eq->residual_unit : "");
+    report_json_kv_string(j, "note", eq->note);
+  }
   report_json_end_object(j);
 }
 
-void run_json_modes(report_json *j, const analytic_modes *md) {
+void run_json_modes(report_json *j, const model_modes *md) {
   report_json_begin_array(j);
   for (int i = 0; i < md->n; i++) {
-    const analytic_mode *m = &md->mode[i];
+    const model_mode *m = &md->mode[i];
     report_json_begin_object(j);
     report_json_kv_bool(j, "oscillatory", m->oscillatory);
     report_json_kv_number(j, "fn_hz", m->fn_hz);
@@ -40,8 +56,8 @@ void run_json_modes(report_json *j, const analytic_modes *md) {
   report_json_end_array(j);
 }
 
-int run_write_static_json(FILE *f, const cfg_config *c, const analytic_equilibrium *eq,
-                          const analytic_modes *md, px_err *err) {
+int run_write_static_json(FILE *f, const cfg_config *c, const model_ops *m, const model_eq *eq,
+                          const model_modes *md, px_err *err) {
   report_json j;
   report_json_init(&j, f);
   report_json_begin_object(&j);
@@ -49,7 +65,7 @@ int run_write_static_json(FILE *f, const cfg_config *c, const analytic_equilibri
   report_json_kv_string(&j, "config", c->name);
   report_json_kv_string(&j, "source", c->source);
   report_json_key(&j, "equilibrium");
-  run_json_equilibrium(&j, eq);
+  run_json_model_eq(&j, m, eq);
   if (md) {
     report_json_kv_bool(&j, "stable", md->stable);
     report_json_key(&j, "modes");

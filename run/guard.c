@@ -244,11 +244,11 @@ trace_sink run_progress_sink(run_progress *p, trace_sink inner, const char *mode
 
 /* ---------------------------------------------------------------- modes against the grid */
 
-int run_warn_modes(FILE *f, const cfg_config *c, const analytic_modes *md) {
+int run_warn_modes(FILE *f, const cfg_config *c, const model_modes *md) {
   double nyq = 0.5 * c->run.output_hz;
   int n = 0;
   for (int i = 0; i < md->n; i++) {
-    const analytic_mode *m = &md->mode[i];
+    const model_mode *m = &md->mode[i];
     if (!m->oscillatory || !(m->fd_hz >= nyq)) continue;
     fprintf(f,
             "pitchx: warning: %s: a mode at %.4g Hz (damping ratio %.3g) lies above the output "
@@ -276,14 +276,14 @@ static int derivative_order(const char *name) {
   return -1;
 }
 
-double run_noise_floor(const cfg_config *c, const analytic_modes *md, const char *channel) {
+double run_noise_floor(const cfg_config *c, const model_modes *md, const char *channel) {
   static const double factor[3] = {RUN_NOISE_C0, RUN_NOISE_C1, RUN_NOISE_C2};
   int k = derivative_order(channel), q = !strncmp(channel, "theta", 5) ? 0
                                          : !strncmp(channel, "phi", 3) ? 1
                                                                        : -1;
   double s = 0.0; /* max over the modes of |lambda|^k times the channel's share of the mode */
   for (int i = 0; md && i < md->n; i++) {
-    const analytic_mode *m = &md->mode[i];
+    const model_mode *m = &md->mode[i];
     double share = q >= 0 ? m->shape[q] : 1.0, w = 2.0 * M_PI * m->fn_hz;
     s = fmax(s, pow(w, k) * share);
   }
@@ -291,11 +291,17 @@ double run_noise_floor(const cfg_config *c, const analytic_modes *md, const char
   return factor[k] * s * fmax(c->mbd.settle_tol_rad, RUN_NOISE_MIN_RAD);
 }
 
-void run_noise_floors(const cfg_config *c, const analytic_modes *md, cmp_options *o) {
+void run_noise_floors(const cfg_config *c, const model_modes *md, cmp_options *o) {
   for (int j = 1; j < TR_NCOL; j++) {
     double f = run_noise_floor(c, md, trace_columns[j]);
     px_err ignore;
     if (f > 0) cmp_options_set_floor(o, trace_columns[j], f, &ignore);
+  }
+  if (!md) {
+    snprintf(o->floor_source, sizeof o->floor_source,
+             "none: the reference model gives no linearized modes (its table has no "
+             "linear_modes operation), so every channel has abs_floor alone");
+    return;
   }
   snprintf(o->floor_source, sizeof o->floor_source,
            "the ODE model's settling residual: C_k max over the modes of (w^k shape) x "

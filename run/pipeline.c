@@ -138,9 +138,10 @@ static int start_models(run_result *r, px_err *err) {
   int rc = ref->create(&r->cfg, &r->tr, &r->ref_instance, err);
   if (!rc) rc = ref->settle(r->ref_instance, &r->model[0].eq, err);
   if (rc) return rc;
-  if (r->model[0].eq.detail_size == sizeof r->eq) /* the analytic record: the modes need it */
-    memcpy(&r->eq, r->model[0].eq.detail.bytes, sizeof r->eq);
-  rc = analytic_modes_compute(&r->cfg.station, &r->eq, &r->modes, err);
+  int (*modes)(void *, model_modes *, px_err *) = MODEL_OP3(ref, linear_modes);
+  r->has_modes = modes != NULL;
+  if (!modes) return PX_OK; /* no modes: the reports say so, the floors are abs_floor alone */
+  rc = modes(r->ref_instance, &r->modes, err);
   if (!rc) run_warn_modes(stderr, &r->cfg, &r->modes);
   return rc;
 }
@@ -275,7 +276,8 @@ static int compare_pairs(run_result *r, px_err *err) {
   cmp_options o;
   cmp_options_init(&o, &c->compare);
   o.arm_alpha_rad = c->station.alpha; /* for "the arm past the horizontal" at a divergence */
-  run_noise_floors(c, &r->modes, &o); /* the models' noise (docs/compare.md, the noise floor) */
+  run_noise_floors(c, r->has_modes ? &r->modes : NULL,
+                   &o); /* the models' noise (docs/compare.md, the noise floor) */
   int verdict = PX_OK;
   for (size_t p = 0; p < r->npair && !rc; p++) {
     run_pair *q = &r->pair[p];

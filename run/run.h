@@ -176,7 +176,7 @@ void run_progress_note(run_progress *p, double t_sim);
 
 /* One "pitchx: warning: " line on f for each oscillatory mode at or above run.output_hz / 2;
  * returns their number. */
-int run_warn_modes(FILE *f, const cfg_config *c, const analytic_modes *md);
+int run_warn_modes(FILE *f, const cfg_config *c, const model_modes *md);
 
 /* The noise floor of one of our trace columns in a run of both models (docs/compare.md, "The
  * noise floor"): the ODE model starts from a settlement that stops when its angles move less
@@ -191,9 +191,9 @@ int run_warn_modes(FILE *f, const cfg_config *c, const analytic_modes *md);
 #define RUN_NOISE_C0 100.0      /* angles and lengths */
 #define RUN_NOISE_C1 10.0       /* their rates */
 #define RUN_NOISE_C2 4.0        /* their accelerations */
-double run_noise_floor(const cfg_config *c, const analytic_modes *md, const char *channel);
+double run_noise_floor(const cfg_config *c, const model_modes *md, const char *channel);
 /* the floors of every trace column into o (cmp_options_set_floor), and o->floor_source */
-void run_noise_floors(const cfg_config *c, const analytic_modes *md, cmp_options *o);
+void run_noise_floors(const cfg_config *c, const model_modes *md, cmp_options *o);
 
 #ifdef __cplusplus
 }

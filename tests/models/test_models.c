@@ -52,7 +52,7 @@ static void test_builtin(void **state) {
   assert_null(model_at(model_count()));
   for (size_t i = 0; i < model_count(); i++) {
     const model_ops *m = model_at(i);
-    assert_int_equal(m->version, 2);
+    assert_int_equal(m->version, 3);
     assert_true(strlen(m->summary) > 5);
     const char *v = m->engine_version(); /* "7.1.1", "0.16.2": digits and dots */
     assert_true(v[0] >= '0' && v[0] <= '9' && strchr(v, '.'));
@@ -159,15 +159,20 @@ static void test_register(void **state) {
   t.name = "twin";
   t.version = 0;
   assert_int_equal(model_register(&t, &err), PX_EINPUT);
-  assert_non_null(strstr(err.msg, "version: read 0; accepted: 1 to 2"));
-  t.version = 3; /* a table of a newer interface than this build's */
+  assert_non_null(strstr(err.msg, "version: read 0; accepted: 1 to 3"));
+  t.version = 4; /* a table of a newer interface than this build's */
   assert_int_equal(model_register(&t, &err), PX_EINPUT);
   t.version = 1; /* a version-1 table: its version-2 fields are never read */
   assert_null(MODEL_OP2(&t, method));
   assert_null(MODEL_OP2(&t, eq_fields));
   assert_null(MODEL_OP2(&t, library));
-  t.version = 2;
+  t.version = 2; /* a version-2 table: its version-3 field (linear_modes) is never read */
   assert_ptr_equal(MODEL_OP2(&t, method), model_analytic_ops.method);
+  assert_non_null(t.linear_modes);
+  assert_null(MODEL_OP3(&t, linear_modes));
+  t.version = 3;
+  assert_ptr_equal(MODEL_OP3(&t, linear_modes), model_analytic_ops.linear_modes);
+  t.version = 2;
   t.name = "Twin Model";
   assert_int_equal(model_register(&t, &err), PX_EINPUT);
   assert_non_null(strstr(err.msg, "name: read 'Twin Model'"));
@@ -233,6 +238,40 @@ static void test_analytic_table(void **state) {
   assert_int_equal(st0.rhs_evals, st1.rhs_evals);
   trace_free(&direct);
   trace_free(&viaops);
+}
+
+/* the analytic table's linear_modes: what analytic_modes_compute gives about the same
+   settlement, field for field; the ODE and MuJoCo tables give none */
+static void test_analytic_modes(void **state) {
+  (void)state;
+  px_err err = {0};
+  double Y0;
+  terrain_eval(&road, 0.0, &Y0, NULL, NULL);
+  analytic_equilibrium eq;
+  analytic_modes md;
+  assert_int_equal(analytic_equilibrium_solve(&cfg.station, Y0, &eq, &err), PX_OK);
+  assert_int_equal(analytic_modes_compute(&cfg.station, &eq, &md, &err), PX_OK);
+  void *m = NULL;
+  model_eq meq;
+  model_modes mm;
+  assert_int_equal(model_analytic_ops.create(&cfg, &road, &m, &err), PX_OK);
+  assert_int_equal(model_analytic_ops.linear_modes(m, &mm, &err), PX_ERUN); /* not settled */
+  assert_int_equal(model_analytic_ops.settle(m, &meq, &err), PX_OK);
+  assert_int_equal(MODEL_OP3(&model_analytic_ops, linear_modes)(m, &mm, &err), PX_OK);
+  model_analytic_ops.free(m);
+  assert_int_equal(mm.n, 2); /* the paper's station: two oscillatory modes */
+  assert_int_equal(mm.n, md.n);
+  assert_int_equal(mm.stable, md.stable);
+  for (int i = 0; i < md.n; i++) {
+    assert_int_equal(mm.mode[i].oscillatory, md.mode[i].oscillatory);
+    assert_true(mm.mode[i].re == md.mode[i].re && mm.mode[i].im == md.mode[i].im);
+    assert_true(mm.mode[i].fn_hz == md.mode[i].fn_hz && mm.mode[i].zeta == md.mode[i].zeta);
+    assert_true(mm.mode[i].fd_hz == md.mode[i].fd_hz && mm.mode[i].tau_s == md.mode[i].tau_s);
+    assert_true(mm.mode[i].shape[0] == md.mode[i].shape[0]);
+    assert_true(mm.mode[i].shape[1] == md.mode[i].shape[1]);
+  }
+  assert_null(MODEL_OP3(&model_ode_ops, linear_modes));
+  assert_null(MODEL_OP3(&model_mujoco_ops, linear_modes));
 }
 
 static void test_ode_table(void **state) {
@@ -307,9 +346,10 @@ static void test_mujoco_table(void **state) {
 
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_builtin),    cmocka_unit_test(test_register),
-      cmocka_unit_test(test_report_ops), cmocka_unit_test(test_analytic_table),
-      cmocka_unit_test(test_ode_table),  cmocka_unit_test(test_mujoco_table),
+      cmocka_unit_test(test_builtin),        cmocka_unit_test(test_register),
+      cmocka_unit_test(test_report_ops),     cmocka_unit_test(test_analytic_table),
+      cmocka_unit_test(test_ode_table),      cmocka_unit_test(test_mujoco_table),
+      cmocka_unit_test(test_analytic_modes),
   };
   return cmocka_run_group_tests(tests, setup, teardown);
 }

@@ -134,6 +134,36 @@ static int write_ride(const char *tmp, void *user, px_err *err) {
   return run_write_ride(&rc, 1, &o, c, tmp, 1, err);
 }
 
+/* A run whose reference gives no linearized modes says so (docs/reports.md): report.json has
+ * "modes": [] with "modes_note" naming the reference and no "modes_stable", report.html a
+ * sentence in place of the modes table and the PSD caption says no mode is marked; the
+ * noise floors are abs_floor alone, and their source says why. The normal run's folder has
+ * the modes (the paper's station: two) and none of those words. */
+static void modes_said(const cfg_config *c) {
+  char *with = slurp("run", "report.json"), *without = slurp("nomodes", "report.json");
+  assert_non_null(strstr(with, "\"modes_stable\""));
+  assert_non_null(strstr(with, "\"fn_hz\""));
+  assert_null(strstr(with, "modes_note"));
+  assert_null(strstr(without, "\"modes_stable\""));
+  assert_null(strstr(without, "\"fn_hz\""));
+  const char *note = strstr(without, "\"modes_note\"");
+  assert_non_null(note);
+  assert_non_null(strstr(note, "the reference model analytic gives none"));
+  free(with), free(without);
+  with = slurp("run", "report.html"), without = slurp("nomodes", "report.html");
+  assert_non_null(strstr(with, "Linearized modes about"));
+  assert_null(strstr(with, "No linearized modes"));
+  assert_null(strstr(without, "Linearized modes about"));
+  assert_non_null(strstr(without, "No linearized modes: the reference model analytic"));
+  assert_non_null(strstr(without, "No mode is marked: the reference model analytic"));
+  free(with), free(without);
+  cmp_options o;
+  cmp_options_init(&o, &c->compare);
+  run_noise_floors(c, NULL, &o);
+  assert_int_equal(o.nfloor, 0);
+  assert_non_null(strstr(o.floor_source, "no linearized modes"));
+}
+
 static void failure_and_ride_carry_a_runs_provenance(void **state) {
   (void)state;
   static run_result r;
@@ -148,7 +178,13 @@ static void failure_and_ride_carry_a_runs_provenance(void **state) {
   into_folder("run", write_run, &r);
   into_folder("fail", write_fail, &c);
   into_folder("ride", write_ride, &c);
+  /* the same run as a reference model without linear_modes would leave it (run_begin:
+     has_modes 0, no modes) */
+  r.has_modes = 0;
+  memset(&r.modes, 0, sizeof r.modes);
+  into_folder("nomodes", write_run, &r);
   run_free(&r);
+  modes_said(&c);
 
   const char *folder[] = {"run", "fail", "ride"},
              *file[] = {"report.json", "report.json", "ride.json"};
