@@ -147,6 +147,9 @@ typedef struct model_ops {
    * out. PX_ERUN when they cannot be computed. NULL: the engine gives no modes; the reports
    * then say so, the noise floors are abs_floor alone and the PSD figure marks no mode. */
   int (*linear_modes)(void *m, model_modes *out, px_err *err);
+  /* What the engine's station assumes beyond the paper's, one sentence for report.json's
+   * config.assumptions (at most n bytes; "" none). NULL: nothing. */
+  void (*assumption)(const cfg_config *c, char *buf, size_t n);
 } model_ops;
 
 /* The version-2 operation op of table m, or NULL when m predates it. */

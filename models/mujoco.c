@@ -127,6 +127,13 @@ static void cost(const cfg_config *c, model_cost *out) {
   out->fix = "a larger mujoco.step_s or a shorter run.duration_s";
 }
 
+static void assumption(const cfg_config *c, char *buf, size_t n) {
+  snprintf(buf, n,
+           "mujoco model: arm body rotary inertia %.6g kg m^2 about the wheel centre (the "
+           "analytic model has a point mass)",
+           c->mujoco.arm_inertia_kgm2);
+}
+
 const model_ops model_mujoco_ops = {
     .version = MODEL_OPS_VERSION,
     .name = "mujoco",
@@ -143,5 +150,6 @@ const model_ops model_mujoco_ops = {
     .eq_fields = eq_fields,
     .eq_words = eq_words,
     .library = "MuJoCo",
+    .assumption = assumption,
     .cost = cost,
 };

@@ -131,6 +131,13 @@ static void cost(const cfg_config *c, model_cost *out) {
   out->fix = "a larger mbd.step_s or a shorter run.duration_s";
 }
 
+static void assumption(const cfg_config *c, char *buf, size_t n) {
+  snprintf(buf, n,
+           "ode model: arm body rotary inertia %.6g kg m^2 about the wheel "
+           "centre (the analytic model has a point mass)",
+           c->mbd.arm_inertia_kgm2);
+}
+
 const model_ops model_ode_ops = {
     .version = MODEL_OPS_VERSION,
     .name = "ode",
@@ -148,4 +155,5 @@ const model_ops model_ode_ops = {
     .eq_words = eq_words,
     .library = "ODE",
     .cost = cost,
+    .assumption = assumption,
 };

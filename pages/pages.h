@@ -253,6 +253,7 @@ int run_write_terrain_csv(const run_result *r, const char *path, px_err *err);
 typedef struct run_figs {
   char *svg[RUN_NFIG];
   char note[RUN_NFIG][512];
+  char caption[RUN_NFIG][512]; /* what each shows, the models named by their tables */
 } run_figs;
 int run_figures(const run_result *r, run_figs *f, px_err *err);
 void run_figs_free(run_figs *f);

@@ -5,8 +5,6 @@
 #include "pages.h"
 #include "report.h"
 
-extern const char *const run_fig_captions[RUN_NFIG];
-
 /* The engine libraries of the registry's models, each once in registry order: the name for
  * people ("SUNDIALS"), its report key ("sundials_version") and its version. */
 typedef struct run_libs {

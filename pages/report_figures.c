@@ -11,27 +11,55 @@
 #include <string.h>
 
 #define ZOOM_HALF_S 0.25 /* the zoomed window around the peak: +- this, s */
-#define REF_LABEL "analytic (SUNDIALS), reference"
-#define TEST_LABEL "ode (rigid bodies), test"
+/* the first pair's legend labels, as more_series names the further engines: "NAME (its
+   table's summary), reference" and "..., test" */
+typedef struct fig_labels {
+  char ref[160], test[160];
+} fig_labels;
+static fig_labels labels_of(const run_result *r) {
+  fig_labels l;
+  const model_ops *a = r->model[r->pair[0].ref].ops, *o = r->model[r->pair[0].test].ops;
+  snprintf(l.ref, sizeof l.ref, "%s (%s), reference", a->name, a->summary);
+  snprintf(l.test, sizeof l.test, "%s (%s), test", o->name, o->summary);
+  return l;
+}
 
-const char *const run_fig_captions[RUN_NFIG] = {
-    "Terrain input at the wheel against time (the paper's Fig. 5).",
-    "Pitch angle of both models overlaid (the paper's Fig. 6a): the analytic model wide, the "
-    "ODE model thin on top.",
-    "Pitch acceleration of both models overlaid (the paper's Fig. 6b): the analytic model "
-    "wide, the ODE model thin on top.",
-    "Pitch acceleration around its peak, zoomed: the analytic model solid and wide, the ODE "
-    "model dashed and thin, so that the two can be told apart.",
-    "Spectrum of pitch acceleration of each model overlaid (the paper's Fig. 6c and 6d): Welch "
-    "PSD on logarithmic axes, the linearized modes marked.",
-    "Difference between the models' pitch acceleration (ode - analytic) against time, in its "
-    "tube.",
-    "Difference between the models' pitch angle (ode - analytic) against time, in its tube.",
-    "Arm angle phi of both models overlaid.",
-    "Tyre force of both models (compression positive); where the analytic tyre pulls or has "
-    "lifted off (F <= 0) the plot is shaded.",
-    "Magnitude-squared coherence of the models' pitch acceleration against frequency.",
-    "RMS of pitch acceleration in each one-third-octave band, both models."};
+/* the captions, the models named by their tables (the first pair: ref, then test) */
+static void captions(const run_result *r, run_figs *f) {
+  const char *a = r->model[r->pair[0].ref].ops->name, *o = r->model[r->pair[0].test].ops->name;
+  const size_t n = sizeof f->caption[0];
+  snprintf(f->caption[0], n, "Terrain input at the wheel against time (the paper's Fig. 5).");
+  snprintf(f->caption[1], n,
+           "Pitch angle of both models overlaid (the paper's Fig. 6a): the %s model wide, the "
+           "%s model thin on top.",
+           a, o);
+  snprintf(f->caption[2], n,
+           "Pitch acceleration of both models overlaid (the paper's Fig. 6b): the %s model "
+           "wide, the %s model thin on top.",
+           a, o);
+  snprintf(f->caption[3], n,
+           "Pitch acceleration around its peak, zoomed: the %s model solid and wide, the %s "
+           "model dashed and thin, so that the two can be told apart.",
+           a, o);
+  snprintf(f->caption[4], n,
+           "Spectrum of pitch acceleration of each model overlaid (the paper's Fig. 6c and "
+           "6d): Welch PSD on logarithmic axes, the linearized modes marked.");
+  snprintf(f->caption[5], n,
+           "Difference between the models' pitch acceleration (%s - %s) against time, in its "
+           "tube.",
+           o, a);
+  snprintf(f->caption[6], n,
+           "Difference between the models' pitch angle (%s - %s) against time, in its tube.", o, a);
+  snprintf(f->caption[7], n, "Arm angle phi of both models overlaid.");
+  snprintf(f->caption[8], n,
+           "Tyre force of both models (compression positive); where the %s tyre pulls or has "
+           "lifted off (F <= 0) the plot is shaded.",
+           a);
+  snprintf(f->caption[9], n,
+           "Magnitude-squared coherence of the models' pitch acceleration against frequency.");
+  snprintf(f->caption[10], n,
+           "RMS of pitch acceleration in each one-third-octave band, both models.");
+}
 
 /* ---------------------------------------------------------------- time series */
 
@@ -58,8 +86,9 @@ static char *overlay(const run_result *r, int col, size_t i0, size_t i1, int zoo
                    .ylabel = ylabel,
                    .nseries = 2,
                    .legend = REPORT_LEGEND_BELOW};
-  p.series[0] = (report_series){a->col[TR_T] + i0, a->col[col] + i0, i1 - i0, 0, REF_LABEL, 0, 2.4};
-  p.series[1] = (report_series){o->col[TR_T] + i0, o->col[col] + i0, i1 - i0, 0, TEST_LABEL, zoom,
+  fig_labels l = labels_of(r);
+  p.series[0] = (report_series){a->col[TR_T] + i0, a->col[col] + i0, i1 - i0, 0, l.ref, 0, 2.4};
+  p.series[1] = (report_series){o->col[TR_T] + i0, o->col[col] + i0, i1 - i0, 0, l.test, zoom,
                                 zoom ? 1.3 : 0.9};
   char label[RUN_MODEL_MAX][128];
   more_series(&p, r, col, i0, i1, label);
@@ -99,6 +128,10 @@ static char *tyre(const run_result *r, size_t n, const char *title, int fig, px_
     sp[ns++] = (report_span){t[i] - 0.5 * dt, t[j] + 0.5 * dt};
     i = j;
   }
+  fig_labels l = labels_of(r);
+  char span[160];
+  snprintf(span, sizeof span, "%s tyre in tension or lifted off (F <= 0)",
+           r->model[r->pair[0].ref].ops->name);
   report_plot p = {.title = title,
                    .xlabel = "time t (s)",
                    .ylabel = "tyre force F, compression positive (N)",
@@ -106,9 +139,9 @@ static char *tyre(const run_result *r, size_t n, const char *title, int fig, px_
                    .legend = REPORT_LEGEND_BELOW,
                    .spans = sp,
                    .nspans = ns,
-                   .span_label = "analytic tyre in tension or lifted off (F <= 0)"};
-  p.series[0] = (report_series){t, F, n, 0, REF_LABEL, 0, 2.4};
-  p.series[1] = (report_series){o->col[TR_T], o->col[TR_FT], n, 0, TEST_LABEL, 0, 0.9};
+                   .span_label = span};
+  p.series[0] = (report_series){t, F, n, 0, l.ref, 0, 2.4};
+  p.series[1] = (report_series){o->col[TR_T], o->col[TR_FT], n, 0, l.test, 0, 0.9};
   char label[RUN_MODEL_MAX][128];
   more_series(&p, r, TR_FT, 0, n, label);
   char *svg = run_plot(&p, r->cfg.name, fig, err);
@@ -163,9 +196,11 @@ static char *psd(const run_result *r, const cmp_channel *h, char *note, size_t n
              "multiples of that.",
              kink);
   }
-  run_fig_spec s = {
-      r->cfg.name, 4, title, "pitch acceleration", REF_LABEL " (Fig. 6c)", TEST_LABEL " (Fig. 6d)",
-      NULL};
+  fig_labels l = labels_of(r);
+  char ref[192], test[192];
+  snprintf(ref, sizeof ref, "%s (Fig. 6c)", l.ref);
+  snprintf(test, sizeof test, "%s (Fig. 6d)", l.test);
+  run_fig_spec s = {r->cfg.name, 4, title, "pitch acceleration", ref, test, NULL};
   return run_fig_psd(&r->pair[0].cmp, h, &s, flim, mk, nm, err);
 }
 
@@ -207,12 +242,15 @@ static int fig_compare(const run_result *r, run_figs *f, px_err *err) {
   if (h && r->pair[0].cmp.npsd > 1 && !(f->svg[4] = psd(r, h, f->note[4], sizeof f->note[4], err)))
     return 1;
   const cmp_channel *d[2] = {h, th};
+  char diff[160]; /* test - reference */
+  snprintf(diff, sizeof diff, "%s - %s", r->model[r->pair[0].test].ops->name,
+           r->model[r->pair[0].ref].ops->name);
   const char *q[2] = {"pitch acceleration", "pitch angle"};
   for (int k = 0; k < 2; k++) {
     if (!d[k] || !d[k]->ref_y || !r->pair[0].cmp.t_s) continue;
-    snprintf(title, sizeof title, "Difference of the models' %s: ode - analytic, in its tube (%s)",
-             q[k], cn);
-    run_fig_spec s = {cn, 5 + k, title, q[k], NULL, NULL, "ode - analytic"};
+    snprintf(title, sizeof title, "Difference of the models' %s: %s, in its tube (%s)", q[k], diff,
+             cn);
+    run_fig_spec s = {cn, 5 + k, title, q[k], NULL, NULL, diff};
     if (!(f->svg[5 + k] = run_fig_difference(&r->pair[0].cmp, d[k], &s, f->note[5 + k],
                                              sizeof f->note[5 + k], err)))
       return 1;
@@ -221,7 +259,8 @@ static int fig_compare(const run_result *r, run_figs *f, px_err *err) {
   const cmp_channel *hh = h;
   double flim = run_psd_limit(&r->pair[0].cmp, highest_mode(&r->modes));
   snprintf(title, sizeof title, "Coherence of the models' pitch acceleration (%s)", cn);
-  run_fig_spec s = {cn, 9, title, "pitch acceleration", REF_LABEL, TEST_LABEL, NULL};
+  fig_labels l = labels_of(r);
+  run_fig_spec s = {cn, 9, title, "pitch acceleration", l.ref, l.test, NULL};
   if (hh->coherence && !(f->svg[9] = run_fig_coherence(&r->pair[0].cmp, hh, &s, flim, err)))
     return 1;
   snprintf(title, sizeof title, "One-third-octave bands of pitch acceleration (%s)", cn);
@@ -234,6 +273,7 @@ static int fig_compare(const run_result *r, run_figs *f, px_err *err) {
 
 int run_figures(const run_result *r, run_figs *f, px_err *err) {
   memset(f, 0, sizeof *f);
+  captions(r, f);
   size_t n = r->model[0].out.n < r->model[1].out.n ? r->model[0].out.n : r->model[1].out.n;
   if (fig_time(r, f, n, err) || fig_compare(r, f, err)) {
     run_figs_free(f);

@@ -17,21 +17,25 @@ static const double paper_peak[2] = {42.04, 42.23}, paper_rms[2] = {5.99, 6.01};
 static void paper_intro(const run_result *r[2], char *buf, size_t n) {
   const cfg_config *c0 = &r[0]->cfg, *c1 = &r[1]->cfg;
   int apg = c1->terrain.profile == CFG_PROF_APG;
+  const model_ops *ref = r[1]->model[0].ops, *test = r[1]->model[1].ops;
+  const char *lib = MODEL_OP2(ref, library) ? ref->library : ref->name;
   int size = snprintf(
       buf, n,
       "This page reproduces the validation of Devesh, Manigandan, Banerjee and Mailan, "
       "'Development of sprung mass non-linear mathematical model of pitch dynamics with trailing "
-      "arm suspension': the paper's equations (1)-(4) integrated with SUNDIALS (our analytic "
-      "model, the reference) against the same station built as hinged rigid bodies in ODE (our "
-      "stand-in for MSC.ADAMS, the test), at %.4g km/h for %.4g s on the %s profile%s. The "
-      "comparable quantity is the model-to-model deviation, theirs (equations against ADAMS) "
-      "beside ours (equations against ODE). The paper prints the torsion stiffness as 10.05 "
-      "Nm/rad, which cannot hold the station up; ",
-      c1->terrain.speed_kmh, c1->run.duration_s, cfg_profile_names[c1->terrain.profile],
+      "arm suspension': the paper's equations (1)-(4) integrated with %s (our %s model, the "
+      "reference) against the same station in the %s model (%s; our stand-in for MSC.ADAMS, "
+      "the test), at %.4g km/h for %.4g s on the %s profile%s. The comparable quantity is the "
+      "model-to-model deviation, theirs (equations against ADAMS) beside ours (equations "
+      "against %s). The paper prints the torsion stiffness as 10.05 Nm/rad, which cannot hold "
+      "the station up; ",
+      lib, ref->name, test->name, test->summary, c1->terrain.speed_kmh, c1->run.duration_s,
+      cfg_profile_names[c1->terrain.profile],
       apg ? " (the paper's APG profile is not published, so our absolute figures are not "
             "theirs: the built-in apg course, the measured KRC 1.5-inch RMS course, is a "
             "stand-in)"
-          : "");
+          : "",
+      test->name);
   if (size < 0 || (size_t)size >= n) return;
   if (c0->station.k == 10.05 && c1->station.k == 10050.0)
     snprintf(buf + size, n - (size_t)size,
@@ -185,9 +189,18 @@ static size_t wide_rows(const run_result *r[2], wide_cells *rows) {
   return n;
 }
 
-static const char *const thead[7] = {
-    "reading",   "quantity", "equations (MATLAB / analytic)", "MBD (ADAMS / ODE)", "deviation",
-    "tolerance", "verdict"};
+/* the seven columns of the two-model table, its two models named by their tables */
+static void narrow_header(const run_result *x, wide_head *h) {
+  static const char *const fixed[7] = {"reading",   "quantity",  NULL,     NULL,
+                                       "deviation", "tolerance", "verdict"};
+  for (int c = 0; c < 7; c++)
+    snprintf(h->text[c], 96, "%s", fixed[c] ? fixed[c] : "");
+  snprintf(h->text[2], 96, "equations (MATLAB / %s)", x->model[0].ops->name);
+  snprintf(h->text[3], 96, "MBD (ADAMS / %s)", x->model[1].ops->name);
+  for (int c = 0; c < 7; c++)
+    h->head[c] = h->text[c];
+  h->ncol = 7;
+}
 
 /* report.md: the table of the paper's figures beside ours */
 static int write_md(const run_result *r[2], const char *dir, size_t ncol, const char *const *head,
@@ -360,7 +373,7 @@ int run_write_paper(const run_result *printed, const run_result *knm, const char
     free(cells);
     return px_errorf(err, PX_ERUN, "paper: out of memory for the table");
   }
-  const char *const *head = thead;
+  const char *const *head = wh.head;
   size_t nrows;
   if (wide) {
     wide_header(knm, &wh);
@@ -371,6 +384,7 @@ int run_write_paper(const run_result *printed, const run_result *knm, const char
       for (size_t k = 0; k < ncol; k++)
         cells[i * ncol + k] = wrows[i].c[k];
   } else {
+    narrow_header(knm, &wh);
     nrows = table_rows(r, rows);
     for (size_t i = 0; i < nrows; i++)
       for (int k = 0; k < 7; k++)

@@ -475,11 +475,12 @@ void run_json_run_members(report_json *j, const run_result *r, int det) {
   if (c->terrain.profile == CFG_PROF_APG)
     report_json_string(j, "the paper's APG profile is not published: apg is a stand-in, the "
                           "measured KRC 1.5-inch RMS course");
-  snprintf(line, sizeof line,
-           "ode model: arm body rotary inertia %.6g kg m^2 about the wheel "
-           "centre (the analytic model has a point mass)",
-           c->mbd.arm_inertia_kgm2);
-  report_json_string(j, line);
+  for (size_t k = 0; k < r->nmodel; k++) { /* each engine's own (its table's assumption) */
+    void (*said)(const cfg_config *, char *, size_t) = MODEL_OP3(r->model[k].ops, assumption);
+    line[0] = '\0';
+    if (said) said(c, line, sizeof line);
+    if (line[0]) report_json_string(j, line);
+  }
   report_json_end_array(j);
   report_json_key(j, "warnings");
   report_json_begin_array(j);
@@ -759,10 +760,12 @@ static int write_md(const run_result *r, const char *path, px_err *err) {
   fprintf(f, "## pitchx run `%s`: %s\n\n", r->cfg.name, r->verdict == PX_OK ? "PASS" : "FAIL");
   char ver[512];
   fprintf(f,
-          "ODE rigid-body model (test) against the paper's equations on SUNDIALS "
-          "(reference), %g s (%g m) at %g km/h; pitchx %s, %s; config `%s`.\n\n",
-          r->cfg.run.duration_s, r->cfg.run.distance_m, r->cfg.terrain.speed_kmh, px_version(),
-          run_versions_words(ver, sizeof ver), r->cfg.source);
+          "%s (%s; test) against %s (%s; reference), %g s (%g m) at %g km/h; pitchx %s, %s; "
+          "config `%s`.\n\n",
+          r->model[1].ops->name, r->model[1].ops->summary, r->model[0].ops->name,
+          r->model[0].ops->summary, r->cfg.run.duration_s, r->cfg.run.distance_m,
+          r->cfg.terrain.speed_kmh, px_version(), run_versions_words(ver, sizeof ver),
+          r->cfg.source);
   if (r->nmodel > 2) {
     char line[1024];
     models_sentence(r, line, sizeof line);
@@ -861,9 +864,10 @@ void run_html_reading(report_html *h, const run_result *r, const run_figs *figs,
   char buf[1024];
   const cfg_config *c = &r->cfg;
   snprintf(buf, sizeof buf,
-           "%s: ODE against the analytic model, peak %+.4f %% and RMS %+.4f %% in pitch "
+           "%s: %s against the %s model, peak %+.4f %% and RMS %+.4f %% in pitch "
            "acceleration (tolerances %.2f %% and %.2f %%).",
-           r->verdict == PX_OK ? "all criteria pass" : "a criterion fails",
+           r->verdict == PX_OK ? "all criteria pass" : "a criterion fails", pair_name(r, 0, 1),
+           pair_name(r, 0, 0),
            run_channel(r, "theta_ddot_rad_s2") ? 100 * run_channel(r, "theta_ddot_rad_s2")->peak_rel
                                                : NAN,
            run_channel(r, "theta_ddot_rad_s2") ? 100 * run_channel(r, "theta_ddot_rad_s2")->rms_rel
@@ -924,8 +928,10 @@ void run_html_reading(report_html *h, const run_result *r, const run_figs *figs,
       mcp[5 * i + k] = mc[i][k];
   }
   if (r->has_modes) {
-    report_html_table(h, "Linearized modes about the analytic equilibrium", 5, mh, mcp,
-                      (size_t)r->modes.n);
+    char title[160];
+    snprintf(title, sizeof title, "Linearized modes about the %s equilibrium",
+             r->model[0].ops->name);
+    report_html_table(h, title, 5, mh, mcp, (size_t)r->modes.n);
   } else {
     no_modes_words(r, words, sizeof words);
     report_html_paragraph(h, words);
@@ -969,7 +975,7 @@ void run_html_reading(report_html *h, const run_result *r, const run_figs *figs,
   for (int i = 0; i < RUN_NFIG; i++) {
     if (!figs->svg[i]) continue;
     char cap[1024];
-    snprintf(cap, sizeof cap, "%s%s%s Config %s (%s), pitchx %s, %s.", run_fig_captions[i],
+    snprintf(cap, sizeof cap, "%s%s%s Config %s (%s), pitchx %s, %s.", figs->caption[i],
              figs->note[i][0] ? " " : "", figs->note[i], c->name, c->source, px_version(), ver);
     report_html_figure(h, figs->svg[i], cap);
   }
