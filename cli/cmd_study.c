@@ -20,8 +20,8 @@ static const cli_spec spec = {
     .name = "study",
     .operands = "CONFIG",
     .summary = "Solver-difference study: every integrator over a tolerance or step ladder "
-               "against a cvode-bdf rtol 1e-12 reference; fitted orders; the split of the ODE "
-               "model's deviation into step error and model difference.",
+               "against a cvode-bdf rtol 1e-12 reference; fitted orders; the split of each "
+               "engine's deviation into numerical error and model difference.",
     .min_operands = 1,
     .max_operands = 1,
     .out_metavar = "DIR",
@@ -33,9 +33,11 @@ static const cli_spec spec = {
     .details = "CONFIG is a preset (paper, paper-knm) or an INI file. Runs: the reference "
                "(cvode-bdf rtol 1e-12, atol 1e-14) and its check (arkode-erk at the same "
                "tolerance); cvode-bdf, cvode-adams, arkode-erk, arkode-dirk at rtol 1e-3 .. "
-               "1e-10 (atol = rtol/100); rk4 at 1e-3/2^k s; ODE dWorldStep from the coarsest "
-               "stable step 1e-3/2^k s, halving, and at [mbd] step_s; dWorldQuickStep at step_s "
-               "with 10 and 20 iterations. Orders are fitted over the finest rungs whose "
+               "1e-10 (atol = rtol/100); rk4 at 1e-3/2^k s; every engine (ode, mujoco) from "
+               "the coarsest stable step 1e-3/2^k s, halving, and at its own step (in an "
+               "adaptive mode its tolerance, halved from 4x the config's), with its arm inertia "
+               "/ 1000; dWorldQuickStep at step_s with 10 and 20 iterations. Orders are fitted "
+               "over the finest rungs whose "
                "local orders agree within 15 % (the asymptotic range), and the split "
                "extrapolates with that order; a ladder with no such range gets no order and "
                "no split. docs/study.md has the details.\n",

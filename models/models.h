@@ -31,7 +31,7 @@ extern "C" {
  * for in its first field; fields are only ever added at the end, and a caller reads a field of
  * version v only from tables whose version >= v. model_register refuses a table of a newer
  * version than this build knows, or an older one than 1. */
-#define MODEL_OPS_VERSION 2
+#define MODEL_OPS_VERSION 3
 
 /* The engine's own equilibrium record, kept whole for the engine's reports: at most this many
  * bytes (analytic: analytic_equilibrium; ode: mbd_equilibrium). */
@@ -81,6 +81,21 @@ typedef struct model_cost {
   const char *what, *short_name, *fix;
 } model_cost;
 
+/* A setting of an engine's config that the study turns (study/, docs/study.md): what
+ * model_ops.knob gives. */
+typedef enum model_knob_what {
+  MODEL_KNOB_ACCURACY = 0, /* what sets the engine's numerical error under c: its fixed step or,
+                              in an adaptive mode, its error tolerance */
+  MODEL_KNOB_ARM = 1       /* the arm's own rotary inertia (the analytic model has a point mass):
+                              a known model difference */
+} model_knob_what;
+typedef struct model_knob {
+  double *value;    /* the field in the config passed to knob */
+  const char *key;  /* the config key, "mbd.step_s", "mbd.tol_rad_s2", "mujoco.arm_inertia_kgm2" */
+  const char *unit; /* its unit, "s", "rad/s^2", "kg m^2" */
+  int is_tolerance; /* ACCURACY: 1 a tolerance (the step follows an error estimate), 0 a step */
+} model_knob;
+
 typedef struct model_ops {
   int version;      /* MODEL_OPS_VERSION the table was written for */
   const char *name; /* "analytic", "ode", "mujoco": lower case, [a-z0-9-], unique in the registry */
@@ -123,10 +138,18 @@ typedef struct model_ops {
   /* What running c costs in this engine (model_cost; every field set). NULL: the cost guard
    * takes the largest estimate of the registered tables that give one, and says so. */
   void (*cost)(const cfg_config *c, model_cost *out);
+
+  /* ---- version 3: optional (NULL: none); read only from tables of version >= 3 */
+  /* The setting what of c (model_knob_what) as a pointer into c, its key and unit: PX_OK, or
+   * PX_EINPUT when the engine has no such setting (the analytic model: its accuracy is its
+   * integrator's, which the study varies itself). The study halves ACCURACY for its ladder. */
+  int (*knob)(cfg_config *c, int what, model_knob *out);
 } model_ops;
 
 /* The version-2 operation op of table m, or NULL when m predates it. */
 #define MODEL_OP2(m, op) ((m)->version >= 2 ? (m)->op : NULL)
+/* The version-3 operation op of table m, or NULL when m predates it. */
+#define MODEL_OP3(m, op) ((m)->version >= 3 ? (m)->op : NULL)
 
 /* The engines built in (models/registry.c lists them, one line each). */
 extern const model_ops model_analytic_ops;

@@ -127,6 +127,17 @@ static void cost(const cfg_config *c, model_cost *out) {
   out->fix = "a larger mujoco.step_s or a shorter run.duration_s";
 }
 
+/* the study's settings: the fixed step of every integrator; the arm's inertia */
+static int knob(cfg_config *c, int what, model_knob *out) {
+  if (what == MODEL_KNOB_ARM)
+    *out = (model_knob){&c->mujoco.arm_inertia_kgm2, "mujoco.arm_inertia_kgm2", "kg m^2", 0};
+  else if (what == MODEL_KNOB_ACCURACY)
+    *out = (model_knob){&c->mujoco.step_s, "mujoco.step_s", "s", 0};
+  else
+    return PX_EINPUT;
+  return PX_OK;
+}
+
 const model_ops model_mujoco_ops = {
     .version = MODEL_OPS_VERSION,
     .name = "mujoco",
@@ -144,4 +155,5 @@ const model_ops model_mujoco_ops = {
     .eq_words = eq_words,
     .library = "MuJoCo",
     .cost = cost,
+    .knob = knob,
 };

@@ -131,6 +131,17 @@ static void cost(const cfg_config *c, model_cost *out) {
   out->fix = "a larger mbd.step_s or a shorter run.duration_s";
 }
 
+/* the study's settings: the step; the arm's inertia */
+static int knob(cfg_config *c, int what, model_knob *out) {
+  if (what == MODEL_KNOB_ARM) {
+    *out = (model_knob){&c->mbd.arm_inertia_kgm2, "mbd.arm_inertia_kgm2", "kg m^2", 0};
+    return PX_OK;
+  }
+  if (what != MODEL_KNOB_ACCURACY) return PX_EINPUT;
+  *out = (model_knob){&c->mbd.step_s, "mbd.step_s", "s", 0};
+  return PX_OK;
+}
+
 const model_ops model_ode_ops = {
     .version = MODEL_OPS_VERSION,
     .name = "ode",
@@ -148,4 +159,5 @@ const model_ops model_ode_ops = {
     .eq_words = eq_words,
     .library = "ODE",
     .cost = cost,
+    .knob = knob,
 };

@@ -1,1 +1,1 @@
-pitchx_module(study DEPS pitchx_run pitchx_reports pitchx_mbd pitchx_analytic pitchx_terrain pitchx_config m)
+pitchx_module(study DEPS pitchx_run pitchx_reports pitchx_models pitchx_mbd pitchx_analytic pitchx_terrain pitchx_config m)

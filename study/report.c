@@ -32,6 +32,10 @@ const char *study_role_name(int role) {
     return "quick-stepper";
   case STUDY_ARM:
     return "model-variant";
+  case STUDY_ENGINE_TOL:
+    return "tolerance-ladder";
+  case STUDY_ENGINE_TOL_USER:
+    return "user-tolerance";
   default:
     return "?";
   }
@@ -55,6 +59,8 @@ static void csv_long(FILE *f, long v) {
 void study_fmt_setting(char *buf, size_t n, const study_row *w) {
   if (isfinite(w->rtol))
     snprintf(buf, n, "rtol %.0e", w->rtol);
+  else if (isfinite(w->tol))
+    snprintf(buf, n, "tol %.6g", w->tol);
   else
     snprintf(buf, n, "step %.6g s", w->step_s);
 }
@@ -71,7 +77,7 @@ void study_fmt_g(char *buf, size_t n, double v) {
 static const char *const csv_header =
     "method,rtol,step_s,role,completed,err_theta_max_rad,err_theta_rms_rad,err_phi_max_rad,"
     "err_phi_rms_rad,err_thdd_max_rad_s2,err_thdd_rms_rad_s2,peak_thdd_rad_s2,rms_thdd_rad_s2,"
-    "steps,rhs_evals,wall_s";
+    "steps,rhs_evals,wall_s,engine,engine_tol,engine_tol_unit";
 
 static int write_csv(const study_result *r, const char *path, px_err *err) {
   px_out o;
@@ -95,12 +101,83 @@ static int write_csv(const study_result *r, const char *path, px_err *err) {
     csv_num(o.f, m->rms_thdd);
     csv_long(o.f, w->steps);
     csv_long(o.f, w->rhs_evals);
-    fprintf(o.f, ",%.6g\n", w->wall_s);
+    fprintf(o.f, ",%.6g,%s", w->wall_s, w->engine >= 0 ? r->engines[w->engine].name : "");
+    csv_num(o.f, w->tol);
+    fprintf(o.f, ",%s\n", isfinite(w->tol) ? r->engines[w->engine].unit : "");
   }
   return px_out_commit(&o, err);
 }
 
 /* ---------------------------------------------------------------- study.json */
+
+/* PREFIX_UNIT as a key: "tol" and "rad/s^2" give "tol_rad_s2", "kg m^2" "kg_m2" */
+static const char *unit_key(char *buf, size_t n, const char *prefix, const char *unit) {
+  size_t k = (size_t)snprintf(buf, n, "%s_", prefix);
+  for (const char *u = unit; *u && k + 1 < n; u++)
+    if (*u != '^') buf[k++] = (*u == '/' || *u == ' ') ? '_' : *u;
+  buf[k < n ? k : n - 1] = '\0';
+  return buf;
+}
+
+/* one quantity of a split, at_key naming the value at the user's setting */
+static void json_split_q(report_json *j, const study_split *s, const char *at_key) {
+  char key[64];
+  snprintf(key, sizeof key, "%s_rad_s2", s->quantity ? s->quantity : "?");
+  report_json_key(j, key);
+  report_json_begin_object(j);
+  report_json_kv_number(j, "reference", s->ref_value);
+  report_json_kv_number(j, at_key, s->user_value);
+  report_json_kv_number(j, "deviation_user_rel", s->dev_user_rel);
+  report_json_kv_number(j, "deviation_finest_rel", s->dev_finest_rel);
+  report_json_kv_number(j, "deviation_zero_step_rel", s->dev_zero_rel);
+  report_json_kv_number(j, "deviation_zero_step_coarser_pair_rel", s->dev_zero_prev_rel);
+  report_json_kv_number(j, "step_part_rel", s->step_part_rel);
+  report_json_kv_number(j, "model_part_rel", s->model_part_rel);
+  report_json_kv_number(j, "arm_inertia_div1000_delta_rel", s->arm_delta_rel);
+  report_json_end_object(j);
+}
+
+/* "engines": every engine's ladder, its split and its arm variant */
+static void json_engines(report_json *j, const study_result *r) {
+  report_json_key(j, "engines");
+  report_json_begin_array(j);
+  for (int e = 0; e < r->nengines; e++) {
+    const study_engine *en = &r->engines[e];
+    char k[64], words[1024];
+    report_json_begin_object(j);
+    report_json_kv_string(j, "name", en->name);
+    report_json_kv_string(j, "method", en->method);
+    report_json_kv_string(j, "ladder", en->is_tolerance ? "tolerance" : "step");
+    report_json_kv_string(j, "setting_key", en->key);
+    report_json_kv_string(j, "setting_unit", en->unit);
+    report_json_kv_number(j, unit_key(k, sizeof k, "user_value", en->unit), en->user_value);
+    report_json_kv_number(j, unit_key(k, sizeof k, "ladder_start", en->unit), en->ladder_start);
+    report_json_kv_int(j, "ladder_rungs", en->ladder_rungs);
+    report_json_kv_number(j, "ladder_ratio", 0.5);
+    report_json_kv_number(j, "settled_theta_rad", en->eq_theta);
+    report_json_kv_number(j, "settled_phi_rad", en->eq_phi);
+    report_json_kv_number(j, "order_used", en->split_order);
+    report_json_kv_string(j, "order_from",
+                          en->order_from_self ? "self_theta_max_rad, asymptotic range"
+                                              : "err_thdd_rms_rad_s2, asymptotic range");
+    report_json_kv_number(j, "thdd_nrmse_user", en->nrmse_user);
+    report_json_kv_number(j, "thdd_nrmse_finest", en->nrmse_finest);
+    report_json_kv_bool(j, "order_in_asymptotic_range", isfinite(en->split_order));
+    report_json_key(j, "arm_inertia");
+    report_json_begin_object(j);
+    report_json_kv_string(j, "key", en->arm_key);
+    report_json_kv_number(j, "value_kgm2", en->arm_value);
+    report_json_kv_bool(j, "variant_run", en->arm_row >= 0);
+    if (en->arm_row < 0) report_json_kv_string(j, "note", en->arm_note);
+    report_json_end_object(j);
+    json_split_q(j, &en->split[0], "at_user_setting");
+    json_split_q(j, &en->split[1], "at_user_setting");
+    study_engine_words(en, words, sizeof words);
+    report_json_kv_string(j, "model_difference", words);
+    report_json_end_object(j);
+  }
+  report_json_end_array(j);
+}
 
 static void json_metrics(report_json *j, const study_metrics *m) {
   report_json_kv_number(j, "err_theta_max_rad", m->err_theta_max);
@@ -115,7 +192,10 @@ static void json_metrics(report_json *j, const study_metrics *m) {
 
 /* one study_asym: the fit over the asymptotic range (null order when there is none), the
  * rungs with their local orders, and the all-rung fit for comparison */
-static void json_fit(report_json *j, const char *key, const study_asym *a) {
+static void json_fit(report_json *j, const char *key, const study_asym *a, const char *x) {
+  char k1[96], k2[96];
+  snprintf(k1, sizeof k1, "coarsest_used_%s", x);
+  snprintf(k2, sizeof k2, "rung_%s", x);
   report_json_key(j, key);
   report_json_begin_object(j);
   report_json_kv_bool(j, "asymptotic", a->asymptotic);
@@ -124,9 +204,8 @@ static void json_fit(report_json *j, const char *key, const study_asym *a) {
   report_json_kv_number(j, "r2", a->fit.r2);
   report_json_kv_int(j, "points", a->fit.n);
   report_json_kv_number(j, "order_tolerance_rel", a->tol_rel);
-  report_json_kv_number(j, "coarsest_used_step_s",
-                        a->asymptotic ? a->h[a->first_used] : (double)NAN);
-  report_json_key(j, "rung_step_s");
+  report_json_kv_number(j, k1, a->asymptotic ? a->h[a->first_used] : (double)NAN);
+  report_json_key(j, k2);
   report_json_begin_array(j);
   for (int k = 0; k < a->nrungs; k++)
     report_json_number(j, a->h[k]);
@@ -202,7 +281,9 @@ static int write_json(const study_result *r, const cfg_config *c, const char *pa
     report_json_begin_object(&j);
     report_json_kv_string(&j, "method", w->method);
     report_json_kv_string(&j, "role", study_role_name(w->role));
+    if (w->engine >= 0) report_json_kv_string(&j, "engine", r->engines[w->engine].name);
     if (isfinite(w->rtol)) report_json_kv_number(&j, "rtol", w->rtol);
+    if (isfinite(w->tol)) report_json_kv_number(&j, "tol", w->tol);
     if (isfinite(w->step_s)) report_json_kv_number(&j, "step_s", w->step_s);
     if (w->quick_iterations) report_json_kv_int(&j, "quick_iterations", w->quick_iterations);
     report_json_kv_bool(&j, "completed", w->ok);
@@ -221,9 +302,15 @@ static int write_json(const study_result *r, const cfg_config *c, const char *pa
     const study_order *od = &r->orders[i];
     report_json_begin_object(&j);
     report_json_kv_string(&j, "method", od->method);
-    json_fit(&j, "err_theta_max_rad", &od->theta_max);
-    json_fit(&j, "err_thdd_rms_rad_s2", &od->thdd_rms);
-    json_fit(&j, "self_theta_max_rad", &od->self);
+    const char *xk = "step_s";
+    char xb[64];
+    for (int e = 0; od->is_tolerance && e < r->nengines; e++)
+      if (r->engines[e].order == i) xk = unit_key(xb, sizeof xb, "tol", r->engines[e].unit);
+    report_json_kv_string(&j, "ladder", od->is_tolerance ? "tolerance" : "step");
+    json_fit(&j, "err_theta_max_rad", &od->theta_max, xk);
+    json_fit(&j, "err_thdd_rms_rad_s2", &od->thdd_rms, xk);
+    json_fit(&j, "self_theta_max_rad", &od->self, xk);
+    json_fit(&j, "err_thdd_rms_rad_s2_against_work", &od->work, "mean_step_s");
     report_json_kv_number(&j, "theta_fit_floor_rad", od->floor_rad);
     report_json_kv_number(&j, "thdd_fit_floor_rad_s2", od->floor_thdd_rad_s2);
     report_json_end_object(&j);
@@ -245,24 +332,10 @@ static int write_json(const study_result *r, const cfg_config *c, const char *pa
   report_json_kv_string(&j, "order_from", "ode-world err_thdd_rms_rad_s2, asymptotic range");
   report_json_kv_bool(&j, "order_in_asymptotic_range", isfinite(r->split_order));
   report_json_kv_number(&j, "arm_inertia_kgm2", r->arm_inertia_kgm2);
-  for (int i = 0; i < 2; i++) {
-    const study_split *s = &r->split[i];
-    char key[64];
-    snprintf(key, sizeof key, "%s_rad_s2", s->quantity ? s->quantity : "?");
-    report_json_key(&j, key);
-    report_json_begin_object(&j);
-    report_json_kv_number(&j, "reference", s->ref_value);
-    report_json_kv_number(&j, "ode_at_user_step", s->user_value);
-    report_json_kv_number(&j, "deviation_user_rel", s->dev_user_rel);
-    report_json_kv_number(&j, "deviation_finest_rel", s->dev_finest_rel);
-    report_json_kv_number(&j, "deviation_zero_step_rel", s->dev_zero_rel);
-    report_json_kv_number(&j, "deviation_zero_step_coarser_pair_rel", s->dev_zero_prev_rel);
-    report_json_kv_number(&j, "step_part_rel", s->step_part_rel);
-    report_json_kv_number(&j, "model_part_rel", s->model_part_rel);
-    report_json_kv_number(&j, "arm_inertia_div1000_delta_rel", s->arm_delta_rel);
-    report_json_end_object(&j);
-  }
+  for (int i = 0; i < 2; i++)
+    json_split_q(&j, &r->split[i], "ode_at_user_step");
   report_json_end_object(&j);
+  json_engines(&j, r);
   report_json_end_object(&j);
   rc = report_json_finish(&j, err);
   if (rc) {
@@ -270,6 +343,59 @@ static int write_json(const study_result *r, const cfg_config *c, const char *pa
     return rc;
   }
   return px_out_commit(&o, err);
+}
+
+/* ---------------------------------------------------------------- the model difference */
+
+/* RMS theta'' (the split's second quantity) decides: a model part beyond the extrapolation's
+ * own uncertainty |D0 - D0'| (and 0.001 %) is a model difference, and the arm variant says how
+ * much of it the arm's rotary inertia is */
+void study_engine_words(const study_engine *e, char *buf, size_t n) {
+  const study_split *pk = &e->split[0], *rm = &e->split[1];
+  if (!isfinite(rm->model_part_rel)) {
+    snprintf(buf, n,
+             "%s: its %s ladder is not in the asymptotic range, so its deviation at %s = %g %s "
+             "(RMS theta'' %+.4f %%) is not split into numerical error and model difference",
+             e->method, e->is_tolerance ? "tolerance" : "step", e->key, e->user_value, e->unit,
+             100 * rm->dev_user_rel);
+    return;
+  }
+  double m = rm->model_part_rel, u = fabs(rm->dev_zero_rel - rm->dev_zero_prev_rel);
+  if (!isfinite(u)) u = 0;
+  size_t k;
+  if (fabs(m) <= fmax(u, 1e-5)) {
+    k = (size_t)snprintf(buf, n,
+                         "%s: its deviation at %s = %g %s is numerical error: RMS theta'' %+.4f "
+                         "%% = %s %+.4f %% + model %+.4f %% (the model part within its "
+                         "extrapolation's uncertainty %.4f %%)",
+                         e->method, e->key, e->user_value, e->unit, 100 * rm->dev_user_rel,
+                         e->is_tolerance ? "tolerance" : "step", 100 * rm->step_part_rel, 100 * m,
+                         100 * u);
+    if (k < n && e->arm_row >= 0)
+      snprintf(buf + k, n - k, "; the arm's inertia / 1000 changes it by %+.4f %%",
+               100 * rm->arm_delta_rel);
+    return;
+  }
+  k = (size_t)snprintf(
+      buf, n,
+      "%s: a model difference remains at %s -> 0: RMS theta'' %+.4f %% (peak "
+      "%+.4f %%; extrapolation uncertainty %.4f %%), of a deviation of %+.4f %% at "
+      "%g %s; theta'' NRMSE %.4f %% at the finest rung",
+      e->method, e->key, 100 * m, 100 * pk->model_part_rel, 100 * u, 100 * rm->dev_user_rel,
+      e->user_value, e->unit, 100 * e->nrmse_finest);
+  if (k >= n) return;
+  if (e->arm_row < 0) {
+    snprintf(buf + k, n - k, "; arm inertia variant %s", e->arm_note);
+    return;
+  }
+  double f = -rm->arm_delta_rel / m;
+  snprintf(buf + k, n - k,
+           "; with the arm's rotary inertia (%s = %g kg m^2; the analytic model has a point "
+           "mass) 1000x smaller it changes by %+.4f %%, %.0f %% of it: %s",
+           e->arm_key, e->arm_value, 100 * rm->arm_delta_rel, 100 * f,
+           f >= 0.5   ? "the arm's rotary inertia is the model difference"
+           : f >= 0.1 ? "the arm's rotary inertia is part of the model difference"
+                      : "the model difference is not the arm's rotary inertia");
 }
 
 /* ---------------------------------------------------------------- stdout summary */
@@ -282,7 +408,8 @@ void study_fmt_order(char *buf, size_t n, const study_asym *a) {
 }
 
 /* one line per fit: the order over the rungs used, which rungs, every local order */
-static void print_order(FILE *f, const char *method, const char *what, const study_asym *a) {
+static void print_order(FILE *f, const char *method, const char *what, const study_asym *a,
+                        const char *unit) {
   char ord[64], lo[16 * STUDY_LADDER_MAX] = "";
   size_t used = 0;
   study_fmt_order(ord, sizeof ord, a);
@@ -290,15 +417,50 @@ static void print_order(FILE *f, const char *method, const char *what, const stu
     used += (size_t)snprintf(lo + used, sizeof lo - used, " %.2f", a->local_order[k]);
   if (a->asymptotic)
     fprintf(f,
-            "order %-10s %-11s %s (R^2 %.4f) over the %d finest of %d rungs (%.4g .. %.4g s); "
+            "order %-10s %-11s %s (R^2 %.4f) over the %d finest of %d rungs (%.4g .. %.4g %s); "
             "local orders%s (within %.0f %%; all rungs: %.3f)\n",
             method, what, ord, a->fit.r2, a->fit.n, a->nrungs, a->h[a->first_used],
-            a->h[a->nrungs - 1], lo, 100 * a->tol_rel, a->all.order);
+            a->h[a->nrungs - 1], unit, lo, 100 * a->tol_rel, a->all.order);
   else
     fprintf(f,
             "order %-10s %-11s %s: fewer than 3 of %d rungs have local orders within %.0f %% of "
             "their fit; local orders%s\n",
             method, what, ord, a->nrungs, 100 * a->tol_rel, a->nrungs > 1 ? lo : " none");
+}
+
+/* one engine's split, two lines per quantity, then what it means */
+static void print_split(FILE *f, const study_engine *e) {
+  const char *h = e->is_tolerance ? "tol" : "h";
+  for (int i = 0; i < 2; i++) {
+    const study_split *s = &e->split[i];
+    char arm[96] = "arm inertia / 1000: not run";
+    if (isfinite(s->arm_delta_rel))
+      snprintf(arm, sizeof arm, "arm inertia / 1000 changes it by %+.4f %%",
+               100 * s->arm_delta_rel);
+    if (!isfinite(s->dev_zero_rel)) {
+      fprintf(f,
+              "split %s %-9s at %s = %g %s: deviation %+.4f %% (finest rung %+.4f %%); "
+              "numerical and model parts: not in the asymptotic range (no order to "
+              "extrapolate with)\n",
+              e->name, s->quantity, e->key, e->user_value, e->unit, 100 * s->dev_user_rel,
+              100 * s->dev_finest_rel);
+      continue;
+    }
+    fprintf(f,
+            "split %s %-9s at %s = %g %s: deviation %+.4f %% = %s %+.4f %% + model %+.4f %% "
+            "(finest rung %+.4f %%)\n",
+            e->name, s->quantity, e->key, e->user_value, e->unit, 100 * s->dev_user_rel,
+            e->is_tolerance ? "tolerance" : "step", 100 * s->step_part_rel, 100 * s->model_part_rel,
+            100 * s->dev_finest_rel);
+    fprintf(f,
+            "      %-9s extrapolated to %s = 0 with order %.3f%s: Richardson %+.4f %% (from the "
+            "next-coarser pair %+.4f %%); %s\n",
+            "", h, e->split_order, e->order_from_self ? " (self-convergence)" : "",
+            100 * s->dev_zero_rel, 100 * s->dev_zero_prev_rel, arm);
+  }
+  char words[1024];
+  study_engine_words(e, words, sizeof words);
+  fprintf(f, "model difference: %s\n", words);
 }
 
 void study_print_summary(const study_result *r, FILE *f) {
@@ -325,30 +487,16 @@ void study_print_summary(const study_result *r, FILE *f) {
   fprintf(f, "\n");
   for (int i = 0; i < r->norders; i++) {
     const study_order *o = &r->orders[i];
-    print_order(f, o->method, "theta max", &o->theta_max);
-    print_order(f, o->method, "theta'' rms", &o->thdd_rms);
-    print_order(f, o->method, "self", &o->self);
+    const char *u = "s";
+    for (int e = 0; e < r->nengines; e++)
+      if (r->engines[e].order == i) u = r->engines[e].unit;
+    print_order(f, o->method, "theta max", &o->theta_max, u);
+    print_order(f, o->method, "theta'' rms", &o->thdd_rms, u);
+    print_order(f, o->method, "self", &o->self, u);
+    if (o->is_tolerance) print_order(f, o->method, "vs work", &o->work, "s mean step");
   }
-  for (int i = 0; i < 2; i++) {
-    const study_split *s = &r->split[i];
-    if (!isfinite(s->dev_zero_rel)) {
-      fprintf(f,
-              "split %-9s at step %g s: deviation %+.4f %% (finest step %+.4f %%); step and "
-              "model parts: not in the asymptotic range (no ODE order to extrapolate with)\n",
-              s->quantity, r->user_step_s, 100 * s->dev_user_rel, 100 * s->dev_finest_rel);
-      continue;
-    }
-    fprintf(f,
-            "split %-9s at step %g s: deviation %+.4f %% = step %+.4f %% + model %+.4f %% "
-            "(finest step %+.4f %%)\n",
-            s->quantity, r->user_step_s, 100 * s->dev_user_rel, 100 * s->step_part_rel,
-            100 * s->model_part_rel, 100 * s->dev_finest_rel);
-    fprintf(f,
-            "      %-9s extrapolated to h = 0 with order %.3f: Richardson %+.4f %% (from the "
-            "next-coarser pair %+.4f %%); arm inertia / 1000 changes it by %+.4f %%\n",
-            "", r->split_order, 100 * s->dev_zero_rel, 100 * s->dev_zero_prev_rel,
-            100 * s->arm_delta_rel);
-  }
+  for (int e = 0; e < r->nengines; e++)
+    print_split(f, &r->engines[e]);
   for (size_t i = 0; i < r->nrows; i++) {
     const study_row *w = &r->rows[i];
     if (w->role != STUDY_QUICK) continue;

@@ -16,114 +16,134 @@ typedef struct series_buf {
 /* ---------------------------------------------------------------- work-precision */
 
 /* max theta error against cost, one curve per method: ode = 0 the analytic model's
- * integrators against right-hand-side evaluations, ode = 1 the ODE engine against its steps
+ * integrators against right-hand-side evaluations, ode = 1 the engines against their steps
  * (two panels: an RHS evaluation and an engine step are not the same unit of work) */
 static int plot_work_precision(const study_result *r, int ode, char **svg, px_err *err) {
-  static const char *const wp_methods[6] = {"cvode-bdf",   "cvode-adams", "arkode-erk",
-                                            "arkode-dirk", "rk4",         "ode-world"};
-  series_buf sb[6];
+  static const char *const wp_methods[5] = {"cvode-bdf", "cvode-adams", "arkode-erk", "arkode-dirk",
+                                            "rk4"};
+  series_buf sb[REPORT_PLOT_MAX_SERIES];
   memset(sb, 0, sizeof sb);
   report_plot wp;
   memset(&wp, 0, sizeof wp);
-  wp.title = ode ? "work-precision: the ODE engine" : "work-precision: the analytic model";
+  wp.title = ode ? "work-precision: the engines" : "work-precision: the analytic model";
   wp.xlabel = ode ? "cost: engine steps (1), log scale"
                   : "cost: right-hand-side evaluations (1), log scale";
   wp.ylabel = "max |theta - theta_ref| (rad)";
   wp.logx = wp.logy = 1;
   wp.id = ode ? "wp-ode" : "wp";
   wp.legend = REPORT_LEGEND_BELOW;
-  int first = ode ? 5 : 0, last = ode ? 6 : 5;
-  for (int s = first; s < last; s++) {
-    series_buf *b = &sb[s - first];
+  int ns = ode ? r->nengines : 5;
+  if (ns > REPORT_PLOT_MAX_SERIES) ns = REPORT_PLOT_MAX_SERIES;
+  for (int s = 0; s < ns; s++) {
+    series_buf *b = &sb[s];
+    const char *name = ode ? r->engines[s].method : wp_methods[s];
     for (size_t i = 0; i < r->nrows; i++) {
       const study_row *w = &r->rows[i];
-      if (!w->ok || strcmp(w->method, wp_methods[s]) != 0) continue;
-      if (w->role != STUDY_TOLERANCE && w->role != STUDY_RK4 && w->role != STUDY_WORLD) continue;
+      if (!w->ok || strcmp(w->method, name) != 0) continue;
+      if (w->role != STUDY_TOLERANCE && w->role != STUDY_RK4 && w->role != STUDY_WORLD &&
+          w->role != STUDY_ENGINE_TOL)
+        continue;
       long cost = ode ? w->steps : w->rhs_evals;
       if (cost < 0) continue;
       b->x[b->n] = (double)cost;
       b->y[b->n++] = w->m.err_theta_max;
     }
-    wp.series[s - first] = (report_series){b->x, b->y, b->n, 0, wp_methods[s], 0, 0};
+    wp.series[s] = (report_series){b->x, b->y, b->n, 0, name, 0, 0};
   }
-  wp.nseries = last - first;
+  wp.nseries = ns;
   wp.points = (1u << wp.nseries) - 1; /* each run a diamond: a rung is a measurement */
   return report_plot_lines(&wp, svg, err);
 }
 
 /* ---------------------------------------------------------------- convergence */
 
-/* error against step for the fixed-step methods, and their self-convergence */
-static int plot_convergence(const study_result *r, char **svg, px_err *err) {
-  series_buf cb[4];
+/* error against the ladder's setting and the self-convergence, for the step ladders (rk4 and
+ * the engines at a fixed step; tol = 0) or the engines' tolerance ladders (tol = 1); *svg
+ * stays NULL when there is no such ladder */
+static int plot_convergence(const study_result *r, int tol, char **svg, px_err *err) {
+  series_buf cb[REPORT_PLOT_MAX_SERIES];
+  char labels[REPORT_PLOT_MAX_SERIES][96];
   memset(cb, 0, sizeof cb);
   report_plot cv;
   memset(&cv, 0, sizeof cv);
-  cv.title = "convergence";
-  cv.xlabel = "step h (s)";
+  cv.title = tol ? "convergence of the tolerance ladders" : "convergence";
+  cv.xlabel = tol ? "tolerance (the engine's unit)" : "step h (s)";
   cv.ylabel = "theta error (rad)";
   cv.logx = cv.logy = 1;
-  cv.id = "cv";
+  cv.id = tol ? "cv-tol" : "cv";
   cv.legend = REPORT_LEGEND_BELOW;
-  static const int cv_roles[2] = {STUDY_RK4, STUDY_WORLD};
-  static const char *const cv_labels[4] = {
-      "rk4: max |theta - theta_ref|", "ode-world: max |theta - theta_ref|",
-      "rk4: max |theta_h - theta_h/2|", "ode-world: max |theta_h - theta_h/2|"};
-  for (int s = 0; s < 2; s++) {
+  int ns = 0;
+  for (int o = 0; o < r->norders && ns + 2 <= REPORT_PLOT_MAX_SERIES; o++) {
+    const study_order *od = &r->orders[o];
+    if (od->is_tolerance != tol) continue;
+    int role = o == 0 ? STUDY_RK4 : tol ? STUDY_ENGINE_TOL : STUDY_WORLD;
+    series_buf *a = &cb[ns], *b = &cb[ns + 1];
     for (size_t i = 0; i < r->nrows; i++) {
       const study_row *w = &r->rows[i];
-      if (!w->ok || w->role != cv_roles[s]) continue;
-      cb[s].x[cb[s].n] = w->step_s;
-      cb[s].y[cb[s].n++] = w->m.err_theta_max;
+      if (!w->ok || w->role != role || strcmp(w->method, od->method) != 0) continue;
+      a->x[a->n] = tol ? w->tol : w->step_s;
+      a->y[a->n++] = w->m.err_theta_max;
     }
-    const study_order *od = &r->orders[s];
     for (int k = 0; k < od->nself; k++) {
-      cb[2 + s].x[k] = od->self_h[k];
-      cb[2 + s].y[k] = od->self_e[k];
+      b->x[k] = od->self_h[k];
+      b->y[k] = od->self_e[k];
     }
-    cb[2 + s].n = (size_t)od->nself;
+    b->n = (size_t)od->nself;
+    snprintf(labels[ns], sizeof labels[ns], "%s: max |theta - theta_ref|", od->method);
+    snprintf(labels[ns + 1], sizeof labels[ns + 1], "%s: max |theta_h - theta_h/2|", od->method);
+    cv.series[ns] = (report_series){a->x, a->y, a->n, 0, labels[ns], 0, 0};
+    cv.series[ns + 1] = (report_series){b->x, b->y, b->n, 0, labels[ns + 1], 1, 0};
+    ns += 2;
   }
-  for (int s = 0; s < 4; s++)
-    cv.series[s] = (report_series){cb[s].x, cb[s].y, cb[s].n, 0, cv_labels[s], s >= 2, 0};
-  cv.nseries = 4;
-  cv.points = 0xF;
+  if (ns == 0) return PX_OK;
+  cv.nseries = ns;
+  cv.points = (1u << ns) - 1;
   return report_plot_lines(&cv, svg, err);
 }
 
 /* ---------------------------------------------------------------- the page's top */
 
-/* the study's conclusion in one sentence: how far the ODE model's peak |theta''| is from the
- * reference at the user's step, and how much of it is step error and how much the model */
+/* the study's conclusion, a sentence per engine: how far its peak |theta''| is from the
+ * reference at the user's setting, how much of it is numerical error and how much the model;
+ * then what the model part is (study_engine_words) */
 static void html_headline(report_html *h, const study_result *r) {
-  const study_split *s = &r->split[0];
   char buf[1024];
-  if (isfinite(s->step_part_rel) && isfinite(s->model_part_rel))
-    snprintf(buf, sizeof buf,
-             "Conclusion: at step_s = %g s the ODE model's peak |theta''| is %.6g rad/s^2 against "
-             "the reference's %.6g, a deviation of %+.4f %%: %+.4f %% is the engine's step error "
-             "(it goes as the step to the power %.2f) and %+.4f %% remains at h = 0, the "
-             "difference between the two models themselves.",
-             r->user_step_s, s->user_value, s->ref_value, 100 * s->dev_user_rel,
-             100 * s->step_part_rel, r->split_order, 100 * s->model_part_rel);
-  else
-    snprintf(buf, sizeof buf,
-             "Conclusion: at step_s = %g s the ODE model's peak |theta''| is %.6g rad/s^2 against "
-             "the reference's %.6g, a deviation of %+.4f %%; it is not split into step error and "
-             "model difference, because the ODE ladder is not in its asymptotic range.",
-             r->user_step_s, s->user_value, s->ref_value, 100 * s->dev_user_rel);
-  report_html_paragraph(h, buf);
+  for (int e = 0; e < r->nengines; e++) {
+    const study_engine *en = &r->engines[e];
+    const study_split *s = &en->split[0];
+    const char *what = en->is_tolerance ? "tolerance" : "step";
+    if (isfinite(s->step_part_rel) && isfinite(s->model_part_rel))
+      snprintf(buf, sizeof buf,
+               "Conclusion: at %s = %g %s the %s model's peak |theta''| is %.6g rad/s^2 against "
+               "the reference's %.6g, a deviation of %+.4f %%: %+.4f %% is the engine's %s "
+               "error (it goes as the %s to the power %.2f) and %+.4f %% remains at %s = 0, "
+               "the difference between the two models themselves.",
+               en->key, en->user_value, en->unit, en->name, s->user_value, s->ref_value,
+               100 * s->dev_user_rel, 100 * s->step_part_rel, what, what, en->split_order,
+               100 * s->model_part_rel, en->is_tolerance ? "tol" : "h");
+    else
+      snprintf(buf, sizeof buf,
+               "Conclusion: at %s = %g %s the %s model's peak |theta''| is %.6g rad/s^2 against "
+               "the reference's %.6g, a deviation of %+.4f %%; it is not split into %s error "
+               "and model difference, because its ladder is not in its asymptotic range.",
+               en->key, en->user_value, en->unit, en->name, s->user_value, s->ref_value,
+               100 * s->dev_user_rel, what);
+    report_html_paragraph(h, buf);
+    study_engine_words(en, buf, sizeof buf);
+    report_html_paragraph(h, buf);
+  }
 }
 
 /* title, what is held against what, the reference's self-check and the two figures */
 static void html_top(report_html *h, FILE *f, const study_result *r, const cfg_config *c,
-                     const char *const svg_wp[2], const char *svg_cv) {
+                     const char *const svg_wp[2], const char *const svg_cv[2]) {
   char title[400], buf[2048];
   snprintf(title, sizeof title, "pitchx study: %s", r->config);
   report_html_begin(h, f, title);
   report_html_heading(h, 1, title);
   html_headline(h, r);
   snprintf(buf, sizeof buf,
-           "Every run of the analytic model (eq. (1)-(4)) and of the ODE model is held against "
+           "Every run of the analytic model (eq. (1)-(4)) and of every engine is held against "
            "one reference, the analytic model by cvode-bdf at rtol %.0e, atol %.0e, on the "
            "output grid t_k = k/%g Hz over %g s. Terrain: %s",
            r->ref_rtol, r->ref_atol, r->output_hz, r->duration_s, r->terrain);
@@ -155,14 +175,21 @@ static void html_top(report_html *h, FILE *f, const study_result *r, const cfg_c
                      "right-hand-side evaluations, log-log. Adaptive methods: rtol 1e-3 .. "
                      "1e-10; rk4: steps 1e-3/2^k s.");
   report_html_figure(h, svg_wp[1],
-                     "The ODE engine: max theta error against the reference versus engine "
-                     "steps (dWorldStep calls), log-log, steps 1e-3/2^k s. A step is not an "
-                     "RHS evaluation, so the two panels do not share an axis.");
+                     "The engines: max theta error against the reference versus engine steps, "
+                     "log-log, over each engine's ladder (its step halved, or in an adaptive "
+                     "mode its tolerance). A step is not an RHS evaluation, so the two panels "
+                     "do not share an axis.");
   report_html_heading(h, 2, "Convergence of the fixed-step methods");
-  report_html_figure(h, svg_cv,
-                     "Solid: max theta error against the reference versus step. Dashed: "
-                     "max |theta_h - theta_h/2| between successive rungs, plotted at h "
-                     "(self-convergence, no reference involved).");
+  if (svg_cv[0])
+    report_html_figure(h, svg_cv[0],
+                       "Solid: max theta error against the reference versus step. Dashed: "
+                       "max |theta_h - theta_h/2| between successive rungs, plotted at h "
+                       "(self-convergence, no reference involved).");
+  if (svg_cv[1])
+    report_html_figure(h, svg_cv[1],
+                       "The engines in an adaptive mode: max theta error against the reference "
+                       "versus the tolerance (solid) and max |theta_tol - theta_tol/2| between "
+                       "successive rungs (dashed).");
 }
 
 /* ---------------------------------------------------------------- orders */
@@ -171,13 +198,15 @@ static void html_orders(report_html *h, const study_result *r) {
   static const char *const hd[] = {"method",        "fit",        "order",
                                    "R^2",           "rungs used", "local orders (coarse to fine)",
                                    "all-rung order"};
-  enum { NC = 7, NR = 6 };
+  enum { NC = 7, NR = 3 * (1 + STUDY_ENGINE_MAX) };
   char c[NR][NC][160];
   const char *cp[NR * NC];
   static const char *const what[3] = {"theta max", "theta'' rms", "self-convergence"};
-  for (int i = 0; i < 2; i++) {
+  int nr = 0;
+  for (int i = 0; i < r->norders && i < 1 + STUDY_ENGINE_MAX; i++) {
     const study_order *od = &r->orders[i];
     const study_asym *a3[3] = {&od->theta_max, &od->thdd_rms, &od->self};
+    nr += 3;
     for (int f = 0; f < 3; f++) {
       const study_asym *a = a3[f];
       char(*row)[160] = c[i * 3 + f];
@@ -189,8 +218,8 @@ static void html_orders(report_html *h, const study_result *r) {
       else
         snprintf(row[3], 160, "-");
       if (a->asymptotic)
-        snprintf(row[4], 160, "%d of %d (%.4g .. %.4g s)", a->fit.n, a->nrungs, a->h[a->first_used],
-                 a->h[a->nrungs - 1]);
+        snprintf(row[4], 160, "%d of %d (%.4g .. %.4g %s)", a->fit.n, a->nrungs,
+                 a->h[a->first_used], a->h[a->nrungs - 1], od->is_tolerance ? "tol" : "s");
       else
         snprintf(row[4], 160, "0 of %d", a->nrungs);
       size_t used = 0;
@@ -209,28 +238,30 @@ static void html_orders(report_html *h, const study_result *r) {
            "rungs whose local orders log(e_k/e_k+1)/log(h_k/h_k+1) are within %.0f %% of it "
            "(at least three, else not in the asymptotic range)",
            100 * r->orders[0].theta_max.tol_rel);
-  report_html_table(h, cap, NC, hd, cp, NR);
+  report_html_table(h, cap, NC, hd, cp, (size_t)nr);
 }
 
 /* ---------------------------------------------------------------- split */
 
-static void html_split(report_html *h, const study_result *r) {
-  char buf[2048];
-  static const char *const hd[] = {"quantity",
-                                   "reference (rad/s^2)",
-                                   "ODE at step_s (rad/s^2)",
-                                   "deviation at step_s",
-                                   "deviation at finest step",
-                                   "extrapolated to h = 0 (Richardson)",
-                                   "h = 0 (Richardson, next-coarser pair)",
-                                   "step part",
-                                   "model part",
-                                   "arm inertia / 1000 changes by"};
+/* one engine's split table: peak and RMS theta'' */
+static void html_split_engine(report_html *h, const study_engine *en) {
+  char buf[2048], at[96];
+  snprintf(at, sizeof at, "%s at %s (rad/s^2)", en->name, en->key);
+  const char *hd[] = {"quantity",
+                      "reference (rad/s^2)",
+                      at,
+                      "deviation at the config's setting",
+                      "deviation at the finest rung",
+                      "extrapolated to 0 (Richardson)",
+                      "0 (Richardson, next-coarser pair)",
+                      en->is_tolerance ? "tolerance part" : "step part",
+                      "model part",
+                      "arm inertia / 1000 changes by"};
   enum { NS = 10 };
   char cs[2][NS][48];
   const char *cp[2 * NS];
   for (int i = 0; i < 2; i++) {
-    const study_split *s = &r->split[i];
+    const study_split *s = &en->split[i];
     snprintf(cs[i][0], 48, "%s", i == 0 ? "peak |theta''|" : "RMS theta''");
     snprintf(cs[i][1], 48, "%.6g", s->ref_value);
     snprintf(cs[i][2], 48, "%.6g", s->user_value);
@@ -246,19 +277,32 @@ static void html_split(report_html *h, const study_result *r) {
     for (int k = 0; k < NS; k++)
       cp[i * NS + k] = cs[i][k];
   }
-  if (isfinite(r->split_order))
+  if (isfinite(en->split_order))
     snprintf(buf, sizeof buf,
-             "the ODE model's deviation from the reference at step_s = %g s, split by "
-             "Richardson extrapolation of the two finest rungs with the order over the "
-             "asymptotic range, %.3f",
-             r->user_step_s, r->split_order);
+             "%s's deviation from the reference at %s = %g %s, split by Richardson "
+             "extrapolation of the two finest rungs with the order over the asymptotic range%s, "
+             "%.3f",
+             en->method, en->key, en->user_value, en->unit,
+             en->order_from_self ? " of the self-convergence (the error against the reference "
+                                   "levels off at the model difference)"
+                                 : "",
+             en->split_order);
   else
     snprintf(buf, sizeof buf,
-             "the ODE model's deviation from the reference at step_s = %g s; not split: the "
-             "ODE ladder is not in the asymptotic range, so there is no order to extrapolate "
-             "with",
-             r->user_step_s);
+             "%s's deviation from the reference at %s = %g %s; not split: its ladder is not in "
+             "the asymptotic range, so there is no order to extrapolate with",
+             en->method, en->key, en->user_value, en->unit);
   report_html_table(h, buf, NS, hd, cp, 2);
+  if (en->arm_row < 0 && en->arm_key[0]) {
+    snprintf(buf, sizeof buf, "%s: the arm inertia variant was %s", en->method, en->arm_note);
+    report_html_paragraph(h, buf);
+  }
+}
+
+static void html_split(report_html *h, const study_result *r) {
+  report_html_heading(h, 2, "Numerical error and model difference");
+  for (int e = 0; e < r->nengines; e++)
+    html_split_engine(h, &r->engines[e]);
 }
 
 /* ---------------------------------------------------------------- every run */
@@ -330,8 +374,10 @@ static void html_notes(report_html *h, const study_result *r) {
   char buf[2048];
   for (size_t i = 0; i < r->nrows; i++)
     if (!r->rows[i].ok) {
-      snprintf(buf, sizeof buf, "%s at %g s did not complete: %s", r->rows[i].method,
-               r->rows[i].step_s, r->rows[i].note);
+      char set[64];
+      study_fmt_setting(set, sizeof set, &r->rows[i]);
+      snprintf(buf, sizeof buf, "%s at %s did not complete: %s", r->rows[i].method, set,
+               r->rows[i].note);
       report_html_paragraph(h, buf);
     }
   if (!r->quick_works)
@@ -342,14 +388,15 @@ static void html_notes(report_html *h, const study_result *r) {
 
 int study_write_html(const study_result *r, const cfg_config *c, const char *path, px_err *err) {
   px_out o;
-  char *svg_wp[2] = {NULL, NULL}, *svg_cv = NULL;
+  char *svg_wp[2] = {NULL, NULL}, *svg_cv[2] = {NULL, NULL};
   int rc = px_out_open(&o, path, err);
   if (rc) return rc;
   if ((rc = plot_work_precision(r, 0, &svg_wp[0], err))) goto cleanup;
   if ((rc = plot_work_precision(r, 1, &svg_wp[1], err))) goto cleanup;
-  if ((rc = plot_convergence(r, &svg_cv, err))) goto cleanup;
+  if ((rc = plot_convergence(r, 0, &svg_cv[0], err))) goto cleanup;
+  if ((rc = plot_convergence(r, 1, &svg_cv[1], err))) goto cleanup;
   report_html h;
-  html_top(&h, o.f, r, c, (const char *const *)svg_wp, svg_cv);
+  html_top(&h, o.f, r, c, (const char *const *)svg_wp, (const char *const *)svg_cv);
   html_orders(&h, r);
   html_split(&h, r);
   if ((rc = html_runs(&h, r, err))) goto cleanup;
@@ -361,6 +408,7 @@ cleanup:
   if (rc && o.f) px_out_abort(&o);
   free(svg_wp[0]);
   free(svg_wp[1]);
-  free(svg_cv);
+  free(svg_cv[0]);
+  free(svg_cv[1]);
   return rc;
 }

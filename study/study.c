@@ -8,11 +8,12 @@
  * The reference is the analytic model (eq. (1)-(4)) by cvode-bdf at rtol 1e-12; every other
  * run starts from the same state: the analytic runs from the settled equilibrium (run_settle,
  * the run's own: terrain, its plausibility, analytic_equilibrium_solve), the ODE runs from
- * their own settlement (mbd_simulate), except dWorldQuickStep, which starts from dWorldStep's settled pose (its own kinetic relaxation
+ * their own settlement (each engine through its model_ops table), except dWorldQuickStep, which starts from dWorldStep's settled pose (its own kinetic relaxation
  * does not converge on this station; docs/study.md).
  */
 #include "study.h"
 
+#include "models.h"
 #include "run.h"
 
 #include <math.h>
@@ -172,6 +173,8 @@ void study_plan_default(study_plan *p) {
   p->step_hi = 1e-3;
   p->rk4_rungs = 5;
   p->world_rungs = 6;
+  p->tol_up = 2;
+  p->tol_rungs = 6;
   p->quick_iterations[0] = 10;
   p->quick_iterations[1] = 20;
   p->arm_run = 1;
@@ -194,15 +197,16 @@ typedef struct ctx {
   int nrun;
   /* what the stages of study_run hand on */
   double *prev_theta; /* theta of the previous rung, for self-convergence */
-  double self_h[2][STUDY_MAX_ROWS], self_e[2][STUDY_MAX_ROWS]; /* rk4, ode-world */
-  size_t nself[2];
-  mbd_equilibrium meq; /* the ODE settled pose at the user's step */
-  double user_h;       /* the user's step, s */
-  int user_row;        /* its row, -1 until run */
-  double arm_peak, arm_rms;
+  /* rk4, then each engine's ladder */
+  double self_h[1 + STUDY_ENGINE_MAX][STUDY_MAX_ROWS], self_e[1 + STUDY_ENGINE_MAX][STUDY_MAX_ROWS];
+  size_t nself[1 + STUDY_ENGINE_MAX];
+  const model_ops *ops[STUDY_ENGINE_MAX]; /* the engines' tables */
+  double user_h;                          /* the ODE engine's step, s (the quick runs) */
+  double arm_peak[STUDY_ENGINE_MAX], arm_rms[STUDY_ENGINE_MAX];
 } ctx;
 
-static study_row *row_new(ctx *x, const char *method, int role, double rtol, double step_s) {
+static study_row *row_new(ctx *x, const char *method, int role, double rtol, double step_s,
+                          double tol) {
   study_result *r = x->res;
   if (r->nrows >= STUDY_MAX_ROWS) return NULL;
   study_row *w = &r->rows[r->nrows++];
@@ -211,12 +215,16 @@ static study_row *row_new(ctx *x, const char *method, int role, double rtol, dou
   w->role = role;
   w->rtol = rtol;
   w->step_s = step_s;
+  w->engine = -1;
+  w->tol = tol;
   w->steps = w->rhs_evals = -1;
   metrics_nan(&w->m);
   if (x->progress) {
     char label[160];
     if (isfinite(rtol))
       snprintf(label, sizeof label, "%s rtol %.0e", method, rtol);
+    else if (isfinite(tol))
+      snprintf(label, sizeof label, "%s tol %.6g", method, tol);
     else
       snprintf(label, sizeof label, "%s step %.6g s", method, step_s);
     x->progress(x->user, x->nrun, label);
@@ -255,25 +263,34 @@ static int rung_analytic(ctx *x, study_row *w, cfg_integrator integ, double rtol
   return PX_OK;
 }
 
-/* the ODE model through mbd_simulate: builds, settles, runs */
-static int rung_world(ctx *x, study_row *w, double step_s, double arm_kgm2, mbd_equilibrium *eq,
-                      px_err *err) {
+/* engine e through its table at the setting v of its knob (and the arm inertia arm unless NaN):
+ * create, settle, simulate, free, as `pitchx run` does in its child */
+static int rung_engine(ctx *x, int e, study_row *w, double v, double arm, model_eq *eq,
+                       px_err *err) {
+  const model_ops *ops = x->ops[e];
+  model_knob k;
   *x->w = *x->c;
-  x->w->mbd.stepper = CFG_STEPPER_WORLD;
-  x->w->mbd.step_s = step_s;
-  if (isfinite(arm_kgm2)) x->w->mbd.arm_inertia_kgm2 = arm_kgm2;
+  if (ops->knob(x->w, MODEL_KNOB_ACCURACY, &k) == PX_OK) *k.value = v;
+  if (isfinite(arm) && ops->knob(x->w, MODEL_KNOB_ARM, &k) == PX_OK) *k.value = arm;
   run_stats st;
   run_stats_init(&st);
   trace_reset(&x->run);
+  model_eq meq;
+  void *m = NULL;
   double t0 = px_now();
-  int rc = mbd_simulate(x->w, x->tr, trace_sink_memory(&x->run), &st, eq, err);
+  int rc = ops->create(x->w, x->tr, &m, err);
+  if (rc == PX_OK) rc = ops->settle(m, &meq, err);
+  if (rc == PX_OK) rc = ops->simulate(m, trace_sink_memory(&x->run), &st, err);
+  ops->free(m);
   w->wall_s = px_now() - t0;
+  w->engine = e;
   if (rc != PX_OK) {
     snprintf(w->note, sizeof w->note, "%s", err->msg);
     return rc;
   }
   w->ok = 1;
   w->steps = st.steps;
+  if (eq) *eq = meq;
   return PX_OK;
 }
 
@@ -283,6 +300,7 @@ static int quick_rows(ctx *x, study_row *w, double step_s, int iterations, const
                       px_err *err) {
   *x->w = *x->c;
   x->w->mbd.stepper = CFG_STEPPER_QUICK;
+  x->w->mbd.step = CFG_MBD_FIXED; /* whatever the config's step mode: quick at a fixed step */
   x->w->mbd.step_s = step_s;
   x->w->mbd.quick_iterations = iterations;
   mbd_station *s = NULL;
@@ -324,27 +342,31 @@ static double theta_diff(const double *a, const double *b, size_t n) {
   return m;
 }
 
-/* fits of one fixed-step method over its rows (role), with the self-convergence values; errors
- * within the floors (10x the reference's own) are left out, as they measure the reference */
-static void fit_method(const study_result *r, int role, const char *method, const double *self_h,
-                       const double *self_e, size_t nself, const double floor[2], double tol_rel,
-                       study_order *o) {
-  double h[STUDY_MAX_ROWS], e1[STUDY_MAX_ROWS], e2[STUDY_MAX_ROWS];
+/* fits of one ladder over its rows (role, engine; x the step or, is_tol, the tolerance), with
+ * the self-convergence values; errors within the floors (10x the reference's own) are left
+ * out, as they measure the reference */
+static void fit_method(const study_result *r, int role, int engine, int is_tol, const char *method,
+                       const double *self_h, const double *self_e, size_t nself,
+                       const double floor[2], double tol_rel, study_order *o) {
+  double h[STUDY_MAX_ROWS], e1[STUDY_MAX_ROWS], e2[STUDY_MAX_ROWS], hw[STUDY_MAX_ROWS];
   size_t n = 0;
   for (size_t i = 0; i < r->nrows; i++) {
     const study_row *w = &r->rows[i];
-    if (w->role != role || !w->ok) continue;
-    h[n] = w->step_s;
+    if (w->role != role || w->engine != engine || !w->ok) continue;
+    h[n] = is_tol ? w->tol : w->step_s;
+    hw[n] = w->steps > 0 ? r->duration_s / (double)w->steps : NAN;
     e1[n] = w->m.err_theta_max > floor[0] ? w->m.err_theta_max : NAN;
     e2[n] = w->m.err_thdd_rms > floor[1] ? w->m.err_thdd_rms : NAN;
     n++;
   }
   memset(o, 0, sizeof *o);
   snprintf(o->method, sizeof o->method, "%s", method);
+  o->is_tolerance = is_tol;
   o->floor_rad = floor[0];
   o->floor_thdd_rad_s2 = floor[1];
   study_fit_asymptotic(h, e1, n, tol_rel, &o->theta_max);
   study_fit_asymptotic(h, e2, n, tol_rel, &o->thdd_rms);
+  study_fit_asymptotic(hw, e2, n, tol_rel, &o->work);
   study_fit_asymptotic(self_h, self_e, nself, tol_rel, &o->self);
   for (size_t i = 0; i < nself && i < 16; i++) {
     o->self_h[i] = self_h[i];
@@ -395,6 +417,9 @@ static int fatal(const ctx *x, int rc, px_err *err) {
     snprintf(msg, sizeof msg, "%s", err->msg);
     if (isfinite(v->rtol))
       px_errorf(err, rc, "study: %s at rtol %.0e did not complete: %s", v->method, v->rtol, msg);
+    else if (isfinite(v->tol))
+      px_errorf(err, rc, "study: %s at %s = %.6g did not complete: %s", v->method,
+                v->engine >= 0 ? res->engines[v->engine].key : "tol", v->tol, msg);
     else
       px_errorf(err, rc, "study: %s at step %.6g s did not complete: %s", v->method, v->step_s,
                 msg);
@@ -438,12 +463,12 @@ static int stage_start(ctx *x, terrain *tr, px_err *err) {
 /* the reference and its self-check */
 static int stage_reference(ctx *x, px_err *err) {
   study_result *res = x->res;
-  study_row *w = row_new(x, "reference-cvode-bdf", STUDY_REFERENCE, res->ref_rtol, NAN);
+  study_row *w = row_new(x, "reference-cvode-bdf", STUDY_REFERENCE, res->ref_rtol, NAN, NAN);
   int rc = rung_analytic(x, w, CFG_INT_CVODE_BDF, res->ref_rtol, res->ref_atol, NAN, &x->ref, err);
   if (rc != PX_OK) return fatal(x, rc, err);
   memset(&w->m, 0, sizeof w->m);
   study_peak_rms(&x->ref, &w->m.peak_thdd, &w->m.rms_thdd);
-  w = row_new(x, "check-arkode-erk", STUDY_CHECK, res->ref_rtol, NAN);
+  w = row_new(x, "check-arkode-erk", STUDY_CHECK, res->ref_rtol, NAN, NAN);
   rc = rung_analytic(x, w, CFG_INT_ARKODE_ERK, res->ref_rtol, res->ref_atol, NAN, &x->run, err);
   if (rc == PX_OK) rc = measure(x, w, err);
   if (rc != PX_OK) return fatal(x, rc, err);
@@ -457,7 +482,7 @@ static int stage_tolerances(ctx *x, px_err *err) {
   for (int i = 0; i < 4; i++) {
     double lo = tol_integ[i] == CFG_INT_ARKODE_DIRK ? plan->dirk_tol_lo : plan->tol_lo;
     for (double tol = plan->tol_hi; tol >= lo * 0.999; tol /= 10) {
-      study_row *w = row_new(x, tol_methods[i], STUDY_TOLERANCE, tol, NAN);
+      study_row *w = row_new(x, tol_methods[i], STUDY_TOLERANCE, tol, NAN, NAN);
       if (!w) return full(err);
       int rc = rung_analytic(x, w, tol_integ[i], tol, tol * 1e-2, NAN, &x->run, err);
       if (rc == PX_OK) rc = measure(x, w, err);
@@ -471,7 +496,7 @@ static int stage_tolerances(ctx *x, px_err *err) {
 static int stage_rk4(ctx *x, px_err *err) {
   for (int k = 0; k < x->plan->rk4_rungs; k++) {
     double h = x->plan->step_hi / ldexp(1.0, k);
-    study_row *w = row_new(x, "rk4", STUDY_RK4, NAN, h);
+    study_row *w = row_new(x, "rk4", STUDY_RK4, NAN, h, NAN);
     if (!w) return full(err);
     int rc = rung_analytic(x, w, CFG_INT_RK4, NAN, NAN, h, &x->run, err);
     if (rc == PX_OK) rc = measure(x, w, err);
@@ -482,80 +507,126 @@ static int stage_rk4(ctx *x, px_err *err) {
   return PX_OK;
 }
 
-/* ODE dWorldStep: the coarsest stable step, then halving */
-static int stage_world(ctx *x, px_err *err) {
-  mbd_equilibrium rung_eq;
-  memset(&rung_eq, 0, sizeof rung_eq);
-  double h = x->plan->step_hi;
-  int tries = 0, rc;
+/* a row of engine e at the setting v of its knob (a step, or a tolerance) */
+static study_row *engine_row(ctx *x, int e, int role_step, int role_tol, double v,
+                             const char *suffix) {
+  const study_engine *en = &x->res->engines[e];
+  char name[STUDY_METHOD_MAX + 16];
+  snprintf(name, sizeof name, "%s%s", en->method, suffix);
+  study_row *w = en->is_tolerance ? row_new(x, name, role_tol, NAN, NAN, v)
+                                  : row_new(x, name, role_step, NAN, v, NAN);
+  if (w) w->engine = e;
+  return w;
+}
+
+static int same_setting(double a, double b) {
+  return fabs(a - b) <= 1e-12 * fabs(b);
+}
+
+/* engine e's ladder: from the coarsest setting that runs (plan.step_hi or the config's step,
+ * whichever is coarser; 2^tol_up x the config's tolerance), then halving */
+static int stage_engine(ctx *x, int e, px_err *err) {
+  study_engine *en = &x->res->engines[e];
+  const int tol = en->is_tolerance, ladder = tol ? STUDY_ENGINE_TOL : STUDY_WORLD;
+  double v =
+      tol ? en->user_value * ldexp(1.0, x->plan->tol_up) : fmax(x->plan->step_hi, en->user_value);
+  int rungs = tol ? x->plan->tol_rungs : x->plan->world_rungs, tries = 0, rc;
+  model_eq eq;
   study_row *w;
   for (;;) {
-    w = row_new(x, "ode-world", STUDY_WORLD, NAN, h);
+    w = engine_row(x, e, ladder, ladder, v, "");
     if (!w) return full(err);
-    rc = rung_world(x, w, h, NAN, &rung_eq, err);
+    rc = rung_engine(x, e, w, v, NAN, &eq, err);
     if (rc == PX_OK) break;
     if (rc != PX_ERUN || ++tries >= 8) return fatal(x, rc, err);
     w->role = STUDY_WORLD_PROBE;
-    h /= 2;
+    v /= 2;
   }
-  for (int k = 0; k < x->plan->world_rungs; k++) {
+  en->ladder_start = v;
+  en->ladder_rungs = rungs;
+  for (int k = 0; k < rungs; k++) {
     if (k > 0) {
-      h /= 2;
-      w = row_new(x, "ode-world", STUDY_WORLD, NAN, h);
+      v /= 2;
+      w = engine_row(x, e, ladder, ladder, v, "");
       if (!w) return full(err);
-      rc = rung_world(x, w, h, NAN, &rung_eq, err);
+      rc = rung_engine(x, e, w, v, NAN, &eq, err);
       if (rc != PX_OK) return fatal(x, rc, err);
     }
     rc = measure(x, w, err);
     if (rc != PX_OK) return fatal(x, rc, err);
-    if (fabs(h - x->user_h) <= 1e-12 * x->user_h) {
-      x->user_row = (int)(w - x->res->rows);
-      x->meq = rung_eq;
+    if (same_setting(v, en->user_value)) {
+      en->user_row = (int)(w - x->res->rows);
+      en->eq_theta = eq.theta;
+      en->eq_phi = eq.phi;
     }
-    if (k > 0) self_point(x, 1, h);
+    if (k > 0) self_point(x, 1 + e, v);
     keep_theta(x);
   }
   return PX_OK;
 }
 
-/* the user's step (its settled pose starts the quick runs), unless a rung was that step */
-static int stage_user_step(ctx *x, px_err *err) {
-  if (x->user_row < 0) {
-    study_row *w = row_new(x, "ode-world", STUDY_WORLD_USER, NAN, x->user_h);
-    if (!w) return full(err);
-    x->user_row = (int)(w - x->res->rows);
-    int rc = rung_world(x, w, x->user_h, NAN, &x->meq, err);
-    if (rc == PX_OK) rc = measure(x, w, err);
-    if (rc != PX_OK) return fatal(x, rc, err);
-  }
-  x->res->ode_eq_theta = x->meq.theta;
-  x->res->ode_eq_phi = x->meq.phi;
+/* engine e at the config's setting, unless a rung was that setting */
+static int stage_engine_user(ctx *x, int e, px_err *err) {
+  study_engine *en = &x->res->engines[e];
+  if (en->user_row >= 0) return PX_OK;
+  study_row *w = engine_row(x, e, STUDY_WORLD_USER, STUDY_ENGINE_TOL_USER, en->user_value, "");
+  if (!w) return full(err);
+  en->user_row = (int)(w - x->res->rows);
+  model_eq eq;
+  int rc = rung_engine(x, e, w, en->user_value, NAN, &eq, err);
+  if (rc == PX_OK) rc = measure(x, w, err);
+  if (rc != PX_OK) return fatal(x, rc, err);
+  en->eq_theta = eq.theta;
+  en->eq_phi = eq.phi;
   return PX_OK;
 }
 
-/* model difference: the arm's own inertia, 1000x smaller */
-static int stage_arm(ctx *x, px_err *err) {
-  x->arm_peak = x->arm_rms = NAN;
-  if (!x->plan->arm_run) return PX_OK;
-  study_row *w = row_new(x, "ode-world-arm/1000", STUDY_ARM, NAN, x->user_h);
+/* model difference: the arm's own inertia, 1000x smaller, where the engine's range allows it */
+static int stage_engine_arm(ctx *x, int e, px_err *err) {
+  study_engine *en = &x->res->engines[e];
+  x->arm_peak[e] = x->arm_rms[e] = NAN;
+  if (!x->plan->arm_run || !en->arm_key[0]) {
+    snprintf(en->arm_note, sizeof en->arm_note, "%s",
+             en->arm_key[0] ? "not run (the plan's arm_run is 0)"
+                            : "the engine has no arm inertia setting");
+    return PX_OK;
+  }
+  char section[64];
+  snprintf(section, sizeof section, "%s", en->arm_key);
+  char *dot = strchr(section, '.');
+  double v = en->arm_value * 1e-3;
+  px_err cerr = {0};
+  if (dot) *dot = '\0';
+  if (!dot || cfg_check_number("study", section, dot + 1, v, &cerr) != PX_OK) {
+    char note[sizeof en->arm_note];
+    snprintf(note, sizeof note,
+             "not run: %s.%s = %.3g kg m^2 is at the engine's floor (a thousandth of it is "
+             "outside the accepted range): already the analytic model's point mass as nearly as "
+             "the engine permits",
+             section, dot ? dot + 1 : "", en->arm_value);
+    memcpy(en->arm_note, note, sizeof note);
+    return PX_OK;
+  }
+  study_row *w = engine_row(x, e, STUDY_ARM, STUDY_ARM, en->user_value, "-arm/1000");
   if (!w) return full(err);
-  int rc = rung_world(x, w, x->user_h, x->c->mbd.arm_inertia_kgm2 * 1e-3, NULL, err);
+  en->arm_row = (int)(w - x->res->rows);
+  int rc = rung_engine(x, e, w, en->user_value, v, NULL, err);
   if (rc == PX_OK) rc = measure(x, w, err);
   if (rc != PX_OK) return fatal(x, rc, err);
-  x->arm_peak = w->m.peak_thdd;
-  x->arm_rms = w->m.rms_thdd;
+  x->arm_peak[e] = w->m.peak_thdd;
+  x->arm_rms[e] = w->m.rms_thdd;
   return PX_OK;
 }
 
 /* dWorldQuickStep at the user's step, from dWorldStep's settled pose; a run that fails is
  * recorded, not fatal */
-static int stage_quick(ctx *x, px_err *err) {
-  double pose[2] = {x->meq.theta, x->meq.phi};
+static int stage_quick(ctx *x, const study_engine *ode, px_err *err) {
+  double pose[2] = {ode->eq_theta, ode->eq_phi};
   for (int i = 0; i < 2; i++) {
     int iterations = x->plan->quick_iterations[i];
     char name[STUDY_METHOD_MAX];
     snprintf(name, sizeof name, "ode-quick-it%d", iterations);
-    study_row *w = row_new(x, name, STUDY_QUICK, NAN, x->user_h);
+    study_row *w = row_new(x, name, STUDY_QUICK, NAN, x->user_h, NAN);
     if (!w) return full(err);
     w->quick_iterations = iterations;
     px_err qerr = {0};
@@ -576,36 +647,99 @@ static void stage_orders(ctx *x) {
   study_result *res = x->res;
   double floor[2] = {10 * res->check.err_theta_max, 10 * res->check.err_thdd_rms};
   double tol = x->plan->order_tol_rel;
-  fit_method(res, STUDY_RK4, "rk4", x->self_h[0], x->self_e[0], x->nself[0], floor, tol,
+  fit_method(res, STUDY_RK4, -1, 0, "rk4", x->self_h[0], x->self_e[0], x->nself[0], floor, tol,
              &res->orders[0]);
-  fit_method(res, STUDY_WORLD, "ode-world", x->self_h[1], x->self_e[1], x->nself[1], floor, tol,
-             &res->orders[1]);
-  res->norders = 2;
+  res->norders = 1;
+  for (int e = 0; e < res->nengines; e++) {
+    study_engine *en = &res->engines[e];
+    en->order = res->norders++;
+    fit_method(res, en->is_tolerance ? STUDY_ENGINE_TOL : STUDY_WORLD, e, en->is_tolerance,
+               en->method, x->self_h[1 + e], x->self_e[1 + e], x->nself[1 + e], floor, tol,
+               &res->orders[en->order]);
+  }
 }
 
-/* the split of the ODE deviation in peak and RMS theta'' */
-static void stage_split(ctx *x) {
+/* the split of engine e's deviation in peak and RMS theta'' */
+static void stage_split(ctx *x, int e) {
   study_result *res = x->res;
+  study_engine *en = &res->engines[e];
   double hh[STUDY_MAX_ROWS], pk[STUDY_MAX_ROWS], rm[STUDY_MAX_ROWS];
-  size_t n = 0, ui = 0;
+  size_t n = 0;
+  int ladder = en->is_tolerance ? STUDY_ENGINE_TOL : STUDY_WORLD;
   for (size_t i = 0; i < res->nrows; i++) {
     const study_row *v = &res->rows[i];
-    if (v->role != STUDY_WORLD || !v->ok) continue;
-    hh[n] = v->step_s;
+    if (v->role != ladder || v->engine != e || !v->ok) continue;
+    hh[n] = en->is_tolerance ? v->tol : v->step_s;
     pk[n] = v->m.peak_thdd;
     rm[n] = v->m.rms_thdd;
     n++;
   }
-  hh[n] = x->user_h;
-  pk[n] = res->rows[x->user_row].m.peak_thdd;
-  rm[n] = res->rows[x->user_row].m.rms_thdd;
-  ui = n;
-  /* the order over the asymptotic range; NaN (no extrapolation) when there is none */
-  double p = res->orders[1].thdd_rms.fit.order;
-  res->split_order = p;
+  hh[n] = en->user_value;
+  pk[n] = res->rows[en->user_row].m.peak_thdd;
+  rm[n] = res->rows[en->user_row].m.rms_thdd;
+  /* the order over the asymptotic range of the error against the reference; when a model
+     difference keeps that error from falling (it levels off at the difference), the
+     self-convergence order, which no model difference touches; NaN (no extrapolation) when
+     neither ladder is in its asymptotic range */
+  const study_order *od = &res->orders[en->order];
+  double p = od->thdd_rms.fit.order;
+  en->order_from_self = !od->thdd_rms.asymptotic && od->self.asymptotic;
+  if (en->order_from_self) p = od->self.fit.order;
+  en->split_order = p;
+  double rms_ref = res->rows[0].m.rms_thdd;
+  en->nrmse_user = res->rows[en->user_row].m.err_thdd_rms / rms_ref;
+  en->nrmse_finest = NAN;
+  for (size_t i = 0; i < res->nrows; i++) /* the last rung of the ladder is its finest */
+    if (res->rows[i].role == ladder && res->rows[i].engine == e && res->rows[i].ok)
+      en->nrmse_finest = res->rows[i].m.err_thdd_rms / rms_ref;
   const study_row *r0 = &res->rows[0];
-  study_split_compute(&res->split[0], "peak_thdd", r0->m.peak_thdd, hh, pk, n, ui, p, x->arm_peak);
-  study_split_compute(&res->split[1], "rms_thdd", r0->m.rms_thdd, hh, rm, n, ui, p, x->arm_rms);
+  study_split_compute(&en->split[0], "peak_thdd", r0->m.peak_thdd, hh, pk, n, n, p, x->arm_peak[e]);
+  study_split_compute(&en->split[1], "rms_thdd", r0->m.rms_thdd, hh, rm, n, n, p, x->arm_rms[e]);
+}
+
+/* every registered engine whose table has a knob (model_ops v3), in registry order */
+static void find_engines(ctx *x) {
+  study_result *res = x->res;
+  for (size_t i = 0; i < model_count() && res->nengines < STUDY_ENGINE_MAX; i++) {
+    const model_ops *ops = model_at(i);
+    int (*knob)(cfg_config *, int, model_knob *) = MODEL_OP3(ops, knob);
+    model_knob k;
+    *x->w = *x->c;
+    if (!knob || knob(x->w, MODEL_KNOB_ACCURACY, &k) != PX_OK) continue;
+    int e = res->nengines++;
+    study_engine *en = &res->engines[e];
+    memset(en, 0, sizeof *en);
+    x->ops[e] = ops;
+    const char *(*method)(const cfg_config *) = MODEL_OP2(ops, method);
+    snprintf(en->name, sizeof en->name, "%s", ops->name);
+    if (method)
+      snprintf(en->method, sizeof en->method, "%s-%s", ops->name, method(x->c));
+    else
+      snprintf(en->method, sizeof en->method, "%s", ops->name);
+    snprintf(en->key, sizeof en->key, "%s", k.key);
+    snprintf(en->unit, sizeof en->unit, "%s", k.unit);
+    en->is_tolerance = k.is_tolerance;
+    en->user_value = *k.value;
+    en->user_row = en->arm_row = -1;
+    en->eq_theta = en->eq_phi = NAN;
+    en->split_order = NAN;
+    if (knob(x->w, MODEL_KNOB_ARM, &k) == PX_OK) {
+      snprintf(en->arm_key, sizeof en->arm_key, "%s", k.key);
+      en->arm_value = *k.value;
+    }
+  }
+}
+
+/* every engine's ladder, its user setting and its arm variant; the ODE engine's quick runs */
+static int stage_engines(ctx *x, px_err *err) {
+  int rc = PX_OK;
+  for (int e = 0; e < x->res->nengines && rc == PX_OK; e++) {
+    if ((rc = stage_engine(x, e, err)) || (rc = stage_engine_user(x, e, err)) ||
+        (rc = stage_engine_arm(x, e, err)))
+      break;
+    if (strcmp(x->res->engines[e].name, "ode") == 0) rc = stage_quick(x, &x->res->engines[e], err);
+  }
+  return rc;
 }
 
 /* ---------------------------------------------------------------- the study */
@@ -628,7 +762,6 @@ int study_run(const cfg_config *c, const study_plan *plan, study_progress_fn pro
   x.user = user;
   x.res = res;
   x.user_h = c->mbd.step_s;
-  x.user_row = -1;
   trace_init(&x.ref);
   trace_init(&x.run);
   terrain tr = {0};
@@ -647,13 +780,21 @@ int study_run(const cfg_config *c, const study_plan *plan, study_progress_fn pro
   res->ode_eq_theta = res->ode_eq_phi = NAN;
   res->split_order = NAN;
 
+  find_engines(&x);
   if ((rc = stage_start(&x, &tr, err)) || (rc = stage_reference(&x, err)) ||
       (rc = stage_tolerances(&x, err)) || (rc = stage_rk4(&x, err)) ||
-      (rc = stage_world(&x, err)) || (rc = stage_user_step(&x, err)) || (rc = stage_arm(&x, err)) ||
-      (rc = stage_quick(&x, err)))
+      (rc = stage_engines(&x, err)))
     goto cleanup;
   stage_orders(&x);
-  stage_split(&x);
+  for (int e = 0; e < res->nengines; e++) {
+    stage_split(&x, e);
+    if (strcmp(res->engines[e].name, "ode") == 0) { /* the ODE engine's, where it always was */
+      memcpy(res->split, res->engines[e].split, sizeof res->split);
+      res->split_order = res->engines[e].split_order;
+      res->ode_eq_theta = res->engines[e].eq_theta;
+      res->ode_eq_phi = res->engines[e].eq_phi;
+    }
+  }
 
 cleanup:
   res->wall_s = px_now() - wall0;

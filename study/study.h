@@ -89,23 +89,29 @@ void study_peak_rms(const trace *tr, double *peak, double *rms);
 /* ---------------------------------------------------------------- the study */
 
 enum study_role {
-  STUDY_REFERENCE = 0, /* cvode-bdf rtol 1e-12: the reference itself */
-  STUDY_CHECK,         /* arkode-erk rtol 1e-12: the reference's self-check */
-  STUDY_TOLERANCE,     /* an adaptive integrator on the tolerance ladder */
-  STUDY_RK4,           /* rk4 on the step ladder */
-  STUDY_WORLD,         /* ODE dWorldStep on the step ladder */
-  STUDY_WORLD_USER,    /* ODE dWorldStep at the config's step_s */
-  STUDY_WORLD_PROBE,   /* a coarser ODE step tried while looking for the coarsest stable one */
-  STUDY_QUICK,         /* ODE dWorldQuickStep at the config's step_s */
-  STUDY_ARM            /* ODE dWorldStep at step_s with a 1000x smaller arm inertia */
+  STUDY_REFERENCE = 0,  /* cvode-bdf rtol 1e-12: the reference itself */
+  STUDY_CHECK,          /* arkode-erk rtol 1e-12: the reference's self-check */
+  STUDY_TOLERANCE,      /* an adaptive integrator of the analytic model on the tolerance ladder */
+  STUDY_RK4,            /* rk4 on the step ladder */
+  STUDY_WORLD,          /* an engine (ODE, MuJoCo) on its step ladder */
+  STUDY_WORLD_USER,     /* an engine at the config's step, when no rung is that step */
+  STUDY_WORLD_PROBE,    /* a coarser engine step or tolerance tried while looking for the
+                          coarsest one that runs */
+  STUDY_QUICK,          /* ODE dWorldQuickStep at the config's step_s */
+  STUDY_ARM,            /* an engine at the user's setting with a 1000x smaller arm inertia */
+  STUDY_ENGINE_TOL,     /* an engine in an adaptive mode on its tolerance ladder */
+  STUDY_ENGINE_TOL_USER /* that engine at the config's tolerance, when no rung is it */
 };
 
-#define STUDY_MAX_ROWS 64
+#define STUDY_MAX_ROWS 96
 #define STUDY_METHOD_MAX 32
 
 typedef struct study_row {
-  char method[STUDY_METHOD_MAX]; /* "cvode-bdf", "rk4", "ode-world", "ode-quick-it10", ... */
+  char method[STUDY_METHOD_MAX]; /* "cvode-bdf", "rk4", "ode-world", "mujoco-rk4", ... */
   int role;                      /* enum study_role */
+  int engine;                    /* index into study_result.engines; -1 the analytic model */
+  double tol;                    /* an engine's tolerance (STUDY_ENGINE_TOL*), in its unit;
+                                    NaN otherwise */
   double rtol;                   /* tolerance (adaptive methods), NaN for fixed steps */
   double step_s;                 /* step (fixed-step methods), NaN for adaptive methods */
   int quick_iterations;          /* ODE quick only, else 0 */
@@ -124,6 +130,9 @@ typedef struct study_order {
   study_asym theta_max; /* err_theta_max_rad against step_s */
   study_asym thdd_rms;  /* err_thdd_rms_rad_s2 against step_s */
   study_asym self;      /* max |theta_h - theta_{h/2}| against h: the order without a reference */
+  study_asym work;      /* err_thdd_rms_rad_s2 against the mean step duration_s / steps: the
+                           order against the work done, err ~ steps^-order */
+  int is_tolerance;     /* 1: h is an engine's tolerance (in its unit), not a step */
   double floor_rad;     /* points with err_theta_max below this were left out of the theta fit */
   double floor_thdd_rad_s2; /* the same for err_thdd_rms (10x the reference's own) */
   int nself;                /* self-convergence points: self_e[i] = max_k |theta_h - theta_{h/2}| */
@@ -159,6 +168,39 @@ typedef struct study_split {
 void study_split_compute(study_split *sp, const char *q, double ref, const double *h,
                          const double *val, size_t n, size_t user, double p, double arm_val);
 
+/* One engine's ladder (every registered engine whose table has a knob, model_ops v3): its
+ * fixed step halved from the coarsest of plan.step_hi and the config's step (the first that
+ * runs), or in an adaptive mode its tolerance halved from 2^plan.tol_up times the config's;
+ * the split of its deviation from the reference and the arm-inertia variant. */
+#define STUDY_ENGINE_MAX 4
+typedef struct study_engine {
+  char name[STUDY_METHOD_MAX];     /* the registry's name: "ode", "mujoco" */
+  char method[STUDY_METHOD_MAX];   /* its rows' method: NAME-METHOD, "ode-world", "mujoco-rk4" */
+  char key[64], unit[16];          /* the ladder's setting, "mbd.step_s" and "s" */
+  int is_tolerance;                /* 1: a tolerance ladder (an adaptive step) */
+  double user_value;               /* the config's value of key */
+  double ladder_start;             /* the coarsest rung that ran */
+  int ladder_rungs;                /* rungs in the ladder */
+  int user_row;                    /* the row at the config's value */
+  int order;                       /* its fits: study_result.orders[order] */
+  double eq_theta, eq_phi;         /* settled at the config's value, rad */
+  char arm_key[64];                /* "mujoco.arm_inertia_kgm2"; "" when the engine has none */
+  double arm_value;                /* the config's, kg m^2 */
+  int arm_row;                     /* the variant's row, -1 when not run */
+  char arm_note[256];              /* why the variant did not run ("" when it ran) */
+  study_split split[2];            /* peak, rms */
+  double split_order;              /* the order the split used, NaN: orders[order].thdd_rms's, or
+                                    when that is not in its asymptotic range (a model difference
+                                    levels the error off) the self-convergence order */
+  int order_from_self;             /* 1 when split_order is the self-convergence order */
+  double nrmse_user, nrmse_finest; /* RMS theta'' error / the reference's RMS theta'', at the
+                                      config's setting and the finest rung */
+} study_engine;
+
+/* Whether an engine's model part is real and how much of it the arm's inertia explains, in one
+ * sentence for the summary and the page. */
+void study_engine_words(const study_engine *e, char *buf, size_t n);
+
 typedef struct study_result {
   char config[256];
   char terrain[512];
@@ -171,12 +213,14 @@ typedef struct study_result {
   study_row rows[STUDY_MAX_ROWS];
   study_metrics check; /* the reference's self-check (arkode-erk against cvode-bdf) */
   int norders;
-  study_order orders[2]; /* rk4, ode-world */
-  study_split split[2];  /* peak, rms */
-  double split_order;    /* the p the split used: orders[1].thdd_rms.fit.order, NaN when that
-                            ladder is not in the asymptotic range */
-  int quick_works;       /* 1 when at least one quick run completed */
-  double wall_s;         /* the whole study */
+  study_order orders[1 + STUDY_ENGINE_MAX]; /* rk4, then each engine's */
+  int nengines;
+  study_engine engines[STUDY_ENGINE_MAX]; /* in registry order: ode, mujoco */
+  study_split split[2];                   /* peak, rms: the ODE engine's (engines[] "ode") */
+  double split_order; /* the p the split used: ode's thdd_rms order, NaN when that ladder is not
+                         in the asymptotic range */
+  int quick_works;    /* 1 when at least one quick run completed */
+  double wall_s;      /* the whole study */
 } study_result;
 
 /* Ladder bounds (docs/study.md says why). */
@@ -185,7 +229,9 @@ typedef struct study_plan {
   double dirk_tol_lo;      /* arkode-dirk stops here (it is the slow one) */
   double step_hi;          /* coarsest step tried, s (1e-3) */
   int rk4_rungs;           /* rk4 steps step_hi / 2^k, k < rk4_rungs */
-  int world_rungs;         /* ODE world rungs from the coarsest stable step */
+  int world_rungs;         /* each engine's step rungs from the coarsest stable step */
+  int tol_up;              /* an engine's tolerance ladder starts at 2^tol_up x the config's */
+  int tol_rungs;           /* rungs of an engine's tolerance ladder */
   int quick_iterations[2]; /* the two quick iteration counts */
   int arm_run;             /* 1: also run the small-arm-inertia variant */
   double order_tol_rel;    /* study_fit_asymptotic's tolerance (0.15: local orders within 15 %

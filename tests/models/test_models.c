@@ -52,7 +52,7 @@ static void test_builtin(void **state) {
   assert_null(model_at(model_count()));
   for (size_t i = 0; i < model_count(); i++) {
     const model_ops *m = model_at(i);
-    assert_int_equal(m->version, 2);
+    assert_int_equal(m->version, 3);
     assert_true(strlen(m->summary) > 5);
     const char *v = m->engine_version(); /* "7.1.1", "0.16.2": digits and dots */
     assert_true(v[0] >= '0' && v[0] <= '9' && strchr(v, '.'));
@@ -159,8 +159,8 @@ static void test_register(void **state) {
   t.name = "twin";
   t.version = 0;
   assert_int_equal(model_register(&t, &err), PX_EINPUT);
-  assert_non_null(strstr(err.msg, "version: read 0; accepted: 1 to 2"));
-  t.version = 3; /* a table of a newer interface than this build's */
+  assert_non_null(strstr(err.msg, "version: read 0; accepted: 1 to 3"));
+  t.version = 4; /* a table of a newer interface than this build's */
   assert_int_equal(model_register(&t, &err), PX_EINPUT);
   t.version = 1; /* a version-1 table: its version-2 fields are never read */
   assert_null(MODEL_OP2(&t, method));
@@ -168,6 +168,12 @@ static void test_register(void **state) {
   assert_null(MODEL_OP2(&t, library));
   t.version = 2;
   assert_ptr_equal(MODEL_OP2(&t, method), model_analytic_ops.method);
+  static model_ops o; /* a version-2 table: its version-3 knob is never read */
+  o = model_ode_ops;
+  o.version = 2;
+  assert_null(MODEL_OP3(&o, knob));
+  o.version = 3;
+  assert_ptr_equal(MODEL_OP3(&o, knob), model_ode_ops.knob);
   t.name = "Twin Model";
   assert_int_equal(model_register(&t, &err), PX_EINPUT);
   assert_non_null(strstr(err.msg, "name: read 'Twin Model'"));

@@ -52,10 +52,11 @@ static int teardown(void **state) {
 
 static int study(const char *out) {
   char cmd[2048];
-  snprintf(cmd, sizeof cmd,
-           "'%s' study paper-knm --set terrain.profile=bump --set run.duration_s=1 "
-           "--deterministic --out '%s' > '%s.stdout' 2> '%s.stderr'",
-           PITCHX_EXE, out, out, out);
+  snprintf(
+      cmd, sizeof cmd,
+      "'%s' study paper-knm --set terrain.profile=bump --set run.duration_s=1 --set mbd.step=fixed "
+      "--deterministic --out '%s' > '%s.stdout' 2> '%s.stderr'",
+      PITCHX_EXE, out, out, out);
   return run(cmd);
 }
 
@@ -76,7 +77,8 @@ static void test_files(void **state) {
   assert_non_null(csv);
   const char *hdr = "method,rtol,step_s,role,completed,err_theta_max_rad,err_theta_rms_rad,"
                     "err_phi_max_rad,err_phi_rms_rad,err_thdd_max_rad_s2,err_thdd_rms_rad_s2,"
-                    "peak_thdd_rad_s2,rms_thdd_rad_s2,steps,rhs_evals,wall_s\n";
+                    "peak_thdd_rad_s2,rms_thdd_rad_s2,steps,rhs_evals,wall_s,engine,engine_tol,"
+                    "engine_tol_unit\n";
   assert_memory_equal(csv, hdr, strlen(hdr));
   int lines = 0, fields_ok = 1;
   for (char *p = csv + strlen(hdr); *p;) {
@@ -85,7 +87,7 @@ static void test_files(void **state) {
     int commas = 0;
     for (char *q = p; q < e; q++)
       commas += *q == ',';
-    fields_ok &= commas == 15;
+    fields_ok &= commas == 18;
     lines++;
     p = e + 1;
   }
@@ -102,7 +104,8 @@ static void test_files(void **state) {
   assert_non_null(strstr(out, "order ode-world  theta max   "));
   assert_non_null(strstr(out, " finest of 6 rungs (0.001 .. 3.125e-05 s); local orders 1."));
   assert_non_null(strstr(out, "extrapolated to h = 0 with order 1."));
-  assert_null(strstr(out, "not in the asymptotic range"));
+  assert_null(strstr(out, "order rk4        theta max   not in the asymptotic range"));
+  assert_null(strstr(out, "order ode-world  theta max   not in the asymptotic range"));
   free(out);
 
   /* json: parses, one run per csv row, orders present and as the theory says, each over at
@@ -120,7 +123,8 @@ static void test_files(void **state) {
       "p4=o['rk4']['err_theta_max_rad']['order']; p1=o['ode-world']['err_theta_max_rad']['order']; "
       "print('fitted orders: rk4', p4, 'ode-world', p1); "
       "assert 3.5 < p4 < 4.5 and 0.8 < p1 < 1.2; "
-      "f=[(m, k, o[m][k]) for m in o for k in ('err_theta_max_rad', 'err_thdd_rms_rad_s2')]; "
+      "f=[(m, k, o[m][k]) for m in ('rk4', 'ode-world') for k in ('err_theta_max_rad', "
+      "'err_thdd_rms_rad_s2')]; "
       "assert all(a['asymptotic'] and a['points'] >= 3 and sum(a['rung_used']) == a['points'] "
       "and len(a['local_orders']) == len(a['rung_step_s']) - 1 for m, k, a in f), f; "
       "print('finest local orders:', [(m, k, a['local_orders'][-1]) for m, k, a in f]); "
