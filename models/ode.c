@@ -131,14 +131,17 @@ static void cost(const cfg_config *c, model_cost *out) {
   out->fix = "a larger mbd.step_s or a shorter run.duration_s";
 }
 
-/* the study's settings: the step; the arm's inertia */
+/* the study's settings: the step (fixed) or the tolerance (adaptive); the arm's inertia */
 static int knob(cfg_config *c, int what, model_knob *out) {
   if (what == MODEL_KNOB_ARM) {
     *out = (model_knob){&c->mbd.arm_inertia_kgm2, "mbd.arm_inertia_kgm2", "kg m^2", 0};
     return PX_OK;
   }
   if (what != MODEL_KNOB_ACCURACY) return PX_EINPUT;
-  *out = (model_knob){&c->mbd.step_s, "mbd.step_s", "s", 0};
+  if (c->mbd.step == CFG_MBD_ADAPTIVE)
+    *out = (model_knob){&c->mbd.tol_rad_s2, "mbd.tol_rad_s2", "rad/s^2", 1};
+  else
+    *out = (model_knob){&c->mbd.step_s, "mbd.step_s", "s", 0};
   return PX_OK;
 }
 

@@ -111,10 +111,31 @@ static void test_arm_inertia(void **state) {
   assert_true(named);
 }
 
+static void test_adaptive_tolerance_ladder(void **state) {
+  (void)state;
+  study("adaptive", "--set mbd.step=adaptive --set mbd.tol_rad_s2=0.4");
+  check("adaptive",
+        "x = e['ode']; assert x['ladder'] == 'tolerance' and x['setting_key'] == "
+        "'mbd.tol_rad_s2' and x['user_value_rad_s2'] == 0.4, x; "
+        "r = [w for w in d['runs'] if w['method'] == 'ode-world' and w['role'] == "
+        "'tolerance-ladder']; t = [w['tol'] for w in r]; "
+        "assert t == [0.4 * 2 ** (2 - k) for k in range(6)], t; "
+        "assert all(w['steps'] > 0 and 'step_s' not in w for w in r); "
+        "print('steps per rung', [w['steps'] for w in r]); "
+        "assert r[-1]['steps'] > r[0]['steps']; "
+        "a = o['ode-world']; assert a['ladder'] == 'tolerance' and "
+        "a['err_thdd_rms_rad_s2']['rung_tol_rad_s2'] == sorted(t, reverse=True) and "
+        "'err_thdd_rms_rad_s2_against_work' in a; "
+        "s = x['rms_thdd_rad_s2']; "
+        "assert s['model_part_rel'] is None or abs(s['model_part_rel'] + s['step_part_rel'] - "
+        "s['deviation_user_rel']) < 1e-15");
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_mujoco_orders),
       cmocka_unit_test(test_arm_inertia),
+      cmocka_unit_test(test_adaptive_tolerance_ladder),
   };
   return cmocka_run_group_tests(tests, setup, teardown);
 }
