@@ -63,6 +63,11 @@ static void case_json_body(report_json *j, const sweep_plan *p, const case_out *
   for (int f = 0; f < p->nfactors; f++)
     report_json_string(j, sets[f]);
   report_json_end_array(j);
+  report_json_key(j, "models"); /* in slot order: the reference, then every engine */
+  report_json_begin_array(j);
+  for (size_t m = 0; c->r && m < c->r->nmodel; m++)
+    report_json_string(j, c->r->model[m].ops->name);
+  report_json_end_array(j);
   report_json_key(j, "criteria");
   case_json_criteria(j, c->r ? &c->r->pair[0].cmp : NULL);
   if (c->r && c->r->nmodel > 2) case_json_more_pairs(j, c->r);
@@ -117,6 +122,13 @@ static void case_json_stats(report_json *j, const case_out *c) {
   report_json_begin_object(j);
   for (int i = 0; i < SWEEP_NSTAT; i++)
     report_json_kv_int(j, sweep_stat_names[i], v[i]);
+  for (size_t m = 2; c->r && m < c->r->nmodel; m++) { /* every further model's, by its name */
+    char key[96];
+    snprintf(key, sizeof key, "%.40s_steps", c->r->model[m].ops->name);
+    report_json_kv_int(j, key, c->r->model[m].st.steps);
+    snprintf(key, sizeof key, "%.40s_rejected_steps", c->r->model[m].ops->name);
+    report_json_kv_int(j, key, c->r->model[m].st.rejected);
+  }
   report_json_end_object(j);
   double t[SWEEP_NTIME] = {0};
   if (c->r && !c->det) {
@@ -128,6 +140,11 @@ static void case_json_stats(report_json *j, const case_out *c) {
   report_json_begin_object(j);
   for (int i = 0; i < SWEEP_NTIME; i++)
     report_json_kv_number(j, sweep_time_names[i], t[i]);
+  for (size_t m = 2; c->r && m < c->r->nmodel; m++) {
+    char key[96];
+    snprintf(key, sizeof key, "%.40s_s", c->r->model[m].ops->name);
+    report_json_kv_number(j, key, c->det ? 0 : c->r->model[m].t_run_s);
+  }
   report_json_end_object(j);
   report_json_kv_bool(j, "run_report", c->has_run);
 }

@@ -1,5 +1,6 @@
 /* Reading DIR/cases/ID.json back for the gathering step and for --resume. */
 #include "exec_internal.h"
+#include "run.h"
 
 #include <errno.h>
 #include <fcntl.h>
@@ -57,7 +58,8 @@ static int status_of(const char *s) {
 
 /* the criteria of a "criteria" array appended to the case's, each channel after prefix ("" for
  * the first pair's; "TEST_vs_REF:" for a further gated pair's) */
-static int read_crit(const sweep_jv *arr, sweep_case *c, const char *prefix) {
+static int read_crit(const sweep_jv *arr, sweep_case *c, const char *prefix, const char *pair,
+                     int gated) {
   if (!arr || arr->type != SJ_ARR) return -1;
   sweep_crit *all = realloc(c->crit, ((size_t)c->ncrit + (size_t)arr->n + 1) * sizeof *all);
   if (!all) return -1;
@@ -73,23 +75,48 @@ static int read_crit(const sweep_jv *arr, sweep_case *c, const char *prefix) {
     o->tolerance = sweep_jv_num(k, "tolerance");
     o->margin = sweep_jv_num(k, "margin");
     o->pass = sweep_jv_num(k, "passed") == 1;
+    o->gated = gated;
+    snprintf(o->pair, sizeof o->pair, "%s", pair);
   }
   return 0;
 }
 
-/* with more than two models: every further gated pair's criteria (the case's verdict is
- * theirs too), their channels prefixed "TEST_vs_REF:"; the pairs of engines are information
- * and stay in the case file only */
+/* with more than two models: every further pair's criteria, their channels prefixed
+ * "TEST_vs_REF:"; a gated pair's (an engine against the reference) decide the case's verdict
+ * too, a pair of engines' are information (gated 0) */
 static int read_more_pairs(const sweep_jv *arr, sweep_case *c) {
   if (!arr) return 0;
   if (arr->type != SJ_ARR) return -1;
   for (int i = 0; i < arr->n; i++) {
     const sweep_jv *q = &arr->items[i];
-    if (sweep_jv_num(q, "gated") != 1) continue;
-    char prefix[96];
-    snprintf(prefix, sizeof prefix, "%.40s_vs_%.40s:", sweep_jv_str(q, "test"),
+    char pair[96], prefix[100];
+    snprintf(pair, sizeof pair, "%.40s_vs_%.40s", sweep_jv_str(q, "test"),
              sweep_jv_str(q, "reference"));
-    if (read_crit(sweep_jv_get(q, "criteria"), c, prefix)) return -1;
+    snprintf(prefix, sizeof prefix, "%s:", pair);
+    if (read_crit(sweep_jv_get(q, "criteria"), c, prefix, pair, sweep_jv_num(q, "gated") == 1))
+      return -1;
+  }
+  return 0;
+}
+
+/* the models after the first two: their steps and run times (stats NAME_steps, times NAME_s);
+ * -1 when the case file has no "models" (an older pitchx, or a case that did not run) */
+static int read_models(const sweep_jv *v, sweep_case *c, char *first_pair, size_t n) {
+  const sweep_jv *ms = sweep_jv_get(v, "models");
+  const sweep_jv *st = sweep_jv_get(v, "stats"), *tm = sweep_jv_get(v, "times");
+  snprintf(first_pair, n, "ode_vs_analytic");
+  if (!ms || ms->type != SJ_ARR) return -1;
+  if (ms->n >= 2 && ms->items[0].type == SJ_STR && ms->items[1].type == SJ_STR)
+    snprintf(first_pair, n, "%.40s_vs_%.40s", ms->items[1].str, ms->items[0].str);
+  for (int m = 2; m < ms->n && c->nextra < SWEEP_EXTRA_MAX; m++) {
+    if (ms->items[m].type != SJ_STR) return -1;
+    int k = c->nextra++;
+    char key[96];
+    snprintf(c->extra_name[k], sizeof c->extra_name[k], "%s", ms->items[m].str);
+    snprintf(key, sizeof key, "%.40s_steps", ms->items[m].str);
+    c->extra_steps[k] = sweep_jv_num(st, key);
+    snprintf(key, sizeof key, "%.40s_s", ms->items[m].str);
+    c->extra_time_s[k] = sweep_jv_num(tm, key);
   }
   return 0;
 }
@@ -128,7 +155,16 @@ static int fill(const sweep_plan *p, int id, const char *path, const sweep_jv *v
   double es = sweep_jv_num(v, "exit_status");
   if (c->status == PX_ERUN && es == PX_EINPUT) c->status = PX_EINPUT;
   snprintf(c->message, sizeof c->message, "%s", sweep_jv_str(v, "message"));
-  if (read_crit(sweep_jv_get(v, "criteria"), c, ""))
+  char first_pair[96];
+  int has_models = read_models(v, c, first_pair, sizeof first_pair) == 0;
+  if (!has_models && (c->status == PX_OK || c->status == PX_FAIL) && model_count() > 2) {
+    c->stale = 1; /* made before the case files kept every model's statistics and pairs */
+    return px_errorf(err, PX_EINPUT,
+                     "%s: made by an older pitchx (no \"models\": its statistics and times "
+                     "are the reference's and the first engine's only)",
+                     path);
+  }
+  if (read_crit(sweep_jv_get(v, "criteria"), c, "", first_pair, 1))
     return px_errorf(err, PX_EINPUT, "%s: no criteria list", path);
   if (read_more_pairs(sweep_jv_get(v, "more_pairs"), c))
     return px_errorf(err, PX_EINPUT, "%s: more_pairs: not a list of pairs with criteria", path);

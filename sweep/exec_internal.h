@@ -36,11 +36,15 @@ typedef struct sweep_crit {
   char unit[16];
   double measured, tolerance, margin;
   int pass;
+  int gated;     /* 1: the case's verdict is this criterion's too (an engine against the
+                    reference); 0: information (a pair of engines) */
+  char pair[96]; /* "ode_vs_analytic", "mujoco_vs_ode": TEST_vs_REF */
 } sweep_crit;
 
 #define SWEEP_NSTAT 8
 extern const char *const sweep_stat_names[SWEEP_NSTAT]; /* analytic_steps, ... */
 #define SWEEP_NTIME 5
+#define SWEEP_EXTRA_MAX 6 /* models after the first two whose steps and times a case keeps */
 extern const char *const sweep_time_names[SWEEP_NTIME]; /* settle_s, ..., case_s */
 
 typedef struct sweep_case {
@@ -52,6 +56,11 @@ typedef struct sweep_case {
   sweep_crit *crit;
   double stat[SWEEP_NSTAT]; /* engine statistics (NaN when not reached) */
   double time_s[SWEEP_NTIME];
+  /* every model after the first two (the stats and times above are the reference's and the
+     first engine's): its name, engine steps and run time, s (NaN when not in the file) */
+  int nextra;
+  char extra_name[SWEEP_EXTRA_MAX][32];
+  double extra_steps[SWEEP_EXTRA_MAX], extra_time_s[SWEEP_EXTRA_MAX];
   int has_run; /* DIR/runs/ID holds its full run report */
   int stale;   /* its file is this case's but made from another config (its digest differs) */
 } sweep_case;

@@ -35,7 +35,8 @@ static int table_columns(sweep_table *t, px_err *err) {
   return PX_OK;
 }
 
-/* the completed case with the smallest margin over its criteria (the lowest id on a tie) */
+/* the completed case with the smallest margin over its gated criteria (the lowest id on a
+ * tie) */
 static void table_worst(sweep_table *t) {
   double best = INFINITY;
   t->worst = -1;
@@ -43,8 +44,8 @@ static void table_worst(sweep_table *t) {
     const sweep_case *c = &t->cases[i];
     if (!c->present || (c->status != PX_OK && c->status != PX_FAIL)) continue;
     double m = INFINITY;
-    for (int k = 0; k < c->ncrit; k++)
-      if (c->crit[k].margin < m) m = c->crit[k].margin;
+    for (int k = 0; k < c->ncrit; k++) /* the gated pairs' (a pair of engines informs) */
+      if (c->crit[k].gated && c->crit[k].margin < m) m = c->crit[k].margin;
     if (m < best || t->worst < 0) best = m, t->worst = i;
   }
 }

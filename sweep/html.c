@@ -1,5 +1,5 @@
-/* sweep.html: the envelope. Per gated criterion a heat map over two chosen axes of its
- * utilisation u = 1/margin (u <= 1 passes: |measured|/tolerance, for corr
+/* sweep.html: the envelope. Per pair and criterion (a pair of engines as information) a heat
+ * map over two chosen axes of its utilisation u = 1/margin (u <= 1 passes: |measured|/tolerance, for corr
  * (1 - measured)/(1 - tolerance)), the worst case over the other factors in each cell, with the
  * tolerance contour u = 1 drawn as the boundary between passing and failing cells, failing
  * cells hatched and outlined, each cell's u printed in it, and a colour bar with the scale and
@@ -138,10 +138,10 @@ static double utilisation(const sweep_table *t, int i, int col) {
   int k = col >= 0 ? t->colidx[i * t->ncol + col] : -1;
   const sweep_case *c = &t->cases[i];
   if (!c->present || (c->status != PX_OK && c->status != PX_FAIL)) return NAN;
-  if (col < 0) { /* the case's worst criterion */
+  if (col < 0) { /* the case's worst gated criterion */
     double u = 0;
     for (int q = 0; q < c->ncrit; q++)
-      if (crit_u(&c->crit[q]) > u) u = crit_u(&c->crit[q]);
+      if (c->crit[q].gated && crit_u(&c->crit[q]) > u) u = crit_u(&c->crit[q]);
     return u;
   }
   return k < 0 ? NAN : crit_u(&c->crit[k]);
@@ -327,6 +327,54 @@ cleanup:
 
 /* ---------------------------------------------------------------- the envelope section */
 
+/* the pairs in the order their first column appears; returns their number (at most max) */
+static int pair_list(const sweep_table *t, const char **pairs, int *gated, int max) {
+  int n = 0;
+  for (int c = 0; c < t->ncol; c++) {
+    int k = 0;
+    while (k < n && strcmp(pairs[k], t->col[c].pair) != 0)
+      k++;
+    if (k == n && n < max) pairs[n] = t->col[c].pair, gated[n++] = t->col[c].gated;
+  }
+  return n;
+}
+
+/* the heat maps grouped by pair: the links to each pair's section (plain anchors: the page
+ * needs no script), then per pair a heading, gated or information, and its criteria's maps */
+static void heat_pairs(report_html *h, const sweep_table *t, const axis *ax, double *cell) {
+  const char *pairs[16];
+  int gated[16], np = pair_list(t, pairs, gated, 16);
+  fputs("<p>Pairs:", h->f);
+  for (int k = 0; k < np; k++) {
+    char name[256];
+    report_html_escape(pairs[k], name, sizeof name);
+    fprintf(h->f, " <a href=\"#pair-%s\">%s</a> (%s)%s", name, name,
+            gated[k] ? "gated" : "information", k + 1 < np ? "," : "");
+  }
+  fputs("</p>\n", h->f);
+  for (int k = 0; k < np; k++) {
+    char name[256], head[400];
+    report_html_escape(pairs[k], name, sizeof name);
+    fprintf(h->f, "<div id=\"pair-%s\">\n", name);
+    snprintf(head, sizeof head, "%s (%s)", pairs[k],
+             gated[k] ? "gated: the case's verdict is its criteria's too"
+                      : "information: a pair of engines, not gated");
+    report_html_heading(h, 3, head);
+    for (int c = 0; c < t->ncol; c++) {
+      if (strcmp(t->col[c].pair, pairs[k]) != 0) continue;
+      char cap[512];
+      heat_cells(t, ax, c, cell);
+      snprintf(cap, sizeof cap, "%s.%s (tolerance %.4g %s)%s", t->col[c].channel, t->col[c].name,
+               t->col[c].tolerance, t->col[c].unit, t->col[c].gated ? "" : ", information");
+      fputs("<figure>", h->f);
+      heat_svg(h->f, t, ax, c, cell);
+      report_html_paragraph(h, cap);
+      fputs("</figure>\n", h->f);
+    }
+    fputs("</div>\n", h->f);
+  }
+}
+
 int sweep_html_envelope(report_html *h, const sweep_table *t, const char *want, px_err *err) {
   int f[2];
   axes_choose(t->plan, t->spec, want, f);
@@ -340,21 +388,12 @@ int sweep_html_envelope(report_html *h, const sweep_table *t, const char *want, 
     goto cleanup;
   }
   if (!two) goto curves_only;
-  report_html_heading(h, 2, "The envelope: utilisation u = 1/margin of each gated criterion");
+  report_html_heading(h, 2, "The envelope: utilisation u = 1/margin of each criterion, per pair");
   report_html_paragraph(h, "Each cell: the worst case over the other factors, its u printed in "
                            "it; u <= 1 passes (blue to yellow), u > 1 fails (orange to red, "
                            "hatched and outlined, u in bold), grey: no result. The thick line is "
                            "the tolerance contour u = 1; the bar beside each map is its scale.");
-  for (int c = 0; c < t->ncol; c++) {
-    char cap[512];
-    heat_cells(t, ax, c, cell);
-    snprintf(cap, sizeof cap, "%s.%s (tolerance %.4g %s)", t->col[c].channel, t->col[c].name,
-             t->col[c].tolerance, t->col[c].unit);
-    fputs("<figure>", h->f);
-    heat_svg(h->f, t, ax, c, cell);
-    report_html_paragraph(h, cap);
-    fputs("</figure>\n", h->f);
-  }
+  heat_pairs(h, t, ax, cell);
 curves_only:
   report_html_heading(h, 2, "Along each axis");
   for (int k = 0; k < 2 && k < t->plan->nfactors; k++)

@@ -29,6 +29,20 @@ static void csv_num(FILE *f, double v) {
   fputs(b, f);
 }
 
+/* the models after the first two, the union over the cases in first-seen order: their
+ * columns NAME_steps and t_NAME_s follow t_case_s */
+static int extra_models(const sweep_table *t, const char *names[SWEEP_EXTRA_MAX]) {
+  int n = 0;
+  for (int i = 0; i < t->ncases; i++)
+    for (int m = 0; m < t->cases[i].nextra; m++) {
+      int k = 0;
+      while (k < n && strcmp(names[k], t->cases[i].extra_name[m]) != 0)
+        k++;
+      if (k == n && n < SWEEP_EXTRA_MAX) names[n++] = t->cases[i].extra_name[m];
+    }
+  return n;
+}
+
 static void csv_header(FILE *f, const sweep_table *t) {
   fputs("case_id", f);
   for (int k = 0; k < t->plan->nfactors; k++)
@@ -41,6 +55,10 @@ static void csv_header(FILE *f, const sweep_table *t) {
     fprintf(f, ",%s", sweep_stat_names[k]);
   for (int k = 0; k < SWEEP_NTIME; k++)
     fprintf(f, ",t_%s", sweep_time_names[k]);
+  const char *extra[SWEEP_EXTRA_MAX];
+  int nx = extra_models(t, extra);
+  for (int k = 0; k < nx; k++)
+    fprintf(f, ",%s_steps,t_%s_s", extra[k], extra[k]);
   fputs(",message\n", f);
 }
 
@@ -67,6 +85,18 @@ static void csv_row(FILE *f, const sweep_table *t, int i) {
   for (int k = 0; k < SWEEP_NTIME; k++) {
     fputc(',', f);
     if (c->present) csv_num(f, t->det ? 0.0 : c->time_s[k]);
+  }
+  const char *extra[SWEEP_EXTRA_MAX];
+  int nx = extra_models(t, extra);
+  for (int k = 0; k < nx; k++) {
+    int m = 0;
+    while (m < c->nextra && strcmp(c->extra_name[m], extra[k]) != 0)
+      m++;
+    int have = c->present && m < c->nextra;
+    fputc(',', f);
+    if (have && c->extra_steps[m] >= 0) csv_num(f, c->extra_steps[m]);
+    fputc(',', f);
+    if (have) csv_num(f, t->det ? 0.0 : c->extra_time_s[m]);
   }
   fputc(',', f);
   csv_text(f, c->message);
@@ -101,7 +131,7 @@ int sweep_write_junit(const sweep_table *t, const char *path, px_err *err) {
     /* measured and tolerance: the case's criterion with the smallest margin */
     int w = -1;
     for (int k = 0; k < c->ncrit; k++)
-      if (w < 0 || c->crit[k].margin < c->crit[w].margin) w = k;
+      if (c->crit[k].gated && (w < 0 || c->crit[k].margin < c->crit[w].margin)) w = k;
     if (!c->present)
       snprintf(store[2 * i + 1], sizeof store[0], "missing: the case has no result");
     else if (c->status == PX_OK || c->status == PX_FAIL)

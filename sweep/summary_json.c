@@ -115,6 +115,8 @@ static void json_summary(report_json *j, const sweep_table *t, double *y) {
     report_json_begin_object(j);
     report_json_kv_string(j, "channel", t->col[c].channel);
     report_json_kv_string(j, "name", t->col[c].name);
+    report_json_kv_string(j, "pair", t->col[c].pair);
+    report_json_kv_bool(j, "gated", t->col[c].gated);
     report_json_kv_string(j, "unit", t->col[c].unit);
     report_json_kv_number(j, "tolerance", t->col[c].tolerance);
     json_sensitivity(j, t, c, y);
@@ -145,6 +147,7 @@ static void json_case(report_json *j, const sweep_table *t, int i) {
     report_json_kv_number(j, "measured", c->crit[k].measured);
     report_json_kv_number(j, "tolerance", c->crit[k].tolerance);
     report_json_kv_bool(j, "passed", c->crit[k].pass);
+    report_json_kv_bool(j, "gated", c->crit[k].gated);
     report_json_end_object(j);
   }
   report_json_end_array(j);
@@ -152,11 +155,21 @@ static void json_case(report_json *j, const sweep_table *t, int i) {
   report_json_begin_object(j);
   for (int k = 0; k < SWEEP_NSTAT; k++)
     report_json_kv_number(j, sweep_stat_names[k], c->present ? c->stat[k] : NAN);
+  for (int m = 0; m < c->nextra; m++) { /* every model after the first two, by its name */
+    char key[96];
+    snprintf(key, sizeof key, "%.40s_steps", c->extra_name[m]);
+    report_json_kv_number(j, key, c->present ? c->extra_steps[m] : NAN);
+  }
   report_json_end_object(j);
   report_json_key(j, "times");
   report_json_begin_object(j);
   for (int k = 0; k < SWEEP_NTIME; k++)
     report_json_kv_number(j, sweep_time_names[k], t->det || !c->present ? 0 : c->time_s[k]);
+  for (int m = 0; m < c->nextra; m++) {
+    char key[96];
+    snprintf(key, sizeof key, "%.40s_s", c->extra_name[m]);
+    report_json_kv_number(j, key, t->det || !c->present ? 0 : c->extra_time_s[m]);
+  }
   report_json_end_object(j);
   report_json_kv_bool(j, "run_report", c->has_run);
   report_json_end_object(j);

@@ -43,3 +43,9 @@ if(TARGET pitchx)
     $<TARGET_FILE:pitchx>)
   set_tests_properties(sweep_html_figures PROPERTIES TIMEOUT 300)
 endif()
+# sweep per pair: the engine pair's columns, the per-model stats, the heat maps per pair
+if(TARGET pitchx)
+  add_test(NAME sweep_pairs COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/sweep_pairs.sh
+    $<TARGET_FILE:pitchx>)
+  set_tests_properties(sweep_pairs PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()
