@@ -7,9 +7,10 @@
  *
  * The reference is the analytic model (eq. (1)-(4)) by cvode-bdf at rtol 1e-12; every other
  * run starts from the same state: the analytic runs from the settled equilibrium (run_settle,
- * the run's own: terrain, its plausibility, analytic_equilibrium_solve), the ODE runs from
- * their own settlement (each engine through its model_ops table), except dWorldQuickStep, which starts from dWorldStep's settled pose (its own kinetic relaxation
- * does not converge on this station; docs/study.md).
+ * the run's own: terrain, its plausibility, analytic_equilibrium_solve), every engine's runs
+ * from its own settlement (through its model_ops table: ODE, MuJoCo), except dWorldQuickStep,
+ * which starts from dWorldStep's settled pose (its own kinetic relaxation does not converge on
+ * this station; docs/study.md).
  */
 #include "study.h"
 
