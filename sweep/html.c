@@ -1,9 +1,9 @@
-/* sweep.html: the envelope. Per pair and criterion (a pair of engines as information) a heat
- * map over two chosen axes of its utilisation u = 1/margin (u <= 1 passes: |measured| /
- * tolerance, for corr (1 - measured)/(1 - tolerance)), the worst case over the other factors
- * in each cell, with the tolerance contour u = 1 drawn as the boundary between passing and
- * failing cells, failing cells hatched and outlined, each cell's u printed in it, and a colour bar with the scale and
- * u = 1 marked; the curves of the worst utilisation along each axis (a word factor drawn as
+/* sweep.html: the envelope. Per pair and criterion (a pair of engines as information) a heat map
+ * over two chosen axes of its utilisation u = 1/margin (u <= 1 passes: |measured| / tolerance, for
+ * corr (1 - measured)/(1 - tolerance)), the worst case over the other factors in each cell, with
+ * the tolerance contour u = 1 drawn as the boundary between passing and failing cells, failing
+ * cells hatched and outlined, each cell's u printed in it, and a colour bar with the scale and u =
+ * 1 marked; the curves of the worst utilisation along each axis (a word factor drawn as
  * categories). The page around them is html_page.c. */
 #include "exec_internal.h"
 #include "report.h"
