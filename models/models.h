@@ -98,6 +98,20 @@ typedef struct model_modes {
   model_mode mode[MODEL_MODES_MAX]; /* sorted by fn_hz */
   int stable;                       /* 1: every eigenvalue has a negative real part */
 } model_modes;
+/* A setting of an engine's config that the study turns (study/, docs/study.md): what
+ * model_ops.knob gives. */
+typedef enum model_knob_what {
+  MODEL_KNOB_ACCURACY = 0, /* what sets the engine's numerical error under c: its fixed step or,
+                              in an adaptive mode, its error tolerance */
+  MODEL_KNOB_ARM = 1       /* the arm's own rotary inertia (the analytic model has a point mass):
+                              a known model difference */
+} model_knob_what;
+typedef struct model_knob {
+  double *value;    /* the field in the config passed to knob */
+  const char *key;  /* the config key, "mbd.step_s", "mbd.tol_rad_s2", "mujoco.arm_inertia_kgm2" */
+  const char *unit; /* its unit, "s", "rad/s^2", "kg m^2" */
+  int is_tolerance; /* ACCURACY: 1 a tolerance (the step follows an error estimate), 0 a step */
+} model_knob;
 
 typedef struct model_ops {
   int version;      /* MODEL_OPS_VERSION the table was written for */
@@ -150,6 +164,10 @@ typedef struct model_ops {
   /* What the engine's station assumes beyond the paper's, one sentence for report.json's
    * config.assumptions (at most n bytes; "" none). NULL: nothing. */
   void (*assumption)(const cfg_config *c, char *buf, size_t n);
+  /* The setting what of c (model_knob_what) as a pointer into c, its key and unit: PX_OK, or
+   * PX_EINPUT when the engine has no such setting (the analytic model: its accuracy is its
+   * integrator's, which the study varies itself). The study halves ACCURACY for its ladder. */
+  int (*knob)(cfg_config *c, int what, model_knob *out);
 } model_ops;
 
 /* The version-2 operation op of table m, or NULL when m predates it. */

@@ -138,6 +138,20 @@ static void assumption(const cfg_config *c, char *buf, size_t n) {
            c->mbd.arm_inertia_kgm2);
 }
 
+/* the study's settings: the step (fixed) or the tolerance (adaptive); the arm's inertia */
+static int knob(cfg_config *c, int what, model_knob *out) {
+  if (what == MODEL_KNOB_ARM) {
+    *out = (model_knob){&c->mbd.arm_inertia_kgm2, "mbd.arm_inertia_kgm2", "kg m^2", 0};
+    return PX_OK;
+  }
+  if (what != MODEL_KNOB_ACCURACY) return PX_EINPUT;
+  if (c->mbd.step == CFG_MBD_ADAPTIVE)
+    *out = (model_knob){&c->mbd.tol_rad_s2, "mbd.tol_rad_s2", "rad/s^2", 1};
+  else
+    *out = (model_knob){&c->mbd.step_s, "mbd.step_s", "s", 0};
+  return PX_OK;
+}
+
 const model_ops model_ode_ops = {
     .version = MODEL_OPS_VERSION,
     .name = "ode",
@@ -156,4 +170,5 @@ const model_ops model_ode_ops = {
     .library = "ODE",
     .cost = cost,
     .assumption = assumption,
+    .knob = knob,
 };

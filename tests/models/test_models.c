@@ -173,6 +173,12 @@ static void test_register(void **state) {
   t.version = 3;
   assert_ptr_equal(MODEL_OP3(&t, linear_modes), model_analytic_ops.linear_modes);
   t.version = 2;
+  static model_ops o; /* a version-2 table: its version-3 knob is never read */
+  o = model_ode_ops;
+  o.version = 2;
+  assert_null(MODEL_OP3(&o, knob));
+  o.version = 3;
+  assert_ptr_equal(MODEL_OP3(&o, knob), model_ode_ops.knob);
   t.name = "Twin Model";
   assert_int_equal(model_register(&t, &err), PX_EINPUT);
   assert_non_null(strstr(err.msg, "name: read 'Twin Model'"));
