@@ -84,12 +84,12 @@ const cfg_key cfg_keys[] = {
         "largest step of the adaptive methods; the step of rk4"),
 
     /* [mbd] */
-    ENUM("mbd", "step", mbd.step, mbd_step_names, "fixed",
+    ENUM("mbd", "step", mbd.step, mbd_step_names, "adaptive",
          "adaptive: the step follows a local error estimate (tol_rad_s2) between min_step_s and "
          "step_s, landing on every output time; fixed: every step is step_s (docs/mbd.md)"),
-    NUM("mbd", "step_s", mbd.step_s, "s", 1e-12, 1, 0, 0, 0, "5e-5",
-        "step = fixed: the ODE step, 1/output_hz an integer multiple of it; step = adaptive: "
-        "the largest step"),
+    NUM("mbd", "step_s", mbd.step_s, "s", 1e-12, 1, 0, 0, 0, "1e-4",
+        "step = adaptive: the largest step; step = fixed: the ODE step, 1/output_hz an integer "
+        "multiple of it, 5e-5 when not given"),
     NUM("mbd", "tol_rad_s2", mbd.tol_rad_s2, "rad/s^2", 1e-9, 1e9, 0, 0, 0, "10",
         "step = adaptive: the local error of the hinge rates per unit time, |a(t+h) - a(t)| / 2 "
         "(the distance between the engine's Euler step and the trapezoidal one, per second)"),

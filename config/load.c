@@ -500,6 +500,12 @@ static int finish(loader *L, px_err *err) {
   if (L->from[imj] == FROM_NONE && c->station.tire == CFG_TIRE_UNILATERAL)
     c->mujoco.step_s = 2.5e-4;
 
+  /* [mbd] step_s without a value: 1e-4 s, the largest step of the adaptive default; 5e-5 s with
+   * step = fixed, the first-order step of before [mbd] step, bit for bit (docs/mbd.md,
+   * "Defaults and why") */
+  int imb = key_index("mbd", "step_s");
+  if (L->from[imb] == FROM_NONE && c->mbd.step == CFG_MBD_FIXED) c->mbd.step_s = 5e-5;
+
   int imin = key_index("terrain", "iso_n_min_cpm"), imax = key_index("terrain", "iso_n_max_cpm");
   if (!(c->terrain.iso_n_max_cpm > c->terrain.iso_n_min_cpm)) {
     int i = L->from[imax] != FROM_NONE ? imax : imin;

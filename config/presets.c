@@ -28,8 +28,8 @@ void cfg_defaults(cfg_config *c) {
   c->analytic.atol = 1e-10;
   c->analytic.max_step_s = 1e-3;
 
-  c->mbd.step = CFG_MBD_FIXED;
-  c->mbd.step_s = 5e-5;
+  c->mbd.step = CFG_MBD_ADAPTIVE;
+  c->mbd.step_s = 1e-4; /* 5e-5 with step = fixed when not given (cfg_load) */
   c->mbd.tol_rad_s2 = 10.0;
   c->mbd.min_step_s = 1e-7;
   c->mbd.stepper = CFG_STEPPER_WORLD;

@@ -87,7 +87,12 @@ static const char *method(const cfg_config *c) {
 }
 
 static void settings(const cfg_config *c, char *buf, size_t n) {
-  snprintf(buf, n, "%s, step %.3g s", c->mbd.stepper ? "quick" : "world", c->mbd.step_s);
+  if (c->mbd.step == CFG_MBD_ADAPTIVE)
+    snprintf(buf, n, "%s, adaptive step %.3g to %.3g s, tol %.3g rad/s^2",
+             c->mbd.stepper ? "quick" : "world", c->mbd.min_step_s, c->mbd.step_s,
+             c->mbd.tol_rad_s2);
+  else
+    snprintf(buf, n, "%s, step %.3g s", c->mbd.stepper ? "quick" : "world", c->mbd.step_s);
 }
 
 static const mbd_equilibrium *record(const model_eq *eq) {

@@ -255,10 +255,13 @@ static int rung_analytic(ctx *x, study_row *w, cfg_integrator integ, double rtol
   return PX_OK;
 }
 
-/* the ODE model through mbd_simulate: builds, settles, runs */
+/* the ODE model through mbd_simulate: builds, settles, runs; the ladder's rungs (ladder 1) at
+ * [mbd] step = fixed, the step ladder of the first-order stepper, whatever the user's step mode
+ * (its h -> 0 limit is the model difference); the user's own runs (ladder 0) in the user's */
 static int rung_world(ctx *x, study_row *w, double step_s, double arm_kgm2, mbd_equilibrium *eq,
-                      px_err *err) {
+                      int ladder, px_err *err) {
   *x->w = *x->c;
+  if (ladder) x->w->mbd.step = CFG_MBD_FIXED;
   x->w->mbd.stepper = CFG_STEPPER_WORLD;
   x->w->mbd.step_s = step_s;
   if (isfinite(arm_kgm2)) x->w->mbd.arm_inertia_kgm2 = arm_kgm2;
@@ -282,6 +285,8 @@ static int rung_world(ctx *x, study_row *w, double step_s, double arm_kgm2, mbd_
 static int quick_rows(ctx *x, study_row *w, double step_s, int iterations, const double pose[2],
                       px_err *err) {
   *x->w = *x->c;
+  x->w->mbd.step = CFG_MBD_FIXED; /* the iterative solver's noise would hold an error estimate
+                                     at min_step_s */
   x->w->mbd.stepper = CFG_STEPPER_QUICK;
   x->w->mbd.step_s = step_s;
   x->w->mbd.quick_iterations = iterations;
@@ -492,7 +497,7 @@ static int stage_world(ctx *x, px_err *err) {
   for (;;) {
     w = row_new(x, "ode-world", STUDY_WORLD, NAN, h);
     if (!w) return full(err);
-    rc = rung_world(x, w, h, NAN, &rung_eq, err);
+    rc = rung_world(x, w, h, NAN, &rung_eq, 1, err);
     if (rc == PX_OK) break;
     if (rc != PX_ERUN || ++tries >= 8) return fatal(x, rc, err);
     w->role = STUDY_WORLD_PROBE;
@@ -503,12 +508,12 @@ static int stage_world(ctx *x, px_err *err) {
       h /= 2;
       w = row_new(x, "ode-world", STUDY_WORLD, NAN, h);
       if (!w) return full(err);
-      rc = rung_world(x, w, h, NAN, &rung_eq, err);
+      rc = rung_world(x, w, h, NAN, &rung_eq, 1, err);
       if (rc != PX_OK) return fatal(x, rc, err);
     }
     rc = measure(x, w, err);
     if (rc != PX_OK) return fatal(x, rc, err);
-    if (fabs(h - x->user_h) <= 1e-12 * x->user_h) {
+    if (x->c->mbd.step == CFG_MBD_FIXED && fabs(h - x->user_h) <= 1e-12 * x->user_h) {
       x->user_row = (int)(w - x->res->rows);
       x->meq = rung_eq;
     }
@@ -524,7 +529,7 @@ static int stage_user_step(ctx *x, px_err *err) {
     study_row *w = row_new(x, "ode-world", STUDY_WORLD_USER, NAN, x->user_h);
     if (!w) return full(err);
     x->user_row = (int)(w - x->res->rows);
-    int rc = rung_world(x, w, x->user_h, NAN, &x->meq, err);
+    int rc = rung_world(x, w, x->user_h, NAN, &x->meq, 0, err);
     if (rc == PX_OK) rc = measure(x, w, err);
     if (rc != PX_OK) return fatal(x, rc, err);
   }
@@ -539,7 +544,7 @@ static int stage_arm(ctx *x, px_err *err) {
   if (!x->plan->arm_run) return PX_OK;
   study_row *w = row_new(x, "ode-world-arm/1000", STUDY_ARM, NAN, x->user_h);
   if (!w) return full(err);
-  int rc = rung_world(x, w, x->user_h, x->c->mbd.arm_inertia_kgm2 * 1e-3, NULL, err);
+  int rc = rung_world(x, w, x->user_h, x->c->mbd.arm_inertia_kgm2 * 1e-3, NULL, 0, err);
   if (rc == PX_OK) rc = measure(x, w, err);
   if (rc != PX_OK) return fatal(x, rc, err);
   x->arm_peak = w->m.peak_thdd;

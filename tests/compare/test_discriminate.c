@@ -179,7 +179,9 @@ static void expect_pass(const char *row, const cmp_table *a, const cmp_table *b,
 
 static void test_ode_default_step(void **state) {
   (void)state;
-  assert_true(fabs(cfg.mbd.step_s - 5e-5) < 1e-18);
+  /* the default: the adaptive, centred step with a largest step of 1e-4 s (issue 21) */
+  assert_int_equal(cfg.mbd.step, CFG_MBD_ADAPTIVE);
+  assert_true(fabs(cfg.mbd.step_s - 1e-4) < 1e-18);
   expect_pass("ODE at the default step", &ref, &ode, NULL, 2.0);
 }
 
@@ -254,14 +256,14 @@ static void test_user_gates(void **state) {
   (void)state;
   cfg_config c;
   px_err e = {0};
-  const char *sets[] = {"compare.gate=theta_ddot_rad_s2:nrmse=0.001, phi_rad:corr=0.9999"};
+  const char *sets[] = {"compare.gate=theta_ddot_rad_s2:nrmse=0.00005, phi_rad:corr=0.9999"};
   assert_int_equal(cfg_load("paper-knm", sets, 1, &c, &e), PX_OK);
   cmp_options o;
   cmp_options_init(&o, &c.compare);
   cmp_result r;
-  assert_int_equal(cmp_compare(&ref, &ode, &o, &r, &e), PX_FAIL); /* 0.244 % > 0.1 % */
+  assert_int_equal(cmp_compare(&ref, &ode, &o, &r, &e), PX_FAIL); /* 0.0103 % > 0.005 % */
   assert_false(crit(&r, "theta_ddot_rad_s2", "nrmse")->pass);
-  assert_true(fabs(crit(&r, "theta_ddot_rad_s2", "nrmse")->tolerance - 0.001) < 1e-18);
+  assert_true(fabs(crit(&r, "theta_ddot_rad_s2", "nrmse")->tolerance - 0.00005) < 1e-18);
   assert_true(crit(&r, "phi_rad", "corr")->pass);
   assert_int_equal(r.ncrit, 13);
   cmp_result_free(&r);

@@ -172,10 +172,14 @@ static void cross_checks(void **state) {
          "m (L/2)^2 = 4500 kg m^2", NULL);
   expect_ok(STATION "pitch_inertia_kgm2 = 4500.5\n", NULL, 0);
   assert_false(cfg.station.I_assumed);
-  expect(STATION "[mbd]\nstep_s = 3e-5\n", NULL, 0, "cases/t.ini:12: [mbd] step_s", "read '3e-5'",
-         "divides 1/output_hz = 0.001 s", "(33 steps)", "(34 steps)", NULL);
-  expect(STATION "[run]\noutput_hz = 7\n", NULL, 0, "cases/t.ini:12: [run] output_hz", "read '7'",
-         "step_s = 5", NULL);
+  /* the fixed step against the output grid (step = adaptive lands on every output time) */
+  expect(STATION "[mbd]\nstep = fixed\nstep_s = 3e-5\n", NULL, 0, "cases/t.ini:13: [mbd] step_s",
+         "read '3e-5'", "divides 1/output_hz = 0.001 s", "(33 steps)", "(34 steps)", NULL);
+  expect_ok(STATION "[mbd]\nstep_s = 3e-5\n", NULL, 0);
+  /* step = fixed without step_s: 5e-5 s */
+  expect(STATION "[run]\noutput_hz = 7\n[mbd]\nstep = fixed\n", NULL, 0,
+         "cases/t.ini:12: [run] output_hz", "read '7'", "step_s = 5.0000000000000002e-05 s", NULL);
+  expect_ok(STATION "[run]\noutput_hz = 7\n", NULL, 0);
   expect_ok(STATION "[run]\noutput_hz = 400\n[mbd]\nstep_s = 1e-4\n", NULL, 0);
   expect(STATION "[terrain]\nprofile = csv\n", NULL, 0, "cases/t.ini:12: [terrain] file",
          "required when profile = csv", NULL);
@@ -204,8 +208,8 @@ static void sets(void **state) {
          NULL);
   const char *s4[] = {"stationx.sprung_mass_kg=5"};
   expect(STATION, s4, 1, "--set #1: unknown section [stationx]", NULL);
-  const char *s5[] = {"mbd.step_s=3e-5"};
-  expect(STATION, s5, 1, "--set #1: [mbd] step_s", "read '3e-5'", NULL);
+  const char *s5[] = {"mbd.step=fixed", "mbd.step_s=3e-5"};
+  expect(STATION, s5, 2, "--set #2: [mbd] step_s", "read '3e-5'", NULL);
   const char *s6[] = {".x=1", "a.=1", "a.b"};
   for (int i = 0; i < 3; i++)
     expect(STATION, s6 + i, 1, "--set #1: read '", NULL);

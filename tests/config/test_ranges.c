@@ -32,7 +32,7 @@ static const char *const station[][2] = {
 typedef struct range {
   const char *section, *key, *lo, *hi, *accepted;
   int lo_open, hi_open; /* the end is open: the value itself is refused, not the next one */
-  const char *sets[3];  /* what the extreme needs besides (a step fine enough, ...) */
+  const char *sets[4];  /* what the extreme needs besides (a step fine enough, ...) */
 } range;
 
 static const range ranges[] = {
@@ -55,8 +55,9 @@ static const range ranges[] = {
      0,
      0,
      {"station.sprung_mass_kg=1", "station.hinge_to_station_m=0.01"}},
-    /* MuJoCo's rk4 at its default 1 ms is unstable on the stiffest hops (docs/config.md, "Steps
-     * the station can run at"): the steps the load check gives */
+    /* MuJoCo's rk4 at its default 1 ms and ODE at its default largest step 1e-4 s are unstable
+     * on the stiffest hops (docs/config.md, "Steps the station can run at"): the steps the load
+     * check gives */
     {"station",
      "tire_stiffness_N_per_m",
      "1e3",
@@ -64,7 +65,7 @@ static const range ranges[] = {
      "in [1000, 1e+11] (N/m)",
      0,
      0,
-     {"mujoco.step_s=5e-5"}},
+     {"mujoco.step_s=5e-5", "mbd.step_s=5e-5"}},
     {"station",
      "torsion_stiffness_Nm_per_rad",
      "1",
@@ -107,7 +108,8 @@ static const range ranges[] = {
     {"analytic", "rtol", "1e-15", "1", "in [1e-15, 1)", 0, 1, {0}},
     {"analytic", "atol", "1e-20", "1", "in [1e-20, 1]", 0, 0, {0}},
     {"analytic", "max_step_s", "1e-12", "1", "in [1e-12, 1] (s)", 0, 0, {0}},
-    /* a 1 s ODE step only for a station whose hop is slow enough (0.09 rad/s) */
+    /* a 1 s ODE step only for a station whose hop is slow enough (0.09 rad/s); a 1e-12 s
+     * largest step (step = adaptive, the default) with a smallest step no larger */
     {"mbd",
      "step_s",
      "1e-12",
@@ -115,7 +117,8 @@ static const range ranges[] = {
      "in [1e-12, 1] (s)",
      0,
      0,
-     {"run.output_hz=1", "station.unsprung_mass_kg=1e6", "station.tire_stiffness_N_per_m=1e3"}},
+     {"run.output_hz=1", "station.unsprung_mass_kg=1e6", "station.tire_stiffness_N_per_m=1e3",
+      "mbd.min_step_s=1e-12"}},
     {"mbd", "cfm", "0", "1e-5", "in [0, 1e-05]", 0, 0, {0}},
     {"mbd", "settle_tol_rad", "1e-16", "1e-2", "in [1e-16, 0.01] (rad)", 0, 0, {0}},
     {"mbd", "settle_max_s", "0.1", "1e4", "in [0.1, 10000] (s)", 0, 0, {0}},
@@ -143,7 +146,7 @@ static int load(const range *r, const char *value, px_err *e, int *line) {
   char text[2048];
   *line = build(text, sizeof text, r, value);
   int nsets = 0;
-  while (nsets < 3 && r->sets[nsets])
+  while (nsets < 4 && r->sets[nsets])
     nsets++;
   cfg_config c;
   return cfg_load_buffer("r.ini", text, strlen(text), r->sets, nsets, &c, e);
@@ -230,7 +233,7 @@ static void steps_against_the_hop(void **state) {
   const char *stiff[] = {"station.tire_stiffness_N_per_m=1e11", "station.unsprung_mass_kg=0.1"};
   assert_int_equal(cfg_load("paper-knm", stiff, 2, &c, &e), PX_EINPUT);
   printf("  %s\n", e.msg);
-  assert_non_null(strstr(e.msg, "preset paper-knm: [mbd] step_s: read '5e-05' s"));
+  assert_non_null(strstr(e.msg, "preset paper-knm: [mbd] step_s: read '0.0001' s"));
 }
 
 int main(void) {

@@ -61,7 +61,9 @@ refused "[analytic] max_step_s (integrator = rk4): read '0.02' s" analytic.integ
 # the MuJoCo engine's fixed step against the same wheel hop (it ran away in its settling, exit 3,
 # after the other engines' work): refused at load with a step that divides 1/output_hz
 refused "[mujoco] step_s (integrator = rk4): read '0.001' s; the wheel hop" \
-  station.tire_stiffness_N_per_m=1e11
+  station.tire_stiffness_N_per_m=1e11 mbd.step_s=5e-5
+# the ODE model's default largest step (step = adaptive, 1e-4 s) against the same hop
+refused "[mbd] step_s: read '0.0001' s; the wheel hop" station.tire_stiffness_N_per_m=1e11
 refused "accepted: step_s below 0.000389 s (80 % of that), e.g. 0.0002 s" \
   station.torsion_stiffness_Nm_per_rad=1e9
 refused "[mujoco] step_s (integrator = euler): read '2e-4' s" station.unsprung_mass_kg=0.1 \
@@ -70,7 +72,7 @@ refused "[mujoco] step_s (integrator = euler): read '2e-4' s" station.unsprung_m
 # refusal gives
 runs station.sprung_mass_kg=1e7
 runs station.sprung_mass_kg=1
-runs station.tire_stiffness_N_per_m=1e11 mujoco.step_s=5e-5
+runs station.tire_stiffness_N_per_m=1e11 mujoco.step_s=5e-5 mbd.step_s=5e-5
 runs station.tire_stiffness_N_per_m=1e3
 runs station.torsion_stiffness_Nm_per_rad=1e9 mujoco.step_s=2e-4
 runs station.torsion_stiffness_Nm_per_rad=1

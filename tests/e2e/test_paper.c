@@ -108,10 +108,11 @@ static void paper_full(void **state) {
   snprintf(path, sizeof path, "%s/p/report.html", e2e_dir);
   v = e2e_rendered_plots(path);
   E2E_EXPECT(v, 22); /* eleven figures per reading */
-  /* the printed reading parts from the other at t ~ 29.89 s: its difference figures show the
-   * tube and mark where the difference leaves it (both gated channels, 29.89 and 29.93 s) */
+  /* the printed reading parts from the other at t ~ 29.81 s (the default adaptive ODE step;
+   * 29.89 s at the fixed 5e-5 s): its difference figures show the tube and mark where the
+   * difference leaves it (both gated channels, 29.81 and 29.88 s) */
   char args2[9000];
-  snprintf(args2, sizeof args2, "diverge '%s/p/paper/report.html' 29.85 29.95", e2e_dir);
+  snprintf(args2, sizeof args2, "diverge '%s/p/paper/report.html' 29.78 29.92", e2e_dir);
   v = e2e_figures(args2);
   E2E_EXPECT(v, 0);
   for (int k = 0; k < 2; k++) {

@@ -155,14 +155,15 @@ static void short_run_schema(void **state) {
   E2E_EXPECT(v, 0);
 }
 
-/* an adaptive ODE run reports its step statistics in report.json (runs.ode: rejected_steps,
- * step_min_s <= step_max_s <= [mbd] step_s); a fixed-step run has none of them */
+/* an adaptive ODE run (the default) reports its step statistics in report.json (runs.ode:
+ * rejected_steps, step_min_s <= step_max_s <= the default [mbd] step_s, 1e-4 s); a fixed-step
+ * run has none of them */
 static void adaptive_stats_reported(void **state) {
   (void)state;
   char args[8192], path[4400];
   snprintf(args, sizeof args,
-           "run paper-knm --set run.duration_s=1.5 --set ride.start_s=0.2 --set mbd.step=adaptive "
-           "--set mbd.step_s=1e-4 --deterministic --out '%s/ad'",
+           "run paper-knm --set run.duration_s=1.5 --set ride.start_s=0.2 --deterministic "
+           "--out '%s/ad'",
            e2e_dir);
   snprintf(path, sizeof path, "%s/ad.err", e2e_dir);
   assert_int_equal(e2e_pitchx(args, NULL, path), 0);
@@ -175,8 +176,8 @@ static void adaptive_stats_reported(void **state) {
   v = e2e_schema(path);
   E2E_EXPECT(v, 0);
   snprintf(args, sizeof args,
-           "run paper-knm --set run.duration_s=1.5 --set ride.start_s=0.2 --deterministic "
-           "--out '%s/fx'",
+           "run paper-knm --set run.duration_s=1.5 --set ride.start_s=0.2 --set mbd.step=fixed "
+           "--deterministic --out '%s/fx'",
            e2e_dir);
   snprintf(path, sizeof path, "%s/fx.err", e2e_dir);
   assert_int_equal(e2e_pitchx(args, NULL, path), 0);
@@ -185,15 +186,15 @@ static void adaptive_stats_reported(void **state) {
   E2E_EXPECT(v, 0);
 }
 
-/* the triangle on stderr and in every report: the ODE model at 10 times its default step
- * (first-order error: theta_ddot NRMSE 2.6 % against a 1 % gate) differs from the
- * analytic and MuJoCo models, which agree; mbd.step_s is a key only the ODE model reads */
+/* the triangle on stderr and in every report: the ODE model's fixed first-order step at 10 times
+ * its default (theta_ddot NRMSE 2.6 % against a 1 % gate) differs from the analytic and MuJoCo
+ * models, which agree; mbd.step and mbd.step_s are keys only the ODE model reads */
 static void run_names_the_model_apart(void **state) {
   (void)state;
   char args[8192], path[4400];
   snprintf(args, sizeof args,
-           "run paper-knm --set run.duration_s=1.5 --set ride.start_s=0.2 --set mbd.step_s=5e-4 "
-           "--deterministic --out '%s/t'",
+           "run paper-knm --set run.duration_s=1.5 --set ride.start_s=0.2 --set mbd.step=fixed "
+           "--set mbd.step_s=5e-4 --deterministic --out '%s/t'",
            e2e_dir);
   snprintf(path, sizeof path, "%s/t.err", e2e_dir);
   assert_int_equal(e2e_pitchx(args, NULL, path), 1);

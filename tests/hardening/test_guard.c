@@ -47,12 +47,15 @@ static void refused(const char *args, const char *n1, const char *n2) {
 static void refuses_tiny_steps(void **state) {
   (void)state;
   refused("run paper-knm --set analytic.max_step_s=1e-12 --out gout", "analytic steps", "3e+13");
-  refused("run paper-knm --set mbd.step_s=1e-12 --out gout", "ODE engine steps", "6e+13");
-  refused("simulate paper-knm --model ode --set mbd.step_s=1e-12 --out gout", "ODE engine steps",
-          "mbd.step_s");
+  /* step = adaptive (the default): the estimate at the largest step, stating the bound */
+  refused("run paper-knm --set mbd.step_s=1e-12 --set mbd.min_step_s=1e-12 --out gout",
+          "ODE engine steps at the largest step", "6e+13");
+  refused("simulate paper-knm --model ode --set mbd.step=fixed --set mbd.step_s=1e-12 --out gout",
+          "ODE engine steps", "mbd.step_s");
   refused("simulate paper-knm --set analytic.max_step_s=1e-12 --out gout", "analytic steps",
           "max_step_s");
-  refused("paper --set mbd.step_s=1e-12 --out gout", "ODE engine steps", "pitchx paper");
+  refused("paper --set mbd.step_s=1e-12 --set mbd.min_step_s=1e-12 --out gout", "ODE engine steps",
+          "pitchx paper");
   refused("study paper-knm --set analytic.max_step_s=1e-12 --out gout", "analytic steps",
           "pitchx study");
 }
@@ -73,7 +76,7 @@ static void refuses_tiny_mujoco_steps(void **state) {
   assert_int_equal(p->code, 2);
   assert_int_equal(strlen(p->out), 0);
   /* the other engines' refusals name their own steps and not MuJoCo's */
-  p = run("run paper-knm --set mbd.step_s=1e-12 --out gout", 30);
+  p = run("run paper-knm --set mbd.step=fixed --set mbd.step_s=1e-12 --out gout", 30);
   assert_non_null(strstr(p->err, "estimated 6e+13 ODE engine steps"));
 }
 

@@ -393,7 +393,8 @@ static void messages(void **state) {
   assert_non_null(strstr(last, "missing.ini: cannot open: No such file or directory"));
   assert_non_null(strstr(last, "accepted: a readable INI file"));
   refused("run paper-knm --set mbd.quick_iterations=2000000000", "[1, 1e+09]", "--set #1");
-  refused("run paper-knm --set run.output_hz=1e6", "--set #1: [run] output_hz", "accepted:");
+  refused("run paper-knm --set mbd.step=fixed --set run.output_hz=1e6", "--set #2: [run] output_hz",
+          "accepted:");
   refused("run paper-knm --set run.duration_s=1e-9", "--set #1: [run] duration_s", "accepted:");
   refused("simulate paper-knm --model ode --model analytic", "'--model' given twice", NULL);
   /* 100 rows: a compared window holds at least 64 samples of each trace */

@@ -87,10 +87,10 @@ static void refusals(void **state) {
 
 static void mode_above_nyquist(void **state) {
   (void)state;
-  /* MuJoCo's rk4 at its default 1 ms is refused on this hop (docs/config.md, "Steps the station
-   * can run at"); the step the refusal gives */
+  /* MuJoCo's rk4 at its default 1 ms and ODE at its default largest step 1e-4 s are refused on
+   * this hop (docs/config.md, "Steps the station can run at"); the steps the refusals give */
   hx_proc *p = run("run paper-knm --set station.tire_stiffness_N_per_m=8e10 --set "
-                   "mujoco.step_s=5e-5 --set run.duration_s=0.2 --out o");
+                   "mujoco.step_s=5e-5 --set mbd.step_s=5e-5 --set run.duration_s=0.2 --out o");
   assert_true(p->code == 0 || p->code == 1);
   const char *w = strstr(p->err, "pitchx: warning: paper-knm: a mode at ");
   assert_non_null(w);

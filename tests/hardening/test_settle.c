@@ -28,12 +28,16 @@
 
 static cfg_config cfg;
 
-static int load2(const char *preset, const char *set1, const char *set2) {
+static int load3(const char *preset, const char *set1, const char *set2, const char *set3) {
   px_err err = {0};
-  const char *sets[2] = {set1, set2};
-  int rc = cfg_load(preset, sets, set2 ? 2 : set1 ? 1 : 0, &cfg, &err);
+  const char *sets[3] = {set1, set2, set3};
+  int rc = cfg_load(preset, sets, set3 ? 3 : set2 ? 2 : set1 ? 1 : 0, &cfg, &err);
   if (rc) fprintf(stderr, "load %s %s: %s\n", preset, set1 ? set1 : "", err.msg);
   return rc;
+}
+
+static int load2(const char *preset, const char *set1, const char *set2) {
+  return load3(preset, set1, set2, NULL);
 }
 
 static int load(const char *preset, const char *set1) {
@@ -121,9 +125,11 @@ static void absurd_stations(void **state) {
     }
   }
   /* kt = 1e11 (the key table's largest) used to fail "did not come to rest within 2000 s" at
-   * speeds of 1e-11 rad/s; it loads with a [mujoco] step_s MuJoCo's rk4 holds on that hop (the
-   * default 1 ms is refused at load, docs/config.md "Steps the station can run at") */
-  assert_int_equal(load2("paper-knm", "station.tire_stiffness_N_per_m=1e11", "mujoco.step_s=5e-5"),
+   * speeds of 1e-11 rad/s; it loads with a [mujoco] step_s MuJoCo's rk4 holds on that hop and
+   * an ODE step_s below its bound (the defaults 1 ms and 1e-4 s are refused at load,
+   * docs/config.md "Steps the station can run at") */
+  assert_int_equal(load3("paper-knm", "station.tire_stiffness_N_per_m=1e11", "mujoco.step_s=5e-5",
+                         "mbd.step_s=5e-5"),
                    0);
   analytic_equilibrium eq;
   assert_int_equal(analytic_equilibrium_solve(&cfg.station, 0.0, &eq, NULL), PX_OK);

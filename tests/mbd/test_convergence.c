@@ -1,5 +1,5 @@
-/* mbd_convergence: the deviation from the analytic model falls at first order (ODE's
- * symplectic Euler) as the step is halved twice, and halving the arm's small rotary inertia
+/* mbd_convergence: at [mbd] step = fixed the deviation from the analytic model falls at first
+ * order (ODE's symplectic Euler) as the step is halved twice, and halving the arm's small rotary inertia
  * changes peak and RMS pitch acceleration far less than the agreement claimed. 5 s of the
  * measured 1.5-inch course (apg), paper-knm. */
 #include "ref.h"
@@ -38,8 +38,9 @@ static int teardown(void **state) {
   return 0;
 }
 
-static void run(const fixture *f, double step, double arm_inertia, trace *m) {
+static void run(const fixture *f, cfg_mbd_step mode, double step, double arm_inertia, trace *m) {
   cfg_config c = f->c;
+  c.mbd.step = mode;
   c.mbd.step_s = step;
   c.mbd.arm_inertia_kgm2 = arm_inertia;
   px_err e = {0};
@@ -54,7 +55,7 @@ static void first_order(void **state) {
   for (int i = 0; i < 3; i++) {
     trace m;
     double h = 1e-4 / (double)(1 << i);
-    run(f, h, f->c.mbd.arm_inertia_kgm2, &m);
+    run(f, CFG_MBD_FIXED, h, f->c.mbd.arm_inertia_kgm2, &m);
     dev[i] = ref_rms_diff(m.col[TR_THETA_DD], f->ref.col[TR_THETA_DD], 0, m.n);
     double pm, rm, pa, ra;
     ref_peak_rms(m.col[TR_THETA_DD], 0, m.n, &pm, &rm);
@@ -73,8 +74,8 @@ static void arm_inertia(void **state) {
   fixture *f = *state;
   trace a, b;
   double i0 = f->c.mbd.arm_inertia_kgm2;
-  run(f, f->c.mbd.step_s, i0, &a);
-  run(f, f->c.mbd.step_s, 0.5 * i0, &b);
+  run(f, f->c.mbd.step, f->c.mbd.step_s, i0, &a); /* at the default step */
+  run(f, f->c.mbd.step, f->c.mbd.step_s, 0.5 * i0, &b);
   double pa, ra, pb, rb;
   ref_peak_rms(a.col[TR_THETA_DD], 0, a.n, &pa, &ra);
   ref_peak_rms(b.col[TR_THETA_DD], 0, b.n, &pb, &rb);

@@ -109,6 +109,7 @@ static void bad_input(void **st) {
   assert_int_equal(ref_flat(0.0, &tr), PX_OK);
   px_err e = {0};
   preset(&c);
+  c.mbd.step = CFG_MBD_FIXED;
   c.mbd.step_s = 3e-5; /* does not divide 1 ms */
   assert_int_equal(mbd_simulate(&c, &tr, trace_sink_memory(NULL), NULL, NULL, &e), PX_EINPUT);
   assert_non_null(strstr(e.msg, "step_s"));

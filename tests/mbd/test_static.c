@@ -164,6 +164,8 @@ static void row0_columns(void **st) {
   preset("paper-knm", &c);
   c.run.duration_s = 0.05;
   c.run.output_hz = 200.0;
+  c.mbd.step = CFG_MBD_FIXED; /* the step count below is the fixed step's */
+  c.mbd.step_s = 5e-5;
   terrain tr;
   assert_int_equal(ref_flat(0.0, &tr), PX_OK);
   trace t;

@@ -19,6 +19,8 @@ static void several_turns(void **st) {
   c.station.kt = 1e3; /* the key table's least: the arm still spins several turns */
   c.station.ct = 0.0;
   c.run.duration_s = 1.0;
+  c.mbd.step = CFG_MBD_FIXED; /* mbd_step: the engine's own fixed step, 5e-5 s */
+  c.mbd.step_s = 5e-5;
   terrain tr;
   assert_int_equal(ref_flat(0.0, &tr), PX_OK);
   double x0[4] = {0, 0, 0, 30.0};

@@ -1,7 +1,7 @@
 #!/bin/sh
 # mbd_worst_cases: the four worst cases of docs/envelope.md pass every default gate over their
-# whole courses with [mbd] step = adaptive, step_s = 1e-4 (the setting docs/mbd.md
-# recommends): krc-1in at 25 and 45 km/h, krc-4in at 60 km/h, krc-1p5in at 15 km/h (exit 0);
+# whole courses at the defaults ([mbd] step = adaptive, step_s = 1e-4): krc-1in at 25 and
+# 45 km/h, krc-4in at 60 km/h, krc-1p5in at 15 km/h (exit 0);
 # and so does a lift-off case, paper-knm with the unilateral tyre (the wheel off the ground
 # 32 % of the time: a step across every contact change), where the first-order fixed step
 # fails theta'' gates even at 1.25e-5 s. The first-order fixed step of 5e-5 s fails krc-1in at
@@ -26,11 +26,10 @@ run() {
   fi
 }
 for c in krc-1in:25 krc-1in:45 krc-4in:60 krc-1p5in:15; do
-  run 0 "${c%:*}-${c#*:}" --set terrain.profile="${c%:*}" --set terrain.speed_kmh="${c#*:}" \
-    --set mbd.step=adaptive --set mbd.step_s=1e-4
+  run 0 "${c%:*}-${c#*:}" --set terrain.profile="${c%:*}" --set terrain.speed_kmh="${c#*:}"
 done
 base=paper-knm
-run 0 liftoff --set station.tire_contact=unilateral --set mbd.step=adaptive --set mbd.step_s=1e-4
+run 0 liftoff --set station.tire_contact=unilateral
 base="$2"
 run 1 fixed --set terrain.profile=krc-1in --set terrain.speed_kmh=25 --set mbd.step=fixed \
   --set mbd.step_s=5e-5

@@ -73,6 +73,10 @@ static void test_report_ops(void **state) {
   assert_string_equal(model_ode_ops.method(&c), "world");
   char buf[128], res[128];
   model_ode_ops.settings(&c, buf, sizeof buf);
+  assert_string_equal(buf, "world, adaptive step 1e-07 to 0.0001 s, tol 10 rad/s^2");
+  c.mbd.step = CFG_MBD_FIXED;
+  c.mbd.step_s = 5e-5;
+  model_ode_ops.settings(&c, buf, sizeof buf);
   assert_string_equal(buf, "world, step 5e-05 s");
   assert_string_equal(model_analytic_ops.library, "SUNDIALS");
   assert_string_equal(model_ode_ops.library, "ODE");
@@ -260,6 +264,7 @@ static void test_ode_table(void **state) {
 
   /* the grid is checked before any work, as mbd_simulate does */
   cfg_config bad = cfg;
+  bad.mbd.step = CFG_MBD_FIXED;
   bad.mbd.step_s = 3e-4; /* no whole fraction of 1 ms */
   void *m = (void *)&bad;
   assert_int_equal(model_ode_ops.create(&bad, &road, &m, &err), PX_EINPUT);

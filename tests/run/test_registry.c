@@ -195,7 +195,7 @@ static void test_failures_named(void **state) {
 }
 
 /* the cost guard takes each table's own estimate: paper-knm over 0.3 s, by hand:
-   ODE (30 s settle_max_s + 0.3 s) / 5e-5 s, MuJoCo (60 s + 0.3 s) / 1e-3 s, analytic
+   ODE (30 s settle_max_s + 0.3 s) / 1e-4 s (the default largest step), MuJoCo (60 s + 0.3 s) / 1e-3 s, analytic
    max(0.3 s / 1e-3 s, 301 rows); a table without cost (or of version 1) the largest */
 static void test_guard_costs(void **state) {
   (void)state;
@@ -206,7 +206,7 @@ static void test_guard_costs(void **state) {
   int seen = 0;
   for (size_t i = 0; i < e.nmodel; i++) {
     const char *name = e.model[i]->name;
-    double want = !strcmp(name, "ode")        ? 606000.0
+    double want = !strcmp(name, "ode")        ? 303000.0
                   : !strcmp(name, "mujoco")   ? 60300.0
                   : !strcmp(name, "analytic") ? 301.0
                                               : -1.0;
@@ -222,12 +222,12 @@ static void test_guard_costs(void **state) {
   t.cost = NULL;
   run_guard_estimate_model(&cfg, &t, &e);
   assert_int_equal(e.nmodel, 1);
-  assert_true(fabs(e.cost[0].steps - 606000.0) <= 1e-9 * 606000.0);
+  assert_true(fabs(e.cost[0].steps - 303000.0) <= 1e-9 * 303000.0);
   assert_non_null(strstr(e.cost[0].what, "gives no cost"));
   t = model_analytic_ops;
   t.version = 1; /* MODEL_OP2: its cost is not read */
   run_guard_estimate_model(&cfg, &t, &e);
-  assert_true(fabs(e.cost[0].steps - 606000.0) <= 1e-9 * 606000.0);
+  assert_true(fabs(e.cost[0].steps - 303000.0) <= 1e-9 * 303000.0);
   run_guard_estimate_model(&cfg, &model_analytic_ops, &e);
   assert_true(fabs(e.cost[0].steps - 301.0) <= 1e-9);
 }

@@ -54,7 +54,7 @@ static int study(const char *out) {
   char cmd[2048];
   snprintf(cmd, sizeof cmd,
            "'%s' study paper-knm --set terrain.profile=bump --set run.duration_s=1 "
-           "--deterministic --out '%s' > '%s.stdout' 2> '%s.stderr'",
+           "--set mbd.step=fixed --deterministic --out '%s' > '%s.stdout' 2> '%s.stderr'",
            PITCHX_EXE, out, out, out);
   return run(cmd);
 }

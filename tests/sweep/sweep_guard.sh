@@ -21,7 +21,10 @@ lines() { wc -l <"$1" | tr -d ' '; }
 
 case $mode in
 guard)
-  printf '[sweep]\nbase = paper-knm\nmbd.step_s = 5e-5, 1e-12\n' >step.ini
+  # the fixed step (at step = adaptive, the default, a step_s below min_step_s is refused by
+  # the base's own check of each value): the paper-knm station in a base file
+  printf '[station]\nsprung_mass_kg = 2000\nunsprung_mass_kg = 250\ntire_stiffness_N_per_m = 8e6\ntorsion_stiffness_Nm_per_rad = 10050\ntorsion_damping_Nms_per_rad = 1000\nhinge_to_station_m = 3\narm_length_m = 0.35\nrebound_angle_deg = 42\npivot_drop_m = 0.25\n[mbd]\nstep = fixed\n' >fixed.ini
+  printf '[sweep]\nbase = fixed.ini\nmbd.step_s = 5e-5, 1e-12\n' >step.ini
   timeout 60 "$px" sweep step.ini --set run.duration_s=1 --out o1 2>o1.err
   rc=$?
   [ $rc -eq 2 ] || fail "mbd.step_s = 1e-12: exit $rc, expected 2: $(cat o1.err)"
@@ -35,16 +38,16 @@ guard)
   [ $rc -eq 2 ] || fail "run.duration_s = 1e5: exit $rc: $(cat o2.err)"
   grep -q 'case 1 (run.duration_s=1e5): .*in memory' o2.err || fail "duration: $(cat o2.err)"
   [ -e o2 ] && fail "a refused sweep wrote its folder"
-  # 10 000 cases of 300 s: each passes the run's guard (about 14 s estimated), together about
-  # 1.4e5 s of case time, above the 1e5 s limit
+  # 10 000 cases of 600 s: each passes the run's guard (about 14.5 s estimated at the default
+  # largest ODE step, 1e-4 s), together about 1.45e5 s of case time, above the 1e5 s limit
   printf '[sweep]\nbase = paper-knm\nterrain.speed_kmh = 1:1:100\nmbd.erp = 0:0.01:0.99\n' >many.ini
-  timeout 120 "$px" sweep many.ini --set run.duration_s=300 --out o3 2>o3.err
+  timeout 120 "$px" sweep many.ini --set run.duration_s=600 --out o3 2>o3.err
   rc=$?
-  [ $rc -eq 2 ] || fail "10000 cases of 300 s: exit $rc: $(cat o3.err)"
+  [ $rc -eq 2 ] || fail "10000 cases of 600 s: exit $rc: $(cat o3.err)"
   grep -q "many.ini: the sweep's 10000 cases would take an estimated .* seconds of case time" o3.err ||
     fail "the total: $(cat o3.err)"
   [ -e o3 ] && fail "a refused sweep wrote its folder"
-  timeout 120 env PATH=/nonexistent "$px" sweep many.ini --set run.duration_s=300 --out o3 \
+  timeout 120 env PATH=/nonexistent "$px" sweep many.ini --set run.duration_s=600 --out o3 \
     --allow-long --slurm --dry-run >o3.sh 2>o3.err || fail "--allow-long: exit $? $(cat o3.err)"
   grep -q "'--allow-long'" o3.sh || fail "the Slurm tasks do not get --allow-long: $(cat o3.sh)"
   # the count alone refuses these, before one case is made

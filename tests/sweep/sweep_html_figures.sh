@@ -16,8 +16,10 @@ fail() {
   exit 1
 }
 printf '[sweep]\nbase = paper-knm\nterrain.speed_kmh = 10, 20, 40\nterrain.profile = krc-1in, krc-4in\n' >g.ini
+# (the fixed first-order ODE step: its Wk RMS deviations straddle the tightened gate; at the
+# adaptive default every case passes it)
 "$px" sweep g.ini --out g --jobs 2 --deterministic --set run.duration_s=5 \
-  --set ride.wk_rms_tol_rel=0.00125 >out.txt 2>err.txt
+  --set ride.wk_rms_tol_rel=0.00125 --set mbd.step=fixed >out.txt 2>err.txt
 st=$?
 [ "$st" -eq 1 ] || fail "grid sweep exit $st (expected 1, some cases fail): $(cat err.txt)"
 python3 - g <<'PY' || exit 1

@@ -90,7 +90,7 @@ static void test_range_on_demand(void **state) {
   drop(s, NULL);
 }
 
-/* the total of cases that pass one by one: 10 000 cases of 300 s, about 14 s each */
+/* the total of cases that pass one by one: 10 000 cases of 600 s, about 14.5 s each */
 static void test_total(void **state) {
   (void)state;
   sweep_spec *s =
@@ -98,15 +98,15 @@ static void test_total(void **state) {
   sweep_plan p;
   px_err err = {0};
   if (sweep_plan_build(s, &p, &err)) fail_msg("%s", err.msg);
-  const char *sets[1] = {"run.duration_s=300"};
+  const char *sets[1] = {"run.duration_s=600"};
   sweep_plan_user_sets(&p, sets, 1);
   sweep_estimate e;
   assert_int_equal(sweep_guard_spec(s, sets, 1, 4, 0, &e, &err), PX_OK);
   assert_int_equal(sweep_guard_cases(s, &p, 4, 0, 0, &e, &err), PX_EINPUT);
   assert_non_null(strstr(err.msg, "seconds of case time"));
-  /* (30 s settling bound, docs/config.md, + 300 s) / 5e-5 s ODE steps x 2.3 us (the ODE
-     model is the slower), + 0.05 s a case, 10 000 times */
-  double want = 1e4 * ((30.0 + 300.0) / 5e-5 * 2.3e-6 + 0.05);
+  /* (30 s settling bound, docs/config.md, + 600 s) / 1e-4 s ODE steps (the default largest
+     step) x 2.3 us (the ODE model is the slower), + 0.05 s a case, 10 000 times */
+  double want = 1e4 * ((30.0 + 600.0) / 1e-4 * 2.3e-6 + 0.05);
   if (!(fabs(e.case_s - want) <= 1e-9 * want))
     fail_msg("case time %g s, expected about %g s", e.case_s, want);
   assert_int_equal(sweep_guard_cases(s, &p, 4, 0, 1, &e, &err), PX_OK);
