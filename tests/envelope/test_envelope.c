@@ -1,19 +1,21 @@
-/* The validation envelope's base resolves the wheel hop that the KRC courses' steps excite
- * (docs/envelope.md).
+/* The validation envelope runs at the global defaults, and they resolve the wheel hop that the
+ * KRC courses' steps excite (docs/envelope.md).
  *
  * The case: the base named by examples/sweep-envelope.ini, krc-1in at 25 km/h, 32 m from
  * x = 268 m (4.6 s). Over 276 to 289 m the course's 7 to 8 cm steps within one 5 cm sample
- * drive the wheel hop at +-0.5 rad of arm swing, and the ODE model's first-order step error
- * concentrates there. Oracles, none of them the compare module's own numbers:
- *  - at the envelope's own step the run passes every default gate (exit 0), and the same case
- *    at the old default step 5e-5 s fails them (exit 1): the case discriminates;
+ * drive the wheel hop at +-0.5 rad of arm swing, where the first-order fixed step's error
+ * concentrates. Oracles, none of them the compare module's own numbers:
+ *  - the base sets no [mbd] key (its own fine fixed step, 6.25e-6 s, is gone with issue 21):
+ *    the envelope's 60 cases run at the global defaults, the adaptive, centred ODE step;
+ *  - at the defaults the run passes every default gate (exit 0), and the same case at the old
+ *    default, mbd.step = fixed (5e-5 s), fails them (exit 1): the case discriminates;
  *  - the NRMSE of theta'' (error RMS over the reference's SD), computed here from the two
- *    traces, is below 1 % at the envelope's step and above it at 5e-5 s, and their ratio is
- *    that of a first-order method for a step ratio of 8: 8^p with p in [0.7, 1.4], i.e.
- *    between 4.3 and 18.4 (measured 12.1, p = 1.2: over this window the violent transient
- *    makes the coarse step a little pre-asymptotic; the whole-course fits give p = 0.95 to
- *    1.11, docs/envelope.md);
+ *    traces, is below 1 % at the defaults and above it at the fixed step, and the fixed step's
+ *    is more than 10 times the default's (measured 5.60 % against 0.158 %, 35x; the fixed
+ *    6.25e-6 s step the base had gives 0.464 % at 12 times the default's engine steps);
  *  - the analytic trace is the same in both runs (only the ODE step changed).
+ * The whole envelope at the defaults (all 60 cases, whole courses, about 100 s of CPU) is
+ * measured in docs/envelope.md; ctest envelope_all runs it when PITCHX_ENVELOPE=1.
  */
 #include "e2e.h"
 
@@ -115,26 +117,42 @@ static int run_case(const char *base, const char *name, const char *extra, doubl
   return rc;
 }
 
+/* the base's text holds no [mbd] section and no mbd. key */
+static void base_sets_no_mbd_key(const char *base) {
+  char *s = th_slurp(base, NULL);
+  assert_non_null(s);
+  for (char *line = s; line && *line;) {
+    char *next = strchr(line, '\n');
+    if (next) *next++ = '\0';
+    line += strspn(line, " \t");
+    if (line[0] != '#' && (strncmp(line, "[mbd]", 5) == 0 || strncmp(line, "mbd.", 4) == 0))
+      fail_msg("%s: '%s': the envelope's base sets the ODE step", base, line);
+    line = next;
+  }
+  free(s);
+}
+
 static void envelope_step_resolves_wheel_hop(void **state) {
   (void)state;
   char base[4400];
   envelope_base(base, sizeof base);
-  double nr_fine = 0, nr_old = 0, *a_fine = NULL, *a_old = NULL;
-  size_t n_fine = 0, n_old = 0;
-  int rc_fine = run_case(base, "fine", "", &nr_fine, &a_fine, &n_fine);
-  int rc_old = run_case(base, "old", "--set mbd.step_s=5e-5", &nr_old, &a_old, &n_old);
-  printf("theta'' NRMSE: %.4g %% at the envelope's step (exit %d), %.4g %% at 5e-5 s (exit %d), "
-         "ratio %.3g\n",
-         100 * nr_fine, rc_fine, 100 * nr_old, rc_old, nr_old / nr_fine);
-  assert_int_equal(rc_fine, 0);
+  base_sets_no_mbd_key(base);
+  double nr_def = 0, nr_old = 0, *a_def = NULL, *a_old = NULL;
+  size_t n_def = 0, n_old = 0;
+  int rc_def = run_case(base, "default", "", &nr_def, &a_def, &n_def);
+  int rc_old = run_case(base, "old", "--set mbd.step=fixed", &nr_old, &a_old, &n_old);
+  printf("theta'' NRMSE: %.4g %% at the defaults (exit %d), %.4g %% at the fixed 5e-5 s (exit "
+         "%d), ratio %.3g\n",
+         100 * nr_def, rc_def, 100 * nr_old, rc_old, nr_old / nr_def);
+  assert_int_equal(rc_def, 0);
   assert_int_equal(rc_old, 1);
-  assert_true(nr_fine < 0.01);
+  assert_true(nr_def < 0.01);
   assert_true(nr_old > 0.01);
-  assert_true(nr_old / nr_fine > pow(8.0, 0.7) && nr_old / nr_fine < pow(8.0, 1.4));
-  assert_int_equal(n_fine, n_old);
-  for (size_t i = 0; i < n_fine; i++)
-    assert_true(a_fine[i] == a_old[i]);
-  free(a_fine);
+  assert_true(nr_old / nr_def > 10);
+  assert_int_equal(n_def, n_old);
+  for (size_t i = 0; i < n_def; i++)
+    assert_true(a_def[i] == a_old[i]);
+  free(a_def);
   free(a_old);
 }
 
