@@ -1,9 +1,11 @@
 /* bench_paper: wall time of `pitchx paper` and where it goes.
  *
  *   end to end: the built pitchx binary run REPEATS times as a user runs it
- *               (`pitchx paper --deterministic --out DIR`): median wall time, median CPU time
- *               of the whole process tree (getrusage of the reaped children), and the median
- *               of each stage time pitchx prints on stderr;
+ *               (`pitchx paper --deterministic --out DIR`), alternately with `--set
+ *               mbd.step=fixed` (the fixed first-order ODE step of before issue 21) so that
+ *               both see the same load: each one's median wall time, median CPU time of the
+ *               whole process tree (getrusage of the reaped children), the median of each
+ *               stage time pitchx prints on stderr, and the ratio of the medians;
  *   stages:     the same pipeline in this process through pitchx_run, one stage at a time,
  *               each stage's median process CPU time per reading and its share of the sum:
  *               settle (terrain, KINSOL, modes), analytic model, ode model (the engine
@@ -42,13 +44,15 @@ static double loadavg(void) {
 /* ---------------------------------------------------------------- end to end */
 
 /* the figures of the "pitchx: time ..." line, in its order */
-#define NFIELD 11
+#define NFIELD 13
 static const char *const field_names[NFIELD] = {"total",
                                                 "settle",
                                                 "analytic",
                                                 "ode process paper",
                                                 "ode process knm",
-                                                "waited for ode",
+                                                "mujoco process paper",
+                                                "mujoco process knm",
+                                                "waited for the engines",
                                                 "compare",
                                                 "paper/ reports",
                                                 "paper-knm/ reports (started)",
@@ -59,10 +63,11 @@ static int parse_time_line(const char *err, double v[NFIELD]) {
   const char *p = strstr(err, "pitchx: time ");
   if (!p) return -1;
   int n = sscanf(p,
-                 "pitchx: time %lf s: settle %lf s, analytic %lf s, ode processes %lf s and %lf "
-                 "s (%lf s waited for), compare %lf s, reading reports %lf s and %lf s, combined "
-                 "report %lf s, total after the models %lf s",
-                 &v[0], &v[1], &v[2], &v[3], &v[4], &v[5], &v[6], &v[7], &v[8], &v[9], &v[10]);
+                 "pitchx: time %lf s: settle %lf s, analytic %lf s, engine processes: ode %lf s "
+                 "and %lf s, mujoco %lf s and %lf s (%lf s waited for), compare %lf s, reading "
+                 "reports %lf s and %lf s, combined report %lf s, total after the models %lf s",
+                 &v[0], &v[1], &v[2], &v[3], &v[4], &v[5], &v[6], &v[7], &v[8], &v[9], &v[10],
+                 &v[11], &v[12]);
   return n == NFIELD ? 0 : -1;
 }
 
@@ -94,6 +99,53 @@ static int run(char *const argv[], char *buf, size_t cap, double *wall, double *
   *wall = px_now() - t0;
   *cpu = bench_children_cpu() - c0;
   return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+/* one variant of the end-to-end runs: its --set (NULL: none) and its figures */
+typedef struct variant {
+  const char *name, *set;
+  double wall[MAXREP], cpu[MAXREP], f[NFIELD][MAXREP];
+  int nf;
+} variant;
+
+/* run i of `pitchx paper --deterministic [--set SET] --out OUT` into v */
+static int end_to_end_once(const char *pitchx, const char *out, const char *set, variant *v,
+                           int i) {
+  static char errbuf[1 << 16];
+  char *const plain[] = {(char *)pitchx, "paper", "--deterministic", "--out", (char *)out, NULL};
+  char *const with[] = {(char *)pitchx, "paper", "--deterministic", "--set",
+                        (char *)set,    "--out", (char *)out,       NULL};
+  int rc = run(set ? with : plain, errbuf, sizeof errbuf, &v->wall[i], &v->cpu[i]);
+  if (rc != 0 && rc != 1) {
+    fprintf(stderr, "bench_paper: %s paper (%s) exited %d:\n%s", pitchx, v->name, rc, errbuf);
+    return -1;
+  }
+  double x[NFIELD];
+  if (parse_time_line(errbuf, x) == 0) {
+    for (int k = 0; k < NFIELD; k++)
+      v->f[k][v->nf] = x[k];
+    v->nf++;
+  }
+  return 0;
+}
+
+static void print_end_to_end(const variant *v, int reps) {
+  double ws[MAXREP], cs[MAXREP];
+  memcpy(ws, v->wall, sizeof(double) * (size_t)reps);
+  memcpy(cs, v->cpu, sizeof(double) * (size_t)reps);
+  qsort(ws, (size_t)reps, sizeof *ws, bench_cmp_double);
+  qsort(cs, (size_t)reps, sizeof *cs, bench_cmp_double);
+  printf("| end to end, %s | median | min | max |\n|---|---:|---:|---:|\n", v->name);
+  printf("| wall, s (target < 1) | %.3f | %.3f | %.3f |\n", bench_median(v->wall, reps), ws[0],
+         ws[reps - 1]);
+  printf("| CPU of the process tree, s | %.3f | %.3f | %.3f |\n\n", bench_median(v->cpu, reps),
+         cs[0], cs[reps - 1]);
+  if (v->nf) {
+    printf("| stage as pitchx reports it (wall, s), %s | median |\n|---|---:|\n", v->name);
+    for (int k = 1; k < NFIELD; k++)
+      printf("| %s | %.3f |\n", field_names[k], bench_median(v->f[k], v->nf));
+    printf("\n");
+  }
 }
 
 /* ---------------------------------------------------------------- stages */
@@ -166,42 +218,24 @@ int main(int argc, char **argv) {
   snprintf(stage_dir, sizeof stage_dir, "%s/bench_paper_stages.%d", scratch, (int)getpid());
   double l0 = loadavg();
 
-  /* end to end */
-  double wall[MAXREP], cpu[MAXREP], f[NFIELD][MAXREP];
-  static char errbuf[1 << 16];
-  int nf = 0;
-  for (int i = 0; i < reps; i++) {
-    char *const args[] = {(char *)pitchx, "paper", "--deterministic", "--out", out, NULL};
-    int rc = run(args, errbuf, sizeof errbuf, &wall[i], &cpu[i]);
-    if (rc != 0 && rc != 1) {
-      fprintf(stderr, "bench_paper: %s paper exited %d:\n%s", pitchx, rc, errbuf);
-      return PX_ERUN;
-    }
-    double v[NFIELD];
-    if (parse_time_line(errbuf, v) == 0) {
-      for (int k = 0; k < NFIELD; k++)
-        f[k][nf] = v[k];
-      nf++;
-    }
-  }
-  printf("# bench_paper: `pitchx paper --deterministic` (both readings, both models, the "
-         "comparison, plots and every report), %d runs, medians; load average %.2f before\n\n",
+  /* end to end: the defaults and [mbd] step = fixed (the fixed 5e-5 s ODE step of before
+     issue 21), alternately, so that both see the same load */
+  static variant v[2];
+  v[0].name = "defaults";
+  v[1].name = "--set mbd.step=fixed";
+  v[1].set = "mbd.step=fixed";
+  for (int i = 0; i < reps; i++)
+    for (int k = 0; k < 2; k++)
+      if (end_to_end_once(pitchx, out, v[k].set, &v[k], i)) return PX_ERUN;
+  printf("# bench_paper: `pitchx paper --deterministic` (both readings, every model, the "
+         "comparison, plots and every report), %d runs of each variant, alternately, medians; "
+         "load average %.2f before\n\n",
          reps, l0);
-  printf("| end to end | median | min | max |\n|---|---:|---:|---:|\n");
-  double ws[MAXREP], cs[MAXREP];
-  memcpy(ws, wall, sizeof(double) * (size_t)reps);
-  memcpy(cs, cpu, sizeof(double) * (size_t)reps);
-  qsort(ws, (size_t)reps, sizeof *ws, bench_cmp_double);
-  qsort(cs, (size_t)reps, sizeof *cs, bench_cmp_double);
-  printf("| wall, s (target < 2) | %.3f | %.3f | %.3f |\n", bench_median(wall, reps), ws[0],
-         ws[reps - 1]);
-  printf("| CPU of the process tree, s | %.3f | %.3f | %.3f |\n", bench_median(cpu, reps), cs[0],
-         cs[reps - 1]);
-  if (nf) {
-    printf("\n| stage as pitchx reports it (wall, s) | median |\n|---|---:|\n");
-    for (int k = 1; k < NFIELD; k++)
-      printf("| %s | %.3f |\n", field_names[k], bench_median(f[k], nf));
-  }
+  for (int k = 0; k < 2; k++)
+    print_end_to_end(&v[k], reps);
+  printf("\nratio of the medians, defaults / step = fixed: wall %.3f, CPU %.3f\n",
+         bench_median(v[0].wall, reps) / bench_median(v[1].wall, reps),
+         bench_median(v[0].cpu, reps) / bench_median(v[1].cpu, reps));
 
   /* stage by stage, in this process */
   static cfg_config c[2];
