@@ -300,8 +300,9 @@ static int rung_engine(ctx *x, int e, study_row *w, double v, double arm, model_
 static int quick_rows(ctx *x, study_row *w, double step_s, int iterations, const double pose[2],
                       px_err *err) {
   *x->w = *x->c;
+  x->w->mbd.step = CFG_MBD_FIXED; /* the iterative solver's noise would hold an error estimate
+                                     at min_step_s */
   x->w->mbd.stepper = CFG_STEPPER_QUICK;
-  x->w->mbd.step = CFG_MBD_FIXED; /* whatever the config's step mode: quick at a fixed step */
   x->w->mbd.step_s = step_s;
   x->w->mbd.quick_iterations = iterations;
   mbd_station *s = NULL;
