@@ -29,55 +29,61 @@ extern "C" {
 
 /* ---------------------------------------------------------------- the model (model.c) */
 
+/* Every function here takes the vehicle (cfg_config.vehicle) and reads its hull, its gravity and
+ * station[0]: the paper's equations are one station's. The ones that can fail
+ * (analytic_equilibrium_solve, analytic_modes_compute, analytic_simulate) refuse a vehicle of
+ * another shape (cfg_check_vehicle_shape: nstation != 1, a load); the others are called on a
+ * vehicle those accepted. */
+
 /* Wheel-centre displacement from rebound, eq. (2) and (3). */
-void analytic_wheel(const cfg_station *s, const double q[2], double *x1, double *z1);
+void analytic_wheel(const cfg_vehicle *v, const double q[2], double *x1, double *z1);
 
 /* Tyre force, N, positive in compression: kt (Y - z1), or max(0, kt (Y - z1)) when the
  * contact is unilateral. */
-double analytic_tire_force(const cfg_station *s, double z1, double Y);
+double analytic_tire_force(const cfg_vehicle *v, double z1, double Y);
 
 /* Mass matrix M(q), row-major 2x2, from the inertia terms of eq. (1) and (4). */
-void analytic_mass_matrix(const cfg_station *s, const double q[2], double M[4]);
+void analytic_mass_matrix(const cfg_vehicle *v, const double q[2], double M[4]);
 
 /* Right-hand side f(q, q', Y) of M q'' = f: every term of eq. (1) and (4) that is not
  * multiplied by an acceleration, moved to the right. */
-void analytic_forces(const cfg_station *s, const double q[2], const double qd[2], double Y,
+void analytic_forces(const cfg_vehicle *v, const double q[2], const double qd[2], double Y,
                      double f[2]);
 
 /* q'' from eq. (1) and (4): solves the 2x2 system. */
-void analytic_accel(const cfg_station *s, const double q[2], const double qd[2], double Y,
+void analytic_accel(const cfg_vehicle *v, const double q[2], const double qd[2], double Y,
                     double qdd[2]);
 
 /* Energies of docs/model.md: T = I th'^2/2 + m1 |W'|^2/2,
  * V = m g (L/2) sin th + m1 g z1 + k phi^2/2 + kt (z1 - Y)^2/2 (the tyre term only while in
  * compression when unilateral). Returns T + V; T and V may be NULL. */
-double analytic_energy(const cfg_station *s, const double q[2], const double qd[2], double Y,
+double analytic_energy(const cfg_vehicle *v, const double q[2], const double qd[2], double Y,
                        double *T, double *V);
 
 /* Power balance of the same: d(T+V)/dt = -ct phi'^2 + F (Y') where F = kt (Y - z1) is the tyre
  * force actually acting. Returns the right-hand side. */
-double analytic_power(const cfg_station *s, const double q[2], const double qd[2], double Y,
+double analytic_power(const cfg_vehicle *v, const double q[2], const double qd[2], double Y,
                       double Ydot);
 
 /* One output row (trace_columns) from time, terrain and state x = (theta, phi, th', phi'). */
-void analytic_row(const cfg_station *s, double t, double Y, const double x[4], double row[TR_NCOL]);
+void analytic_row(const cfg_vehicle *v, double t, double Y, const double x[4], double row[TR_NCOL]);
 
 /* ---------------------------------------------------------------- the fused right-hand side */
 
 /* The station's constants, precomputed for analytic_fused_accel, the form the integrators
  * evaluate: the same eq. (1) and (4) as analytic_accel with the kinematics computed once (two
  * sin/cos pairs per call instead of about a dozen trigonometric calls). For a caller that drives
- * the model with an integrator of its own. SI units throughout, as cfg_station. */
+ * the model with an integrator of its own. SI units throughout, as cfg_vehicle. */
 typedef struct analytic_fused {
-  double I, m1, kt, k, ct, L, Lt, alpha, d; /* cfg_station's, same units */
+  double I, m1, kt, k, ct, L, Lt, alpha, d; /* the hull's I and station[0]'s, same units */
   double m1g;                               /* m1 g, N */
   double mgL2;                              /* m g L/2, N m */
   double z1c;                               /* Lt cos(alpha) + d, m: the constant part of z1 */
   int unilateral;                           /* 1: F = max(0, kt (Y - z1)) */
 } analytic_fused;
 
-/* Fills p from the station s (alpha in radians, as cfg_station holds it). */
-void analytic_fused_init(analytic_fused *p, const cfg_station *s);
+/* Fills p from the vehicle's hull and station[0] (alpha in radians, as cfg_station holds it). */
+void analytic_fused_init(analytic_fused *p, const cfg_vehicle *v);
 
 /* z1 of eq. (3), m, at q = x[0..1] = (theta, phi), rad. */
 double analytic_fused_z1(const analytic_fused *p, const double x[2]);
@@ -113,7 +119,7 @@ typedef struct analytic_equilibrium {
 /* Equilibrium under gravity with Y held at Y0, from the rebound configuration, by KINSOL
  * (Newton with line search) with a check that it is the stable one the station comes to rest
  * in. PX_ERUN when no stable equilibrium is found. */
-int analytic_equilibrium_solve(const cfg_station *s, double Y0, analytic_equilibrium *eq,
+int analytic_equilibrium_solve(const cfg_vehicle *v, double Y0, analytic_equilibrium *eq,
                                px_err *err);
 
 /* ---------------------------------------------------------------- linearized modes */
@@ -137,7 +143,7 @@ typedef struct analytic_modes {
 } analytic_modes;
 
 /* Eigenvalues of the state matrix linearized about eq (LAPACKE dgeev). */
-int analytic_modes_compute(const cfg_station *s, const analytic_equilibrium *eq, analytic_modes *md,
+int analytic_modes_compute(const cfg_vehicle *v, const analytic_equilibrium *eq, analytic_modes *md,
                            px_err *err);
 
 /* ---------------------------------------------------------------- integration */

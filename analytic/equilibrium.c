@@ -1,6 +1,6 @@
 /* Static settlement: the rest state of the station under gravity with the terrain held at Y0,
  *
- *   f(q) = analytic_forces(s, q, q' = 0, Y0) = 0,   q = (theta, phi),
+ *   f(q) = analytic_forces(v, q, q' = 0, Y0) = 0,   q = (theta, phi),
  *
  * i.e. eq. (1) and (4) with every velocity and acceleration term zero:
  *   (F - m1 g) A - m g (L/2) cos th = 0,   (F - m1 g) Lt sin b - k phi = 0,  F = kt (Y0 - z1).
@@ -40,20 +40,21 @@
 #define EQ_ROUND_RAD 1e-12 /* or accepted when the Newton distance to rest is below this */
 
 typedef struct eq_user {
-  const cfg_station *s;
+  const cfg_vehicle *v;
   double Y0;
   char msg[256]; /* last KINSOL error message */
 } eq_user;
 
 /* ---------------------------------------------------------------- residual */
 
-static double force_ref(const cfg_station *s) {
-  return s->m * s->g * 0.5 * s->L + s->m1 * s->g * s->L;
+static double force_ref(const cfg_vehicle *v) {
+  const cfg_station *s = &v->station[0];
+  return v->hull.m * v->g * 0.5 * s->L + s->m1 * v->g * s->L;
 }
 
-static double residual_abs(const cfg_station *s, const double q[2], double Y0) {
+static double residual_abs(const cfg_vehicle *v, const double q[2], double Y0) {
   double zero[2] = {0.0, 0.0}, f[2];
-  analytic_forces(s, q, zero, Y0, f);
+  analytic_forces(v, q, zero, Y0, f);
   return fmax(fabs(f[0]), fabs(f[1]));
 }
 
@@ -64,7 +65,7 @@ static int kin_f(N_Vector u, N_Vector fu, void *user) {
   double *q = N_VGetArrayPointer(u), *f = N_VGetArrayPointer(fu);
   double zero[2] = {0.0, 0.0};
   if (!isfinite(q[0]) || !isfinite(q[1])) return 1; /* recoverable: line search backs off */
-  analytic_forces(p->s, q, zero, p->Y0, f);
+  analytic_forces(p->v, q, zero, p->Y0, f);
   return isfinite(f[0]) && isfinite(f[1]) ? 0 : 1;
 }
 
@@ -74,7 +75,7 @@ static int kin_jac(N_Vector u, N_Vector fu, SUNMatrix J, void *user, N_Vector t1
   (void)t2;
   eq_user *p = user;
   double K[4];
-  analytic_static_stiffness(p->s, N_VGetArrayPointer(u), p->Y0, K);
+  analytic_static_stiffness(p->v, N_VGetArrayPointer(u), p->Y0, K);
   for (int i = 0; i < 2; i++)
     for (int j = 0; j < 2; j++)
       SM_ELEMENT_D(J, i, j) = -K[i * 2 + j];
@@ -88,13 +89,13 @@ static void kin_err(int code, const char *module, const char *function, char *ms
 
 /* Newton from q (in/out). PX_OK when the relative residual is below EQ_ACCEPT_REL; PX_ERUN
  * otherwise, with err filled (err may be NULL for attempts whose failure is not fatal). */
-static int kin_solve(const cfg_station *s, double Y0, double q[2], int *iters, px_err *err) {
+static int kin_solve(const cfg_vehicle *v, double Y0, double q[2], int *iters, px_err *err) {
   SUNContext ctx = NULL;
   N_Vector u = NULL, scale_u = NULL, scale_f = NULL;
   SUNMatrix J = NULL;
   SUNLinearSolver LS = NULL;
   void *kmem = NULL;
-  eq_user user = {s, Y0, ""};
+  eq_user user = {v, Y0, ""};
   int status = PX_ERUN, flag = 0;
   const char *call = "";
   *iters = 0;
@@ -125,7 +126,7 @@ static int kin_solve(const cfg_station *s, double Y0, double q[2], int *iters, p
   N_VGetArrayPointer(u)[0] = q[0];
   N_VGetArrayPointer(u)[1] = q[1];
   N_VConst(1.0, scale_u); /* angles in rad */
-  N_VConst(1.0 / force_ref(s), scale_f);
+  N_VConst(1.0 / force_ref(v), scale_f);
   KCHECK(KINSetErrHandlerFn(kmem, kin_err, &user));
   KCHECK(KINInit(kmem, kin_f, u));
   KCHECK(KINSetUserData(kmem, &user));
@@ -142,13 +143,13 @@ static int kin_solve(const cfg_station *s, double Y0, double q[2], int *iters, p
   KINGetNumNonlinSolvIters(kmem, &nni);
   *iters = (int)nni;
   double qn[2] = {N_VGetArrayPointer(u)[0], N_VGetArrayPointer(u)[1]};
-  double rel = residual_abs(s, qn, Y0) / force_ref(s);
+  double rel = residual_abs(v, qn, Y0) / force_ref(v);
   /* a line search that stalls at the rounding floor still leaves an accepted point */
-  if (flag < 0 && !(rel <= EQ_ACCEPT_REL) && !(analytic_rest_distance(s, qn, Y0) <= EQ_ROUND_RAD))
+  if (flag < 0 && !(rel <= EQ_ACCEPT_REL) && !(analytic_rest_distance(v, qn, Y0) <= EQ_ROUND_RAD))
     goto fail;
   /* or at the rounding floor: a stiff tyre (eps kt |z1| Lt in N m) keeps the residual above
    * EQ_ACCEPT_REL where the Newton distance to rest is already at eps in rad */
-  if (!(rel <= EQ_ACCEPT_REL) && !(analytic_rest_distance(s, qn, Y0) <= EQ_ROUND_RAD)) {
+  if (!(rel <= EQ_ACCEPT_REL) && !(analytic_rest_distance(v, qn, Y0) <= EQ_ROUND_RAD)) {
     px_errorf(err, PX_ERUN,
               "equilibrium: KINSol returned %d at theta %.6g rad, phi %.6g rad with relative "
               "residual %.3g (accepted: <= %g)",
@@ -177,9 +178,9 @@ cleanup:
 
 /* ---------------------------------------------------------------- damped release, RK4 (soft stations) */
 
-static void relax_rhs(const cfg_station *s, double Y0, double c, const double x[4], double dx[4]) {
+static void relax_rhs(const cfg_vehicle *v, double Y0, double c, const double x[4], double dx[4]) {
   double qdd[2];
-  analytic_accel(s, x, x + 2, Y0, qdd);
+  analytic_accel(v, x, x + 2, Y0, qdd);
   dx[0] = x[2];
   dx[1] = x[3];
   dx[2] = qdd[0] - c * x[2];
@@ -189,32 +190,33 @@ static void relax_rhs(const cfg_station *s, double Y0, double c, const double x[
 /* A step well inside RK4's stability region: the tyre mode is bounded by sqrt(kt/m1) (its
  * stiffness acts along dz1/dq, whose M^-1 norm is at most 1/m1), the bar by k/(m1 Lt^2), the
  * pitch by the gravity and tyre moments over I; the damping adds ct/(m1 Lt^2) and c. */
-static double relax_step(const cfg_station *s, double c) {
+static double relax_step(const cfg_vehicle *v, double c) {
+  const cfg_station *s = &v->station[0];
   double arm = s->L + s->Lt + s->d;
-  double w2 = s->kt / s->m1 + s->k / (s->m1 * s->Lt * s->Lt) + s->g / s->Lt +
-              (force_ref(s) + s->kt * arm * arm) / s->I;
+  double w2 = s->kt / s->m1 + s->k / (s->m1 * s->Lt * s->Lt) + v->g / s->Lt +
+              (force_ref(v) + s->kt * arm * arm) / v->hull.I;
   double rate = sqrt(w2) + s->ct / (s->m1 * s->Lt * s->Lt) + c;
   return fmin(2e-3, 0.5 / rate);
 }
 
 /* Integrates x (in/out) from time *t until max |q'| < vel_tol rad/s and the relative static
  * residual < res_tol, or EQ_RELAX_MAX_S. PX_ERUN when it never comes to rest. */
-static int relax(const cfg_station *s, double Y0, double x[4], double *t, double res_tol,
+static int relax(const cfg_vehicle *v, double Y0, double x[4], double *t, double res_tol,
                  double vel_tol, long *steps, px_err *err) {
-  double c = 2.0 * 2.0 * M_PI * EQ_RELAX_HZ, h = relax_step(s, c), fr = force_ref(s);
+  double c = 2.0 * 2.0 * M_PI * EQ_RELAX_HZ, h = relax_step(v, c), fr = force_ref(v);
   long n = 0;
   while (*t < EQ_RELAX_MAX_S) {
     double k1[4], k2[4], k3[4], k4[4], y[4];
-    relax_rhs(s, Y0, c, x, k1);
+    relax_rhs(v, Y0, c, x, k1);
     for (int i = 0; i < 4; i++)
       y[i] = x[i] + 0.5 * h * k1[i];
-    relax_rhs(s, Y0, c, y, k2);
+    relax_rhs(v, Y0, c, y, k2);
     for (int i = 0; i < 4; i++)
       y[i] = x[i] + 0.5 * h * k2[i];
-    relax_rhs(s, Y0, c, y, k3);
+    relax_rhs(v, Y0, c, y, k3);
     for (int i = 0; i < 4; i++)
       y[i] = x[i] + h * k3[i];
-    relax_rhs(s, Y0, c, y, k4);
+    relax_rhs(v, Y0, c, y, k4);
     for (int i = 0; i < 4; i++)
       x[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
     *t += h;
@@ -225,7 +227,7 @@ static int relax(const cfg_station *s, double Y0, double x[4], double *t, double
                        "(step %.3g s); check the station parameters",
                        *t, h);
     if (++n % 16 == 0 && fmax(fabs(x[2]), fabs(x[3])) < vel_tol &&
-        residual_abs(s, x, Y0) / fr < res_tol)
+        residual_abs(v, x, Y0) / fr < res_tol)
       return PX_OK;
   }
   return px_errorf(err, PX_ERUN,
@@ -236,19 +238,20 @@ static int relax(const cfg_station *s, double Y0, double x[4], double *t, double
 
 /* ---------------------------------------------------------------- stability */
 
-static int is_stable(const cfg_station *s, const double q[2], double Y0) {
+static int is_stable(const cfg_vehicle *v, const double q[2], double Y0) {
   analytic_equilibrium e;
   analytic_modes md;
   memset(&e, 0, sizeof e);
   e.theta = q[0];
   e.phi = q[1];
   e.Y0 = Y0;
-  return analytic_modes_compute(s, &e, &md, NULL) == PX_OK && md.stable;
+  return analytic_modes_compute(v, &e, &md, NULL) == PX_OK && md.stable;
 }
 
 /* ---------------------------------------------------------------- plausibility */
 
-static void check_plausible(const cfg_station *s, analytic_equilibrium *eq) {
+static void check_plausible(const cfg_vehicle *v, analytic_equilibrium *eq) {
+  const cfg_station *s = &v->station[0];
   double beta = s->alpha + eq->phi + eq->theta;
   /* arm direction from straight down, wrapped to (-180, 180] deg */
   double from_down = remainder(beta, 2.0 * M_PI) * 180.0 / M_PI;
@@ -275,10 +278,10 @@ static void check_plausible(const cfg_station *s, analytic_equilibrium *eq) {
 
 /* ---------------------------------------------------------------- the solve */
 
-int analytic_equilibrium_solve(const cfg_station *s, double Y0, analytic_equilibrium *eq,
+int analytic_equilibrium_solve(const cfg_vehicle *v, double Y0, analytic_equilibrium *eq,
                                px_err *err) {
-  if (!s || !eq) return px_errorf(err, PX_EINPUT, "analytic_equilibrium_solve: NULL argument");
-  int st = analytic_check_station(s, err);
+  if (!v || !eq) return px_errorf(err, PX_EINPUT, "analytic_equilibrium_solve: NULL argument");
+  int st = analytic_check_station(v, err);
   if (st != PX_OK) return st;
   if (!isfinite(Y0))
     return px_errorf(err, PX_EINPUT, "analytic_equilibrium_solve: Y0 read %g; accepted: finite",
@@ -290,8 +293,8 @@ int analytic_equilibrium_solve(const cfg_station *s, double Y0, analytic_equilib
   /* plain Newton from rebound: fast, but it may find the saddle */
   double qn[2] = {0.0, 0.0};
   int itn = 0;
-  int newton_ok = kin_solve(s, Y0, qn, &itn, NULL) == PX_OK;
-  int newton_stable = newton_ok && is_stable(s, qn, Y0);
+  int newton_ok = kin_solve(v, Y0, qn, &itn, NULL) == PX_OK;
+  int newton_stable = newton_ok && is_stable(v, qn, Y0);
   if (newton_ok) {
     eq->newton_theta = qn[0];
     eq->newton_phi = qn[1];
@@ -303,12 +306,12 @@ int analytic_equilibrium_solve(const cfg_station *s, double Y0, analytic_equilib
   static const double res_tol[3] = {1e-4, 1e-7, 1e-10};
   /* a soft station: the fixed-step RK4 of before (its cost sqrt(kt/m1) is small); a stiff one
    * (a step below EQ_RK4_MIN_STEP): BDF, whose cost does not grow with the stiffness */
-  int rk4 = relax_step(s, 2.0 * 2.0 * M_PI * EQ_RELAX_HZ) >= EQ_RK4_MIN_STEP;
+  int rk4 = relax_step(v, 2.0 * 2.0 * M_PI * EQ_RELAX_HZ) >= EQ_RK4_MIN_STEP;
   px_err last = {0, ""};
   long steps = 0;
   for (int attempt = 0; attempt < 3; attempt++) {
-    st = rk4 ? relax(s, Y0, x, &t, res_tol[attempt], vel_tol[attempt], &steps, err)
-             : analytic_release(s, Y0, x, &t, EQ_RELAX_MAX_S, dist_tol[attempt], vel_tol[attempt],
+    st = rk4 ? relax(v, Y0, x, &t, res_tol[attempt], vel_tol[attempt], &steps, err)
+             : analytic_release(v, Y0, x, &t, EQ_RELAX_MAX_S, dist_tol[attempt], vel_tol[attempt],
                                 &steps, err);
     if (st != PX_OK) return st;
     double q[2];
@@ -321,9 +324,9 @@ int analytic_equilibrium_solve(const cfg_station *s, double Y0, analytic_equilib
     } else {
       q[0] = x[0];
       q[1] = x[1];
-      if (kin_solve(s, Y0, q, &it, &last) != PX_OK) continue;
+      if (kin_solve(v, Y0, q, &it, &last) != PX_OK) continue;
       if (fabs(q[0] - x[0]) > 50.0 * EQ_SAME_RAD || fabs(q[1] - x[1]) > 50.0 * EQ_SAME_RAD ||
-          !is_stable(s, q, Y0)) {
+          !is_stable(v, q, Y0)) {
         px_errorf(&last, PX_ERUN,
                   "equilibrium: Newton from the released state (theta %.6g, phi %.6g rad) "
                   "went to theta %.6g, phi %.6g rad, not a stable rest state nearby",
@@ -333,13 +336,13 @@ int analytic_equilibrium_solve(const cfg_station *s, double Y0, analytic_equilib
     }
     eq->theta = q[0];
     eq->phi = q[1];
-    eq->residual_Nm = residual_abs(s, q, Y0);
-    eq->residual_rel = eq->residual_Nm / force_ref(s);
+    eq->residual_Nm = residual_abs(v, q, Y0);
+    eq->residual_rel = eq->residual_Nm / force_ref(v);
     eq->iterations = it;
     eq->stable = 1;
     eq->settle_s = t;
     eq->release_steps = steps;
-    check_plausible(s, eq);
+    check_plausible(v, eq);
     return PX_OK;
   }
   return px_errorf(err, PX_ERUN,

@@ -1,8 +1,9 @@
 /* The fused right-hand side of the integrators (integ_internal.h), as public functions. */
 #include "integ_internal.h"
 
-void analytic_fused_init(analytic_fused *p, const cfg_station *s) {
-  p->I = s->I;
+void analytic_fused_init(analytic_fused *p, const cfg_vehicle *v) {
+  const cfg_station *s = &v->station[0];
+  p->I = v->hull.I;
   p->m1 = s->m1;
   p->kt = s->kt;
   p->k = s->k;
@@ -11,8 +12,8 @@ void analytic_fused_init(analytic_fused *p, const cfg_station *s) {
   p->Lt = s->Lt;
   p->alpha = s->alpha;
   p->d = s->d;
-  p->m1g = s->m1 * s->g;
-  p->mgL2 = s->m * s->g * 0.5 * s->L;
+  p->m1g = s->m1 * v->g;
+  p->mgL2 = v->hull.m * v->g * 0.5 * s->L;
   p->z1c = s->Lt * cos(s->alpha) + s->d;
   p->unilateral = s->tire == CFG_TIRE_UNILATERAL;
 }

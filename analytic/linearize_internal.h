@@ -17,28 +17,28 @@
 #include "analytic.h"
 
 /* K = -df/dq at q' = 0, row-major 2x2, N m/rad. */
-void analytic_static_stiffness(const cfg_station *s, const double q[2], double Y, double K[4]);
+void analytic_static_stiffness(const cfg_vehicle *v, const double q[2], double Y, double K[4]);
 
 /* State matrix of x' = (q', M^-1 f) about (q, q' = 0, Y), row-major 4x4,
  * x = (theta, phi, th', phi'), with an extra mass-proportional damping -c_extra q' added to
  * the accelerations (0 for the physical model). Uses M^-1 df/dq, which is the full derivative
  * of M^-1 f only where f = 0. */
-void analytic_static_state_matrix(const cfg_station *s, const double q[2], double Y, double c_extra,
+void analytic_static_state_matrix(const cfg_vehicle *v, const double q[2], double Y, double c_extra,
                                   double A[16]);
 
 /* Checks that every station field is finite and within the ranges of config.h that the
  * equations need (m, m1, I, kt, Lt, g > 0; k, ct, L, d >= 0). PX_EINPUT naming the field. */
-int analytic_check_station(const cfg_station *s, px_err *err);
+int analytic_check_station(const cfg_vehicle *v, px_err *err);
 
 /* release.c: the damped release from x (in/out) at *t (in/out) to t_max, BDF; PX_OK once
  * max |q'| < vel_tol and analytic_rest_distance < dist_tol; PX_ERUN (with err) when it does
  * not come to rest by t_max, fails, or *steps (in/out) reaches ANALYTIC_RELEASE_MAX_STEPS. */
 #define ANALYTIC_RELEASE_MAX_STEPS 200000L
-int analytic_release(const cfg_station *s, double Y0, double x[4], double *t, double t_max,
+int analytic_release(const cfg_vehicle *v, double Y0, double x[4], double *t, double t_max,
                      double dist_tol, double vel_tol, long *steps, px_err *err);
 
 /* max |K^-1 f(q, 0, Y0)| in rad, the Newton distance to rest; INFINITY unless K is positive
  * definite at q. */
-double analytic_rest_distance(const cfg_station *s, const double q[2], double Y0);
+double analytic_rest_distance(const cfg_vehicle *v, const double q[2], double Y0);
 
 #endif

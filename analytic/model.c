@@ -52,7 +52,8 @@ typedef struct kin {
   double bx, bz;       /* velocity-squared parts of x1'' and z1'' (0 without qd) */
 } kin;
 
-static void kinematics(const cfg_station *s, const double q[2], const double qd[2], kin *k) {
+static void kinematics(const cfg_vehicle *v, const double q[2], const double qd[2], kin *k) {
+  const cfg_station *s = &v->station[0];
   double th = q[0];
   k->st = sin(th);
   k->ct = cos(th);
@@ -76,24 +77,26 @@ static void kinematics(const cfg_station *s, const double q[2], const double qd[
 }
 
 /* M(q) from the inertia terms of eq. (1) and (4) */
-static void mass_matrix(const cfg_station *s, const kin *k, double M[4]) {
+static void mass_matrix(const cfg_vehicle *v, const kin *k, double M[4]) {
+  const cfg_station *s = &v->station[0];
   double c = s->m1 * s->Lt * (k->A * k->sb + k->B * k->cb);
-  M[0] = s->I + s->m1 * (k->A * k->A + k->B * k->B);
+  M[0] = v->hull.I + s->m1 * (k->A * k->A + k->B * k->B);
   M[1] = c;
   M[2] = c;
   M[3] = s->m1 * s->Lt * s->Lt;
 }
 
 /* f(q, q', Y): the terms of eq. (1) and (4) not multiplied by an acceleration, moved right */
-static void forces(const cfg_station *s, const kin *k, const double q[2], const double qd[2],
+static void forces(const cfg_vehicle *v, const kin *k, const double q[2], const double qd[2],
                    double Y, double f[2]) {
-  double F = analytic_tire_force(s, k->z1, Y); /* kt (Y - z1) = -kt (z1 - Y) of eq. (1), (4) */
+  const cfg_station *s = &v->station[0];
+  double F = analytic_tire_force(v, k->z1, Y); /* kt (Y - z1) = -kt (z1 - Y) of eq. (1), (4) */
   /* eq. (1): velocity parts of the m1 inertia moments, tyre, unsprung and sprung weight */
-  f[0] = -s->m1 * (k->bz * k->A + k->bx * k->B) + F * k->A - s->m1 * s->g * k->A -
-         s->m * s->g * 0.5 * s->L * k->ct;
+  f[0] = -s->m1 * (k->bz * k->A + k->bx * k->B) + F * k->A - s->m1 * v->g * k->A -
+         v->hull.m * v->g * 0.5 * s->L * k->ct;
   /* eq. (4): the same about the arm pivot, plus the torsion bar and its damper */
   f[1] = -s->m1 * s->Lt * (k->bz * k->sb + k->bx * k->cb) + F * s->Lt * k->sb -
-         s->m1 * s->g * s->Lt * k->sb - vehicle_torsion_spring(s->k, q[1]) -
+         s->m1 * v->g * s->Lt * k->sb - vehicle_torsion_spring(s->k, q[1]) -
          vehicle_torsion_damper(s->ct, qd[1]);
 }
 
@@ -104,68 +107,72 @@ static void solve2(const double M[4], const double f[2], double qdd[2]) {
   qdd[1] = (M[0] * f[1] - M[2] * f[0]) / det;
 }
 
-void analytic_wheel(const cfg_station *s, const double q[2], double *x1, double *z1) {
+void analytic_wheel(const cfg_vehicle *v, const double q[2], double *x1, double *z1) {
   kin k;
-  kinematics(s, q, NULL, &k);
+  kinematics(v, q, NULL, &k);
   if (x1) *x1 = k.x1; /* eq. (2) */
   if (z1) *z1 = k.z1; /* eq. (3) */
 }
 
-double analytic_tire_force(const cfg_station *s, double z1, double Y) {
+double analytic_tire_force(const cfg_vehicle *v, double z1, double Y) {
+  const cfg_station *s = &v->station[0];
   return vehicle_tire_force(s->kt, s->tire, Y - z1);
 }
 
-void analytic_mass_matrix(const cfg_station *s, const double q[2], double M[4]) {
+void analytic_mass_matrix(const cfg_vehicle *v, const double q[2], double M[4]) {
   kin k;
-  kinematics(s, q, NULL, &k);
-  mass_matrix(s, &k, M);
+  kinematics(v, q, NULL, &k);
+  mass_matrix(v, &k, M);
 }
 
-void analytic_forces(const cfg_station *s, const double q[2], const double qd[2], double Y,
+void analytic_forces(const cfg_vehicle *v, const double q[2], const double qd[2], double Y,
                      double f[2]) {
   kin k;
-  kinematics(s, q, qd, &k);
-  forces(s, &k, q, qd, Y, f);
+  kinematics(v, q, qd, &k);
+  forces(v, &k, q, qd, Y, f);
 }
 
-void analytic_accel(const cfg_station *s, const double q[2], const double qd[2], double Y,
+void analytic_accel(const cfg_vehicle *v, const double q[2], const double qd[2], double Y,
                     double qdd[2]) {
   kin k;
   double M[4], f[2];
-  kinematics(s, q, qd, &k);
-  mass_matrix(s, &k, M);
-  forces(s, &k, q, qd, Y, f);
+  kinematics(v, q, qd, &k);
+  mass_matrix(v, &k, M);
+  forces(v, &k, q, qd, Y, f);
   solve2(M, f, qdd);
 }
 
-double analytic_energy(const cfg_station *s, const double q[2], const double qd[2], double Y,
+double analytic_energy(const cfg_vehicle *v, const double q[2], const double qd[2], double Y,
                        double *T, double *V) {
+  const cfg_station *s = &v->station[0];
   kin k;
-  kinematics(s, q, NULL, &k);
+  kinematics(v, q, NULL, &k);
   double x1d = k.B * qd[0] + s->Lt * k.cb * qd[1];
   double z1d = k.A * qd[0] + s->Lt * k.sb * qd[1];
-  double t = 0.5 * s->I * qd[0] * qd[0] + 0.5 * s->m1 * (x1d * x1d + z1d * z1d);
-  double v = s->m * s->g * 0.5 * s->L * k.st + s->m1 * s->g * k.z1 +
+  double t = 0.5 * v->hull.I * qd[0] * qd[0] + 0.5 * s->m1 * (x1d * x1d + z1d * z1d);
+  double u = v->hull.m * v->g * 0.5 * s->L * k.st + s->m1 * v->g * k.z1 +
              vehicle_torsion_energy(s->k, q[1]) + vehicle_tire_energy(s->kt, s->tire, Y - k.z1);
   if (T) *T = t;
-  if (V) *V = v;
-  return t + v;
+  if (V) *V = u;
+  return t + u;
 }
 
-double analytic_power(const cfg_station *s, const double q[2], const double qd[2], double Y,
+double analytic_power(const cfg_vehicle *v, const double q[2], const double qd[2], double Y,
                       double Ydot) {
+  const cfg_station *s = &v->station[0];
   double z1;
-  analytic_wheel(s, q, NULL, &z1);
-  return -vehicle_torsion_damper(s->ct, qd[1]) * qd[1] + analytic_tire_force(s, z1, Y) * Ydot;
+  analytic_wheel(v, q, NULL, &z1);
+  return -vehicle_torsion_damper(s->ct, qd[1]) * qd[1] + analytic_tire_force(v, z1, Y) * Ydot;
 }
 
-void analytic_row(const cfg_station *s, double t, double Y, const double x[4],
+void analytic_row(const cfg_vehicle *v, double t, double Y, const double x[4],
                   double row[TR_NCOL]) {
+  const cfg_station *s = &v->station[0];
   kin k;
   double M[4], f[2], qdd[2];
-  kinematics(s, x, x + 2, &k); /* once for q'', x1, z1 and the tyre force */
-  mass_matrix(s, &k, M);
-  forces(s, &k, x, x + 2, Y, f);
+  kinematics(v, x, x + 2, &k); /* once for q'', x1, z1 and the tyre force */
+  mass_matrix(v, &k, M);
+  forces(v, &k, x, x + 2, Y, f);
   solve2(M, f, qdd);
   row[TR_T] = t;
   row[TR_Y] = Y;
@@ -177,7 +184,7 @@ void analytic_row(const cfg_station *s, double t, double Y, const double x[4],
   row[TR_PHI_DD] = qdd[1];
   row[TR_X1] = k.x1;
   row[TR_Z1] = k.z1;
-  row[TR_FT] = analytic_tire_force(s, k.z1, Y);
+  row[TR_FT] = analytic_tire_force(v, k.z1, Y);
   row[TR_TQ] = vehicle_torsion_torque(s->k, s->ct, x[1], x[3]);
   /* the station's point on the hull, x_p = L: z_p = x_p sin(theta), so
      a_z = x_p (theta'' cos(theta) - theta'^2 sin(theta)) (integ_emit scales it to [ride]) */

@@ -20,28 +20,30 @@
 
 /* ---------------------------------------------------------------- linearization */
 
-void analytic_static_stiffness(const cfg_station *s, const double q[2], double Y, double K[4]) {
+void analytic_static_stiffness(const cfg_vehicle *v, const double q[2], double Y, double K[4]) {
+  const cfg_station *s = &v->station[0];
   double th = q[0], beta = s->alpha + q[1] + th;
   double sb = sin(beta), cb = cos(beta);
   double A = s->Lt * sb + s->L * cos(th) + s->d * sin(th);
   double B = -s->L * sin(th) + s->d * cos(th) + s->Lt * cb;
   double z1;
-  analytic_wheel(s, q, NULL, &z1);
-  double F = analytic_tire_force(s, z1, Y);
+  analytic_wheel(v, q, NULL, &z1);
+  double F = analytic_tire_force(v, z1, Y);
   /* the tyre's dF/d(Y - z1): 0 while lifted off */
   double kt = vehicle_tire_stiffness(s->kt, s->tire, Y - z1);
-  double w = F - s->m1 * s->g; /* net upward force on the wheel, N */
-  K[0] = kt * A * A - w * B - s->m * s->g * 0.5 * s->L * sin(th);
+  double w = F - s->m1 * v->g; /* net upward force on the wheel, N */
+  K[0] = kt * A * A - w * B - v->hull.m * v->g * 0.5 * s->L * sin(th);
   K[1] = kt * A * s->Lt * sb - w * s->Lt * cb;
   K[2] = K[1];
   K[3] = kt * s->Lt * s->Lt * sb * sb - w * s->Lt * cb + s->k;
 }
 
-void analytic_static_state_matrix(const cfg_station *s, const double q[2], double Y, double c_extra,
+void analytic_static_state_matrix(const cfg_vehicle *v, const double q[2], double Y, double c_extra,
                                   double A[16]) {
+  const cfg_station *s = &v->station[0];
   double M[4], K[4];
-  analytic_mass_matrix(s, q, M);
-  analytic_static_stiffness(s, q, Y, K);
+  analytic_mass_matrix(v, q, M);
+  analytic_static_stiffness(v, q, Y, K);
   double det = M[0] * M[3] - M[1] * M[2];
   double Mi[4] = {M[3] / det, -M[1] / det, -M[2] / det, M[0] / det};
   memset(A, 0, 16 * sizeof *A);
@@ -57,21 +59,25 @@ void analytic_static_state_matrix(const cfg_station *s, const double q[2], doubl
   }
 }
 
-int analytic_check_station(const cfg_station *s, px_err *err) {
+int analytic_check_station(const cfg_vehicle *v, px_err *err) {
+  /* the paper's equations are one station's: another vehicle is refused, not run as station 0 */
+  int rc = cfg_check_vehicle_shape("analytic", v, err);
+  if (rc != PX_OK) return rc;
+  const cfg_station *s = &v->station[0];
   struct {
     const char *name;
     double v;
     int strict; /* 1: > 0, 0: >= 0 */
-  } f[] = {{"sprung_mass_kg", s->m, 1},
+  } f[] = {{"sprung_mass_kg", v->hull.m, 1},
            {"unsprung_mass_kg", s->m1, 1},
-           {"pitch_inertia_kgm2", s->I, 1},
+           {"pitch_inertia_kgm2", v->hull.I, 1},
            {"tire_stiffness_N_per_m", s->kt, 1},
            {"torsion_stiffness_Nm_per_rad", s->k, 0},
            {"torsion_damping_Nms_per_rad", s->ct, 0},
            {"hinge_to_station_m", s->L, 0},
            {"arm_length_m", s->Lt, 1},
            {"pivot_drop_m", s->d, 0},
-           {"gravity_m_per_s2", s->g, 1}};
+           {"gravity_m_per_s2", v->g, 1}};
   for (size_t i = 0; i < sizeof f / sizeof f[0]; i++) {
     if (!isfinite(f[i].v) || f[i].v < 0.0 || (f[i].strict && f[i].v == 0.0))
       return px_errorf(err, PX_EINPUT, "[station] %s: read %g; accepted: a finite number %s 0",
@@ -90,10 +96,10 @@ static int cmp_mode(const void *a, const void *b) {
   return (x->fn_hz > y->fn_hz) - (x->fn_hz < y->fn_hz);
 }
 
-int analytic_modes_compute(const cfg_station *s, const analytic_equilibrium *eq, analytic_modes *md,
+int analytic_modes_compute(const cfg_vehicle *v, const analytic_equilibrium *eq, analytic_modes *md,
                            px_err *err) {
-  if (!s || !eq || !md) return px_errorf(err, PX_EINPUT, "analytic_modes_compute: NULL argument");
-  int st = analytic_check_station(s, err);
+  if (!v || !eq || !md) return px_errorf(err, PX_EINPUT, "analytic_modes_compute: NULL argument");
+  int st = analytic_check_station(v, err);
   if (st != PX_OK) return st;
   if (!isfinite(eq->theta) || !isfinite(eq->phi) || !isfinite(eq->Y0))
     return px_errorf(err, PX_EINPUT,
@@ -102,7 +108,7 @@ int analytic_modes_compute(const cfg_station *s, const analytic_equilibrium *eq,
                      eq->theta, eq->phi, eq->Y0);
   memset(md, 0, sizeof *md);
   double q[2] = {eq->theta, eq->phi};
-  analytic_static_state_matrix(s, q, eq->Y0, 0.0, md->A);
+  analytic_static_state_matrix(v, q, eq->Y0, 0.0, md->A);
 
   double a[16], vr[16];
   memcpy(a, md->A, sizeof a);
@@ -120,7 +126,7 @@ int analytic_modes_compute(const cfg_station *s, const analytic_equilibrium *eq,
   /* stable: no eigenvalue with a positive real part beyond round-off, none at zero, and a
    * positive definite stiffness (so that ct = 0 counts as stable with real frequencies) */
   double K[4];
-  analytic_static_stiffness(s, q, eq->Y0, K);
+  analytic_static_stiffness(v, q, eq->Y0, K);
   int stable = K[0] > 0.0 && K[0] * K[3] - K[1] * K[2] > 0.0;
   for (int j = 0; j < 4; j++) {
     double mag = hypot(md->eig_re[j], md->eig_im[j]);

@@ -36,7 +36,7 @@
 #define REL_ATOL 1e-12
 
 typedef struct rel_user {
-  const cfg_station *s;
+  const cfg_vehicle *v;
   double Y0, c;
   char msg[256];
 } rel_user;
@@ -48,8 +48,9 @@ typedef struct rel_user {
  * stiff eigenvalues instead of ringing near the imaginary axis. C is positive semi-definite
  * everywhere (it only removes energy), and no entry of it is formed by a cancellation of
  * kt-sized terms. */
-static void spring_damping(const cfg_station *s, const double q[2], const double M[4],
+static void spring_damping(const cfg_vehicle *v, const double q[2], const double M[4],
                            double C[4]) {
+  const cfg_station *s = &v->station[0];
   double beta = s->alpha + q[1] + q[0];
   double J[2] = {s->Lt * sin(beta) + s->L * cos(q[0]) + s->d * sin(q[0]), s->Lt * sin(beta)};
   double det = M[0] * M[3] - M[1] * M[2];
@@ -67,9 +68,9 @@ static int rel_rhs(sunrealtype t, N_Vector y, N_Vector yd, void *user) {
   rel_user *p = user;
   const double *x = NV_DATA_S(y);
   double *dx = NV_DATA_S(yd), f[2], M[4], C[4];
-  analytic_forces(p->s, x, x + 2, p->Y0, f);
-  analytic_mass_matrix(p->s, x, M);
-  spring_damping(p->s, x, M, C);
+  analytic_forces(p->v, x, x + 2, p->Y0, f);
+  analytic_mass_matrix(p->v, x, M);
+  spring_damping(p->v, x, M, C);
   f[0] -= C[0] * x[2] + C[1] * x[3];
   f[1] -= C[2] * x[2] + C[3] * x[3];
   double det = M[0] * M[3] - M[1] * M[2];
@@ -89,32 +90,33 @@ static void rel_err(int code, const char *module, const char *function, char *ms
  * size of z1's terms (the lengths L + Lt + d), which acts through the same lever on the
  * smallest inertia of M (about det M / tr M). Below it no error test can pass, so the absolute
  * tolerances are kept above it: 1e-3 s of it on the rates, 1e-5 s^2 on the angles. */
-static double accel_noise(const cfg_station *s, const double q[2]) {
+static double accel_noise(const cfg_vehicle *v, const double q[2]) {
+  const cfg_station *s = &v->station[0];
   double M[4], arm = s->L + s->Lt + s->d;
-  analytic_mass_matrix(s, q, M);
+  analytic_mass_matrix(v, q, M);
   double mmin = (M[0] * M[3] - M[1] * M[2]) / (M[0] + M[3]);
   return 10.0 * DBL_EPSILON * (s->kt * arm * arm + s->k) / mmin;
 }
 
 /* Newton distance to rest, max |K^-1 f| in rad; INFINITY where K is not positive definite */
-double analytic_rest_distance(const cfg_station *s, const double q[2], double Y0) {
+double analytic_rest_distance(const cfg_vehicle *v, const double q[2], double Y0) {
   double K[4], f[2], zero[2] = {0.0, 0.0};
-  analytic_static_stiffness(s, q, Y0, K);
-  analytic_forces(s, q, zero, Y0, f);
+  analytic_static_stiffness(v, q, Y0, K);
+  analytic_forces(v, q, zero, Y0, f);
   double det = K[0] * K[3] - K[1] * K[2];
   if (!(K[0] > 0.0) || !(det > 0.0) || !isfinite(det)) return INFINITY;
   double d0 = (K[3] * f[0] - K[1] * f[1]) / det, d1 = (K[0] * f[1] - K[2] * f[0]) / det;
   return fmax(fabs(d0), fabs(d1));
 }
 
-int analytic_release(const cfg_station *s, double Y0, double x[4], double *t, double t_max,
+int analytic_release(const cfg_vehicle *v, double Y0, double x[4], double *t, double t_max,
                      double dist_tol, double vel_tol, long *steps, px_err *err) {
   SUNContext ctx = NULL;
   N_Vector y = NULL, atol = NULL;
   SUNMatrix A = NULL;
   SUNLinearSolver LS = NULL;
   void *mem = NULL;
-  rel_user user = {s, Y0, 2.0 * 2.0 * M_PI * 1.0, ""};
+  rel_user user = {v, Y0, 2.0 * 2.0 * M_PI * 1.0, ""};
   int rc = PX_ERUN, flag = 0;
   double dist = INFINITY;
   if (SUNContext_Create(NULL, &ctx) != 0 || !(y = N_VNew_Serial(4, ctx)) ||
@@ -126,7 +128,7 @@ int analytic_release(const cfg_station *s, double Y0, double x[4], double *t, do
   for (int i = 0; i < 4; i++)
     NV_DATA_S(y)[i] = x[i];
   if (!(atol = N_VNew_Serial(4, ctx))) goto cleanup;
-  double noise = accel_noise(s, x);
+  double noise = accel_noise(v, x);
   NV_DATA_S(atol)[0] = NV_DATA_S(atol)[1] = fmax(REL_ATOL, 1e-5 * noise);
   NV_DATA_S(atol)[2] = NV_DATA_S(atol)[3] = fmax(REL_ATOL, 1e-3 * noise);
   if (CVodeSetErrHandlerFn(mem, rel_err, &user) < 0 || CVodeInit(mem, rel_rhs, *t, y) < 0 ||
@@ -161,12 +163,12 @@ int analytic_release(const cfg_station *s, double Y0, double x[4], double *t, do
     for (int i = 0; i < 4; i++)
       x[i] = NV_DATA_S(y)[i];
     if (fmax(fabs(x[2]), fabs(x[3])) < vel_tol &&
-        (dist = analytic_rest_distance(s, x, Y0)) < dist_tol) {
+        (dist = analytic_rest_distance(v, x, Y0)) < dist_tol) {
       rc = PX_OK;
       goto cleanup;
     }
   }
-  dist = analytic_rest_distance(s, x, Y0);
+  dist = analytic_rest_distance(v, x, Y0);
   px_errorf(err, PX_ERUN,
             "equilibrium: the damped release from rebound did not come to rest within %.0f s: "
             "speeds %.3g and %.3g rad/s (accepted below %.3g), distance to rest %.3g rad "

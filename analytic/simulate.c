@@ -43,12 +43,12 @@ double integ_next_kink(integ_run *r, double t) {
 int integ_emit(integ_run *r, double t, const double x[4]) {
   double Y, row[TR_NCOL];
   terrain_eval(r->tr, t, &Y, NULL, &r->hint_row);
-  analytic_row(&r->c->station, t, Y, x, row);
+  analytic_row(&r->c->vehicle, t, Y, x, row);
   /* a_z is linear in x_p: the [ride] point (at the station, x_p / L = 1 exactly) */
-  row[TR_AZ] *= cfg_ride_point_x(r->c) / r->c->station.L;
+  row[TR_AZ] *= cfg_ride_point_x(r->c) / r->c->vehicle.station[0].L;
   /* the bilateral spring force, even when unilateral, so that lift-off shows */
-  tire_summary_add(&r->st->tire,
-                   vehicle_tire_force(r->c->station.kt, CFG_TIRE_BILATERAL, Y - row[TR_Z1]));
+  tire_summary_add(&r->st->tire, vehicle_tire_force(r->c->vehicle.station[0].kt, CFG_TIRE_BILATERAL,
+                                                    Y - row[TR_Z1]));
   return r->sink.fn(r->sink.user, row);
 }
 
@@ -60,6 +60,8 @@ static int check_inputs(const cfg_config *c, const terrain *tr, const double x0[
                      : !tr ? "terrain"
                      : !x0 ? "x0"
                            : "sink.fn");
+  int rc = cfg_check_vehicle_shape("analytic", &c->vehicle, err); /* one station, no load */
+  if (rc != PX_OK) return rc;
   const cfg_run *run = &c->run;
   const cfg_analytic *a = &c->analytic;
   if (!(run->duration_s > 0) || !isfinite(run->duration_s))
@@ -101,7 +103,7 @@ int analytic_simulate_opts(const cfg_config *c, const terrain *tr, const double 
   memset(&r, 0, sizeof r);
   r.c = c;
   r.tr = tr;
-  analytic_fused_init(&r.p, &c->station);
+  analytic_fused_init(&r.p, &c->vehicle);
   r.sink = sink;
   r.st = st;
   if (o)

@@ -47,7 +47,7 @@ static double max_diff(const double *a, const double *b, size_t n) {
 /* ---------------------------------------------------------------- the floor */
 
 /* Plain RK4 at step h (dividing 1 ms), kinks split, theta kept at each ms. */
-static long floor_rk4(const cfg_station *cs, const terrain *tr, const double x0[4], double T,
+static long floor_rk4(const cfg_vehicle *cs, const terrain *tr, const double x0[4], double T,
                       double h, double *theta, size_t nout) {
   analytic_fused p;
   analytic_fused_init(&p, cs);
@@ -113,7 +113,7 @@ int main(int argc, char **argv) {
   double Y0;
   terrain_eval(&tr, 0.0, &Y0, NULL, NULL);
   analytic_equilibrium eq;
-  if (analytic_equilibrium_solve(&c.station, Y0, &eq, &e)) {
+  if (analytic_equilibrium_solve(&c.vehicle, Y0, &eq, &e)) {
     fprintf(stderr, "bench_analytic: %s\n", e.msg);
     return PX_ERUN;
   }
@@ -140,7 +140,7 @@ int main(int argc, char **argv) {
   }
   double ref_wall = st.wall_s;
   long ref_steps = st.steps;
-  floor_rk4(&c.station, &tr, x0, c.run.duration_s, 1e-3 / 32, ref2, nout);
+  floor_rk4(&c.vehicle, &tr, x0, c.run.duration_s, 1e-3 / 32, ref2, nout);
   printf("reference: cvode-bdf rtol 1e-12 atol 1e-14 (%ld steps, %.3f s); against the floor "
          "rk4 at 1/32 ms: max |dtheta| = %.2e rad\n\n",
          ref_steps, ref_wall, max_diff(ref, ref2, nout));
@@ -154,7 +154,7 @@ int main(int argc, char **argv) {
     long nrhs = 0;
     for (int r = 0; r < repeats && r < 64; r++) {
       double t0 = px_now(), c0 = bench_cpu_now();
-      nrhs = floor_rk4(&c.station, &tr, x0, c.run.duration_s, fsteps[f], th, nout);
+      nrhs = floor_rk4(&c.vehicle, &tr, x0, c.run.duration_s, fsteps[f], th, nout);
       w[r] = px_now() - t0;
       cw[r] = bench_cpu_now() - c0;
     }

@@ -17,7 +17,7 @@
 #include <time.h>
 
 static double bare_loop(const cfg_config *c, long steps, double *cpu) {
-  const cfg_station *p = &c->station;
+  const cfg_vehicle *p = &c->vehicle;
   dInitODE2(0);
   dWorldID w = dWorldCreate();
   dWorldSetGravity(w, 0, 0, -p->g);
@@ -25,19 +25,20 @@ static double bare_loop(const cfg_config *c, long steps, double *cpu) {
   dWorldSetCFM(w, c->mbd.cfm);
   dBodyID b1 = dBodyCreate(w), b2 = dBodyCreate(w);
   dMass m;
-  double ic = p->I - 0.25 * p->m * p->L * p->L, ia = c->mbd.arm_inertia_kgm2;
-  dMassSetParameters(&m, p->m, 0, 0, 0, 0.25 * ic, ic, ic, 0, 0, 0);
+  double ic = p->hull.I - 0.25 * p->hull.m * p->station[0].L * p->station[0].L,
+         ia = c->mbd.arm_inertia_kgm2;
+  dMassSetParameters(&m, p->hull.m, 0, 0, 0, 0.25 * ic, ic, ic, 0, 0, 0);
   dBodySetMass(b1, &m);
-  dBodySetPosition(b1, 0.5 * p->L, 0, 0);
-  dMassSetParameters(&m, p->m1, 0, 0, 0, ia, ia, ia, 0, 0, 0);
+  dBodySetPosition(b1, 0.5 * p->station[0].L, 0, 0);
+  dMassSetParameters(&m, p->station[0].m1, 0, 0, 0, ia, ia, ia, 0, 0, 0);
   dBodySetMass(b2, &m);
-  dBodySetPosition(b2, p->L + 0.2, 0, -0.5);
+  dBodySetPosition(b2, p->station[0].L + 0.2, 0, -0.5);
   dJointID j1 = dJointCreateHinge(w, 0), j2 = dJointCreateHinge(w, 0);
   dJointAttach(j1, b1, 0);
   dJointSetHingeAnchor(j1, 0, 0, 0);
   dJointSetHingeAxis(j1, 0, -1, 0);
   dJointAttach(j2, b2, b1);
-  dJointSetHingeAnchor(j2, p->L, 0, -p->d);
+  dJointSetHingeAnchor(j2, p->station[0].L, 0, -p->station[0].d);
   dJointSetHingeAxis(j2, 0, -1, 0);
   double t0 = px_now(), c0 = bench_cpu_now();
   for (long i = 0; i < steps; i++)

@@ -55,7 +55,7 @@ static int settle_json(const cli_spec *spec, int with_modes, int argc, char **ar
   analytic_modes md;
   cli_out out = {0};
   rc = run_settle(&c, &tr, &eq, &err);
-  if (!rc && with_modes) rc = analytic_modes_compute(&c.station, &eq, &md, &err);
+  if (!rc && with_modes) rc = analytic_modes_compute(&c.vehicle, &eq, &md, &err);
   if (rc) goto cleanup;
   if (eq.implausible) px_eprintf("pitchx: warning: %s\n", eq.note);
   rc = cli_out_open(&out, a.out, &err);

@@ -6,18 +6,20 @@
  * keys a person types carry their unit in the name (rebound_angle_deg is read in degrees and
  * stored here in radians).
  *
- * Symbol table, paper (Section 3, Table 1) -> config key -> field:
- *   m    sprung mass                        [station] sprung_mass_kg              station.m
- *   m1   unsprung mass (point, wheel centre)[station] unsprung_mass_kg            station.m1
- *   I    sprung pitch inertia about hinge O [station] pitch_inertia_kgm2          station.I
- *   kt   tyre vertical stiffness            [station] tire_stiffness_N_per_m      station.kt
- *   k    torsion bar stiffness              [station] torsion_stiffness_Nm_per_rad station.k
- *   ct   torsion bar viscous damping        [station] torsion_damping_Nms_per_rad station.ct
- *   L    hinge O to arm pivot, along body   [station] hinge_to_station_m          station.L
- *   Lt   road arm length                    [station] arm_length_m                station.Lt
- *   alpha rebound angle from vertical       [station] rebound_angle_deg           station.alpha
- *   d    arm pivot drop below the body line [station] pivot_drop_m                station.d
- *   g    gravity                            [station] gravity_m_per_s2            station.g
+ * Symbol table, paper (Section 3, Table 1) -> config key -> field of cfg_config (the vehicle
+ * as data: the hull, station[0], and the gravity; docs/config.md, "The vehicle"):
+ *   m    sprung mass                        [station] sprung_mass_kg         vehicle.hull.m
+ *   I    sprung pitch inertia about hinge O [station] pitch_inertia_kgm2     vehicle.hull.I
+ *   m1   unsprung mass (point, wheel centre)[station] unsprung_mass_kg       vehicle.station[0].m1
+ *   kt   tyre vertical stiffness            [station] tire_stiffness_N_per_m vehicle.station[0].kt
+ *   k    torsion bar stiffness              [station] torsion_stiffness_Nm_per_rad  ...station[0].k
+ *   ct   torsion bar viscous damping        [station] torsion_damping_Nms_per_rad   ...station[0].ct
+ *   L    hinge O to arm pivot, along body   [station] hinge_to_station_m     vehicle.station[0].L
+ *   Lt   road arm length                    [station] arm_length_m           vehicle.station[0].Lt
+ *   alpha rebound angle from vertical       [station] rebound_angle_deg      ...station[0].alpha
+ *   d    arm pivot drop below the body line [station] pivot_drop_m           vehicle.station[0].d
+ *   g    gravity                            [station] gravity_m_per_s2       vehicle.g
+ *        tyre contact law                   [station] tire_contact           ...station[0].tire
  */
 #ifndef PITCHX_CONFIG_H
 #define PITCHX_CONFIG_H
@@ -38,21 +40,82 @@ typedef enum cfg_tire {
   CFG_TIRE_UNILATERAL = 1 /* the tyre only pushes; lift-off located as events */
 } cfg_tire;
 
+/* The vehicle (docs/config.md, "The vehicle"): a hull, its stations, and the external loads on
+ * it. Today's config describes the paper's one station and its hull: the [station] section
+ * fills hull and station[0] (nstation = 1, nload = 0), and cfg_check_vehicle refuses any
+ * other shape, so an engine that needs one station can rely on it. The enums hold one kind
+ * each today; each is where a new kind is added (a free hull, a hydro-gas strut). */
+
+typedef enum cfg_support {
+  CFG_SUPPORT_HINGE_O = 0 /* the paper's: the hull pitches about a hinge fixed at O */
+} cfg_support;
+
+typedef struct cfg_hull {
+  cfg_support support; /* how the hull is held (default CFG_SUPPORT_HINGE_O) */
+  double m;            /* sprung mass, kg, > 0; its centre of mass is at L/2 of station[0] in
+                          the paper's model (the uniform hull from O to the station) */
+  double I;            /* sprung pitch inertia about the hinge O, kg m^2, > m (L/2)^2 */
+  int I_assumed;       /* 1 when pitch_inertia_kgm2 was omitted and I = m L^2 / 3 was assumed */
+} cfg_hull;
+
+typedef enum cfg_element {
+  CFG_ELEMENT_TORSION_BAR = 0 /* torsion bar with a viscous damper: T = -(k phi + ct phi') */
+} cfg_element;
+
 typedef struct cfg_station {
-  double m;      /* sprung mass, kg, > 0 */
-  double m1;     /* unsprung mass at the wheel centre, kg, > 0 */
-  double I;      /* sprung pitch inertia about the hinge O, kg m^2, > m (L/2)^2 */
-  int I_assumed; /* 1 when pitch_inertia_kgm2 was omitted and I = m L^2 / 3 was assumed */
+  /* position on the hull */
+  double L; /* hinge O to the arm pivot along the body, m, > 0 */
+  double d; /* arm pivot drop below the body line, m, >= 0 */
+  /* arm */
+  double Lt;    /* road arm length, m, > 0 */
+  double alpha; /* rebound angle of the arm from the vertical, rad, in (0, pi/2) */
+  /* wheel */
+  double m1; /* unsprung mass at the wheel centre, kg, > 0 */
+  /* tyre */
   double kt;     /* tyre vertical stiffness, N/m, > 0 */
-  double k;      /* torsion bar stiffness, N m/rad, > 0 */
-  double ct;     /* torsion bar damping, N m s/rad, >= 0 */
-  double L;      /* hinge to arm pivot along the body, m, > 0 */
-  double Lt;     /* road arm length, m, > 0 */
-  double alpha;  /* rebound angle of the arm from the vertical, rad, in (0, pi/2) */
-  double d;      /* arm pivot drop below the body line, m, >= 0 */
-  double g;      /* gravity, m/s^2, > 0 (default 9.80665) */
   cfg_tire tire; /* tyre contact law (default bilateral) */
+  /* suspension element between hull and arm */
+  cfg_element element; /* its kind (default CFG_ELEMENT_TORSION_BAR) */
+  double k;            /* torsion bar stiffness, N m/rad, > 0 */
+  double ct;           /* torsion bar damping, N m s/rad, >= 0 */
 } cfg_station;
+
+/* An external load on the hull. No engine applies one yet: cfg_check_vehicle refuses every
+ * load (an unknown kind as unknown, a known kind as not yet applied), so nload is 0 in every
+ * config that runs. The fields are the ones each kind needs. */
+typedef enum cfg_load_kind {
+  CFG_LOAD_RECOIL_PULSE = 1, /* a gun's recoil: a force pulse along the bore */
+  CFG_LOAD_CRANE_PAYLOAD = 2 /* a crane's payload: a mass hung from a point of the hull */
+} cfg_load_kind;
+
+typedef struct cfg_ext_load {
+  cfg_load_kind kind;
+  double x_m; /* where it acts along the hull from the hinge O, m */
+  double z_m; /* and its height above the body line, m */
+  union {
+    struct {
+      double peak_N;     /* peak force, N, along the bore (towards -x at elevation 0) */
+      double elev_rad;   /* bore elevation above the body line, rad */
+      double start_s;    /* time of the shot after settlement, s */
+      double duration_s; /* pulse length, s */
+    } recoil;
+    struct {
+      double mass_kg; /* the payload's mass, kg */
+    } crane;
+  } u;
+} cfg_ext_load;
+
+#define CFG_STATION_MAX 8 /* stations a cfg_vehicle can hold */
+#define CFG_LOAD_MAX 4    /* external loads a cfg_vehicle can hold */
+
+typedef struct cfg_vehicle {
+  cfg_hull hull;
+  double g;     /* gravity acting on the vehicle, m/s^2, > 0 (default 9.80665) */
+  int nstation; /* stations in use, station[0..nstation); 1 (the paper's) */
+  cfg_station station[CFG_STATION_MAX];
+  int nload; /* external loads, load[0..nload); 0 */
+  cfg_ext_load load[CFG_LOAD_MAX];
+} cfg_vehicle;
 
 /* ---------------------------------------------------------------- run settings */
 
@@ -219,10 +282,10 @@ extern const char *const cfg_mj_integrator_names[3];
 
 /* The whole resolved configuration. */
 typedef struct cfg_config {
-  char name[256];    /* preset name, or the file's base name without ".ini" */
-  char source[4096]; /* "preset paper", or the path of the INI file as given */
-  char dir[4096];    /* folder relative paths are resolved against ("." for presets) */
-  cfg_station station;
+  char name[256];      /* preset name, or the file's base name without ".ini" */
+  char source[4096];   /* "preset paper", or the path of the INI file as given */
+  char dir[4096];      /* folder relative paths are resolved against ("." for presets) */
+  cfg_vehicle vehicle; /* [station]: the hull and station[0] */
   cfg_run run;
   cfg_analytic analytic;
   cfg_mbd mbd;
@@ -251,12 +314,20 @@ double cfg_ride_point_x(const cfg_config *c);
  * hand (cfg_load checks each value as it reads it). An unknown or non-numeric key is PX_EINPUT. */
 int cfg_check_number(const char *who, const char *section, const char *key, double v, px_err *err);
 
-/* Every [station] value an engine reads (m, m1, L, I, kt, k, ct, Lt, alpha, d, g) against the
- * key table's range (cfg_check_number, messages "who: [station] KEY: read V; accepted: ..."),
- * then the one bound that joins two keys: the hull's inertia about its centre of mass must be
- * positive, I > m (L/2)^2. For an engine that checks a cfg_config filled by hand; the first
- * value out of range is PX_EINPUT. */
-int cfg_check_station(const char *who, const cfg_station *p, px_err *err);
+/* The shape of the vehicle today's engines can run: one station (nstation = 1), the hull on
+ * its hinge at O, a torsion bar with damper, no external load (each engine checks the tyre
+ * law it knows). Anything
+ * else is PX_EINPUT with one line "who: vehicle ...: read ...; accepted: ...": a count of
+ * stations other than 1 is refused here rather than station 0 used alone; a load of an
+ * unknown kind is refused as unknown, one of a known kind as not yet applied by any engine. */
+int cfg_check_vehicle_shape(const char *who, const cfg_vehicle *v, px_err *err);
+
+/* cfg_check_vehicle_shape, then every [station] value an engine reads (hull m and I, station
+ * m1, L, kt, k, ct, Lt, alpha, d, and g) against the key table's range (cfg_check_number,
+ * messages "who: [station] KEY: read V; accepted: ..."), then the one bound that joins two
+ * keys: the hull's inertia about its centre of mass must be positive, I > m (L/2)^2. For an
+ * engine that checks a cfg_config filled by hand; the first value out of range is PX_EINPUT. */
+int cfg_check_vehicle(const char *who, const cfg_vehicle *v, px_err *err);
 
 /* The number of [mbd] step_s steps in one output interval 1/output_hz when that is a whole
  * number, within 1e-9 relative; 0 when it is not (or either value is not positive and finite).

@@ -42,27 +42,28 @@ const int cfg_nsections = (int)(sizeof cfg_sections / sizeof cfg_sections[0]);
 const cfg_key cfg_keys[] = {
     /* [station]: Section 5 of the paper; all required except I, g and the tyre law */
     /* the physical ranges and the reason for each bound: docs/config.md, "Physical ranges" */
-    NUM("station", "sprung_mass_kg", station.m, "kg", 1, 1e7, 0, 0, 1, "", "sprung mass m"),
-    NUM("station", "unsprung_mass_kg", station.m1, "kg", 0.1, 1e6, 0, 0, 1, "",
+    NUM("station", "sprung_mass_kg", vehicle.hull.m, "kg", 1, 1e7, 0, 0, 1, "", "sprung mass m"),
+    NUM("station", "unsprung_mass_kg", vehicle.station[0].m1, "kg", 0.1, 1e6, 0, 0, 1, "",
         "unsprung mass m1, a point mass at the wheel centre"),
-    NUM("station", "pitch_inertia_kgm2", station.I, "kg m^2", 1e-3, 1e12, 0, 0, 0, "",
+    NUM("station", "pitch_inertia_kgm2", vehicle.hull.I, "kg m^2", 1e-3, 1e12, 0, 0, 0, "",
         "sprung pitch inertia about the hinge O; > m (L/2)^2; omitted: m L^2/3 assumed"),
-    NUM("station", "tire_stiffness_N_per_m", station.kt, "N/m", 1e3, 1e11, 0, 0, 1, "",
+    NUM("station", "tire_stiffness_N_per_m", vehicle.station[0].kt, "N/m", 1e3, 1e11, 0, 0, 1, "",
         "tyre vertical stiffness kt"),
-    NUM("station", "torsion_stiffness_Nm_per_rad", station.k, "N m/rad", 1, 1e9, 0, 0, 1, "",
-        "torsion bar stiffness k"),
-    NUM("station", "torsion_damping_Nms_per_rad", station.ct, "N m s/rad", 0, 1e6, 0, 0, 1, "",
-        "torsion bar viscous damping ct"),
-    NUM("station", "hinge_to_station_m", station.L, "m", 0.01, 100, 0, 0, 1, "",
+    NUM("station", "torsion_stiffness_Nm_per_rad", vehicle.station[0].k, "N m/rad", 1, 1e9, 0, 0, 1,
+        "", "torsion bar stiffness k"),
+    NUM("station", "torsion_damping_Nms_per_rad", vehicle.station[0].ct, "N m s/rad", 0, 1e6, 0, 0,
+        1, "", "torsion bar viscous damping ct"),
+    NUM("station", "hinge_to_station_m", vehicle.station[0].L, "m", 0.01, 100, 0, 0, 1, "",
         "hinge O to the arm pivot along the body, L"),
-    NUM("station", "arm_length_m", station.Lt, "m", 0.01, 10, 0, 0, 1, "", "road arm length Lt"),
-    {"station", "rebound_angle_deg", CFG_K_DEG, OFF(station.alpha), "deg", 0, 90, 1, 1, 1, NULL, 0,
-     "", "rebound angle alpha of the arm from the vertical (stored in radians)"},
-    NUM("station", "pivot_drop_m", station.d, "m", 0, 10, 0, 0, 1, "",
+    NUM("station", "arm_length_m", vehicle.station[0].Lt, "m", 0.01, 10, 0, 0, 1, "",
+        "road arm length Lt"),
+    {"station", "rebound_angle_deg", CFG_K_DEG, OFF(vehicle.station[0].alpha), "deg", 0, 90, 1, 1,
+     1, NULL, 0, "", "rebound angle alpha of the arm from the vertical (stored in radians)"},
+    NUM("station", "pivot_drop_m", vehicle.station[0].d, "m", 0, 10, 0, 0, 1, "",
         "arm pivot drop d below the body line"),
-    NUM("station", "gravity_m_per_s2", station.g, "m/s^2", 0.1, 100, 0, 0, 0, "9.80665",
+    NUM("station", "gravity_m_per_s2", vehicle.g, "m/s^2", 0.1, 100, 0, 0, 0, "9.80665",
         "gravity g"),
-    ENUM("station", "tire_contact", station.tire, tire_names, "bilateral",
+    ENUM("station", "tire_contact", vehicle.station[0].tire, tire_names, "bilateral",
          "bilateral: the paper's linear spring; unilateral: the tyre only pushes"),
 
     /* [run] */
@@ -315,7 +316,44 @@ int cfg_check_number(const char *who, const char *section, const char *key, doub
                    shown, acc);
 }
 
-int cfg_check_station(const char *who, const cfg_station *p, px_err *err) {
+int cfg_check_vehicle_shape(const char *who, const cfg_vehicle *v, px_err *err) {
+  if (v->nstation != 1)
+    return px_errorf(err, PX_EINPUT,
+                     "%s: vehicle: read %d stations; accepted: 1 (the [station] section's; no "
+                     "engine runs several stations yet)",
+                     who, v->nstation);
+  if (v->hull.support != CFG_SUPPORT_HINGE_O)
+    return px_errorf(err, PX_EINPUT,
+                     "%s: vehicle hull: read support kind %d; accepted: %d (the hinge at O)", who,
+                     (int)v->hull.support, (int)CFG_SUPPORT_HINGE_O);
+  const cfg_station *s = &v->station[0];
+  if (s->element != CFG_ELEMENT_TORSION_BAR)
+    return px_errorf(err, PX_EINPUT,
+                     "%s: vehicle station 1: read suspension element kind %d; accepted: %d (the "
+                     "torsion bar with damper)",
+                     who, (int)s->element, (int)CFG_ELEMENT_TORSION_BAR);
+  if (v->nload < 0 || v->nload > CFG_LOAD_MAX)
+    return px_errorf(err, PX_EINPUT, "%s: vehicle: read %d external loads; accepted: 0", who,
+                     v->nload);
+  for (int i = 0; i < v->nload; i++) {
+    cfg_load_kind kind = v->load[i].kind;
+    if (kind != CFG_LOAD_RECOIL_PULSE && kind != CFG_LOAD_CRANE_PAYLOAD)
+      return px_errorf(err, PX_EINPUT,
+                       "%s: vehicle load %d: read unknown kind %d; accepted: %d (recoil pulse), "
+                       "%d (crane payload)",
+                       who, i + 1, (int)kind, (int)CFG_LOAD_RECOIL_PULSE,
+                       (int)CFG_LOAD_CRANE_PAYLOAD);
+    return px_errorf(err, PX_EINPUT,
+                     "%s: vehicle load %d: read a %s; accepted: no external load (no engine "
+                     "applies one yet)",
+                     who, i + 1, kind == CFG_LOAD_RECOIL_PULSE ? "recoil pulse" : "crane payload");
+  }
+  return PX_OK;
+}
+
+int cfg_check_vehicle(const char *who, const cfg_vehicle *v, px_err *err) {
+  int rc = cfg_check_vehicle_shape(who, v, err);
+  if (rc != PX_OK) return rc;
   static const char *const keys[] = {"sprung_mass_kg",
                                      "unsprung_mass_kg",
                                      "hinge_to_station_m",
@@ -327,16 +365,18 @@ int cfg_check_station(const char *who, const cfg_station *p, px_err *err) {
                                      "rebound_angle_deg",
                                      "pivot_drop_m",
                                      "gravity_m_per_s2"};
-  const double vals[] = {p->m, p->m1, p->L, p->I, p->kt, p->k, p->ct, p->Lt, p->alpha, p->d, p->g};
+  const cfg_hull *h = &v->hull;
+  const cfg_station *p = &v->station[0];
+  const double vals[] = {h->m, p->m1, p->L, h->I, p->kt, p->k, p->ct, p->Lt, p->alpha, p->d, v->g};
   for (size_t i = 0; i < sizeof keys / sizeof keys[0]; i++) {
-    int rc = cfg_check_number(who, "station", keys[i], vals[i], err);
+    rc = cfg_check_number(who, "station", keys[i], vals[i], err);
     if (rc != PX_OK) return rc;
   }
-  if (!(p->I > p->m * 0.25 * p->L * p->L))
+  if (!(h->I > h->m * 0.25 * p->L * p->L))
     return px_errorf(err, PX_EINPUT,
                      "%s: [station] pitch_inertia_kgm2: read %.17g; accepted: > m (L/2)^2 = "
                      "%.17g kg m^2 (the hull needs a positive inertia about its centre of mass)",
-                     who, p->I, p->m * 0.25 * p->L * p->L);
+                     who, h->I, h->m * 0.25 * p->L * p->L);
   return PX_OK;
 }
 

@@ -427,7 +427,8 @@ static int run_length(loader *L, px_err *err) {
 
 static int finish(loader *L, px_err *err) {
   cfg_config *c = L->c;
-  cfg_station *s = &c->station;
+  cfg_hull *h = &c->vehicle.hull;
+  const cfg_station *s = &c->vehicle.station[0];
 
   char missing[768] = "";
   for (int i = 0; i < cfg_nkeys; i++) {
@@ -448,12 +449,12 @@ static int finish(loader *L, px_err *err) {
    * gravity, at L/2, stays positive (parallel axes) */
   int iI = key_index("station", "pitch_inertia_kgm2");
   if (L->from[iI] == FROM_NONE) {
-    s->I = s->m * s->L * s->L / 3.0;
-    s->I_assumed = 1;
+    h->I = h->m * s->L * s->L / 3.0;
+    h->I_assumed = 1;
   } else {
-    double bound = s->m * (s->L / 2) * (s->L / 2);
-    s->I_assumed = 0;
-    if (!(s->I > bound))
+    double bound = h->m * (s->L / 2) * (s->L / 2);
+    h->I_assumed = 0;
+    if (!(h->I > bound))
       return key_fail(L, iI, err,
                       "[station] pitch_inertia_kgm2: read '%s'; accepted: a finite number > "
                       "m (L/2)^2 = %.17g kg m^2 (the centre of gravity is at L/2, so the "
@@ -463,14 +464,14 @@ static int finish(loader *L, px_err *err) {
   /* the ride point lies on the hull: at most twice its length from the hinge, the length
    * being L or that of a uniform body of inertia I about its end, sqrt(3 I / m) (P grows as
    * x^2: x = 1e6 m gave 1.4e13 W) */
-  double hull = fmax(s->L, sqrt(3.0 * s->I / s->m));
+  double hull = fmax(s->L, sqrt(3.0 * h->I / h->m));
   int ipx = key_index("ride", "point_x_m");
   if (!(c->ride.point_x_m <= 2.0 * hull))
     return key_fail(L, ipx, err,
                     "[ride] point_x_m: read '%s', off the hull; accepted: 0 (the station, x = "
                     "L) to %.6g m, twice the hull length max(L, sqrt(3 I / m)) = %.6g m (L = "
                     "%.6g m, I = %.6g kg m^2, m = %.6g kg)",
-                    L->text[ipx], 2.0 * hull, hull, s->L, s->I, s->m);
+                    L->text[ipx], 2.0 * hull, hull, s->L, h->I, h->m);
 
   int iprof = key_index("terrain", "profile"), ifile = key_index("terrain", "file");
   int csv = c->terrain.profile == CFG_PROF_CSV;
@@ -497,8 +498,7 @@ static int finish(loader *L, px_err *err) {
    * unilateral paper-knm fails three default gates against the analytic model (theta'' NRMSE
    * 1.88 %), at 0.25 ms it passes all 19 (docs/mujoco.md, "Step") */
   int imj = key_index("mujoco", "step_s");
-  if (L->from[imj] == FROM_NONE && c->station.tire == CFG_TIRE_UNILATERAL)
-    c->mujoco.step_s = 2.5e-4;
+  if (L->from[imj] == FROM_NONE && s->tire == CFG_TIRE_UNILATERAL) c->mujoco.step_s = 2.5e-4;
 
   int imin = key_index("terrain", "iso_n_min_cpm"), imax = key_index("terrain", "iso_n_max_cpm");
   if (!(c->terrain.iso_n_max_cpm > c->terrain.iso_n_min_cpm)) {
@@ -540,11 +540,15 @@ static int finish(loader *L, px_err *err) {
                     "step; accepted: duration_s >= %.17g s (half an output period)",
                     L->text[idur], c->run.output_hz, 0.5 / c->run.output_hz);
 
-  if (s->I_assumed)
+  /* the [station] section fills the hull and station[0], so this holds for every config
+   * read; checked so that a vehicle of another shape is refused here, not run as station 0 */
+  if (cfg_check_vehicle_shape(L->name, &c->vehicle, err) != PX_OK) return PX_EINPUT;
+
+  if (h->I_assumed)
     cfg_warn(c,
              "pitch_inertia_kgm2 not given: assumed I = m L^2/3 = %.6g kg m^2 (uniform body "
              "about its end)",
-             s->I);
+             h->I);
   if (s->k < 1000.0)
     cfg_warn(c,
              "torsion_stiffness_Nm_per_rad = %.6g N m/rad, like the 10.05 printed in the paper, "

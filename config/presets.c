@@ -7,18 +7,24 @@
 #include <string.h>
 
 double cfg_ride_point_x(const cfg_config *c) {
-  return c->ride.point_x_m > 0 ? c->ride.point_x_m : c->station.L;
+  return c->ride.point_x_m > 0 ? c->ride.point_x_m : c->vehicle.station[0].L;
 }
 
 void cfg_defaults(cfg_config *c) {
   memset(c, 0, sizeof *c);
   strcpy(c->dir, ".");
-  cfg_station *s = &c->station;
-  s->m = s->m1 = s->I = s->kt = s->k = s->ct = NAN;
+  cfg_vehicle *v = &c->vehicle; /* the paper's: one station on a hinged hull, no load */
+  v->hull.support = CFG_SUPPORT_HINGE_O;
+  v->hull.m = v->hull.I = NAN;
+  v->hull.I_assumed = 0;
+  v->g = 9.80665;
+  v->nstation = 1;
+  v->nload = 0;
+  cfg_station *s = &v->station[0];
+  s->m1 = s->kt = s->k = s->ct = NAN;
   s->L = s->Lt = s->alpha = s->d = NAN;
-  s->I_assumed = 0;
-  s->g = 9.80665;
   s->tire = CFG_TIRE_BILATERAL;
+  s->element = CFG_ELEMENT_TORSION_BAR;
 
   c->run.duration_s = 30.0;
   c->run.output_hz = 1000.0;

@@ -102,7 +102,7 @@ static int take(actx *x, pend *P, double t, long kn, long k, double hprop, int w
   P->a[1] = (rph - eng[1]) / h;
   if (k >= 0 || want_az) P->az = (mbd_point_vz(s, x->xp) - vz0) / h;
   if (k < 0) return PX_OK;
-  const cfg_station *p = &s->p;
+  const cfg_station *p = &s->v.station[0];
   double *row = P->row;
   row[TR_T] = t;
   row[TR_Y] = Y;

@@ -57,7 +57,7 @@ typedef struct mbd_body {
 /* An assembled station: world, two bodies, two hinges, the forces' parameters, the time. */
 typedef struct mbd_station mbd_station;
 
-/* Validates c->station and c->mbd (PX_EINPUT naming the key) and assembles the station in the
+/* Validates c->vehicle (one station: cfg_check_vehicle) and c->mbd (PX_EINPUT naming the key) and assembles the station in the
  * rebound pose at t = 0. The terrain is borrowed and must outlive the station. Initializes ODE
  * (dInitODE2, reference counted) and installs ODE error, debug and message handlers that
  * return here instead of exiting or aborting. */

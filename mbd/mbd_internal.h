@@ -8,7 +8,7 @@
 #include <setjmp.h>
 
 struct mbd_station {
-  cfg_station p;     /* parameters as given */
+  cfg_vehicle v;     /* the vehicle as given (one station: cfg_check_vehicle) */
   cfg_mbd e;         /* engine settings */
   const terrain *tr; /* borrowed */
   size_t hint;       /* terrain segment cache */

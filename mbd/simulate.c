@@ -26,7 +26,7 @@ typedef struct run_arg {
 
 static int run_fn(mbd_station *s, void *argp) {
   run_arg *a = argp;
-  const cfg_station *p = &s->p;
+  const cfg_station *p = &s->v.station[0];
   double h = s->e.step_s, hz = a->c->run.output_hz;
   size_t hint = 0;
   double xp = mbd_point_x(s, a->c);

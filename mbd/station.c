@@ -83,7 +83,7 @@ int mbd__guard(mbd_station *s, int (*fn)(mbd_station *, void *), void *arg, px_e
  * for them), for a caller that fills a cfg_config by hand; plus the one bound that joins two
  * keys: the hull's inertia about its centre of mass must be positive. */
 static int check_input(const cfg_config *c, px_err *err) {
-  int rc0 = cfg_check_station("mbd", &c->station, err); /* [station]: config's own check */
+  int rc0 = cfg_check_vehicle("mbd", &c->vehicle, err); /* [station]: config's own check */
   if (rc0 != PX_OK) return rc0;
   const cfg_mbd *e = &c->mbd;
   static const char *const mbd_keys[] = {
@@ -101,9 +101,9 @@ static int check_input(const cfg_config *c, px_err *err) {
 
 static int assemble(mbd_station *s, void *arg) {
   (void)arg;
-  const cfg_station *p = &s->p;
+  const cfg_station *p = &s->v.station[0];
   s->world = dWorldCreate();
-  dWorldSetGravity(s->world, 0, 0, -p->g);
+  dWorldSetGravity(s->world, 0, 0, -s->v.g);
   dWorldSetERP(s->world, s->e.erp);
   dWorldSetCFM(s->world, s->e.cfm);
   dWorldSetQuickStepNumIterations(s->world, s->e.quick_iterations);
@@ -112,8 +112,9 @@ static int assemble(mbd_station *s, void *arg) {
   /* hull: pitch inertia about its own centre of mass by parallel axes; a box-like hull has
    * about the same inertia in yaw and a quarter of it in roll (never excited: it stays planar) */
   dMass mh;
-  double ic = p->I - p->m * 0.25 * p->L * p->L;
-  dMassSetParameters(&mh, p->m, 0, 0, 0, 0.25 * ic, ic, ic, 0, 0, 0);
+  const cfg_hull *h = &s->v.hull;
+  double ic = h->I - h->m * 0.25 * p->L * p->L;
+  dMassSetParameters(&mh, h->m, 0, 0, 0, 0.25 * ic, ic, ic, 0, 0, 0);
   s->hull = dBodyCreate(s->world);
   dBodySetMass(s->hull, &mh);
   dBodySetPosition(s->hull, 0.5 * p->L, 0, 0);
@@ -154,7 +155,7 @@ int mbd_create(const cfg_config *c, const terrain *tr, mbd_station **out, px_err
 
   mbd_station *s = calloc(1, sizeof *s);
   if (!s) return px_errorf(err, PX_ERUN, "mbd_create: out of memory");
-  s->p = c->station;
+  s->v = c->vehicle;
   s->e = c->mbd;
   s->tr = tr;
   if (!dInitODE2(0)) {
@@ -247,6 +248,7 @@ static int joint_check(const mbd_station *s) {
 }
 
 int mbd__step_h(mbd_station *s, double t, double h, px_err *err) {
+  const cfg_station *p = &s->v.station[0];
   double Y;
   if (s->hold_y)
     Y = s->y0;
@@ -262,11 +264,11 @@ int mbd__step_h(mbd_station *s, double t, double h, px_err *err) {
     thd = dJointGetHingeAngleRate(s->hinge_o);
     phic = phid + 0.5 * s->last_h * s->last_a[1];
   }
-  dJointAddHingeTorque(s->hinge_p, vehicle_torsion_torque(s->p.k, s->p.ct, s->phi, phic));
+  dJointAddHingeTorque(s->hinge_p, vehicle_torsion_torque(p->k, p->ct, s->phi, phic));
 
   /* tyre: vertical spring between the wheel centre and the ground under it */
   double z1 = dBodyGetPosition(s->arm)[2] - s->w_reb[2];
-  double F = vehicle_tire_force(s->p.kt, s->p.tire, Y - z1);
+  double F = vehicle_tire_force(p->kt, p->tire, Y - z1);
   dBodyAddForce(s->arm, 0, 0, F);
 
   s->stepping = 1;
@@ -427,7 +429,7 @@ double mbd_point_vz(const mbd_station *s, double x_p_m) {
   /* the hull's body frame is the world frame of the rebound pose, origin at the centre of
      mass (L/2, 0, 0): the point x_p along the hull from O is (x_p - L/2, 0, 0) there */
   dVector3 v;
-  dBodyGetRelPointVel(s->hull, x_p_m - 0.5 * s->p.L, 0, 0, v);
+  dBodyGetRelPointVel(s->hull, x_p_m - 0.5 * s->v.station[0].L, 0, 0, v);
   return v[2];
 }
 
@@ -475,7 +477,7 @@ int mbd_set_state(mbd_station *s, double t, const double x[4], px_err *err) {
     if (!isfinite(x[i]))
       return px_errorf(err, PX_EINPUT, "mbd_set_state: x[%d] = %g; accepted: finite", i, x[i]);
   if (!isfinite(t)) return px_errorf(err, PX_EINPUT, "mbd_set_state: t = %g; accepted: finite", t);
-  const cfg_station *p = &s->p;
+  const cfg_station *p = &s->v.station[0];
   double th = x[0], be = x[0] + x[1], wt = x[2], wb = x[2] + x[3];
   dMatrix3 R;
   /* hull: rotate about O */

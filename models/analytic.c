@@ -39,7 +39,7 @@ static int settle(void *mp, model_eq *eq, px_err *err) {
   instance *m = mp;
   double Y0;
   terrain_eval(m->tr, 0.0, &Y0, NULL, NULL);
-  int rc = analytic_equilibrium_solve(&m->c.station, Y0, &m->eq, err);
+  int rc = analytic_equilibrium_solve(&m->c.vehicle, Y0, &m->eq, err);
   memset(eq, 0, sizeof *eq);
   eq->theta = m->eq.theta;
   eq->phi = m->eq.phi;

@@ -58,7 +58,7 @@ typedef struct mujoco_station mujoco_station;
 /* The MuJoCo library's version, "2.2.2" (mj_versionString). */
 const char *mujoco_engine_version(void);
 
-/* Checks c->station, c->mujoco and the output grid (PX_EINPUT naming the key), generates the
+/* Checks c->vehicle (one station: cfg_check_vehicle), c->mujoco and the output grid (PX_EINPUT naming the key), generates the
  * MJCF text and compiles it, in the rebound pose at t = 0. The terrain is borrowed. Installs
  * MuJoCo's error and warning handlers (mju_user_error, mju_user_warning) and mjcb_passive
  * while any station lives (one process-wide pointer each: create and free stations from one

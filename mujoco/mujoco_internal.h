@@ -7,7 +7,7 @@
 #include <mujoco/mujoco.h>
 
 struct mujoco_station {
-  cfg_station p;     /* parameters as given */
+  cfg_vehicle v;     /* the vehicle as given (one station: cfg_check_vehicle) */
   cfg_mujoco e;      /* engine settings */
   const terrain *tr; /* borrowed */
   size_t hint;       /* terrain segment cache of the passive callback */

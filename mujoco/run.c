@@ -208,8 +208,8 @@ typedef struct run_arg {
 
 static int emit(run_arg *a, const double row[TR_NCOL]) {
   if (a->st)
-    tire_summary_add(&a->st->tire, vehicle_tire_force(a->c->station.kt, CFG_TIRE_BILATERAL,
-                                                      row[TR_Y] - row[TR_Z1]));
+    tire_summary_add(&a->st->tire, vehicle_tire_force(a->c->vehicle.station[0].kt,
+                                                      CFG_TIRE_BILATERAL, row[TR_Y] - row[TR_Z1]));
   if (!a->sink.fn) return PX_OK;
   int rc = a->sink.fn(a->sink.user, row);
   if (rc != 0)

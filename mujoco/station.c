@@ -67,7 +67,7 @@ static mujoco_station *live_find(const mjModel *m) {
 static void passive(const mjModel *m, mjData *d) {
   mujoco_station *s = live_find(m);
   if (!s) return;
-  const cfg_station *p = &s->p;
+  const cfg_station *p = &s->v.station[0];
   double Y;
   if (s->hold_y)
     Y = s->y0;
@@ -160,8 +160,10 @@ int mujoco__guard(mujoco_station *s, int (*fn)(mujoco_station *, void *), void *
 static const char *const integrator_xml[] = {"RK4", "Euler", "implicit"};
 
 /* The MJCF text of the station (docs/mujoco.md has it for paper-knm). */
-static char *make_xml(const cfg_station *p, const cfg_mujoco *e, double xp) {
-  double ic = p->I - p->m * 0.25 * p->L * p->L, ia = e->arm_inertia_kgm2;
+static char *make_xml(const cfg_vehicle *v, const cfg_mujoco *e, double xp) {
+  const cfg_station *p = &v->station[0];
+  const cfg_hull *h = &v->hull;
+  double ic = h->I - h->m * 0.25 * p->L * p->L, ia = e->arm_inertia_kgm2;
   double wx = p->Lt * sin(p->alpha), wz = -p->Lt * cos(p->alpha);
   const char *fmt =
       "<mujoco model=\"pitchx-station\">\n"
@@ -185,12 +187,12 @@ static char *make_xml(const cfg_station *p, const cfg_mujoco *e, double xp) {
       "  </sensor>\n"
       "</mujoco>\n";
   /* a box-like hull: yaw as pitch, roll a quarter (never excited: the tree is planar) */
-  int n = snprintf(NULL, 0, fmt, e->step_s, integrator_xml[e->integrator], -p->g, 0.5 * p->L, p->m,
+  int n = snprintf(NULL, 0, fmt, e->step_s, integrator_xml[e->integrator], -v->g, 0.5 * p->L, h->m,
                    0.25 * ic, ic, ic, xp, p->L, -p->d, wx, wz, p->m1, ia, ia, ia);
   char *x = n > 0 ? malloc((size_t)n + 1) : NULL;
   if (x)
-    snprintf(x, (size_t)n + 1, fmt, e->step_s, integrator_xml[e->integrator], -p->g, 0.5 * p->L,
-             p->m, 0.25 * ic, ic, ic, xp, p->L, -p->d, wx, wz, p->m1, ia, ia, ia);
+    snprintf(x, (size_t)n + 1, fmt, e->step_s, integrator_xml[e->integrator], -v->g, 0.5 * p->L,
+             h->m, 0.25 * ic, ic, ic, xp, p->L, -p->d, wx, wz, p->m1, ia, ia, ia);
   return x;
 }
 
@@ -269,9 +271,9 @@ done:
 /* Every value the engine reads, against the key table's ranges, for a caller that fills a
  * cfg_config by hand; plus the parallel-axis bound on the hull's inertia. */
 static int check_input(const cfg_config *c, px_err *err) {
-  int rc0 = cfg_check_station("mujoco", &c->station, err); /* [station]: config's own check */
+  int rc0 = cfg_check_vehicle("mujoco", &c->vehicle, err); /* [station]: config's own check */
   if (rc0 != PX_OK) return rc0;
-  const cfg_station *p = &c->station;
+  const cfg_station *p = &c->vehicle.station[0];
   if (!(p->tire == CFG_TIRE_BILATERAL || p->tire == CFG_TIRE_UNILATERAL))
     return px_errorf(err, PX_EINPUT,
                      "mujoco: [station] tire_contact: read %d; accepted: bilateral, unilateral",
@@ -302,11 +304,11 @@ int mujoco_create(const cfg_config *c, const terrain *tr, mujoco_station **out, 
   if (rc != PX_OK) return rc;
   mujoco_station *s = calloc(1, sizeof *s);
   if (!s) return px_errorf(err, PX_ERUN, "mujoco_create: out of memory");
-  s->p = c->station;
+  s->v = c->vehicle;
   s->e = c->mujoco;
   s->tr = tr;
   s->xp = cfg_ride_point_x(c);
-  s->xml = make_xml(&s->p, &s->e, s->xp);
+  s->xml = make_xml(&s->v, &s->e, s->xp);
   if (!s->xml) {
     free(s);
     return px_errorf(err, PX_ERUN, "mujoco_create: out of memory for the model text");
@@ -367,7 +369,7 @@ int mujoco__forward(mujoco_station *s, px_err *err) {
 
 /* the row of the state at t (after the forward pass at t: positions, qacc and sensors) */
 void mujoco__row(mujoco_station *s, double t, const double x[4], double row[TR_NCOL]) {
-  const cfg_station *p = &s->p;
+  const cfg_station *p = &s->v.station[0];
   const mjData *d = s->d;
   double Y, x1, z1;
   terrain_eval(s->tr, t, &Y, NULL, &s->row_hint);

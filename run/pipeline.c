@@ -140,7 +140,7 @@ static int start_models(run_result *r, px_err *err) {
   if (rc) return rc;
   if (r->model[0].eq.detail_size == sizeof r->eq) /* the analytic record: the modes need it */
     memcpy(&r->eq, r->model[0].eq.detail.bytes, sizeof r->eq);
-  rc = analytic_modes_compute(&r->cfg.station, &r->eq, &r->modes, err);
+  rc = analytic_modes_compute(&r->cfg.vehicle, &r->eq, &r->modes, err);
   if (!rc) run_warn_modes(stderr, &r->cfg, &r->modes);
   return rc;
 }
@@ -274,7 +274,8 @@ static int compare_pairs(run_result *r, px_err *err) {
     rc = cmp_table_from_trace(&r->model[k].out, r->model[k].ops->name, &tab[k], err);
   cmp_options o;
   cmp_options_init(&o, &c->compare);
-  o.arm_alpha_rad = c->station.alpha; /* for "the arm past the horizontal" at a divergence */
+  o.arm_alpha_rad =
+      c->vehicle.station[0].alpha;    /* for "the arm past the horizontal" at a divergence */
   run_noise_floors(c, &r->modes, &o); /* the models' noise (docs/compare.md, the noise floor) */
   int verdict = PX_OK;
   for (size_t p = 0; p < r->npair && !rc; p++) {

@@ -31,7 +31,7 @@ static void paper_intro(const run_result *r[2], char *buf, size_t n) {
             "stand-in)"
           : "");
   if (size < 0 || (size_t)size >= n) return;
-  if (c0->station.k == 10.05 && c1->station.k == 10050.0)
+  if (c0->vehicle.station[0].k == 10.05 && c1->vehicle.station[0].k == 10050.0)
     snprintf(buf + size, n - (size_t)size,
              "we run it as printed (paper) and as 10.05 kN m/rad (paper-knm, the gated "
              "reading).");
@@ -39,8 +39,10 @@ static void paper_intro(const run_result *r[2], char *buf, size_t n) {
     snprintf(buf + size, n - (size_t)size,
              "this page's readings were run at %.6g N m/rad (paper) and %.6g N m/rad "
              "(paper-knm, the gated reading), as the --set overrides gave them%s.",
-             c0->station.k, c1->station.k,
-             c0->station.k == c1->station.k ? ", so the two readings are the same station" : "");
+             c0->vehicle.station[0].k, c1->vehicle.station[0].k,
+             c0->vehicle.station[0].k == c1->vehicle.station[0].k
+                 ? ", so the two readings are the same station"
+                 : "");
 }
 
 typedef struct row_cells {
@@ -326,10 +328,11 @@ static int write_html(const run_result *r[2], const char *dir, size_t ncol, cons
   for (int k = 1; k >= 0; k--) {
     run_figs figs;
     char head[256];
-    snprintf(head, sizeof head, "%s: k = %.6g N m/rad%s", r[k]->cfg.name, r[k]->cfg.station.k,
-             k == 0
-                 ? (r[k]->cfg.station.k == 10.05 ? " as printed (information)" : " (information)")
-                 : " (gated)");
+    snprintf(head, sizeof head, "%s: k = %.6g N m/rad%s", r[k]->cfg.name,
+             r[k]->cfg.vehicle.station[0].k,
+             k == 0 ? (r[k]->cfg.vehicle.station[0].k == 10.05 ? " as printed (information)"
+                                                               : " (information)")
+                    : " (gated)");
     report_html_heading(&h, 2, head);
     if ((rc = run_figures(r[k], &figs, err))) {
       px_out_abort(&o);

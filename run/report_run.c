@@ -481,14 +481,14 @@ void run_json_run_members(report_json *j, const run_result *r, int det) {
   report_json_key(j, "assumptions");
   report_json_begin_array(j);
   char line[512];
-  if (c->station.I_assumed) {
+  if (c->vehicle.hull.I_assumed) {
     snprintf(line, sizeof line,
              "pitch_inertia_kgm2 not given: I = m L^2/3 = %.6g kg m^2 assumed (uniform body "
              "about its end)",
-             c->station.I);
+             c->vehicle.hull.I);
     report_json_string(j, line);
   }
-  report_json_string(j, c->station.tire == CFG_TIRE_BILATERAL
+  report_json_string(j, c->vehicle.station[0].tire == CFG_TIRE_BILATERAL
                             ? "tyre: bilateral linear spring as in the paper (it can pull)"
                             : "tyre: unilateral spring (it only pushes)");
   if (c->terrain.profile == CFG_PROF_APG)
@@ -543,7 +543,7 @@ void run_json_run_members(report_json *j, const run_result *r, int det) {
     const run_model *m = &r->model[k];
     report_json_key(j, m->ops->name);
     json_stats(j, run_model_method(m, c), &m->st, m->out.n, det,
-               c->station.tire == CFG_TIRE_UNILATERAL, c->station.kt);
+               c->vehicle.station[0].tire == CFG_TIRE_UNILATERAL, c->vehicle.station[0].kt);
   }
   report_json_end_object(j);
 
@@ -953,11 +953,11 @@ void run_html_reading(report_html *h, const run_result *r, const run_figs *figs,
   size_t nt = 0;
   for (size_t k = 0; k < r->nmodel; k++, nt++)
     run_cells(&r->model[k], c, tcell[nt]);
-  if (c->station.tire == CFG_TIRE_UNILATERAL) {
+  if (c->vehicle.station[0].tire == CFG_TIRE_UNILATERAL) {
     snprintf(tcell[nt][0], 96, "wheel lifted off (unilateral tyre)");
     snprintf(tcell[nt][1], 96, "%.2f %% of the time, largest gap %.4g m",
              100 * tire_summary_fraction(&r->model[0].st.tire),
-             fmax(0.0, -r->model[0].st.tire.min_force_N) / c->station.kt);
+             fmax(0.0, -r->model[0].st.tire.min_force_N) / c->vehicle.station[0].kt);
   } else {
     snprintf(tcell[nt][0], 96, "tyre in tension (lift-off)");
     snprintf(tcell[nt][1], 96, "%.2f %% of the time, most tensile %.4g N",

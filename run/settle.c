@@ -30,23 +30,24 @@ int run_settle(const cfg_config *c, terrain *tr, analytic_equilibrium *eq, px_er
   if (rc) return rc;
   double Y0;
   terrain_eval(tr, 0.0, &Y0, NULL, NULL);
-  return analytic_equilibrium_solve(&c->station, Y0, eq, err);
+  return analytic_equilibrium_solve(&c->vehicle, Y0, eq, err);
 }
 
 void run_print_stats(FILE *f, const char *model, const cfg_config *c, const run_stats *st) {
   double frac = tire_summary_fraction(&st->tire);
-  if (c->station.tire == CFG_TIRE_UNILATERAL) /* kt (Y - z1) < 0 is a gap, never a force */
+  if (c->vehicle.station[0].tire ==
+      CFG_TIRE_UNILATERAL) /* kt (Y - z1) < 0 is a gap, never a force */
     fprintf(f,
             "pitchx: %s: wheel lifted off (unilateral tyre) %.2f %% of the time (largest gap "
             "%.6g m, largest compression %.6g N)\n",
-            model, 100.0 * frac, fmax(0.0, -st->tire.min_force_N) / c->station.kt,
+            model, 100.0 * frac, fmax(0.0, -st->tire.min_force_N) / c->vehicle.station[0].kt,
             st->tire.max_force_N);
   else
     fprintf(f,
             "pitchx: %s: tyre spring in tension %.2f %% of the time (most tensile %.6g N, "
             "largest compression %.6g N)%s\n",
             model, 100.0 * frac, st->tire.min_force_N, st->tire.max_force_N,
-            c->station.tire == CFG_TIRE_BILATERAL && frac > 0
+            c->vehicle.station[0].tire == CFG_TIRE_BILATERAL && frac > 0
                 ? "; the bilateral tyre pulls the wheel down there: that is wheel lift-off"
                 : "");
   if (st->rhs_evals < 0 && st->rejected >= 0) { /* an engine with an adaptive step */

@@ -43,15 +43,17 @@ int main(int argc, char **argv) {
          "mode2_zeta\n");
   int steps = (int)n;
   for (int i = 0; i < steps; i++) {
-    c.station.k = steps == 1 ? kmin : kmin + (kmax - kmin) * i / (steps - 1);
+    c.vehicle.station[0].k = steps == 1 ? kmin : kmin + (kmax - kmin) * i / (steps - 1);
     analytic_equilibrium eq;
     analytic_modes md;
-    if (analytic_equilibrium_solve(&c.station, 0.0, &eq, &err) ||
-        analytic_modes_compute(&c.station, &eq, &md, &err)) {
-      fprintf(stderr, "k = %g N m/rad: %s (%s)\n", c.station.k, err.msg, px_strerror(err.code));
+    if (analytic_equilibrium_solve(&c.vehicle, 0.0, &eq, &err) ||
+        analytic_modes_compute(&c.vehicle, &eq, &md, &err)) {
+      fprintf(stderr, "k = %g N m/rad: %s (%s)\n", c.vehicle.station[0].k, err.msg,
+              px_strerror(err.code));
       return PX_ERUN;
     }
-    printf("%.6g,%.6f,%.6f,%d", c.station.k, eq.theta * 180 / M_PI, eq.phi * 180 / M_PI, md.stable);
+    printf("%.6g,%.6f,%.6f,%d", c.vehicle.station[0].k, eq.theta * 180 / M_PI, eq.phi * 180 / M_PI,
+           md.stable);
     for (int m = 0; m < 2; m++)
       if (m < md.n)
         printf(",%.6g,%.6g", md.mode[m].fn_hz, md.mode[m].zeta);

@@ -25,9 +25,10 @@ static inline cfg_config preset(cfg_integrator in, double rtol, double atol) {
 
 /* static equilibrium: analytic_forces(q, 0, Y0) = 0 by Newton with a central-difference
  * Jacobian, from a guess near the paper-knm rest state */
-static inline void equilibrium(const cfg_station *s_in, double Y0, double q[2]) {
-  cfg_station bil = *s_in, *s = &bil;
-  bil.tire = CFG_TIRE_BILATERAL; /* the rest state is in contact; the clip would stall Newton */
+static inline void equilibrium(const cfg_vehicle *s_in, double Y0, double q[2]) {
+  cfg_vehicle bil = *s_in, *s = &bil;
+  bil.station[0].tire =
+      CFG_TIRE_BILATERAL; /* the rest state is in contact; the clip would stall Newton */
   double zero[2] = {0, 0};
   q[0] = -0.02;
   q[1] = 0.26;

@@ -18,7 +18,7 @@ static void bump_run(cfg_integrator in, double rtol, double max_step, trace *tr,
   terrain ter;
   bump_terrain(0.05, 1.0, 0.5, 0.01, 5.0, &ter);
   double q[2];
-  equilibrium(&c.station, 0.0, q);
+  equilibrium(&c.vehicle, 0.0, q);
   double x0[4] = {q[0], q[1], 0.0, 0.0};
   px_err e = {0};
   int rc = run(&c, &ter, x0, tr, st, NULL, &e);
@@ -72,7 +72,7 @@ static void test_rk4_order(void **state) {
   terrain ter;
   flat_terrain(0.0, 5.0, &ter);
   double q[2];
-  equilibrium(&c.station, 0.0, q);
+  equilibrium(&c.vehicle, 0.0, q);
   double x0[4] = {q[0] + 0.01, q[1] + 0.05, 0.0, 0.0};
   double hs[4] = {2e-3, 1e-3, 5e-4, 2.5e-4};
   trace tr[4];

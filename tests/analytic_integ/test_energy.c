@@ -11,7 +11,7 @@
 
 #include "integ_common.h"
 
-static double energy_row(const cfg_station *s, const trace *tr, size_t i) {
+static double energy_row(const cfg_vehicle *s, const trace *tr, size_t i) {
   double q[2] = {tr->col[TR_THETA][i], tr->col[TR_PHI][i]};
   double qd[2] = {tr->col[TR_THETA_D][i], tr->col[TR_PHI_D][i]};
   return analytic_energy(s, q, qd, tr->col[TR_Y][i], NULL, NULL);
@@ -20,15 +20,15 @@ static double energy_row(const cfg_station *s, const trace *tr, size_t i) {
 /* release from (theta_eq + 0.01, phi_eq + 0.05) on flat ground without damping */
 static void conservation(cfg_integrator in, double rtol, double tol_rel) {
   cfg_config c = preset(in, rtol, 1e-14);
-  c.station.ct = 0.0;
+  c.vehicle.station[0].ct = 0.0;
   c.run.duration_s = 10.0;
   c.run.output_hz = 200.0;
   terrain ter;
   flat_terrain(0.0, 20.0 / 3.6, &ter);
   double q[2];
-  equilibrium(&c.station, 0.0, q);
+  equilibrium(&c.vehicle, 0.0, q);
   double zero[2] = {0, 0}, Vrest;
-  analytic_energy(&c.station, q, zero, 0.0, NULL, &Vrest);
+  analytic_energy(&c.vehicle, q, zero, 0.0, NULL, &Vrest);
   double x0[4] = {q[0] + 0.01, q[1] + 0.05, 0.0, 0.0};
   trace tr;
   run_stats st;
@@ -36,10 +36,10 @@ static void conservation(cfg_integrator in, double rtol, double tol_rel) {
   int rc = run(&c, &ter, x0, &tr, &st, NULL, &e);
   if (rc) fprintf(stderr, "%s\n", e.msg);
   assert_int_equal(rc, PX_OK);
-  double E0 = energy_row(&c.station, &tr, 0), put_in = E0 - Vrest, dmax = 0;
+  double E0 = energy_row(&c.vehicle, &tr, 0), put_in = E0 - Vrest, dmax = 0;
   assert_true(put_in > 100.0); /* the disturbance stores kJ in the tyre and torsion bar */
   for (size_t i = 0; i < tr.n; i++) {
-    double d = fabs(energy_row(&c.station, &tr, i) - E0);
+    double d = fabs(energy_row(&c.vehicle, &tr, i) - E0);
     if (d > dmax) dmax = d;
   }
   printf("%-12s rtol %g: E0 - V_rest = %.6g J, max |E - E0| = %.3g J (%.3g of it), %ld steps\n",
@@ -68,7 +68,7 @@ static void test_conservation_erk(void **state) {
 static void balance(cfg_integrator in, double rtol, cfg_tire tire, double bump_h, double tol_rel,
                     double max_step, double hz) {
   cfg_config c = preset(in, rtol, 1e-12);
-  c.station.tire = tire;
+  c.vehicle.station[0].tire = tire;
   c.run.duration_s = 0.8;
   c.run.output_hz = hz;
   c.analytic.max_step_s = max_step;
@@ -76,7 +76,7 @@ static void balance(cfg_integrator in, double rtol, cfg_tire tire, double bump_h
   terrain ter;
   bump_terrain(bump_h, 1.0, 0.5, 0.01, v, &ter); /* samples every 2 ms = 20 output intervals */
   double q[2];
-  equilibrium(&c.station, 0.0, q);
+  equilibrium(&c.vehicle, 0.0, q);
   double x0[4] = {q[0], q[1], 0.0, 0.0};
   trace tr;
   run_stats st;
@@ -86,7 +86,7 @@ static void balance(cfg_integrator in, double rtol, cfg_tire tire, double bump_h
   assert_int_equal(rc, PX_OK);
   assert_int_equal(tr.n % 2, 1);
   double h = 1.0 / c.run.output_hz, W = 0, Wabs = 0, worst = 0;
-  const cfg_station *s = &c.station;
+  const cfg_vehicle *s = &c.vehicle;
   double E0 = energy_row(s, &tr, 0);
   for (size_t i = 0; i + 2 < tr.n; i += 2) {
     double Yd;
@@ -95,7 +95,7 @@ static void balance(cfg_integrator in, double rtol, cfg_tire tire, double bump_h
     for (int j = 0; j < 3; j++) {
       size_t r = i + (size_t)j;
       double phd = tr.col[TR_PHI_D][r];
-      P[j] = -s->ct * phd * phd + tr.col[TR_FT][r] * Yd;
+      P[j] = -s->station[0].ct * phd * phd + tr.col[TR_FT][r] * Yd;
     }
     W += h / 3.0 * (P[0] + 4 * P[1] + P[2]);
     Wabs += h / 3.0 * (fabs(P[0]) + 4 * fabs(P[1]) + fabs(P[2]));

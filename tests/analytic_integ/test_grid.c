@@ -16,23 +16,23 @@ static void test_fused_rhs(void **state) {
   srand(7);
   double worst = 0;
   for (int tire = 0; tire < 2; tire++) {
-    c.station.tire = (cfg_tire)tire;
+    c.vehicle.station[0].tire = (cfg_tire)tire;
     analytic_fused p;
-    analytic_fused_init(&p, &c.station);
+    analytic_fused_init(&p, &c.vehicle);
     for (int i = 0; i < 2000; i++) {
       double u[5];
       for (int j = 0; j < 5; j++)
         u[j] = (double)rand() / RAND_MAX - 0.5;
       double x[4] = {0.4 * u[0], 1.5 * u[1], 4 * u[2], 40 * u[3]}, Y = 0.2 * u[4];
       double a[2], b[2];
-      analytic_accel(&c.station, x, x + 2, Y, a);
+      analytic_accel(&c.vehicle, x, x + 2, Y, a);
       analytic_fused_accel(&p, x, Y, b);
       for (int j = 0; j < 2; j++) {
         double d = fabs(a[j] - b[j]) / (1.0 + fabs(a[j]));
         if (d > worst) worst = d;
       }
       double z1;
-      analytic_wheel(&c.station, x, NULL, &z1);
+      analytic_wheel(&c.vehicle, x, NULL, &z1);
       assert_true(fabs(z1 - analytic_fused_z1(&p, x)) < 1e-15);
     }
   }
@@ -50,7 +50,7 @@ static void test_grid_rows(void **state) {
     c.run.duration_s = 0.3337;
     c.run.output_hz = 300.0; /* 1/300 is not a binary fraction */
     double q[2];
-    equilibrium(&c.station, 0.0, q);
+    equilibrium(&c.vehicle, 0.0, q);
     double x0[4] = {q[0] + 1e-3, q[1] - 2e-3, 0.01, -0.2};
     trace tr;
     run_stats st;
@@ -80,7 +80,7 @@ static void test_rk4_kink_split(void **state) {
   c.run.duration_s = 0.6;
   c.run.output_hz = 100.0;
   double q[2];
-  equilibrium(&c.station, 0.0, q);
+  equilibrium(&c.vehicle, 0.0, q);
   double x0[4] = {q[0], q[1], 0, 0};
   trace ref, a, b, nosplit;
   run_stats st;
@@ -122,7 +122,7 @@ static void test_failures(void **state) {
   bump_terrain(0.05, 1.0, 0.5, 0.01, 5.0, &ter);
   cfg_config c0 = preset(CFG_INT_CVODE_BDF, 1e-8, 1e-10);
   double q[2];
-  equilibrium(&c0.station, 0.0, q);
+  equilibrium(&c0.vehicle, 0.0, q);
   double x0[4] = {q[0], q[1], 0, 0};
   trace tr;
   run_stats st;
@@ -131,7 +131,7 @@ static void test_failures(void **state) {
   for (int in = 0; in < CFG_INT_COUNT; in++) {
     cfg_config c = preset((cfg_integrator)in, 1e-8, 1e-10);
     c.run.duration_s = 0.5;
-    c.station.kt = NAN;
+    c.vehicle.station[0].kt = NAN;
     memset(&e, 0, sizeof e);
     assert_int_equal(run(&c, &ter, x0, &tr, &st, NULL, &e), PX_ERUN);
     printf("%s: %s\n", cfg_integrator_names[in], e.msg);

@@ -15,12 +15,12 @@
 
 #include "analytic.h"
 
-static inline cfg_station amt_preset(const char *name) {
+static inline cfg_vehicle amt_preset(const char *name) {
   cfg_config c;
   px_err e = {0, ""};
   int st = cfg_preset(name, &c, &e);
   if (st != PX_OK) fail_msg("cfg_preset(%s): %s", name, e.msg);
-  return c.station;
+  return c.vehicle;
 }
 
 /* xorshift64*, uniform in [lo, hi) */
@@ -51,8 +51,8 @@ static inline void amt_rk4(amt_rhs f, void *user, double t, double h, double x[4
     x[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
 }
 
-static inline double amt_force_ref(const cfg_station *s) {
-  return s->m * s->g * 0.5 * s->L + s->m1 * s->g * s->L;
+static inline double amt_force_ref(const cfg_vehicle *s) {
+  return s->hull.m * s->g * 0.5 * s->station[0].L + s->station[0].m1 * s->g * s->station[0].L;
 }
 
 #endif

@@ -13,31 +13,31 @@
 
 typedef struct named {
   const char *name;
-  cfg_station s;
+  cfg_vehicle s;
 } named;
 
 static int parameter_sets(named out[6]) {
   out[0] = (named){"paper-knm", amt_preset("paper-knm")};
   out[1] = (named){"paper", amt_preset("paper")};
   out[2] = (named){"k = 25e3", amt_preset("paper-knm")};
-  out[2].s.k = 25e3;
+  out[2].s.station[0].k = 25e3;
   out[3] = (named){"d = 0", amt_preset("paper-knm")};
-  out[3].s.d = 0.0;
+  out[3].s.station[0].d = 0.0;
   out[4] = (named){"alpha = 30 deg", amt_preset("paper-knm")};
-  out[4].s.alpha = 30.0 * DEG;
+  out[4].s.station[0].alpha = 30.0 * DEG;
   out[5] = (named){"unilateral tyre", amt_preset("paper-knm")};
-  out[5].s.tire = CFG_TIRE_UNILATERAL;
+  out[5].s.station[0].tire = CFG_TIRE_UNILATERAL;
   return 6;
 }
 
-static double max_force(const cfg_station *s, const double q[2], double Y0) {
+static double max_force(const cfg_vehicle *s, const double q[2], double Y0) {
   double zero[2] = {0.0, 0.0}, f[2];
   analytic_forces(s, q, zero, Y0, f);
   return fmax(fabs(f[0]), fabs(f[1]));
 }
 
 /* stiffness by central differences of analytic_forces; positive definite at a minimum */
-static int fd_min(const cfg_station *s, const double q[2], double Y0) {
+static int fd_min(const cfg_vehicle *s, const double q[2], double Y0) {
   double K[4], zero[2] = {0.0, 0.0}, h = 1e-6;
   for (int j = 0; j < 2; j++) {
     double qp[2] = {q[0], q[1]}, qm[2] = {q[0], q[1]}, fp[2], fm[2];
@@ -54,7 +54,7 @@ static int fd_min(const cfg_station *s, const double q[2], double Y0) {
 /* ---------------------------------------------------------------- damped release, test-local */
 
 typedef struct damped {
-  const cfg_station *s;
+  const cfg_vehicle *s;
   double Y0, c[2]; /* generalized damping, N m s/rad, on theta and phi */
 } damped;
 
@@ -75,7 +75,7 @@ static void damped_rhs(void *user, double t, const double x[4], double dx[4]) {
 
 /* Releases the station at rebound with damping of about 3 Hz critical on each coordinate's
  * own inertia, and returns where it comes to rest (|q'| < 1e-10 rad/s). */
-static double release(const cfg_station *s, double Y0, double q[2]) {
+static double release(const cfg_vehicle *s, double Y0, double q[2]) {
   double M0[4], zero[2] = {0.0, 0.0};
   analytic_mass_matrix(s, zero, M0);
   damped d = {s, Y0, {2.0 * 2.0 * M_PI * 3.0 * M0[0], 2.0 * 2.0 * M_PI * 3.0 * M0[3]}};
@@ -97,7 +97,7 @@ static void analytic_model_equilibrium_residuals(void **state) {
   named sets[6];
   int n = parameter_sets(sets);
   for (int i = 0; i < n; i++) {
-    const cfg_station *s = &sets[i].s;
+    const cfg_vehicle *s = &sets[i].s;
     for (int y = 0; y < 2; y++) {
       double Y0 = y ? 0.05 : 0.0;
       analytic_equilibrium eq;
@@ -123,7 +123,7 @@ static void analytic_model_equilibrium_presets(void **state) {
   (void)state;
   analytic_equilibrium eq;
   px_err err = {0, ""};
-  cfg_station s = amt_preset("paper-knm");
+  cfg_vehicle s = amt_preset("paper-knm");
   assert_int_equal(analytic_equilibrium_solve(&s, 0.0, &eq, &err), PX_OK);
   assert_true(eq.theta / DEG > -1.3 && eq.theta / DEG < -1.1);
   assert_true(eq.phi / DEG > 14.5 && eq.phi / DEG < 15.0);
@@ -147,7 +147,7 @@ static void analytic_model_equilibrium_release(void **state) {
   named sets[6];
   int n = parameter_sets(sets);
   for (int i = 0; i < n; i++) {
-    const cfg_station *s = &sets[i].s;
+    const cfg_vehicle *s = &sets[i].s;
     analytic_equilibrium eq;
     px_err err = {0, ""};
     assert_int_equal(analytic_equilibrium_solve(s, 0.0, &eq, &err), PX_OK);
@@ -169,7 +169,7 @@ static void analytic_model_equilibrium_physical_release(void **state) {
   const char *names[2] = {"paper-knm", "paper"};
   const double T[2] = {15.0, 60.0};
   for (int p = 0; p < 2; p++) {
-    cfg_station s = amt_preset(names[p]);
+    cfg_vehicle s = amt_preset(names[p]);
     analytic_equilibrium eq;
     px_err err = {0, ""};
     assert_int_equal(analytic_equilibrium_solve(&s, 0.0, &eq, &err), PX_OK);
@@ -191,7 +191,7 @@ static void analytic_model_equilibrium_physical_release(void **state) {
  * solver steps past it */
 static void analytic_model_equilibrium_saddle(void **state) {
   (void)state;
-  cfg_station s = amt_preset("paper");
+  cfg_vehicle s = amt_preset("paper");
   double q[2] = {2.0 * DEG, -44.0 * DEG}, zero[2] = {0.0, 0.0};
   for (int it = 0; it < 50; it++) {
     double f[2], K[4], h = 1e-7;
@@ -236,15 +236,15 @@ static void analytic_model_equilibrium_errors(void **state) {
   (void)state;
   analytic_equilibrium eq;
   px_err err = {0, ""};
-  cfg_station s = amt_preset("paper-knm");
+  cfg_vehicle s = amt_preset("paper-knm");
   assert_int_equal(analytic_equilibrium_solve(NULL, 0.0, &eq, &err), PX_EINPUT);
   assert_int_equal(analytic_equilibrium_solve(&s, 0.0, NULL, &err), PX_EINPUT);
   assert_int_equal(analytic_equilibrium_solve(&s, NAN, &eq, &err), PX_EINPUT);
-  s.k = NAN;
+  s.station[0].k = NAN;
   assert_int_equal(analytic_equilibrium_solve(&s, 0.0, &eq, &err), PX_EINPUT);
   assert_non_null(strstr(err.msg, "torsion_stiffness_Nm_per_rad"));
   s = amt_preset("paper-knm");
-  s.kt = -1.0;
+  s.station[0].kt = -1.0;
   assert_int_equal(analytic_equilibrium_solve(&s, 0.0, &eq, &err), PX_EINPUT);
   assert_non_null(strstr(err.msg, "tire_stiffness_N_per_m"));
   analytic_modes md;

@@ -14,16 +14,17 @@
 
 /* ---------------------------------------------------------------- the Lagrangian, test-local */
 
-static void geom_W(const cfg_station *s, const double q[2], double W[2]) {
-  double th = q[0], b = s->alpha + q[1] + th;
-  double P[2] = {s->L * cos(th) + s->d * sin(th), s->L * sin(th) - s->d * cos(th)};
-  W[0] = P[0] + s->Lt * sin(b);
-  W[1] = P[1] - s->Lt * cos(b);
+static void geom_W(const cfg_vehicle *s, const double q[2], double W[2]) {
+  double th = q[0], b = s->station[0].alpha + q[1] + th;
+  double P[2] = {s->station[0].L * cos(th) + s->station[0].d * sin(th),
+                 s->station[0].L * sin(th) - s->station[0].d * cos(th)};
+  W[0] = P[0] + s->station[0].Lt * sin(b);
+  W[1] = P[1] - s->station[0].Lt * cos(b);
 }
 
 /* W' = J q' with J = dW/dq by fourth-order central differences along each coordinate, so that
  * T is exactly quadratic in q' */
-static void geom_Wdot(const cfg_station *s, const double q[2], const double qd[2], double Wd[2]) {
+static void geom_Wdot(const cfg_vehicle *s, const double q[2], const double qd[2], double Wd[2]) {
   const double e = 1e-3, c[4] = {-2.0, -1.0, 1.0, 2.0};
   Wd[0] = Wd[1] = 0.0;
   for (int j = 0; j < 2; j++) {
@@ -38,25 +39,25 @@ static void geom_Wdot(const cfg_station *s, const double q[2], const double qd[2
   }
 }
 
-static double lag_T(const cfg_station *s, const double q[2], const double qd[2]) {
+static double lag_T(const cfg_vehicle *s, const double q[2], const double qd[2]) {
   double Wd[2];
   geom_Wdot(s, q, qd, Wd);
-  return 0.5 * s->I * qd[0] * qd[0] + 0.5 * s->m1 * (Wd[0] * Wd[0] + Wd[1] * Wd[1]);
+  return 0.5 * s->hull.I * qd[0] * qd[0] + 0.5 * s->station[0].m1 * (Wd[0] * Wd[0] + Wd[1] * Wd[1]);
 }
 
-static double lag_V(const cfg_station *s, const double q[2], double Y) {
+static double lag_V(const cfg_vehicle *s, const double q[2], double Y) {
   double W[2], W0[2], zero[2] = {0.0, 0.0};
   geom_W(s, q, W);
   geom_W(s, zero, W0);
   double z1 = W[1] - W0[1];
-  return s->m * s->g * 0.5 * s->L * sin(q[0]) + s->m1 * s->g * W[1] + 0.5 * s->k * q[1] * q[1] +
-         0.5 * s->kt * (z1 - Y) * (z1 - Y);
+  return s->hull.m * s->g * 0.5 * s->station[0].L * sin(q[0]) + s->station[0].m1 * s->g * W[1] +
+         0.5 * s->station[0].k * q[1] * q[1] + 0.5 * s->station[0].kt * (z1 - Y) * (z1 - Y);
 }
 
 /* fourth-order central derivative of g along direction v */
-typedef double (*scalar_fn)(const cfg_station *s, const double a[2], const double b[2], double Y,
+typedef double (*scalar_fn)(const cfg_vehicle *s, const double a[2], const double b[2], double Y,
                             int which);
-static double d4(scalar_fn g, const cfg_station *s, const double a[2], const double b[2], double Y,
+static double d4(scalar_fn g, const cfg_vehicle *s, const double a[2], const double b[2], double Y,
                  int which, int var, const double v[2], double h) {
   double c[4] = {-2.0, -1.0, 1.0, 2.0}, val[4];
   for (int k = 0; k < 4; k++) {
@@ -69,26 +70,26 @@ static double d4(scalar_fn g, const cfg_station *s, const double a[2], const dou
   return (val[0] - 8.0 * val[1] + 8.0 * val[2] - val[3]) / (12.0 * h);
 }
 
-static double wrap_T(const cfg_station *s, const double q[2], const double qd[2], double Y,
+static double wrap_T(const cfg_vehicle *s, const double q[2], const double qd[2], double Y,
                      int which) {
   (void)Y;
   (void)which;
   return lag_T(s, q, qd);
 }
-static double wrap_V(const cfg_station *s, const double q[2], const double qd[2], double Y,
+static double wrap_V(const cfg_vehicle *s, const double q[2], const double qd[2], double Y,
                      int which) {
   (void)qd;
   (void)which;
   return lag_V(s, q, Y);
 }
 /* p_i = dT/dq'_i (T is quadratic in q', so the central difference is exact but for round-off) */
-static double wrap_p(const cfg_station *s, const double q[2], const double qd[2], double Y,
+static double wrap_p(const cfg_vehicle *s, const double q[2], const double qd[2], double Y,
                      int which) {
   double e[2] = {which == 0, which == 1};
   return d4(wrap_T, s, q, qd, Y, 0, 1, e, 1e-2);
 }
 
-static void lagrange(const cfg_station *s, const double q[2], const double qd[2], double Y,
+static void lagrange(const cfg_vehicle *s, const double q[2], const double qd[2], double Y,
                      double ML[4], double fL[2]) {
   const double h = 1e-3;
   for (int i = 0; i < 2; i++) {
@@ -106,25 +107,25 @@ static void lagrange(const cfg_station *s, const double q[2], const double qd[2]
     double dTdq = d4(wrap_T, s, q, qd, Y, 0, 0, ei, h);
     double mixed = d4(wrap_p, s, q, qd, Y, i, 0, qd, h); /* (d2T/dq'_i dq) q' */
     double dVdq = d4(wrap_V, s, q, qd, Y, 0, 0, ei, h);
-    double dDdqd = i == 1 ? s->ct * qd[1] : 0.0; /* D = ct phi'^2 / 2 */
+    double dDdqd = i == 1 ? s->station[0].ct * qd[1] : 0.0; /* D = ct phi'^2 / 2 */
     fL[i] = dTdq - mixed - dVdq - dDdqd;
   }
 }
 
-static cfg_station varied(int which) {
-  cfg_station s = amt_preset("paper-knm");
+static cfg_vehicle varied(int which) {
+  cfg_vehicle s = amt_preset("paper-knm");
   if (which == 1) s = amt_preset("paper");
   if (which == 2) {
-    s.d = 0.0;
-    s.alpha = 30.0 * M_PI / 180.0;
-    s.k = 25e3;
+    s.station[0].d = 0.0;
+    s.station[0].alpha = 30.0 * M_PI / 180.0;
+    s.station[0].k = 25e3;
   }
   if (which == 3) {
-    s.L = 1.7;
-    s.Lt = 0.5;
-    s.d = 0.4;
-    s.I = 9000.0;
-    s.m1 = 400.0;
+    s.station[0].L = 1.7;
+    s.station[0].Lt = 0.5;
+    s.station[0].d = 0.4;
+    s.hull.I = 9000.0;
+    s.station[0].m1 = 400.0;
   }
   return s;
 }
@@ -143,7 +144,7 @@ static void analytic_model_mass_matrix_spd(void **state) {
   (void)state;
   uint64_t rng = 0x9e3779b97f4a7c15ULL;
   for (int w = 0; w < 4; w++) {
-    cfg_station s = varied(w);
+    cfg_vehicle s = varied(w);
     for (int n = 0; n < 500; n++) {
       double q[2] = {amt_uniform(&rng, -M_PI, M_PI), amt_uniform(&rng, -2.0 * M_PI, 2.0 * M_PI)};
       double M[4];
@@ -154,7 +155,7 @@ static void analytic_model_mass_matrix_spd(void **state) {
       double det = M[0] * M[3] - M[1] * M[2];
       assert_true(M[0] > 0.0);
       assert_true(det > 0.0);
-      assert_true(det >= 0.999999 * s.I * s.m1 * s.Lt * s.Lt);
+      assert_true(det >= 0.999999 * s.hull.I * s.station[0].m1 * s.station[0].Lt * s.station[0].Lt);
     }
   }
   printf("M(q) symmetric positive definite at 2000 random q over 4 parameter sets\n");
@@ -165,7 +166,7 @@ static void analytic_model_lagrange(void **state) {
   uint64_t rng = 12345;
   double worst_M = 0.0, worst_f = 0.0;
   for (int w = 0; w < 4; w++) {
-    cfg_station s = varied(w);
+    cfg_vehicle s = varied(w);
     for (int n = 0; n < 40; n++) {
       double q[2], qd[2], Y;
       random_state(&rng, q, qd, &Y);
@@ -173,7 +174,8 @@ static void analytic_model_lagrange(void **state) {
       lagrange(&s, q, qd, Y, ML, fL);
       analytic_mass_matrix(&s, q, M);
       analytic_forces(&s, q, qd, Y, f);
-      double mscale = s.I + s.m1 * pow(s.L + s.Lt + s.d, 2);
+      double mscale =
+          s.hull.I + s.station[0].m1 * pow(s.station[0].L + s.station[0].Lt + s.station[0].d, 2);
       for (int i = 0; i < 4; i++) {
         double e = fabs(ML[i] - M[i]) / mscale;
         worst_M = fmax(worst_M, e);
@@ -184,10 +186,10 @@ static void analytic_model_lagrange(void **state) {
       double W[2], W0[2], zero[2] = {0.0, 0.0};
       geom_W(&s, q, W);
       geom_W(&s, zero, W0);
-      double arm = s.L + s.Lt + s.d;
-      double fscale = amt_force_ref(&s) + s.kt * fabs(W[1] - W0[1] - Y) * arm +
-                      s.m1 * arm * arm * (qd[0] * qd[0] + qd[1] * qd[1]) + s.ct * fabs(qd[1]) +
-                      s.k * fabs(q[1]);
+      double arm = s.station[0].L + s.station[0].Lt + s.station[0].d;
+      double fscale = amt_force_ref(&s) + s.station[0].kt * fabs(W[1] - W0[1] - Y) * arm +
+                      s.station[0].m1 * arm * arm * (qd[0] * qd[0] + qd[1] * qd[1]) +
+                      s.station[0].ct * fabs(qd[1]) + s.station[0].k * fabs(q[1]);
       for (int i = 0; i < 2; i++) {
         double e = fabs(fL[i] - f[i]) / fscale;
         worst_f = fmax(worst_f, e);
@@ -203,7 +205,7 @@ static void analytic_model_lagrange(void **state) {
 }
 
 typedef struct ode_user {
-  const cfg_station *s;
+  const cfg_vehicle *s;
   double Y0, Ydot;
 } ode_user;
 
@@ -224,14 +226,14 @@ static void analytic_model_energy_power(void **state) {
   uint64_t rng = 777;
   double worst = 0.0;
   for (int w = 0; w < 4; w++) {
-    cfg_station s = varied(w);
+    cfg_vehicle s = varied(w);
     for (int n = 0; n < 40; n++) {
       double q[2], qd[2], Y;
       random_state(&rng, q, qd, &Y);
       if (n % 4 == 0)
-        s.ct = 0.0; /* conservative: power 0 */
+        s.station[0].ct = 0.0; /* conservative: power 0 */
       else
-        s.ct = varied(w).ct;
+        s.station[0].ct = varied(w).station[0].ct;
       ode_user u = {&s, Y, n % 4 == 1 ? 0.0 : amt_uniform(&rng, -0.5, 0.5)};
       const double h = 2e-6; /* RK4 error ~ w^5 h^4 E, round-off ~ eps E / h */
       double E[4], c[4] = {-2.0, -1.0, 1.0, 2.0};
@@ -249,8 +251,8 @@ static void analytic_model_energy_power(void **state) {
       /* scale: the rates of the separate energy terms */
       double z1;
       analytic_wheel(&s, q, NULL, &z1);
-      double scale =
-          s.ct * qd[1] * qd[1] + fabs(s.kt * (Y - z1) * u.Ydot) + 1e-3 * (fabs(T) + fabs(V)) + 1.0;
+      double scale = s.station[0].ct * qd[1] * qd[1] + fabs(s.station[0].kt * (Y - z1) * u.Ydot) +
+                     1e-3 * (fabs(T) + fabs(V)) + 1.0;
       double e = fabs(dEdt - P) / scale;
       worst = fmax(worst, e);
       if (e > 1e-6)
@@ -260,7 +262,7 @@ static void analytic_model_energy_power(void **state) {
       double Tl = lag_T(&s, q, qd), Vl = lag_V(&s, q, Y), W0[2], zero[2] = {0.0, 0.0};
       geom_W(&s, zero, W0);
       assert_true(fabs(T - Tl) <= 1e-9 * (fabs(Tl) + 1.0));
-      assert_true(fabs(V - (Vl - s.m1 * s.g * W0[1])) <= 1e-9 * (fabs(Vl) + 1.0));
+      assert_true(fabs(V - (Vl - s.station[0].m1 * s.g * W0[1])) <= 1e-9 * (fabs(Vl) + 1.0));
     }
   }
   printf("d(T+V)/dt along analytic_accel = analytic_power within %.2e (relative) at 160 states\n",

@@ -18,7 +18,7 @@
 #define DEG (M_PI / 180.0)
 
 typedef struct ode_user {
-  const cfg_station *s;
+  const cfg_vehicle *s;
   double Y0;
 } ode_user;
 
@@ -33,7 +33,7 @@ static void ode_rhs(void *user, double t, const double x[4], double dx[4]) {
   dx[3] = qdd[1];
 }
 
-static void solve_both(const cfg_station *s, analytic_equilibrium *eq, analytic_modes *md) {
+static void solve_both(const cfg_vehicle *s, analytic_equilibrium *eq, analytic_modes *md) {
   px_err err = {0, ""};
   int st = analytic_equilibrium_solve(s, 0.0, eq, &err);
   if (st != PX_OK) fail_msg("equilibrium: %s", err.msg);
@@ -43,7 +43,7 @@ static void solve_both(const cfg_station *s, analytic_equilibrium *eq, analytic_
 
 /* Integrates a release x0 = eq + dx0 with RK4 step h, recording the theta and phi deviations
  * every `every` steps into th[n], ph[n]. */
-static void release(const cfg_station *s, const analytic_equilibrium *eq, const double dx0[4],
+static void release(const cfg_vehicle *s, const analytic_equilibrium *eq, const double dx0[4],
                     double h, int every, size_t n, double *th, double *ph) {
   ode_user u = {s, eq->Y0};
   double x[4] = {eq->theta + dx0[0], eq->phi + dx0[1], dx0[2], dx0[3]};
@@ -61,7 +61,7 @@ static void analytic_model_modes_matrix(void **state) {
   (void)state;
   const char *names[2] = {"paper-knm", "paper"};
   for (int p = 0; p < 2; p++) {
-    cfg_station s = amt_preset(names[p]);
+    cfg_vehicle s = amt_preset(names[p]);
     analytic_equilibrium eq;
     analytic_modes md;
     solve_both(&s, &eq, &md);
@@ -136,8 +136,8 @@ static void analytic_model_modes_undamped_spectrum(void **state) {
   (void)state;
   const char *names[2] = {"paper-knm", "paper"};
   for (int p = 0; p < 2; p++) {
-    cfg_station s = amt_preset(names[p]);
-    s.ct = 0.0;
+    cfg_vehicle s = amt_preset(names[p]);
+    s.station[0].ct = 0.0;
     analytic_equilibrium eq;
     analytic_modes md;
     solve_both(&s, &eq, &md);
@@ -231,7 +231,7 @@ static void analytic_model_modes_damped_fit(void **state) {
   const char *names[2] = {"paper-knm", "paper"};
   const double window_s[2] = {0.8, 3.0};
   for (int p = 0; p < 2; p++) {
-    cfg_station s = amt_preset(names[p]);
+    cfg_vehicle s = amt_preset(names[p]);
     analytic_equilibrium eq;
     analytic_modes md;
     solve_both(&s, &eq, &md);
@@ -273,7 +273,7 @@ static void analytic_model_modes_damped_fit(void **state) {
 /* 10.05 kN m/rad: a heavily damped pitch pair near 2 Hz, a wheel hop near 24 Hz */
 static void analytic_model_modes_paper_knm(void **state) {
   (void)state;
-  cfg_station s = amt_preset("paper-knm");
+  cfg_vehicle s = amt_preset("paper-knm");
   analytic_equilibrium eq;
   analytic_modes md;
   solve_both(&s, &eq, &md);

@@ -30,7 +30,7 @@ static int run_analytic(const cfg_config *c, cmp_table *out) {
   analytic_equilibrium eq;
   double Y0;
   terrain_eval(&tr, 0.0, &Y0, NULL, NULL);
-  if (analytic_equilibrium_solve(&c->station, Y0, &eq, &e)) return 1;
+  if (analytic_equilibrium_solve(&c->vehicle, Y0, &eq, &e)) return 1;
   double x0[4] = {eq.theta, eq.phi, 0, 0};
   trace t;
   trace_init(&t);
@@ -352,7 +352,7 @@ static void test_paper_divergence(void **state) {
   tr = keep;
   cmp_options o;
   cmp_options_init(&o, &c.compare);
-  o.arm_alpha_rad = c.station.alpha;
+  o.arm_alpha_rad = c.vehicle.station[0].alpha;
   cmp_result r;
   assert_int_equal(cmp_compare(&a, &m, &o, &r, &e), PX_FAIL);
   const cmp_channel *h = &r.chan[cmp_table_find(&a, "theta_ddot_rad_s2") - 1];

@@ -73,7 +73,7 @@ static void syntax(void **state) {
   expect_ok("# head\r\n; semi\r\n\r\n" STATION "gravity_m_per_s2 = 9.81 # m/s^2\n"
             "[terrain] ; the course\nprofile = csv\nfile = a#b.csv\n",
             NULL, 0);
-  assert_true(cfg.station.g == 9.81);
+  assert_true(cfg.vehicle.g == 9.81);
   assert_string_equal(cfg.terrain.file_as_read, "a#b.csv");
   assert_string_equal(cfg.terrain.file, "cases/a#b.csv");
   assert_string_equal(cfg.name, "t");
@@ -96,7 +96,7 @@ static void sections_and_keys(void **state) {
   expect(STATION "sprung_mass_kg = 2100\n", NULL, 0, "cases/t.ini:11:", "[station] sprung_mass_kg",
          "read '2100'", "already given at line 2", NULL);
   expect_ok(STATION "[run]\nduration_s = 2\n[station]\ngravity_m_per_s2 = 9.8\n", NULL, 0);
-  assert_true(cfg.station.g == 9.8 && cfg.run.duration_s == 2);
+  assert_true(cfg.vehicle.g == 9.8 && cfg.run.duration_s == 2);
   expect(STATION "[run]\n[station]\npivot_drop_m = 0.3\n", NULL, 0,
          "cases/t.ini:13:", "pivot_drop_m", "already given at line 10", NULL);
 }
@@ -130,10 +130,10 @@ static void values(void **state) {
          "trailing text ' kg' after the number", NULL);
   const char *blank_sets[] = {"station.torsion_damping_Nms_per_rad= 0x10 "};
   expect_ok(STATION "gravity_m_per_s2 =   0x10   \n", blank_sets, 1);
-  assert_true(cfg.station.g == 16.0 && cfg.station.ct == 16.0);
+  assert_true(cfg.vehicle.g == 16.0 && cfg.vehicle.station[0].ct == 16.0);
   const char *tiny_sets[] = {"station.torsion_damping_Nms_per_rad=1e-400"};
   expect_ok(STATION, tiny_sets, 1);
-  assert_true(cfg.station.ct == 0.0);
+  assert_true(cfg.vehicle.station[0].ct == 0.0);
   expect(STATION "[run]\nduration_s = 2e6\n", NULL, 0, "cases/t.ini:12: [run] duration_s",
          "read '2e6'", "accepted: a finite number in (0, 1e+06] (s)", NULL);
   expect("[station]\nrebound_angle_deg = 90\n", NULL, 0, "[station] rebound_angle_deg", "read '90'",
@@ -162,7 +162,7 @@ static void values(void **state) {
   assert_int_equal(cfg.terrain.seed, 7);
   assert_int_equal(cfg.mbd.quick_iterations, 3);
   assert_int_equal(cfg.analytic.integrator, CFG_INT_ARKODE_DIRK);
-  assert_int_equal(cfg.station.tire, CFG_TIRE_UNILATERAL);
+  assert_int_equal(cfg.vehicle.station[0].tire, CFG_TIRE_UNILATERAL);
 }
 
 static void cross_checks(void **state) {
@@ -171,7 +171,7 @@ static void cross_checks(void **state) {
          "cases/t.ini:11:", "[station] pitch_inertia_kgm2", "read '4500'",
          "m (L/2)^2 = 4500 kg m^2", NULL);
   expect_ok(STATION "pitch_inertia_kgm2 = 4500.5\n", NULL, 0);
-  assert_false(cfg.station.I_assumed);
+  assert_false(cfg.vehicle.hull.I_assumed);
   expect(STATION "[mbd]\nstep_s = 3e-5\n", NULL, 0, "cases/t.ini:12: [mbd] step_s", "read '3e-5'",
          "divides 1/output_hz = 0.001 s", "(33 steps)", "(34 steps)", NULL);
   expect(STATION "[run]\noutput_hz = 7\n", NULL, 0, "cases/t.ini:12: [run] output_hz", "read '7'",
@@ -213,7 +213,7 @@ static void sets(void **state) {
   const char *s7[] = {"station.sprung_mass_kg = 1000", "station.sprung_mass_kg=1500",
                       "terrain.profile=sine"};
   expect_ok(STATION, s7, 3);
-  assert_true(cfg.station.m == 1500);
+  assert_true(cfg.vehicle.hull.m == 1500);
   assert_int_equal(cfg.terrain.profile, CFG_PROF_SINE);
 }
 

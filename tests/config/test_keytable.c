@@ -97,7 +97,8 @@ static void table_default_is_the_readers(void **state) {
     if (!g->is_default) fail_msg("[%s] %s: left out, but not a default", r->section, r->key);
     if (!strcmp(r->key, "pitch_inertia_kgm2")) { /* derived: m L^2 / 3 */
       assert_string_equal(def, "");
-      assert_true(strtod(g->value, NULL) == c.station.m * c.station.L * c.station.L / 3.0);
+      assert_true(strtod(g->value, NULL) ==
+                  c.vehicle.hull.m * c.vehicle.station[0].L * c.vehicle.station[0].L / 3.0);
     } else if (!strcmp(r->key, "distance_m")) { /* derived: v duration_s, until the course */
       assert_string_equal(def, "0");            /* decides (0: the whole measured course) */
       assert_true(strtod(g->value, NULL) == c.terrain.speed_kmh / 3.6 * c.run.duration_s);

@@ -15,27 +15,27 @@
 
 static cfg_config a, b;
 
-static void section5(const cfg_station *s, double k) {
-  assert_true(s->m == 2000.0);
-  assert_true(s->m1 == 250.0);
-  assert_true(s->alpha == 42.0 * M_PI / 180.0);
-  assert_true(s->k == k);
-  assert_true(s->ct == 1000.0);
-  assert_true(s->kt == 8000e3);
-  assert_true(s->L == 3.0);
-  assert_true(s->Lt == 0.35);
-  assert_true(s->d == 0.25);
+static void section5(const cfg_vehicle *s, double k) {
+  assert_true(s->hull.m == 2000.0);
+  assert_true(s->station[0].m1 == 250.0);
+  assert_true(s->station[0].alpha == 42.0 * M_PI / 180.0);
+  assert_true(s->station[0].k == k);
+  assert_true(s->station[0].ct == 1000.0);
+  assert_true(s->station[0].kt == 8000e3);
+  assert_true(s->station[0].L == 3.0);
+  assert_true(s->station[0].Lt == 0.35);
+  assert_true(s->station[0].d == 0.25);
   assert_true(s->g == 9.80665);
-  assert_true(s->I == 2000.0 * 3.0 * 3.0 / 3.0);
-  assert_int_equal(s->I_assumed, 1);
-  assert_int_equal(s->tire, CFG_TIRE_BILATERAL);
+  assert_true(s->hull.I == 2000.0 * 3.0 * 3.0 / 3.0);
+  assert_int_equal(s->hull.I_assumed, 1);
+  assert_int_equal(s->station[0].tire, CFG_TIRE_BILATERAL);
 }
 
 static void presets(void **state) {
   (void)state;
   px_err e = {0};
   assert_int_equal(cfg_preset("paper", &a, &e), PX_OK);
-  section5(&a.station, 10.05);
+  section5(&a.vehicle, 10.05);
   assert_string_equal(a.name, "paper");
   assert_string_equal(a.source, "preset paper");
   assert_int_equal(a.terrain.profile, CFG_PROF_APG);
@@ -45,7 +45,7 @@ static void presets(void **state) {
   assert_non_null(strstr(a.warnings[1], "likely reading is 10050 N m/rad"));
 
   assert_int_equal(cfg_load("paper-knm", NULL, 0, &b, &e), PX_OK);
-  section5(&b.station, 10.05e3);
+  section5(&b.vehicle, 10.05e3);
   assert_int_equal(b.nwarnings, 1);
   assert_int_equal(cfg_preset("nope", &b, &e), PX_EINPUT);
   assert_non_null(strstr(e.msg, "accepted presets: paper, paper-knm"));
@@ -62,7 +62,7 @@ static void file_equals_preset(void **state) {
   assert_int_equal(cfg_load_buffer("x/paper-knm.ini", text, sizeof text - 1, NULL, 0, &a, &e),
                    PX_OK);
   assert_int_equal(cfg_preset("paper-knm", &b, &e), PX_OK);
-  assert_memory_equal(&a.station, &b.station, sizeof a.station);
+  assert_memory_equal(&a.vehicle, &b.vehicle, sizeof a.vehicle);
   assert_memory_equal(&a.terrain, &b.terrain, sizeof a.terrain);
   assert_memory_equal(&a.run, &b.run, sizeof a.run);
   assert_string_equal(a.name, "paper-knm");
@@ -74,8 +74,8 @@ static void overrides(void **state) {
   const char *s[] = {"station.pitch_inertia_kgm2=7000", "station.rebound_angle_deg=30",
                      "analytic.integrator=rk4", "--set-free" /* not reached */};
   assert_int_equal(cfg_load("paper-knm", s, 3, &a, &e), PX_OK);
-  assert_true(a.station.I == 7000 && !a.station.I_assumed);
-  assert_true(a.station.alpha == 30 * M_PI / 180);
+  assert_true(a.vehicle.hull.I == 7000 && !a.vehicle.hull.I_assumed);
+  assert_true(a.vehicle.station[0].alpha == 30 * M_PI / 180);
   assert_int_equal(a.analytic.integrator, CFG_INT_RK4);
   assert_int_equal(a.nwarnings, 0);
   assert_int_equal(cfg_load("paper-knm", s, 4, &a, &e), PX_EINPUT);
@@ -146,7 +146,7 @@ static void documented_defaults_are_the_defaults(void **state) {
     const char *name;
     const void *pa, *pb;
     size_t n;
-  } sec[] = {{"station", &a.station, &b.station, sizeof a.station},
+  } sec[] = {{"station", &a.vehicle, &b.vehicle, sizeof a.vehicle},
              {"analytic", &a.analytic, &b.analytic, sizeof a.analytic},
              {"mbd", &a.mbd, &b.mbd, sizeof a.mbd},
              {"terrain", &a.terrain, &b.terrain, sizeof a.terrain},
@@ -199,7 +199,7 @@ static void visit_round_trip(void **state) {
   assert_true(v->saw_default_g);
   assert_int_equal(v->n, v->nkeys - 4); /* less derived I and distance, empty file and gate */
   assert_int_equal(cfg_load("paper", v->ptr, v->n, &b, &e), PX_OK);
-  assert_memory_equal(&a.station, &b.station, sizeof a.station);
+  assert_memory_equal(&a.vehicle, &b.vehicle, sizeof a.vehicle);
   assert_memory_equal(&a.run, &b.run, sizeof a.run);
   assert_memory_equal(&a.analytic, &b.analytic, sizeof a.analytic);
   assert_memory_equal(&a.mbd, &b.mbd, sizeof a.mbd);

@@ -53,25 +53,79 @@ static void check_number_uses_the_key_table(void **state) {
   assert_int_equal(cfg_check_number("t", "station", "no_such_key", 1, &e), PX_EINPUT);
 }
 
-/* cfg_check_station: every [station] value against the key table, then the parallel-axis
+/* cfg_check_vehicle: every [station] value against the key table, then the parallel-axis
  * bound I > m (L/2)^2 worked out by hand: m = 1000 kg, L = 2 m gives 1000 kg m^2 */
 static void check_station_ranges_and_inertia(void **state) {
   (void)state;
   cfg_config c;
   px_err e = {0};
   assert_int_equal(cfg_preset("paper-knm", &c, &e), PX_OK);
-  assert_int_equal(cfg_check_station("t", &c.station, &e), PX_OK);
-  c.station.m = 1000.0;
-  c.station.L = 2.0;
-  c.station.I = 1000.0; /* equal to m (L/2)^2: no inertia left about the centre of mass */
-  assert_int_equal(cfg_check_station("t", &c.station, &e), PX_EINPUT);
+  assert_int_equal(cfg_check_vehicle("t", &c.vehicle, &e), PX_OK);
+  c.vehicle.hull.m = 1000.0;
+  c.vehicle.station[0].L = 2.0;
+  c.vehicle.hull.I = 1000.0; /* equal to m (L/2)^2: no inertia left about the centre of mass */
+  assert_int_equal(cfg_check_vehicle("t", &c.vehicle, &e), PX_EINPUT);
   assert_non_null(
       strstr(e.msg, "t: [station] pitch_inertia_kgm2: read 1000; accepted: > m (L/2)^2"));
-  c.station.I = 1000.5;
-  assert_int_equal(cfg_check_station("t", &c.station, &e), PX_OK);
-  c.station.m1 = 1e-16; /* below the key's range, 0.1 kg */
-  assert_int_equal(cfg_check_station("t", &c.station, &e), PX_EINPUT);
+  c.vehicle.hull.I = 1000.5;
+  assert_int_equal(cfg_check_vehicle("t", &c.vehicle, &e), PX_OK);
+  c.vehicle.station[0].m1 = 1e-16; /* below the key's range, 0.1 kg */
+  assert_int_equal(cfg_check_vehicle("t", &c.vehicle, &e), PX_EINPUT);
   assert_non_null(strstr(e.msg, "t: [station] unsprung_mass_kg: read 9.9999999999999998e-17"));
+}
+
+/* cfg_check_vehicle_shape on hand-built vehicles: a config can only describe the paper's one
+ * station on its hinge with no load, so every other shape is refused with one line naming what
+ * was read, never run as its station 0; and cfg_check_vehicle (what mbd/ and mujoco/ call)
+ * refuses it before any value */
+static void vehicle_shape_is_checked(void **state) {
+  (void)state;
+  cfg_config c;
+  px_err e = {0};
+  assert_int_equal(cfg_preset("paper-knm", &c, &e), PX_OK);
+  assert_int_equal(c.vehicle.nstation, 1);
+  assert_int_equal(c.vehicle.nload, 0);
+  assert_int_equal(cfg_check_vehicle_shape("t", &c.vehicle, &e), PX_OK);
+
+  cfg_vehicle v = c.vehicle;
+  v.nstation = 2;
+  v.station[1] = v.station[0];
+  assert_int_equal(cfg_check_vehicle_shape("t", &v, &e), PX_EINPUT);
+  assert_string_equal(e.msg, "t: vehicle: read 2 stations; accepted: 1 (the [station] section's; "
+                             "no engine runs several stations yet)");
+  assert_int_equal(cfg_check_vehicle("mbd", &v, &e), PX_EINPUT);
+  assert_non_null(strstr(e.msg, "mbd: vehicle: read 2 stations;"));
+  v.nstation = 0;
+  assert_int_equal(cfg_check_vehicle_shape("t", &v, &e), PX_EINPUT);
+  assert_non_null(strstr(e.msg, "read 0 stations"));
+
+  v = c.vehicle;
+  v.hull.support = (cfg_support)1;
+  assert_int_equal(cfg_check_vehicle_shape("t", &v, &e), PX_EINPUT);
+  assert_non_null(strstr(e.msg, "t: vehicle hull: read support kind 1; accepted: 0"));
+
+  v = c.vehicle;
+  v.station[0].element = (cfg_element)3;
+  assert_int_equal(cfg_check_vehicle_shape("t", &v, &e), PX_EINPUT);
+  assert_non_null(strstr(e.msg, "t: vehicle station 1: read suspension element kind 3;"));
+
+  v = c.vehicle; /* a load of a kind no code knows, then each known kind: none is applied */
+  v.nload = 1;
+  v.load[0].kind = (cfg_load_kind)9;
+  assert_int_equal(cfg_check_vehicle_shape("t", &v, &e), PX_EINPUT);
+  assert_string_equal(e.msg, "t: vehicle load 1: read unknown kind 9; accepted: 1 (recoil pulse), "
+                             "2 (crane payload)");
+  v.load[0].kind = CFG_LOAD_RECOIL_PULSE;
+  assert_int_equal(cfg_check_vehicle_shape("t", &v, &e), PX_EINPUT);
+  assert_non_null(strstr(e.msg, "t: vehicle load 1: read a recoil pulse; accepted: no external"));
+  v.load[0].kind = CFG_LOAD_CRANE_PAYLOAD;
+  assert_int_equal(cfg_check_vehicle_shape("t", &v, &e), PX_EINPUT);
+  assert_non_null(strstr(e.msg, "read a crane payload"));
+  v.nload = 5;
+  assert_int_equal(cfg_check_vehicle_shape("t", &v, &e), PX_EINPUT);
+  assert_non_null(strstr(e.msg, "read 5 external loads; accepted: 0"));
+  v.nload = -1;
+  assert_int_equal(cfg_check_vehicle_shape("t", &v, &e), PX_EINPUT);
 }
 
 int main(void) {
@@ -80,6 +134,7 @@ int main(void) {
       cmocka_unit_test(steps_per_output),
       cmocka_unit_test(check_number_uses_the_key_table),
       cmocka_unit_test(check_station_ranges_and_inertia),
+      cmocka_unit_test(vehicle_shape_is_checked),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

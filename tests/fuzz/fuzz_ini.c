@@ -64,10 +64,11 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     CHECK(strchr(e.msg, '\n') == NULL);
     return 0;
   }
-  const cfg_station *s = &c.station;
-  CHECK(isfinite(s->m) && s->m > 0 && isfinite(s->L) && s->L > 0);
-  CHECK(isfinite(s->I) && s->I > s->m * (s->L / 2) * (s->L / 2));
-  CHECK(s->alpha > 0 && s->alpha < M_PI / 2);
+  const cfg_vehicle *s = &c.vehicle;
+  CHECK(isfinite(s->hull.m) && s->hull.m > 0 && isfinite(s->station[0].L) && s->station[0].L > 0);
+  CHECK(isfinite(s->hull.I) &&
+        s->hull.I > s->hull.m * (s->station[0].L / 2) * (s->station[0].L / 2));
+  CHECK(s->station[0].alpha > 0 && s->station[0].alpha < M_PI / 2);
   CHECK(c.run.duration_s > 0 && c.run.output_hz > 0);
   CHECK(c.terrain.iso_n_max_cpm > c.terrain.iso_n_min_cpm);
   CHECK(c.terrain.iso_class >= 'A' && c.terrain.iso_class <= 'H');

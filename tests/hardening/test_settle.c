@@ -41,29 +41,29 @@ static int load(const char *preset, const char *set1) {
 }
 
 /* max |f| at rest over its rounding floor plus the solver's relative acceptance */
-static double residual_ratio(const cfg_station *s, const analytic_equilibrium *eq) {
+static double residual_ratio(const cfg_vehicle *s, const analytic_equilibrium *eq) {
   double q[2] = {eq->theta, eq->phi}, zero[2] = {0, 0}, f[2];
   analytic_forces(s, q, zero, eq->Y0, f);
-  double arm = s->L + s->Lt + s->d;
-  double ref = s->m * s->g * 0.5 * s->L + s->m1 * s->g * s->L;
-  double floor = 1e-9 * ref + 64.0 * DBL_EPSILON * s->kt * arm * arm;
+  double arm = s->station[0].L + s->station[0].Lt + s->station[0].d;
+  double ref = s->hull.m * s->g * 0.5 * s->station[0].L + s->station[0].m1 * s->g * s->station[0].L;
+  double floor = 1e-9 * ref + 64.0 * DBL_EPSILON * s->station[0].kt * arm * arm;
   return fmax(fabs(f[0]), fabs(f[1])) / floor;
 }
 
 /* kt is set by hand past cfg_load: the solver is tested beyond the key table's 1e11 N/m */
 static void one(const char *preset, double kt, analytic_equilibrium *eq) {
   assert_int_equal(load(preset, NULL), 0);
-  cfg.station.kt = kt;
+  cfg.vehicle.station[0].kt = kt;
   px_err err = {0};
-  int rc = analytic_equilibrium_solve(&cfg.station, 0.0, eq, &err);
+  int rc = analytic_equilibrium_solve(&cfg.vehicle, 0.0, eq, &err);
   if (rc) fprintf(stderr, "%s kt %g: %s\n", preset, kt, err.msg);
   assert_int_equal(rc, PX_OK);
-  double old_steps = eq->settle_s * sqrt(kt / cfg.station.m1) / 0.5;
+  double old_steps = eq->settle_s * sqrt(kt / cfg.vehicle.station[0].m1) / 0.5;
   printf("%-9s kt %8.0e: theta %+.10f deg, phi %+.10f deg, residual/floor %.2g, release "
          "steps %ld (RK4 at the old stable step: %.3g)\n",
-         preset, kt, eq->theta * 180 / M_PI, eq->phi * 180 / M_PI, residual_ratio(&cfg.station, eq),
+         preset, kt, eq->theta * 180 / M_PI, eq->phi * 180 / M_PI, residual_ratio(&cfg.vehicle, eq),
          eq->release_steps, old_steps);
-  assert_true(residual_ratio(&cfg.station, eq) < 1.0);
+  assert_true(residual_ratio(&cfg.vehicle, eq) < 1.0);
   assert_true(eq->stable);
   assert_true(eq->release_steps > 0 && eq->release_steps < 20000);
 }
@@ -100,19 +100,22 @@ static void absurd_stations(void **state) {
     const char *what;
     double *field, value;
   } sets[] = {
-      {"kt = 1e15 N/m", &cfg.station.kt, 1e15}, {"m1 = 1e-12 kg", &cfg.station.m1, 1e-12},
-      {"m = 1e-12 kg", &cfg.station.m, 1e-12},  {"Lt = 1e6 m", &cfg.station.Lt, 1e6},
-      {"L = 1e-9 m", &cfg.station.L, 1e-9},     {"kt = 1e11 N/m", &cfg.station.kt, 1e11},
+      {"kt = 1e15 N/m", &cfg.vehicle.station[0].kt, 1e15},
+      {"m1 = 1e-12 kg", &cfg.vehicle.station[0].m1, 1e-12},
+      {"m = 1e-12 kg", &cfg.vehicle.hull.m, 1e-12},
+      {"Lt = 1e6 m", &cfg.vehicle.station[0].Lt, 1e6},
+      {"L = 1e-9 m", &cfg.vehicle.station[0].L, 1e-9},
+      {"kt = 1e11 N/m", &cfg.vehicle.station[0].kt, 1e11},
   };
   for (size_t i = 0; i < sizeof sets / sizeof *sets; i++) {
     assert_int_equal(load("paper-knm", NULL), 0);
     *sets[i].field = sets[i].value;
     analytic_equilibrium eq;
     px_err err = {0};
-    int rc = analytic_equilibrium_solve(&cfg.station, 0.0, &eq, &err);
+    int rc = analytic_equilibrium_solve(&cfg.vehicle, 0.0, &eq, &err);
     printf("%-38s -> %s\n", sets[i].what, rc ? err.msg : "a stable rest state");
     if (rc == PX_OK) {
-      assert_true(residual_ratio(&cfg.station, &eq) < 1.0);
+      assert_true(residual_ratio(&cfg.vehicle, &eq) < 1.0);
       assert_true(eq.stable);
     } else {
       assert_int_equal(rc, PX_ERUN);
@@ -126,7 +129,7 @@ static void absurd_stations(void **state) {
   assert_int_equal(load2("paper-knm", "station.tire_stiffness_N_per_m=1e11", "mujoco.step_s=5e-5"),
                    0);
   analytic_equilibrium eq;
-  assert_int_equal(analytic_equilibrium_solve(&cfg.station, 0.0, &eq, NULL), PX_OK);
+  assert_int_equal(analytic_equilibrium_solve(&cfg.vehicle, 0.0, &eq, NULL), PX_OK);
 }
 
 int main(void) {

@@ -91,7 +91,7 @@ static void near_analytic(void **state) {
   fixture *f = *state;
   analytic_equilibrium aeq;
   px_err e = {0};
-  assert_int_equal(analytic_equilibrium_solve(&f->c.station, 0.0, &aeq, &e), PX_OK);
+  assert_int_equal(analytic_equilibrium_solve(&f->c.vehicle, 0.0, &aeq, &e), PX_OK);
   double x0[4] = {aeq.theta, aeq.phi, 0, 0};
   trace ref, m;
   trace_init(&ref);

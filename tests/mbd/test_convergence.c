@@ -23,7 +23,7 @@ static int setup(void **state) {
   f.c.run.duration_s = 5.0;
   if (terrain_build(&f.c.terrain, 5.0, &f.tr, &e) != PX_OK) return -1;
   analytic_equilibrium aeq;
-  if (analytic_equilibrium_solve(&f.c.station, 0.0, &aeq, &e) != PX_OK) return -1;
+  if (analytic_equilibrium_solve(&f.c.vehicle, 0.0, &aeq, &e) != PX_OK) return -1;
   double x0[4] = {aeq.theta, aeq.phi, 0, 0};
   trace_init(&f.ref);
   if (ref_analytic(&f.c, &f.tr, x0, &f.ref) != PX_OK) return -1;

@@ -21,7 +21,7 @@ static void against_analytic(cfg_config *c, const char *what, double peak_tol, d
   mbd_equilibrium eq;
   analytic_equilibrium aeq;
   assert_int_equal(mbd_simulate(c, &tr, trace_sink_memory(&m), &st, &eq, &e), PX_OK);
-  assert_int_equal(analytic_equilibrium_solve(&c->station, eq.Y0, &aeq, &e), PX_OK);
+  assert_int_equal(analytic_equilibrium_solve(&c->vehicle, eq.Y0, &aeq, &e), PX_OK);
   double x0[4] = {aeq.theta, aeq.phi, 0, 0};
   assert_int_equal(ref_analytic(c, &tr, x0, &a), PX_OK);
   assert_int_equal(m.n, a.n);

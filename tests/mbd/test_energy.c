@@ -10,7 +10,7 @@
 #include <stddef.h>
 #include <cmocka.h>
 
-static double energy(const mbd_station *s, const cfg_station *p, double Y) {
+static double energy(const mbd_station *s, const cfg_vehicle *p, double Y) {
   mbd_body b[2];
   double x[4], z1;
   mbd_bodies(s, b);
@@ -25,7 +25,7 @@ static double energy(const mbd_station *s, const cfg_station *p, double Y) {
         E += 0.5 * w[i] * I[3 * i + j] * w[j];
     E += b[k].mass_kg * p->g * b[k].pos_m[2];
   }
-  return E + 0.5 * p->k * x[1] * x[1] + 0.5 * p->kt * (z1 - Y) * (z1 - Y);
+  return E + 0.5 * p->station[0].k * x[1] * x[1] + 0.5 * p->station[0].kt * (z1 - Y) * (z1 - Y);
 }
 
 static void conserved(void **st) {
@@ -33,22 +33,22 @@ static void conserved(void **st) {
   cfg_config c;
   px_err e = {0};
   assert_int_equal(cfg_preset("paper-knm", &c, &e), PX_OK);
-  c.station.ct = 0.0;
+  c.vehicle.station[0].ct = 0.0;
   terrain tr;
   assert_int_equal(ref_flat(0.0, &tr), PX_OK);
   mbd_station *s = NULL;
   mbd_equilibrium eq;
   assert_int_equal(mbd_create(&c, &tr, &s, &e), PX_OK);
   assert_int_equal(mbd_settle(s, &eq, &e), PX_OK);
-  double E_eq = energy(s, &c.station, 0.0);
+  double E_eq = energy(s, &c.vehicle, 0.0);
   double x0[4] = {eq.theta + 0.01, eq.phi + 0.05, 0, 0};
   assert_int_equal(mbd_set_state(s, 0.0, x0, &e), PX_OK);
-  double E0 = energy(s, &c.station, 0.0), scale = E0 - E_eq;
+  double E0 = energy(s, &c.vehicle, 0.0), scale = E0 - E_eq;
   /* least-squares slope of E(t) over 5 s, sampled every 1 ms */
   double st_ = 0, se = 0, stt = 0, ste = 0, emax = 0;
   long n = 0, per = lround(1e-3 / c.mbd.step_s);
   for (long i = 0; i <= 5000; i++) {
-    double t = mbd_time(s), E = energy(s, &c.station, 0.0);
+    double t = mbd_time(s), E = energy(s, &c.vehicle, 0.0);
     st_ += t;
     se += E - E0;
     stt += t * t;

@@ -55,7 +55,7 @@ static void quick_over_relaxed(void **st) {
   mbd_station *s = NULL;
   assert_int_equal(mbd_create(&c, &tr, &s, &e), PX_OK);
   analytic_equilibrium aeq;
-  assert_int_equal(analytic_equilibrium_solve(&c.station, 0.0, &aeq, &e), PX_OK);
+  assert_int_equal(analytic_equilibrium_solve(&c.vehicle, 0.0, &aeq, &e), PX_OK);
   double x0[4] = {aeq.theta, aeq.phi, 0, 0};
   assert_int_equal(mbd_set_state(s, 0.0, x0, &e), PX_OK);
   int rc = PX_OK;
@@ -113,7 +113,7 @@ static void bad_input(void **st) {
   assert_int_equal(mbd_simulate(&c, &tr, trace_sink_memory(NULL), NULL, NULL, &e), PX_EINPUT);
   assert_non_null(strstr(e.msg, "step_s"));
   preset(&c);
-  c.station.I = 4000.0; /* below m (L/2)^2 = 4500 */
+  c.vehicle.hull.I = 4000.0; /* below m (L/2)^2 = 4500 */
   mbd_station *s = NULL;
   assert_int_equal(mbd_create(&c, &tr, &s, &e), PX_EINPUT);
   assert_non_null(strstr(e.msg, "pitch_inertia_kgm2"));
@@ -158,8 +158,8 @@ static void bounds_are_the_key_table(void **st) {
     c.run.duration_s = 4;
     if (i == 0) c.mbd.step_s = 2.0, c.run.output_hz = 0.5;
     if (i == 1) c.mbd.arm_inertia_kgm2 = 1e-12;
-    if (i == 2) c.station.L = 0.0;
-    if (i == 3) c.station.alpha = 0.5 * M_PI;
+    if (i == 2) c.vehicle.station[0].L = 0.0;
+    if (i == 3) c.vehicle.station[0].alpha = 0.5 * M_PI;
     mbd_station *s = NULL;
     e.msg[0] = '\0';
     int rc = mbd_create(&c, &tr, &s, &e);

@@ -17,12 +17,12 @@ static void preset(const char *name, cfg_config *c) {
 /* a third station, far from the paper's: stiffer bar, shorter drop, heavier wheel */
 static void other_station(cfg_config *c) {
   preset("paper-knm", c);
-  c->station.k = 25e3;
-  c->station.d = 0.1;
-  c->station.alpha = 30.0 * M_PI / 180.0;
-  c->station.m1 = 400.0;
-  c->station.I = 7000.0;
-  c->station.kt = 2e6;
+  c->vehicle.station[0].k = 25e3;
+  c->vehicle.station[0].d = 0.1;
+  c->vehicle.station[0].alpha = 30.0 * M_PI / 180.0;
+  c->vehicle.station[0].m1 = 400.0;
+  c->vehicle.hull.I = 7000.0;
+  c->vehicle.station[0].kt = 2e6;
 }
 
 static void check_settle(const cfg_config *c, double tol_rad) {
@@ -34,11 +34,11 @@ static void check_settle(const cfg_config *c, double tol_rad) {
   analytic_equilibrium aeq;
   assert_int_equal(mbd_create(c, &tr, &s, &e), PX_OK);
   assert_int_equal(mbd_settle(s, &eq, &e), PX_OK);
-  assert_int_equal(analytic_equilibrium_solve(&c->station, 0.0, &aeq, &e), PX_OK);
+  assert_int_equal(analytic_equilibrium_solve(&c->vehicle, 0.0, &aeq, &e), PX_OK);
   printf("  %s k=%g: mbd theta %.9f phi %.9f deg, analytic %.9f %.9f deg; %.2f s simulated, "
          "%ld resets, residual %.2g rad/s^2\n",
-         c->name, c->station.k, eq.theta * 180 / M_PI, eq.phi * 180 / M_PI, aeq.theta * 180 / M_PI,
-         aeq.phi * 180 / M_PI, eq.settle_s, eq.resets, eq.residual_rad_s2);
+         c->name, c->vehicle.station[0].k, eq.theta * 180 / M_PI, eq.phi * 180 / M_PI,
+         aeq.theta * 180 / M_PI, aeq.phi * 180 / M_PI, eq.settle_s, eq.resets, eq.residual_rad_s2);
   assert_true(fabs(eq.theta - aeq.theta) < tol_rad);
   assert_true(fabs(eq.phi - aeq.phi) < tol_rad);
   assert_true(eq.residual_rad_s2 < 1e-3);
@@ -107,7 +107,7 @@ static void hinge_signs(void **st) {
     assert_true(fabs(x[2] - xs[i][2]) < 1e-12);
     assert_true(fabs(x[3] - xs[i][3]) < 1e-12);
     mbd_wheel(s, &x1, &z1);
-    analytic_wheel(&c.station, xs[i], &ax1, &az1);
+    analytic_wheel(&c.vehicle, xs[i], &ax1, &az1);
     assert_true(fabs(x1 - ax1) < 1e-12 && fabs(z1 - az1) < 1e-12);
     assert_int_equal(mbd_step(s, &e), PX_OK);
     mbd_coords(s, x);
@@ -148,7 +148,7 @@ static void accel_from_rest(void **st) {
     assert_int_equal(mbd_set_state(s, 0.0, x, &e), PX_OK);
     assert_int_equal(mbd_step(s, &e), PX_OK);
     mbd_coords(s, x2);
-    analytic_accel(&c.station, x, x + 2, 0.01, qdd);
+    analytic_accel(&c.vehicle, x, x + 2, 0.01, qdd);
     double scale = fmax(fabs(qdd[0]), fabs(qdd[1]));
     assert_true(fabs(x2[2] / h - qdd[0]) < 1e-4 * scale + 1e-6);
     assert_true(fabs(x2[3] / h - qdd[1]) < 1e-4 * scale + 1e-6);
@@ -173,12 +173,12 @@ static void row0_columns(void **st) {
   mbd_equilibrium eq;
   analytic_equilibrium aeq;
   assert_int_equal(mbd_simulate(&c, &tr, trace_sink_memory(&t), &rs, &eq, &e), PX_OK);
-  assert_int_equal(analytic_equilibrium_solve(&c.station, 0.0, &aeq, &e), PX_OK);
+  assert_int_equal(analytic_equilibrium_solve(&c.vehicle, 0.0, &aeq, &e), PX_OK);
   assert_int_equal(t.n, 11);
   for (size_t k = 0; k < t.n; k++)
     assert_true(t.col[TR_T][k] == (double)k / 200.0);
   double row[TR_NCOL], x4[4] = {aeq.theta, aeq.phi, 0, 0};
-  analytic_row(&c.station, 0.0, 0.0, x4, row);
+  analytic_row(&c.vehicle, 0.0, 0.0, x4, row);
   const double tol[TR_NCOL] = {0,    0,    1e-7, 1e-7, 1e-9, 1e-9, 1e-3,
                                1e-3, 1e-7, 1e-7, 1.0,  1e-3, 3e-3};
   /* angles as the settle test; tyre force kt = 8e6 N/m times z1's 1e-7 m; torque k phi;

@@ -24,8 +24,8 @@ static void release(const cfg_config *c, double dth, double dph, size_t n, doubl
   analytic_equilibrium aeq;
   assert_int_equal(mbd_create(c, &tr, &s, &e), PX_OK);
   assert_int_equal(mbd_settle(s, &eq, &e), PX_OK);
-  assert_int_equal(analytic_equilibrium_solve(&c->station, 0.0, &aeq, &e), PX_OK);
-  assert_int_equal(analytic_modes_compute(&c->station, &aeq, md, &e), PX_OK);
+  assert_int_equal(analytic_equilibrium_solve(&c->vehicle, 0.0, &aeq, &e), PX_OK);
+  assert_int_equal(analytic_modes_compute(&c->vehicle, &aeq, md, &e), PX_OK);
   double x0[4] = {eq.theta + dth, eq.phi + dph, 0, 0}, h = c->mbd.step_s;
   assert_int_equal(mbd_set_state(s, 0.0, x0, &e), PX_OK);
   long per = lround(1e-3 / h);
@@ -49,7 +49,7 @@ static void undamped_peaks(void **st) {
   cfg_config c;
   px_err e = {0};
   assert_int_equal(cfg_preset("paper-knm", &c, &e), PX_OK);
-  c.station.ct = 0.0;
+  c.vehicle.station[0].ct = 0.0;
   size_t n = 8000; /* 8 s at 1 kHz */
   double *th = malloc(n * sizeof *th), *ph = malloc(n * sizeof *ph), *dd = malloc(n * sizeof *dd);
   analytic_modes md;

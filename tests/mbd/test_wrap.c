@@ -15,9 +15,9 @@ static void several_turns(void **st) {
   cfg_config c;
   px_err e = {0};
   assert_int_equal(cfg_preset("paper", &c, &e), PX_OK);
-  c.station.I = 1e9;
-  c.station.kt = 1e3; /* the key table's least: the arm still spins several turns */
-  c.station.ct = 0.0;
+  c.vehicle.hull.I = 1e9;
+  c.vehicle.station[0].kt = 1e3; /* the key table's least: the arm still spins several turns */
+  c.vehicle.station[0].ct = 0.0;
   c.run.duration_s = 1.0;
   terrain tr;
   assert_int_equal(ref_flat(0.0, &tr), PX_OK);

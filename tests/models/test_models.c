@@ -212,7 +212,7 @@ static void test_analytic_table(void **state) {
   double Y0;
   terrain_eval(&road, 0.0, &Y0, NULL, NULL);
   analytic_equilibrium eq;
-  assert_int_equal(analytic_equilibrium_solve(&cfg.station, Y0, &eq, &err), PX_OK);
+  assert_int_equal(analytic_equilibrium_solve(&cfg.vehicle, Y0, &eq, &err), PX_OK);
   double x0[4] = {eq.theta, eq.phi, 0.0, 0.0};
   trace direct, viaops;
   trace_init(&direct);
@@ -305,11 +305,38 @@ static void test_mujoco_table(void **state) {
   assert_non_null(strstr(err.msg, "[mujoco] step_s: read 0.00029999999999999997"));
 }
 
+/* A vehicle of two stations, filled by hand (no config file can give one yet): every built-in
+ * engine refuses it with one line naming the count, at create or at settle, rather than run
+ * station 0 alone */
+static void test_one_station_only(void **state) {
+  (void)state;
+  cfg_config two = cfg;
+  two.vehicle.nstation = 2;
+  two.vehicle.station[1] = two.vehicle.station[0];
+  two.vehicle.station[1].L = 1.5;
+  const char *names[] = {"analytic", "ode", "mujoco"};
+  for (size_t i = 0; i < sizeof names / sizeof names[0]; i++) {
+    const model_ops *ops = model_find(names[i]);
+    assert_non_null(ops);
+    px_err err = {0};
+    void *m = NULL;
+    model_eq eq;
+    int rc = ops->create(&two, &road, &m, &err);
+    if (rc == PX_OK) rc = ops->settle(m, &eq, &err);
+    if (m) ops->free(m);
+    assert_int_equal(rc, PX_EINPUT);
+    if (!strstr(err.msg, "vehicle: read 2 stations; accepted: 1"))
+      fail_msg("%s: %s", names[i], err.msg);
+    assert_null(strchr(err.msg, '\n'));
+  }
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_builtin),    cmocka_unit_test(test_register),
-      cmocka_unit_test(test_report_ops), cmocka_unit_test(test_analytic_table),
-      cmocka_unit_test(test_ode_table),  cmocka_unit_test(test_mujoco_table),
+      cmocka_unit_test(test_builtin),          cmocka_unit_test(test_register),
+      cmocka_unit_test(test_report_ops),       cmocka_unit_test(test_analytic_table),
+      cmocka_unit_test(test_ode_table),        cmocka_unit_test(test_mujoco_table),
+      cmocka_unit_test(test_one_station_only),
   };
   return cmocka_run_group_tests(tests, setup, teardown);
 }

@@ -8,7 +8,7 @@ int mjref_analytic(const cfg_config *c, const terrain *ter, trace *tr, px_err *e
   double Y0;
   terrain_eval(ter, 0.0, &Y0, NULL, NULL);
   analytic_equilibrium eq;
-  int rc = analytic_equilibrium_solve(&c->station, Y0, &eq, err);
+  int rc = analytic_equilibrium_solve(&c->vehicle, Y0, &eq, err);
   if (rc) return rc;
   double x0[4] = {eq.theta, eq.phi, 0.0, 0.0};
   run_stats st;

@@ -14,14 +14,15 @@
 #include <cmocka.h>
 
 static double energy(const mujoco_station *s, const cfg_config *c, double Y) {
-  const cfg_station *p = &c->station;
+  const cfg_vehicle *p = &c->vehicle;
   mujoco_body b[2];
   double x[4], z1;
   mujoco_bodies(s, b);
   mujoco_coords(s, x);
   mujoco_wheel(s, NULL, &z1);
-  const double mass[2] = {p->m, p->m1};
-  const double iyy[2] = {p->I - p->m * 0.25 * p->L * p->L, c->mujoco.arm_inertia_kgm2};
+  const double mass[2] = {p->hull.m, p->station[0].m1};
+  const double iyy[2] = {p->hull.I - p->hull.m * 0.25 * p->station[0].L * p->station[0].L,
+                         c->mujoco.arm_inertia_kgm2};
   double E = 0;
   for (int k = 0; k < 2; k++) {
     const double *v = b[k].vel_m_s;
@@ -29,14 +30,14 @@ static double energy(const mujoco_station *s, const cfg_config *c, double Y) {
     E += 0.5 * iyy[k] * b[k].omega_rad_s * b[k].omega_rad_s;
     E += mass[k] * p->g * b[k].pos_m[2];
   }
-  return E + 0.5 * p->k * x[1] * x[1] + 0.5 * p->kt * (z1 - Y) * (z1 - Y);
+  return E + 0.5 * p->station[0].k * x[1] * x[1] + 0.5 * p->station[0].kt * (z1 - Y) * (z1 - Y);
 }
 
 static void conserved_with(cfg_mj_integrator integ, double h, double drift_tol, double osc_tol) {
   cfg_config c;
   px_err e = {0};
   assert_int_equal(cfg_preset("paper-knm", &c, &e), PX_OK);
-  c.station.ct = 0.0;
+  c.vehicle.station[0].ct = 0.0;
   c.mujoco.integrator = integ;
   c.mujoco.step_s = h;
   terrain tr;

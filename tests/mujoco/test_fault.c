@@ -65,7 +65,7 @@ static void stiff_tyre_euler(void **st) {
   (void)st;
   cfg_config c;
   preset(&c);
-  c.station.kt = 8e9;
+  c.vehicle.station[0].kt = 8e9;
   c.mujoco.integrator = CFG_MJ_EULER;
   terrain tr;
   assert_int_equal(mjref_flat(0.0, &tr), PX_OK);
@@ -84,7 +84,7 @@ static void nan_reaches_the_engine(void **st) {
   assert_int_equal(cfg_load("paper-knm", sets, 1, &d, &e), PX_EINPUT);
   assert_non_null(strstr(e.msg, "tire_stiffness_N_per_m"));
   /* so does mujoco_create, for a config filled by hand */
-  c.station.kt = NAN;
+  c.vehicle.station[0].kt = NAN;
   terrain flat;
   assert_int_equal(mjref_flat(0.0, &flat), PX_OK);
   mujoco_station *s = NULL;
@@ -179,7 +179,7 @@ static void bad_input(void **st) {
   /* below what MuJoCo's compiler accepts: once within the key's range (and refused by the
    * compiler, "compiler refused ... Object name = arm"), now below its physical range (0.1 kg,
    * docs/config.md), refused by the engine's own check of the hand-filled config first */
-  c.station.m1 = 1e-16;
+  c.vehicle.station[0].m1 = 1e-16;
   assert_int_equal(mujoco_create(&c, &tr, &s, &e), PX_EINPUT);
   printf("  %s\n", e.msg);
   assert_non_null(strstr(e.msg, "[station] unsprung_mass_kg: read 9.9999999999999998e-17"));
@@ -205,22 +205,22 @@ static void bad_input(void **st) {
      of 1 nm or a pivot 1e9 m down, within the ranges of before, ended at settling with exit 3
      and "reduce [mujoco] step_s" */
   preset(&c);
-  c.station.I = 1e12;
-  c.station.m1 = 0.1;
-  c.station.Lt = 0.01;
+  c.vehicle.hull.I = 1e12;
+  c.vehicle.station[0].m1 = 0.1;
+  c.vehicle.station[0].Lt = 0.01;
   assert_int_equal(mujoco_create(&c, &tr, &s, &e), PX_EINPUT);
   printf("  %s\n", e.msg);
   assert_non_null(strstr(e.msg, "condition number"));
   assert_null(s);
   /* the lightest arm on paper-knm's hull still passes (condition about 6e8) */
   preset(&c);
-  c.station.m1 = 0.1;
-  c.station.Lt = 0.01;
+  c.vehicle.station[0].m1 = 0.1;
+  c.vehicle.station[0].Lt = 0.01;
   assert_int_equal(mujoco_create(&c, &tr, &s, &e), PX_OK);
   mujoco_free(s);
   s = NULL;
   preset(&c);
-  c.station.I = 4000.0; /* below m (L/2)^2 = 4500 */
+  c.vehicle.hull.I = 4000.0; /* below m (L/2)^2 = 4500 */
   assert_int_equal(mujoco_create(&c, &tr, &s, &e), PX_EINPUT);
   assert_non_null(strstr(e.msg, "pitch_inertia_kgm2"));
   assert_null(s);

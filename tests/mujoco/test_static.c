@@ -19,13 +19,15 @@
 #include <string.h>
 
 /* the static generalized forces of docs/model.md at q' = 0, N m */
-static void static_forces(const cfg_station *p, double th, double ph, double Y, double f[2]) {
-  double be = p->alpha + ph + th;
-  double A = p->Lt * sin(be) + p->L * cos(th) + p->d * sin(th);
-  double z1 = p->Lt * cos(p->alpha) - p->Lt * cos(be) + p->d * (1 - cos(th)) + p->L * sin(th);
-  double F = p->kt * (Y - z1);
-  f[0] = F * A - p->m1 * p->g * A - p->m * p->g * 0.5 * p->L * cos(th);
-  f[1] = F * p->Lt * sin(be) - p->m1 * p->g * p->Lt * sin(be) - p->k * ph;
+static void static_forces(const cfg_vehicle *p, double th, double ph, double Y, double f[2]) {
+  double be = p->station[0].alpha + ph + th;
+  double A = p->station[0].Lt * sin(be) + p->station[0].L * cos(th) + p->station[0].d * sin(th);
+  double z1 = p->station[0].Lt * cos(p->station[0].alpha) - p->station[0].Lt * cos(be) +
+              p->station[0].d * (1 - cos(th)) + p->station[0].L * sin(th);
+  double F = p->station[0].kt * (Y - z1);
+  f[0] = F * A - p->station[0].m1 * p->g * A - p->hull.m * p->g * 0.5 * p->station[0].L * cos(th);
+  f[1] = F * p->station[0].Lt * sin(be) - p->station[0].m1 * p->g * p->station[0].Lt * sin(be) -
+         p->station[0].k * ph;
 }
 
 static void settle_case(const char *preset, double Y0, double theta_deg, double phi_deg) {
@@ -40,7 +42,7 @@ static void settle_case(const char *preset, double Y0, double theta_deg, double 
   int rc = mujoco_settle(s, &eq, &e);
   if (rc) fail_msg("%s", e.msg);
   analytic_equilibrium aeq;
-  assert_int_equal(analytic_equilibrium_solve(&c.station, Y0, &aeq, &e), PX_OK);
+  assert_int_equal(analytic_equilibrium_solve(&c.vehicle, Y0, &aeq, &e), PX_OK);
   printf("  %s: theta %.12f deg (KINSOL %.12f), phi %.12f deg (KINSOL %.12f); %ld relaxation "
          "steps, %ld resets, %d Newton its, residual %.3g N m, omega^2 %.6g %.6g 1/s^2\n",
          preset, eq.theta * 180 / M_PI, aeq.theta * 180 / M_PI, eq.phi * 180 / M_PI,
@@ -55,9 +57,9 @@ static void settle_case(const char *preset, double Y0, double theta_deg, double 
     assert_true(fabs(eq.theta * 180 / M_PI - theta_deg) < 5e-3);
     assert_true(fabs(eq.phi * 180 / M_PI - phi_deg) < 5e-3);
   }
-  double f[2], scale = c.station.m * c.station.g * 0.5 * c.station.L +
-                       c.station.m1 * c.station.g * c.station.L;
-  static_forces(&c.station, eq.theta, eq.phi, Y0, f);
+  double f[2], scale = c.vehicle.hull.m * c.vehicle.g * 0.5 * c.vehicle.station[0].L +
+                       c.vehicle.station[0].m1 * c.vehicle.g * c.vehicle.station[0].L;
+  static_forces(&c.vehicle, eq.theta, eq.phi, Y0, f);
   printf("  static equations at the result: %.3g, %.3g N m (scale %.4g N m)\n", f[0], f[1], scale);
   assert_true(fabs(f[0]) < 1e-9 * scale && fabs(f[1]) < 1e-9 * scale);
   assert_true(eq.omega2_lo_s2 > 0 && eq.omega2_hi_s2 > eq.omega2_lo_s2);
@@ -78,22 +80,30 @@ static void settle_presets(void **st) {
 }
 
 /* docs/model.md's M(q) q'' = f(q, q', Y) solved by Cramer's rule */
-static void model_accel(const cfg_station *p, const double x[4], double Y, double qdd[2],
+static void model_accel(const cfg_vehicle *p, const double x[4], double Y, double qdd[2],
                         double *z1o, double *x1o) {
-  double th = x[0], ph = x[1], thd = x[2], phd = x[3], be = p->alpha + ph + th, bed = thd + phd;
-  double A = p->Lt * sin(be) + p->L * cos(th) + p->d * sin(th);
-  double B = p->Lt * cos(be) - p->L * sin(th) + p->d * cos(th);
-  double bx = -p->Lt * sin(be) * bed * bed - (p->d * sin(th) + p->L * cos(th)) * thd * thd;
-  double bz = p->Lt * cos(be) * bed * bed + (p->d * cos(th) - p->L * sin(th)) * thd * thd;
-  double z1 = p->Lt * cos(p->alpha) - p->Lt * cos(be) + p->d * (1 - cos(th)) + p->L * sin(th);
-  double x1 = p->Lt * sin(be) - p->Lt * sin(p->alpha) + p->d * sin(th) - p->L * (1 - cos(th));
-  double F = p->kt * (Y - z1);
-  double M11 = p->I + p->m1 * (A * A + B * B);
-  double M12 = p->m1 * p->Lt * (A * sin(be) + B * cos(be)), M22 = p->m1 * p->Lt * p->Lt;
-  double f1 =
-      -p->m1 * (bz * A + bx * B) + F * A - p->m1 * p->g * A - p->m * p->g * 0.5 * p->L * cos(th);
-  double f2 = -p->m1 * p->Lt * (bz * sin(be) + bx * cos(be)) + F * p->Lt * sin(be) -
-              p->m1 * p->g * p->Lt * sin(be) - p->k * ph - p->ct * phd;
+  double th = x[0], ph = x[1], thd = x[2], phd = x[3], be = p->station[0].alpha + ph + th,
+         bed = thd + phd;
+  double A = p->station[0].Lt * sin(be) + p->station[0].L * cos(th) + p->station[0].d * sin(th);
+  double B = p->station[0].Lt * cos(be) - p->station[0].L * sin(th) + p->station[0].d * cos(th);
+  double bx = -p->station[0].Lt * sin(be) * bed * bed -
+              (p->station[0].d * sin(th) + p->station[0].L * cos(th)) * thd * thd;
+  double bz = p->station[0].Lt * cos(be) * bed * bed +
+              (p->station[0].d * cos(th) - p->station[0].L * sin(th)) * thd * thd;
+  double z1 = p->station[0].Lt * cos(p->station[0].alpha) - p->station[0].Lt * cos(be) +
+              p->station[0].d * (1 - cos(th)) + p->station[0].L * sin(th);
+  double x1 = p->station[0].Lt * sin(be) - p->station[0].Lt * sin(p->station[0].alpha) +
+              p->station[0].d * sin(th) - p->station[0].L * (1 - cos(th));
+  double F = p->station[0].kt * (Y - z1);
+  double M11 = p->hull.I + p->station[0].m1 * (A * A + B * B);
+  double M12 = p->station[0].m1 * p->station[0].Lt * (A * sin(be) + B * cos(be)),
+         M22 = p->station[0].m1 * p->station[0].Lt * p->station[0].Lt;
+  double f1 = -p->station[0].m1 * (bz * A + bx * B) + F * A - p->station[0].m1 * p->g * A -
+              p->hull.m * p->g * 0.5 * p->station[0].L * cos(th);
+  double f2 = -p->station[0].m1 * p->station[0].Lt * (bz * sin(be) + bx * cos(be)) +
+              F * p->station[0].Lt * sin(be) -
+              p->station[0].m1 * p->g * p->station[0].Lt * sin(be) - p->station[0].k * ph -
+              p->station[0].ct * phd;
   double det = M11 * M22 - M12 * M12;
   qdd[0] = (f1 * M22 - M12 * f2) / det;
   qdd[1] = (M11 * f2 - M12 * f1) / det;
@@ -113,7 +123,7 @@ static void row_columns(void **st) {
   px_err e = {0};
   assert_int_equal(cfg_preset("paper-knm", &c, &e), PX_OK);
   c.run.duration_s = 0.002;
-  const cfg_station *p = &c.station;
+  const cfg_vehicle *p = &c.vehicle;
   terrain tr;
   double Y = 0.013;
   assert_int_equal(mjref_flat(Y, &tr), PX_OK);
@@ -123,7 +133,7 @@ static void row_columns(void **st) {
                                {0.05, -0.3, 0.4, -7.0}};
   for (int k = 0; k < 4; k++) {
     c.ride.point_x_m = k == 3 ? 1.7 : 0.0; /* the last: a ride point 1.7 m from O, not L */
-    double xp = k == 3 ? 1.7 : p->L;
+    double xp = k == 3 ? 1.7 : p->station[0].L;
     mujoco_station *s = NULL;
     assert_int_equal(mujoco_create(&c, &tr, &s, &e), PX_OK);
     assert_int_equal(mujoco_set_state(s, 0.0, states[k], &e), PX_OK);
@@ -143,8 +153,9 @@ static void row_columns(void **st) {
     assert_true(fabs(row[TR_THETA_DD] - qdd[0]) < 1e-9 * (1 + fabs(qdd[0])));
     assert_true(fabs(row[TR_PHI_DD] - qdd[1]) < 1e-9 * (1 + fabs(qdd[1])));
     assert_true(fabs(row[TR_Z1] - z1) < 1e-12 && fabs(row[TR_X1] - x1) < 1e-12);
-    assert_true(fabs(row[TR_FT] - p->kt * (Y - z1)) < 1e-5);
-    assert_true(fabs(row[TR_TQ] + p->k * states[k][1] + p->ct * states[k][3]) < 1e-9);
+    assert_true(fabs(row[TR_FT] - p->station[0].kt * (Y - z1)) < 1e-5);
+    assert_true(
+        fabs(row[TR_TQ] + p->station[0].k * states[k][1] + p->station[0].ct * states[k][3]) < 1e-9);
     assert_true(fabs(row[TR_AZ] - az) < 1e-9 * (1 + fabs(az)));
     mujoco_free(s);
   }

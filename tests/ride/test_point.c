@@ -20,7 +20,7 @@ static cfg_config c;
 
 static double row_az(double th, double phi, double thd, double phid, double row[TR_NCOL]) {
   const double x[4] = {th, phi, thd, phid};
-  analytic_row(&c.station, 0.0, 0.0, x, row);
+  analytic_row(&c.vehicle, 0.0, 0.0, x, row);
   return row[TR_AZ];
 }
 
@@ -28,7 +28,7 @@ static double row_az(double th, double phi, double thd, double phid, double row[
 static void level_hull_is_tangential_only(void **state) {
   (void)state;
   double row[TR_NCOL];
-  const double L = c.station.L;
+  const double L = c.vehicle.station[0].L;
   for (int k = 0; k < 3; k++) {
     double az = row_az(0.0, 0.2, 1.5 * k, -0.3, row);
     assert_true(fabs(row[TR_THETA_DD]) > 1e-3); /* a real tangential part */
@@ -41,7 +41,7 @@ static void level_hull_is_tangential_only(void **state) {
 static void tilted_hull_both_terms(void **state) {
   (void)state;
   double row[TR_NCOL];
-  const double L = c.station.L;
+  const double L = c.vehicle.station[0].L;
   const double th = M_PI / 6, thd = 2.0;
   double az = row_az(th, 0.25, thd, 0.4, row);
   double want = L * (row[TR_THETA_DD] * 0.8660254037844386 - thd * thd * 0.5);
@@ -60,7 +60,7 @@ static void tilted_hull_both_terms(void **state) {
 static void general_states(void **state) {
   (void)state;
   double row[TR_NCOL];
-  const double L = c.station.L;
+  const double L = c.vehicle.station[0].L;
   for (int k = 0; k < 40; k++) {
     double th = -0.4 + 0.021 * k, phi = 0.1 + 0.01 * k, thd = -1.3 + 0.07 * k, phid = 0.2;
     double az = row_az(th, phi, thd, phid, row);

@@ -51,7 +51,7 @@ static int stiffer; /* 1: the third model's tyre is 5 % stiffer (read in the chi
 static int rk4_create(const cfg_config *c, const terrain *tr, void **out, px_err *err) {
   cfg_config k = *c;
   k.analytic.integrator = CFG_INT_RK4;
-  if (stiffer) k.station.kt *= 1.05;
+  if (stiffer) k.vehicle.station[0].kt *= 1.05;
   return model_analytic_ops.create(&k, tr, out, err);
 }
 

@@ -28,7 +28,7 @@ static model_ops stiff_ops;
 
 static int stiff_create(const cfg_config *c, const terrain *tr, void **out, px_err *err) {
   cfg_config k = *c;
-  k.station.kt *= 1.05;
+  k.vehicle.station[0].kt *= 1.05;
   return model_analytic_ops.create(&k, tr, out, err);
 }
 

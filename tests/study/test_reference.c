@@ -39,7 +39,7 @@ static void test_two_tight_solutions_agree(void **state) {
   double Y0;
   terrain_eval(&tr, 0.0, &Y0, NULL, NULL);
   analytic_equilibrium eq;
-  assert_int_equal(analytic_equilibrium_solve(&cfg.station, Y0, &eq, &err), PX_OK);
+  assert_int_equal(analytic_equilibrium_solve(&cfg.vehicle, Y0, &eq, &err), PX_OK);
   double x0[4] = {eq.theta, eq.phi, 0, 0};
   trace a, b;
   trace_init(&a);
