@@ -69,10 +69,11 @@ include(${PROJECT_SOURCE_DIR}/cmake/pitchx_module.cmake)
 # header (installed under include/pitchx/). Adding a module is one line here plus its folder
 # with a CMakeLists.txt calling pitchx_module().
 set(PITCHX_MODULES
-  core       # status codes, errors, atomic output, trace, run statistics, paths, interrupts
+  core       # status codes, errors, atomic output, run statistics, paths, interrupts
   config     # the parameter set and the INI reader
   terrain    # the base excitation both models read
   vehicle    # the constitutive laws (tyre, torsion bar and damper), written once for every engine
+  trace      # the rows every engine emits: the columns of a vehicle, the one-station trace
   analytic   # the paper's equations (SUNDIALS, KINSOL, LAPACKE)
   mbd        # the same station as rigid bodies in ODE
   mujoco     # the same station in generalized coordinates in MuJoCo

@@ -22,6 +22,7 @@
 
 #include "config.h"
 #include "terrain.h"
+#include "trace.h"
 
 #ifdef __cplusplus
 extern "C" {

@@ -1,5 +1,5 @@
 /* pitchx simulate: one model over the run, streamed as CSV in the shared 13-column schema
- * (trace_columns, core.h).
+ * (trace_columns, trace.h).
  *
  * The model is any table of the registry (models.h), chosen by --model NAME: the terrain is
  * built, the model created from the config, settled by its own method and run from there;

@@ -16,6 +16,7 @@
 #include "study.h"
 #include "sweep.h"
 #include "terrain.h"
+#include "trace.h"
 #include "vehicle.h"
 
 #endif

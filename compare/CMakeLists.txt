@@ -1,1 +1,1 @@
-pitchx_module(compare DEPS pitchx_config PkgConfig::FFTW m)
+pitchx_module(compare DEPS pitchx_trace pitchx_config PkgConfig::FFTW m)

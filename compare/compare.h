@@ -27,6 +27,7 @@
 #include <stddef.h>
 
 #include "config.h"
+#include "trace.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -70,7 +71,7 @@ void cmp_table_free(cmp_table *t); /* frees and empties; t may be NULL */
 int cmp_table_alloc(cmp_table *t, size_t ncol, const char *const *names, size_t n,
                     const char *source, px_err *err);
 
-/* Copies one of our own traces (core.h, the 13 columns of trace_columns) so that an
+/* Copies one of our own traces (trace.h, the 13 columns of trace_columns) so that an
  * in-process run skips the CSV round trip. Checks what cmp_read_csv checks (>= 2 rows,
  * finite values, strictly increasing time): PX_EINPUT naming row and column if not. */
 int cmp_table_from_trace(const trace *tr, const char *source, cmp_table *t, px_err *err);

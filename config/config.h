@@ -1,5 +1,5 @@
 /* pitchx config: the parameter set and the run settings, read by the strict INI reader. The
- * status codes, the error type and the trace type are core.h's, included here.
+ * status codes and the error type are core.h's, included here; the trace is trace.h's.
  *
  * This is the only code the analytic model (analytic/) and the multibody model (mbd/) share,
  * with the terrain samples (terrain/). Everything is SI inside, angles in radians; the config

@@ -1,10 +1,11 @@
 /* pitchx core: what every module shares and nothing else. Status codes and the error type
  * (px_strerror says once what each exit status means), atomic output files and folders, the
- * trace type both models emit, the run statistics, path joining, and what an interrupt
+ * run statistics every engine reports, path joining, and what an interrupt
  * leaves behind (the temporaries and child processes registered here are removed and killed
  * on SIGINT, SIGTERM and SIGHUP once px_signals_install has run).
  *
- * No model code: config/ (the parameter set) builds on this, and every other module on both.
+ * No model code: config/ (the parameter set) builds on this, and every other module on both;
+ * the trace the engines emit, whose columns are the vehicle's, is trace/'s (trace.h).
  */
 #ifndef PITCHX_CORE_H
 #define PITCHX_CORE_H
@@ -337,59 +338,7 @@ int px_signals_register_child(pid_t pid);
 pid_t px_signals_fork(void);
 void px_signals_unregister_child(pid_t pid);
 
-/* ---------------------------------------------------------------- trace */
-
-/* The output schema shared by both models, in column order. The CSV header is exactly the
- * names joined by ','. */
-enum trace_col {
-  TR_T = 0,    /* t_s */
-  TR_Y,        /* terrain_m: base excitation Y(t) at the wheel */
-  TR_THETA,    /* theta_rad: sprung pitch from rebound */
-  TR_PHI,      /* phi_rad: arm angle from rebound, relative to the body, continuous */
-  TR_THETA_D,  /* theta_dot_rad_s */
-  TR_PHI_D,    /* phi_dot_rad_s */
-  TR_THETA_DD, /* theta_ddot_rad_s2 */
-  TR_PHI_DD,   /* phi_ddot_rad_s2 */
-  TR_X1,       /* x1_m: wheel-centre x displacement from rebound, eq. (2) */
-  TR_Z1,       /* z1_m: wheel-centre z displacement from rebound, eq. (3) */
-  TR_FT,       /* tire_force_N: kt (Y - z1), positive in compression (pushes the wheel up);
-                  0 when unilateral and lifted off */
-  TR_TQ,       /* torsion_torque_Nm: -(k phi + ct phi_dot), torque of bar+damper on the arm */
-  TR_AZ,       /* az_m_s2: vertical acceleration of the [ride] point on the hull, each model's
-                  own (analytic: from its pitch state; ode: from the hull body's kinematics) */
-  TR_NCOL
-};
-extern const char *const trace_columns[TR_NCOL];
-
-/* Rows are emitted through a sink; a nonzero return from fn stops the run with that status
- * (for example PX_ERUN when a write failed). */
-typedef int (*trace_sink_fn)(void *user, const double row[TR_NCOL]);
-typedef struct trace_sink {
-  trace_sink_fn fn;
-  void *user;
-} trace_sink;
-
-/* A trace held in memory: columns of doubles plus a count. */
-typedef struct trace {
-  size_t n, cap;
-  double *col[TR_NCOL];
-} trace;
-
-void trace_init(trace *tr);
-void trace_free(trace *tr);
-int trace_append(trace *tr, const double row[TR_NCOL]); /* PX_OK or PX_ERUN (no memory) */
-trace_sink trace_sink_memory(trace *tr);                /* sink that appends to tr */
-/* Why the last sink of this thread that failed stopped, "" when none said: trace_append sets
- * "out of memory: the trace's 13 columns could not grow to N rows (M MB)", so that a model's
- * "the trace sink stopped the run" message names the cause. trace_sink_set_why sets it (a
- * sink of another kind), trace_sink_clear_why clears it before a run. */
-const char *trace_sink_why(void);
-void trace_sink_set_why(const char *fmt, ...)
-#if defined(__GNUC__)
-    __attribute__((format(printf, 1, 2)))
-#endif
-    ;
-void trace_sink_clear_why(void);
+/* ---------------------------------------------------------------- run statistics */
 
 /* Lift-off bookkeeping over output rows (both models, identical definition). */
 typedef struct tire_summary {

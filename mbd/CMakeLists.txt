@@ -1,1 +1,1 @@
-pitchx_module(mbd DEPS pitchx_config pitchx_terrain pitchx_vehicle PkgConfig::ODE m)
+pitchx_module(mbd DEPS pitchx_config pitchx_terrain pitchx_vehicle pitchx_trace PkgConfig::ODE m)

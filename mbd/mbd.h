@@ -28,6 +28,7 @@
 
 #include "config.h"
 #include "terrain.h"
+#include "trace.h"
 
 #ifdef __cplusplus
 extern "C" {

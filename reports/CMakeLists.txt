@@ -1,1 +1,1 @@
-pitchx_module(reports PUBLIC_HEADERS report.h DEPS pitchx_core PkgConfig::PLPLOT m)
+pitchx_module(reports PUBLIC_HEADERS report.h DEPS pitchx_trace pitchx_core PkgConfig::PLPLOT m)

@@ -1,4 +1,4 @@
-/* CSV traces: the 13 columns of trace_columns (core.h), one row per output sample, numbers
+/* CSV traces: the 13 columns of trace_columns (trace.h), one row per output sample, numbers
  * in %.17g (formatted by report_fmt_g17, fmt_double.c) so that a reader gets the exact doubles
  * back. Whole traces and streamed rows both
  * go through px_out, so a failed run never leaves half a file under the final name. */

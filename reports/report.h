@@ -15,6 +15,7 @@
 #include <time.h>
 
 #include "core.h"
+#include "trace.h"
 
 #ifdef __cplusplus
 extern "C" {

@@ -1,0 +1,1 @@
+pitchx_module(trace DEPS pitchx_config)
