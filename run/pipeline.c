@@ -275,7 +275,7 @@ static int compare_pairs(run_result *r, px_err *err) {
     rc = cmp_table_from_trace(&r->model[k].out, r->model[k].ops->name, &tab[k], err);
   cmp_options o;
   cmp_options_init(&o, &c->compare);
-  o.arm_alpha_rad = c->station.alpha; /* for "the arm past the horizontal" at a divergence */
+  o.arm_alpha_rad = c->vehicle.station[0].alpha; /* for "the arm past the horizontal" at a divergence */
   run_noise_floors(c, r->has_modes ? &r->modes : NULL,
                    &o); /* the models' noise (docs/compare.md, the noise floor) */
   int verdict = PX_OK;
