@@ -121,7 +121,7 @@ static int linear_modes(void *mp, model_modes *out, px_err *err) {
   instance *m = mp;
   if (!m->settled) return px_errorf(err, PX_ERUN, "analytic: modes before a settlement");
   analytic_modes md;
-  int rc = analytic_modes_compute(&m->c.station, &m->eq, &md, err);
+  int rc = analytic_modes_compute(&m->c.vehicle, &m->eq, &md, err);
   memset(out, 0, sizeof *out);
   if (rc) return rc;
   _Static_assert(sizeof md.mode / sizeof md.mode[0] <= MODEL_MODES_MAX,

@@ -259,8 +259,8 @@ static void test_analytic_modes(void **state) {
   terrain_eval(&road, 0.0, &Y0, NULL, NULL);
   analytic_equilibrium eq;
   analytic_modes md;
-  assert_int_equal(analytic_equilibrium_solve(&cfg.station, Y0, &eq, &err), PX_OK);
-  assert_int_equal(analytic_modes_compute(&cfg.station, &eq, &md, &err), PX_OK);
+  assert_int_equal(analytic_equilibrium_solve(&cfg.vehicle, Y0, &eq, &err), PX_OK);
+  assert_int_equal(analytic_modes_compute(&cfg.vehicle, &eq, &md, &err), PX_OK);
   void *m = NULL;
   model_eq meq;
   model_modes mm;
