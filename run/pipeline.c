@@ -258,7 +258,8 @@ static void wait_progress(run_result *r) {
     run_progress_sink(&pr, (trace_sink){0}, m->ops->name, r->cfg.run.duration_s);
     pr.t0 = pr.last = r->t_begin; /* the engine's time so far counts from its start */
     while (!engine_done(m)) {
-      run_progress_note(&pr, (double)run_model_rows(&m->child) / r->cfg.run.output_hz);
+      size_t rows = run_model_rows(&m->child); /* row k is at t = k / output_hz */
+      run_progress_note(&pr, rows ? (double)(rows - 1) / r->cfg.run.output_hz : 0.0);
       usleep(200000);
     }
   }
@@ -275,7 +276,8 @@ static int compare_pairs(run_result *r, px_err *err) {
     rc = cmp_table_from_trace(&r->model[k].out, r->model[k].ops->name, &tab[k], err);
   cmp_options o;
   cmp_options_init(&o, &c->compare);
-  o.arm_alpha_rad = c->vehicle.station[0].alpha; /* for "the arm past the horizontal" at a divergence */
+  o.arm_alpha_rad =
+      c->vehicle.station[0].alpha; /* for "the arm past the horizontal" at a divergence */
   run_noise_floors(c, r->has_modes ? &r->modes : NULL,
                    &o); /* the models' noise (docs/compare.md, the noise floor) */
   int verdict = PX_OK;
