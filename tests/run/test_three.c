@@ -348,9 +348,11 @@ static void test_sweep_reports_three_models(void **state) {
   if (rc != PX_OK && rc != PX_FAIL) fail_msg("gather: %d: %s", rc, err.msg);
   char path[512];
   snprintf(path, sizeof path, "%s/sweep.csv", out);
-  char *csv = slurp(path); /* the gated pair's criteria as columns, the engine pair's not */
+  char *csv = slurp(path); /* every pair's criteria as columns (the engine pairs' are
+                              information, issue 20), every further model's steps and time */
   want(csv, path, ",analytic-rk4_vs_analytic:theta_ddot_rad_s2.");
-  assert_null(strstr(csv, "analytic-rk4_vs_ode:"));
+  want(csv, path, ",analytic-rk4_vs_ode:theta_ddot_rad_s2.");
+  want(csv, path, ",analytic-rk4_steps,t_analytic-rk4_s,");
   free(csv);
   for (int id = 0; id < 2; id++) {
     snprintf(path, sizeof path, "%s/cases/%d.json", out, id);
