@@ -164,6 +164,38 @@ static void modes_said(const cfg_config *c) {
   assert_non_null(strstr(o.floor_source, "no linearized modes"));
 }
 
+static void twin_assumption(const cfg_config *c, char *buf, size_t n) {
+  (void)c;
+  snprintf(buf, n, "twin model: assumes what a twin assumes");
+}
+
+/* The first engine renamed "twin" ("a twin engine", its own assumption): report.md's opening
+ * line, report.html's verdict line, captions and figure titles name it by its table, and
+ * report.json's assumptions are its table's; no word of the engine it replaced (ode, ODE)
+ * is left in those places. */
+static void words_from_tables(void) {
+  char *md = slurp("renamed", "report.md");
+  assert_non_null(strstr(md, "twin (a twin engine; test) against analytic (the paper's "
+                             "equations, SUNDIALS; reference)"));
+  assert_null(strstr(md, "ODE rigid-body"));
+  free(md);
+  char *html = slurp("renamed", "report.html");
+  assert_non_null(strstr(html, "twin against the analytic model, peak"));
+  assert_non_null(strstr(html, "the analytic model wide, the twin model thin on top"));
+  assert_non_null(strstr(html, "(twin - analytic)"));
+  assert_null(strstr(html, "ODE model"));
+  assert_null(strstr(html, "ode - analytic"));
+  free(html);
+  char *json = slurp("renamed", "report.json");
+  assert_non_null(strstr(json, "twin model: assumes what a twin assumes"));
+  assert_null(strstr(json, "ode model: arm body"));
+  free(json);
+  json = slurp("run", "report.json");
+  assert_non_null(strstr(json, "ode model: arm body rotary inertia"));
+  assert_non_null(strstr(json, "mujoco model: arm body rotary inertia"));
+  free(json);
+}
+
 static void failure_and_ride_carry_a_runs_provenance(void **state) {
   (void)state;
   static run_result r;
@@ -183,8 +215,17 @@ static void failure_and_ride_carry_a_runs_provenance(void **state) {
   r.has_modes = 0;
   memset(&r.modes, 0, sizeof r.modes);
   into_folder("nomodes", write_run, &r);
+  /* the same run with its first engine renamed: the reports' words come from its table */
+  static model_ops renamed;
+  renamed = *r.model[1].ops;
+  renamed.name = "twin";
+  renamed.summary = "a twin engine";
+  renamed.assumption = twin_assumption;
+  r.model[1].ops = &renamed;
+  into_folder("renamed", write_run, &r);
   run_free(&r);
   modes_said(&c);
+  words_from_tables();
 
   const char *folder[] = {"run", "fail", "ride"},
              *file[] = {"report.json", "report.json", "ride.json"};
