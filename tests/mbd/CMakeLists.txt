@@ -9,6 +9,7 @@ pitchx_test(mbd_wrap SOURCES test_wrap.c ref.c LIBS ${MBD_TEST_LIBS})
 pitchx_test(mbd_fault SOURCES test_fault.c ref.c LIBS ${MBD_TEST_LIBS})
 pitchx_test(mbd_vibration SOURCES test_vibration.c ref.c LIBS ${MBD_TEST_LIBS})
 pitchx_test(mbd_adaptive SOURCES test_adaptive.c ref.c LIBS ${MBD_TEST_LIBS})
+pitchx_test(mbd_tolerance SOURCES test_tolerance.c ref.c LIBS ${MBD_TEST_LIBS})
 if(TARGET pitchx)
   add_test(NAME mbd_fixed_hash COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/fixed_hash.sh
     $<TARGET_FILE:pitchx>)

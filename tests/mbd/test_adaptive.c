@@ -1,4 +1,4 @@
-/* mbd_adaptive: [mbd] step = adaptive (opt-in) is one deterministic engine run on the
+/* mbd_adaptive: [mbd] step = adaptive (the default) is one deterministic engine run on the
  * output grid, with its statistics. 2 s of the measured 1.5-inch course (apg), paper-knm.
  *  - two runs give the same rows, byte for byte;
  *  - every row's time is k / output_hz exactly (the steps land on the grid);
