@@ -1,12 +1,14 @@
 /* Benchmark of the mbd model against the engine's floor.
  *
  *   model: mbd_simulate of the preset paper-knm, 30 s over the built-in 1.5-inch course (apg)
- *          at the default step, rows into a memory trace
+ *          at the default step (adaptive, at most 1e-4 s), or with `fixed` at [mbd] step =
+ *          fixed, 5e-5 s, rows into a memory trace
  *   floor: a bare loop of dWorldStep on two bodies and two hinges, the same masses and step,
- *          with no forces, no terrain and no output
+ *          with no forces, no terrain and no output (at step_s, for as many steps as the model
+ *          took, its rejected ones included)
  * Prints the median wall and process CPU time over the repeats and the steps per second of
  * both (the machine may be shared: CPU time is the steadier figure).
- * Usage: bench_mbd [repeats (default 5)] [duration_s (default 30)]
+ * Usage: bench_mbd [repeats (default 5)] [duration_s (default 30)] [fixed]
  */
 #include "bench_stats.h"
 #include "mbd.h"
@@ -14,6 +16,7 @@
 #include <ode/ode.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <time.h>
 
 static double bare_loop(const cfg_config *c, long steps, double *cpu) {
@@ -53,7 +56,7 @@ int main(int argc, char **argv) {
   int reps = argc > 1 ? atoi(argv[1]) : 5;
   double dur = argc > 2 ? atof(argv[2]) : 30.0;
   if (reps < 1 || reps > 100 || !(dur > 0)) {
-    fprintf(stderr, "usage: bench_mbd [repeats 1..100] [duration_s > 0]\n");
+    fprintf(stderr, "usage: bench_mbd [repeats 1..100] [duration_s > 0] [fixed]\n");
     return PX_EINPUT;
   }
   cfg_config c;
@@ -62,6 +65,10 @@ int main(int argc, char **argv) {
   trace out;
   trace_init(&out);
   int rc = cfg_preset("paper-knm", &c, &err);
+  if (argc > 3 && strcmp(argv[3], "fixed") == 0) {
+    c.mbd.step = CFG_MBD_FIXED;
+    c.mbd.step_s = 5e-5;
+  }
   if (rc == PX_OK) {
     c.run.duration_s = dur;
     rc = terrain_build(&c.terrain, dur, &tr, &err);
@@ -99,9 +106,9 @@ int main(int argc, char **argv) {
     for (int i = 0; i < 6; i++)
       qsort(v[i], (size_t)reps, sizeof tm[0], bench_cmp_double);
     int h = reps / 2;
-    printf("bench_mbd: paper-knm, %g s over apg at step_s = %g s, %d repeats, medians (wall | "
-           "process CPU)\n",
-           dur, c.mbd.step_s, reps);
+    printf("bench_mbd: paper-knm, %g s over apg at step = %s, step_s = %g s, %d repeats, medians "
+           "(wall | process CPU)\n",
+           dur, c.mbd.step == CFG_MBD_FIXED ? "fixed" : "adaptive", c.mbd.step_s, reps);
     printf("  settling             %8.3f s | %8.3f s\n", ts[h], cs[h]);
     printf("  model run            %8.3f s | %8.3f s, %ld steps, %.3f | %.3f M steps/s\n", tm[h],
            cm[h], steps, 1e-6 * (double)steps / tm[h], 1e-6 * (double)steps / cm[h]);

@@ -37,13 +37,12 @@
 
 /* one step taken: its start, size, acceleration and (when it starts on the grid) its row */
 typedef struct pend {
-  mbd_snap snap; /* state at the start */
-  double t, h;   /* start time and size */
-  double hprop;  /* the controller's proposal before the landing clip */
-  long kn;       /* index of the next output time after t */
-  long k;        /* row index when t is an output time, else -1 */
-  double a[2];   /* theta'', phi'' applied over the step */
-  double az;     /* the ride point's vertical acceleration over the step (when wanted) */
+  double t, h;  /* start time and size */
+  double hprop; /* the controller's proposal before the landing clip */
+  long kn;      /* index of the next output time after t */
+  long k;       /* row index when t is an output time, else -1 */
+  double a[2];  /* theta'', phi'' applied over the step */
+  double az;    /* the ride point's vertical acceleration over the step (when wanted) */
   double row[TR_NCOL];
   double F; /* bilateral tyre force at the start, for the summary */
 } pend;
@@ -74,7 +73,6 @@ static int take(actx *x, pend *P, double t, long kn, long k, double hprop, int w
   int lands = 0;
   double tout = (double)kn / x->hz;
   double h = clip(t, hprop, tout, &lands);
-  mbd__save(s, &P->snap);
   P->t = t;
   P->h = h;
   P->hprop = hprop;
