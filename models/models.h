@@ -104,8 +104,11 @@ typedef struct model_modes {
 typedef enum model_knob_what {
   MODEL_KNOB_ACCURACY = 0, /* what sets the engine's numerical error under c: its fixed step or,
                               in an adaptive mode, its error tolerance */
-  MODEL_KNOB_ARM = 1       /* the arm's own rotary inertia (the analytic model has a point mass):
+  MODEL_KNOB_ARM = 1,      /* the arm's own rotary inertia (the analytic model has a point mass):
                               a known model difference */
+  MODEL_KNOB_SPLIT = 2     /* where ACCURACY is a tolerance: the step of a ladder whose h -> 0
+                              limit is the engine's converged answer, for the split of the
+                              deviation (the knob may set the engine's step mode in c too) */
 } model_knob_what;
 typedef struct model_knob {
   double *value;    /* the field in the config passed to knob */

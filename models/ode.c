@@ -149,6 +149,13 @@ static int knob(cfg_config *c, int what, model_knob *out) {
     *out = (model_knob){&c->mbd.arm_inertia_kgm2, "mbd.arm_inertia_kgm2", "kg m^2", 0};
     return PX_OK;
   }
+  if (what == MODEL_KNOB_SPLIT) { /* the fixed first-order step: its h -> 0 limit is the ODE
+                                    model's converged answer, which no tolerance ladder gives */
+    if (c->mbd.step != CFG_MBD_ADAPTIVE) return PX_EINPUT;
+    c->mbd.step = CFG_MBD_FIXED;
+    *out = (model_knob){&c->mbd.step_s, "mbd.step_s", "s", 0};
+    return PX_OK;
+  }
   if (what != MODEL_KNOB_ACCURACY) return PX_EINPUT;
   if (c->mbd.step == CFG_MBD_ADAPTIVE)
     *out = (model_knob){&c->mbd.tol_rad_s2, "mbd.tol_rad_s2", "rad/s^2", 1};

@@ -148,6 +148,8 @@ static void json_engines(report_json *j, const study_result *r) {
     report_json_kv_string(j, "name", en->name);
     report_json_kv_string(j, "method", en->method);
     report_json_kv_string(j, "ladder", en->is_tolerance ? "tolerance" : "step");
+    if (en->split_of >= 0) /* the step ladder that splits the run of a tolerance ladder */
+      report_json_kv_string(j, "splits", r->engines[en->split_of].method);
     report_json_kv_string(j, "setting_key", en->key);
     report_json_kv_string(j, "setting_unit", en->unit);
     report_json_kv_number(j, unit_key(k, sizeof k, "user_value", en->unit), en->user_value);
@@ -350,13 +352,24 @@ static int write_json(const study_result *r, const cfg_config *c, const char *pa
 /* RMS theta'' (the split's second quantity) decides: a model part beyond the extrapolation's
  * own uncertainty |D0 - D0'| (and 0.001 %) is a model difference, and the arm variant says how
  * much of it the arm's rotary inertia is */
+/* where engine e's deviation is measured: "KEY = V UNIT", or for the step ladder that splits a
+ * tolerance ladder's run "the config's settings, split by fixed KEY" */
+static const char *setting(const study_engine *e, char *buf, size_t n) {
+  if (e->split_of >= 0)
+    snprintf(buf, n, "the config's settings (split by the ladder of fixed %s)", e->key);
+  else
+    snprintf(buf, n, "%s = %g %s", e->key, e->user_value, e->unit);
+  return buf;
+}
+
 void study_engine_words(const study_engine *e, char *buf, size_t n) {
   const study_split *pk = &e->split[0], *rm = &e->split[1];
+  char at[160];
   if (!isfinite(rm->model_part_rel)) {
     snprintf(buf, n,
-             "%s: its %s ladder is not in the asymptotic range, so its deviation at %s = %g %s "
+             "%s: its %s ladder is not in the asymptotic range, so its deviation at %s "
              "(RMS theta'' %+.4f %%) is not split into numerical error and model difference",
-             e->method, e->is_tolerance ? "tolerance" : "step", e->key, e->user_value, e->unit,
+             e->method, e->is_tolerance ? "tolerance" : "step", setting(e, at, sizeof at),
              100 * rm->dev_user_rel);
     return;
   }
@@ -365,10 +378,10 @@ void study_engine_words(const study_engine *e, char *buf, size_t n) {
   size_t k;
   if (fabs(m) <= fmax(u, 1e-5)) {
     k = (size_t)snprintf(buf, n,
-                         "%s: its deviation at %s = %g %s is numerical error: RMS theta'' %+.4f "
+                         "%s: its deviation at %s is numerical error: RMS theta'' %+.4f "
                          "%% = %s %+.4f %% + model %+.4f %% (the model part within its "
                          "extrapolation's uncertainty %.4f %%)",
-                         e->method, e->key, e->user_value, e->unit, 100 * rm->dev_user_rel,
+                         e->method, setting(e, at, sizeof at), 100 * rm->dev_user_rel,
                          e->is_tolerance ? "tolerance" : "step", 100 * rm->step_part_rel, 100 * m,
                          100 * u);
     if (k < n && e->arm_row >= 0)
@@ -431,6 +444,7 @@ static void print_order(FILE *f, const char *method, const char *what, const stu
 /* one engine's split, two lines per quantity, then what it means */
 static void print_split(FILE *f, const study_engine *e) {
   const char *h = e->is_tolerance ? "tol" : "h";
+  char at[160];
   for (int i = 0; i < 2; i++) {
     const study_split *s = &e->split[i];
     char arm[96] = "arm inertia / 1000: not run";
@@ -439,17 +453,17 @@ static void print_split(FILE *f, const study_engine *e) {
                100 * s->arm_delta_rel);
     if (!isfinite(s->dev_zero_rel)) {
       fprintf(f,
-              "split %s %-9s at %s = %g %s: deviation %+.4f %% (finest rung %+.4f %%); "
+              "split %s %-9s at %s: deviation %+.4f %% (finest rung %+.4f %%); "
               "numerical and model parts: not in the asymptotic range (no order to "
               "extrapolate with)\n",
-              e->name, s->quantity, e->key, e->user_value, e->unit, 100 * s->dev_user_rel,
+              e->name, s->quantity, setting(e, at, sizeof at), 100 * s->dev_user_rel,
               100 * s->dev_finest_rel);
       continue;
     }
     fprintf(f,
-            "split %s %-9s at %s = %g %s: deviation %+.4f %% = %s %+.4f %% + model %+.4f %% "
+            "split %s %-9s at %s: deviation %+.4f %% = %s %+.4f %% + model %+.4f %% "
             "(finest rung %+.4f %%)\n",
-            e->name, s->quantity, e->key, e->user_value, e->unit, 100 * s->dev_user_rel,
+            e->name, s->quantity, setting(e, at, sizeof at), 100 * s->dev_user_rel,
             e->is_tolerance ? "tolerance" : "step", 100 * s->step_part_rel, 100 * s->model_part_rel,
             100 * s->dev_finest_rel);
     fprintf(f,

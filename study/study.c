@@ -271,7 +271,7 @@ static int rung_engine(ctx *x, int e, study_row *w, double v, double arm, model_
   const model_ops *ops = x->ops[e];
   model_knob k;
   *x->w = *x->c;
-  if (ops->knob(x->w, MODEL_KNOB_ACCURACY, &k) == PX_OK) *k.value = v;
+  if (ops->knob(x->w, x->res->engines[e].knob, &k) == PX_OK) *k.value = v;
   if (isfinite(arm) && ops->knob(x->w, MODEL_KNOB_ARM, &k) == PX_OK) *k.value = arm;
   run_stats st;
   run_stats_init(&st);
@@ -556,7 +556,7 @@ static int stage_engine(ctx *x, int e, px_err *err) {
     }
     rc = measure(x, w, err);
     if (rc != PX_OK) return fatal(x, rc, err);
-    if (same_setting(v, en->user_value)) {
+    if (en->split_of < 0 && same_setting(v, en->user_value)) {
       en->user_row = (int)(w - x->res->rows);
       en->eq_theta = eq.theta;
       en->eq_phi = eq.phi;
@@ -570,6 +570,13 @@ static int stage_engine(ctx *x, int e, px_err *err) {
 /* engine e at the config's setting, unless a rung was that setting */
 static int stage_engine_user(ctx *x, int e, px_err *err) {
   study_engine *en = &x->res->engines[e];
+  if (en->split_of >= 0) { /* the run it splits: the config's own, on the tolerance ladder */
+    const study_engine *src = &x->res->engines[en->split_of];
+    en->user_row = src->user_row;
+    en->eq_theta = src->eq_theta;
+    en->eq_phi = src->eq_phi;
+    return PX_OK;
+  }
   if (en->user_row >= 0) return PX_OK;
   study_row *w = engine_row(x, e, STUDY_WORLD_USER, STUDY_ENGINE_TOL_USER, en->user_value, "");
   if (!w) return full(err);
@@ -587,6 +594,13 @@ static int stage_engine_user(ctx *x, int e, px_err *err) {
 static int stage_engine_arm(ctx *x, int e, px_err *err) {
   study_engine *en = &x->res->engines[e];
   x->arm_peak[e] = x->arm_rms[e] = NAN;
+  if (en->split_of >= 0) { /* the variant of the run it splits */
+    x->arm_peak[e] = x->arm_peak[en->split_of];
+    x->arm_rms[e] = x->arm_rms[en->split_of];
+    en->arm_row = x->res->engines[en->split_of].arm_row;
+    memcpy(en->arm_note, x->res->engines[en->split_of].arm_note, sizeof en->arm_note);
+    return PX_OK;
+  }
   if (!x->plan->arm_run || !en->arm_key[0]) {
     snprintf(en->arm_note, sizeof en->arm_note, "%s",
              en->arm_key[0] ? "not run (the plan's arm_run is 0)"
@@ -699,36 +713,51 @@ static void stage_split(ctx *x, int e) {
   study_split_compute(&en->split[1], "rms_thdd", r0->m.rms_thdd, hh, rm, n, n, p, x->arm_rms[e]);
 }
 
-/* every registered engine whose table has a knob (model_ops v3), in registry order */
-static void find_engines(ctx *x) {
+/* an entry for the table ops on its knob what (split_of: the entry it splits, or -1); 0 when
+ * the table has no such knob or the entries are full */
+static int add_engine(ctx *x, const model_ops *ops, int what, int split_of) {
   study_result *res = x->res;
-  for (size_t i = 0; i < model_count() && res->nengines < STUDY_ENGINE_MAX; i++) {
+  int (*knob)(cfg_config *, int, model_knob *) = MODEL_OP3(ops, knob);
+  model_knob k;
+  *x->w = *x->c;
+  if (res->nengines >= STUDY_ENGINE_MAX || !knob || knob(x->w, what, &k) != PX_OK) return 0;
+  int e = res->nengines++;
+  study_engine *en = &res->engines[e];
+  memset(en, 0, sizeof *en);
+  x->ops[e] = ops;
+  const char *(*method)(const cfg_config *) = MODEL_OP2(ops, method);
+  snprintf(en->name, sizeof en->name, "%s", ops->name);
+  if (method) /* the split's ladder runs the method of the knob's config: "ode-world-fixed" */
+    snprintf(en->method, sizeof en->method, "%s-%s%s", ops->name, method(x->c),
+             what == MODEL_KNOB_SPLIT ? "-fixed" : "");
+  else
+    snprintf(en->method, sizeof en->method, "%s%s", ops->name,
+             what == MODEL_KNOB_SPLIT ? "-fixed" : "");
+  snprintf(en->key, sizeof en->key, "%s", k.key);
+  snprintf(en->unit, sizeof en->unit, "%s", k.unit);
+  en->is_tolerance = k.is_tolerance;
+  en->knob = what;
+  en->split_of = split_of;
+  en->user_value = *k.value;
+  en->user_row = en->arm_row = -1;
+  en->eq_theta = en->eq_phi = NAN;
+  en->split_order = NAN;
+  if (knob(x->w, MODEL_KNOB_ARM, &k) == PX_OK) {
+    snprintf(en->arm_key, sizeof en->arm_key, "%s", k.key);
+    en->arm_value = *k.value;
+  }
+  return 1;
+}
+
+/* every registered engine whose table has a knob (model_ops v3), in registry order; after an
+ * engine on a tolerance ladder, the step ladder that splits its deviation (MODEL_KNOB_SPLIT:
+ * a tolerance ladder need not converge at any order, docs/study.md) */
+static void find_engines(ctx *x) {
+  for (size_t i = 0; i < model_count(); i++) {
     const model_ops *ops = model_at(i);
-    int (*knob)(cfg_config *, int, model_knob *) = MODEL_OP3(ops, knob);
-    model_knob k;
-    *x->w = *x->c;
-    if (!knob || knob(x->w, MODEL_KNOB_ACCURACY, &k) != PX_OK) continue;
-    int e = res->nengines++;
-    study_engine *en = &res->engines[e];
-    memset(en, 0, sizeof *en);
-    x->ops[e] = ops;
-    const char *(*method)(const cfg_config *) = MODEL_OP2(ops, method);
-    snprintf(en->name, sizeof en->name, "%s", ops->name);
-    if (method)
-      snprintf(en->method, sizeof en->method, "%s-%s", ops->name, method(x->c));
-    else
-      snprintf(en->method, sizeof en->method, "%s", ops->name);
-    snprintf(en->key, sizeof en->key, "%s", k.key);
-    snprintf(en->unit, sizeof en->unit, "%s", k.unit);
-    en->is_tolerance = k.is_tolerance;
-    en->user_value = *k.value;
-    en->user_row = en->arm_row = -1;
-    en->eq_theta = en->eq_phi = NAN;
-    en->split_order = NAN;
-    if (knob(x->w, MODEL_KNOB_ARM, &k) == PX_OK) {
-      snprintf(en->arm_key, sizeof en->arm_key, "%s", k.key);
-      en->arm_value = *k.value;
-    }
+    if (!add_engine(x, ops, MODEL_KNOB_ACCURACY, -1)) continue;
+    int e = x->res->nengines - 1;
+    if (x->res->engines[e].is_tolerance) add_engine(x, ops, MODEL_KNOB_SPLIT, e);
   }
 }
 
@@ -739,7 +768,8 @@ static int stage_engines(ctx *x, px_err *err) {
     if ((rc = stage_engine(x, e, err)) || (rc = stage_engine_user(x, e, err)) ||
         (rc = stage_engine_arm(x, e, err)))
       break;
-    if (strcmp(x->res->engines[e].name, "ode") == 0) rc = stage_quick(x, &x->res->engines[e], err);
+    if (strcmp(x->res->engines[e].name, "ode") == 0 && x->res->engines[e].split_of < 0)
+      rc = stage_quick(x, &x->res->engines[e], err);
   }
   return rc;
 }

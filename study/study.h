@@ -178,6 +178,11 @@ typedef struct study_engine {
   char method[STUDY_METHOD_MAX];   /* its rows' method: NAME-METHOD, "ode-world", "mujoco-rk4" */
   char key[64], unit[16];          /* the ladder's setting, "mbd.step_s" and "s" */
   int is_tolerance;                /* 1: a tolerance ladder (an adaptive step) */
+  int knob;                        /* the table's knob it turns: MODEL_KNOB_ACCURACY, or
+                                      MODEL_KNOB_SPLIT for the step ladder that splits the
+                                      deviation of the engine before it (split_of) */
+  int split_of;                    /* MODEL_KNOB_SPLIT: the entry on its tolerance ladder whose
+                                      run at the config's settings it splits; -1 otherwise */
   double user_value;               /* the config's value of key */
   double ladder_start;             /* the coarsest rung that ran */
   int ladder_rungs;                /* rungs in the ladder */

@@ -123,7 +123,7 @@ static void krc_floor_is_arm_inertia(void **state) {
   /* the analytic model from its own rest state on the course's height at the start */
   analytic_equilibrium aeq;
   px_err e = {0};
-  assert_int_equal(analytic_equilibrium_solve(&c.station, m1.col[TR_Y][0], &aeq, &e), PX_OK);
+  assert_int_equal(analytic_equilibrium_solve(&c.vehicle, m1.col[TR_Y][0], &aeq, &e), PX_OK);
   double x0[4] = {aeq.theta, aeq.phi, 0, 0};
   trace_init(&a);
   assert_int_equal(ref_analytic(&c, &krc.tr, x0, &a), PX_OK);

@@ -61,7 +61,8 @@ static void check(const char *name, const char *program) {
   snprintf(cmd, sizeof cmd,
            "python3 -c \"import json, sys; d = json.load(open(sys.argv[1])); "
            "o = {x['method']: x for x in d['orders']}; "
-           "e = {x['name']: x for x in d['engines']}; %s\" '%s/%s/study.json'",
+           "e = {}; f = {x['method']: x for x in d['engines']}; "
+           "[e.setdefault(x['name'], x) for x in d['engines']]; %s\" '%s/%s/study.json'",
            program, dir, name);
   assert_int_equal(run(cmd), 0);
 }
@@ -128,7 +129,15 @@ static void test_adaptive_tolerance_ladder(void **state) {
         "'err_thdd_rms_rad_s2_against_work' in a; "
         "s = x['rms_thdd_rad_s2']; "
         "assert s['model_part_rel'] is None or abs(s['model_part_rel'] + s['step_part_rel'] - "
-        "s['deviation_user_rel']) < 1e-15");
+        "s['deviation_user_rel']) < 1e-15; "
+        /* the split holds at the adaptive step: the fixed step's ladder, first order, splits
+           the config's own run (the tolerance ladder need not converge at any order) */
+        "z = f['ode-world-fixed']; assert z['splits'] == 'ode-world' and z['ladder'] == 'step', z; "
+        "assert z['order_in_asymptotic_range'] and abs(z['order_used'] - 1) < 0.15, z; "
+        "q = z['rms_thdd_rad_s2']; "
+        "assert q['deviation_user_rel'] == s['deviation_user_rel'], (q, s); "
+        "assert q['model_part_rel'] is not None and abs(q['model_part_rel'] + "
+        "q['step_part_rel'] - q['deviation_user_rel']) < 1e-15, q");
 }
 
 int main(void) {
