@@ -127,3 +127,32 @@ int report_axis_ticks(double lo, double hi, int logscale, report_tick *t, int ma
   /* under a factor of about 1.5: linear ticks placed on the log axis */
   return linear_ticks(lo, hi, t, max, 1);
 }
+
+/* a tick's rank for thinning: on a log axis the decades first, then 5, 2, 3 and the rest of
+ * each decade; on a linear axis every tick alike (0) */
+static int tick_rank(const report_tick *t, int logscale) {
+  if (!logscale || !(t->v > 0)) return 0;
+  double m = t->v / pow(10, floor(log10(t->v) + 1e-9));
+  int k = (int)lround(m);
+  return k == 1 ? 0 : k == 5 ? 1 : k == 2 ? 2 : k == 3 ? 3 : 4;
+}
+
+int report_axis_thin(report_tick *t, int n, int logscale, double lo, double hi, double len_px,
+                     double gap_px) {
+  if (n <= 3 || !(hi > lo) || !(len_px > 0)) return n;
+  int keep[REPORT_AXIS_MAX_TICKS] = {0};
+  if (n > REPORT_AXIS_MAX_TICKS) n = REPORT_AXIS_MAX_TICKS;
+  for (int rank = 0; rank <= 4; rank++) /* the higher ranks claim their room first */
+    for (int i = 0; i < n; i++) {
+      if (keep[i] || tick_rank(&t[i], logscale) != rank) continue;
+      double x = (t[i].pos - lo) / (hi - lo) * len_px;
+      int clear = 1;
+      for (int j = 0; j < n && clear; j++)
+        if (keep[j] && fabs((t[j].pos - lo) / (hi - lo) * len_px - x) < gap_px) clear = 0;
+      keep[i] = clear;
+    }
+  int m = 0;
+  for (int i = 0; i < n; i++)
+    if (keep[i]) t[m++] = t[i];
+  return m;
+}

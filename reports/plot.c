@@ -337,7 +337,8 @@ static void tick_text(char *out, size_t n, const char *s) {
 /* grid under everything, then the frame and ticks, then the tick numbers (report_axis_ticks:
  * at least three per axis; PLplot's own would label only the decades of a log axis, none on
  * one spanning less than a decade); returns the width of the widest y number, px */
-static double draw_axes(const report_plot *p, const plot_range *r, int w, const double pad[4]) {
+static double draw_axes(const report_plot *p, const plot_range *r, int w, int h,
+                        const double pad[4]) {
   report_tick t[2][REPORT_AXIS_MAX_TICKS];
   int n[2];
   double step[2] = {0, 0};
@@ -347,6 +348,13 @@ static double draw_axes(const report_plot *p, const plot_range *r, int w, const 
     n[axis] = report_axis_ticks(lg ? pow(10, lo) : lo, lg ? pow(10, hi) : hi, lg, t[axis],
                                 REPORT_AXIS_MAX_TICKS);
     if (!lg && n[axis] >= 2) step[axis] = t[axis][1].v - t[axis][0].v;
+    /* labels that would touch are left out (a log axis under a decade gets 1 .. 9 of it):
+       a y label is a line high (superscripts included), an x label as wide as its text */
+    double len = axis ? h - pad[2] - pad[3] : w - pad[0] - pad[1], widest_px = 0;
+    for (int k = 0; k < n[axis]; k++)
+      widest_px = fmax(widest_px, 7.3 * (double)utf8_chars(t[axis][k].text));
+    if (lg)
+      n[axis] = report_axis_thin(t[axis], n[axis], 1, lo, hi, len, axis ? 24.0 : widest_px + 8);
   }
   if (p->nxcats > 0) { /* one tick per category, labelled by its name (drawn as plain text) */
     n[0] = p->nxcats < REPORT_AXIS_MAX_TICKS ? p->nxcats : REPORT_AXIS_MAX_TICKS;
@@ -474,7 +482,7 @@ int report_plot_lines(const report_plot *p, char **svg_out, px_err *err) {
   plmkstrm(&strm);
   stream_open = 1;
   if ((status = start_device(p, tmp, w, h, pad, &r, err))) goto cleanup;
-  double ytick_px = draw_axes(p, &r, w, pad);
+  double ytick_px = draw_axes(p, &r, w, h, pad);
   plot_draw_spans(p, &r, (double)columns / (r.xhi - r.xlo));
   if ((status = plot_draw_band(p, &r, columns))) {
     px_errorf(err, status, "plot: out of memory for the band");

@@ -214,6 +214,13 @@ typedef struct report_tick {
  * each decade, then 1, 2, 3, 5, then 1 .. 9; and for a span under a factor of about 1.5 the
  * linear ticks placed on it. So any lo < hi gets at least three distinct labels. */
 int report_axis_ticks(double lo, double hi, int logscale, report_tick *t, int max);
+/* Thins the n ticks t of an axis over [lo, hi] (in tick positions: log10 on a log axis) drawn
+ * len_px long so that no two kept labels are closer than gap_px: on a log axis the decades
+ * keep their place first, then 5, 2 and 3 of each decade, then the rest; a linear axis's
+ * evenly spaced ticks keep every one that fits, first to last. Three or fewer ticks are kept
+ * as they are. Returns how many remain (in order, at the front of t). */
+int report_axis_thin(report_tick *t, int n, int logscale, double lo, double hi, double len_px,
+                     double gap_px);
 
 /* Draws p with PLplot's svg device into a temporary file, reads it back and returns the SVG
  * element as a malloc'd string (free() it) ready for inline HTML: no XML prolog, no DOCTYPE,
