@@ -9,6 +9,7 @@
 #include <string.h>
 
 #define CLIP_TUBES 4.0    /* a difference plot's y axis is at most this many tubes high */
+#define KEEP_TUBE 0.02    /* and at least +- this fraction of the tube's absolute half-width */
 #define SHORT_QUANTITY 18 /* longer quantities stay out of a PSD's y label (the title has it) */
 #define DIFF_RGB                                                                                   \
   0x111111 /* the difference curve (not the axes' 0x1F2328; 0 would pick the palette) */
@@ -181,12 +182,55 @@ char *run_fig_overlay(const cmp_result *c, const cmp_channel *h, const run_fig_s
   return run_plot(&p, s->name, s->fig, err);
 }
 
+/* the y range of a difference figure: the difference's own range (before the divergence, when
+ * it leaves the tube), at least +-KEEP_TUBE of the tube's absolute half-width, with the tube
+ * and what runs past clipped; a difference past CLIP_TUBES tubes before any divergence cuts
+ * the axis there instead. d[*worst] is the largest |d|. */
+static void difference_range(report_plot *p, const cmp_result *c, const cmp_channel *h,
+                             const double *d, size_t *worst, char *note, size_t nnote) {
+  double ext = 0, narrow = INFINITY, dmax = 0, before = 0, lo = INFINITY, hi = -INFINITY;
+  const char *u = run_unit_of(h->name);
+  int cut = isfinite(h->t_diverge_s);
+  *worst = 0;
+  for (size_t i = 0; i < c->n; i++) {
+    ext = fmax(ext, fmax(fabs(h->tube_lo[i]), fabs(h->tube_hi[i])));
+    narrow = fmin(narrow, fmin(-h->tube_lo[i], h->tube_hi[i]));
+    if (!isfinite(d[i])) continue;
+    if (fabs(d[i]) > dmax) dmax = fabs(d[i]), *worst = i;
+    if (cut && c->t_s[i] >= h->t_diverge_s) continue;
+    lo = fmin(lo, d[i]), hi = fmax(hi, d[i]), before = fmax(before, fabs(d[i]));
+  }
+  size_t k = strlen(note);
+  if (ext > 0 && before > CLIP_TUBES * ext) {
+    p->yfixed = 1, p->ymin = -CLIP_TUBES * ext, p->ymax = CLIP_TUBES * ext;
+    snprintf(note + k, nnote - k,
+             " The y axis is cut at +-%.3g %s (%g times the tube); the difference reaches %.3g %s.",
+             CLIP_TUBES * ext, u, CLIP_TUBES, dmax, u);
+    return;
+  }
+  p->band_free = 1;
+  p->ykeep_lo = -KEEP_TUBE * h->tube_width, p->ykeep_hi = KEEP_TUBE * h->tube_width;
+  p->yfit_cut = cut, p->yfit_x = h->t_diverge_s;
+  double top = fmax(fmax(hi, p->ykeep_hi), -fmin(lo, p->ykeep_lo));
+  if (cut && dmax > top)
+    snprintf(note + k, nnote - k,
+             " The y axis follows the difference before the models part; after it the difference "
+             "runs off the axis, to %.3g %s.",
+             dmax, u);
+  else if (isfinite(narrow) && narrow > top)
+    snprintf(note + k, nnote - k,
+             " The y axis follows the difference; the tube, +-%.3g %s at its narrowest, is wider "
+             "than the axis everywhere (drawn clipped): the difference uses at most %.3g %% of it.",
+             narrow, u, 100 * h->tube_use);
+}
+
 /* test - ref against time in the tube (the band the tube test allows), with the compared
- * window and the first exit from the tube marked; note gets what the caption should add */
+ * window, the first exit from the tube and the largest difference marked; note gets what the
+ * caption should add */
 char *run_fig_difference(const cmp_result *c, const cmp_channel *h, const run_fig_spec *s,
                          char *note, size_t nnote, px_err *err) {
   double *d = malloc((c->n ? c->n : 1) * sizeof *d);
-  char *svg = NULL, ylab[200], unit[96], tube[160], lab[3][96];
+  char *svg = NULL, ylab[200], unit[96], tube[160], lab[4][96];
   if (!d) {
     px_errorf(err, PX_ERUN, "report: out of memory");
     return NULL;
@@ -209,33 +253,30 @@ char *run_fig_difference(const cmp_result *c, const cmp_channel *h, const run_fi
   p.markers[0] = (report_marker){c->t0_s, lab[0], 0x009E73, 1};
   p.markers[1] = (report_marker){c->t1_s, lab[1], 0x009E73, 1};
   p.nmarkers = 2;
-  /* a difference that runs far out of the tube (a divergence) would flatten the tube to a
-   * line: the y axis is then cut at CLIP_TUBES times the tube's largest extent */
-  double ext = 0, dmax = 0;
-  for (size_t i = 0; i < c->n; i++) {
-    ext = fmax(ext, fmax(fabs(h->tube_lo[i]), fabs(h->tube_hi[i])));
-    dmax = fmax(dmax, fabs(d[i]));
-  }
-  int clip = ext > 0 && dmax > CLIP_TUBES * ext;
-  if (clip) p.yfixed = 1, p.ymin = -CLIP_TUBES * ext, p.ymax = CLIP_TUBES * ext;
   snprintf(note, nnote,
            "The shaded tube is what the tube test allows around zero (half-width %.3g %s plus "
            "the relative part, widened by the time shift); compared over %.4g to %.4g s.",
            h->tube_width, run_unit_of(h->name), c->t0_s, c->t1_s);
   if (isfinite(h->t_diverge_s)) {
     snprintf(lab[2], sizeof lab[2], "leaves the tube at %.4g s", h->t_diverge_s);
-    p.markers[2] = (report_marker){h->t_diverge_s, lab[2], 0xD55E00, 0};
-    p.nmarkers = 3;
+    p.markers[p.nmarkers++] = (report_marker){h->t_diverge_s, lab[2], 0xD55E00, 0};
     size_t k = strlen(note);
     snprintf(note + k, nnote - k,
              " The models part at t = %.4g s, where the difference first leaves the tube.",
              h->t_diverge_s);
   }
-  if (clip) {
+  size_t w = 0;
+  difference_range(&p, c, h, d, &w, note, nnote);
+  if (c->n) {
+    /* the largest difference: a point on the curve and a marker naming it */
+    snprintf(lab[3], sizeof lab[3], "worst %.3g %s at %.4g s", d[w], run_unit_of(h->name),
+             c->t_s[w]);
+    p.markers[p.nmarkers++] = (report_marker){c->t_s[w], lab[3], 0xCC79A7, 1};
+    p.series[1] = (report_series){c->t_s + w, d + w, 1, 0xCC79A7, NULL, 0, 1.0};
+    p.nseries = 2, p.points = 2u, p.nolines = 2u;
     size_t k = strlen(note);
-    snprintf(note + k, nnote - k,
-             " The y axis is cut at +-%.3g %s (%g times the tube); the difference reaches %.3g %s.",
-             CLIP_TUBES * ext, run_unit_of(h->name), CLIP_TUBES, dmax, run_unit_of(h->name));
+    snprintf(note + k, nnote - k, " The largest difference, %.3g %s at t = %.4g s, is marked.",
+             d[w], run_unit_of(h->name), c->t_s[w]);
   }
   svg = run_plot(&p, s->name, s->fig, err);
   free(d);

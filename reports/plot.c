@@ -234,14 +234,16 @@ static int prepare_series(const report_plot *p, prepared *ser, plot_range *r, px
   }
   for (int s = 0; s < p->nseries; s++)
     for (size_t i = 0; i < ser[s].n; i++)
-      if (ser[s].x[i] >= xlo && ser[s].x[i] <= xhi)
+      if (ser[s].x[i] >= xlo && ser[s].x[i] <= xhi && (!p->yfit_cut || ser[s].x[i] < p->yfit_x))
         ylo = fmin(ylo, ser[s].y[i]), yhi = fmax(yhi, ser[s].y[i]);
   if (!(ylo <= yhi))
     return px_errorf(err, PX_EINPUT, "plot '%s': no finite point to draw%s", t,
                      p->logx || p->logy ? " on the log axis"
                      : fixed            ? " in the x range"
                                         : "");
-  band_range(p, xlo, xhi, &ylo, &yhi);
+  if (!p->band_free) band_range(p, xlo, xhi, &ylo, &yhi);
+  if (p->ykeep_lo < p->ykeep_hi && !p->logy)
+    ylo = fmin(ylo, p->ykeep_lo), yhi = fmax(yhi, p->ykeep_hi);
   /* a single value, a range too narrow for a tick step, or values that are all zero to a
    * reader are widened to a readable range (report_axis_range) */
   if (!fixed) report_axis_range(&xlo, &xhi, p->logx, 0);

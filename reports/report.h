@@ -173,7 +173,14 @@ typedef struct report_plot {
                            axis label, never over a curve) */
   report_marker markers[REPORT_PLOT_MAX_MARKERS];
   int nmarkers;
-  report_band band; /* band.n == 0: none */
+  report_band band;          /* band.n == 0: none */
+  int band_free;             /* 1: the band does not widen the y range (it is drawn clipped to the
+                        frame), so the series decide it: a difference inside a wide tube */
+  double ykeep_lo, ykeep_hi; /* ykeep_lo < ykeep_hi: the y range takes in at least this
+                                interval (a floor, so a zero difference is no 1e-300 axis) */
+  int yfit_cut; /* 1: the y range fits only the points with x < yfit_x (linear x); the rest
+                    are drawn clipped (a difference after its divergence) */
+  double yfit_x;
   const report_span *spans;
   size_t nspans;
   unsigned span_rgb; /* 0 -> light red; drawn at 30 % opacity */

@@ -7,6 +7,10 @@ usage: figures.py psd REPORT.html REPORT.json      the PSD: log x axis ending at
                                                    a divergence marker at LO <= t <= HI s
        figures.py compare REPORT.html REPORT.json  per gated channel an overlay (2 curves) and
                                                    a difference in its tube, axis units named
+       figures.py diffspan REPORT.html FRAC        every difference figure's curve spans at least
+                                                   FRAC of its frame's height (the y range follows
+                                                   the difference, not the tube) and its largest
+                                                   difference is marked ("worst")
 Exit status 0 when the check holds, 1 (with the reason on stdout) when not.
 """
 import html.parser
@@ -113,6 +117,34 @@ def check_diverge(html_path, lo, hi):
     print(f"diverge: tube band present, marked at {found} s")
 
 
+def ys(f, colour):
+    """the y coordinates of every point stroked in colour (a legend's two-point sample left out)"""
+    out = []
+    for a in f.lines:
+        pts = re.search(r'points="([^"]*)"', a)
+        if f'stroke="{colour}"' in a and 'fill="none"' in a and pts:
+            y = [float(q.split(",")[1]) for q in pts.group(1).split()]
+            out += y if len(y) > 2 or y[0] != y[-1] else []
+    return out
+
+
+def check_diffspan(html_path, frac):
+    diffs = [f for f in figures(html_path) if "in its tube" in f.label()]
+    if not diffs:
+        fail("no difference figure")
+    for f in diffs:
+        x0, y0, x1, y1 = (float(v) for v in f.attr["data-frame"].split())
+        y = ys(f, DIFF)
+        if not y:
+            fail(f"{f.label()}: no difference curve drawn")
+        span = (max(y) - min(y)) / (y1 - y0)
+        if span < frac:
+            fail(f"{f.label()}: the difference spans {span:.3f} of the frame's height, under {frac}")
+        if not f.has_text(r"^worst "):
+            fail(f"{f.label()}: the largest difference is not marked; texts {f.texts}")
+        print(f"diffspan: {f.label()[:60]}: the difference spans {span:.2f} of the frame")
+
+
 def check_compare(html_path, json_path):
     rep = json.load(open(json_path))
     gated = sorted({c["channel"] for c in rep["comparison"]["criteria"]})
@@ -141,6 +173,8 @@ if __name__ == "__main__":
         check_psd(sys.argv[2], sys.argv[3])
     elif mode == "diverge":
         check_diverge(sys.argv[2], float(sys.argv[3]), float(sys.argv[4]))
+    elif mode == "diffspan":
+        check_diffspan(sys.argv[2], float(sys.argv[3]))
     elif mode == "compare":
         check_compare(sys.argv[2], sys.argv[3])
     else:

@@ -114,6 +114,11 @@ static void paper_full(void **state) {
   snprintf(args2, sizeof args2, "diverge '%s/p/paper/report.html' 29.85 29.95", e2e_dir);
   v = e2e_figures(args2);
   E2E_EXPECT(v, 0);
+  /* paper-knm's difference stays far inside its tube: the y range follows the difference, not
+   * the tube, so the curve spans most of the frame, and its largest value is marked */
+  snprintf(args2, sizeof args2, "diffspan '%s/p/paper-knm/report.html' 0.3", e2e_dir);
+  v = e2e_figures(args2);
+  E2E_EXPECT(v, 0);
   for (int k = 0; k < 2; k++) {
     snprintf(args2, sizeof args2, "psd '%s/p/%s/report.html' '%s/p/%s/report.json'", e2e_dir,
              k ? "paper-knm" : "paper", e2e_dir, k ? "paper-knm" : "paper");
