@@ -113,4 +113,32 @@ char *run_fig_overlay(const cmp_result *c, const cmp_channel *h, const run_fig_s
 char *run_fig_difference(const cmp_result *c, const cmp_channel *h, const run_fig_spec *s,
                          char *note, size_t nnote, px_err *err);
 
+/* ---------------------------------------------------------------- criteria (report_criteria.c) */
+
+/* The criteria table of report.md and report.html: criterion (in words, with its unit),
+ * measured, allowed, margin (report.json's), verdict, and why it fails (failing rows). */
+#define RUN_CRIT_COLS 6
+#define RUN_CRIT_CELL 512
+extern const char *const run_criteria_header[RUN_CRIT_COLS];
+typedef struct run_criteria_table {
+  char (*text)[RUN_CRIT_CELL];
+  const char **cells;
+} run_criteria_table;
+/* 0 when out of memory (t then freed) */
+int run_criteria_cells(const cmp_result *c, run_criteria_table *t);
+void run_criteria_free(run_criteria_table *t);
+/* "RMS of θ̈ (rad/s²), relative deviation" */
+void run_criterion_label(const cmp_criterion *k, char *buf, size_t n);
+/* the measured and allowed values as the table prints them ("+0.041 %", "±0.45 %") */
+void run_criterion_values(const cmp_criterion *k, char *measured, char *allowed, size_t n);
+/* a correlation v with the decimals (4 to 12) that tell it from tol, never "1" for v < 1,
+ * into measured, and "≥ tol" into allowed */
+void run_corr_digits(double v, double tol, char *measured, char *allowed, size_t n);
+/* "all 12 criteria pass" or "2 of 12 criteria fail: NAME; NAME" (names in words) */
+size_t run_failing_words(const cmp_result *c, char *buf, size_t n);
+/* the verdict sentence led by PASS or FAIL, and the failing criteria as a list, each with its
+ * reason; suffix goes after "pass"/"fail" (e.g. " (information only)") */
+void run_md_verdict(FILE *f, const cmp_result *c, const char *suffix);
+void run_html_verdict_list(report_html *h, const cmp_result *c, const char *suffix);
+
 #endif

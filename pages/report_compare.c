@@ -50,7 +50,8 @@ static void channel_cells(const cmp_result *res, char (*cell)[64], const char **
     snprintf(cell[8 * i + 4], 64, "%.6g", h->ref_rms);
     snprintf(cell[8 * i + 5], 64, "%.6g", h->test_rms);
     snprintf(cell[8 * i + 6], 64, "%+.4f %%", 100 * h->rms_rel);
-    snprintf(cell[8 * i + 7], 64, "%.6f", h->corr);
+    char tol[64]; /* the digits that tell it from the default minimum, never "1" below 1 */
+    run_corr_digits(h->corr, CMP_DEFAULT_CORR, cell[8 * i + 7], tol, sizeof tol);
     for (int c = 0; c < 8; c++)
       cp[8 * i + c] = cell[8 * i + c];
   }
@@ -65,11 +66,15 @@ static int write_md(const cmp_result *res, const char *dir, const char *const *c
           res->status == PX_OK ? "PASS" : "FAIL", res->ref_source, res->test_source, res->t0_s,
           res->t1_s, res->resampled ? " (resampled onto the coarser grid)" : "");
   if ((rc = report_md_table(o.f, 8, hdr, cp, nc, err))) return px_out_finish(&o, rc, err);
-  for (size_t i = 0; i < res->ncrit; i++)
-    fprintf(o.f, "\n- %s", res->crit[i].message);
+  fputc('\n', o.f);
+  run_criteria_table ct;
+  if (!run_criteria_cells(res, &ct))
+    return px_out_finish(&o, px_errorf(err, PX_ERUN, "report: out of memory"), err);
+  rc = report_md_table(o.f, RUN_CRIT_COLS, run_criteria_header, ct.cells, res->ncrit, err);
+  run_criteria_free(&ct);
+  if (rc) return px_out_finish(&o, rc, err);
+  run_md_verdict(o.f, res, "");
   char words[2048];
-  run_verdict_words(res, words, sizeof words);
-  fprintf(o.f, "\n\nVerdict: %s.\n", words);
   if (run_divergence_sentence(res, "reference", "test", words, sizeof words))
     fprintf(o.f, "\n%s\n", words);
   return px_out_commit(&o, err);
@@ -124,9 +129,9 @@ static int write_html(const cmp_result *res, const char *dir, const char *const 
   report_html h;
   int rc = run_html_open(&o, &h, dir, "pitchx compare", err);
   if (rc) return rc;
-  report_html_verdict(&h, res->status == PX_OK,
-                      res->status == PX_OK ? "every criterion passes" : "a criterion fails");
-  char line[1400];
+  char line[2048];
+  run_failing_words(res, line, sizeof line);
+  report_html_verdict(&h, res->status == PX_OK, line);
   snprintf(line, sizeof line,
            "Reference %s, test %s, window %.6g to %.6g s, %zu samples%s. "
            "pitchx %s.",
@@ -139,10 +144,11 @@ static int write_html(const cmp_result *res, const char *dir, const char *const 
     report_html_paragraph(&h, line);
   }
   report_html_table(&h, "Channels", 8, hdr, cp, nc);
-  for (size_t i = 0; i < res->ncrit; i++)
-    report_html_paragraph(&h, res->crit[i].message);
-  run_verdict_words(res, line, sizeof line);
-  report_html_paragraph(&h, line);
+  run_criteria_table ct;
+  if (run_criteria_cells(res, &ct))
+    report_html_table(&h, "Criteria", RUN_CRIT_COLS, run_criteria_header, ct.cells, res->ncrit);
+  run_criteria_free(&ct);
+  run_html_verdict_list(&h, res, "");
   if (run_divergence_sentence(res, "reference", "test", line, sizeof line))
     report_html_paragraph(&h, line);
   if ((rc = compare_figures(&h, res, err))) {

@@ -209,7 +209,7 @@ static int write_md(const run_result *r[2], const char *dir, size_t ncol, const 
       if (r[k]->nmodel > 2)
         snprintf(who, sizeof who, " %s vs %s (%s)", tn, rn,
                  k && q->gated ? "gated" : "information");
-      run_verdict_words(&q->cmp, words, sizeof words);
+      run_failing_words(&q->cmp, words, sizeof words);
       fprintf(o.f, "\n- %s%s%s: %s.", r[k]->cfg.name, k ? "" : " (information)", who, words);
       if (run_divergence_sentence(&q->cmp, rn, tn, words, sizeof words)) fprintf(o.f, " %s", words);
     }
@@ -306,7 +306,7 @@ static int write_html(const run_result *r[2], const char *dir, size_t ncol, cons
   int rc = run_html_open(&o, &h, dir, "pitchx paper: the validation reproduced", err);
   if (rc) return rc;
   char words[2048], banner[2200];
-  run_verdict_words(&r[1]->pair[0].cmp, words, sizeof words);
+  run_failing_words(&r[1]->pair[0].cmp, words, sizeof words);
   snprintf(banner, sizeof banner, "paper-knm (gated): %s%s", words,
            r[1]->verdict == PX_OK ? ", the paper's peak and RMS agreement among them" : "");
   report_html_verdict(&h, r[1]->verdict == PX_OK, banner);

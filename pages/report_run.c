@@ -682,39 +682,6 @@ size_t run_summary_rows(const cmp_result *c, char (*cell)[64], const char **cell
 
 /* ---------------------------------------------------------------- report.md */
 
-/* the criteria as table cells (criterion, measured, tolerance, verdict), for md and html */
-typedef struct criteria_cells {
-  char (*text)[64];
-  const char **cells;
-} criteria_cells;
-
-static const char *const criteria_header[4] = {"criterion", "measured", "tolerance", "verdict"};
-
-static int criteria_table(const cmp_result *c, criteria_cells *t) {
-  size_t n = c->ncrit ? 4 * c->ncrit : 1;
-  t->text = calloc(n, sizeof *t->text);
-  t->cells = calloc(n, sizeof *t->cells);
-  if (!t->text || !t->cells) return 0;
-  for (size_t i = 0; i < c->ncrit; i++) {
-    const cmp_criterion *k = &c->crit[i];
-    char(*row)[64] = t->text + 4 * i;
-    snprintf(row[0], 64, "%s %s", k->channel, k->name);
-    fmt(row[1], 64, "%.4g", k->value);
-    fmt(row[2], 64, "%.4g", k->tolerance);
-    snprintf(row[3], 64, "%s", k->pass ? "pass" : "fail");
-    for (int j = 0; j < 4; j++)
-      t->cells[4 * i + j] = row[j];
-  }
-  return 1;
-}
-
-static void criteria_free(criteria_cells *t) {
-  free(t->text);
-  free(t->cells);
-  t->text = NULL;
-  t->cells = NULL;
-}
-
 /* the name of pair p's reference (side 0) or test (side 1) */
 static const char *pair_name(const run_result *r, size_t p, int side) {
   return r->model[side ? r->pair[p].test : r->pair[p].ref].ops->name;
@@ -752,14 +719,13 @@ static int md_pair(FILE *f, const run_result *r, size_t p, px_err *err) {
   int rc = report_md_table(f, 4, hdr, cells, nr, err);
   if (rc) return rc;
   fprintf(f, "\n");
-  criteria_cells cc;
-  if (!criteria_table(c, &cc)) return px_errorf(err, PX_ERUN, "report: out of memory");
-  rc = report_md_table(f, 4, criteria_header, cc.cells, c->ncrit, err);
-  criteria_free(&cc);
+  run_criteria_table cc;
+  if (!run_criteria_cells(c, &cc)) return px_errorf(err, PX_ERUN, "report: out of memory");
+  rc = report_md_table(f, RUN_CRIT_COLS, run_criteria_header, cc.cells, c->ncrit, err);
+  run_criteria_free(&cc);
   if (rc) return rc;
   char words[2048];
-  run_verdict_words(c, words, sizeof words);
-  fprintf(f, "\nVerdict: %s%s.\n", words, r->pair[p].gated ? "" : " (information only)");
+  run_md_verdict(f, c, r->pair[p].gated ? "" : " (information only)");
   if (run_divergence_sentence(c, pair_name(r, p, 0), pair_name(r, p, 1), words, sizeof words))
     fprintf(f, "\n%s\n", words);
   return PX_OK;
@@ -790,17 +756,16 @@ static int write_md(const run_result *r, const char *path, px_err *err) {
   rc = report_md_table(f, 4, hdr, cells, nr, err);
   if (rc || (rc = run_md_ride(f, r, err))) goto fail;
   fprintf(f, "\n");
-  criteria_cells cc;
-  if (!criteria_table(&r->pair[0].cmp, &cc)) {
+  run_criteria_table cc;
+  if (!run_criteria_cells(&r->pair[0].cmp, &cc)) {
     rc = px_errorf(err, PX_ERUN, "report: out of memory");
     goto fail;
   }
-  rc = report_md_table(f, 4, criteria_header, cc.cells, r->pair[0].cmp.ncrit, err);
-  criteria_free(&cc);
+  rc = report_md_table(f, RUN_CRIT_COLS, run_criteria_header, cc.cells, r->pair[0].cmp.ncrit, err);
+  run_criteria_free(&cc);
   if (rc) goto fail;
   char words[2048];
-  run_verdict_words(&r->pair[0].cmp, words, sizeof words);
-  fprintf(f, "\nVerdict: %s.\n", words);
+  run_md_verdict(f, &r->pair[0].cmp, "");
   if (run_divergence_sentence(&r->pair[0].cmp, pair_name(r, 0, 0), pair_name(r, 0, 1), words,
                               sizeof words))
     fprintf(f, "\n%s\n", words);
@@ -854,8 +819,7 @@ static void html_pair(report_html *h, const run_result *r, size_t p, int level) 
   char title[256], words[2048];
   pair_title(r, p, title, sizeof title);
   report_html_heading(h, level, title);
-  run_verdict_words(c, words, sizeof words);
-  report_html_paragraph(h, words);
+  run_html_verdict_list(h, c, r->pair[p].gated ? "" : " (information only)");
   if (run_divergence_sentence(c, pair_name(r, p, 0), pair_name(r, p, 1), words, sizeof words))
     report_html_paragraph(h, words);
   char cell[8][64], href[80], htest[80];
@@ -865,10 +829,10 @@ static void html_pair(report_html *h, const run_result *r, size_t p, int level) 
   snprintf(htest, sizeof htest, "%s (test)", pair_name(r, p, 1));
   const char *hdr[4] = {"quantity", href, htest, "deviation"};
   report_html_table(h, "Pitch acceleration", 4, hdr, cells, nr);
-  criteria_cells cc;
-  if (criteria_table(c, &cc))
-    report_html_table(h, "Criteria", 4, criteria_header, cc.cells, c->ncrit);
-  criteria_free(&cc);
+  run_criteria_table cc;
+  if (run_criteria_cells(c, &cc))
+    report_html_table(h, "Criteria", RUN_CRIT_COLS, run_criteria_header, cc.cells, c->ncrit);
+  run_criteria_free(&cc);
 }
 
 void run_html_reading(report_html *h, const run_result *r, const run_figs *figs, int level) {
@@ -885,8 +849,7 @@ void run_html_reading(report_html *h, const run_result *r, const run_figs *figs,
            100 * c->compare.peak_tol_rel, 100 * c->compare.rms_tol_rel);
   report_html_verdict(h, r->verdict == PX_OK, buf);
   char words[2048];
-  run_verdict_words(&r->pair[0].cmp, words, sizeof words);
-  report_html_paragraph(h, words);
+  run_html_verdict_list(h, &r->pair[0].cmp, "");
   if (run_divergence_sentence(&r->pair[0].cmp, pair_name(r, 0, 0), pair_name(r, 0, 1), words,
                               sizeof words))
     report_html_paragraph(h, words);
@@ -941,10 +904,11 @@ void run_html_reading(report_html *h, const run_result *r, const run_figs *figs,
                     (size_t)r->modes.n);
 
   run_html_ride(h, r);
-  criteria_cells cc;
-  if (criteria_table(&r->pair[0].cmp, &cc))
-    report_html_table(h, "Criteria", 4, criteria_header, cc.cells, r->pair[0].cmp.ncrit);
-  criteria_free(&cc);
+  run_criteria_table cc;
+  if (run_criteria_cells(&r->pair[0].cmp, &cc))
+    report_html_table(h, "Criteria", RUN_CRIT_COLS, run_criteria_header, cc.cells,
+                      r->pair[0].cmp.ncrit);
+  run_criteria_free(&cc);
   for (size_t p = 1; p < r->npair; p++)
     html_pair(h, r, p, level);
 

@@ -108,6 +108,12 @@ static const char css[] =
     "font-weight:600}\n"
     ".verdict.pass{background:#dafbe1;color:#116329;border:1px solid #8dd9a0}\n"
     ".verdict.fail{background:#ffebe9;color:#a40e26;border:1px solid #f3a6ae}\n"
+    "p.outcome{padding:4px 10px;border-left:5px solid;border-radius:3px}\n"
+    "p.outcome.pass{border-color:#1a7f37;background:#f0fbf3}"
+    "p.outcome.fail{border-color:#cf222e;background:#fff3f2}\n"
+    "p.outcome b{margin-right:6px}p.outcome.pass b{color:#116329}"
+    "p.outcome.fail b{color:#a40e26}\n"
+    "ul.fail{margin:4px 0 12px;padding-left:24px}ul.fail li{margin:2px 0}\n"
     "figure{margin:12px 0 20px}\n"
     "figure svg{display:block;max-width:100%;height:auto;border:1px solid #e3e6ea}\n"
     "figcaption{font-size:13px;color:#57606a;margin-top:4px}\n"
@@ -151,6 +157,25 @@ void report_html_verdict(report_html *h, int passed, const char *text) {
     esc(h->f, text);
   }
   fputs("</div>\n", h->f);
+}
+
+void report_html_outcome(report_html *h, int passed, const char *text) {
+  if (!h->f) return;
+  fprintf(h->f, "<p class=\"outcome %s\"><b>%s</b>", passed ? "pass" : "fail",
+          passed ? "PASS" : "FAIL");
+  esc(h->f, text);
+  fputs("</p>\n", h->f);
+}
+
+void report_html_list(report_html *h, const char *const *items, size_t n) {
+  if (!h->f || !n) return;
+  fputs("<ul class=\"fail\">\n", h->f);
+  for (size_t i = 0; i < n; i++) {
+    fputs("<li>", h->f);
+    esc(h->f, items[i]);
+    fputs("</li>\n", h->f);
+  }
+  fputs("</ul>\n", h->f);
 }
 
 static void cell(FILE *f, const char *s) {

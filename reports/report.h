@@ -258,6 +258,11 @@ void report_html_heading(report_html *h, int level, const char *text); /* level 
 void report_html_paragraph(report_html *h, const char *text);
 /* A verdict banner: "PASS" in green or "FAIL" in red, followed by text. */
 void report_html_verdict(report_html *h, int passed, const char *text);
+/* A sentence that states an outcome: a paragraph of class "outcome pass" or "outcome fail",
+ * led by the word PASS or FAIL in bold, with a green or red rule (never colour alone). */
+void report_html_outcome(report_html *h, int passed, const char *text);
+/* A bulleted list (class "fail": the failing criteria), each item escaped; none when n is 0. */
+void report_html_list(report_html *h, const char *const *items, size_t n);
 void report_html_kv_table(report_html *h, const char *caption, const report_kv *kv, size_t n);
 /* ncols header cells, then nrows rows of ncols cells, row-major (cells[r * ncols + c]);
  * a NULL cell is written empty. caption may be NULL. */

@@ -26,3 +26,13 @@ if(TARGET pitchx)
   set_tests_properties(e2e_legible PROPERTIES SKIP_RETURN_CODE 77 LABELS "chromium;legible"
     TIMEOUT 300)
 endif()
+# The criteria as a reader gets them in report.md and report.html (issue 24): names in words,
+# percentages, the margin column, correlation digits, the failing rows' reasons and list, the
+# compare banner, PASS and FAIL sentences told apart (tests/e2e/criteria.py).
+if(TARGET pitchx)
+  add_test(NAME e2e_criteria
+    COMMAND sh -c "command -v python3 >/dev/null 2>&1 || exit 77; exec python3 \"$@\"" sh
+      ${CMAKE_CURRENT_SOURCE_DIR}/criteria.py $<TARGET_FILE:pitchx>
+      ${CMAKE_CURRENT_BINARY_DIR}/criteria-pages)
+  set_tests_properties(e2e_criteria PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+endif()
