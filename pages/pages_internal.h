@@ -112,6 +112,10 @@ char *run_fig_overlay(const cmp_result *c, const cmp_channel *h, const run_fig_s
                       px_err *err);
 char *run_fig_difference(const cmp_result *c, const cmp_channel *h, const run_fig_spec *s,
                          char *note, size_t nnote, px_err *err);
+/* the one-third-octave gate: each band's level difference (dB) below flim with the band
+ * criterion's +-tolerance lines; NULL (err untouched) when the channel has no band gate */
+char *run_fig_band_diff(const cmp_result *c, const cmp_channel *h, const run_fig_spec *s,
+                        double flim, char *note, size_t nn, px_err *err);
 
 /* ---------------------------------------------------------------- criteria (report_criteria.c) */
 

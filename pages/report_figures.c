@@ -31,7 +31,11 @@ const char *const run_fig_captions[RUN_NFIG] = {
     "Tyre force of both models (compression positive); where the analytic tyre pulls or has "
     "lifted off (F <= 0) the plot is shaded.",
     "Magnitude-squared coherence of the models' pitch acceleration against frequency.",
-    "RMS of pitch acceleration in each one-third-octave band, both models."};
+    "RMS of pitch acceleration in each one-third-octave band, both models.",
+    "Pitch acceleration around the largest deviation between the models, zoomed: the "
+    "reference solid and wide, the test dashed and thin.",
+    "The one-third-octave gate: the level difference of each band of pitch acceleration, test "
+    "against reference, with the gate's tolerance lines."};
 
 /* ---------------------------------------------------------------- time series */
 
@@ -51,7 +55,8 @@ static void more_series(report_plot *p, const run_result *r, int col, size_t i0,
 
 /* two trace columns overlaid over [i0, i1) of the run (the analytic time) */
 static char *overlay(const run_result *r, int col, size_t i0, size_t i1, int zoom,
-                     const char *title, const char *ylabel, int fig, px_err *err) {
+                     const char *title, const char *ylabel, int fig, const report_marker *mk,
+                     px_err *err) {
   const trace *a = &r->model[0].out, *o = &r->model[1].out;
   report_plot p = {.title = title,
                    .xlabel = "time t (s)",
@@ -63,15 +68,19 @@ static char *overlay(const run_result *r, int col, size_t i0, size_t i1, int zoo
                                 zoom ? 1.3 : 0.9};
   char label[RUN_MODEL_MAX][128];
   more_series(&p, r, col, i0, i1, label);
+  if (mk) p.markers[p.nmarkers++] = *mk;
   return run_plot(&p, r->cfg.name, fig, err);
 }
 
-/* the samples within ZOOM_HALF_S of the reference's peak of pitch acceleration */
-static int zoom_range(const run_result *r, size_t n, size_t *i0, size_t *i1, double *tp) {
+/* the samples within ZOOM_HALF_S of the reference's peak of pitch acceleration (worst: of
+ * the largest difference between the models) */
+static int zoom_range(const run_result *r, size_t n, int worst, size_t *i0, size_t *i1,
+                      double *tp) {
   const cmp_channel *h = run_channel(r, "theta_ddot_rad_s2");
   const double *t = r->model[0].out.col[TR_T];
-  if (!h || !isfinite(h->t_ref_peak_s) || n < 2) return 0;
-  *tp = h->t_ref_peak_s;
+  if (!h || n < 2) return 0;
+  *tp = worst ? h->t_max_abs_err_s : h->t_ref_peak_s;
+  if (!isfinite(*tp)) return 0;
   *i0 = 0, *i1 = n;
   while (*i0 < n && t[*i0] < *tp - ZOOM_HALF_S)
     (*i0)++;
@@ -174,21 +183,36 @@ static int fig_time(const run_result *r, run_figs *f, size_t n, px_err *err) {
   p.series[0] = (report_series){a->col[TR_T], a->col[TR_Y], a->n, 0, "terrain Y(t)", 0, 0};
   if (!(f->svg[0] = run_plot(&p, cn, 0, err))) return 1;
   snprintf(title, sizeof title, "Fig. 6a: sprung mass pitch angle (%s)", cn);
-  if (!(f->svg[1] = overlay(r, TR_THETA, 0, n, 0, title, "pitch theta (rad)", 1, err))) return 1;
+  if (!(f->svg[1] = overlay(r, TR_THETA, 0, n, 0, title, "pitch theta (rad)", 1, NULL, err)))
+    return 1;
   snprintf(title, sizeof title, "Fig. 6b: sprung mass pitch acceleration (%s)", cn);
-  if (!(f->svg[2] = overlay(r, TR_THETA_DD, 0, n, 0, title, "pitch acceleration (rad/s²)", 2, err)))
+  if (!(f->svg[2] =
+            overlay(r, TR_THETA_DD, 0, n, 0, title, "pitch acceleration (rad/s²)", 2, NULL, err)))
     return 1;
   size_t i0, i1;
   double tp;
-  if (zoom_range(r, n, &i0, &i1, &tp)) {
+  if (zoom_range(r, n, 0, &i0, &i1, &tp)) {
     snprintf(title, sizeof title, "Fig. 6b zoomed: +-%.3g s around the peak at t = %.4g s (%s)",
              ZOOM_HALF_S, tp, cn);
-    if (!(f->svg[3] =
-              overlay(r, TR_THETA_DD, i0, i1, 1, title, "pitch acceleration (rad/s²)", 3, err)))
+    if (!(f->svg[3] = overlay(r, TR_THETA_DD, i0, i1, 1, title, "pitch acceleration (rad/s²)", 3,
+                              NULL, err)))
+      return 1;
+  }
+  const cmp_channel *h = run_channel(r, "theta_ddot_rad_s2");
+  if (h && zoom_range(r, n, 1, &i0, &i1, &tp)) {
+    char lab[96];
+    snprintf(title, sizeof title,
+             "Fig. 6b zoomed at the largest deviation: +-%.3g s around t = %.4g s (%s)",
+             ZOOM_HALF_S, tp, cn);
+    snprintf(lab, sizeof lab, "largest |ode - analytic| %.3g rad/s²", h->max_abs_err);
+    report_marker mk = {tp, lab, 0xCC79A7, 1};
+    if (!(f->svg[11] = overlay(r, TR_THETA_DD, i0, i1, 1, title, "pitch acceleration (rad/s²)", 11,
+                               &mk, err)))
       return 1;
   }
   snprintf(title, sizeof title, "Arm angle phi (%s)", cn);
-  if (!(f->svg[7] = overlay(r, TR_PHI, 0, n, 0, title, "arm angle phi (rad)", 7, err))) return 1;
+  if (!(f->svg[7] = overlay(r, TR_PHI, 0, n, 0, title, "arm angle phi (rad)", 7, NULL, err)))
+    return 1;
   snprintf(title, sizeof title, "Tyre force and contact state (%s)", cn);
   if (!(f->svg[8] = tyre(r, n, title, 8, err))) return 1;
   return 0;
@@ -222,6 +246,16 @@ static int fig_compare(const run_result *r, run_figs *f, px_err *err) {
   s.fig = 10, s.title = title;
   if (hh->ref_band_rms && r->pair[0].cmp.nband &&
       !(f->svg[10] = run_fig_bands(&r->pair[0].cmp, hh, &s, flim, err)))
+    return 1;
+  snprintf(title, sizeof title,
+           "The one-third-octave gate: band level differences of pitch "
+           "acceleration (%s)",
+           cn);
+  s.fig = 12, s.title = title;
+  if (hh->ref_band_rms && r->pair[0].cmp.nband &&
+      !(f->svg[12] = run_fig_band_diff(&r->pair[0].cmp, hh, &s, flim, f->note[12],
+                                       sizeof f->note[12], err)) &&
+      err->code)
     return 1;
   return 0;
 }

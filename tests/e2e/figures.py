@@ -11,6 +11,10 @@ usage: figures.py psd REPORT.html REPORT.json      the PSD: log x axis ending at
                                                    FRAC of its frame's height (the y range follows
                                                    the difference, not the tube) and its largest
                                                    difference is marked ("worst")
+       figures.py gates REPORT.html REPORT.json    the band gate's figure draws each band's level
+                                                   difference with the criterion's own +-tolerance
+                                                   (from the JSON) and a zoom is centred on the
+                                                   largest theta_ddot deviation
 Exit status 0 when the check holds, 1 (with the reason on stdout) when not.
 """
 import html.parser
@@ -145,6 +149,29 @@ def check_diffspan(html_path, frac):
         print(f"diffspan: {f.label()[:60]}: the difference spans {span:.2f} of the frame")
 
 
+def check_gates(html_path, json_path):
+    rep = json.load(open(json_path))
+    ch = rep["comparison"]["channels"]["theta_ddot_rad_s2"]
+    tol = [c["tolerance"] for c in rep["comparison"]["criteria"]
+           if c["channel"] == "theta_ddot_rad_s2" and c["kind"] == "band"][0]
+    figs = figures(html_path)
+    gate = [f for f in figs if "one-third-octave gate" in f.label()]
+    if len(gate) != 1:
+        fail(f"{len(gate)} band-gate figures, expected 1")
+    want = f"±{tol:.3g} dB"
+    if not gate[0].has_text(re.escape(want)):
+        fail(f"the band gate does not draw its tolerance {want}: {gate[0].texts}")
+    if gate[0].points("#CF222E") < 4:
+        fail("the band gate's tolerance lines are not drawn")
+    zoom = [f for f in figs if "zoomed at the largest deviation" in f.label()]
+    if len(zoom) != 1:
+        fail(f"{len(zoom)} zooms at the largest deviation, expected 1")
+    t, lo, hi = ch["t_max_abs_err_s"], float(zoom[0].attr["data-xmin"]), float(zoom[0].attr["data-xmax"])
+    if not (lo < t < hi and abs((lo + hi) / 2 - t) < 0.3 * (hi - lo)):
+        fail(f"the zoom spans {lo} .. {hi} s, not around the largest deviation at {t} s")
+    print(f"gates: band tolerance ±{tol:.3g} dB drawn, zoom {lo:.4g} .. {hi:.4g} s around {t:.4g} s")
+
+
 def check_compare(html_path, json_path):
     rep = json.load(open(json_path))
     gated = sorted({c["channel"] for c in rep["comparison"]["criteria"]})
@@ -177,6 +204,8 @@ if __name__ == "__main__":
         check_diverge(sys.argv[2], float(sys.argv[3]), float(sys.argv[4]))
     elif mode == "diffspan":
         check_diffspan(sys.argv[2], float(sys.argv[3]))
+    elif mode == "gates":
+        check_gates(sys.argv[2], sys.argv[3])
     elif mode == "compare":
         check_compare(sys.argv[2], sys.argv[3])
     else:

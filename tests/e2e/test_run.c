@@ -16,7 +16,11 @@
 static void run_reports(void **state) {
   (void)state;
   char args[8192], path[4400];
-  snprintf(args, sizeof args, "run paper-knm --set run.duration_s=4 --out '%s/r'", e2e_dir);
+  /* a band gate of 0.4 dB (not the default 0.25) that its figure must draw */
+  snprintf(args, sizeof args,
+           "run paper-knm --set run.duration_s=4 --set compare.gate=theta_ddot_rad_s2:band=0.4 "
+           "--out '%s/r'",
+           e2e_dir);
   assert_int_equal(e2e_pitchx(args, NULL, NULL), 0);
   const char *files[] = {"analytic.csv", "ode.csv",   "terrain.csv", "report.json",
                          "junit.xml",    "report.md", "report.html"};
@@ -91,11 +95,14 @@ static void run_reports(void **state) {
   } else {
     /* Fig. 5, 6a, 6b, 6b zoomed, 6c/d, the differences of theta_ddot and theta, phi, the
      * tyre, coherence, the one-third-octave bands */
-    assert_int_equal(v, 11);
+    assert_int_equal(v, 13); /* and the zoom at the largest deviation, the band gate */
   }
   /* the PSD's x axis is logarithmic and ends at twice the highest linear mode, every mode
    * marked with its frequency; each difference figure holds its tube */
   char args2[9000];
+  snprintf(args2, sizeof args2, "gates '%s' '%s/r/report.json'", path, e2e_dir);
+  v = e2e_figures(args2);
+  E2E_EXPECT(v, 0);
   snprintf(args2, sizeof args2, "psd '%s' '%s/r/report.json'", path, e2e_dir);
   v = e2e_figures(args2);
   E2E_EXPECT(v, 0);
