@@ -193,6 +193,8 @@ static int write_csv(const run_ride_course *rc, size_t n, const char *path, px_e
 
 /* ---------------------------------------------------------------- figures */
 
+/* absorbed power against speed: every model's evaluations as points joined, the limit line,
+ * and a marker at each model's ride-limiting speed found (the legend below, off the crossing) */
 static int power_figure(const run_ride_course *rc, const run_ride_opts *o, int idx, char **svg,
                         px_err *err) {
   size_t n = rc->nev, nm = plotted(rc);
@@ -205,18 +207,29 @@ static int power_figure(const run_ride_course *rc, const run_ride_opts *o, int i
       y[k * (n + 1) + i] = rc->ev[i].p_w[k];
   }
   double lx[2] = {n ? x[0] : 0, n ? x[n - 1] : 1}, ly[2] = {o->limit_w, o->limit_w};
-  char title[96], id[32];
+  char title[96], id[32], lim[64], lab[REPORT_PLOT_MAX_MARKERS][96];
   snprintf(title, sizeof title, "absorbed power against speed, %s", rc->profile);
   snprintf(id, sizeof id, "ridep%d", idx);
+  snprintf(lim, sizeof lim, "limit %.4g W", o->limit_w);
   report_plot p = {.title = title,
-                   .xlabel = "speed (km/h)",
+                   .xlabel = "speed (km/h); each point an evaluated speed",
                    .ylabel = "absorbed power (W)",
                    .nseries = (int)nm + 1,
                    .logy = 1,
-                   .id = id};
-  for (size_t k = 0; k < nm; k++) /* the reference solid, the engines dashed */
+                   .id = id,
+                   .legend = REPORT_LEGEND_BELOW};
+  for (size_t k = 0; k < nm; k++) { /* the reference solid, the engines dashed */
     p.series[k] = (report_series){x, y + k * (n + 1), n, 0, rc->name[k], k > 0, 0};
-  p.series[nm] = (report_series){lx, ly, 2, 0x000000, "limit", 1, 0};
+    p.points |= 1u << k;
+  }
+  p.series[nm] = (report_series){lx, ly, 2, 0x000000, lim, 1, 0};
+  for (size_t k = 0; k < nm && p.nmarkers < REPORT_PLOT_MAX_MARKERS; k++) {
+    if (rc->status[k] != RUN_RIDE_FOUND) continue;
+    snprintf(lab[p.nmarkers], sizeof lab[0], "%s: limit found %.4g km/h", rc->name[k],
+             rc->limit_kmh[k]);
+    p.markers[p.nmarkers] = (report_marker){rc->limit_kmh[k], lab[p.nmarkers], 0xCF222E, 1};
+    p.nmarkers++;
+  }
   st = report_plot_lines(&p, svg, err);
 cleanup:
   free(x);
@@ -225,22 +238,47 @@ cleanup:
   return st;
 }
 
+/* the ride-limiting speed of every model per course, the courses as categories in order of
+ * their RMS elevation, each named with it (two courses are two labelled points, not a line
+ * over an unlabelled 4.47 .. 4.72 mm axis) */
 int run_ride_roughness_svg(const run_ride_course *rc, size_t n, char **svg, px_err *err) {
   static double x[REPORT_PLOT_MAX_SERIES][64], y[REPORT_PLOT_MAX_SERIES][64];
-  size_t m[REPORT_PLOT_MAX_SERIES] = {0}, nm = n ? plotted(&rc[0]) : 0;
-  for (size_t i = 0; i < n && i < 64; i++)
+  static char cat[64][64];
+  const char *cats[64];
+  size_t m[REPORT_PLOT_MAX_SERIES] = {0}, nm = n ? plotted(&rc[0]) : 0, ord[64], nc = 0;
+  for (size_t i = 0; i < n && i < 64; i++) { /* by RMS, a course without one last */
+    size_t j = nc++;
+    double ri = isfinite(rc[i].course_rms_m) ? rc[i].course_rms_m : INFINITY;
+    for (; j > 0; j--) {
+      double rj = isfinite(rc[ord[j - 1]].course_rms_m) ? rc[ord[j - 1]].course_rms_m : INFINITY;
+      if (rj <= ri) break;
+      ord[j] = ord[j - 1];
+    }
+    ord[j] = i;
+  }
+  for (size_t c = 0; c < nc; c++) {
+    const run_ride_course *q = &rc[ord[c]];
+    if (isfinite(q->course_rms_m))
+      snprintf(cat[c], sizeof cat[c], "%s, RMS %.3g mm", q->profile, 1000 * q->course_rms_m);
+    else
+      snprintf(cat[c], sizeof cat[c], "%s", q->profile);
+    cats[c] = cat[c];
     for (size_t k = 0; k < nm; k++)
-      if (isfinite(rc[i].limit_kmh[k])) {
-        x[k][m[k]] = 1000 * rc[i].course_rms_m;
-        y[k][m[k]++] = rc[i].limit_kmh[k];
-      }
-  report_plot p = {.title = "ride-limiting speed (6 W) against course roughness",
-                   .xlabel = "course RMS elevation (mm)",
+      if (isfinite(q->limit_kmh[k])) x[k][m[k]] = (double)c, y[k][m[k]++] = q->limit_kmh[k];
+  }
+  report_plot p = {.title = "ride-limiting speed against course roughness",
+                   .xlabel = "course, in order of RMS elevation",
                    .ylabel = "ride-limiting speed (km/h)",
                    .nseries = (int)nm,
-                   .id = "rideroughness"};
-  for (size_t k = 0; k < nm; k++)
+                   .id = "rideroughness",
+                   .xcats = cats,
+                   .nxcats = (int)nc,
+                   .nolines = (1u << REPORT_PLOT_MAX_SERIES) - 1, /* courses: no line between */
+                   .legend = REPORT_LEGEND_BELOW};
+  for (size_t k = 0; k < nm; k++) {
     p.series[k] = (report_series){x[k], y[k], m[k], 0, rc[0].name[k], k > 0, 0};
+    p.points |= 1u << k;
+  }
   return report_plot_lines(&p, svg, err);
 }
 

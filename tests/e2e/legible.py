@@ -193,6 +193,39 @@ def check_figure(fig):
     return bad
 
 
+def ride_checks(figs, ride_json):
+    """ride.html: each absorbed-power figure marks every model's limit found (the speed from
+    ride.json) and draws a point at each evaluated speed; the roughness figure names every
+    course on a category axis (not a line between two unlabelled points)"""
+    bad = []
+    rep = json.load(open(ride_json))
+    for c in rep["courses"]:
+        fig = [f for f in figs if f["label"] == f"absorbed power against speed, {c['profile']}"]
+        if not fig:
+            bad.append(("ride", f"no absorbed-power figure for {c['profile']}"))
+            continue
+        texts = [t["s"] for t in fig[0]["texts"]]
+        for name, m in c.items():
+            if isinstance(m, dict) and m.get("status") == "found":
+                want = f"{name}: limit found {m['ride_limiting_speed_kmh']:.4g} km/h"
+                if want not in texts:
+                    bad.append(("ride", f"{c['profile']}: '{want}' not marked; texts {texts}"))
+        pts = sum(1 for sh in fig[0]["shapes"] if sh["tag"] == "polygon" or
+                  (sh["tag"] == "polyline" and sh["fill"] not in ("", "none") and len(sh["pts"]) <= 6))
+        if pts < len(c["evaluations"]):
+            bad.append(("ride", f"{c['profile']}: {pts} point markers for {len(c['evaluations'])} "
+                        "evaluated speeds"))
+    if len(rep["courses"]) > 1:
+        rough = [f for f in figs if f["label"].startswith("ride-limiting speed against course")]
+        texts = " ".join(t["s"] for t in rough[0]["texts"]) if rough else ""
+        for c in rep["courses"]:
+            if c["profile"] not in texts:
+                bad.append(("ride", f"the roughness figure does not name the course {c['profile']}"))
+        if rough and rough[0]["xaxis"] != "cat":
+            bad.append(("ride", "the roughness figure's x axis is not the courses"))
+    return bad
+
+
 def pages(pitchx, work):
     """(name, build) of each page: build() makes it with pitchx in work and returns its path"""
     def px(*args, ok=(0, 1)):
@@ -259,8 +292,14 @@ def main():
     for name, build in pages(pitchx, work):
         if only and name not in only[0].split(","):
             continue
-        figs = measure(build(), work)
+        page = build()
+        figs = measure(page, work)
         nbad = 0
+        extra = ride_checks(figs, os.path.join(os.path.dirname(page), "ride.json")) \
+            if name == "ride" else []
+        for check, why in extra:
+            print(f"FAIL {name}: {check}: {why}")
+            nbad += 1
         for fig in figs:
             for check, why in check_figure(fig):
                 key = f"{name}|{fig['label'][:48]}|{check}"
