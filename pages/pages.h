@@ -60,6 +60,8 @@ typedef struct run_ride {
   int evaluated;               /* 1: every model's metrics computed */
   char why[RIDE_WHY_MAX + 64]; /* when not evaluated: why (e.g. the span is too short) */
   double point_x_m, start_s, limit_w;
+  double end_s; /* the span's end: the [compare] window's end_s (INFINITY: the run's end) */
+  int windowed; /* 1: the [compare] window narrows the span (start_s is its start, or later) */
   ride_metrics m[RUN_MODEL_MAX]; /* per model, in run_result.model's order */
   double value[RUN_MODEL_MAX][RUN_RIDE_N];
   int above_limit[RUN_MODEL_MAX]; /* absorbed power >= limit_w */

@@ -79,10 +79,18 @@ static size_t ride_rows(const run_result *r, char (*cell)[64]) {
 }
 
 static void ride_caption(const run_ride *d, char *buf, size_t n) {
+  char span[128];
+  if (d->windowed && isfinite(d->end_s))
+    snprintf(span, sizeof span, "%.4g s <= t <= %.4g s, the [compare] window", d->start_s,
+             d->end_s);
+  else if (d->windowed)
+    snprintf(span, sizeof span, "t >= %.4g s, the [compare] window", d->start_s);
+  else
+    snprintf(span, sizeof span, "t >= %.4g s", d->start_s);
   snprintf(buf, n,
-           "Ride at the point x = %.4g m from the hinge, t >= %.4g s (ISO 2631-1 Wk, We with "
+           "Ride at the point x = %.4g m from the hinge, %s (ISO 2631-1 Wk, We with "
            "k = %.2g m/rad; Pradko-Lee absorbed power; NRMM shock)",
-           d->point_x_m, d->start_s, RIDE_K_PITCH_M_RAD);
+           d->point_x_m, span, RIDE_K_PITCH_M_RAD);
 }
 
 /* ---------------------------------------------------------------- JSON */
@@ -226,8 +234,14 @@ void run_print_ride(FILE *f, const run_result *r) {
   size_t u = 0;
   for (size_t k = 0; k < r->nmodel && u < sizeof line; k++)
     u += (size_t)snprintf(line + u, sizeof line - u, "%s, ", r->model[k].ops->name);
-  fprintf(f, "pitchx: ride at x = %.4g m, t >= %.4g s (%sdeviation):\n", d->point_x_m, d->start_s,
-          line);
+  char span[96];
+  if (d->windowed && isfinite(d->end_s))
+    snprintf(span, sizeof span, "%.4g s <= t <= %.4g s (the [compare] window)", d->start_s,
+             d->end_s);
+  else
+    snprintf(span, sizeof span, "t >= %.4g s%s", d->start_s,
+             d->windowed ? " (the [compare] window)" : "");
+  fprintf(f, "pitchx: ride at x = %.4g m, %s (%sdeviation):\n", d->point_x_m, span, line);
   for (int i = 0; i < RUN_RIDE_N; i++) {
     u = (size_t)snprintf(line, sizeof line, "pitchx:   %-34s", run_ride_metrics[i].label);
     for (size_t k = 0; k < r->nmodel && u < sizeof line; k++)

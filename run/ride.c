@@ -42,6 +42,18 @@ int run_ride_trace(const trace *tr, const cfg_config *c, ride_metrics *m, char *
   return ride_compute(tr->col[TR_AZ], tr->col[TR_THETA_DD], tr->n, dt, c->ride.start_s, m, why, n);
 }
 
+/* the metrics of a run over its [compare] window: from the later of [ride] start_s and the
+ * window's start to the window's end (filters still run from the first sample), so that the
+ * ride gates judge the span every other gate judges */
+static int window_trace(const trace *tr, const cfg_config *c, double t0, double t1, ride_metrics *m,
+                        char *why, size_t n) {
+  size_t rows = tr->n;
+  while (rows > 0 && tr->col[TR_T][rows - 1] > t1 + 1e-9)
+    rows--;
+  return ride_compute(tr->col[TR_AZ], tr->col[TR_THETA_DD], rows, 1.0 / c->run.output_hz, t0, m,
+                      why, n);
+}
+
 /* ---------------------------------------------------------------- gates */
 
 /* the [ride] tolerance of a metric (0: not gated) and the channel it is read from */
@@ -128,11 +140,13 @@ int run_ride_evaluate(run_result *r, px_err *err) {
   const cfg_config *c = &r->cfg;
   memset(d, 0, sizeof *d);
   d->point_x_m = cfg_ride_point_x(c);
-  d->start_s = c->ride.start_s;
+  d->start_s = fmax(c->ride.start_s, c->compare.start_s);
+  d->end_s = c->compare.end_s > 0 ? c->compare.end_s : INFINITY;
+  d->windowed = c->compare.start_s > c->ride.start_s || c->compare.end_s > 0;
   d->limit_w = c->ride.limit_w;
   for (size_t k = 0; k < r->nmodel; k++) {
     char why[RIDE_WHY_MAX];
-    int st = run_ride_trace(&r->model[k].out, c, &d->m[k], why, sizeof why);
+    int st = window_trace(&r->model[k].out, c, d->start_s, d->end_s, &d->m[k], why, sizeof why);
     if (st == RIDE_ERUN) return px_errorf(err, PX_ERUN, "ride: %s", why);
     if (st != RIDE_OK) {
       snprintf(d->why, sizeof d->why, "%s trace: %s", r->model[k].ops->name, why);

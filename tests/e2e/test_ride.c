@@ -113,6 +113,27 @@ static void run_reports_ride_agreement(void **state) {
   free(md);
 }
 
+/* a run with a [compare] window: the ride gates judge the window, as every other gate does
+ * (before, they reported the span from [ride] start_s to the run's end) */
+static void ride_gates_follow_the_window(void **state) {
+  (void)state;
+  char args[8192], path[4400];
+  snprintf(args, sizeof args,
+           "run paper-knm --set run.duration_s=8 --set compare.start_s=4 --set compare.end_s=7 "
+           "--deterministic --out '%s/w'",
+           e2e_dir);
+  assert_int_equal(e2e_pitchx(args, NULL, NULL), 0);
+  snprintf(path, sizeof path, "%s/w/report.json", e2e_dir);
+  int v = e2e_json_true(path, "r['ride']['evaluated'] and r['ride']['start_s'] == 4 and "
+                              "abs(r['ride']['duration_s'] - 3) < 0.01");
+  E2E_EXPECT(v, 0);
+  snprintf(path, sizeof path, "%s/w/report.md", e2e_dir);
+  char *md = th_slurp(path, NULL);
+  assert_non_null(md);
+  assert_non_null(strstr(md, "4 s <= t <= 7 s, the [compare] window"));
+  free(md);
+}
+
 /* options that would run for days, or never cover anything, are refused before any run: exit
  * 2, one line naming the option, nothing written; and the estimate is printed for the rest */
 static void ride_refuses_absurd_searches_before_work(void **state) {
@@ -147,6 +168,7 @@ static void ride_refuses_absurd_searches_before_work(void **state) {
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(run_reports_ride_agreement),
+      cmocka_unit_test(ride_gates_follow_the_window),
       cmocka_unit_test(ride_bisection_brackets_known_crossing),
       cmocka_unit_test(ride_refuses_absurd_searches_before_work),
   };
