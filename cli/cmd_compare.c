@@ -225,6 +225,8 @@ static int write_all(char **paths, int ntest, const cmp_result *res, const char 
     rc = run_write_compare(&res[k], into, det, err);
     if (!rc) print_result(paths[k], &res[k]);
   }
+  if (!rc && ntest > 1) /* the summary page, linking each test's own */
+    rc = run_write_compare_summary(res, (const char *const *)paths, ntest, od.tmp, err);
   if (rc) {
     px_outdir_abort(&od);
     return rc;

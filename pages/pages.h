@@ -225,6 +225,10 @@ int run_write_reading(const run_result *r, const char *dir, const char *name, in
 /* The reports of `pitchx compare` (report.json, junit.xml, report.md, report.html) of res,
  * a comparison of two traces read from files, into dir. */
 int run_write_compare(const cmp_result *res, const char *dir, int det, px_err *err);
+/* `pitchx compare REF T1 T2 ...`: DIR/report.html, the summary of the ntest comparisons (each
+ * test's trace, verdict, failing criteria, smallest margin and a link to DIR/test-K/report.html) */
+int run_write_compare_summary(const cmp_result *res, const char *const *paths, int ntest,
+                              const char *dir, px_err *err);
 
 /* ---------------------------------------------------------------- words (pages/report_words.c) */
 /* Sentences built from what was compared, for every report and the stderr summaries; each

@@ -177,3 +177,58 @@ cleanup:
   free(cp);
   return rc;
 }
+
+/* ---------------------------------------------------------------- several tests */
+
+/* one row of the summary: the test, its trace, the verdict, its failing criteria (in words),
+ * the smallest margin, and a link to its own page */
+static void summary_row(FILE *f, int k, const char *path, const cmp_result *res) {
+  char buf[4096], words[2048];
+  double least = INFINITY;
+  for (size_t i = 0; i < res->ncrit; i++)
+    if (isfinite(res->crit[i].margin)) least = fmin(least, res->crit[i].margin);
+  run_failing_words(res, words, sizeof words);
+  fprintf(f, "<tr><td class=\"num\">%d</td><td>%s</td>", k + 1,
+          report_html_escape(path, buf, sizeof buf));
+  fprintf(f, "<td class=\"%s\">%s</td>", res->status == PX_OK ? "pass" : "fail",
+          res->status == PX_OK ? "pass" : "fail");
+  fprintf(f, "<td>%s</td>", report_html_escape(words, buf, sizeof buf));
+  if (isfinite(least))
+    fprintf(f, "<td class=\"num\">%.3g</td>", least);
+  else
+    fputs("<td>no limit</td>", f);
+  fprintf(f, "<td><a href=\"test-%d/report.html\">test-%d/report.html</a></td></tr>\n", k + 1,
+          k + 1);
+}
+
+int run_write_compare_summary(const cmp_result *res, const char *const *paths, int ntest,
+                              const char *dir, px_err *err) {
+  px_out o;
+  report_html h;
+  int rc = run_html_open(&o, &h, dir, "pitchx compare: every test against the reference", err);
+  if (rc) return rc;
+  int fail = 0;
+  for (int k = 0; k < ntest; k++)
+    fail += res[k].status != PX_OK;
+  char line[4600];
+  if (fail)
+    snprintf(line, sizeof line, "%d of %d tests fail against the reference", fail, ntest);
+  else
+    snprintf(line, sizeof line, "all %d tests pass against the reference", ntest);
+  report_html_verdict(&h, !fail, line);
+  snprintf(line, sizeof line,
+           "Reference %s; each test compared with it on its own common grid, window %.6g to "
+           "%.6g s (the first test's). Each row links to that test's page (its criteria, "
+           "figures and report.json in test-K/). pitchx %s.",
+           res[0].ref_source, res[0].t0_s, res[0].t1_s, px_version());
+  report_html_paragraph(&h, line);
+  fputs("<div class=\"table\"><table>\n<caption>The tests</caption>\n<thead><tr><th "
+        "scope=\"col\">test</th><th scope=\"col\">trace</th><th scope=\"col\">verdict</th><th "
+        "scope=\"col\">criteria</th><th scope=\"col\">smallest margin (≥ 1 passes)</th><th "
+        "scope=\"col\">its page</th></tr></thead>\n<tbody>\n",
+        h.f);
+  for (int k = 0; k < ntest; k++)
+    summary_row(h.f, k, paths[k], &res[k]);
+  fputs("</tbody>\n</table></div>\n", h.f);
+  return px_out_finish(&o, report_html_end(&h, err), err);
+}

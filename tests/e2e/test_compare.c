@@ -163,6 +163,22 @@ static void foreign_export_as_exported(void **state) {
   assert_true(e2e_exists(path));
   int v = e2e_json_true(path, "r['comparison']['verdict']=='fail' and r['verdict']=='fail'");
   E2E_EXPECT(v, 0);
+  /* and a summary page that links each test's page, with its verdict */
+  snprintf(path, sizeof path, "%s/x4/report.html", dir);
+  char *html = th_slurp(path, NULL);
+  assert_non_null(html);
+  assert_non_null(strstr(html, "1 of 2 tests fail against the reference"));
+  const char *row1 = strstr(html, "same.csv</td><td class=\"pass\">pass</td>");
+  const char *row2 = strstr(html, "gain.csv</td><td class=\"fail\">fail</td>");
+  assert_non_null(row1);
+  assert_non_null(row2);
+  assert_non_null(strstr(row1, "<a href=\"test-1/report.html\">"));
+  assert_non_null(strstr(row2, "<a href=\"test-2/report.html\">"));
+  free(html);
+  for (int k = 1; k <= 2; k++) {
+    snprintf(path, sizeof path, "%s/x4/test-%d/report.html", dir, k);
+    assert_true(e2e_exists(path));
+  }
 }
 
 int main(void) {
