@@ -256,7 +256,9 @@ int run_write_terrain_csv(const run_result *r, const char *path, px_err *err);
  * the difference of each gated channel in its tube, phi, the tyre force with its tension
  * shaded, coherence and the one-third-octave bands; note[i] is what the caption adds (the
  * frequency limit, a divergence). Free with run_figs_free. */
-#define RUN_NFIG 13 /* and (11) theta_ddot zoomed at the largest deviation, (12) the band gate */
+#define RUN_NFIG                                                                                   \
+  14 /* and (11) theta_ddot zoomed at the largest deviation, (12) the band gate,
+                       (13) the transmissibility */
 typedef struct run_figs {
   char *svg[RUN_NFIG];
   char note[RUN_NFIG][512];

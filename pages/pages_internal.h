@@ -117,6 +117,12 @@ char *run_fig_difference(const cmp_result *c, const cmp_channel *h, const run_fi
 char *run_fig_band_diff(const cmp_result *c, const cmp_channel *h, const run_fig_spec *s,
                         double flim, char *note, size_t nn, px_err *err);
 
+/* |H1| of theta_ddot against the terrain Y per model from its trace (Welch, coherence >= 0.5),
+ * log-log to flim, markers as given (pages/report_figtrans.c) */
+char *run_fig_transmissibility(const run_result *r, const run_fig_spec *s, double flim,
+                               const report_marker *mk, int nmk, char *note, size_t nn,
+                               px_err *err);
+
 /* ---------------------------------------------------------------- criteria (report_criteria.c) */
 
 /* The criteria table of report.md and report.html: criterion (in words, with its unit),

@@ -35,7 +35,9 @@ const char *const run_fig_captions[RUN_NFIG] = {
     "Pitch acceleration around the largest deviation between the models, zoomed: the "
     "reference solid and wide, the test dashed and thin.",
     "The one-third-octave gate: the level difference of each band of pitch acceleration, test "
-    "against reference, with the gate's tolerance lines."};
+    "against reference, with the gate's tolerance lines.",
+    "Transmissibility of the terrain at the wheel to pitch acceleration, each model's H1 "
+    "estimate from its own trace, the linearized modes marked."};
 
 /* ---------------------------------------------------------------- time series */
 
@@ -172,6 +174,25 @@ static char *psd(const run_result *r, const cmp_channel *h, char *note, size_t n
   return run_fig_psd(&r->pair[0].cmp, h, &s, flim, mk, nm, err);
 }
 
+/* the transmissibility figure with the PSD's modes and limit */
+static char *transmissibility(const run_result *r, char *note, size_t nn, px_err *err) {
+  report_marker mk[4];
+  char lab[4][64], title[400];
+  int nm = 0;
+  for (int i = 0; i < r->modes.n && nm < 4; i++) {
+    const analytic_mode *m = &r->modes.mode[i];
+    if (!isfinite(m->fn_hz) || m->fn_hz <= 0) continue;
+    snprintf(lab[nm], sizeof lab[nm], "mode %d: %.4g Hz", i + 1, m->fn_hz);
+    mk[nm] = (report_marker){m->fn_hz, lab[nm], 0x6E7781, 1};
+    nm++;
+  }
+  double flim = run_psd_limit(&r->pair[0].cmp, highest_mode(&r->modes));
+  snprintf(title, sizeof title, "Transmissibility Y to pitch acceleration, H1 per model (%s)",
+           r->cfg.name);
+  run_fig_spec s = {r->cfg.name, 13, title, "pitch acceleration", NULL, NULL, NULL};
+  return run_fig_transmissibility(r, &s, flim, mk, nm, note, nn, err);
+}
+
 /* ---------------------------------------------------------------- all of them */
 
 static int fig_time(const run_result *r, run_figs *f, size_t n, px_err *err) {
@@ -223,6 +244,9 @@ static int fig_compare(const run_result *r, run_figs *f, px_err *err) {
   const char *cn = r->cfg.name;
   const cmp_channel *h = run_channel(r, "theta_ddot_rad_s2"), *th = run_channel(r, "theta_rad");
   if (h && r->pair[0].cmp.npsd > 1 && !(f->svg[4] = psd(r, h, f->note[4], sizeof f->note[4], err)))
+    return 1;
+  if (h && r->pair[0].cmp.welch_len >= 4 &&
+      !(f->svg[13] = transmissibility(r, f->note[13], sizeof f->note[13], err)) && err->code)
     return 1;
   const cmp_channel *d[2] = {h, th};
   const char *q[2] = {"pitch acceleration", "pitch angle"};

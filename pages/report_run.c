@@ -940,7 +940,7 @@ void run_html_reading(report_html *h, const run_result *r, const run_figs *figs,
   run_versions_words(words, sizeof words);
   const char *ver = words;
   /* each zoom beside the other, the band gate after the bands */
-  static const int order[RUN_NFIG] = {0, 1, 2, 3, 11, 4, 5, 6, 7, 8, 9, 10, 12};
+  static const int order[RUN_NFIG] = {0, 1, 2, 3, 11, 4, 13, 5, 6, 7, 8, 9, 10, 12};
   for (int o = 0; o < RUN_NFIG; o++) {
     int i = order[o];
     if (!figs->svg[i]) continue;

@@ -15,6 +15,8 @@ usage: figures.py psd REPORT.html REPORT.json      the PSD: log x axis ending at
                                                    difference with the criterion's own +-tolerance
                                                    (from the JSON) and a zoom is centred on the
                                                    largest theta_ddot deviation
+       figures.py trans REPORT.html REPORT.json    the transmissibility figure draws the H1 of
+                                                   both models with every linear mode marked
 Exit status 0 when the check holds, 1 (with the reason on stdout) when not.
 """
 import html.parser
@@ -172,6 +174,23 @@ def check_gates(html_path, json_path):
     print(f"gates: band tolerance ±{tol:.3g} dB drawn, zoom {lo:.4g} .. {hi:.4g} s around {t:.4g} s")
 
 
+def check_trans(html_path, json_path):
+    rep = json.load(open(json_path))
+    modes = [m["fn_hz"] for m in rep["modes"] if m.get("fn_hz")]
+    tr = [f for f in figures(html_path) if f.label().startswith("Transmissibility")]
+    if len(tr) != 1:
+        fail(f"{len(tr)} transmissibility figures, expected 1")
+    f = tr[0]
+    if f.attr.get("data-xscale") != "log":
+        fail("the transmissibility's x axis is not log")
+    for fn in modes:
+        if not f.has_text(rf"mode \d: {fn:.4g} Hz"):
+            fail(f"mode at {fn:.4g} Hz not marked; texts {f.texts}")
+    if f.curves(REF, TEST) != 2:
+        fail(f"{f.curves(REF, TEST)} H1 curves drawn, expected both models")
+    print(f"trans: H1 of both models, {len(modes)} modes marked")
+
+
 def check_compare(html_path, json_path):
     rep = json.load(open(json_path))
     gated = sorted({c["channel"] for c in rep["comparison"]["criteria"]})
@@ -206,6 +225,8 @@ if __name__ == "__main__":
         check_diffspan(sys.argv[2], float(sys.argv[3]))
     elif mode == "gates":
         check_gates(sys.argv[2], sys.argv[3])
+    elif mode == "trans":
+        check_trans(sys.argv[2], sys.argv[3])
     elif mode == "compare":
         check_compare(sys.argv[2], sys.argv[3])
     else:

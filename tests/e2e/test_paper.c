@@ -107,7 +107,7 @@ static void paper_full(void **state) {
   free(md);
   snprintf(path, sizeof path, "%s/p/report.html", e2e_dir);
   v = e2e_rendered_plots(path);
-  E2E_EXPECT(v, 26); /* thirteen figures per reading */
+  E2E_EXPECT(v, 28); /* fourteen figures per reading */
   /* the printed reading parts from the other at t ~ 29.89 s: its difference figures show the
    * tube and mark where the difference leaves it (both gated channels, 29.89 and 29.93 s) */
   char args2[9000];

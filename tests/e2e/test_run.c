@@ -95,12 +95,16 @@ static void run_reports(void **state) {
   } else {
     /* Fig. 5, 6a, 6b, 6b zoomed, 6c/d, the differences of theta_ddot and theta, phi, the
      * tyre, coherence, the one-third-octave bands */
-    assert_int_equal(v, 13); /* and the zoom at the largest deviation, the band gate */
+    /* and the zoom at the largest deviation, the band gate, the transmissibility */
+    assert_int_equal(v, 14);
   }
   /* the PSD's x axis is logarithmic and ends at twice the highest linear mode, every mode
    * marked with its frequency; each difference figure holds its tube */
   char args2[9000];
   snprintf(args2, sizeof args2, "gates '%s' '%s/r/report.json'", path, e2e_dir);
+  v = e2e_figures(args2);
+  E2E_EXPECT(v, 0);
+  snprintf(args2, sizeof args2, "trans '%s' '%s/r/report.json'", path, e2e_dir);
   v = e2e_figures(args2);
   E2E_EXPECT(v, 0);
   snprintf(args2, sizeof args2, "psd '%s' '%s/r/report.json'", path, e2e_dir);
