@@ -59,6 +59,8 @@ typedef struct run_ride {
   int evaluated;               /* 1: every model's metrics computed */
   char why[RIDE_WHY_MAX + 64]; /* when not evaluated: why (e.g. the span is too short) */
   double point_x_m, start_s, limit_w;
+  double end_s; /* the span's end: the [compare] window's end_s (INFINITY: the run's end) */
+  int windowed; /* 1: the [compare] window narrows the span (start_s is its start, or later) */
   ride_metrics m[RUN_MODEL_MAX]; /* per model, in run_result.model's order */
   double value[RUN_MODEL_MAX][RUN_RIDE_N];
   int above_limit[RUN_MODEL_MAX]; /* absorbed power >= limit_w */
@@ -222,6 +224,10 @@ int run_write_reading(const run_result *r, const char *dir, const char *name, in
 /* The reports of `pitchx compare` (report.json, junit.xml, report.md, report.html) of res,
  * a comparison of two traces read from files, into dir. */
 int run_write_compare(const cmp_result *res, const char *dir, int det, px_err *err);
+/* `pitchx compare REF T1 T2 ...`: DIR/report.html, the summary of the ntest comparisons (each
+ * test's trace, verdict, failing criteria, smallest margin and a link to DIR/test-K/report.html) */
+int run_write_compare_summary(const cmp_result *res, const char *const *paths, int ntest,
+                              const char *dir, px_err *err);
 
 /* ---------------------------------------------------------------- words (pages/report_words.c) */
 /* Sentences built from what was compared, for every report and the stderr summaries; each
@@ -249,7 +255,9 @@ int run_write_terrain_csv(const run_result *r, const char *path, px_err *err);
  * the difference of each gated channel in its tube, phi, the tyre force with its tension
  * shaded, coherence and the one-third-octave bands; note[i] is what the caption adds (the
  * frequency limit, a divergence). Free with run_figs_free. */
-#define RUN_NFIG 11
+#define RUN_NFIG                                                                                   \
+  14 /* and (11) theta_ddot zoomed at the largest deviation, (12) the band gate,
+                       (13) the transmissibility */
 typedef struct run_figs {
   char *svg[RUN_NFIG];
   char note[RUN_NFIG][512];

@@ -59,6 +59,15 @@ static void captions(const run_result *r, run_figs *f) {
            "Magnitude-squared coherence of the models' pitch acceleration against frequency.");
   snprintf(f->caption[10], n,
            "RMS of pitch acceleration in each one-third-octave band, both models.");
+  snprintf(f->caption[11], n,
+           "Pitch acceleration around the largest deviation between the models, zoomed: the "
+           "reference solid and wide, the test dashed and thin.");
+  snprintf(f->caption[12], n,
+           "The one-third-octave gate: the level difference of each band of pitch acceleration, "
+           "test against reference, with the gate's tolerance lines.");
+  snprintf(f->caption[13], n,
+           "Transmissibility of the terrain at the wheel to pitch acceleration, each model's H1 "
+           "estimate from its own trace, the linearized modes marked.");
 }
 
 /* ---------------------------------------------------------------- time series */
@@ -79,7 +88,8 @@ static void more_series(report_plot *p, const run_result *r, int col, size_t i0,
 
 /* two trace columns overlaid over [i0, i1) of the run (the analytic time) */
 static char *overlay(const run_result *r, int col, size_t i0, size_t i1, int zoom,
-                     const char *title, const char *ylabel, int fig, px_err *err) {
+                     const char *title, const char *ylabel, int fig, const report_marker *mk,
+                     px_err *err) {
   const trace *a = &r->model[0].out, *o = &r->model[1].out;
   report_plot p = {.title = title,
                    .xlabel = "time t (s)",
@@ -92,15 +102,19 @@ static char *overlay(const run_result *r, int col, size_t i0, size_t i1, int zoo
                                 zoom ? 1.3 : 0.9};
   char label[RUN_MODEL_MAX][128];
   more_series(&p, r, col, i0, i1, label);
+  if (mk) p.markers[p.nmarkers++] = *mk;
   return run_plot(&p, r->cfg.name, fig, err);
 }
 
-/* the samples within ZOOM_HALF_S of the reference's peak of pitch acceleration */
-static int zoom_range(const run_result *r, size_t n, size_t *i0, size_t *i1, double *tp) {
+/* the samples within ZOOM_HALF_S of the reference's peak of pitch acceleration (worst: of
+ * the largest difference between the models) */
+static int zoom_range(const run_result *r, size_t n, int worst, size_t *i0, size_t *i1,
+                      double *tp) {
   const cmp_channel *h = run_channel(r, "theta_ddot_rad_s2");
   const double *t = r->model[0].out.col[TR_T];
-  if (!h || !isfinite(h->t_ref_peak_s) || n < 2) return 0;
-  *tp = h->t_ref_peak_s;
+  if (!h || n < 2) return 0;
+  *tp = worst ? h->t_max_abs_err_s : h->t_ref_peak_s;
+  if (!isfinite(*tp)) return 0;
   *i0 = 0, *i1 = n;
   while (*i0 < n && t[*i0] < *tp - ZOOM_HALF_S)
     (*i0)++;
@@ -204,6 +218,25 @@ static char *psd(const run_result *r, const cmp_channel *h, char *note, size_t n
   return run_fig_psd(&r->pair[0].cmp, h, &s, flim, mk, nm, err);
 }
 
+/* the transmissibility figure with the PSD's modes and limit */
+static char *transmissibility(const run_result *r, char *note, size_t nn, px_err *err) {
+  report_marker mk[4];
+  char lab[4][64], title[400];
+  int nm = 0;
+  for (int i = 0; r->has_modes && i < r->modes.n && nm < 4; i++) {
+    const model_mode *m = &r->modes.mode[i];
+    if (!isfinite(m->fn_hz) || m->fn_hz <= 0) continue;
+    snprintf(lab[nm], sizeof lab[nm], "mode %d: %.4g Hz", i + 1, m->fn_hz);
+    mk[nm] = (report_marker){m->fn_hz, lab[nm], 0x6E7781, 1};
+    nm++;
+  }
+  double flim = run_psd_limit(&r->pair[0].cmp, highest_mode(&r->modes));
+  snprintf(title, sizeof title, "Transmissibility Y to pitch acceleration, H1 per model (%s)",
+           r->cfg.name);
+  run_fig_spec s = {r->cfg.name, 13, title, "pitch acceleration", NULL, NULL, NULL};
+  return run_fig_transmissibility(r, &s, flim, mk, nm, note, nn, err);
+}
+
 /* ---------------------------------------------------------------- all of them */
 
 static int fig_time(const run_result *r, run_figs *f, size_t n, px_err *err) {
@@ -215,21 +248,36 @@ static int fig_time(const run_result *r, run_figs *f, size_t n, px_err *err) {
   p.series[0] = (report_series){a->col[TR_T], a->col[TR_Y], a->n, 0, "terrain Y(t)", 0, 0};
   if (!(f->svg[0] = run_plot(&p, cn, 0, err))) return 1;
   snprintf(title, sizeof title, "Fig. 6a: sprung mass pitch angle (%s)", cn);
-  if (!(f->svg[1] = overlay(r, TR_THETA, 0, n, 0, title, "pitch theta (rad)", 1, err))) return 1;
+  if (!(f->svg[1] = overlay(r, TR_THETA, 0, n, 0, title, "pitch theta (rad)", 1, NULL, err)))
+    return 1;
   snprintf(title, sizeof title, "Fig. 6b: sprung mass pitch acceleration (%s)", cn);
-  if (!(f->svg[2] = overlay(r, TR_THETA_DD, 0, n, 0, title, "pitch acceleration (rad/s²)", 2, err)))
+  if (!(f->svg[2] =
+            overlay(r, TR_THETA_DD, 0, n, 0, title, "pitch acceleration (rad/s²)", 2, NULL, err)))
     return 1;
   size_t i0, i1;
   double tp;
-  if (zoom_range(r, n, &i0, &i1, &tp)) {
+  if (zoom_range(r, n, 0, &i0, &i1, &tp)) {
     snprintf(title, sizeof title, "Fig. 6b zoomed: +-%.3g s around the peak at t = %.4g s (%s)",
              ZOOM_HALF_S, tp, cn);
-    if (!(f->svg[3] =
-              overlay(r, TR_THETA_DD, i0, i1, 1, title, "pitch acceleration (rad/s²)", 3, err)))
+    if (!(f->svg[3] = overlay(r, TR_THETA_DD, i0, i1, 1, title, "pitch acceleration (rad/s²)", 3,
+                              NULL, err)))
+      return 1;
+  }
+  const cmp_channel *h = run_channel(r, "theta_ddot_rad_s2");
+  if (h && zoom_range(r, n, 1, &i0, &i1, &tp)) {
+    char lab[96];
+    snprintf(title, sizeof title,
+             "Fig. 6b zoomed at the largest deviation: +-%.3g s around t = %.4g s (%s)",
+             ZOOM_HALF_S, tp, cn);
+    snprintf(lab, sizeof lab, "largest |ode - analytic| %.3g rad/s²", h->max_abs_err);
+    report_marker mk = {tp, lab, 0xCC79A7, 1};
+    if (!(f->svg[11] = overlay(r, TR_THETA_DD, i0, i1, 1, title, "pitch acceleration (rad/s²)", 11,
+                               &mk, err)))
       return 1;
   }
   snprintf(title, sizeof title, "Arm angle phi (%s)", cn);
-  if (!(f->svg[7] = overlay(r, TR_PHI, 0, n, 0, title, "arm angle phi (rad)", 7, err))) return 1;
+  if (!(f->svg[7] = overlay(r, TR_PHI, 0, n, 0, title, "arm angle phi (rad)", 7, NULL, err)))
+    return 1;
   snprintf(title, sizeof title, "Tyre force and contact state (%s)", cn);
   if (!(f->svg[8] = tyre(r, n, title, 8, err))) return 1;
   return 0;
@@ -240,6 +288,9 @@ static int fig_compare(const run_result *r, run_figs *f, px_err *err) {
   const char *cn = r->cfg.name;
   const cmp_channel *h = run_channel(r, "theta_ddot_rad_s2"), *th = run_channel(r, "theta_rad");
   if (h && r->pair[0].cmp.npsd > 1 && !(f->svg[4] = psd(r, h, f->note[4], sizeof f->note[4], err)))
+    return 1;
+  if (h && r->pair[0].cmp.welch_len >= 4 &&
+      !(f->svg[13] = transmissibility(r, f->note[13], sizeof f->note[13], err)) && err->code)
     return 1;
   const cmp_channel *d[2] = {h, th};
   char diff[160]; /* test - reference */
@@ -267,6 +318,16 @@ static int fig_compare(const run_result *r, run_figs *f, px_err *err) {
   s.fig = 10, s.title = title;
   if (hh->ref_band_rms && r->pair[0].cmp.nband &&
       !(f->svg[10] = run_fig_bands(&r->pair[0].cmp, hh, &s, flim, err)))
+    return 1;
+  snprintf(title, sizeof title,
+           "The one-third-octave gate: band level differences of pitch "
+           "acceleration (%s)",
+           cn);
+  s.fig = 12, s.title = title;
+  if (hh->ref_band_rms && r->pair[0].cmp.nband &&
+      !(f->svg[12] = run_fig_band_diff(&r->pair[0].cmp, hh, &s, flim, f->note[12],
+                                       sizeof f->note[12], err)) &&
+      err->code)
     return 1;
   return 0;
 }

@@ -174,7 +174,14 @@ typedef struct report_plot {
                            axis label, never over a curve) */
   report_marker markers[REPORT_PLOT_MAX_MARKERS];
   int nmarkers;
-  report_band band; /* band.n == 0: none */
+  report_band band;          /* band.n == 0: none */
+  int band_free;             /* 1: the band does not widen the y range (it is drawn clipped to the
+                        frame), so the series decide it: a difference inside a wide tube */
+  double ykeep_lo, ykeep_hi; /* ykeep_lo < ykeep_hi: the y range takes in at least this
+                                interval (a floor, so a zero difference is no 1e-300 axis) */
+  int yfit_cut; /* 1: the y range fits only the points with x < yfit_x (linear x); the rest
+                    are drawn clipped (a difference after its divergence) */
+  double yfit_x;
   const report_span *spans;
   size_t nspans;
   unsigned span_rgb; /* 0 -> light red; drawn at 30 % opacity */
@@ -259,6 +266,11 @@ void report_html_heading(report_html *h, int level, const char *text); /* level 
 void report_html_paragraph(report_html *h, const char *text);
 /* A verdict banner: "PASS" in green or "FAIL" in red, followed by text. */
 void report_html_verdict(report_html *h, int passed, const char *text);
+/* A sentence that states an outcome: a paragraph of class "outcome pass" or "outcome fail",
+ * led by the word PASS or FAIL in bold, with a green or red rule (never colour alone). */
+void report_html_outcome(report_html *h, int passed, const char *text);
+/* A bulleted list (class "fail": the failing criteria), each item escaped; none when n is 0. */
+void report_html_list(report_html *h, const char *const *items, size_t n);
 void report_html_kv_table(report_html *h, const char *caption, const report_kv *kv, size_t n);
 /* ncols header cells, then nrows rows of ncols cells, row-major (cells[r * ncols + c]);
  * a NULL cell is written empty. caption may be NULL. */

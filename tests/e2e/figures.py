@@ -7,6 +7,16 @@ usage: figures.py psd REPORT.html REPORT.json      the PSD: log x axis ending at
                                                    a divergence marker at LO <= t <= HI s
        figures.py compare REPORT.html REPORT.json  per gated channel an overlay (2 curves) and
                                                    a difference in its tube, axis units named
+       figures.py diffspan REPORT.html FRAC        every difference figure's curve spans at least
+                                                   FRAC of its frame's height (the y range follows
+                                                   the difference, not the tube) and its largest
+                                                   difference is marked ("worst")
+       figures.py gates REPORT.html REPORT.json    the band gate's figure draws each band's level
+                                                   difference with the criterion's own +-tolerance
+                                                   (from the JSON) and a zoom is centred on the
+                                                   largest theta_ddot deviation
+       figures.py trans REPORT.html REPORT.json    the transmissibility figure draws the H1 of
+                                                   both models with every linear mode marked
 Exit status 0 when the check holds, 1 (with the reason on stdout) when not.
 """
 import html.parser
@@ -113,6 +123,74 @@ def check_diverge(html_path, lo, hi):
     print(f"diverge: tube band present, marked at {found} s")
 
 
+def ys(f, colour):
+    """the y coordinates of every point stroked in colour (a legend's two-point sample left out)"""
+    out = []
+    for a in f.lines:
+        pts = re.search(r'points="([^"]*)"', a)
+        if f'stroke="{colour}"' in a and 'fill="none"' in a and pts:
+            y = [float(q.split(",")[1]) for q in pts.group(1).split()]
+            out += y if len(y) > 2 or y[0] != y[-1] else []
+    return out
+
+
+def check_diffspan(html_path, frac):
+    diffs = [f for f in figures(html_path) if "in its tube" in f.label()]
+    if not diffs:
+        fail("no difference figure")
+    for f in diffs:
+        x0, y0, x1, y1 = (float(v) for v in f.attr["data-frame"].split())
+        y = ys(f, DIFF)
+        if not y:
+            fail(f"{f.label()}: no difference curve drawn")
+        span = (max(y) - min(y)) / (y1 - y0)
+        if span < frac:
+            fail(f"{f.label()}: the difference spans {span:.3f} of the frame's height, under {frac}")
+        if not f.has_text(r"^worst "):
+            fail(f"{f.label()}: the largest difference is not marked; texts {f.texts}")
+        print(f"diffspan: {f.label()[:60]}: the difference spans {span:.2f} of the frame")
+
+
+def check_gates(html_path, json_path):
+    rep = json.load(open(json_path))
+    ch = rep["comparison"]["channels"]["theta_ddot_rad_s2"]
+    tol = [c["tolerance"] for c in rep["comparison"]["criteria"]
+           if c["channel"] == "theta_ddot_rad_s2" and c["kind"] == "band"][0]
+    figs = figures(html_path)
+    gate = [f for f in figs if "one-third-octave gate" in f.label()]
+    if len(gate) != 1:
+        fail(f"{len(gate)} band-gate figures, expected 1")
+    want = f"±{tol:.3g} dB"
+    if not gate[0].has_text(re.escape(want)):
+        fail(f"the band gate does not draw its tolerance {want}: {gate[0].texts}")
+    if gate[0].points("#CF222E") < 4:
+        fail("the band gate's tolerance lines are not drawn")
+    zoom = [f for f in figs if "zoomed at the largest deviation" in f.label()]
+    if len(zoom) != 1:
+        fail(f"{len(zoom)} zooms at the largest deviation, expected 1")
+    t, lo, hi = ch["t_max_abs_err_s"], float(zoom[0].attr["data-xmin"]), float(zoom[0].attr["data-xmax"])
+    if not (lo < t < hi and abs((lo + hi) / 2 - t) < 0.3 * (hi - lo)):
+        fail(f"the zoom spans {lo} .. {hi} s, not around the largest deviation at {t} s")
+    print(f"gates: band tolerance ±{tol:.3g} dB drawn, zoom {lo:.4g} .. {hi:.4g} s around {t:.4g} s")
+
+
+def check_trans(html_path, json_path):
+    rep = json.load(open(json_path))
+    modes = [m["fn_hz"] for m in rep["modes"] if m.get("fn_hz")]
+    tr = [f for f in figures(html_path) if f.label().startswith("Transmissibility")]
+    if len(tr) != 1:
+        fail(f"{len(tr)} transmissibility figures, expected 1")
+    f = tr[0]
+    if f.attr.get("data-xscale") != "log":
+        fail("the transmissibility's x axis is not log")
+    for fn in modes:
+        if not f.has_text(rf"mode \d: {fn:.4g} Hz"):
+            fail(f"mode at {fn:.4g} Hz not marked; texts {f.texts}")
+    if f.curves(REF, TEST) != 2:
+        fail(f"{f.curves(REF, TEST)} H1 curves drawn, expected both models")
+    print(f"trans: H1 of both models, {len(modes)} modes marked")
+
+
 def check_compare(html_path, json_path):
     rep = json.load(open(json_path))
     gated = sorted({c["channel"] for c in rep["comparison"]["criteria"]})
@@ -123,7 +201,9 @@ def check_compare(html_path, json_path):
         diff = [f for f in figs if f.label() == f"{ch}: test - reference, in its tube"]
         if len(over) != 1 or over[0].curves(REF, TEST) != 2:
             fail(f"{ch}: no overlay figure with both traces")
-        if len(diff) != 1 or diff[0].band_points() < 100 or diff[0].curves(DIFF) != 1:
+        # the tube is a filled polygon; wider than the axis (which follows the difference) it
+        # is clipped to the frame's rectangle, 4 or 5 points
+        if len(diff) != 1 or diff[0].band_points() < 4 or diff[0].curves(DIFF) != 1:
             fail(f"{ch}: no difference figure with its tube")
         unit = units.get(ch)
         if unit and not (over[0].has_text(re.escape(unit)) and diff[0].has_text(re.escape(unit))):
@@ -141,6 +221,12 @@ if __name__ == "__main__":
         check_psd(sys.argv[2], sys.argv[3])
     elif mode == "diverge":
         check_diverge(sys.argv[2], float(sys.argv[3]), float(sys.argv[4]))
+    elif mode == "diffspan":
+        check_diffspan(sys.argv[2], float(sys.argv[3]))
+    elif mode == "gates":
+        check_gates(sys.argv[2], sys.argv[3])
+    elif mode == "trans":
+        check_trans(sys.argv[2], sys.argv[3])
     elif mode == "compare":
         check_compare(sys.argv[2], sys.argv[3])
     else:

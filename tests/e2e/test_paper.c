@@ -107,12 +107,17 @@ static void paper_full(void **state) {
   free(md);
   snprintf(path, sizeof path, "%s/p/report.html", e2e_dir);
   v = e2e_rendered_plots(path);
-  E2E_EXPECT(v, 22); /* eleven figures per reading */
+  E2E_EXPECT(v, 28); /* fourteen figures per reading */
   /* the printed reading parts from the other at t ~ 29.81 s (the default adaptive ODE step;
    * 29.89 s at the fixed 5e-5 s): its difference figures show the tube and mark where the
    * difference leaves it (both gated channels, 29.81 and 29.88 s) */
   char args2[9000];
   snprintf(args2, sizeof args2, "diverge '%s/p/paper/report.html' 29.78 29.92", e2e_dir);
+  v = e2e_figures(args2);
+  E2E_EXPECT(v, 0);
+  /* paper-knm's difference stays far inside its tube: the y range follows the difference, not
+   * the tube, so the curve spans most of the frame, and its largest value is marked */
+  snprintf(args2, sizeof args2, "diffspan '%s/p/paper-knm/report.html' 0.3", e2e_dir);
   v = e2e_figures(args2);
   E2E_EXPECT(v, 0);
   for (int k = 0; k < 2; k++) {
