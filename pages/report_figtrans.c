@@ -64,6 +64,10 @@ char *run_fig_transmissibility(const run_result *r, const run_fig_spec *s, doubl
   for (size_t k = 0; k < nm; k++) {
     double *h = f + (k + 1) * nb;
     if (!h1_of(r, k, len, h, &coh_min)) continue;
+    size_t drawn = 0; /* a log axis draws only finite, positive values */
+    for (size_t b = 1; b < nb; b++)
+      drawn += isfinite(h[b]) && h[b] > 0 && f[b] > 0 && f[b] <= flim;
+    if (!drawn) continue;
     snprintf(lab[k], sizeof lab[k], "%s (H1 from its trace)", r->model[k].ops->name);
     p.series[p.nseries++] = (report_series){f + 1, h + 1, nb - 1, 0, lab[k], k > 0, k ? 1.2 : 2.4};
   }
@@ -73,7 +77,14 @@ char *run_fig_transmissibility(const run_result *r, const run_fig_spec *s, doubl
            "Welch %.3g s Hann segments over the compared window %.4g to %.4g s; bins where the "
            "coherence of Y with theta_ddot is under %.2g are left out (the lowest drawn: %.3g).",
            c->welch_seg_s, c->t0_s, c->t1_s, TRANS_COH_MIN, coh_min);
-  if (p.nseries) svg = run_plot(&p, s->name, s->fig, err);
+  if (p.nseries)
+    svg = run_plot(&p, s->name, s->fig, err);
+  else /* no input to respond to (a flat road), or nowhere coherent: no figure, and why */
+    snprintf(note, nn,
+             "Not drawn: no frequency bin up to %.4g Hz where the coherence of Y with "
+             "theta_ddot reaches %.2g (the terrain hardly excites the station over the compared "
+             "window %.4g to %.4g s).",
+             flim, TRANS_COH_MIN, c->t0_s, c->t1_s);
   free(f);
   return svg;
 }

@@ -940,7 +940,10 @@ void run_html_reading(report_html *h, const run_result *r, const run_figs *figs,
   static const int order[RUN_NFIG] = {0, 1, 2, 3, 11, 4, 13, 5, 6, 7, 8, 9, 10, 12};
   for (int o = 0; o < RUN_NFIG; o++) {
     int i = order[o];
-    if (!figs->svg[i]) continue;
+    if (!figs->svg[i]) { /* a figure left out says why, where its note gives a reason */
+      if (!strncmp(figs->note[i], "Not drawn", 9)) report_html_paragraph(h, figs->note[i]);
+      continue;
+    }
     char cap[1024];
     snprintf(cap, sizeof cap, "%s%s%s Config %s (%s), pitchx %s, %s.", figs->caption[i],
              figs->note[i][0] ? " " : "", figs->note[i], c->name, c->source, px_version(), ver);

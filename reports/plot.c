@@ -232,10 +232,13 @@ static int prepare_series(const report_plot *p, prepared *ser, plot_range *r, px
     for (size_t i = 0; i < ser[s].n && !fixed; i++)
       xlo = fmin(xlo, ser[s].x[i]), xhi = fmax(xhi, ser[s].x[i]);
   }
-  for (int s = 0; s < p->nseries; s++)
-    for (size_t i = 0; i < ser[s].n; i++)
-      if (ser[s].x[i] >= xlo && ser[s].x[i] <= xhi && (!p->yfit_cut || ser[s].x[i] < p->yfit_x))
-        ylo = fmin(ylo, ser[s].y[i]), yhi = fmax(yhi, ser[s].y[i]);
+  /* the y range over the points before yfit_x (when cut), or over all of them when none is
+     before it (a difference that leaves its tube at the first point) */
+  for (int cut = p->yfit_cut; cut >= 0 && !(ylo <= yhi); cut--)
+    for (int s = 0; s < p->nseries; s++)
+      for (size_t i = 0; i < ser[s].n; i++)
+        if (ser[s].x[i] >= xlo && ser[s].x[i] <= xhi && (!cut || ser[s].x[i] < p->yfit_x))
+          ylo = fmin(ylo, ser[s].y[i]), yhi = fmax(yhi, ser[s].y[i]);
   if (!(ylo <= yhi))
     return px_errorf(err, PX_EINPUT, "plot '%s': no finite point to draw%s", t,
                      p->logx || p->logy ? " on the log axis"

@@ -24,13 +24,16 @@ static char *slurp(const char *folder, const char *name) {
   snprintf(path, sizeof path, "%s/%s/%s", dir, folder, name);
   FILE *f = fopen(path, "rb");
   if (!f) fail_msg("%s: cannot open", path);
-  static char buf[1 << 20];
-  size_t n = fread(buf, 1, sizeof buf - 1, f);
-  fclose(f);
-  buf[n] = '\0';
-  char *s = malloc(n + 1);
+  /* the whole file: a report.html of 14 figures is over 2 MB */
+  if (fseek(f, 0, SEEK_END) != 0) fail_msg("%s: cannot seek", path);
+  long len = ftell(f);
+  rewind(f);
+  if (len < 0) fail_msg("%s: cannot tell its size", path);
+  char *s = malloc((size_t)len + 1);
   assert_non_null(s);
-  memcpy(s, buf, n + 1);
+  size_t n = fread(s, 1, (size_t)len, f);
+  fclose(f);
+  s[n] = '\0';
   return s;
 }
 
