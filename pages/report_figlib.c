@@ -9,7 +9,7 @@
 #include <string.h>
 
 #define CLIP_TUBES 4.0    /* a difference plot's y axis is at most this many tubes high */
-#define KEEP_TUBE 0.02    /* and at least +- this fraction of the tube's absolute half-width */
+#define KEEP_TUBE 0.001   /* and at least +- this fraction of the tube's absolute half-width */
 #define SHORT_QUANTITY 18 /* longer quantities stay out of a PSD's y label (the title has it) */
 #define DIFF_RGB                                                                                   \
   0x111111 /* the difference curve (not the axes' 0x1F2328; 0 would pick the palette) */
