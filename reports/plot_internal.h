@@ -17,7 +17,7 @@ enum {
 #define PLOT_NCOL (PLOT_COL_MARKER + REPORT_PLOT_MAX_MARKERS)
 #define PLOT_LEGEND_COLS 3 /* entries per row of a legend below the axis */
 #define PLOT_LEGEND_MAX (REPORT_PLOT_MAX_SERIES + 2)
-#define PLOT_LEGEND_ROW_PX 18 /* height of one legend row below the axis */
+#define PLOT_LEGEND_ROW_PX 22 /* height of one legend row below the axis (text_spacing 2.2) */
 
 /* the drawn window in data (or log10) units */
 typedef struct plot_range {

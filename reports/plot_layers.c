@@ -218,13 +218,13 @@ static void add_entry(legend_entries *e, const char *label, int box, int col, in
 }
 
 /* the legend box inside the frame, as fractions of it: width and height (PLplot's legend at
- * text scale 0.8: about 6.6 px a character, 17 px a row, and the sample line) */
+ * text scale 0.8: about 6.6 px a character, 21 px a row, and the sample line) */
 static void legend_box(const report_plot *p, double frame_w, double frame_h, double *fw,
                        double *fh) {
   size_t longest = 0;
   int n = legend_count(p, &longest);
   *fw = (70 + 6.6 * (double)longest) / frame_w;
-  *fh = (17.0 * n + 10) / frame_h;
+  *fh = (21.0 * n + 10) / frame_h;
 }
 
 int plot_legend_place(const report_plot *p, const prepared *ser, const plot_range *r,
@@ -278,7 +278,7 @@ void plot_draw_legend(const report_plot *p, int place, double below_offset) {
   PLINT pos = below ? PL_POSITION_BOTTOM | PL_POSITION_OUTSIDE : corner[place] | PL_POSITION_INSIDE;
   PLINT o = PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX | (below ? PL_LEGEND_ROW_MAJOR : 0);
   pllegend(&lw, &lh, o, pos, below ? 0 : 0.01, below ? below_offset : 0.02, 0.05, PLOT_COL_BG,
-           PLOT_COL_GRID, 1, nrow, ncol, e.n, e.opt, 0.6, 0.9, 1.8, 0.0, e.tcol, e.texts, e.bcol,
+           PLOT_COL_GRID, 1, nrow, ncol, e.n, e.opt, 0.6, 0.9, 2.2, 0.0, e.tcol, e.texts, e.bcol,
            e.bpat, e.bscale, e.lwid, e.lcol, e.lsty, e.lwid, e.zero, e.fzero, e.zero, e.syms);
   plschr(0, 0.9);
 }

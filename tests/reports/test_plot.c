@@ -291,16 +291,16 @@ static void test_layers(void **state) {
   px_err e = {0, ""};
   assert_int_equal(report_plot_lines(&p, &svg, &e), PX_OK);
   assert_non_null(strstr(svg, "data-xscale=\"log\" data-xmin=\"0.1\" data-xmax=\"10\""));
-  /* one legend row (3 short entries) below: 300 + 18 + 10 px high */
-  assert_non_null(strstr(svg, "height=\"328\""));
-  /* plot box: x from 104 to 900 - 16, y from 50 + 28 to 328 - 34; lines clipped to it */
+  /* one legend row (3 short entries) below: 300 + 22 + 10 px high */
+  assert_non_null(strstr(svg, "height=\"332\""));
+  /* plot box: x from 104 to 900 - 16, y from 50 + 32 to 332 - 34; lines clipped to it */
   double x0, x1;
   assert_true(polyline_x(svg, "stroke=\"#112233\"", &x0, &x1) > 100);
   assert_true(x0 >= 104 - 0.5 && x1 <= 884 + 0.5);
   /* the band spans y in [-1, 1] (the data range, then padded by 5 % of its width: [-1.1,
    * 1.1]), and the marker's one label row takes a lane of 0.04 + 0.075 of the height above
    * it, so the range drawn is [-1.1, -1.1 + 2.2 / (1 - 0.115)] */
-  double ylo, yhi, bx = 78, by = 328 - 34, span = 2.2 / (1 - 0.115);
+  double ylo, yhi, bx = 82, by = 332 - 34, span = 2.2 / (1 - 0.115);
   assert_true(polyline_xy(svg, "fill=\"#33AA55\"", &x0, &x1, &ylo, &yhi) > 100);
   assert_true(fabs(yhi - (bx + (by - bx) * 2.1 / span)) < 1.5);
   assert_true(fabs(ylo - (bx + (by - bx) * 0.1 / span)) < 1.5);
@@ -367,7 +367,7 @@ static void test_placement(void **state) {
 
   p.series[0].y = noise;
   assert_int_equal(report_plot_lines(&p, &svg, &e), PX_OK);
-  assert_non_null(strstr(svg, "height=\"328\"")); /* one legend row below: 18 + 10 px */
+  assert_non_null(strstr(svg, "height=\"332\"")); /* one legend row below: 22 + 10 px */
   text = svg_text(svg);
   assert_true(text_at(text, "a rising line", &lx, &ly));
   assert_true(ly < 50);
