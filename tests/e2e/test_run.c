@@ -197,6 +197,32 @@ static void adaptive_stats_reported(void **state) {
   E2E_EXPECT(v, 0);
 }
 
+/* a flat road excites nothing: the transmissibility has no coherent bin, so the run's pages
+ * leave that figure out with a sentence saying why (it ended the run with exit 3: "no finite
+ * point to draw on the log axis"), and the difference figures still draw (their tube can be
+ * left at the first point) */
+static void flat_road_reports(void **state) {
+  (void)state;
+  char args[8192], path[4400];
+  snprintf(args, sizeof args,
+           "run paper-knm --set terrain.profile=flat --set run.duration_s=2 --set ride.start_s=0.2 "
+           "--deterministic --out '%s/flat'",
+           e2e_dir);
+  snprintf(path, sizeof path, "%s/flat.err", e2e_dir);
+  int code = e2e_pitchx(args, NULL, path);
+  assert_true(code == 0 || code == 1); /* a verdict, whichever */
+  snprintf(path, sizeof path, "%s/flat/report.html", e2e_dir);
+  FILE *f = fopen(path, "rb");
+  assert_non_null(f);
+  static char html[8 << 20];
+  size_t n = fread(html, 1, sizeof html - 1, f);
+  fclose(f);
+  html[n] = '\0';
+  assert_non_null(strstr(html, "Not drawn: no frequency bin"));
+  assert_null(strstr(html, "aria-label=\"Transmissibility"));
+  assert_non_null(strstr(html, "aria-label=\"Difference of the models"));
+}
+
 /* the triangle on stderr and in every report: the ODE model's fixed first-order step at 10 times
  * its default (theta_ddot NRMSE 2.6 % against a 1 % gate) differs from the analytic and MuJoCo
  * models, which agree; mbd.step and mbd.step_s are keys only the ODE model reads */
@@ -249,6 +275,7 @@ int main(void) {
       cmocka_unit_test(run_names_the_model_apart),
       cmocka_unit_test(short_run_schema),
       cmocka_unit_test(adaptive_stats_reported),
+      cmocka_unit_test(flat_road_reports),
   };
   return cmocka_run_group_tests(tests, e2e_setup, e2e_teardown);
 }
