@@ -30,17 +30,19 @@ static const cli_spec spec = {
     .options = options,
     .noptions = 1,
     .allow_long = 1,
-    .details = "CONFIG is a preset (paper, paper-knm) or an INI file. Runs: the reference "
-               "(cvode-bdf rtol 1e-12, atol 1e-14) and its check (arkode-erk at the same "
-               "tolerance); cvode-bdf, cvode-adams, arkode-erk, arkode-dirk at rtol 1e-3 .. "
-               "1e-10 (atol = rtol/100); rk4 at 1e-3/2^k s; every engine (ode, mujoco) from "
-               "the coarsest stable step 1e-3/2^k s, halving, and at its own step (in an "
-               "adaptive mode its tolerance, halved from 4x the config's), with its arm inertia "
-               "/ 1000; dWorldQuickStep at step_s with 10 and 20 iterations. Orders are fitted "
-               "over the finest rungs whose "
-               "local orders agree within 15 % (the asymptotic range), and the split "
-               "extrapolates with that order; a ladder with no such range gets no order and "
-               "no split. docs/study.md has the details.\n",
+    .details =
+        "CONFIG is a preset (paper, paper-knm) or an INI file. Runs: the reference "
+        "(cvode-bdf rtol 1e-12, atol 1e-14) and its check (arkode-erk at the same "
+        "tolerance); cvode-bdf, cvode-adams, arkode-erk, arkode-dirk at rtol 1e-3 .. "
+        "1e-10 (atol = rtol/100); rk4 at 1e-3/2^k s; every engine (ode, mujoco) from "
+        "the coarsest stable step 1e-3/2^k s, halving, and at its own step (in an "
+        "adaptive mode its tolerance, halved from 4x the config's, and then its fixed "
+        "step's ladder, which splits the adaptive run's deviation), with its arm "
+        "inertia / 1000; dWorldQuickStep at step_s with 10 and 20 iterations. Orders are fitted "
+        "over the finest rungs whose "
+        "local orders agree within 15 % (the asymptotic range), and the split "
+        "extrapolates with that order; a ladder with no such range gets no order and "
+        "no split. docs/study.md has the details.\n",
 };
 
 /* ---------------------------------------------------------------- command */
