@@ -540,11 +540,14 @@ static int finish(loader *L, px_err *err) {
                     blame_min ? "step_s" : "min_step_s", blame_min ? hi : lo);
   }
   int idur = key_index("run", "duration_s");
-  if (L->from[idur] != FROM_NONE && llround(c->run.duration_s * c->run.output_hz) < 1)
+  if (L->from[idur] != FROM_NONE && llround(c->run.duration_s * c->run.output_hz) < 1) {
+    char half[40]; /* the bound as a person types it: 0.0005, not 0.00050000000000000001 */
+    px_fmt_shortest(half, sizeof half, 0.5 / c->run.output_hz, NULL);
     return key_fail(L, idur, err,
                     "[run] duration_s: read '%s' with [run] output_hz = %.17g: no output "
-                    "step; accepted: duration_s >= %.17g s (half an output period)",
-                    L->text[idur], c->run.output_hz, 0.5 / c->run.output_hz);
+                    "step; accepted: duration_s >= %s s (half an output period)",
+                    L->text[idur], c->run.output_hz, half);
+  }
 
   /* the [station] section fills the hull and station[0], so this holds for every config
    * read; checked so that a vehicle of another shape is refused here, not run as station 0 */

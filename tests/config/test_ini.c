@@ -136,6 +136,9 @@ static void values(void **state) {
   assert_true(cfg.vehicle.station[0].ct == 0.0);
   expect(STATION "[run]\nduration_s = 2e6\n", NULL, 0, "cases/t.ini:12: [run] duration_s",
          "read '2e6'", "accepted: a finite number in (0, 1e+06] (s)", NULL);
+  /* the smallest length: half of 1/output_hz, printed as a person would type it */
+  expect(STATION "[run]\nduration_s = 1e-9\n", NULL, 0, "cases/t.ini:12: [run] duration_s",
+         "read '1e-9'", "accepted: duration_s >= 0.0005 s (half an output period)", NULL);
   expect("[station]\nrebound_angle_deg = 90\n", NULL, 0, "[station] rebound_angle_deg", "read '90'",
          "in (0, 90) (deg)", NULL);
   expect("[station]\ntorsion_damping_Nms_per_rad = -1\n", NULL, 0, "in [0, 1e+06] (N m s/rad)",
