@@ -266,8 +266,15 @@ typedef enum cfg_mj_integrator {
   CFG_MJ_IMPLICIT = 2 /* mjINT_IMPLICIT, implicit in velocity */
 } cfg_mj_integrator;
 
+/* How the MuJoCo run meets the terrain's kinks (Y(t) is piecewise linear). */
+typedef enum cfg_mj_kinks {
+  CFG_MJ_KINKS_SPLIT = 0,   /* no engine step straddles a kink: the step is split at it */
+  CFG_MJ_KINKS_STRADDLE = 1 /* the plain fixed step across them (before 2026-12-22) */
+} cfg_mj_kinks;
+
 typedef struct cfg_mujoco {
   cfg_mj_integrator integrator; /* default rk4 */
+  cfg_mj_kinks kinks;           /* default split */
   double step_s;                /* fixed engine step, s, > 0; must divide 1/output_hz */
   double arm_inertia_kgm2;      /* rotary inertia of the arm+wheel body about the wheel centre,
                                    kg m^2, >= 1e-15 (MuJoCo's mjMINVAL; the paper's point mass

@@ -19,6 +19,7 @@ static const char *const mbd_step_names[] = {"adaptive", "fixed"};
 static const char *const onoff_names[] = {"off", "on"};
 const char *const cfg_mj_integrator_names[3] = {"rk4", "euler", "implicit"};
 static const char *const mj_integrator_names[] = {"rk4", "euler", "implicit"};
+static const char *const mj_kinks_names[] = {"split", "straddle"};
 
 const char *const cfg_sections[] = {"station", "run",     "analytic", "mbd",
                                     "terrain", "compare", "ride",     "mujoco"};
@@ -194,6 +195,10 @@ const cfg_key cfg_keys[] = {
          "MuJoCo's integrator: rk4 (mjINT_RK4), euler (semi-implicit), implicit (in velocity)"),
     POS("mujoco", "step_s", mujoco.step_s, "s", "1e-3",
         "fixed MuJoCo step; 1/output_hz must be an integer multiple of it"),
+    ENUM("mujoco", "kinks", mujoco.kinks, mj_kinks_names, "split",
+         "split: a step that would straddle a terrain kink (a sample of the piecewise-linear "
+         "profile) is split there, so that RK4 keeps its fourth order; straddle: the plain fixed "
+         "step across them"),
     NUM("mujoco", "arm_inertia_kgm2", mujoco.arm_inertia_kgm2, "kg m^2", 1e-15, 1e3, 0, 0, 0,
         "1e-15",
         "rotary inertia of the arm+wheel body about the wheel centre; at least 1e-15 kg m^2 "

@@ -89,6 +89,7 @@ void cfg_defaults(cfg_config *c) {
 
   c->mujoco.integrator = CFG_MJ_RK4;
   c->mujoco.step_s = 1e-3;
+  c->mujoco.kinks = CFG_MJ_KINKS_SPLIT;
   c->mujoco.arm_inertia_kgm2 = 1e-15;
 }
 

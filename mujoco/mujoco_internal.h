@@ -33,7 +33,12 @@ struct mujoco_station {
  * either gives PX_ERUN with the time, the state and MuJoCo's message. */
 int mujoco__guard(mujoco_station *s, int (*fn)(mujoco_station *, void *), void *arg, px_err *err);
 
-/* One step (call inside mujoco__guard). When row is not NULL it gets the trace row of the
+/* One engine step of size h from the current state at time t (call inside mujoco__guard):
+ * mj_step's stages with opt.timestep = h; d->time is t + h after it, s->n is left alone. When
+ * row is not NULL it gets the trace row of the step's start state and time. */
+int mujoco__step_span(mujoco_station *s, double t, double h, double row[TR_NCOL], px_err *err);
+
+/* One step of [mujoco] step_s on the grid t0 + n step_s, n counted (call inside mujoco__guard). When row is not NULL it gets the trace row of the
  * step's start state and time, from the forward pass there (every trace column). */
 int mujoco__step(mujoco_station *s, double row[TR_NCOL], px_err *err);
 

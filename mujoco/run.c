@@ -203,6 +203,10 @@ typedef struct run_arg {
   trace_sink sink;
   run_stats *st;
   long nper, nrows;
+  int split;    /* 1: no engine step straddles a terrain kink ([mujoco] kinks = split) */
+  double kink;  /* the next terrain kink at or after the current time, s (INFINITY: none) */
+  size_t khint; /* terrain segment cache of the kink search */
+  long steps;   /* engine steps taken, the split ones counted each */
   px_err *err;
 } run_arg;
 
@@ -218,13 +222,46 @@ static int emit(run_arg *a, const double row[TR_NCOL]) {
   return PX_OK;
 }
 
+/* One step of [mujoco] step_s from t = t0 + n step_s to t0 + (n + 1) step_s. With kinks = split
+ * it is taken in pieces that end at every terrain kink inside it (Y(t) is piecewise linear, its
+ * slope jumps at each sample): RK4's stages then see a Y that is linear within each engine
+ * step, as the analytic model's integrators do (they stop at every kink), and RK4 keeps its
+ * fourth order. A kink within KINK_EPS_S of either end is no split (the piece would be
+ * rounding). row, when not NULL, gets the row of t from the first piece's forward pass. */
+#define KINK_EPS_S 1e-9
+static int grid_step(mujoco_station *s, run_arg *a, double row[TR_NCOL]) {
+  double h = s->e.step_s, t = s->t0 + (double)s->n * h, te = s->t0 + (double)(s->n + 1) * h;
+  double tc = t;
+  int rc = PX_OK;
+  while (a->split && a->kink < te - KINK_EPS_S && rc == PX_OK) {
+    if (a->kink > tc + KINK_EPS_S) {
+      rc = mujoco__step_span(s, tc, a->kink - tc, row, a->err);
+      row = NULL;
+      a->steps++;
+      tc = a->kink;
+    }
+    a->kink = terrain_next_kink(s->tr, a->kink, &a->khint);
+  }
+  if (rc == PX_OK) {
+    /* unsplit, the step is step_s itself (te - t would round differently) */
+    rc = mujoco__step_span(s, tc, tc == t ? h : te - tc, row, a->err);
+    a->steps++;
+  }
+  if (rc != PX_OK) return rc;
+  s->n++;
+  s->d->time = te;
+  if (a->split && a->kink <= te + KINK_EPS_S) a->kink = terrain_next_kink(s->tr, te, &a->khint);
+  return PX_OK;
+}
+
 static int run_fn(mujoco_station *s, void *argp) {
   run_arg *a = argp;
+  a->kink = a->split ? terrain_next_kink(s->tr, mujoco_time(s), &a->khint) : INFINITY;
   for (long k = 0; k < a->nrows; k++) {
     double row[TR_NCOL];
     int rc;
     if (k + 1 < a->nrows) {
-      rc = mujoco__step(s, row, a->err);
+      rc = grid_step(s, a, row);
     } else { /* the last row: the forward pass of its state, no step after it */
       double x[4];
       mujoco_coords(s, x);
@@ -237,7 +274,7 @@ static int run_fn(mujoco_station *s, void *argp) {
     if (rc != PX_OK) return rc;
     if (k + 1 == a->nrows) break;
     for (long j = 1; j < a->nper; j++) {
-      rc = mujoco__step(s, NULL, a->err);
+      rc = grid_step(s, a, NULL);
       if (rc != PX_OK) return rc;
     }
   }
@@ -252,6 +289,9 @@ static int grid(const cfg_config *c, long *nper, long *nrows, px_err *err) {
   if (rc != PX_OK) return rc;
   if (!(isfinite(dur) && dur > 0))
     return px_errorf(err, PX_EINPUT, "mujoco: [run] duration_s: read %.17g; accepted: > 0", dur);
+  if (!(c->mujoco.kinks == CFG_MJ_KINKS_SPLIT || c->mujoco.kinks == CFG_MJ_KINKS_STRADDLE))
+    return px_errorf(err, PX_EINPUT, "mujoco: [mujoco] kinks: read %d; accepted: split, straddle",
+                     (int)c->mujoco.kinks);
   *nper = cfg_steps_per_output(hz, h);
   if (*nper < 1) {
     double r = round((1.0 / hz) / h);
@@ -276,9 +316,8 @@ int mujoco_run(mujoco_station *s, const cfg_config *c, trace_sink sink, run_stat
   long nper = 0, nrows = 0;
   int rc = grid(c, &nper, &nrows, err);
   if (rc != PX_OK) return rc;
-  long n0 = s->n;
-  run_arg a = {c, sink, st, nper, nrows, err};
+  run_arg a = {c, sink, st, nper, nrows, s->e.kinks == CFG_MJ_KINKS_SPLIT, INFINITY, 0, 0, err};
   rc = mujoco__guard(s, run_fn, &a, err);
-  if (st) st->steps = s->n - n0;
+  if (st) st->steps = a.steps;
   return rc;
 }

@@ -390,11 +390,12 @@ void mujoco__row(mujoco_station *s, double t, const double x[4], double row[TR_N
   row[TR_AZ] = d->sensordata[s->s_acc + 2] + s->m->opt.gravity[2];
 }
 
-int mujoco__step(mujoco_station *s, double row[TR_NCOL], px_err *err) {
+int mujoco__step_span(mujoco_station *s, double t, double h, double row[TR_NCOL], px_err *err) {
   mjModel *m = s->m;
   mjData *d = s->d;
-  double h = s->e.step_s, t = s->t0 + (double)s->n * h, x0[4];
+  double x0[4];
   mujoco_coords(s, x0); /* MuJoCo resets the data on a bad value: keep what it was */
+  m->opt.timestep = h;  /* the integrators step by opt.timestep */
   d->time = t;
   /* mj_step's stages, with the sensors (the ride point) only where a row needs them */
   mj_checkPos(m, d);
@@ -420,8 +421,7 @@ int mujoco__step(mujoco_station *s, double row[TR_NCOL], px_err *err) {
     mj_RungeKutta(m, d, 4);
     break;
   }
-  s->n++;
-  d->time = s->t0 + (double)s->n * h;
+  d->time = t + h;
   if (mujoco__warned(s)) {
     char what[600];
     snprintf(what, sizeof what, "MuJoCo warned (%s)", g_lastwarn);
@@ -431,7 +431,18 @@ int mujoco__step(mujoco_station *s, double row[TR_NCOL], px_err *err) {
   if (!(isfinite(q[s->q_th]) && isfinite(q[s->q_ph]) && isfinite(v[s->v_th]) &&
         isfinite(v[s->v_ph])))
     return fail_at(s, err, t, x0, "the step from this state gave a state that is not finite");
-  if (runaway(s)) return mujoco__fail(s, err, "the state ran away");
+  if (runaway(s))
+    return fail_at(s, err, t + h, (double[4]){q[s->q_th], q[s->q_ph], v[s->v_th], v[s->v_ph]},
+                   "the state ran away");
+  return PX_OK;
+}
+
+int mujoco__step(mujoco_station *s, double row[TR_NCOL], px_err *err) {
+  double h = s->e.step_s, t = s->t0 + (double)s->n * h;
+  int rc = mujoco__step_span(s, t, h, row, err);
+  if (rc != PX_OK) return rc;
+  s->n++;
+  s->d->time = s->t0 + (double)s->n * h; /* the grid's own time, no accumulated sum */
   return PX_OK;
 }
 
