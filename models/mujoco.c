@@ -79,7 +79,8 @@ static const char *method(const cfg_config *c) {
 }
 
 static void settings(const cfg_config *c, char *buf, size_t n) {
-  snprintf(buf, n, "%s, step %.3g s", method(c), c->mujoco.step_s);
+  snprintf(buf, n, "%s, step %.3g s%s", method(c), c->mujoco.step_s,
+           c->mujoco.kinks == CFG_MJ_KINKS_SPLIT ? ", split at terrain kinks" : "");
 }
 
 static const mujoco_equilibrium *record(const model_eq *eq) {
@@ -115,14 +116,45 @@ static void eq_words(const model_eq *eq, char *how, char *residual, size_t n) {
   snprintf(residual, n, "residual %.2g N m", e ? e->residual_Nm : NAN);
 }
 
+/* The terrain kinks a run of c crosses, from the config alone: the samples the course passes
+ * in duration_s (built-in courses and apg every 0.05 m, iso8608 every iso_dx_m, sine every
+ * lambda / 200, bump 200 intervals, step 2 kinks, flat none). csv and crg tables are read only
+ * later, so their kinks are not counted (the words say so). */
+static double kinks_crossed(const cfg_config *c) {
+  const cfg_terrain *t = &c->terrain;
+  double run_m = c->run.duration_s * t->speed_kmh / 3.6;
+  switch (t->profile) {
+  case CFG_PROF_ISO8608:
+    return t->iso_dx_m > 0 ? run_m / t->iso_dx_m : 0.0;
+  case CFG_PROF_SINE:
+    return t->sine_wavelength_m > 0 ? run_m / (t->sine_wavelength_m / 200.0) : 0.0;
+  case CFG_PROF_BUMP:
+    return 201.0;
+  case CFG_PROF_STEP:
+    return 2.0;
+  case CFG_PROF_FLAT:
+  case CFG_PROF_CSV:
+  case CFG_PROF_CRG:
+    return 0.0;
+  default: /* apg and the KRC courses: tables at 0.05 m */
+    return run_m / 0.05;
+  }
+}
+
 /* the cost guard's estimate: the relaxation's bound and the run, at 3 us a step (rk4 at 1 ms
    on paper-knm: 0.09 s of CPU for 30 000 steps, docs/mujoco.md "Speed"; euler and implicit
-   evaluate once a step, so less) */
+   evaluate once a step, so less); with kinks = split one step more per kink crossed */
 _Static_assert((int)MUJOCO_SETTLE_MAX_S == 60, "cost's words say 60 s of settling");
 static void cost(const cfg_config *c, model_cost *out) {
-  out->steps = (MUJOCO_SETTLE_MAX_S + c->run.duration_s) / c->mujoco.step_s;
+  int split = c->mujoco.kinks == CFG_MJ_KINKS_SPLIT;
+  out->steps = (MUJOCO_SETTLE_MAX_S + c->run.duration_s) / c->mujoco.step_s +
+               (split ? kinks_crossed(c) : 0.0);
   out->wall_s = out->steps * 3e-6;
-  out->what = "MuJoCo engine steps ((60 s of settling at most + run.duration_s) / mujoco.step_s)";
+  out->what = split ? "MuJoCo engine steps ((60 s of settling at most + run.duration_s) / "
+                      "mujoco.step_s, plus one per terrain kink crossed, mujoco.kinks = split; "
+                      "a csv or crg table's kinks are not counted: one more step per sample)"
+                    : "MuJoCo engine steps ((60 s of settling at most + run.duration_s) / "
+                      "mujoco.step_s)";
   out->short_name = "MuJoCo steps";
   out->fix = "a larger mujoco.step_s or a shorter run.duration_s";
 }

@@ -113,7 +113,10 @@ int mujoco_set_state(mujoco_station *s, double t, const double x[4], px_err *err
 
 /* Runs c->run.duration_s from the current state and time 0 (after mujoco_settle or
  * mujoco_set_state), emitting one row per output time k / output_hz with every trace column.
- * c must be the station's config. st->steps gets the engine steps; other fields untouched. */
+ * c must be the station's config. With [mujoco] kinks = split an engine step never straddles a
+ * terrain kink: a step of step_s that would is taken in pieces ending at each kink. st->steps
+ * gets the engine steps (every piece counted), st->restarts the kinks a step was split at (-1
+ * with kinks = straddle); other fields untouched. */
 int mujoco_run(mujoco_station *s, const cfg_config *c, trace_sink sink, run_stats *st, px_err *err);
 
 /* Engine steps done with a bare mj_step (no tyre, no torsion bar: mjcb_passive off) from the

@@ -207,6 +207,7 @@ typedef struct run_arg {
   double kink;  /* the next terrain kink at or after the current time, s (INFINITY: none) */
   size_t khint; /* terrain segment cache of the kink search */
   long steps;   /* engine steps taken, the split ones counted each */
+  long splits;  /* kinks a step of step_s was split at */
   px_err *err;
 } run_arg;
 
@@ -238,6 +239,7 @@ static int grid_step(mujoco_station *s, run_arg *a, double row[TR_NCOL]) {
       rc = mujoco__step_span(s, tc, a->kink - tc, row, a->err);
       row = NULL;
       a->steps++;
+      a->splits++;
       tc = a->kink;
     }
     a->kink = terrain_next_kink(s->tr, a->kink, &a->khint);
@@ -316,8 +318,11 @@ int mujoco_run(mujoco_station *s, const cfg_config *c, trace_sink sink, run_stat
   long nper = 0, nrows = 0;
   int rc = grid(c, &nper, &nrows, err);
   if (rc != PX_OK) return rc;
-  run_arg a = {c, sink, st, nper, nrows, s->e.kinks == CFG_MJ_KINKS_SPLIT, INFINITY, 0, 0, err};
+  run_arg a = {c, sink, st, nper, nrows, s->e.kinks == CFG_MJ_KINKS_SPLIT, INFINITY, 0, 0, 0, err};
   rc = mujoco__guard(s, run_fn, &a, err);
-  if (st) st->steps = a.steps;
+  if (st) {
+    st->steps = a.steps;
+    st->restarts = a.split ? a.splits : -1; /* as the analytic model's stops at kinks */
+  }
   return rc;
 }

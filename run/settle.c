@@ -57,6 +57,13 @@ void run_print_stats(FILE *f, const char *model, const cfg_config *c, const run_
             model, st->steps, st->rejected, st->step_min_s, st->step_max_s, st->wall_s);
     return;
   }
+  if (st->rhs_evals < 0 && st->restarts >= 0) { /* fixed steps split at the terrain's kinks */
+    fprintf(f,
+            "pitchx: %s: engine steps %ld (%ld of them from steps split at a terrain kink), "
+            "wall %.3f s\n",
+            model, st->steps, st->restarts, st->wall_s);
+    return;
+  }
   if (st->rhs_evals < 0) { /* an engine: fixed steps, nothing adaptive to count */
     fprintf(f, "pitchx: %s: engine steps %ld, wall %.3f s\n", model, st->steps, st->wall_s);
     return;

@@ -115,10 +115,13 @@ static void test_report_ops(void **state) {
   /* MuJoCo's table: its integrator and step, its library, its own record */
   assert_string_equal(model_mujoco_ops.method(&c), "rk4");
   model_mujoco_ops.settings(&c, buf, sizeof buf);
-  assert_string_equal(buf, "rk4, step 0.001 s");
+  assert_string_equal(buf, "rk4, step 0.001 s, split at terrain kinks");
   c.mujoco.integrator = CFG_MJ_EULER;
   c.mujoco.step_s = 2.5e-4;
   assert_string_equal(model_mujoco_ops.method(&c), "euler");
+  model_mujoco_ops.settings(&c, buf, sizeof buf);
+  assert_string_equal(buf, "euler, step 0.00025 s, split at terrain kinks");
+  c.mujoco.kinks = CFG_MJ_KINKS_STRADDLE;
   model_mujoco_ops.settings(&c, buf, sizeof buf);
   assert_string_equal(buf, "euler, step 0.00025 s");
   assert_string_equal(model_mujoco_ops.library, "MuJoCo");
