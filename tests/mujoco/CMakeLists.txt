@@ -15,3 +15,10 @@ if(TARGET pitchx)
     $<TARGET_FILE:pitchx> ${PROJECT_SOURCE_DIR})
   set_tests_properties(mujoco_run_fault PROPERTIES TIMEOUT 120)
 endif()
+# krc-1in at 40 km/h, whole course, at the defaults: MuJoCo passes, two runs byte-identical,
+# the split statistics (docs/mujoco.md "Terrain kinks")
+if(TARGET pitchx)
+  add_test(NAME mujoco_envelope_case COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/envelope_case.sh
+    $<TARGET_FILE:pitchx> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(mujoco_envelope_case PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()
