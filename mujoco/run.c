@@ -15,8 +15,10 @@
  *
  * The run: row k at t_k = k / output_hz holds the state at t_k and, from MuJoCo's forward pass
  * at that state and time (the first stage of the step that starts there), qacc and the ride
- * point's framelinacc: the continuous-time accelerations at t_k. The last row takes a forward
- * pass only, so st->steps = (rows - 1) * steps per row.
+ * point's framelinacc: the continuous-time accelerations at t_k. With [mujoco] kinks = split
+ * (the default) a step that would straddle a terrain kink is split there (grid_step), so RK4
+ * keeps its order on the piecewise-linear profile. The last row takes a forward pass only, so
+ * st->steps = (rows - 1) * steps per row + the kinks split at (st->restarts).
  */
 #include "mujoco_internal.h"
 #include "vehicle.h"

@@ -6,7 +6,8 @@
  *   engine steps        each model's table's own (model_ops.cost, version 2): ODE
  *                       (settle_max_s + duration_s) / step_s, analytic at least
  *                       max(duration_s / max_step_s, n), MuJoCo (60 s + duration_s) /
- *                       mujoco.step_s; a table without cost the largest of the others';
+ *                       mujoco.step_s + the terrain kinks crossed (mujoco.kinks = split); a
+ *                       table without cost the largest of the others';
  *                       simulate counts its one model, run, paper and study every model
  *                       the run runs (run_begin's: the registry's, at most RUN_MODEL_MAX);
  *                       with [mbd] step = adaptive ODE's step_s is the largest step, so its

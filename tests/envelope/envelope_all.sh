@@ -1,10 +1,11 @@
 #!/bin/sh
 # envelope_all: every one of the 60 cases of examples/sweep-envelope.ini (whole courses) passes
-# every default gate of the ODE model against the analytic model at the global defaults (the
-# base sets no [mbd] key: envelope_step checks it). About 100 s of CPU and 2 to 5 min on 2
-# cores, so it runs only with PITCHX_ENVELOPE=1 (skips otherwise). The MuJoCo pair is counted
-# and printed, not gated here (issue 20: at its default 1 ms step it fails 2 of the 60, krc-1in
-# at 35 and 40 km/h, docs/envelope.md). Seen failing with --set mbd.step=fixed (13 cases).
+# every default gate of the ODE model and of the MuJoCo model against the analytic model at the
+# global defaults (the base sets no [mbd] or [mujoco] key: envelope_step checks [mbd]). About
+# 100 s of CPU and 2 to 8 min on 2 cores, so it runs only with PITCHX_ENVELOPE=1 (skips
+# otherwise). Seen failing with --set mbd.step=fixed (13 ODE cases) and with --set
+# mujoco.kinks=straddle (MuJoCo's fixed 1 ms step across the terrain's kinks, before
+# 2026-12-22: krc-1in at 35 and 40 km/h, docs/mujoco.md "Terrain kinks").
 # usage: envelope_all.sh PITCHX SOURCE_DIR [--set ...]
 px=$1
 src=$2
@@ -29,6 +30,12 @@ def passes(r, prefix):
 bad = [f"{r['terrain.profile']} {r['terrain.speed_kmh']} km/h" for r in rows if not passes(r, "")]
 mj = sum(passes(r, "mujoco_vs_analytic:") for r in rows)
 print(f"ode vs analytic: {60 - len(bad)} of 60 pass; mujoco vs analytic: {mj} of 60 pass")
+mjbad = [f"{r['terrain.profile']} {r['terrain.speed_kmh']} km/h" for r in rows
+         if not passes(r, "mujoco_vs_analytic:")]
 if bad:
-    print("FAIL: the ODE model fails", ", ".join(bad)); sys.exit(1)
+    print("FAIL: the ODE model fails", ", ".join(bad))
+if mjbad:
+    print("FAIL: the MuJoCo model fails", ", ".join(mjbad))
+if bad or mjbad:
+    sys.exit(1)
 PY
