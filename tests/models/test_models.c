@@ -116,6 +116,15 @@ static void test_report_ops(void **state) {
   assert_string_equal(model_mujoco_ops.method(&c), "rk4");
   model_mujoco_ops.settings(&c, buf, sizeof buf);
   assert_string_equal(buf, "rk4, step 0.001 s, split at terrain kinks");
+  /* the cost guard's MuJoCo steps: 60 s of settling at most and the 30 s run at 1 ms, plus one
+     per 0.05 m sample the apg course passes at 20 km/h in 30 s (3333.3) with the split */
+  model_cost mc;
+  model_mujoco_ops.cost(&c, &mc);
+  assert_true(fabs(mc.steps - (90000.0 + 30.0 * (20.0 / 3.6) / 0.05)) < 1e-6);
+  c.mujoco.kinks = CFG_MJ_KINKS_STRADDLE;
+  model_mujoco_ops.cost(&c, &mc);
+  assert_true(fabs(mc.steps - 90000.0) < 1e-6);
+  c.mujoco.kinks = CFG_MJ_KINKS_SPLIT;
   c.mujoco.integrator = CFG_MJ_EULER;
   c.mujoco.step_s = 2.5e-4;
   assert_string_equal(model_mujoco_ops.method(&c), "euler");
