@@ -195,7 +195,8 @@ static void test_failures_named(void **state) {
 }
 
 /* the cost guard takes each table's own estimate: paper-knm over 0.3 s, by hand:
-   ODE (30 s settle_max_s + 0.3 s) / 1e-4 s (the default largest step), MuJoCo (60 s + 0.3 s) / 1e-3 s, analytic
+   ODE (30 s settle_max_s + 0.3 s) / 1e-4 s (the default largest step), MuJoCo (60 s + 0.3 s) /
+   1e-3 s + the 33.3 samples of 0.05 m the apg course passes in 0.3 s at 20 km/h, analytic
    max(0.3 s / 1e-3 s, 301 rows); a table without cost (or of version 1) the largest */
 static void test_guard_costs(void **state) {
   (void)state;
@@ -207,7 +208,7 @@ static void test_guard_costs(void **state) {
   for (size_t i = 0; i < e.nmodel; i++) {
     const char *name = e.model[i]->name;
     double want = !strcmp(name, "ode")        ? 303000.0
-                  : !strcmp(name, "mujoco")   ? 60300.0
+                  : !strcmp(name, "mujoco")   ? 60300.0 + 0.3 * (20.0 / 3.6) / 0.05
                   : !strcmp(name, "analytic") ? 301.0
                                               : -1.0;
     if (want < 0) continue;
