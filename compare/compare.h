@@ -332,6 +332,9 @@ typedef struct cmp_criterion {
                         channel's noise floor grants) */
   int pass;          /* 1 pass, 0 fail */
   char message[512]; /* one line with the numbers, units and the verdict */
+  double abs_floor;  /* a relative criterion's absolute floor: a difference at or below it
+                        passes, in abs_floor_unit (0: none; the ride gates set it) */
+  char abs_floor_unit[16];
 } cmp_criterion;
 
 typedef struct cmp_result {

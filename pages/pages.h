@@ -47,6 +47,7 @@ enum run_ride_metric {
 typedef struct run_ride_info {
   const char *json;  /* the report.json field stem, unit in the name */
   const char *label; /* for people, unit in it */
+  const char *unit;  /* the metric's unit alone, for a gate's absolute floor */
 } run_ride_info;
 extern const run_ride_info run_ride_metrics[RUN_RIDE_N];
 
@@ -66,6 +67,12 @@ typedef struct run_ride {
   int above_limit[RUN_MODEL_MAX]; /* absorbed power >= limit_w */
   int above_shock[RUN_MODEL_MAX]; /* shock >= 2.5 g */
   int same_verdict;               /* every model on the same side of limit_w and of 2.5 g */
+  /* each metric's gate (run/ride.c, docs/ride.md "The absolute floor of the ride gates"):
+   * |M_test - M_ref| <= max(tol_rel |M_ref|, floor); floor = tol_rel x perception, the metric
+   * of the sinusoid a person just perceives (ride_perception_metrics) over the span */
+  double tol_rel[RUN_RIDE_N];    /* the [ride] *_tol_rel (0: not gated) */
+  double perception[RUN_RIDE_N]; /* the metric at the perception level, its unit */
+  double floor[RUN_RIDE_N];      /* the absolute floor, its unit (0: not gated) */
 } run_ride;
 
 /* ---------------------------------------------------------------- ride-limiting speed */

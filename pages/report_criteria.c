@@ -122,6 +122,8 @@ void run_criterion_values(const cmp_criterion *k, char *mv, char *mt, size_t n) 
     snprintf(mt, n, "the same");
   else if (k->kind == CMP_K_BAND)
     snprintf(mt, n, "±%.3g dB", tol);
+  else if (k->abs_floor > 0)
+    snprintf(mt, n, "±%.3g %% or ±%.3g %s", 100 * tol, k->abs_floor, k->abs_floor_unit);
   else if (k->kind == CMP_K_PEAK || k->kind == CMP_K_RMS || ride_metric(k->name))
     snprintf(mt, n, "±%.3g %%", 100 * tol);
   else if (in_percent(k))

@@ -10,24 +10,34 @@
 
 /* the metrics of run_ride, in enum run_ride_metric order */
 const run_ride_info run_ride_metrics[RUN_RIDE_N] = {
-    {"ride_awz_rms_m_s2", "Wk RMS a_z (m/s^2)"},
-    {"ride_aw_pitch_rms_rad_s2", "We RMS theta_ddot (rad/s^2)"},
-    {"ride_aw_pitch_equiv_m_s2", "0.4 m/rad x We RMS (m/s^2)"},
-    {"ride_vdv_z_m_s175", "Wk VDV a_z (m/s^1.75)"},
-    {"ride_mtvv_z_m_s2", "Wk MTVV a_z (m/s^2)"},
-    {"ride_crest_z", "Wk crest factor a_z (1)"},
-    {"ride_absorbed_power_w", "absorbed power (W)"},
-    {"ride_shock_peak_g", "NRMM shock, 30 Hz peak |a_z| (g)"},
+    {"ride_awz_rms_m_s2", "Wk RMS a_z (m/s^2)", "m/s^2"},
+    {"ride_aw_pitch_rms_rad_s2", "We RMS theta_ddot (rad/s^2)", "rad/s^2"},
+    {"ride_aw_pitch_equiv_m_s2", "0.4 m/rad x We RMS (m/s^2)", "m/s^2"},
+    {"ride_vdv_z_m_s175", "Wk VDV a_z (m/s^1.75)", "m/s^1.75"},
+    {"ride_mtvv_z_m_s2", "Wk MTVV a_z (m/s^2)", "m/s^2"},
+    {"ride_crest_z", "Wk crest factor a_z (1)", "1"},
+    {"ride_absorbed_power_w", "absorbed power (W)", "W"},
+    {"ride_shock_peak_g", "NRMM shock, 30 Hz peak |a_z| (g)", "g"},
 };
 
 /* ---------------------------------------------------------------- cells */
 
 #define RIDE_ROWS (RUN_RIDE_N + 2)
-#define RIDE_COLS (2 * RUN_MODEL_MAX)
+#define RIDE_COLS (2 * RUN_MODEL_MAX + 1)
 
-/* the table's columns: the metric, each model, each gated pair's deviation (2 nmodel) */
+/* the table's columns: the metric, each model, each gated pair's deviation, the gate
+ * (2 nmodel + 1) */
 static size_t ride_ncol(const run_result *r) {
-  return 2 * r->nmodel;
+  return 2 * r->nmodel + 1;
+}
+
+/* the gate of metric i: "±0.66 % or ±1.67e-06 W" (docs/ride.md) */
+static void gate_cell(const run_ride *d, int i, char *buf, size_t n) {
+  if (d->tol_rel[i] > 0)
+    snprintf(buf, n, "±%.3g %% or ±%.3g %s", 100 * d->tol_rel[i], d->floor[i],
+             run_ride_metrics[i].unit);
+  else
+    snprintf(buf, n, "not gated");
 }
 
 static void ride_header(const run_result *r, char (*text)[64], const char **hdr) {
@@ -40,6 +50,7 @@ static void ride_header(const run_result *r, char (*text)[64], const char **hdr)
       snprintf(text[n++], 64, "deviation");
     else
       snprintf(text[n++], 64, "%s deviation", r->model[r->pair[p].test].ops->name);
+  snprintf(text[n++], 64, "gate: relative, or absolute floor");
   for (size_t k = 0; k < n; k++)
     hdr[k] = text[k];
 }
@@ -58,6 +69,7 @@ static void verdict_cells(const run_result *r, int row, char (*cell)[64]) {
   for (size_t p = 0; p + 1 < r->nmodel; p++)
     snprintf(cell[n++], 64, "%s",
              above[r->pair[p].ref] == above[r->pair[p].test] ? "same verdict" : "DIFFERENT");
+  snprintf(cell[n++], 64, "%s", r->cfg.ride.gate_verdict ? "the same verdict" : "not gated");
 }
 
 /* rows of ride_ncol cells: metric, each model, each gated pair's deviation */
@@ -72,6 +84,7 @@ static size_t ride_rows(const run_result *r, char (*cell)[64]) {
       snprintf(c[m++], 64, "%.6g", d->value[k][i]);
     for (size_t p = 0; p + 1 < r->nmodel; p++)
       snprintf(c[m++], 64, "%+.4f %%", 100 * r->pair[p].ride_dev_rel[i]);
+    gate_cell(d, i, c[m++], 64);
   }
   for (int v = 0; v < 2; v++, n++)
     verdict_cells(r, v, cell + nc * n);
@@ -118,6 +131,27 @@ static void json_deviation(report_json *j, const run_pair *q) {
   report_json_end_object(j);
 }
 
+/* each gated metric's gate: its relative tolerance and its absolute floor */
+static void json_gates(report_json *j, const run_ride *d) {
+  report_json_key(j, "gates");
+  report_json_begin_object(j);
+  report_json_kv_string(j, "rule",
+                        "|test - reference| <= max(tol_rel |reference|, abs_floor), abs_floor = "
+                        "tol_rel x perception_value, the metric of the sinusoid a person just "
+                        "perceives (ISO 2631-1 Annex C.3, 0.015 m/s^2 peak) over the span");
+  for (int i = 0; i < RUN_RIDE_N; i++) {
+    if (!(d->tol_rel[i] > 0)) continue;
+    report_json_key(j, run_ride_metrics[i].json);
+    report_json_begin_object(j);
+    report_json_kv_number(j, "tol_rel", d->tol_rel[i]);
+    report_json_kv_number(j, "abs_floor", d->floor[i]);
+    report_json_kv_number(j, "perception_value", d->perception[i]);
+    report_json_kv_string(j, "unit", run_ride_metrics[i].unit);
+    report_json_end_object(j);
+  }
+  report_json_end_object(j);
+}
+
 /* 1 when every model is on the same side of the limit (shock: of 2.5 g) */
 static int all_same(const run_result *r, const int *above) {
   for (size_t k = 1; k < r->nmodel; k++)
@@ -160,6 +194,7 @@ void run_json_ride(report_json *j, const run_result *r) {
       json_model(j, d, k);
     }
     if (r->npair) json_deviation(j, &r->pair[0]);
+    json_gates(j, d);
   }
   report_json_kv_bool(j, "same_absorbed_verdict", d->evaluated && all_same(r, d->above_limit));
   report_json_kv_bool(j, "same_shock_verdict", d->evaluated && all_same(r, d->above_shock));

@@ -275,6 +275,10 @@ static void json_criteria(report_json *j, const cmp_result *c) {
     report_json_kv_number(j, "tolerance", k->tolerance);
     report_json_kv_string(j, "unit", crit_unit(k->kind));
     report_json_kv_number(j, "margin", k->margin);
+    if (k->abs_floor > 0) { /* a ride gate's absolute floor (docs/ride.md) */
+      report_json_kv_number(j, "abs_floor", k->abs_floor);
+      report_json_kv_string(j, "abs_floor_unit", k->abs_floor_unit);
+    }
     report_json_kv_bool(j, "passed", k->pass);
     report_json_kv_string(j, "sentence", words);
     report_json_kv_string(j, "message", k->message);

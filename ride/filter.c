@@ -158,10 +158,21 @@ int ride_weighting_filter(ride_filter *f, ride_weighting w, double fs_hz, char *
 
 /* H(s) = 14.5 s (s + 44) / ((s + 63)(s^2 + 24 s + 750)) as s/(s+63) and
  * 14.5 (s + 44)/(s^2 + 24 s + 750) */
+static void absorbed_sections(ride_analog an[2]) {
+  an[0] = sec(0, 1, 0, 0, 1, 63, 63.0 / (2.0 * M_PI));
+  an[1] = sec(0, 14.5, 14.5 * 44.0, 1, 24, 750, sqrt(750.0) / (2.0 * M_PI));
+}
+
 int ride_absorbed_filter(ride_filter *f, double fs_hz, char *why, size_t whylen) {
-  ride_analog an[2] = {sec(0, 1, 0, 0, 1, 63, 63.0 / (2.0 * M_PI)),
-                       sec(0, 14.5, 14.5 * 44.0, 1, 24, 750, sqrt(750.0) / (2.0 * M_PI))};
+  ride_analog an[2];
+  absorbed_sections(an);
   return ride_filter_design(f, an, 2, fs_hz, why, whylen);
+}
+
+double ride_absorbed_mag(double f_hz) {
+  ride_analog an[2];
+  absorbed_sections(an);
+  return ride_analog_mag(an, 2, f_hz);
 }
 
 /* Butterworth, 4 poles: two sections w^2 / (s^2 + w s / Q + w^2), Q = 1 / (2 cos(k pi / 8)),

@@ -150,3 +150,35 @@ cleanup:
   free(y);
   return st;
 }
+
+/* ---------------------------------------------------------------- the perception level */
+
+/* max over f of |H|, on a logarithmic grid of 4001 points from 0.1 to 100 Hz (ratio 1.0017
+ * a point: |H|^2 within 1e-5 of its peak) */
+static double absorbed_peak_mag(void) {
+  double best = 0.0;
+  for (int i = 0; i <= 4000; i++)
+    best = fmax(best, ride_absorbed_mag(0.1 * pow(1000.0, i / 4000.0)));
+  return best;
+}
+
+void ride_perception_metrics(double duration_s, ride_metrics *m) {
+  const double A = RIDE_PERCEPTION_PEAK_M_S2, k = RIDE_K_PITCH_M_RAD;
+  memset(m, 0, sizeof *m);
+  m->duration_s = duration_s;
+  ride_axis *ax[2] = {&m->wk, &m->we};
+  for (int i = 0; i < 2; i++) {
+    double a = i ? A / k : A;
+    ax[i]->rms = ax[i]->mtvv = a / sqrt(2.0);
+    ax[i]->vdv = a * pow(3.0 * duration_s / 8.0, 0.25);
+    ax[i]->peak = a;
+    ax[i]->crest = sqrt(2.0);
+    ax[i]->mtvv_ratio = 1.0;
+    ax[i]->vdv_ratio = pow(1.5, 0.25);
+  }
+  m->we_equiv_m_s2 = A / sqrt(2.0);
+  double h = absorbed_peak_mag() * A * RIDE_FT_PER_M;
+  m->absorbed_w = 0.5 * h * h;
+  m->shock_peak_m_s2 = A;
+  m->shock_peak_g = A / RIDE_G_M_S2;
+}

@@ -50,6 +50,9 @@ enum { RIDE_OK = 0, RIDE_EINPUT = 2, RIDE_ERUN = 3 };
 #define RIDE_SHOCK_LIMIT_G 2.5    /* legacy NRMM shock limit */
 #define RIDE_G_M_S2 9.80665       /* standard gravity, for g units */
 #define RIDE_FT_PER_M 3.280839895 /* 1 / 0.3048 */
+/* ISO 2631-1:1997 Annex C.3: 50 % of alert, fit persons just detect a Wk-weighted vibration of
+ * this peak magnitude (the interquartile range about 0.01 to 0.02 m/s^2) */
+#define RIDE_PERCEPTION_PEAK_M_S2 0.015
 #define RIDE_MAX_SECTIONS 4
 #define RIDE_WHY_MAX 200
 
@@ -85,6 +88,8 @@ int ride_filter_design(ride_filter *f, const ride_analog *an, int n, double fs_h
 int ride_weighting_filter(ride_filter *f, ride_weighting w, double fs_hz, char *why, size_t whylen);
 /* Pradko-Lee absorbed-power filter H(s) on ft/s^2 (two sections) */
 int ride_absorbed_filter(ride_filter *f, double fs_hz, char *why, size_t whylen);
+/* |H(j 2 pi f)| of the continuous Pradko-Lee filter, W^(1/2) per ft/s^2 */
+double ride_absorbed_mag(double f_hz);
 /* 4-pole Butterworth low-pass at fc_hz (two sections) */
 int ride_lowpass4_filter(ride_filter *f, double fc_hz, double fs_hz, char *why, size_t whylen);
 
@@ -135,6 +140,16 @@ typedef struct ride_metrics {
  * metrics use t >= start_s, which must leave at least one second. */
 int ride_compute(const double *az_m_s2, const double *theta_ddot_rad_s2, size_t n, double dt_s,
                  double start_s, ride_metrics *m, char *why, size_t whylen);
+
+/* The metrics of the sinusoid a person just perceives (docs/ride.md, "The absolute floor of the
+ * ride gates"): a(t) = A sin(2 pi f t), A = RIDE_PERCEPTION_PEAK_M_S2 after the weighting, over
+ * duration_s, at the point and, divided by RIDE_K_PITCH_M_RAD, as the pitch acceleration:
+ *   wk.rms = wk.mtvv = A / sqrt(2), wk.vdv = A (3 T / 8)^(1/4), wk.peak = A, crest sqrt(2);
+ *   we.* the same over RIDE_K_PITCH_M_RAD (rad/s^2), we_equiv_m_s2 = A / sqrt(2);
+ *   absorbed_w = max_f |H(j 2 pi f)|^2 (A in ft/s^2)^2 / 2 (f the filter's most sensitive
+ *   frequency, 0.1 to 100 Hz); shock_peak_m_s2 = A (the 30 Hz low-pass passes it whole).
+ * The values a ride gate's absolute floor is a fraction of. */
+void ride_perception_metrics(double duration_s, ride_metrics *m);
 
 #ifdef __cplusplus
 }

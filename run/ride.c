@@ -2,7 +2,9 @@
  * from its own trace (docs/ride.md), their deviation, the ride verdicts, and the [ride] gates
  * as criteria of the run's comparison (so that they flow into the verdict and JUnit).
  *
- *   per pair: dev_rel = (M_test - M_ref) / |M_ref|, gated |dev_rel| <= [ride] *_tol_rel
+ *   per pair: dev_rel = (M_test - M_ref) / |M_ref|, gated |dev_rel| <= [ride] *_tol_rel, or
+ *   |M_test - M_ref| <= floor = *_tol_rel x M_seen, M_seen the metric of the sinusoid a person
+ *   just perceives (ISO 2631-1 Annex C.3, ride_perception_metrics; docs/ride.md)
  *   same verdict: (P_ref >= limit_w) == (P_test >= limit_w) and likewise for 2.5 g
  */
 #include "run.h"
@@ -77,8 +79,12 @@ static double metric_tol(const cfg_ride *g, int metric, const char **chan) {
   }
 }
 
+/* a criterion of res: relative deviation value against tol, and (metric >= 0) its absolute
+ * difference diff against that metric's floor: margin tol / |value|, or floor / |diff| where
+ * the floor allows more than tol |ref| */
 static int add_crit(cmp_result *res, const char *name, const char *chan, double value, double tol,
-                    int pass, const char *msg) {
+                    int pass, const char *msg, const run_ride *d, int metric, double diff,
+                    double ref) {
   cmp_criterion *k = realloc(res->crit, (res->ncrit + 1) * sizeof *k);
   if (!k) return PX_ERUN;
   res->crit = k;
@@ -90,10 +96,35 @@ static int add_crit(cmp_result *res, const char *name, const char *chan, double 
   k->value = value;
   k->tolerance = tol;
   k->margin = value != 0 ? tol / fabs(value) : INFINITY;
+  if (metric >= 0) {
+    k->abs_floor = d->floor[metric];
+    snprintf(k->abs_floor_unit, sizeof k->abs_floor_unit, "%s", run_ride_metrics[metric].unit);
+    if (!(tol * fabs(ref) >= k->abs_floor)) /* the floor allows more than the tolerance */
+      k->margin = diff != 0 ? k->abs_floor / fabs(diff) : INFINITY;
+  }
   k->pass = pass;
   snprintf(k->message, sizeof k->message, "%s", msg);
   if (!pass) res->status = PX_FAIL;
   return PX_OK;
+}
+
+/* the deviation of metric i of pair q in words, with its gate */
+static void gate_words(const run_result *r, const run_pair *q, int i, double tol, int noise,
+                       int by_floor, int pass, char *msg, size_t n) {
+  const run_ride *d = &r->ride;
+  const char *rn = r->model[q->ref].ops->name, *tn = r->model[q->test].ops->name;
+  double v = q->ride_dev_rel[i], diff = d->value[q->test][i] - d->value[q->ref][i];
+  const char *u = run_ride_metrics[i].unit;
+  char why[160] = "";
+  if (by_floor)
+    snprintf(why, sizeof why, " (a difference of %.3g %s, within the absolute floor)", diff, u);
+  else if (noise && !(fabs(v) <= tol))
+    snprintf(why, sizeof why, " (the channel differs by less than its noise floor)");
+  snprintf(msg, n,
+           "ride: %s: %s %.6g, %s %.6g, deviation %+.4g %% (tolerance %.4g %% or %.3g %s "
+           "absolute)%s: %s",
+           run_ride_metrics[i].label, rn, d->value[q->ref][i], tn, d->value[q->test][i], 100 * v,
+           100 * tol, d->floor[i], u, why, pass ? "pass" : "FAIL");
 }
 
 /* the [ride] gates of pair q onto its criteria */
@@ -105,19 +136,18 @@ static int gate_metrics(run_result *r, run_pair *q) {
     const char *chan;
     double tol = metric_tol(&r->cfg.ride, i, &chan);
     if (!(tol > 0)) continue;
-    double v = q->ride_dev_rel[i];
+    double v = q->ride_dev_rel[i], diff = d->value[b][i] - d->value[a][i];
     int noise = 0; /* the channel agrees within its noise floor at every sample */
     for (size_t c = 0; c < q->cmp.nchan; c++)
       if (!strcmp(q->cmp.chan[c].name, chan)) noise = q->cmp.chan[c].within_floor;
-    int pass = (isfinite(v) && fabs(v) <= tol) || noise;
+    int rel = isfinite(v) && fabs(v) <= tol;
+    int by_floor = !rel && isfinite(diff) && fabs(diff) <= d->floor[i];
+    int pass = rel || by_floor || noise;
     char name[32], msg[512];
     snprintf(name, sizeof name, "%.24s_rel", run_ride_metrics[i].json);
-    snprintf(
-        msg, sizeof msg, "ride: %s: %s %.6g, %s %.6g, deviation %+.4g %% (tolerance %.4g %%)%s: %s",
-        run_ride_metrics[i].label, rn, d->value[a][i], tn, d->value[b][i], 100 * v, 100 * tol,
-        noise && !(fabs(v) <= tol) ? " (the channel differs by less than its noise floor)" : "",
-        pass ? "pass" : "FAIL");
-    if (add_crit(&q->cmp, name, chan, v, tol, pass, msg)) return PX_ERUN;
+    gate_words(r, q, i, tol, noise, by_floor, pass, msg, sizeof msg);
+    if (add_crit(&q->cmp, name, chan, v, tol, pass, msg, d, i, diff, d->value[a][i]))
+      return PX_ERUN;
   }
   if (!r->cfg.ride.gate_verdict) return PX_OK;
   int differ = (d->above_limit[a] != d->above_limit[b]) + (d->above_shock[a] != d->above_shock[b]);
@@ -130,7 +160,8 @@ static int gate_metrics(run_result *r, run_pair *q) {
            d->value[a][RUN_RIDE_SHOCK], d->value[b][RUN_RIDE_SHOCK], RIDE_SHOCK_LIMIT_G,
            d->above_shock[a] ? "above" : "below", d->above_shock[b] ? "above" : "below", rn, tn,
            differ ? "the models DISAGREE" : "the same verdict");
-  return add_crit(&q->cmp, "ride_same_verdict", "az_m_s2", differ, 0.0, differ == 0, msg);
+  return add_crit(&q->cmp, "ride_same_verdict", "az_m_s2", differ, 0.0, differ == 0, msg, d, -1,
+                  0.0, 0.0);
 }
 
 /* ---------------------------------------------------------------- a run */
@@ -156,6 +187,14 @@ int run_ride_evaluate(run_result *r, px_err *err) {
       d->value[k][i] = run_ride_value(&d->m[k], i);
     d->above_limit[k] = d->m[k].absorbed_w >= d->limit_w;
     d->above_shock[k] = d->m[k].shock_above_limit;
+  }
+  ride_metrics seen; /* the sinusoid a person just perceives, over the same span */
+  ride_perception_metrics(d->m[0].duration_s, &seen);
+  for (int i = 0; i < RUN_RIDE_N; i++) {
+    const char *chan;
+    d->tol_rel[i] = metric_tol(&c->ride, i, &chan);
+    d->perception[i] = run_ride_value(&seen, i);
+    d->floor[i] = d->tol_rel[i] > 0 ? d->tol_rel[i] * d->perception[i] : 0.0;
   }
   d->same_verdict = 1;
   for (size_t p = 0; p < r->npair; p++) {

@@ -9,6 +9,7 @@ its report.json (the numbers outside readers use, which the pages must not contr
   names     no criterion is named by its identifiers ("theta_ddot_rad_s2 rms_rel"), in the
             table, the verdict or the banner; each row names its channel's symbol (θ̈, θ);
   percent   a peak, RMS, NRMSE or tube row prints measured and allowed in %, 100 x the JSON's;
+  floor     a ride gate's allowed cell also prints its absolute floor and unit, the JSON's;
             a band row in dB;
   margin    a margin column holds report.json's margin (3 significant digits);
   corr      a correlation below 1 is never printed as 1 (nor 1.000000);
@@ -104,6 +105,14 @@ def check_rows(where, header, rows, crit, bad):
         sym = {"theta_ddot_rad_s2": "θ̈", "theta_rad": "θ"}.get(c["channel"])
         if sym and not c["name"].startswith("ride_") and sym not in name:
             bad.append(f"{where}: names: row '{name}' does not name {sym}")
+        if c.get("abs_floor") is not None:  # a ride gate: "±0.66 % or ±1.67e-06 W"
+            pct, _, flo = allow.partition(" or ")
+            want = f"{c['abs_floor_unit']}"
+            if not flo.endswith(" " + want) or num(flo) is None or \
+                    abs(num(flo) - c["abs_floor"]) > 0.006 * c["abs_floor"]:
+                bad.append(f"{where}: floor: row '{name}' allows '{allow}', JSON floor "
+                           f"{c['abs_floor']} {want}")
+            allow = pct
         if c["kind"] in ("peak", "rms", "nrmse", "tube") and not c["name"].startswith("ride_same"):
             if not (meas.endswith("%") and allow.endswith("%")):
                 bad.append(f"{where}: percent: row '{name}' prints '{meas}' against '{allow}'")
