@@ -61,7 +61,7 @@ static size_t table_rows(const run_result *r[2], row_cells *rows) {
     row_cells *p = &rows[n++];
     snprintf(p->c[0], 96, "the paper: MATLAB vs MSC.ADAMS");
     snprintf(p->c[1], 96, "%s",
-             q == 0 ? "peak |theta_ddot| (rad/s^2)" : "RMS theta_ddot (rad/s^2)");
+             q == 0 ? "peak pitch acceleration |θ̈| (rad/s²)" : "RMS pitch acceleration θ̈ (rad/s²)");
     const double *v = q == 0 ? paper_peak : paper_rms;
     snprintf(p->c[2], 96, "%.2f", v[0]);
     snprintf(p->c[3], 96, "%.2f", v[1]);
@@ -81,7 +81,8 @@ static size_t table_rows(const run_result *r[2], row_cells *rows) {
         snprintf(p->c[0], 96, "pitchx %s: %s vs %s%s", x->cfg.name, x->model[pr->ref].ops->name,
                  x->model[pr->test].ops->name, k == 0 || !pr->gated ? " (information)" : "");
         snprintf(p->c[1], 96, "%s",
-                 q == 0 ? "peak |theta_ddot| (rad/s^2)" : "RMS theta_ddot (rad/s^2)");
+                 q == 0 ? "peak pitch acceleration |θ̈| (rad/s²)"
+                        : "RMS pitch acceleration θ̈ (rad/s²)");
         double a = h ? (q == 0 ? h->ref_peak_abs : h->ref_rms) : NAN;
         double o = h ? (q == 0 ? h->test_peak_abs : h->test_rms) : NAN;
         double d = h ? (q == 0 ? h->peak_rel : h->rms_rel) : NAN;
@@ -146,7 +147,7 @@ static size_t wide_rows(const run_result *r[2], wide_cells *rows) {
     const double *v = q == 0 ? paper_peak : paper_rms;
     snprintf(p->c[c++], 96, "the paper: MATLAB vs MSC.ADAMS");
     snprintf(p->c[c++], 96, "%s",
-             q == 0 ? "peak |theta_ddot| (rad/s^2)" : "RMS theta_ddot (rad/s^2)");
+             q == 0 ? "peak pitch acceleration |θ̈| (rad/s²)" : "RMS pitch acceleration θ̈ (rad/s²)");
     snprintf(p->c[c++], 96, "%.2f", v[0]);
     snprintf(p->c[c++], 96, "%.2f", v[1]);
     for (size_t m = 2; m < nm; m++)
@@ -179,7 +180,8 @@ static size_t wide_rows(const run_result *r[2], wide_cells *rows) {
       }
       snprintf(p->c[c++], 96, "pitchx %s%s", x->cfg.name, k == 0 ? " (information)" : " (gated)");
       snprintf(p->c[c++], 96, "%s",
-               q == 0 ? "peak |theta_ddot| (rad/s^2)" : "RMS theta_ddot (rad/s^2)");
+               q == 0 ? "peak pitch acceleration |θ̈| (rad/s²)"
+                      : "RMS pitch acceleration θ̈ (rad/s²)");
       for (size_t m = 0; m < nm; m++)
         snprintf(p->c[c++], 96, "%.4f", val[m]);
       for (size_t m = 1; m < nm; m++)

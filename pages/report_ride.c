@@ -10,14 +10,14 @@
 
 /* the metrics of run_ride, in enum run_ride_metric order */
 const run_ride_info run_ride_metrics[RUN_RIDE_N] = {
-    {"ride_awz_rms_m_s2", "Wk RMS a_z (m/s^2)", "m/s^2"},
-    {"ride_aw_pitch_rms_rad_s2", "We RMS theta_ddot (rad/s^2)", "rad/s^2"},
-    {"ride_aw_pitch_equiv_m_s2", "0.4 m/rad x We RMS (m/s^2)", "m/s^2"},
-    {"ride_vdv_z_m_s175", "Wk VDV a_z (m/s^1.75)", "m/s^1.75"},
-    {"ride_mtvv_z_m_s2", "Wk MTVV a_z (m/s^2)", "m/s^2"},
-    {"ride_crest_z", "Wk crest factor a_z (1)", "1"},
+    {"ride_awz_rms_m_s2", "Wk RMS of a_z (m/s²)", "m/s²"},
+    {"ride_aw_pitch_rms_rad_s2", "We RMS of θ̈ (rad/s²)", "rad/s²"},
+    {"ride_aw_pitch_equiv_m_s2", "0.4 m/rad × We RMS of θ̈ (m/s²)", "m/s²"},
+    {"ride_vdv_z_m_s175", "Wk VDV of a_z (m/s^1.75)", "m/s^1.75"},
+    {"ride_mtvv_z_m_s2", "Wk MTVV of a_z (m/s²)", "m/s²"},
+    {"ride_crest_z", "Wk crest factor of a_z (1)", "1"},
     {"ride_absorbed_power_w", "absorbed power (W)", "W"},
-    {"ride_shock_peak_g", "NRMM shock, 30 Hz peak |a_z| (g)", "g"},
+    {"ride_shock_peak_g", "NRMM shock: peak |a_z| below 30 Hz (g)", "g"},
 };
 
 /* ---------------------------------------------------------------- cells */

@@ -658,12 +658,12 @@ size_t run_summary_rows(const cmp_result *c, char (*cell)[64], const char **cell
   for (size_t k = 0; k < 4 * maxrows; k++)
     cells[k] = cell[k];
   if (!h || maxrows < 2) return 0;
-  snprintf(cell[0], 64, "peak |theta_ddot| (rad/s^2)");
+  snprintf(cell[0], 64, "peak pitch acceleration |θ̈| (rad/s²)");
   fmt(cell[1], 64, "%.4f", h->ref_peak_abs);
   fmt(cell[2], 64, "%.4f", h->test_peak_abs);
   fmt(cell[3], 64, "%+.4f %%", 100 * h->peak_rel);
   n++;
-  snprintf(cell[4], 64, "RMS theta_ddot (rad/s^2)");
+  snprintf(cell[4], 64, "RMS pitch acceleration θ̈ (rad/s²)");
   fmt(cell[5], 64, "%.4f", h->ref_rms);
   fmt(cell[6], 64, "%.4f", h->test_rms);
   fmt(cell[7], 64, "%+.4f %%", 100 * h->rms_rel);

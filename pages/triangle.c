@@ -85,8 +85,8 @@ void run_json_triangle(report_json *j, const run_result *r, const run_triangle *
 /* ---------------------------------------------------------------- report.md and report.html */
 
 const char *const run_triangle_header[RUN_TRI_COLS] = {
-    "pair (test vs reference)", "role", "theta_ddot NRMSE (%)",
-    "smallest margin (tolerance / measured)", "verdict"};
+    "pair (test vs reference)", "role", "NRMSE of θ̈ (%)", "smallest margin (tolerance / measured)",
+    "verdict"};
 
 size_t run_triangle_rows(const run_result *r, const run_triangle *t, run_triangle_cells *c) {
   for (size_t i = 0; i < t->npair; i++) {
@@ -129,7 +129,7 @@ void run_html_triangle(report_html *h, const run_result *r) {
   snprintf(buf, sizeof buf, "Triangle: %s.", t.t.sentence);
   report_html_paragraph(h, buf);
   report_html_table(h,
-                    "The triangle: every pair's theta_ddot NRMSE, smallest criterion margin and "
+                    "The triangle: every pair's NRMSE of θ̈, smallest criterion margin and "
                     "verdict (a pair agrees when it passes every criterion)",
                     RUN_TRI_COLS, run_triangle_header, c.cells, n);
 }

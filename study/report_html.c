@@ -114,8 +114,9 @@ static void html_headline(report_html *h, const study_result *r) {
     const char *what = en->is_tolerance ? "tolerance" : "step";
     if (isfinite(s->step_part_rel) && isfinite(s->model_part_rel))
       snprintf(buf, sizeof buf,
-               "Conclusion: at %s = %g %s the %s model's peak |theta''| is %.6g rad/s^2 against "
-               "the reference's %.6g, a deviation of %+.4f %%: %+.4f %% is the engine's %s "
+               "Conclusion: at %s = %g %s the %s model's peak pitch acceleration |θ̈| is %.6g "
+               "rad/s² against the reference's %.6g rad/s², a deviation of %+.4f %%: %+.4f %% is "
+               "the engine's %s "
                "error (it goes as the %s to the power %.2f) and %+.4f %% remains at %s = 0, "
                "the difference between the two models themselves.",
                en->key, en->user_value, en->unit, en->name, s->user_value, s->ref_value,
@@ -123,8 +124,9 @@ static void html_headline(report_html *h, const study_result *r) {
                100 * s->model_part_rel, en->is_tolerance ? "tol" : "h");
     else
       snprintf(buf, sizeof buf,
-               "Conclusion: at %s = %g %s the %s model's peak |theta''| is %.6g rad/s^2 against "
-               "the reference's %.6g, a deviation of %+.4f %%; it is not split into %s error "
+               "Conclusion: at %s = %g %s the %s model's peak pitch acceleration |θ̈| is %.6g "
+               "rad/s² against the reference's %.6g rad/s², a deviation of %+.4f %%; it is not "
+               "split into %s error "
                "and model difference, because its ladder is not in its asymptotic range.",
                en->key, en->user_value, en->unit, en->name, s->user_value, s->ref_value,
                100 * s->dev_user_rel, what);
@@ -262,7 +264,7 @@ static void html_split_engine(report_html *h, const study_engine *en) {
   const char *cp[2 * NS];
   for (int i = 0; i < 2; i++) {
     const study_split *s = &en->split[i];
-    snprintf(cs[i][0], 48, "%s", i == 0 ? "peak |theta''|" : "RMS theta''");
+    snprintf(cs[i][0], 48, "%s", i == 0 ? "peak |θ̈| (rad/s²)" : "RMS θ̈ (rad/s²)");
     snprintf(cs[i][1], 48, "%.6g", s->ref_value);
     snprintf(cs[i][2], 48, "%.6g", s->user_value);
     const double pct[7] = {s->dev_user_rel,      s->dev_finest_rel, s->dev_zero_rel,

@@ -17,7 +17,10 @@ its report.json (the numbers outside readers use, which the pages must not contr
             html <ul class="fail">), one item each; the compare banner names how many fail
             and each by name;
   outcome   the verdict sentences are told apart by a class and a word, not colour alone
-            (class="outcome pass" with PASS, class="outcome fail" with FAIL).
+            (class="outcome pass" with PASS, class="outcome fail" with FAIL);
+  labels    no table cell of the run's pages names a quantity by an internal label
+            (theta_ddot, theta'', |theta...|), and the run summary's rows carry their units
+            (the compare page's channel table keeps the file's column names).
 
 Exit 0 when every check holds, 1 with each failure on a line, 77 when pitchx is missing.
 """
@@ -130,7 +133,19 @@ def check_rows(where, header, rows, crit, bad):
             bad.append(f"{where}: failing: failing row '{name}' gives no reason")
 
 
-def check(dirname, bad, banner_names):
+LABEL = re.compile(r"theta_ddot|theta''|\|theta")
+
+
+def check_labels(where, tables, bad):
+    """tables: lists of rows of cell texts"""
+    for rows in tables:
+        for row in rows:
+            for cell in row:
+                if LABEL.search(cell):
+                    bad.append(f"{where}: labels: cell '{cell}' uses an internal label")
+
+
+def check(dirname, bad, banner_names, labels=False):
     rep = json.load(open(os.path.join(dirname, "report.json")))
     crit = rep["comparison"]["criteria"]
     failing = [c for c in crit if not c["passed"]]
@@ -143,6 +158,15 @@ def check(dirname, bad, banner_names):
     if IDENT.search(md.split("| criterion |")[-1]):
         bad.append(f"{dirname}/report.md: names: identifiers after the criteria table")
     page = Page(open(os.path.join(dirname, "report.html"), encoding="utf-8").read())
+    if labels:
+        check_labels(dirname + "/report.html", [[[c for c, _ in r] for r in t["rows"]]
+                                                for t in page.tables], bad)
+        check_labels(dirname + "/report.md", [[l.split("|") for l in md.splitlines()
+                                               if l.startswith("|")]], bad)
+    quantities = [r[0][0] for t in page.tables for r in t["rows"][1:]
+                  if t["rows"] and t["rows"][0] and t["rows"][0][0][0] == "quantity"]
+    if quantities and not all(q.endswith("(rad/s²)") for q in quantities):
+        bad.append(f"{dirname}/report.html: labels: summary rows {quantities} without units")
     tab = [t for t in page.tables if t["caption"] == "Criteria"]
     if not tab:
         bad.append(f"{dirname}/report.html: no Criteria table")
@@ -185,7 +209,7 @@ def main():
         print(f"criteria: pitchx compare: exit {r.returncode}, expected 1: {r.stderr[-300:]}")
         return 1
     bad = []
-    check(run, bad, False)
+    check(run, bad, False, True)
     check(cmp, bad, True)
     for b in bad:
         print("FAIL", b)
