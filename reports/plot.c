@@ -71,6 +71,53 @@ static char *replace_all(char *s, const char *from, const char *to) {
   return out;
 }
 
+/* A dashed series is drawn solid at its width plus DASH_MARK_WIDTH and given a
+ * stroke-dasharray afterwards (dash_series): PLplot's svg device writes a dashed line as one
+ * <polyline> per segment of every dash, about 160 bytes each, 1400 of them for one 10 s
+ * curve (0.2 MB); one polyline with the same 9.17 px dashes and 6.11 px gaps (what plstyl's
+ * 3 mm / 2 mm gave) draws the same curve. The mark is below what a stroke width shows. */
+#define DASH_MARK_WIDTH 1.234e-5
+#define DASH_ARRAY "9.17 6.11"
+
+static char *dash_series(char *svg, const report_plot *p) {
+  for (int s = 0; s < p->nseries && svg; s++) {
+    if (!p->series[s].dashed) continue;
+    double w = p->series[s].width > 0 ? p->series[s].width : 1.4;
+    char from[64], to[96];
+    snprintf(from, sizeof from, "stroke-width=\"%e\"", w + DASH_MARK_WIDTH);
+    snprintf(to, sizeof to, "stroke-width=\"%e\" stroke-dasharray=\"" DASH_ARRAY "\"", w);
+    svg = replace_all(svg, from, to);
+  }
+  return svg;
+}
+
+/* Every <polyline ...> on one line, without the default stroke-opacity="1.000000": PLplot
+ * writes each attribute on its own indented line (about 70 of a polyline's 160 bytes).
+ * In place (the text only shrinks). */
+static void compact_polylines(char *svg) {
+  static const char opaque[] = "stroke-opacity=\"1.000000\"";
+  const size_t no = sizeof opaque - 1;
+  char *o = svg;
+  const char *p = svg;
+  int in_tag = 0;
+  while (*p) {
+    if (!in_tag && !strncmp(p, "<polyline", 9)) in_tag = 1;
+    if (in_tag && (*p == ' ' || *p == '\n')) {
+      while (*p == ' ' || *p == '\n')
+        p++;
+      if (!strncmp(p, opaque, no)) { /* dropped; the blank after it is the next run */
+        p += no;
+        continue;
+      }
+      if (*p != '/') *o++ = ' '; /* one blank between attributes, none before the end */
+      continue;
+    }
+    if (in_tag && *p == '>') in_tag = 0;
+    *o++ = *p++;
+  }
+  *o = '\0';
+}
+
 static char *read_all(const char *path, px_err *err) {
   FILE *f = fopen(path, "rb");
   char *buf = NULL;
@@ -143,6 +190,8 @@ static char *finish_svg(char *svg, int w, int h, const double pad[4], const repo
   char clip[80];
   snprintf(clip, sizeof clip, "%s-clip", id);
   if (!(svg = replace_all(svg, "text-clipping", clip))) goto oom;
+  if (!(svg = dash_series(svg, p))) goto oom;
+  compact_polylines(svg);
 
   /* attributes after "<svg": class, role, aria-label (title escaped for an attribute) */
   char attrs[600];
@@ -434,14 +483,13 @@ static void draw_labels(const report_plot *p, int h, const double pad[4], double
 /* the lines, dashed where asked, and a filled diamond (4 px from its centre) at each point of a
  * series drawn with points; px_x, px_y: pixels per plot unit */
 static void draw_lines(const report_plot *p, const prepared *ser, double px_x, double px_y) {
-  PLINT mark = 3000, space = 2000;
   for (int s = 0; s < p->nseries; s++) {
     if (ser[s].n == 0) continue;
     plcol0(PLOT_COL_SERIES + s);
-    plwidth(p->series[s].width > 0 ? p->series[s].width : 1.4);
-    if (p->series[s].dashed) plstyl(1, &mark, &space);
+    double w = p->series[s].width > 0 ? p->series[s].width : 1.4;
+    /* a dashed series solid, marked by its width for dash_series */
+    plwidth(p->series[s].dashed ? w + DASH_MARK_WIDTH : w);
     if (!(p->nolines >> s & 1)) plline((PLINT)ser[s].n, ser[s].x, ser[s].y);
-    plstyl(0, NULL, NULL);
     for (size_t i = 0; (p->points >> s & 1) && i < ser[s].n; i++) {
       double x = ser[s].x[i], y = ser[s].y[i], dx = 4 / px_x, dy = 4 / px_y;
       PLFLT xs[4] = {x - dx, x, x + dx, x}, ys[4] = {y, y + dy, y, y - dy};

@@ -36,3 +36,12 @@ if(TARGET pitchx)
       ${CMAKE_CURRENT_BINARY_DIR}/criteria-pages)
   set_tests_properties(e2e_criteria PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 endif()
+# report.html of a 10 s run: at most 1 MB (2.18 MB with a <polyline> per dash), and its curves
+# keep the true peak and the worst difference exactly (tests/e2e/size.py)
+if(TARGET pitchx)
+  add_test(NAME e2e_report_size
+    COMMAND sh -c "command -v python3 >/dev/null 2>&1 || exit 77; exec python3 \"$@\"" sh
+      ${CMAKE_CURRENT_SOURCE_DIR}/size.py $<TARGET_FILE:pitchx>
+      ${CMAKE_CURRENT_BINARY_DIR}/size-pages)
+  set_tests_properties(e2e_report_size PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+endif()
