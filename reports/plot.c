@@ -490,6 +490,7 @@ static void draw_lines(const report_plot *p, const prepared *ser, double px_x, d
     /* a dashed series solid, marked by its width for dash_series */
     plwidth(p->series[s].dashed ? w + DASH_MARK_WIDTH : w);
     if (!(p->nolines >> s & 1)) plline((PLINT)ser[s].n, ser[s].x, ser[s].y);
+    plwidth(w); /* nothing drawn after it carries the mark */
     for (size_t i = 0; (p->points >> s & 1) && i < ser[s].n; i++) {
       double x = ser[s].x[i], y = ser[s].y[i], dx = 4 / px_x, dy = 4 / px_y;
       PLFLT xs[4] = {x - dx, x, x + dx, x}, ys[4] = {y, y + dy, y, y - dy};
