@@ -193,6 +193,20 @@ int run_write_reports(const run_result *r, const char *dir, int deterministic, p
 int run_write_failure(const char *dir, const char *command, const char *name, const char *source,
                       const px_err *why, int det, px_err *err);
 
+/* report.json's arrays of the pairs after the first (more than two models: report.json's
+ * "more_comparisons" and ride "more_pairs", a sweep case's "more_pairs"): under `key`, an
+ * object per pair p >= 1 with "reference", "test" and "gated", then what members(j, r, q)
+ * writes into it. */
+struct report_json;
+typedef void (*run_pair_members)(struct report_json *j, const run_result *r, const run_pair *q);
+void run_json_more_pairs(struct report_json *j, const char *key, const run_result *r,
+                         run_pair_members members);
+
+/* A model's solver counts as members of an open object, each key prefix + name: steps,
+ * rhs_evals, jac_evals, err_fails, conv_fails, root_events, restarts (-1: the model has none;
+ * st NULL: every count -1). report.json's "stats" of each model, a sweep case's "stats". */
+void run_json_stat_counts(struct report_json *j, const char *prefix, const run_stats *st);
+
 /* The ride metrics of r, both models and their deviation, and the ride verdict, on f. */
 void run_print_ride(FILE *f, const run_result *r);
 

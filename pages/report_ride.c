@@ -159,21 +159,11 @@ static int all_same(const run_result *r, const int *above) {
   return 1;
 }
 
-/* the pairs after the first (only with more than two models): their deviations */
-static void json_more_pairs(report_json *j, const run_result *r) {
-  report_json_key(j, "more_pairs");
-  report_json_begin_array(j);
-  for (size_t p = 1; p < r->npair; p++) {
-    const run_pair *q = &r->pair[p];
-    report_json_begin_object(j);
-    report_json_kv_string(j, "reference", r->model[q->ref].ops->name);
-    report_json_kv_string(j, "test", r->model[q->test].ops->name);
-    report_json_kv_bool(j, "gated", q->gated);
-    json_deviation(j, q);
-    report_json_kv_bool(j, "same_verdict", q->ride_same_verdict);
-    report_json_end_object(j);
-  }
-  report_json_end_array(j);
+/* a pair after the first (only with more than two models): its deviations and verdict */
+static void pair_members(report_json *j, const run_result *r, const run_pair *q) {
+  (void)r;
+  json_deviation(j, q);
+  report_json_kv_bool(j, "same_verdict", q->ride_same_verdict);
 }
 
 void run_json_ride(report_json *j, const run_result *r) {
@@ -199,7 +189,7 @@ void run_json_ride(report_json *j, const run_result *r) {
   report_json_kv_bool(j, "same_absorbed_verdict", d->evaluated && all_same(r, d->above_limit));
   report_json_kv_bool(j, "same_shock_verdict", d->evaluated && all_same(r, d->above_shock));
   report_json_kv_bool(j, "same_verdict", d->evaluated && d->same_verdict);
-  if (d->evaluated && r->npair > 1) json_more_pairs(j, r);
+  if (d->evaluated && r->npair > 1) run_json_more_pairs(j, "more_pairs", r, pair_members);
   report_json_end_object(j);
 }
 

@@ -86,17 +86,43 @@ static void visit_resolved(void *user, const char *section, const char *key, con
 
 /* uni: a unilateral tyre, where kt (Y - z1) < 0 is lift-off, never a force: the tyre's force
  * stays >= 0, and the rows are reported as the lift-off fraction and the largest gap */
+void run_json_stat_counts(report_json *j, const char *prefix, const run_stats *st) {
+  static const char *const names[7] = {"steps",      "rhs_evals",   "jac_evals", "err_fails",
+                                       "conv_fails", "root_events", "restarts"};
+  long v[7] = {-1, -1, -1, -1, -1, -1, -1};
+  if (st) {
+    const long w[7] = {st->steps,      st->rhs_evals,   st->jac_evals, st->err_fails,
+                       st->conv_fails, st->root_events, st->restarts};
+    memcpy(v, w, sizeof v);
+  }
+  for (int i = 0; i < 7; i++) {
+    char key[96];
+    snprintf(key, sizeof key, "%.60s%s", prefix, names[i]);
+    report_json_kv_int(j, key, v[i]);
+  }
+}
+
+void run_json_more_pairs(report_json *j, const char *key, const run_result *r,
+                         run_pair_members members) {
+  report_json_key(j, key);
+  report_json_begin_array(j);
+  for (size_t p = 1; p < r->npair; p++) {
+    const run_pair *q = &r->pair[p];
+    report_json_begin_object(j);
+    report_json_kv_string(j, "reference", r->model[q->ref].ops->name);
+    report_json_kv_string(j, "test", r->model[q->test].ops->name);
+    report_json_kv_bool(j, "gated", q->gated);
+    members(j, r, q);
+    report_json_end_object(j);
+  }
+  report_json_end_array(j);
+}
+
 static void json_stats(report_json *j, const char *method, const run_stats *st, size_t rows,
                        int det, int uni, double kt) {
   report_json_begin_object(j);
   report_json_kv_string(j, "method", method);
-  report_json_kv_int(j, "steps", st->steps);
-  report_json_kv_int(j, "rhs_evals", st->rhs_evals);
-  report_json_kv_int(j, "jac_evals", st->jac_evals);
-  report_json_kv_int(j, "err_fails", st->err_fails);
-  report_json_kv_int(j, "conv_fails", st->conv_fails);
-  report_json_kv_int(j, "root_events", st->root_events);
-  report_json_kv_int(j, "restarts", st->restarts);
+  run_json_stat_counts(j, "", st);
   if (st->rejected >= 0) { /* an engine with an adaptive step ([mbd] step = adaptive) */
     report_json_kv_int(j, "rejected_steps", st->rejected);
     report_json_kv_number(j, "step_min_s", st->step_min_s);
@@ -433,21 +459,15 @@ static void json_models(report_json *j, const run_result *r) {
   report_json_end_array(j);
 }
 
+static void comparison_members(report_json *j, const run_result *r, const run_pair *q) {
+  (void)r;
+  report_json_key(j, "comparison");
+  run_json_comparison(j, &q->cmp);
+}
+
 /* "more_comparisons" (with more than two models): every pair after the first */
 void run_json_more_comparisons(report_json *j, const run_result *r) {
-  report_json_key(j, "more_comparisons");
-  report_json_begin_array(j);
-  for (size_t p = 1; p < r->npair; p++) {
-    const run_pair *q = &r->pair[p];
-    report_json_begin_object(j);
-    report_json_kv_string(j, "reference", r->model[q->ref].ops->name);
-    report_json_kv_string(j, "test", r->model[q->test].ops->name);
-    report_json_kv_bool(j, "gated", q->gated);
-    report_json_key(j, "comparison");
-    run_json_comparison(j, &q->cmp);
-    report_json_end_object(j);
-  }
-  report_json_end_array(j);
+  run_json_more_pairs(j, "more_comparisons", r, comparison_members);
 }
 
 /* the members of one reading's report, inside an open object */

@@ -91,37 +91,24 @@ static void case_json_criteria(report_json *j, const cmp_result *res) {
   report_json_end_array(j);
 }
 
-/* with more than two models: every pair after the first, with its criteria */
-static void case_json_more_pairs(report_json *j, const run_result *r) {
-  report_json_key(j, "more_pairs");
-  report_json_begin_array(j);
-  for (size_t p = 1; p < r->npair; p++) {
-    const run_pair *q = &r->pair[p];
-    report_json_begin_object(j);
-    report_json_kv_string(j, "reference", r->model[q->ref].ops->name);
-    report_json_kv_string(j, "test", r->model[q->test].ops->name);
-    report_json_kv_bool(j, "gated", q->gated);
-    report_json_kv_string(j, "verdict", q->cmp.status == PX_OK ? "pass" : "fail");
-    report_json_key(j, "criteria");
-    case_json_criteria(j, &q->cmp);
-    report_json_end_object(j);
-  }
-  report_json_end_array(j);
+/* with more than two models: a pair after the first, with its criteria */
+static void pair_members(report_json *j, const run_result *r, const run_pair *q) {
+  (void)r;
+  report_json_kv_string(j, "verdict", q->cmp.status == PX_OK ? "pass" : "fail");
+  report_json_key(j, "criteria");
+  case_json_criteria(j, &q->cmp);
 }
 
+static void case_json_more_pairs(report_json *j, const run_result *r) {
+  run_json_more_pairs(j, "more_pairs", r, pair_members);
+}
+
+/* sweep_stat_names: the reference's seven counts (run_json_stat_counts), then ode_steps */
 static void case_json_stats(report_json *j, const case_out *c) {
-  const run_stats *a = c->r ? &c->r->model[0].st : NULL;
-  const run_stats *o = c->r ? &c->r->model[1].st : NULL;
-  long v[SWEEP_NSTAT] = {-1, -1, -1, -1, -1, -1, -1, -1};
-  if (a) {
-    long w[SWEEP_NSTAT] = {a->steps,      a->rhs_evals,   a->jac_evals, a->err_fails,
-                           a->conv_fails, a->root_events, a->restarts,  o->steps};
-    memcpy(v, w, sizeof v);
-  }
   report_json_key(j, "stats");
   report_json_begin_object(j);
-  for (int i = 0; i < SWEEP_NSTAT; i++)
-    report_json_kv_int(j, sweep_stat_names[i], v[i]);
+  run_json_stat_counts(j, "analytic_", c->r ? &c->r->model[0].st : NULL);
+  report_json_kv_int(j, sweep_stat_names[SWEEP_NSTAT - 1], c->r ? c->r->model[1].st.steps : -1);
   for (size_t m = 2; c->r && m < c->r->nmodel; m++) { /* every further model's, by its name */
     char key[96];
     snprintf(key, sizeof key, "%.40s_steps", c->r->model[m].ops->name);
