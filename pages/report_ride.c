@@ -249,6 +249,17 @@ static void sides(const run_result *r, const int *above, char *buf, size_t n) {
                              above[k] ? "above" : "below");
 }
 
+/* s followed by blanks to `cols` columns on a terminal: UTF-8 continuation bytes and the
+ * combining marks U+0300..U+036F (the dots of θ̈) take none */
+static size_t pad_label(char *buf, size_t n, const char *s, size_t cols) {
+  size_t w = 0, u = (size_t)snprintf(buf, n, "%s", s);
+  for (const unsigned char *p = (const unsigned char *)s; *p; p++)
+    w += (*p & 0xC0) != 0x80 && !(*p == 0xCC || (*p == 0xCD && p[1] <= 0xAF));
+  while (w++ < cols && u + 1 < n)
+    buf[u++] = ' ', buf[u] = '\0';
+  return u < n ? u : n - 1;
+}
+
 void run_print_ride(FILE *f, const run_result *r) {
   const run_ride *d = &r->ride;
   if (!d->evaluated) {
@@ -268,7 +279,8 @@ void run_print_ride(FILE *f, const run_result *r) {
              d->windowed ? " (the [compare] window)" : "");
   fprintf(f, "pitchx: ride at x = %.4g m, %s (%sdeviation):\n", d->point_x_m, span, line);
   for (int i = 0; i < RUN_RIDE_N; i++) {
-    u = (size_t)snprintf(line, sizeof line, "pitchx:   %-34s", run_ride_metrics[i].label);
+    u = (size_t)snprintf(line, sizeof line, "pitchx:   ");
+    u += pad_label(line + u, sizeof line - u, run_ride_metrics[i].label, 40);
     for (size_t k = 0; k < r->nmodel && u < sizeof line; k++)
       u += (size_t)snprintf(line + u, sizeof line - u, " %12.6g", d->value[k][i]);
     for (size_t p = 0; p + 1 < r->nmodel && u < sizeof line; p++)
