@@ -47,6 +47,7 @@ enum run_ride_metric {
 typedef struct run_ride_info {
   const char *json;  /* the report.json field stem, unit in the name */
   const char *label; /* for people, unit in it */
+  const char *unit;  /* the metric's unit alone, for a gate's absolute floor */
 } run_ride_info;
 extern const run_ride_info run_ride_metrics[RUN_RIDE_N];
 
@@ -66,6 +67,12 @@ typedef struct run_ride {
   int above_limit[RUN_MODEL_MAX]; /* absorbed power >= limit_w */
   int above_shock[RUN_MODEL_MAX]; /* shock >= 2.5 g */
   int same_verdict;               /* every model on the same side of limit_w and of 2.5 g */
+  /* each metric's gate (run/ride.c, docs/ride.md "The absolute floor of the ride gates"):
+   * |M_test - M_ref| <= max(tol_rel |M_ref|, floor); floor = tol_rel x perception, the metric
+   * of the sinusoid a person just perceives (ride_perception_metrics) over the span */
+  double tol_rel[RUN_RIDE_N];    /* the [ride] *_tol_rel (0: not gated) */
+  double perception[RUN_RIDE_N]; /* the metric at the perception level, its unit */
+  double floor[RUN_RIDE_N];      /* the absolute floor, its unit (0: not gated) */
 } run_ride;
 
 /* ---------------------------------------------------------------- ride-limiting speed */
@@ -185,6 +192,20 @@ int run_write_reports(const run_result *r, const char *dir, int deterministic, p
  * for a run that could not complete, into dir. */
 int run_write_failure(const char *dir, const char *command, const char *name, const char *source,
                       const px_err *why, int det, px_err *err);
+
+/* report.json's arrays of the pairs after the first (more than two models: report.json's
+ * "more_comparisons" and ride "more_pairs", a sweep case's "more_pairs"): under `key`, an
+ * object per pair p >= 1 with "reference", "test" and "gated", then what members(j, r, q)
+ * writes into it. */
+struct report_json;
+typedef void (*run_pair_members)(struct report_json *j, const run_result *r, const run_pair *q);
+void run_json_more_pairs(struct report_json *j, const char *key, const run_result *r,
+                         run_pair_members members);
+
+/* A model's solver counts as members of an open object, each key prefix + name: steps,
+ * rhs_evals, jac_evals, err_fails, conv_fails, root_events, restarts (-1: the model has none;
+ * st NULL: every count -1). report.json's "stats" of each model, a sweep case's "stats". */
+void run_json_stat_counts(struct report_json *j, const char *prefix, const run_stats *st);
 
 /* The ride metrics of r, both models and their deviation, and the ride verdict, on f. */
 void run_print_ride(FILE *f, const run_result *r);

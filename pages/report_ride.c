@@ -10,24 +10,34 @@
 
 /* the metrics of run_ride, in enum run_ride_metric order */
 const run_ride_info run_ride_metrics[RUN_RIDE_N] = {
-    {"ride_awz_rms_m_s2", "Wk RMS a_z (m/s^2)"},
-    {"ride_aw_pitch_rms_rad_s2", "We RMS theta_ddot (rad/s^2)"},
-    {"ride_aw_pitch_equiv_m_s2", "0.4 m/rad x We RMS (m/s^2)"},
-    {"ride_vdv_z_m_s175", "Wk VDV a_z (m/s^1.75)"},
-    {"ride_mtvv_z_m_s2", "Wk MTVV a_z (m/s^2)"},
-    {"ride_crest_z", "Wk crest factor a_z (1)"},
-    {"ride_absorbed_power_w", "absorbed power (W)"},
-    {"ride_shock_peak_g", "NRMM shock, 30 Hz peak |a_z| (g)"},
+    {"ride_awz_rms_m_s2", "Wk RMS of a_z (m/s²)", "m/s²"},
+    {"ride_aw_pitch_rms_rad_s2", "We RMS of θ̈ (rad/s²)", "rad/s²"},
+    {"ride_aw_pitch_equiv_m_s2", "0.4 m/rad × We RMS of θ̈ (m/s²)", "m/s²"},
+    {"ride_vdv_z_m_s175", "Wk VDV of a_z (m/s^1.75)", "m/s^1.75"},
+    {"ride_mtvv_z_m_s2", "Wk MTVV of a_z (m/s²)", "m/s²"},
+    {"ride_crest_z", "Wk crest factor of a_z (1)", "1"},
+    {"ride_absorbed_power_w", "absorbed power (W)", "W"},
+    {"ride_shock_peak_g", "NRMM shock: peak |a_z| below 30 Hz (g)", "g"},
 };
 
 /* ---------------------------------------------------------------- cells */
 
 #define RIDE_ROWS (RUN_RIDE_N + 2)
-#define RIDE_COLS (2 * RUN_MODEL_MAX)
+#define RIDE_COLS (2 * RUN_MODEL_MAX + 1)
 
-/* the table's columns: the metric, each model, each gated pair's deviation (2 nmodel) */
+/* the table's columns: the metric, each model, each gated pair's deviation, the gate
+ * (2 nmodel + 1) */
 static size_t ride_ncol(const run_result *r) {
-  return 2 * r->nmodel;
+  return 2 * r->nmodel + 1;
+}
+
+/* the gate of metric i: "±0.66 % or ±1.67e-06 W" (docs/ride.md) */
+static void gate_cell(const run_ride *d, int i, char *buf, size_t n) {
+  if (d->tol_rel[i] > 0)
+    snprintf(buf, n, "±%.3g %% or ±%.3g %s", 100 * d->tol_rel[i], d->floor[i],
+             run_ride_metrics[i].unit);
+  else
+    snprintf(buf, n, "not gated");
 }
 
 static void ride_header(const run_result *r, char (*text)[64], const char **hdr) {
@@ -40,6 +50,7 @@ static void ride_header(const run_result *r, char (*text)[64], const char **hdr)
       snprintf(text[n++], 64, "deviation");
     else
       snprintf(text[n++], 64, "%s deviation", r->model[r->pair[p].test].ops->name);
+  snprintf(text[n++], 64, "gate: relative, or absolute floor");
   for (size_t k = 0; k < n; k++)
     hdr[k] = text[k];
 }
@@ -58,6 +69,7 @@ static void verdict_cells(const run_result *r, int row, char (*cell)[64]) {
   for (size_t p = 0; p + 1 < r->nmodel; p++)
     snprintf(cell[n++], 64, "%s",
              above[r->pair[p].ref] == above[r->pair[p].test] ? "same verdict" : "DIFFERENT");
+  snprintf(cell[n++], 64, "%s", r->cfg.ride.gate_verdict ? "the same verdict" : "not gated");
 }
 
 /* rows of ride_ncol cells: metric, each model, each gated pair's deviation */
@@ -72,6 +84,7 @@ static size_t ride_rows(const run_result *r, char (*cell)[64]) {
       snprintf(c[m++], 64, "%.6g", d->value[k][i]);
     for (size_t p = 0; p + 1 < r->nmodel; p++)
       snprintf(c[m++], 64, "%+.4f %%", 100 * r->pair[p].ride_dev_rel[i]);
+    gate_cell(d, i, c[m++], 64);
   }
   for (int v = 0; v < 2; v++, n++)
     verdict_cells(r, v, cell + nc * n);
@@ -118,6 +131,27 @@ static void json_deviation(report_json *j, const run_pair *q) {
   report_json_end_object(j);
 }
 
+/* each gated metric's gate: its relative tolerance and its absolute floor */
+static void json_gates(report_json *j, const run_ride *d) {
+  report_json_key(j, "gates");
+  report_json_begin_object(j);
+  report_json_kv_string(j, "rule",
+                        "|test - reference| <= max(tol_rel |reference|, abs_floor), abs_floor = "
+                        "tol_rel x perception_value, the metric of the sinusoid a person just "
+                        "perceives (ISO 2631-1 Annex C.3, 0.015 m/s^2 peak) over the span");
+  for (int i = 0; i < RUN_RIDE_N; i++) {
+    if (!(d->tol_rel[i] > 0)) continue;
+    report_json_key(j, run_ride_metrics[i].json);
+    report_json_begin_object(j);
+    report_json_kv_number(j, "tol_rel", d->tol_rel[i]);
+    report_json_kv_number(j, "abs_floor", d->floor[i]);
+    report_json_kv_number(j, "perception_value", d->perception[i]);
+    report_json_kv_string(j, "unit", run_ride_metrics[i].unit);
+    report_json_end_object(j);
+  }
+  report_json_end_object(j);
+}
+
 /* 1 when every model is on the same side of the limit (shock: of 2.5 g) */
 static int all_same(const run_result *r, const int *above) {
   for (size_t k = 1; k < r->nmodel; k++)
@@ -125,21 +159,11 @@ static int all_same(const run_result *r, const int *above) {
   return 1;
 }
 
-/* the pairs after the first (only with more than two models): their deviations */
-static void json_more_pairs(report_json *j, const run_result *r) {
-  report_json_key(j, "more_pairs");
-  report_json_begin_array(j);
-  for (size_t p = 1; p < r->npair; p++) {
-    const run_pair *q = &r->pair[p];
-    report_json_begin_object(j);
-    report_json_kv_string(j, "reference", r->model[q->ref].ops->name);
-    report_json_kv_string(j, "test", r->model[q->test].ops->name);
-    report_json_kv_bool(j, "gated", q->gated);
-    json_deviation(j, q);
-    report_json_kv_bool(j, "same_verdict", q->ride_same_verdict);
-    report_json_end_object(j);
-  }
-  report_json_end_array(j);
+/* a pair after the first (only with more than two models): its deviations and verdict */
+static void pair_members(report_json *j, const run_result *r, const run_pair *q) {
+  (void)r;
+  json_deviation(j, q);
+  report_json_kv_bool(j, "same_verdict", q->ride_same_verdict);
 }
 
 void run_json_ride(report_json *j, const run_result *r) {
@@ -160,11 +184,12 @@ void run_json_ride(report_json *j, const run_result *r) {
       json_model(j, d, k);
     }
     if (r->npair) json_deviation(j, &r->pair[0]);
+    json_gates(j, d);
   }
   report_json_kv_bool(j, "same_absorbed_verdict", d->evaluated && all_same(r, d->above_limit));
   report_json_kv_bool(j, "same_shock_verdict", d->evaluated && all_same(r, d->above_shock));
   report_json_kv_bool(j, "same_verdict", d->evaluated && d->same_verdict);
-  if (d->evaluated && r->npair > 1) json_more_pairs(j, r);
+  if (d->evaluated && r->npair > 1) run_json_more_pairs(j, "more_pairs", r, pair_members);
   report_json_end_object(j);
 }
 
@@ -224,6 +249,17 @@ static void sides(const run_result *r, const int *above, char *buf, size_t n) {
                              above[k] ? "above" : "below");
 }
 
+/* s followed by blanks to `cols` columns on a terminal: UTF-8 continuation bytes and the
+ * combining marks U+0300..U+036F (the dots of θ̈) take none */
+static size_t pad_label(char *buf, size_t n, const char *s, size_t cols) {
+  size_t w = 0, u = (size_t)snprintf(buf, n, "%s", s);
+  for (const unsigned char *p = (const unsigned char *)s; *p; p++)
+    w += (*p & 0xC0) != 0x80 && !(*p == 0xCC || (*p == 0xCD && p[1] <= 0xAF));
+  while (w++ < cols && u + 1 < n)
+    buf[u++] = ' ', buf[u] = '\0';
+  return u < n ? u : n - 1;
+}
+
 void run_print_ride(FILE *f, const run_result *r) {
   const run_ride *d = &r->ride;
   if (!d->evaluated) {
@@ -243,7 +279,8 @@ void run_print_ride(FILE *f, const run_result *r) {
              d->windowed ? " (the [compare] window)" : "");
   fprintf(f, "pitchx: ride at x = %.4g m, %s (%sdeviation):\n", d->point_x_m, span, line);
   for (int i = 0; i < RUN_RIDE_N; i++) {
-    u = (size_t)snprintf(line, sizeof line, "pitchx:   %-34s", run_ride_metrics[i].label);
+    u = (size_t)snprintf(line, sizeof line, "pitchx:   ");
+    u += pad_label(line + u, sizeof line - u, run_ride_metrics[i].label, 40);
     for (size_t k = 0; k < r->nmodel && u < sizeof line; k++)
       u += (size_t)snprintf(line + u, sizeof line - u, " %12.6g", d->value[k][i]);
     for (size_t p = 0; p + 1 < r->nmodel && u < sizeof line; p++)

@@ -86,17 +86,43 @@ static void visit_resolved(void *user, const char *section, const char *key, con
 
 /* uni: a unilateral tyre, where kt (Y - z1) < 0 is lift-off, never a force: the tyre's force
  * stays >= 0, and the rows are reported as the lift-off fraction and the largest gap */
+void run_json_stat_counts(report_json *j, const char *prefix, const run_stats *st) {
+  static const char *const names[7] = {"steps",      "rhs_evals",   "jac_evals", "err_fails",
+                                       "conv_fails", "root_events", "restarts"};
+  long v[7] = {-1, -1, -1, -1, -1, -1, -1};
+  if (st) {
+    const long w[7] = {st->steps,      st->rhs_evals,   st->jac_evals, st->err_fails,
+                       st->conv_fails, st->root_events, st->restarts};
+    memcpy(v, w, sizeof v);
+  }
+  for (int i = 0; i < 7; i++) {
+    char key[96];
+    snprintf(key, sizeof key, "%.60s%s", prefix, names[i]);
+    report_json_kv_int(j, key, v[i]);
+  }
+}
+
+void run_json_more_pairs(report_json *j, const char *key, const run_result *r,
+                         run_pair_members members) {
+  report_json_key(j, key);
+  report_json_begin_array(j);
+  for (size_t p = 1; p < r->npair; p++) {
+    const run_pair *q = &r->pair[p];
+    report_json_begin_object(j);
+    report_json_kv_string(j, "reference", r->model[q->ref].ops->name);
+    report_json_kv_string(j, "test", r->model[q->test].ops->name);
+    report_json_kv_bool(j, "gated", q->gated);
+    members(j, r, q);
+    report_json_end_object(j);
+  }
+  report_json_end_array(j);
+}
+
 static void json_stats(report_json *j, const char *method, const run_stats *st, size_t rows,
                        int det, int uni, double kt) {
   report_json_begin_object(j);
   report_json_kv_string(j, "method", method);
-  report_json_kv_int(j, "steps", st->steps);
-  report_json_kv_int(j, "rhs_evals", st->rhs_evals);
-  report_json_kv_int(j, "jac_evals", st->jac_evals);
-  report_json_kv_int(j, "err_fails", st->err_fails);
-  report_json_kv_int(j, "conv_fails", st->conv_fails);
-  report_json_kv_int(j, "root_events", st->root_events);
-  report_json_kv_int(j, "restarts", st->restarts);
+  run_json_stat_counts(j, "", st);
   if (st->rejected >= 0) { /* an engine with an adaptive step ([mbd] step = adaptive) */
     report_json_kv_int(j, "rejected_steps", st->rejected);
     report_json_kv_number(j, "step_min_s", st->step_min_s);
@@ -275,6 +301,10 @@ static void json_criteria(report_json *j, const cmp_result *c) {
     report_json_kv_number(j, "tolerance", k->tolerance);
     report_json_kv_string(j, "unit", crit_unit(k->kind));
     report_json_kv_number(j, "margin", k->margin);
+    if (k->abs_floor > 0) { /* a ride gate's absolute floor (docs/ride.md) */
+      report_json_kv_number(j, "abs_floor", k->abs_floor);
+      report_json_kv_string(j, "abs_floor_unit", k->abs_floor_unit);
+    }
     report_json_kv_bool(j, "passed", k->pass);
     report_json_kv_string(j, "sentence", words);
     report_json_kv_string(j, "message", k->message);
@@ -429,21 +459,15 @@ static void json_models(report_json *j, const run_result *r) {
   report_json_end_array(j);
 }
 
+static void comparison_members(report_json *j, const run_result *r, const run_pair *q) {
+  (void)r;
+  report_json_key(j, "comparison");
+  run_json_comparison(j, &q->cmp);
+}
+
 /* "more_comparisons" (with more than two models): every pair after the first */
 void run_json_more_comparisons(report_json *j, const run_result *r) {
-  report_json_key(j, "more_comparisons");
-  report_json_begin_array(j);
-  for (size_t p = 1; p < r->npair; p++) {
-    const run_pair *q = &r->pair[p];
-    report_json_begin_object(j);
-    report_json_kv_string(j, "reference", r->model[q->ref].ops->name);
-    report_json_kv_string(j, "test", r->model[q->test].ops->name);
-    report_json_kv_bool(j, "gated", q->gated);
-    report_json_key(j, "comparison");
-    run_json_comparison(j, &q->cmp);
-    report_json_end_object(j);
-  }
-  report_json_end_array(j);
+  run_json_more_pairs(j, "more_comparisons", r, comparison_members);
 }
 
 /* the members of one reading's report, inside an open object */
@@ -654,12 +678,12 @@ size_t run_summary_rows(const cmp_result *c, char (*cell)[64], const char **cell
   for (size_t k = 0; k < 4 * maxrows; k++)
     cells[k] = cell[k];
   if (!h || maxrows < 2) return 0;
-  snprintf(cell[0], 64, "peak |theta_ddot| (rad/s^2)");
+  snprintf(cell[0], 64, "peak pitch acceleration |θ̈| (rad/s²)");
   fmt(cell[1], 64, "%.4f", h->ref_peak_abs);
   fmt(cell[2], 64, "%.4f", h->test_peak_abs);
   fmt(cell[3], 64, "%+.4f %%", 100 * h->peak_rel);
   n++;
-  snprintf(cell[4], 64, "RMS theta_ddot (rad/s^2)");
+  snprintf(cell[4], 64, "RMS pitch acceleration θ̈ (rad/s²)");
   fmt(cell[5], 64, "%.4f", h->ref_rms);
   fmt(cell[6], 64, "%.4f", h->test_rms);
   fmt(cell[7], 64, "%+.4f %%", 100 * h->rms_rel);
