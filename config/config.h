@@ -80,9 +80,9 @@ typedef struct cfg_station {
   double ct;           /* torsion bar damping, N m s/rad, >= 0 */
 } cfg_station;
 
-/* An external load on the hull. No engine applies one yet: cfg_check_vehicle refuses every
- * load (an unknown kind as unknown, a known kind as not yet applied), so nload is 0 in every
- * config that runs. The fields are the ones each kind needs. */
+/* An external load on the hull. A recoil pulse ([recoil], docs/config.md) is applied by every
+ * engine; a kind no engine applies yet is refused by cfg_check_vehicle_shape (an unknown kind
+ * as unknown, a known kind as not yet applied). The fields are the ones each kind needs. */
 typedef enum cfg_load_kind {
   CFG_LOAD_RECOIL_PULSE = 1, /* a gun's recoil: a force pulse along the bore */
   CFG_LOAD_CRANE_PAYLOAD = 2 /* a crane's payload: a mass hung from a point of the hull */
@@ -90,14 +90,19 @@ typedef enum cfg_load_kind {
 
 typedef struct cfg_ext_load {
   cfg_load_kind kind;
-  double x_m; /* where it acts along the hull from the hinge O, m */
+  double x_m; /* where it acts along the hull from the hinge O, m (recoil: the trunnion) */
   double z_m; /* and its height above the body line, m */
   union {
+    /* [recoil] (docs/config.md, docs/model.md "Weapon recoil"); the pulse F_R(t) is
+       vehicle_recoil_force: 0 before fire_time_s, a linear rise to peak_force_N over rise_s,
+       held to fire_time_s + duration_s, then 0; it acts at (x_m, z_m) along the bore,
+       rearward: F = -F_R (cos(elevation + theta), sin(elevation + theta)) in the world */
     struct {
-      double peak_N;     /* peak force, N, along the bore (towards -x at elevation 0) */
-      double elev_rad;   /* bore elevation above the body line, rad */
-      double start_s;    /* time of the shot after settlement, s */
-      double duration_s; /* pulse length, s */
+      double fire_time_s;   /* the shot, s from the run's t = 0 (after settlement), >= 0 */
+      double rise_s;        /* the linear rise to the peak, s, in (0, duration_s] */
+      double duration_s;    /* from the shot to the drop to 0, s, > 0 */
+      double peak_force_N;  /* the recoil brake's force at its peak, N, > 0 */
+      double elevation_rad; /* the bore's elevation above the hull's x axis, rad */
     } recoil;
     struct {
       double mass_kg; /* the payload's mass, kg */
@@ -113,7 +118,7 @@ typedef struct cfg_vehicle {
   double g;     /* gravity acting on the vehicle, m/s^2, > 0 (default 9.80665) */
   int nstation; /* stations in use, station[0..nstation); 1 (the paper's) */
   cfg_station station[CFG_STATION_MAX];
-  int nload; /* external loads, load[0..nload); 0 */
+  int nload; /* external loads, load[0..nload); 0, or 1 with a [recoil] section */
   cfg_ext_load load[CFG_LOAD_MAX];
 } cfg_vehicle;
 
@@ -293,6 +298,8 @@ typedef struct cfg_config {
   cfg_compare compare;
   cfg_ride ride;
   cfg_mujoco mujoco;
+  cfg_ext_load recoil_section; /* [recoil] as read (kind CFG_LOAD_RECOIL_PULSE): cfg_load appends
+                                  it to vehicle.load when the config has a [recoil] section */
   int nwarnings;
   char warnings[16][512]; /* notes every output repeats (assumed inertia, printed k, ...) */
   unsigned char given[CFG_MAX_KEYS]; /* per key of the key table (cfg_visit order): 1 when the
@@ -315,12 +322,27 @@ double cfg_ride_point_x(const cfg_config *c);
 int cfg_check_number(const char *who, const char *section, const char *key, double v, px_err *err);
 
 /* The shape of the vehicle today's engines can run: one station (nstation = 1), the hull on
- * its hinge at O, a torsion bar with damper, no external load (each engine checks the tyre
- * law it knows). Anything
- * else is PX_EINPUT with one line "who: vehicle ...: read ...; accepted: ...": a count of
- * stations other than 1 is refused here rather than station 0 used alone; a load of an
- * unknown kind is refused as unknown, one of a known kind as not yet applied by any engine. */
+ * its hinge at O, a torsion bar with damper, external loads of the kinds every engine applies
+ * (a recoil pulse, its fields against the [recoil] ranges; each engine checks the tyre law it
+ * knows). Anything else is PX_EINPUT with one line "who: vehicle ...: read ...; accepted:
+ * ...": a count of stations other than 1 is refused here rather than station 0 used alone; a
+ * load of an unknown kind is refused as unknown, one of a known kind as not yet applied by any
+ * engine. */
 int cfg_check_vehicle_shape(const char *who, const cfg_vehicle *v, px_err *err);
+
+/* A recoil pulse (kind CFG_LOAD_RECOIL_PULSE) against the [recoil] key ranges (messages "who:
+ * [recoil] KEY: read V; accepted: ..."), then rise_s <= duration_s. PX_OK or PX_EINPUT. */
+int cfg_check_recoil(const char *who, const cfg_ext_load *l, px_err *err);
+
+/* The pulse's corners (fire_time_s, + rise_s, + duration_s) must lie on the output grid
+ * t_k = k / output_hz (within 1e-9 of an output interval), so that every engine lands on them
+ * (docs/model.md, "Weapon recoil: the corners"); and the pulse must end within the run
+ * (fire_time_s + duration_s <= duration_s). PX_OK, or PX_EINPUT naming the [recoil] key. Every
+ * engine calls it on each recoil load of the config it runs. */
+int cfg_check_recoil_run(const char *who, const cfg_ext_load *l, const cfg_run *run, px_err *err);
+
+/* cfg_check_recoil_run on every recoil load of v, for the run the engine is given. */
+int cfg_check_loads_run(const char *who, const cfg_vehicle *v, const cfg_run *run, px_err *err);
 
 /* cfg_check_vehicle_shape, then every [station] value an engine reads (hull m and I, station
  * m1, L, kt, k, ct, Lt, alpha, d, and g) against the key table's range (cfg_check_number,

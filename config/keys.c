@@ -20,8 +20,8 @@ static const char *const onoff_names[] = {"off", "on"};
 const char *const cfg_mj_integrator_names[3] = {"rk4", "euler", "implicit"};
 static const char *const mj_integrator_names[] = {"rk4", "euler", "implicit"};
 
-const char *const cfg_sections[] = {"station", "run",     "analytic", "mbd",
-                                    "terrain", "compare", "ride",     "mujoco"};
+const char *const cfg_sections[] = {"station", "run",  "analytic", "mbd",   "terrain",
+                                    "compare", "ride", "mujoco",   "recoil"};
 const int cfg_nsections = (int)(sizeof cfg_sections / sizeof cfg_sections[0]);
 
 /* number with bounds: lo, hi, lo_open, hi_open */
@@ -199,6 +199,28 @@ const cfg_key cfg_keys[] = {
         "rotary inertia of the arm+wheel body about the wheel centre; at least 1e-15 kg m^2 "
         "(MuJoCo's mjMINVAL): the paper's point mass as nearly as MuJoCo permits; at most "
         "1e3 kg m^2, a 1 t ring of 1 m radius (no road wheel; 1e9 does not settle in 60 s)"),
+
+/* [recoil]: an optional section, a gun's recoil pulse on the hull (docs/config.md,
+       "[recoil]"); given, every key but elevation_deg is required (load.c, finish_recoil) */
+#define RECOIL(key, field, unit, lo, hi, lo_open, doc)                                             \
+  NUM("recoil", key, recoil_section.field, unit, lo, hi, lo_open, 0, 0, "", doc)
+    RECOIL("fire_time_s", u.recoil.fire_time_s, "s", 0, 1e6, 0,
+           "the shot: the pulse starts, s from the run's t = 0 (after settlement)"),
+    RECOIL("rise_s", u.recoil.rise_s, "s", 0, 1, 1,
+           "the linear rise to peak_force_N; at most duration_s"),
+    RECOIL("duration_s", u.recoil.duration_s, "s", 0, 1, 1,
+           "from the shot to the drop to 0 (the recoil stroke)"),
+    RECOIL("peak_force_N", u.recoil.peak_force_N, "N", 0, 1e7, 1,
+           "the recoil brake's force at its peak, on this station's hull"),
+    RECOIL("trunnion_x_m", x_m, "m", -100, 100, 0,
+           "the trunnion along the hull from the hinge O (hull frame)"),
+    RECOIL("trunnion_z_m", z_m, "m", -100, 100, 0,
+           "the trunnion's height above the body line (hull frame)"),
+#undef RECOIL
+    {"recoil", "elevation_deg", CFG_K_DEG, OFF(recoil_section.u.recoil.elevation_rad), "deg", -45,
+     90, 0, 0, 0, NULL, 0, "0",
+     "the bore's elevation above the hull's x axis (stored in radians); the force acts along "
+     "it, rearward"},
 };
 const int cfg_nkeys = (int)(sizeof cfg_keys / sizeof cfg_keys[0]);
 
@@ -333,8 +355,8 @@ int cfg_check_vehicle_shape(const char *who, const cfg_vehicle *v, px_err *err) 
                      "torsion bar with damper)",
                      who, (int)s->element, (int)CFG_ELEMENT_TORSION_BAR);
   if (v->nload < 0 || v->nload > CFG_LOAD_MAX)
-    return px_errorf(err, PX_EINPUT, "%s: vehicle: read %d external loads; accepted: 0", who,
-                     v->nload);
+    return px_errorf(err, PX_EINPUT, "%s: vehicle: read %d external loads; accepted: 0 to %d", who,
+                     v->nload, CFG_LOAD_MAX);
   for (int i = 0; i < v->nload; i++) {
     cfg_load_kind kind = v->load[i].kind;
     if (kind != CFG_LOAD_RECOIL_PULSE && kind != CFG_LOAD_CRANE_PAYLOAD)
@@ -343,10 +365,69 @@ int cfg_check_vehicle_shape(const char *who, const cfg_vehicle *v, px_err *err) 
                        "%d (crane payload)",
                        who, i + 1, (int)kind, (int)CFG_LOAD_RECOIL_PULSE,
                        (int)CFG_LOAD_CRANE_PAYLOAD);
+    if (kind == CFG_LOAD_RECOIL_PULSE) {
+      int rc = cfg_check_recoil(who, &v->load[i], err);
+      if (rc != PX_OK) return rc;
+      continue;
+    }
     return px_errorf(err, PX_EINPUT,
-                     "%s: vehicle load %d: read a %s; accepted: no external load (no engine "
-                     "applies one yet)",
-                     who, i + 1, kind == CFG_LOAD_RECOIL_PULSE ? "recoil pulse" : "crane payload");
+                     "%s: vehicle load %d: read a crane payload; accepted: no external load but "
+                     "a recoil pulse (no engine applies a crane payload yet)",
+                     who, i + 1);
+  }
+  return PX_OK;
+}
+
+/* A recoil pulse's fields against the [recoil] ranges, then rise_s <= duration_s. */
+int cfg_check_recoil(const char *who, const cfg_ext_load *l, px_err *err) {
+  static const char *const keys[] = {"fire_time_s",  "rise_s",       "duration_s",   "peak_force_N",
+                                     "trunnion_x_m", "trunnion_z_m", "elevation_deg"};
+  const double vals[] = {l->u.recoil.fire_time_s,
+                         l->u.recoil.rise_s,
+                         l->u.recoil.duration_s,
+                         l->u.recoil.peak_force_N,
+                         l->x_m,
+                         l->z_m,
+                         l->u.recoil.elevation_rad};
+  for (size_t i = 0; i < sizeof keys / sizeof keys[0]; i++) {
+    int rc = cfg_check_number(who, "recoil", keys[i], vals[i], err);
+    if (rc != PX_OK) return rc;
+  }
+  if (!(l->u.recoil.rise_s <= l->u.recoil.duration_s))
+    return px_errorf(err, PX_EINPUT,
+                     "%s: [recoil] rise_s: read %.17g; accepted: at most duration_s = %.17g s "
+                     "(the pulse rises, then holds its peak until duration_s)",
+                     who, l->u.recoil.rise_s, l->u.recoil.duration_s);
+  return PX_OK;
+}
+
+int cfg_check_recoil_run(const char *who, const cfg_ext_load *l, const cfg_run *run, px_err *err) {
+  double t0 = l->u.recoil.fire_time_s, hz = run->output_hz;
+  const double corner[3] = {t0, t0 + l->u.recoil.rise_s, t0 + l->u.recoil.duration_s};
+  static const char *const name[3] = {"fire_time_s", "fire_time_s + rise_s",
+                                      "fire_time_s + duration_s"};
+  for (int i = 0; i < 3; i++) {
+    double k = corner[i] * hz;
+    if (!(fabs(k - round(k)) <= 1e-6))
+      return px_errorf(err, PX_EINPUT,
+                       "%s: [recoil] %s = %.9g s lies between two output times (run.output_hz "
+                       "= %g); accepted: the pulse's corners on the output grid k / output_hz, "
+                       "where every engine lands (e.g. %.9g s)",
+                       who, name[i], corner[i], hz, floor(k + 0.5) / hz);
+  }
+  if (!(corner[2] <= run->duration_s * (1 + 1e-12)))
+    return px_errorf(err, PX_EINPUT,
+                     "%s: [recoil] fire_time_s + duration_s = %.9g s ends after the run's %.17g "
+                     "s; accepted: a pulse that ends within [run] duration_s",
+                     who, corner[2], run->duration_s);
+  return PX_OK;
+}
+
+int cfg_check_loads_run(const char *who, const cfg_vehicle *v, const cfg_run *run, px_err *err) {
+  for (int i = 0; i < v->nload && i < CFG_LOAD_MAX; i++) {
+    if (v->load[i].kind != CFG_LOAD_RECOIL_PULSE) continue;
+    int rc = cfg_check_recoil_run(who, &v->load[i], run, err);
+    if (rc != PX_OK) return rc;
   }
   return PX_OK;
 }

@@ -23,6 +23,7 @@ typedef struct loader {
   int from[CFG_MAX_KEYS];      /* FROM_* */
   int at[CFG_MAX_KEYS];        /* line number or --set index */
   char text[CFG_MAX_KEYS][72]; /* the value as read, shortened for messages */
+  int recoil_line;             /* line of the first [recoil] header, 0 when none */
 } loader;
 
 static void where(const loader *L, int from, int at, char *buf, size_t n) {
@@ -176,6 +177,7 @@ static int on_section(void *user, const char *name, int line, int col, px_err *e
     return unknown_section(loc, name, err);
   }
   L->section = s; /* a section may reopen; its keys still may not repeat */
+  if (!strcmp(name, "recoil") && !L->recoil_line) L->recoil_line = line;
   return PX_OK;
 }
 
@@ -186,7 +188,8 @@ static int on_pair(void *user, const char *key, const char *value, int line, px_
     px_shorten(shown, sizeof shown, key);
     return px_errorf(err, PX_EINPUT,
                      "%s:%d: %s: key before any section header; accepted: a [section] line "
-                     "first (station, run, analytic, mbd, terrain, compare, ride, mujoco)",
+                     "first (station, run, analytic, mbd, terrain, compare, ride, mujoco, "
+                     "recoil)",
                      L->name, line, shown);
   }
   return set_key(L, FROM_FILE, line, cfg_sections[L->section], key, value, err);
@@ -425,6 +428,75 @@ static int run_length(loader *L, px_err *err) {
   return PX_OK;
 }
 
+/* [recoil], an optional section: given (a header or any of its keys, in the file or by --set),
+ * every key but elevation_deg is required; the pulse must rise within its duration, end
+ * within the run, keep its corners on the output grid and act on the hull (the trunnion
+ * within twice the hull's length of O); then it is the vehicle's load. Absent: no load, and
+ * cfg_visit does not list the section's keys (docs/config.md, "[recoil]"). */
+static int finish_recoil(loader *L, px_err *err) {
+  cfg_config *c = L->c;
+  int first = -1, given = 0;
+  char missing[256] = "";
+  for (int i = 0; i < cfg_nkeys; i++) {
+    if (strcmp(cfg_keys[i].section, "recoil") != 0) continue;
+    if (first < 0) first = i;
+    if (L->from[i] != FROM_NONE) {
+      given = 1;
+      continue;
+    }
+    if (!strcmp(cfg_keys[i].key, "elevation_deg")) continue;
+    size_t used = strlen(missing);
+    snprintf(missing + used, sizeof missing - used, "%s%s", used ? ", " : "", cfg_keys[i].key);
+  }
+  if (!given && !L->recoil_line) return PX_OK;
+  if (missing[0]) {
+    char loc[4200];
+    if (L->recoil_line)
+      snprintf(loc, sizeof loc, "%s:%d", L->name, L->recoil_line);
+    else
+      where(L, FROM_NONE, 0, loc, sizeof loc);
+    return px_errorf(err, PX_EINPUT,
+                     "%s: [recoil] required keys missing: %s; accepted: a [recoil] section that "
+                     "gives fire_time_s, rise_s, duration_s, peak_force_N, trunnion_x_m and "
+                     "trunnion_z_m (elevation_deg: 0 when left out), or no [recoil] section",
+                     loc, missing);
+  }
+  cfg_ext_load *l = &c->recoil_section;
+  l->kind = CFG_LOAD_RECOIL_PULSE;
+  int irise = key_index("recoil", "rise_s"), ix = key_index("recoil", "trunnion_x_m");
+  px_err e2 = {0};
+  if (cfg_check_recoil(L->name, l, &e2) != PX_OK)
+    return key_fail(L, irise, err,
+                    "[recoil] rise_s: read '%s'; accepted: at most duration_s = "
+                    "%.17g s (the pulse rises, then holds its peak)",
+                    L->text[irise], l->u.recoil.duration_s);
+  if (cfg_check_recoil_run("recoil", l, &c->run, &e2) != PX_OK) {
+    int ifire = key_index("recoil", "fire_time_s");
+    char where_[4200];
+    key_where(L, ifire, where_, sizeof where_);
+    return px_errorf(err, PX_EINPUT, "%s: %s", where_, e2.msg + strlen("recoil: "));
+  }
+  const cfg_hull *h = &c->vehicle.hull;
+  double hull = fmax(c->vehicle.station[0].L, sqrt(3.0 * h->I / h->m));
+  for (int j = 0; j < 2; j++) {
+    double v = j ? l->z_m : l->x_m;
+    if (!(fabs(v) <= 2.0 * hull))
+      return key_fail(L, ix + j, err,
+                      "[recoil] %s: read '%s', off the hull; accepted: -%.6g to %.6g m, twice the "
+                      "hull length max(L, sqrt(3 I / m)) = %.6g m",
+                      j ? "trunnion_z_m" : "trunnion_x_m", L->text[ix + j], 2.0 * hull, 2.0 * hull,
+                      hull);
+  }
+  if (c->vehicle.nload >= CFG_LOAD_MAX)
+    return px_errorf(err, PX_EINPUT,
+                     "%s: [recoil]: the vehicle holds %d loads already; accepted: "
+                     "at most %d",
+                     L->name, c->vehicle.nload, CFG_LOAD_MAX);
+  c->vehicle.load[c->vehicle.nload++] = *l;
+  (void)first;
+  return PX_OK;
+}
+
 static int finish(loader *L, px_err *err) {
   cfg_config *c = L->c;
   cfg_hull *h = &c->vehicle.hull;
@@ -545,6 +617,8 @@ static int finish(loader *L, px_err *err) {
                     "[run] duration_s: read '%s' with [run] output_hz = %.17g: no output "
                     "step; accepted: duration_s >= %.17g s (half an output period)",
                     L->text[idur], c->run.output_hz, 0.5 / c->run.output_hz);
+
+  if (finish_recoil(L, err) != PX_OK) return PX_EINPUT;
 
   /* the [station] section fills the hull and station[0], so this holds for every config
    * read; checked so that a vehicle of another shape is refused here, not run as station 0 */
@@ -707,7 +781,7 @@ int cfg_load_preset(const char *name, const char *const *sets, int nsets, cfg_co
     cfg_defaults(c);
     return px_errorf(err, PX_EINPUT,
                      "config '%s': no such preset and not a file (a file path contains '/' or "
-                     "ends in '.ini'); accepted presets: paper, paper-knm",
+                     "ends in '.ini'); accepted presets: paper, paper-knm, paper-recoil",
                      name);
   }
   char label[300];
@@ -724,9 +798,10 @@ int cfg_load(const char *arg, const char *const *sets, int nsets, cfg_config *c,
   if (!c) return px_errorf(err, PX_EINPUT, "cfg_load: no config to fill");
   if (!arg || !arg[0]) {
     cfg_defaults(c);
-    return px_errorf(err, PX_EINPUT,
-                     "config: empty argument; accepted: a preset (paper, paper-knm) or an INI "
-                     "file path");
+    return px_errorf(
+        err, PX_EINPUT,
+        "config: empty argument; accepted: a preset (paper, paper-knm, paper-recoil) or an INI "
+        "file path");
   }
   if (nsets < 0) nsets = 0;
   if (!is_file_arg(arg)) return cfg_load_preset(arg, sets, nsets, c, err);
@@ -741,10 +816,21 @@ int cfg_load(const char *arg, const char *const *sets, int nsets, cfg_config *c,
   return rc;
 }
 
+/* 1 when cfg_visit lists key k of c: every key, but those of [recoil] only when c has a
+ * recoil load (the section is optional: without it the config, its echo and its hash are
+ * those of before the section existed) */
+static int key_listed(const cfg_config *c, const cfg_key *k) {
+  if (strcmp(k->section, "recoil") != 0) return 1;
+  for (int i = 0; i < c->vehicle.nload; i++)
+    if (c->vehicle.load[i].kind == CFG_LOAD_RECOIL_PULSE) return 1;
+  return 0;
+}
+
 void cfg_visit(const cfg_config *c, cfg_visit_fn fn, void *user) {
   if (!c || !fn) return;
   char value[4200];
   for (int i = 0; i < cfg_nkeys && i < CFG_MAX_KEYS; i++) {
+    if (!key_listed(c, &cfg_keys[i])) continue;
     cfg_key_format(&cfg_keys[i], c, value, sizeof value);
     fn(user, cfg_keys[i].section, cfg_keys[i].key, value, !c->given[i]);
   }

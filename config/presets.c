@@ -98,6 +98,11 @@ void cfg_defaults(cfg_config *c) {
  * read by the same strict reader as a file, so a preset and a file saying the same thing give
  * the same config. */
 #define PAPER_STATION(k)                                                                           \
+  PAPER_VEHICLE(k, "30")                                                                           \
+  "[terrain]\n"                                                                                    \
+  "profile = apg\n"                                                                                \
+  "speed_kmh = 20\n"
+#define PAPER_VEHICLE(k, dur)                                                                      \
   "[station]\n"                                                                                    \
   "sprung_mass_kg = 2000\n"                                                                        \
   "unsprung_mass_kg = 250\n"                                                                       \
@@ -110,10 +115,31 @@ void cfg_defaults(cfg_config *c) {
   "rebound_angle_deg = 42\n"                                                                       \
   "pivot_drop_m = 0.25\n"                                                                          \
   "[run]\n"                                                                                        \
-  "duration_s = 30\n"                                                                              \
+  "duration_s = " dur "\n"
+
+/* paper-knm on a flat road at 20 km/h, firing at 2 s (issue 22, section 2): this station's
+ * share of a 120 mm gun's recoil brake force (0.6 to 1.0 MN over a 34 to 43 ms stroke for the
+ * whole gun: docs/model.md "Weapon recoil"), a 5 ms rise, 40 ms, the trunnion 1.5 m ahead of O
+ * and 1.2 m above the body line, the bore level with the hull (elevation 0); 10 s */
+#define PAPER_RECOIL                                                                               \
+  PAPER_VEHICLE("10.05e3", "10")                                                                   \
+  "# the likely reading: kN m/rad\n"                                                               \
   "[terrain]\n"                                                                                    \
-  "profile = apg\n"                                                                                \
-  "speed_kmh = 20\n"
+  "profile = flat\n"                                                                               \
+  "speed_kmh = 20\n"                                                                               \
+  "[recoil]\n"                                                                                     \
+  "fire_time_s = 2\n"                                                                              \
+  "rise_s = 0.005\n"                                                                               \
+  "duration_s = 0.040\n"                                                                           \
+  "peak_force_N = 2e5\n"                                                                           \
+  "trunnion_x_m = 1.5\n"                                                                           \
+  "trunnion_z_m = 1.2\n"                                                                           \
+  "elevation_deg = 0\n"                                                                            \
+  "# the road is flat and the station at rest until the shot: the weightings start at rest,\n"     \
+  "# and the ride metrics include the firing (from 3 s they would measure only the filters'\n"     \
+  "# ringing after it, a difference of nearly cancelling parts)\n"                                 \
+  "[ride]\n"                                                                                       \
+  "start_s = 1\n"
 
 static const struct {
   const char *name;
@@ -121,6 +147,7 @@ static const struct {
 } presets[] = {
     {"paper", PAPER_STATION("10.05") "# as printed in the paper: N m/rad\n"},
     {"paper-knm", PAPER_STATION("10.05e3") "# the likely reading: kN m/rad\n"},
+    {"paper-recoil", PAPER_RECOIL},
 };
 
 const char *cfg_preset_ini(const char *name) {

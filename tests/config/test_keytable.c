@@ -27,6 +27,14 @@ static const char *const STATION[] = {"sprung_mass_kg = 2e3",
                                       "pivot_drop_m = 0.25"};
 #define NSTATION (sizeof STATION / sizeof STATION[0])
 
+/* [recoil] of paper-recoil, an optional section: given, so that cfg_visit lists its keys; all
+ * but elevation_deg are required within it */
+static const char *const RECOIL[] = {
+    "fire_time_s = 2",    "rise_s = 0.005",     "duration_s = 0.04", "peak_force_N = 2e5",
+    "trunnion_x_m = 1.5", "trunnion_z_m = 1.2", "elevation_deg = 0"};
+#define NRECOIL (sizeof RECOIL / sizeof RECOIL[0])
+#define NRECOIL_REQUIRED 6
+
 typedef struct key_row {
   char section[32], key[64], value[4200];
   int is_default, required;
@@ -48,14 +56,19 @@ static void list_key(void *user, const char *section, const char *key, const cha
   r->is_default = is_default;
 }
 
-/* the INI of the required station keys, less the line of key (when it is one of them) */
-static void ini_without(const char *key, char *ini, size_t n) {
+/* the INI of the required station keys and a [recoil] section, less the line of key (when
+ * it is one of them) */
+static void ini_without(const char *section, const char *key, char *ini, size_t n) {
   snprintf(ini, n, "[station]\n");
   size_t klen = strlen(key);
-  for (size_t i = 0; i < NSTATION; i++) {
-    if (!strncmp(STATION[i], key, klen) && STATION[i][klen] == ' ') continue;
+  for (size_t i = 0; i < NSTATION + NRECOIL; i++) {
+    const char *line = i < NSTATION ? STATION[i] : RECOIL[i - NSTATION];
     size_t used = strlen(ini);
-    snprintf(ini + used, n - used, "%s\n", STATION[i]);
+    if (i == NSTATION) snprintf(ini + used, n - used, "[recoil]\n");
+    int in = !strcmp(section, i < NSTATION ? "station" : "recoil");
+    if (in && !strncmp(line, key, klen) && line[klen] == ' ') continue;
+    used = strlen(ini);
+    snprintf(ini + used, n - used, "%s\n", line);
   }
 }
 
@@ -79,7 +92,7 @@ static void table_default_is_the_readers(void **state) {
     key_row *r = &all->row[i];
     const char *def = cfg_key_default(r->section, r->key);
     if (!def) fail_msg("[%s] %s: not in the key table (cfg_key_default)", r->section, r->key);
-    ini_without(r->key, ini, sizeof ini);
+    ini_without(r->section, r->key, ini, sizeof ini);
     int st = cfg_load_buffer("keytable.ini", ini, strlen(ini), NULL, 0, &c, &e);
     if (st) { /* refused without it: required, and said so */
       assert_int_equal(st, PX_EINPUT);
@@ -110,7 +123,7 @@ static void table_default_is_the_readers(void **state) {
   int nreq = 0;
   for (int i = 0; i < all->n; i++)
     nreq += all->row[i].required;
-  assert_int_equal(nreq, (int)NSTATION);
+  assert_int_equal(nreq, (int)NSTATION + NRECOIL_REQUIRED);
 }
 
 /* "| `key` | accepted | default | meaning |" -> key and default (trimmed); 0: not a row */
@@ -169,13 +182,14 @@ static void doc_lists_the_table(void **state) {
   assert_int_equal(rows, all->n);
 }
 
-/* the table's keys, in cfg_visit order, from a config of the required keys */
+/* the table's keys, in cfg_visit order, from a config of the required keys and a [recoil]
+ * section (without one, cfg_visit leaves [recoil] out: checked here too) */
 static int setup(void **state) {
   static key_list all;
   static char ini[4096];
   cfg_config c;
   px_err e = {0};
-  ini_without("", ini, sizeof ini);
+  ini_without("", "", ini, sizeof ini);
   if (cfg_load_buffer("keytable.ini", ini, strlen(ini), NULL, 0, &c, &e)) {
     fprintf(stderr, "setup: %s\n", e.msg);
     return -1;
@@ -183,6 +197,17 @@ static int setup(void **state) {
   all.n = 0;
   cfg_visit(&c, list_key, &all);
   *state = &all;
+  static key_list bare;
+  bare.n = 0;
+  if (cfg_load_buffer("bare.ini", ini, strstr(ini, "[recoil]") - ini, NULL, 0, &c, &e) ||
+      c.vehicle.nload != 0) {
+    fprintf(stderr, "setup: without [recoil]: %s\n", e.msg);
+    return -1;
+  }
+  cfg_visit(&c, list_key, &bare);
+  for (int i = 0; i < bare.n; i++)
+    if (!strcmp(bare.row[i].section, "recoil")) return -1;
+  if (bare.n + (int)NRECOIL != all.n) return -1;
   return 0;
 }
 

@@ -92,7 +92,9 @@ static const char STATION[] =
 /* The rows "| `key` | accepted | default | meaning |" of docs/config.md under "### [section]",
  * appended to ini as "[section]\nkey = default\n" where a default is documented (not
  * **required**, — or (none)). distance_m is left out: a file gives at most one of duration_s
- * and distance_m. Returns the number of rows; *ndefaults counts the defaults appended. */
+ * and distance_m. [recoil] is left out: an optional section, which a default would give
+ * (cfg_visit lists its keys only when it is given: tests/config/test_keytable.c). Returns the
+ * number of rows; *ndefaults counts the defaults appended. */
 static int doc_rows(char *ini, size_t n, int *ndefaults) {
   FILE *f = fopen(PITCHX_SOURCE_DIR "/docs/config.md", "r");
   assert_non_null(f);
@@ -101,7 +103,7 @@ static int doc_rows(char *ini, size_t n, int *ndefaults) {
   *ndefaults = 0;
   while (fgets(line, sizeof line, f)) {
     if (sscanf(line, "### [%63[a-z]]", section) == 1) continue;
-    if (strncmp(line, "| `", 3) != 0 || !section[0]) continue;
+    if (strncmp(line, "| `", 3) != 0 || !section[0] || !strcmp(section, "recoil")) continue;
     char *key = line + 3, *tick = strchr(key, '`');
     char *acc = tick ? strchr(tick, '|') : NULL;
     char *def = acc ? strchr(acc + 1, '|') : NULL;

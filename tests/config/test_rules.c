@@ -109,21 +109,30 @@ static void vehicle_shape_is_checked(void **state) {
   assert_int_equal(cfg_check_vehicle_shape("t", &v, &e), PX_EINPUT);
   assert_non_null(strstr(e.msg, "t: vehicle station 1: read suspension element kind 3;"));
 
-  v = c.vehicle; /* a load of a kind no code knows, then each known kind: none is applied */
+  v = c.vehicle; /* a load of a kind no code knows, then each known kind: a recoil pulse is
+                    applied (checked against the [recoil] ranges), a crane payload is not */
   v.nload = 1;
   v.load[0].kind = (cfg_load_kind)9;
   assert_int_equal(cfg_check_vehicle_shape("t", &v, &e), PX_EINPUT);
   assert_string_equal(e.msg, "t: vehicle load 1: read unknown kind 9; accepted: 1 (recoil pulse), "
                              "2 (crane payload)");
-  v.load[0].kind = CFG_LOAD_RECOIL_PULSE;
+  v.load[0].kind = CFG_LOAD_RECOIL_PULSE; /* all fields 0: rise_s = 0 is refused */
   assert_int_equal(cfg_check_vehicle_shape("t", &v, &e), PX_EINPUT);
-  assert_non_null(strstr(e.msg, "t: vehicle load 1: read a recoil pulse; accepted: no external"));
+  assert_non_null(strstr(e.msg, "t: [recoil] rise_s: read 0; accepted: a finite number in (0, 1]"));
+  v.load[0].u.recoil.rise_s = 0.005;
+  v.load[0].u.recoil.duration_s = 0.004; /* shorter than its rise */
+  v.load[0].u.recoil.peak_force_N = 2e5;
+  assert_int_equal(cfg_check_vehicle_shape("t", &v, &e), PX_EINPUT);
+  assert_non_null(strstr(e.msg, "t: [recoil] rise_s: read 0.005"));
+  assert_non_null(strstr(e.msg, "accepted: at most duration_s"));
+  v.load[0].u.recoil.duration_s = 0.04;
+  assert_int_equal(cfg_check_vehicle_shape("t", &v, &e), PX_OK);
   v.load[0].kind = CFG_LOAD_CRANE_PAYLOAD;
   assert_int_equal(cfg_check_vehicle_shape("t", &v, &e), PX_EINPUT);
   assert_non_null(strstr(e.msg, "read a crane payload"));
   v.nload = 5;
   assert_int_equal(cfg_check_vehicle_shape("t", &v, &e), PX_EINPUT);
-  assert_non_null(strstr(e.msg, "read 5 external loads; accepted: 0"));
+  assert_non_null(strstr(e.msg, "read 5 external loads; accepted: 0 to 4"));
   v.nload = -1;
   assert_int_equal(cfg_check_vehicle_shape("t", &v, &e), PX_EINPUT);
 }
