@@ -9,3 +9,9 @@ extern inline double vehicle_torsion_torque(double k, double c, double phi, doub
 extern inline double vehicle_torsion_spring(double k, double phi);
 extern inline double vehicle_torsion_damper(double c, double phid);
 extern inline double vehicle_torsion_energy(double k, double phi);
+extern inline int vehicle_recoil_piece(const cfg_ext_load *l, double t);
+extern inline double vehicle_recoil_piece_force(const cfg_ext_load *l, int piece, double t);
+extern inline double vehicle_recoil_force_in(const cfg_ext_load *l, double t, double t_piece);
+extern inline double vehicle_recoil_force(const cfg_ext_load *l, double t);
+extern inline double vehicle_recoil_impulse(const cfg_ext_load *l);
+extern inline double vehicle_recoil_next_corner(const cfg_ext_load *l, double t, double eps_s);

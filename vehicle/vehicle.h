@@ -3,7 +3,7 @@
  * engine calls them (analytic/ in its equations and linearization, mbd/ as the forces it adds
  * to the ODE bodies before each step); the kinematics that give the deflection and the
  * dynamics the force enters stay each engine's own, which is what the cross-validation checks.
- * A law here is an input to both, like a spring curve entered in a multibody code, with its own
+ * The recoil pulse, an external load on the hull, is a law of time. A law here is an input to both, like a spring curve entered in a multibody code, with its own
  * unit tests against hand-computed values (tests/vehicle/).
  *
  * The functions are C99 inline definitions (vehicle.c holds the one external definition of
@@ -15,6 +15,8 @@
 #define PITCHX_VEHICLE_H
 
 #include "config.h"
+
+#include <math.h>
 
 /* ---------------------------------------------------------------- tyre */
 
@@ -69,6 +71,61 @@ inline double vehicle_torsion_damper(double c, double phid) {
 /* The bar's potential energy, J: V = k phi^2 / 2. */
 inline double vehicle_torsion_energy(double k, double phi) {
   return 0.5 * k * phi * phi;
+}
+
+/* ---------------------------------------------------------------- recoil pulse */
+
+/* A gun's recoil on the hull (cfg_ext_load kind CFG_LOAD_RECOIL_PULSE, [recoil]; docs/model.md
+ * "Weapon recoil"): the recoil brake's force along the bore, N, as a function of time t, s
+ * (the run's t = 0 is the settled state), with the corners t0 = fire_time_s, t1 = t0 + rise_s,
+ * t2 = t0 + duration_s:
+ *   F_R(t) = 0                               t < t0            piece 0
+ *            peak (t - t0) / rise_s          t0 <= t < t1      piece 1 (the rise)
+ *            peak                            t1 <= t < t2      piece 2 (the hold)
+ *            0                               t >= t2           piece 3
+ * The law is continuous at t0 and t1 and drops at t2. An integrator must not step across a
+ * corner: each engine stops on them, and evaluates within a step the piece that holds the
+ * step (vehicle_recoil_force_in, the piece of the step's midpoint), so that a stage at a
+ * step's end t2 sees the hold, not the drop, whatever the rounding of t. */
+inline int vehicle_recoil_piece(const cfg_ext_load *l, double t) {
+  double t0 = l->u.recoil.fire_time_s;
+  if (t < t0) return 0;
+  if (t < t0 + l->u.recoil.rise_s) return 1;
+  if (t < t0 + l->u.recoil.duration_s) return 2;
+  return 3;
+}
+
+/* F_R of piece `piece`'s formula at t, N (no check that t lies in the piece). */
+inline double vehicle_recoil_piece_force(const cfg_ext_load *l, int piece, double t) {
+  if (piece == 1)
+    return l->u.recoil.peak_force_N * (t - l->u.recoil.fire_time_s) / l->u.recoil.rise_s;
+  if (piece == 2) return l->u.recoil.peak_force_N;
+  return 0.0;
+}
+
+/* F_R(t), N: the piece of t_piece (the midpoint of the engine's step) at t. */
+inline double vehicle_recoil_force_in(const cfg_ext_load *l, double t, double t_piece) {
+  return vehicle_recoil_piece_force(l, vehicle_recoil_piece(l, t_piece), t);
+}
+
+/* F_R(t), N: right-continuous (at t2 it is 0). */
+inline double vehicle_recoil_force(const cfg_ext_load *l, double t) {
+  return vehicle_recoil_force_in(l, t, t);
+}
+
+/* The pulse's impulse, N s, in closed form: the integral of F_R over all t,
+ *   J = peak (rise_s / 2 + duration_s - rise_s) = peak (duration_s - rise_s / 2). */
+inline double vehicle_recoil_impulse(const cfg_ext_load *l) {
+  return l->u.recoil.peak_force_N * (l->u.recoil.duration_s - 0.5 * l->u.recoil.rise_s);
+}
+
+/* The first corner (t0, t1, t2) after t + eps_s, s; INFINITY when none is left. */
+inline double vehicle_recoil_next_corner(const cfg_ext_load *l, double t, double eps_s) {
+  double t0 = l->u.recoil.fire_time_s;
+  double c[3] = {t0, t0 + l->u.recoil.rise_s, t0 + l->u.recoil.duration_s};
+  for (int i = 0; i < 3; i++)
+    if (c[i] > t + eps_s) return c[i];
+  return INFINITY;
 }
 
 #endif

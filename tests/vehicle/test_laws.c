@@ -84,12 +84,91 @@ static void torsion_bar_and_damper(void **state) {
     fail_msg("dV/dphi %.9g, -T %.9g", dv, -vehicle_torsion_torque(KB, CB, 0.3, 0.0));
 }
 
+/* paper-recoil's pulse: fire at 2 s, 5 ms rise to 200 kN, 40 ms in all */
+static cfg_ext_load paper_recoil(void) {
+  cfg_ext_load l = {0};
+  l.kind = CFG_LOAD_RECOIL_PULSE;
+  l.x_m = 1.5;
+  l.z_m = 1.2;
+  l.u.recoil.fire_time_s = 2.0;
+  l.u.recoil.rise_s = 0.005;
+  l.u.recoil.duration_s = 0.040;
+  l.u.recoil.peak_force_N = 2e5;
+  l.u.recoil.elevation_rad = 0.0;
+  return l;
+}
+
+/* F_R by hand: 0 before 2 s; on the rise 2e5 (t - 2) / 0.005, so 40 kN at 2.001 s and 100 kN
+ * at 2.0025 s; 200 kN held from 2.005 s to just before 2.04 s; 0 from 2.04 s */
+static void recoil_force_by_hand(void **state) {
+  (void)state;
+  cfg_ext_load l = paper_recoil();
+  assert_true(vehicle_recoil_force(&l, 0.0) == 0.0);
+  assert_true(vehicle_recoil_force(&l, 1.999999) == 0.0);
+  near(vehicle_recoil_force(&l, 2.0), 0.0);
+  near(vehicle_recoil_force(&l, 2.001), 40000.0);
+  near(vehicle_recoil_force(&l, 2.0025), 100000.0);
+  near(vehicle_recoil_force(&l, 2.005), 200000.0);
+  near(vehicle_recoil_force(&l, 2.02), 200000.0);
+  near(vehicle_recoil_force(&l, 2.039999), 200000.0);
+  assert_true(vehicle_recoil_force(&l, 2.04) == 0.0); /* right-continuous at the drop */
+  assert_true(vehicle_recoil_force(&l, 5.0) == 0.0);
+  /* within a step that ends on the drop the hold is seen at its end (the piece of the
+     step's midpoint), and the rise's formula at a step's end on t1 gives the peak */
+  near(vehicle_recoil_force_in(&l, 2.04, 2.0395), 200000.0);
+  assert_true(vehicle_recoil_force_in(&l, 2.04, 2.0405) == 0.0);
+  near(vehicle_recoil_force_in(&l, 2.005, 2.0045), 200000.0);
+  assert_int_equal(vehicle_recoil_piece(&l, 1.0), 0);
+  assert_int_equal(vehicle_recoil_piece(&l, 2.003), 1);
+  assert_int_equal(vehicle_recoil_piece(&l, 2.03), 2);
+  assert_int_equal(vehicle_recoil_piece(&l, 2.05), 3);
+  /* the corners in turn, then none */
+  near(vehicle_recoil_next_corner(&l, 0.0, 1e-9), 2.0);
+  near(vehicle_recoil_next_corner(&l, 2.0, 1e-9), 2.005);
+  near(vehicle_recoil_next_corner(&l, 2.005, 1e-9), 2.04);
+  assert_true(isinf(vehicle_recoil_next_corner(&l, 2.04, 1e-9)));
+}
+
+/* the closed-form impulse, by hand and against a numerical quadrature of the law:
+ * 2e5 (0.040 - 0.0025) = 7500 N s; composite Simpson on each piece between the corners (the
+ * law is a polynomial of degree <= 1 on each, so the quadrature is exact to rounding), and a
+ * plain midpoint sum over 1 us cells across the whole pulse (its corners on cell edges) */
+static void recoil_impulse_is_the_integral(void **state) {
+  (void)state;
+  cfg_ext_load l = paper_recoil();
+  near(vehicle_recoil_impulse(&l), 7500.0);
+  const double edge[] = {1.9, 2.0, 2.005, 2.04, 2.1};
+  double simpson = 0.0;
+  for (int p = 0; p < 4; p++) {
+    int n = 100;
+    double a = edge[p], b = edge[p + 1], h = (b - a) / n, s = 0.0;
+    for (int i = 0; i <= n; i++) {
+      double t = a + i * h, w = (i == 0 || i == n) ? 1.0 : (i % 2 ? 4.0 : 2.0);
+      s += w * vehicle_recoil_force_in(&l, t, 0.5 * (a + b));
+    }
+    simpson += s * h / 3.0;
+  }
+  if (!(fabs(simpson - 7500.0) <= 1e-9 * 7500.0)) fail_msg("Simpson %.17g, want 7500", simpson);
+  double mid = 0.0;
+  for (long i = 0; i < 200000; i++) { /* 1.9 s to 2.1 s in 1 us cells */
+    double t = 1.9 + (i + 0.5) * 1e-6;
+    mid += vehicle_recoil_force(&l, t) * 1e-6;
+  }
+  if (!(fabs(mid - 7500.0) <= 1e-6 * 7500.0)) fail_msg("midpoint %.17g, want 7500", mid);
+  /* another shape: a triangle-free ramp-then-drop (rise = duration): peak duration / 2 */
+  l.u.recoil.rise_s = l.u.recoil.duration_s = 0.01;
+  l.u.recoil.peak_force_N = 1e6;
+  near(vehicle_recoil_impulse(&l), 5000.0);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(tire_force_bilateral_and_unilateral),
       cmocka_unit_test(tire_stiffness_is_zero_only_while_lifted_off),
       cmocka_unit_test(tire_energy_is_the_force_potential),
       cmocka_unit_test(torsion_bar_and_damper),
+      cmocka_unit_test(recoil_force_by_hand),
+      cmocka_unit_test(recoil_impulse_is_the_integral),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
