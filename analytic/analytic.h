@@ -66,7 +66,21 @@ double analytic_energy(const cfg_vehicle *v, const double q[2], const double qd[
 double analytic_power(const cfg_vehicle *v, const double q[2], const double qd[2], double Y,
                       double Ydot);
 
-/* One output row (trace_columns) from time, terrain and state x = (theta, phi, th', phi'). */
+/* The recoil pulse's generalized force on theta, N m (docs/model.md, "Weapon recoil"): the
+ * moment about O of F = -F_R (cos(eps + theta), sin(eps + theta)) acting at the trunnion T,
+ *   Q_theta = T_x F_z - T_z F_x,   T = R(theta) (x_m, z_m) in world coordinates,
+ * for the load l (kind CFG_LOAD_RECOIL_PULSE) at hull angle theta and brake force F_R, N.
+ * The forces and accelerations above leave the loads out (they have no time): the
+ * integrators and analytic_row add this term. */
+double analytic_recoil_moment(const cfg_ext_load *l, double theta, double F_R);
+
+/* The sum of analytic_recoil_moment over the vehicle's recoil loads at time t, each pulse's
+ * piece chosen at t_piece (vehicle_recoil_force_in: the midpoint of the integrator's step, so
+ * that a step ending on a corner sees the piece it lies in). 0 without loads. */
+double analytic_recoil_q(const cfg_vehicle *v, double t, double t_piece, double theta);
+
+/* One output row (trace_columns) from time, terrain and state x = (theta, phi, th', phi'),
+ * with the recoil loads' force at t (its right limit at a corner). */
 void analytic_row(const cfg_vehicle *v, double t, double Y, const double x[4], double row[TR_NCOL]);
 
 /* ---------------------------------------------------------------- the fused right-hand side */

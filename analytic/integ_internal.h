@@ -27,9 +27,10 @@ static inline double integ_z1(const analytic_fused *p, const double x[2]) {
   return p->z1c - p->Lt * cos(beta) - p->d * cos(th) + p->L * sin(th);
 }
 
-/* q'' of eq. (1) and (4) at state x and terrain height Y (analytic_fused_accel is this). */
-static inline void integ_accel(const analytic_fused *p, const double x[4], double Y,
-                               double qdd[2]) {
+/* q'' of eq. (1) and (4) at state x and terrain height Y, with the generalized force Qth of
+ * the external loads on theta (analytic_recoil_q; 0 without loads, and then not added). */
+static inline void integ_accel_q(const analytic_fused *p, const double x[4], double Y, double Qth,
+                                 double qdd[2]) {
   double th = x[0], thd = x[2], phd = x[3];
   double st = sin(th), ct = cos(th);
   double beta = p->alpha + x[1] + th, sb = sin(beta), cb = cos(beta);
@@ -46,11 +47,18 @@ static inline void integ_accel(const analytic_fused *p, const double x[4], doubl
   double M01 = m1Lt * (A * sb + B * cb);
   double M11 = m1Lt * p->Lt;
   double f0 = -p->m1 * (bz * A + bx * B) + (F - p->m1g) * A - p->mgL2 * ct;
+  if (Qth != 0.0) f0 += Qth;
   double f1 = -m1Lt * (bz * sb + bx * cb) + (F - p->m1g) * p->Lt * sb -
               vehicle_torsion_spring(p->k, x[1]) - vehicle_torsion_damper(p->ct, phd);
   double det = M00 * M11 - M01 * M01;
   qdd[0] = (M11 * f0 - M01 * f1) / det;
   qdd[1] = (M00 * f1 - M01 * f0) / det;
+}
+
+/* q'' without loads (analytic_fused_accel is this). */
+static inline void integ_accel(const analytic_fused *p, const double x[4], double Y,
+                               double qdd[2]) {
+  integ_accel_q(p, x, Y, 0.0, qdd);
 }
 
 /* Points the operations of the serial vector v (and of every clone made from it later) at the
@@ -79,7 +87,10 @@ static inline double integ_tout(const integ_run *r, long k) {
 /* Kinks closer than this to a stop already taken are merged into it, s. */
 #define INTEG_KINK_EPS_S 1e-9
 
-/* The first kink after t + INTEG_KINK_EPS_S (INFINITY when there is none or kinks are off). */
+/* The first stop after t + INTEG_KINK_EPS_S: a terrain kink (none when kinks are off) or a
+ * corner of a recoil pulse (always: the pulse's force has corners and a drop, and its corners
+ * lie on the output grid, cfg_check_recoil_run, so each is taken as its output time);
+ * INFINITY when there is none. */
 double integ_next_kink(integ_run *r, double t);
 
 /* Emits the row for (t, x) through analytic_row and the sink, and counts the tyre force. */

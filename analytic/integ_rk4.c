@@ -19,6 +19,8 @@ typedef struct rk4_ctx {
   const terrain *tr;
   size_t hint;
   long nrhs;
+  const cfg_vehicle *v; /* its recoil loads; NULL when it has none */
+  double t_piece;       /* the midpoint of the step being taken: the loads' piece */
 } rk4_ctx;
 
 static inline void rhs(rk4_ctx *k, double t, const double x[4], double xd[4]) {
@@ -26,7 +28,10 @@ static inline void rhs(rk4_ctx *k, double t, const double x[4], double xd[4]) {
   terrain_eval(k->tr, t, &Y, NULL, &k->hint);
   xd[0] = x[2];
   xd[1] = x[3];
-  integ_accel(k->p, x, Y, xd + 2);
+  if (k->v)
+    integ_accel_q(k->p, x, Y, analytic_recoil_q(k->v, t, k->t_piece, x[0]), xd + 2);
+  else
+    integ_accel(k->p, x, Y, xd + 2);
   k->nrhs++;
 }
 
@@ -90,7 +95,7 @@ static int nonfinite(const double x[4]) {
 }
 
 int integ_rk4(integ_run *r, const double x0[4], px_err *err) {
-  rk4_ctx k = {&r->p, r->tr, 0, 0};
+  rk4_ctx k = {&r->p, r->tr, 0, 0, r->c->vehicle.nload > 0 ? &r->c->vehicle : NULL, 0.0};
   double dt_out = 1.0 / r->hz;
   long nsub = (long)ceil(dt_out / r->c->analytic.max_step_s - 1e-9);
   if (nsub < 1) nsub = 1;
@@ -113,6 +118,7 @@ int integ_rk4(integ_run *r, const double x0[4], px_err *err) {
           te = kink;
           splits++;
         }
+        k.t_piece = 0.5 * (t + te); /* the step lies within one piece of each pulse */
         rhs(&k, t, x, k1);
         rk4_step(&k, t, te - t, x, k1, xn);
         if (unilateral) {

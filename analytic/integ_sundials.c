@@ -42,6 +42,8 @@ typedef struct solver {
   const terrain *tr;
   size_t hint;
   long nrhs;
+  const cfg_vehicle *v; /* its recoil loads; NULL when it has none */
+  double t_piece;       /* the midpoint of the span to the current stop: the loads' piece */
   /* counters accumulated over reinits (ReInit resets the solvers' own) */
   long base[4];     /* steps, error-test fails, convergence fails, Jacobian evaluations */
   char msg[512];    /* last message of the SUNDIALS error handler */
@@ -58,7 +60,10 @@ static int f_rhs(sunrealtype t, N_Vector y, N_Vector yd, void *user) {
   terrain_eval(s->tr, t, &Y, NULL, &s->hint);
   xd[0] = x[2];
   xd[1] = x[3];
-  integ_accel(s->p, x, Y, xd + 2);
+  if (s->v)
+    integ_accel_q(s->p, x, Y, analytic_recoil_q(s->v, t, s->t_piece, x[0]), xd + 2);
+  else
+    integ_accel(s->p, x, Y, xd + 2);
   s->nrhs++;
   /* recoverable: the solver retries with a smaller step, then reports the failure */
   return isfinite(xd[2]) && isfinite(xd[3]) ? 0 : 1;
@@ -329,6 +334,7 @@ int integ_sundials(integ_run *r, const double x0[4], px_err *err) {
   memset(s, 0, sizeof *s);
   s->p = &r->p;
   s->tr = r->tr;
+  s->v = r->c->vehicle.nload > 0 ? &r->c->vehicle : NULL;
   int rc = solver_create(s, r, x0, err);
   if (rc) goto cleanup;
 
@@ -346,6 +352,7 @@ int integ_sundials(integ_run *r, const double x0[4], px_err *err) {
         goto cleanup;
       }
       stop = want;
+      s->t_piece = 0.5 * (t + want); /* no step passes a stop, and every corner is one */
     }
     double tret;
     int flag;
@@ -396,8 +403,10 @@ int integ_sundials(integ_run *r, const double x0[4], px_err *err) {
       stop = NAN; /* the solvers disable a stop time once it is reached */
     }
     /* a one-step method needs no ReInit at a kink (f is continuous there); a root and the
-       multistep history always get one */
-    if (restart == 1 && s->kind != K_CVODE && !r->o.kink_reinit) {
+       multistep history always get one, and so does every stop of a run with a recoil pulse,
+       whose force drops at its end: ARKODE would start the next step from the right-hand side
+       it evaluated at the stop with the piece before it */
+    if (restart == 1 && s->kind != K_CVODE && !r->o.kink_reinit && !s->v) {
       restarts++;
     } else if (restart && k <= r->N) {
       int f2 = reinit(s, tret, r->o.restart_step);

@@ -165,6 +165,30 @@ double analytic_power(const cfg_vehicle *v, const double q[2], const double qd[2
   return -vehicle_torsion_damper(s->ct, qd[1]) * qd[1] + analytic_tire_force(v, z1, Y) * Ydot;
 }
 
+/* ---------------------------------------------------------------- weapon recoil */
+
+double analytic_recoil_moment(const cfg_ext_load *l, double theta, double F_R) {
+  double c = cos(theta), s = sin(theta), e = l->u.recoil.elevation_rad + theta;
+  double Tx = c * l->x_m - s * l->z_m, Tz = s * l->x_m + c * l->z_m; /* T in the world */
+  double Fx = -F_R * cos(e), Fz = -F_R * sin(e);                     /* along the bore, back */
+  return Tx * Fz - Tz * Fx;
+}
+
+double analytic_recoil_q(const cfg_vehicle *v, double t, double t_piece, double theta) {
+  double Q = 0.0;
+  for (int i = 0; i < v->nload; i++) {
+    const cfg_ext_load *l = &v->load[i];
+    if (l->kind != CFG_LOAD_RECOIL_PULSE) continue;
+    double F = vehicle_recoil_force_in(l, t, t_piece);
+    if (F != 0.0) Q += analytic_recoil_moment(l, theta, F);
+  }
+  return Q;
+}
+
+/* The right limit of the loads at an output time: their piece just after t (1e-9 s, far
+   below an output interval and far above the rounding of a corner's time) */
+#define ROW_PIECE_AFTER_S 1e-9
+
 void analytic_row(const cfg_vehicle *v, double t, double Y, const double x[4],
                   double row[TR_NCOL]) {
   const cfg_station *s = &v->station[0];
@@ -173,6 +197,7 @@ void analytic_row(const cfg_vehicle *v, double t, double Y, const double x[4],
   kinematics(v, x, x + 2, &k); /* once for q'', x1, z1 and the tyre force */
   mass_matrix(v, &k, M);
   forces(v, &k, x, x + 2, Y, f);
+  if (v->nload > 0) f[0] += analytic_recoil_q(v, t, t + ROW_PIECE_AFTER_S, x[0]); /* on theta */
   solve2(M, f, qdd);
   row[TR_T] = t;
   row[TR_Y] = Y;

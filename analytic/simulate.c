@@ -27,7 +27,27 @@ void analytic_sim_opts_default(analytic_sim_opts *o) {
   o->kink_reinit = 0;
 }
 
+/* the first corner of a recoil pulse after t + INTEG_KINK_EPS_S, on the output grid */
+static double next_corner(const integ_run *r, double t) {
+  const cfg_vehicle *v = &r->c->vehicle;
+  double best = INFINITY;
+  for (int i = 0; i < v->nload; i++) {
+    if (v->load[i].kind != CFG_LOAD_RECOIL_PULSE) continue;
+    double c = vehicle_recoil_next_corner(&v->load[i], t, INTEG_KINK_EPS_S);
+    if (isfinite(c)) c = round(c * r->hz) / r->hz;
+    if (c > t + INTEG_KINK_EPS_S && c < best) best = c;
+  }
+  return best;
+}
+
+static double next_terrain_kink(integ_run *r, double t);
+
 double integ_next_kink(integ_run *r, double t) {
+  double tk = next_terrain_kink(r, t);
+  return r->c->vehicle.nload > 0 ? fmin(tk, next_corner(r, t)) : tk;
+}
+
+static double next_terrain_kink(integ_run *r, double t) {
   if (!r->o.kink_stops) return INFINITY;
   double tk = terrain_next_kink(r->tr, t, &r->hint_kink);
   while (tk <= t + INTEG_KINK_EPS_S)
@@ -60,7 +80,8 @@ static int check_inputs(const cfg_config *c, const terrain *tr, const double x0[
                      : !tr ? "terrain"
                      : !x0 ? "x0"
                            : "sink.fn");
-  int rc = cfg_check_vehicle_shape("analytic", &c->vehicle, err); /* one station, no load */
+  int rc = cfg_check_vehicle_shape("analytic", &c->vehicle, err); /* one station, recoil */
+  if (rc == PX_OK) rc = cfg_check_loads_run("analytic", &c->vehicle, &c->run, err);
   if (rc != PX_OK) return rc;
   const cfg_run *run = &c->run;
   const cfg_analytic *a = &c->analytic;

@@ -84,6 +84,7 @@ int mbd__guard(mbd_station *s, int (*fn)(mbd_station *, void *), void *arg, px_e
  * keys: the hull's inertia about its centre of mass must be positive. */
 static int check_input(const cfg_config *c, px_err *err) {
   int rc0 = cfg_check_vehicle("mbd", &c->vehicle, err); /* [station]: config's own check */
+  if (rc0 == PX_OK) rc0 = cfg_check_loads_run("mbd", &c->vehicle, &c->run, err); /* [recoil] */
   if (rc0 != PX_OK) return rc0;
   const cfg_mbd *e = &c->mbd;
   static const char *const mbd_keys[] = {
@@ -247,6 +248,26 @@ static int joint_check(const mbd_station *s) {
   return !(fabs(e1) < 1e-6 && fabs(e2) < 1e-6);
 }
 
+/* The recoil pulses on the hull body for the step [t, t + h] (docs/model.md, "Weapon
+ * recoil"): F = -F_R (the bore's direction in the world) at the trunnion's world position, by
+ * the hull body's own pose (the body frame is the rebound pose's world frame, origin at the
+ * centre of mass (L/2, 0, 0)). F_R is the value at the step's start t of the pulse's piece
+ * that holds the step (its midpoint t + h/2): the engine steps every force from its start,
+ * and lands on every corner (they lie on the output grid). Not while settling. */
+static void add_recoil(mbd_station *s, double t, double h) {
+  for (int i = 0; i < s->v.nload; i++) {
+    const cfg_ext_load *l = &s->v.load[i];
+    if (l->kind != CFG_LOAD_RECOIL_PULSE) continue;
+    double F = vehicle_recoil_force_in(l, t, t + 0.5 * h);
+    if (F == 0.0) continue;
+    dVector3 at, dir;
+    double e = l->u.recoil.elevation_rad;
+    dBodyGetRelPointPos(s->hull, l->x_m - 0.5 * s->v.station[0].L, 0, l->z_m, at);
+    dBodyVectorToWorld(s->hull, cos(e), 0, sin(e), dir);
+    dBodyAddForceAtPos(s->hull, -F * dir[0], -F * dir[1], -F * dir[2], at[0], at[1], at[2]);
+  }
+}
+
 int mbd__step_h(mbd_station *s, double t, double h, px_err *err) {
   const cfg_station *p = &s->v.station[0];
   double Y;
@@ -270,6 +291,7 @@ int mbd__step_h(mbd_station *s, double t, double h, px_err *err) {
   double z1 = dBodyGetPosition(s->arm)[2] - s->w_reb[2];
   double F = vehicle_tire_force(p->kt, p->tire, Y - z1);
   dBodyAddForce(s->arm, 0, 0, F);
+  if (s->v.nload > 0 && !s->hold_y) add_recoil(s, t, h);
 
   s->stepping = 1;
   int ok =

@@ -22,7 +22,9 @@ struct mujoco_station {
   double w_reb[3];            /* wheel centre in the rebound pose */
   long n;                     /* steps since t0: t = t0 + n h keeps the grid exact */
   double t0;
-  int hold_y; /* 1: Y held at y0 (settling) */
+  double t_piece; /* the recoil pulses' piece is the one holding this time: the midpoint of
+                     the step being taken, just after d->time for a forward pass alone */
+  int hold_y;     /* 1: Y held at y0 (settling) */
   double y0;
   int failed;          /* an engine error left the data unusable */
   char enginemsg[512]; /* the engine's last error or warning */

@@ -63,6 +63,27 @@ static mujoco_station *live_find(const mjModel *m) {
   return NULL;
 }
 
+/* The recoil pulses on the hull (docs/model.md, "Weapon recoil"): F = -F_R (the bore's
+ * direction) at the trunnion, both from the hull body's pose MuJoCo computed (xpos, xmat), by
+ * mj_applyFT into qfrc_passive. F_R at d->time from the piece that holds s->t_piece (the
+ * step's midpoint: RK4's last stage at a step's end on the drop sees the hold). */
+static void add_recoil(const mjModel *m, mjData *d, mujoco_station *s) {
+  const mjtNum *o = d->xpos + 3 * s->hull, *R = d->xmat + 9 * s->hull;
+  for (int i = 0; i < s->v.nload; i++) {
+    const cfg_ext_load *l = &s->v.load[i];
+    if (l->kind != CFG_LOAD_RECOIL_PULSE) continue;
+    double F = vehicle_recoil_force_in(l, d->time, s->t_piece);
+    if (F == 0.0) continue;
+    double ce = cos(l->u.recoil.elevation_rad), se = sin(l->u.recoil.elevation_rad);
+    mjtNum at[3], f[3], tq[3] = {0.0, 0.0, 0.0};
+    for (int j = 0; j < 3; j++) {
+      at[j] = o[j] + R[3 * j] * l->x_m + R[3 * j + 2] * l->z_m;
+      f[j] = -F * (R[3 * j] * ce + R[3 * j + 2] * se);
+    }
+    mj_applyFT(m, d, f, tq, at, s->hull, d->qfrc_passive);
+  }
+}
+
 /* mjcb_passive: the torsion bar and the tyre, from the state MuJoCo is evaluating, at d->time */
 static void passive(const mjModel *m, mjData *d) {
   mujoco_station *s = live_find(m);
@@ -79,6 +100,7 @@ static void passive(const mjModel *m, mjData *d) {
   double z1 = w[2] - s->w_reb[2];
   mjtNum f[3] = {0.0, 0.0, vehicle_tire_force(p->kt, p->tire, Y - z1)}, tq[3] = {0.0, 0.0, 0.0};
   mj_applyFT(m, d, f, tq, w, s->arm, d->qfrc_passive);
+  if (s->v.nload > 0 && !s->hold_y) add_recoil(m, d, s);
 }
 
 static int install(mujoco_station *s, px_err *err) {
@@ -272,6 +294,7 @@ done:
  * cfg_config by hand; plus the parallel-axis bound on the hull's inertia. */
 static int check_input(const cfg_config *c, px_err *err) {
   int rc0 = cfg_check_vehicle("mujoco", &c->vehicle, err); /* [station]: config's own check */
+  if (rc0 == PX_OK) rc0 = cfg_check_loads_run("mujoco", &c->vehicle, &c->run, err); /* recoil */
   if (rc0 != PX_OK) return rc0;
   const cfg_station *p = &c->vehicle.station[0];
   if (!(p->tire == CFG_TIRE_BILATERAL || p->tire == CFG_TIRE_UNILATERAL))
@@ -355,6 +378,7 @@ int mujoco__forward(mujoco_station *s, px_err *err) {
   mjModel *m = s->m;
   mjData *d = s->d;
   d->time = s->t0 + (double)s->n * s->e.step_s;
+  s->t_piece = d->time + 1e-9; /* the loads' right limit at a corner, as the rows take it */
   mj_checkPos(m, d);
   mj_checkVel(m, d);
   mj_forward(m, d);
@@ -396,6 +420,7 @@ int mujoco__step(mujoco_station *s, double row[TR_NCOL], px_err *err) {
   double h = s->e.step_s, t = s->t0 + (double)s->n * h, x0[4];
   mujoco_coords(s, x0); /* MuJoCo resets the data on a bad value: keep what it was */
   d->time = t;
+  s->t_piece = t + 0.5 * h; /* every stage of the step, its end included, in the step's piece */
   /* mj_step's stages, with the sensors (the ride point) only where a row needs them */
   mj_checkPos(m, d);
   mj_checkVel(m, d);
