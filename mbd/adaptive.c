@@ -174,6 +174,23 @@ static int interval(actx *x, long k, long n, int changed, pend *R, double *e) {
   return PX_OK;
 }
 
+/* 1 when the output time k / hz is a corner of a recoil pulse of the station (to 1e-6 of an
+ * output interval: the corners lie on the output grid, cfg_check_recoil_run). The first step
+ * from a corner kicks with the pulse's mean over [t - h/2, t + h/2], across the corner
+ * (station.c, add_recoil), so the row there takes its accelerations from the next two steps,
+ * as after a change of size: their extrapolation to t_k, the right limit of the pulse */
+static int at_corner(const mbd_station *s, long k, double hz) {
+  for (int i = 0; i < s->v.nload; i++) {
+    const cfg_ext_load *l = &s->v.load[i];
+    if (l->kind != CFG_LOAD_RECOIL_PULSE) continue;
+    double t0 = l->u.recoil.fire_time_s;
+    const double c[3] = {t0, t0 + l->u.recoil.rise_s, t0 + l->u.recoil.duration_s};
+    for (int j = 0; j < 3; j++)
+      if (fabs(c[j] * hz - (double)k) <= 1e-6) return 1;
+  }
+  return 0;
+}
+
 static int adaptive_fn(mbd_station *s, void *argp) {
   arun *a = argp;
   actx x = {s,
@@ -203,7 +220,8 @@ static int adaptive_fn(mbd_station *s, void *argp) {
     double e = 0.0;
     long n0 = s->n;
     for (;;) {
-      rc = interval(&x, k, n, k > 0 && n != nlast, &R, &e);
+      int corner = s->v.nload > 0 && at_corner(s, k, x.hz);
+      rc = interval(&x, k, n, (k > 0 && n != nlast) || corner, &R, &e);
       if (rc != PX_OK || e <= x.tol || 2 * n > nmax) break;
       rejected += s->n - n0;
       n0 = s->n;

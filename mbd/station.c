@@ -251,14 +251,18 @@ static int joint_check(const mbd_station *s) {
 /* The recoil pulses on the hull body for the step [t, t + h] (docs/model.md, "Weapon
  * recoil"): F = -F_R (the bore's direction in the world) at the trunnion's world position, by
  * the hull body's own pose (the body frame is the rebound pose's world frame, origin at the
- * centre of mass (L/2, 0, 0)). F_R is the value at the step's start t of the pulse's piece
- * that holds the step (its midpoint t + h/2): the engine steps every force from its start,
- * and lands on every corner (they lie on the output grid). Not while settling. */
+ * centre of mass (L/2, 0, 0)). The engine holds a force over its step as one kick h F, so F_R
+ * is the pulse's exact mean over the span that kick stands for (vehicle_recoil_impulse_to):
+ * [t, t + h] in the fixed run (v+ = v + h a(t)), [t - h/2, t + h/2] in the centred adaptive
+ * run, whose velocities live at the half steps. So the impulse is exact in both, whatever the
+ * step; the value at t instead lost peak h / 2 at the drop in the centred run (models_recoil:
+ * -0.18 % of the impulse's moment at h = 3.3 us). Not while settling. */
 static void add_recoil(mbd_station *s, double t, double h) {
+  double a = s->centred ? t - 0.5 * h : t, b = a + h;
   for (int i = 0; i < s->v.nload; i++) {
     const cfg_ext_load *l = &s->v.load[i];
     if (l->kind != CFG_LOAD_RECOIL_PULSE) continue;
-    double F = vehicle_recoil_force_in(l, t, t + 0.5 * h);
+    double F = (vehicle_recoil_impulse_to(l, b) - vehicle_recoil_impulse_to(l, a)) / h;
     if (F == 0.0) continue;
     dVector3 at, dir;
     double e = l->u.recoil.elevation_rad;

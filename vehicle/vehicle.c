@@ -15,3 +15,4 @@ extern inline double vehicle_recoil_force_in(const cfg_ext_load *l, double t, do
 extern inline double vehicle_recoil_force(const cfg_ext_load *l, double t);
 extern inline double vehicle_recoil_impulse(const cfg_ext_load *l);
 extern inline double vehicle_recoil_next_corner(const cfg_ext_load *l, double t, double eps_s);
+extern inline double vehicle_recoil_impulse_to(const cfg_ext_load *l, double t);

@@ -119,6 +119,19 @@ inline double vehicle_recoil_impulse(const cfg_ext_load *l) {
   return l->u.recoil.peak_force_N * (l->u.recoil.duration_s - 0.5 * l->u.recoil.rise_s);
 }
 
+/* The impulse delivered up to t, N s, in closed form: G(t) = int_-inf^t F_R, so
+ *   G = 0 (t < t0),  peak (t - t0)^2 / (2 rise_s) (rise),  peak (rise_s / 2 + t - t1) (hold),
+ *   and vehicle_recoil_impulse from t2 on.
+ * G(b) - G(a) is the pulse's exact mean over [a, b] times b - a: what an engine that holds a
+ * force constant over a step applies (mbd/). */
+inline double vehicle_recoil_impulse_to(const cfg_ext_load *l, double t) {
+  double t0 = l->u.recoil.fire_time_s, r = l->u.recoil.rise_s, P = l->u.recoil.peak_force_N;
+  if (t < t0) return 0.0;
+  if (t < t0 + r) return P * (t - t0) * (t - t0) / (2.0 * r);
+  if (t < t0 + l->u.recoil.duration_s) return P * (0.5 * r + (t - t0 - r));
+  return vehicle_recoil_impulse(l);
+}
+
 /* The first corner (t0, t1, t2) after t + eps_s, s; INFINITY when none is left. */
 inline double vehicle_recoil_next_corner(const cfg_ext_load *l, double t, double eps_s) {
   double t0 = l->u.recoil.fire_time_s;

@@ -155,6 +155,19 @@ static void recoil_impulse_is_the_integral(void **state) {
     mid += vehicle_recoil_force(&l, t) * 1e-6;
   }
   if (!(fabs(mid - 7500.0) <= 1e-6 * 7500.0)) fail_msg("midpoint %.17g, want 7500", mid);
+  /* the impulse up to t, G(t), by hand: 2e5 0.003^2 / (2 0.005) = 180 N s at 2.003 s (on the
+     rise), 2e5 (0.0025 + 0.015) = 3500 N s at 2.02 s (the hold), 7500 N s from 2.04 s; and a
+     window across a corner against the midpoint sum above's own cells */
+  near(vehicle_recoil_impulse_to(&l, 1.9), 0.0);
+  near(vehicle_recoil_impulse_to(&l, 2.003), 180.0);
+  near(vehicle_recoil_impulse_to(&l, 2.02), 3500.0);
+  near(vehicle_recoil_impulse_to(&l, 2.04), 7500.0);
+  near(vehicle_recoil_impulse_to(&l, 9.0), 7500.0);
+  double win = 0.0;
+  for (long i = 0; i < 40000; i++) /* 2.001 s to 2.041 s */
+    win += vehicle_recoil_force(&l, 2.001 + (i + 0.5) * 1e-6) * 1e-6;
+  double G = vehicle_recoil_impulse_to(&l, 2.041) - vehicle_recoil_impulse_to(&l, 2.001);
+  if (!(fabs(G - win) <= 1e-6 * G)) fail_msg("G window %.17g, midpoint sum %.17g", G, win);
   /* another shape: a triangle-free ramp-then-drop (rise = duration): peak duration / 2 */
   l.u.recoil.rise_s = l.u.recoil.duration_s = 0.01;
   l.u.recoil.peak_force_N = 1e6;
