@@ -71,6 +71,7 @@ int cmd_run(int argc, char **argv) {
   for (size_t k = 0; k < r.nmodel; k++)
     run_print_stats(stderr, r.model[k].ops->name, &c, &r.model[k].st);
   run_print_ride(stderr, &r);
+  run_print_recoil(&r);
   char words[2048];
   for (size_t p = 0; p < r.npair; p++) { /* every pair named alike: TEST vs REF (role) */
     const run_pair *q = &r.pair[p];

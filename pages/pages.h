@@ -189,6 +189,10 @@ int run_write_failure(const char *dir, const char *command, const char *name, co
 /* The ride metrics of r, both models and their deviation, and the ride verdict, on f. */
 void run_print_ride(FILE *f, const run_result *r);
 
+/* With a recoil load ([recoil]): a stderr line per model, its peak pitch after the shot (the
+ * signed largest theta - theta(fire_time_s), rad and deg, and when); nothing without one. */
+void run_print_recoil(const run_result *r);
+
 /* The comparison of channel `name` in r (NULL when it was not compared). */
 const cmp_channel *run_channel(const run_result *r, const char *name);
 

@@ -58,6 +58,8 @@ const char *run_model_method(const run_model *m, const cfg_config *c);
 void run_html_reading(report_html *h, const run_result *r, const run_figs *figs, int level);
 /* the ride part of the reports (pages/report_ride.c) */
 void run_json_ride(report_json *j, const run_result *r);
+/* report.json's "recoil" object (report_recoil.c): nothing without a recoil load */
+void run_json_recoil(report_json *j, const run_result *r);
 int run_md_ride(FILE *f, const run_result *r, px_err *err);
 void run_html_ride(report_html *h, const run_result *r);
 /* quantity, reference, test, deviation of theta_ddot: peak and RMS (2 rows) */

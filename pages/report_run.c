@@ -541,6 +541,7 @@ void run_json_run_members(report_json *j, const run_result *r, int det) {
   run_triangle t;
   if (r->nmodel > 2 && run_triangle_of(r, &t)) run_json_triangle(j, r, &t);
   run_json_ride(j, r);
+  run_json_recoil(j, r);
 
   report_json_key(j, "timing");
   report_json_begin_object(j);

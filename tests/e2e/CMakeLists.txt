@@ -15,6 +15,12 @@ if(TARGET pitchx)
     $<TARGET_FILE:pitchx>)
   set_tests_properties(e2e_extremes PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()
+# pitchx run paper-recoil: the three engines agree at the default gates, report.json gives each
+# model's peak pitch after firing, a pulse off the output grid is refused (exit 2, located)
+if(TARGET pitchx)
+  add_test(NAME e2e_recoil COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/recoil.sh $<TARGET_FILE:pitchx>)
+  set_tests_properties(e2e_recoil PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+endif()
 # Every figure of every page legible as headless Chromium lays it out (issue 24): at least three
 # tick labels per numeric axis, no two text boxes overlapping, no text cut at the figure's edge,
 # the data inside the frame (tests/e2e/legible.py); skips (77) without chromium or python3.
