@@ -106,6 +106,9 @@ static void analytic_balance(void **state) {
   cfg_config c = cfg; /* the bore raised by 30 degrees: the moment arm changes */
   c.vehicle.load[0].u.recoil.elevation_rad = 30.0 * M_PI / 180.0;
   check("analytic", &c, 0.0, 1900.0 * (1.2 * sqrt(3.0) / 2.0 - 1.5 * 0.5), 1e-6);
+  c = cfg; /* the fixed-step rk4, its steps split at the corners */
+  c.analytic.integrator = CFG_INT_RK4;
+  check("analytic", &c, 0.0, 2280.0, 1e-6);
 }
 
 static void ode_balance(void **state) {
