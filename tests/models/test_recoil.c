@@ -38,7 +38,7 @@ static int setup(void **state) {
   const char *sets[] = {"run.duration_s=0.004",     "run.output_hz=1e5",
                         "recoil.fire_time_s=0.001", "recoil.rise_s=1e-4",
                         "recoil.duration_s=1e-3",   "recoil.peak_force_N=2e6",
-                        "mujoco.step_s=1e-6"};
+                        "mujoco.step_s=1e-5"};
   if (cfg_load("paper-recoil", sets, 7, &cfg, &err)) {
     fprintf(stderr, "setup: %s\n", err.msg);
     return -1;
