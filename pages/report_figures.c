@@ -239,6 +239,22 @@ static char *transmissibility(const run_result *r, char *note, size_t nn, px_err
 
 /* ---------------------------------------------------------------- all of them */
 
+/* The shot of a recoil pulse ([recoil]) as a marker at fire_time_s, labelled with the peak
+ * force: NULL without a recoil load (the figures are then those of before) */
+static const report_marker *fire_marker(const run_result *r, report_marker *mk, char *lab,
+                                        size_t n) {
+  const cfg_vehicle *v = &r->cfg.vehicle;
+  for (int i = 0; i < v->nload; i++) {
+    const cfg_ext_load *l = &v->load[i];
+    if (l->kind != CFG_LOAD_RECOIL_PULSE) continue;
+    snprintf(lab, n, "fire at %.4g s (recoil %.3g kN, %.3g ms)", l->u.recoil.fire_time_s,
+             l->u.recoil.peak_force_N / 1e3, l->u.recoil.duration_s * 1e3);
+    *mk = (report_marker){l->u.recoil.fire_time_s, lab, 0xCF222E, 1};
+    return mk;
+  }
+  return NULL;
+}
+
 static int fig_time(const run_result *r, run_figs *f, size_t n, px_err *err) {
   char title[400];
   const char *cn = r->cfg.name;
@@ -247,12 +263,15 @@ static int fig_time(const run_result *r, run_figs *f, size_t n, px_err *err) {
   report_plot p = {.title = title, .xlabel = "time t (s)", .ylabel = "terrain Y (m)", .nseries = 1};
   p.series[0] = (report_series){a->col[TR_T], a->col[TR_Y], a->n, 0, "terrain Y(t)", 0, 0};
   if (!(f->svg[0] = run_plot(&p, cn, 0, err))) return 1;
+  report_marker fire;
+  char fire_lab[128];
+  const report_marker *fm = fire_marker(r, &fire, fire_lab, sizeof fire_lab);
   snprintf(title, sizeof title, "Fig. 6a: sprung mass pitch angle (%s)", cn);
-  if (!(f->svg[1] = overlay(r, TR_THETA, 0, n, 0, title, "pitch theta (rad)", 1, NULL, err)))
+  if (!(f->svg[1] = overlay(r, TR_THETA, 0, n, 0, title, "pitch theta (rad)", 1, fm, err)))
     return 1;
   snprintf(title, sizeof title, "Fig. 6b: sprung mass pitch acceleration (%s)", cn);
   if (!(f->svg[2] =
-            overlay(r, TR_THETA_DD, 0, n, 0, title, "pitch acceleration (rad/s²)", 2, NULL, err)))
+            overlay(r, TR_THETA_DD, 0, n, 0, title, "pitch acceleration (rad/s²)", 2, fm, err)))
     return 1;
   size_t i0, i1;
   double tp;
@@ -276,7 +295,7 @@ static int fig_time(const run_result *r, run_figs *f, size_t n, px_err *err) {
       return 1;
   }
   snprintf(title, sizeof title, "Arm angle phi (%s)", cn);
-  if (!(f->svg[7] = overlay(r, TR_PHI, 0, n, 0, title, "arm angle phi (rad)", 7, NULL, err)))
+  if (!(f->svg[7] = overlay(r, TR_PHI, 0, n, 0, title, "arm angle phi (rad)", 7, fm, err)))
     return 1;
   snprintf(title, sizeof title, "Tyre force and contact state (%s)", cn);
   if (!(f->svg[8] = tyre(r, n, title, 8, err))) return 1;
