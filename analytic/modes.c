@@ -62,6 +62,7 @@ void analytic_static_state_matrix(const cfg_vehicle *v, const double q[2], doubl
 int analytic_check_station(const cfg_vehicle *v, px_err *err) {
   /* the paper's equations are one station's: another vehicle is refused, not run as station 0 */
   int rc = cfg_check_vehicle_shape("analytic", v, err);
+  if (rc == PX_OK) rc = cfg_check_vehicle_loads("analytic", v, CFG_LOADS_NONE, err);
   if (rc != PX_OK) return rc;
   const cfg_station *s = &v->station[0];
   struct {

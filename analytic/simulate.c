@@ -60,7 +60,9 @@ static int check_inputs(const cfg_config *c, const terrain *tr, const double x0[
                      : !tr ? "terrain"
                      : !x0 ? "x0"
                            : "sink.fn");
-  int rc = cfg_check_vehicle_shape("analytic", &c->vehicle, err); /* one station, no load */
+  int rc = cfg_check_vehicle_shape("analytic", &c->vehicle, err); /* one station */
+  /* the integrators hold the paper's 2 degrees of freedom: no crane payload yet */
+  if (rc == PX_OK) rc = cfg_check_vehicle_loads("analytic", &c->vehicle, CFG_LOADS_NONE, err);
   if (rc != PX_OK) return rc;
   const cfg_run *run = &c->run;
   const cfg_analytic *a = &c->analytic;

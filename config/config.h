@@ -80,9 +80,9 @@ typedef struct cfg_station {
   double ct;           /* torsion bar damping, N m s/rad, >= 0 */
 } cfg_station;
 
-/* An external load on the hull. No engine applies one yet: cfg_check_vehicle refuses every
- * load (an unknown kind as unknown, a known kind as not yet applied), so nload is 0 in every
- * config that runs. The fields are the ones each kind needs. */
+/* An external load on the hull. The fields are the ones each kind needs. A crane payload is
+ * read from [payload] (at most one); cfg_check_vehicle_shape checks its values, and each
+ * engine refuses the kinds it does not apply (cfg_check_vehicle_loads) before any work. */
 typedef enum cfg_load_kind {
   CFG_LOAD_RECOIL_PULSE = 1, /* a gun's recoil: a force pulse along the bore */
   CFG_LOAD_CRANE_PAYLOAD = 2 /* a crane's payload: a mass hung from a point of the hull */
@@ -99,8 +99,14 @@ typedef struct cfg_ext_load {
       double start_s;    /* time of the shot after settlement, s */
       double duration_s; /* pulse length, s */
     } recoil;
-    struct {
-      double mass_kg; /* the payload's mass, kg */
+    struct {              /* [payload]: a point mass on a rigid cable from the boom tip B
+                               = (x_m, z_m) in the hull frame, hanging at B + l (sin psi,
+                               -cos psi) with psi the cable's absolute angle from the downward
+                               vertical (docs/model.md, "The crane payload") */
+      double mass_kg;     /* m_p, the payload's mass, kg */
+      double cable_m;     /* l, the cable's length from B to the payload, m */
+      double damping_Nms; /* c_psi, the sheave's viscous damping, N m s/rad: a torque
+                               -c_psi (psi' - theta') on the cable, its reaction on the hull */
     } crane;
   } u;
 } cfg_ext_load;
@@ -278,7 +284,7 @@ typedef struct cfg_mujoco {
 extern const char *const cfg_mj_integrator_names[3];
 
 /* Slots in cfg_config.given: at least the number of config keys. */
-#define CFG_MAX_KEYS 96
+#define CFG_MAX_KEYS 128
 
 /* The whole resolved configuration. */
 typedef struct cfg_config {
@@ -293,6 +299,8 @@ typedef struct cfg_config {
   cfg_compare compare;
   cfg_ride ride;
   cfg_mujoco mujoco;
+  cfg_ext_load payload_keys; /* [payload] as read (the key table's fields): when the section is
+                                given, cfg_load appends it to vehicle.load as a crane payload */
   int nwarnings;
   char warnings[16][512]; /* notes every output repeats (assumed inertia, printed k, ...) */
   unsigned char given[CFG_MAX_KEYS]; /* per key of the key table (cfg_visit order): 1 when the
@@ -315,14 +323,31 @@ double cfg_ride_point_x(const cfg_config *c);
 int cfg_check_number(const char *who, const char *section, const char *key, double v, px_err *err);
 
 /* The shape of the vehicle today's engines can run: one station (nstation = 1), the hull on
- * its hinge at O, a torsion bar with damper, no external load (each engine checks the tyre
- * law it knows). Anything
- * else is PX_EINPUT with one line "who: vehicle ...: read ...; accepted: ...": a count of
- * stations other than 1 is refused here rather than station 0 used alone; a load of an
- * unknown kind is refused as unknown, one of a known kind as not yet applied by any engine. */
+ * its hinge at O, a torsion bar with damper, at most one external load, a crane payload whose
+ * values are within its [payload] keys' ranges (each engine checks the tyre law it knows, and
+ * the loads it applies: cfg_check_vehicle_loads). Anything else is PX_EINPUT with one line
+ * "who: vehicle ...: read ...; accepted: ..." (or "who: [payload] KEY: read V; accepted: ..."):
+ * a count of stations other than 1 is refused here rather than station 0 used alone; a load of
+ * an unknown kind is refused as unknown, a recoil pulse as not yet applied by any engine. */
 int cfg_check_vehicle_shape(const char *who, const cfg_vehicle *v, px_err *err);
 
-/* cfg_check_vehicle_shape, then every [station] value an engine reads (hull m and I, station
+/* The loads an engine applies, as a mask of (1u << kind) bits: CFG_LOADS_NONE, or
+ * CFG_LOADS_CRANE for an engine that has the crane payload's pendulum. */
+#define CFG_LOADS_NONE 0u
+#define CFG_LOADS_CRANE (1u << CFG_LOAD_CRANE_PAYLOAD)
+
+/* PX_OK when every load of v is of a kind in `applies`; else PX_EINPUT with one line "who:
+ * vehicle load K: read a crane payload ([payload]); accepted: no external load (who does not
+ * apply one yet)". Each engine calls it before any work, so that no engine runs a config
+ * without a load the config gives. */
+int cfg_check_vehicle_loads(const char *who, const cfg_vehicle *v, unsigned applies, px_err *err);
+
+/* The vehicle's crane payload (its load of kind CFG_LOAD_CRANE_PAYLOAD), or NULL when it has
+ * none: the one place that finds it. */
+const cfg_ext_load *cfg_vehicle_payload(const cfg_vehicle *v);
+
+/* cfg_check_vehicle_shape, cfg_check_vehicle_loads(CFG_LOADS_NONE) (the ODE and MuJoCo
+ * engines apply no load yet), then every [station] value an engine reads (hull m and I, station
  * m1, L, kt, k, ct, Lt, alpha, d, and g) against the key table's range (cfg_check_number,
  * messages "who: [station] KEY: read V; accepted: ..."), then the one bound that joins two
  * keys: the hull's inertia about its centre of mass must be positive, I > m (L/2)^2. For an
@@ -335,7 +360,7 @@ int cfg_check_vehicle(const char *who, const cfg_vehicle *v, px_err *err);
 long cfg_steps_per_output(double output_hz, double step_s);
 
 /* Section 5 of the paper: "paper" (k = 10.05 N m/rad as printed) or "paper-knm"
- * (k = 10.05e3 N m/rad). Returns PX_EINPUT for an unknown name. Validated, like cfg_load. */
+ * (k = 10.05e3 N m/rad); "paper-payload", paper-knm with issue 22's crane payload. Returns PX_EINPUT for an unknown name. Validated, like cfg_load. */
 int cfg_preset(const char *name, cfg_config *c, px_err *err);
 
 /* Loads CONFIG as the CLI takes it: a preset name, or an INI file when the argument contains

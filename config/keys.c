@@ -20,8 +20,8 @@ static const char *const onoff_names[] = {"off", "on"};
 const char *const cfg_mj_integrator_names[3] = {"rk4", "euler", "implicit"};
 static const char *const mj_integrator_names[] = {"rk4", "euler", "implicit"};
 
-const char *const cfg_sections[] = {"station", "run",     "analytic", "mbd",
-                                    "terrain", "compare", "ride",     "mujoco"};
+const char *const cfg_sections[] = {"station", "run",  "analytic", "mbd",    "terrain",
+                                    "compare", "ride", "mujoco",   "payload"};
 const int cfg_nsections = (int)(sizeof cfg_sections / sizeof cfg_sections[0]);
 
 /* number with bounds: lo, hi, lo_open, hi_open */
@@ -199,6 +199,23 @@ const cfg_key cfg_keys[] = {
         "rotary inertia of the arm+wheel body about the wheel centre; at least 1e-15 kg m^2 "
         "(MuJoCo's mjMINVAL): the paper's point mass as nearly as MuJoCo permits; at most "
         "1e3 kg m^2, a 1 t ring of 1 m radius (no road wheel; 1e9 does not settle in 60 s)"),
+
+    /* [payload]: the crane payload, a pendulum on the hull (issue 22, docs/config.md
+       "[payload]"). Optional; when given, every key but damping_Nms_per_rad is required
+       (config/load.c, payload_from_keys): "" marks them in the default column. */
+    NUM("payload", "mass_kg", payload_keys.u.crane.mass_kg, "kg", 0.1, 1e5, 0, 0, 0, "",
+        "payload mass m_p, a point mass on the cable (a recovery vehicle's crane lifts up to "
+        "about 30 t)"),
+    NUM("payload", "boom_tip_x_m", payload_keys.x_m, "m", -100, 100, 0, 0, 0, "",
+        "boom tip B along the hull from the hinge O, b_x (hull frame)"),
+    NUM("payload", "boom_tip_z_m", payload_keys.z_m, "m", -100, 100, 0, 0, 0, "",
+        "boom tip B above the body line, b_z (hull frame)"),
+    NUM("payload", "cable_length_m", payload_keys.u.crane.cable_m, "m", 0.01, 100, 0, 0, 0, "",
+        "cable length l from B to the payload (a rigid cable)"),
+    NUM("payload", "damping_Nms_per_rad", payload_keys.u.crane.damping_Nms, "N m s/rad", 0, 1e6, 0,
+        0, 0, "0",
+        "sheave damping c_psi: a torque -c_psi (psi' - theta') on the cable, its reaction on "
+        "the hull"),
 };
 const int cfg_nkeys = (int)(sizeof cfg_keys / sizeof cfg_keys[0]);
 
@@ -316,6 +333,23 @@ int cfg_check_number(const char *who, const char *section, const char *key, doub
                    shown, acc);
 }
 
+/* the crane payload's values against the key table's ranges, named by their [payload] keys */
+static int check_payload(const char *who, const cfg_ext_load *p, px_err *err) {
+  static const char *const keys[] = {"mass_kg", "boom_tip_x_m", "boom_tip_z_m", "cable_length_m",
+                                     "damping_Nms_per_rad"};
+  const double vals[] = {p->u.crane.mass_kg, p->x_m, p->z_m, p->u.crane.cable_m,
+                         p->u.crane.damping_Nms};
+  for (size_t i = 0; i < sizeof keys / sizeof keys[0]; i++) {
+    int rc = cfg_check_number(who, "payload", keys[i], vals[i], err);
+    if (rc != PX_OK) return rc;
+  }
+  return PX_OK;
+}
+
+static const char *load_kind_name(cfg_load_kind kind) {
+  return kind == CFG_LOAD_RECOIL_PULSE ? "recoil pulse" : "crane payload ([payload])";
+}
+
 int cfg_check_vehicle_shape(const char *who, const cfg_vehicle *v, px_err *err) {
   if (v->nstation != 1)
     return px_errorf(err, PX_EINPUT,
@@ -333,8 +367,9 @@ int cfg_check_vehicle_shape(const char *who, const cfg_vehicle *v, px_err *err) 
                      "torsion bar with damper)",
                      who, (int)s->element, (int)CFG_ELEMENT_TORSION_BAR);
   if (v->nload < 0 || v->nload > CFG_LOAD_MAX)
-    return px_errorf(err, PX_EINPUT, "%s: vehicle: read %d external loads; accepted: 0", who,
-                     v->nload);
+    return px_errorf(err, PX_EINPUT, "%s: vehicle: read %d external loads; accepted: 0 to %d", who,
+                     v->nload, CFG_LOAD_MAX);
+  int ncrane = 0;
   for (int i = 0; i < v->nload; i++) {
     cfg_load_kind kind = v->load[i].kind;
     if (kind != CFG_LOAD_RECOIL_PULSE && kind != CFG_LOAD_CRANE_PAYLOAD)
@@ -343,16 +378,43 @@ int cfg_check_vehicle_shape(const char *who, const cfg_vehicle *v, px_err *err) 
                        "%d (crane payload)",
                        who, i + 1, (int)kind, (int)CFG_LOAD_RECOIL_PULSE,
                        (int)CFG_LOAD_CRANE_PAYLOAD);
-    return px_errorf(err, PX_EINPUT,
-                     "%s: vehicle load %d: read a %s; accepted: no external load (no engine "
-                     "applies one yet)",
-                     who, i + 1, kind == CFG_LOAD_RECOIL_PULSE ? "recoil pulse" : "crane payload");
+    if (kind == CFG_LOAD_RECOIL_PULSE)
+      return px_errorf(err, PX_EINPUT,
+                       "%s: vehicle load %d: read a recoil pulse; accepted: no external load (no "
+                       "engine applies one yet)",
+                       who, i + 1);
+    if (++ncrane > 1)
+      return px_errorf(err, PX_EINPUT,
+                       "%s: vehicle load %d: read a second crane payload; accepted: at most one "
+                       "(the [payload] section's)",
+                       who, i + 1);
+    int rc = check_payload(who, &v->load[i], err);
+    if (rc != PX_OK) return rc;
   }
   return PX_OK;
 }
 
+int cfg_check_vehicle_loads(const char *who, const cfg_vehicle *v, unsigned applies, px_err *err) {
+  for (int i = 0; i < v->nload && i < CFG_LOAD_MAX; i++) {
+    cfg_load_kind kind = v->load[i].kind;
+    if ((unsigned)kind < 32 && (applies & (1u << kind))) continue;
+    return px_errorf(err, PX_EINPUT,
+                     "%s: vehicle load %d: read a %s; accepted: no external load (%s does not "
+                     "apply one yet)",
+                     who, i + 1, load_kind_name(kind), who);
+  }
+  return PX_OK;
+}
+
+const cfg_ext_load *cfg_vehicle_payload(const cfg_vehicle *v) {
+  for (int i = 0; v && i < v->nload && i < CFG_LOAD_MAX; i++)
+    if (v->load[i].kind == CFG_LOAD_CRANE_PAYLOAD) return &v->load[i];
+  return NULL;
+}
+
 int cfg_check_vehicle(const char *who, const cfg_vehicle *v, px_err *err) {
   int rc = cfg_check_vehicle_shape(who, v, err);
+  if (rc == PX_OK) rc = cfg_check_vehicle_loads(who, v, CFG_LOADS_NONE, err);
   if (rc != PX_OK) return rc;
   static const char *const keys[] = {"sprung_mass_kg",
                                      "unsprung_mass_kg",

@@ -186,7 +186,7 @@ static int on_pair(void *user, const char *key, const char *value, int line, px_
     px_shorten(shown, sizeof shown, key);
     return px_errorf(err, PX_EINPUT,
                      "%s:%d: %s: key before any section header; accepted: a [section] line "
-                     "first (station, run, analytic, mbd, terrain, compare, ride, mujoco)",
+                     "first (station, run, analytic, mbd, terrain, compare, ride, mujoco, payload)",
                      L->name, line, shown);
   }
   return set_key(L, FROM_FILE, line, cfg_sections[L->section], key, value, err);
@@ -425,6 +425,65 @@ static int run_length(loader *L, px_err *err) {
   return PX_OK;
 }
 
+/* ---------------------------------------------------------------- [payload] */
+
+/* 1 when a key of section was given (by the source or a --set) */
+static int section_given(const unsigned char *given, const char *section) {
+  for (int i = 0; i < cfg_nkeys && i < CFG_MAX_KEYS; i++)
+    if (given[i] && strcmp(cfg_keys[i].section, section) == 0) return 1;
+  return 0;
+}
+
+/* [payload] given: every key but damping_Nms_per_rad is required; the section becomes the
+ * vehicle's crane payload (vehicle.load). No section: nothing changes (nload stays 0). */
+static int payload_from_keys(loader *L, px_err *err) {
+  cfg_config *c = L->c;
+  if (!section_given(c->given, "payload")) return PX_OK;
+  static const char *const req[] = {"mass_kg", "boom_tip_x_m", "boom_tip_z_m", "cable_length_m"};
+  char missing[256] = "";
+  int first = -1;
+  for (int i = 0; i < cfg_nkeys; i++)
+    if (strcmp(cfg_keys[i].section, "payload") == 0 && L->from[i] != FROM_NONE && first < 0)
+      first = i;
+  for (size_t r = 0; r < sizeof req / sizeof req[0]; r++) {
+    if (L->from[key_index("payload", req[r])] != FROM_NONE) continue;
+    size_t used = strlen(missing);
+    snprintf(missing + used, sizeof missing - used, "%s%s", used ? ", " : "", req[r]);
+  }
+  if (missing[0])
+    return key_fail(L, first, err,
+                    "[payload] required keys missing: %s; accepted: a [payload] section that "
+                    "gives all of mass_kg, boom_tip_x_m, boom_tip_z_m, cable_length_m "
+                    "(damping_Nms_per_rad defaults to 0)",
+                    missing);
+  cfg_vehicle *v = &c->vehicle;
+  if (v->nload >= CFG_LOAD_MAX)
+    return key_fail(L, first, err,
+                    "[payload]: read a load past the vehicle's %d; accepted: at "
+                    "most %d external loads",
+                    CFG_LOAD_MAX, CFG_LOAD_MAX);
+  v->load[v->nload] = c->payload_keys;
+  v->load[v->nload].kind = CFG_LOAD_CRANE_PAYLOAD;
+  v->nload++;
+  return PX_OK;
+}
+
+/* While no engine simulates the crane payload, a config that gives one is refused here, at
+ * its first [payload] line, before any work: no engine may run it without the payload. The
+ * analytic model has the payload's equations, statics and modes (analytic/, tests that build
+ * the vehicle by hand); remove this when every registered engine applies it. */
+static int payload_not_simulated_yet(loader *L, px_err *err) {
+  if (!cfg_vehicle_payload(&L->c->vehicle)) return PX_OK;
+  int first = -1;
+  for (int i = 0; i < cfg_nkeys && first < 0; i++)
+    if (strcmp(cfg_keys[i].section, "payload") == 0 && L->from[i] != FROM_NONE) first = i;
+  return key_fail(L, first, err,
+                  "[payload] %s: read '%s'; accepted: no [payload] section yet (no engine "
+                  "simulates the crane payload: the analytic model has its equations, statics "
+                  "and modes, the ODE and MuJoCo models do not; issue 22)",
+                  cfg_keys[first].key, L->text[first]);
+}
+
 static int finish(loader *L, px_err *err) {
   cfg_config *c = L->c;
   cfg_hull *h = &c->vehicle.hull;
@@ -548,7 +607,9 @@ static int finish(loader *L, px_err *err) {
 
   /* the [station] section fills the hull and station[0], so this holds for every config
    * read; checked so that a vehicle of another shape is refused here, not run as station 0 */
+  if (payload_from_keys(L, err)) return PX_EINPUT;
   if (cfg_check_vehicle_shape(L->name, &c->vehicle, err) != PX_OK) return PX_EINPUT;
+  if (payload_not_simulated_yet(L, err)) return PX_EINPUT;
 
   if (h->I_assumed)
     cfg_warn(c,
@@ -707,7 +768,7 @@ int cfg_load_preset(const char *name, const char *const *sets, int nsets, cfg_co
     cfg_defaults(c);
     return px_errorf(err, PX_EINPUT,
                      "config '%s': no such preset and not a file (a file path contains '/' or "
-                     "ends in '.ini'); accepted presets: paper, paper-knm",
+                     "ends in '.ini'); accepted presets: paper, paper-knm, paper-payload",
                      name);
   }
   char label[300];
@@ -744,7 +805,11 @@ int cfg_load(const char *arg, const char *const *sets, int nsets, cfg_config *c,
 void cfg_visit(const cfg_config *c, cfg_visit_fn fn, void *user) {
   if (!c || !fn) return;
   char value[4200];
+  int payload = section_given(c->given, "payload");
   for (int i = 0; i < cfg_nkeys && i < CFG_MAX_KEYS; i++) {
+    /* an optional section's keys only when it was given: without [payload] the list (and so
+       every report, hash and sweep) is what it was before the section existed */
+    if (!payload && strcmp(cfg_keys[i].section, "payload") == 0) continue;
     cfg_key_format(&cfg_keys[i], c, value, sizeof value);
     fn(user, cfg_keys[i].section, cfg_keys[i].key, value, !c->given[i]);
   }

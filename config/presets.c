@@ -90,6 +90,12 @@ void cfg_defaults(cfg_config *c) {
   c->mujoco.integrator = CFG_MJ_RK4;
   c->mujoco.step_s = 1e-3;
   c->mujoco.arm_inertia_kgm2 = 1e-15;
+
+  /* [payload]: required when the section is given, so NaN until read; the sheave undamped */
+  c->payload_keys.kind = CFG_LOAD_CRANE_PAYLOAD;
+  c->payload_keys.x_m = c->payload_keys.z_m = NAN;
+  c->payload_keys.u.crane.mass_kg = c->payload_keys.u.crane.cable_m = NAN;
+  c->payload_keys.u.crane.damping_Nms = 0.0;
 }
 
 /* Section 5: m = 2000 kg, m1 = 250 kg, alpha = 42 deg, k = 10.05 "Nm/rad", ct = 1000 N m s/rad,
@@ -121,6 +127,14 @@ static const struct {
 } presets[] = {
     {"paper", PAPER_STATION("10.05") "# as printed in the paper: N m/rad\n"},
     {"paper-knm", PAPER_STATION("10.05e3") "# the likely reading: kN m/rad\n"},
+    /* issue 22, section 3: paper-knm with a crane payload on the hull */
+    {"paper-payload", PAPER_STATION("10.05e3") "# the likely reading: kN m/rad\n"
+                                               "[payload]\n"
+                                               "mass_kg = 500\n"
+                                               "boom_tip_x_m = 2.0\n"
+                                               "boom_tip_z_m = 1.5\n"
+                                               "cable_length_m = 2.0\n"
+                                               "damping_Nms_per_rad = 50\n"},
 };
 
 const char *cfg_preset_ini(const char *name) {

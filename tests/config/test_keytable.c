@@ -149,8 +149,16 @@ static void doc_lists_the_table(void **state) {
     char *key, *def;
     if (sscanf(line, "### [%63[a-z]]", section) == 1 || !section[0] || !doc_row(line, &key, &def))
       continue;
-    rows++;
     int i = find_row(all, section, key);
+    if (i < 0 && !strcmp(section, "payload")) { /* an optional section: not listed without it */
+      const char *tdef = cfg_key_default(section, key);
+      if (!tdef) fail_msg("docs/config.md: [%s] %s is not a key of the table", section, key);
+      if (tdef[0] ? !same_value(section, key, def, tdef) : strcmp(def, "**required**") != 0)
+        fail_msg("docs/config.md: [%s] %s has the default '%s'; the key table's is '%s'", section,
+                 key, def, tdef);
+      continue;
+    }
+    rows++;
     if (i < 0) fail_msg("docs/config.md: [%s] %s is not a key of the table", section, key);
     seen[i]++;
     const key_row *r = &all->row[i];

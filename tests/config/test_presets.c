@@ -113,6 +113,9 @@ static int doc_rows(char *ini, size_t n, int *ndefaults) {
       def++;
     for (char *e = def + strlen(def); e > def && e[-1] == ' ';)
       *--e = '\0';
+    /* [payload] is optional and its keys are listed only with it: config_keytable checks its
+       rows against the table */
+    if (strcmp(section, "payload") == 0) continue;
     rows++;
     if (strcmp(def, "**required**") == 0 || strcmp(def, "—") == 0 || strcmp(def, "(none)") == 0 ||
         strcmp(key, "distance_m") == 0)

@@ -187,6 +187,70 @@ static void next_outside_refused(void **state) {
   }
 }
 
+/* [payload] (issue 22): each end of each key's range passes the range (the load then stops at
+ * the section's other required keys or at the refusal while no engine simulates the payload,
+ * never at the key's range); the next double outside each end is refused with the message */
+static const range payload_ranges[] = {
+    {"payload", "mass_kg", "0.1", "1e5", "in [0.1, 100000] (kg)", 0, 0, {0}},
+    {"payload", "boom_tip_x_m", "-100", "100", "in [-100, 100] (m)", 0, 0, {0}},
+    {"payload", "boom_tip_z_m", "-100", "100", "in [-100, 100] (m)", 0, 0, {0}},
+    {"payload", "cable_length_m", "0.01", "100", "in [0.01, 100] (m)", 0, 0, {0}},
+    {"payload", "damping_Nms_per_rad", "0", "1e6", "in [0, 1e+06] (N m s/rad)", 0, 0, {0}},
+};
+
+static void payload_ranges_checked(void **state) {
+  (void)state;
+  for (size_t i = 0; i < sizeof payload_ranges / sizeof payload_ranges[0]; i++) {
+    const range *r = &payload_ranges[i];
+    for (int end = 0; end < 2; end++) {
+      const char *in = end ? r->hi : r->lo;
+      px_err e = {0};
+      int line;
+      assert_int_equal(load(r, in, &e, &line), PX_EINPUT);
+      if (strstr(e.msg, "accepted: a finite number in"))
+        fail_msg("[payload] %s = %s refused by its range: %s", r->key, in, e.msg);
+      double x = nextafter(strtod(in, NULL), end ? INFINITY : -INFINITY);
+      char v[40], want[300];
+      snprintf(v, sizeof v, "%.17g", x);
+      int rc = load(r, v, &e, &line);
+      snprintf(want, sizeof want, "r.ini:%d: [payload] %s: read '%s'; accepted: a finite number %s",
+               line, r->key, v, r->accepted);
+      if (rc != PX_EINPUT || strcmp(e.msg, want))
+        fail_msg("[payload] %s = %s: rc %d\n  got  %s\n  want %s", r->key, v, rc, e.msg, want);
+    }
+  }
+}
+
+/* a whole [payload] section (the issue's values) is refused at its first line, exit 2, while no
+ * engine simulates the payload: no engine may run the config without it. One key alone is
+ * refused for the section's other required keys. */
+static void payload_refused_until_simulated(void **state) {
+  (void)state;
+  static const char ini[] = "[station]\nsprung_mass_kg = 2000\nunsprung_mass_kg = 250\n"
+                            "tire_stiffness_N_per_m = 8e6\ntorsion_stiffness_Nm_per_rad = 10050\n"
+                            "torsion_damping_Nms_per_rad = 1000\nhinge_to_station_m = 3\n"
+                            "arm_length_m = 0.35\nrebound_angle_deg = 42\npivot_drop_m = 0.25\n"
+                            "[payload]\nmass_kg = 500\nboom_tip_x_m = 2.0\nboom_tip_z_m = 1.5\n"
+                            "cable_length_m = 2.0\ndamping_Nms_per_rad = 50\n";
+  cfg_config c;
+  px_err e = {0};
+  assert_int_equal(cfg_load_buffer("p.ini", ini, strlen(ini), NULL, 0, &c, &e), PX_EINPUT);
+  assert_non_null(strstr(e.msg, "p.ini:12: [payload] mass_kg: read '500'; accepted: no "
+                                "[payload] section yet (no engine simulates the crane payload"));
+  assert_int_equal(cfg_load("paper-payload", NULL, 0, &c, &e), PX_EINPUT);
+  assert_non_null(strstr(e.msg, "preset paper-payload:"));
+  assert_non_null(strstr(e.msg, "[payload] mass_kg: read '500'"));
+  const char *one[] = {"payload.cable_length_m=3"};
+  assert_int_equal(cfg_load("paper-knm", one, 1, &c, &e), PX_EINPUT);
+  assert_string_equal(e.msg, "--set #1: [payload] required keys missing: mass_kg, boom_tip_x_m, "
+                             "boom_tip_z_m; accepted: a [payload] section that gives all of "
+                             "mass_kg, boom_tip_x_m, boom_tip_z_m, cable_length_m "
+                             "(damping_Nms_per_rad defaults to 0)");
+  /* without the section: no load, nothing listed of [payload] */
+  assert_int_equal(cfg_load("paper-knm", NULL, 0, &c, &e), PX_OK);
+  assert_int_equal(c.vehicle.nload, 0);
+}
+
 /* the paper-knm hop, by hand: m_e = 250 + 1e-3/0.35^2 kg, k_e = 8e6 + 10050/0.35^2 N/m,
  * c_e = 1000/0.35^2 N s/m; omega = sqrt(k_e/m_e), zeta = c_e/(2 sqrt(k_e m_e)); ODE's bound
  * 2/(omega (zeta + sqrt(zeta^2 + 1))) = 0.0101593 s, of which 80 % is accepted */
@@ -238,8 +302,8 @@ static void steps_against_the_hop(void **state) {
 
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(extremes_load),
-      cmocka_unit_test(next_outside_refused),
+      cmocka_unit_test(extremes_load),          cmocka_unit_test(next_outside_refused),
+      cmocka_unit_test(payload_ranges_checked), cmocka_unit_test(payload_refused_until_simulated),
       cmocka_unit_test(steps_against_the_hop),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

@@ -118,12 +118,38 @@ static void vehicle_shape_is_checked(void **state) {
   v.load[0].kind = CFG_LOAD_RECOIL_PULSE;
   assert_int_equal(cfg_check_vehicle_shape("t", &v, &e), PX_EINPUT);
   assert_non_null(strstr(e.msg, "t: vehicle load 1: read a recoil pulse; accepted: no external"));
-  v.load[0].kind = CFG_LOAD_CRANE_PAYLOAD;
+  /* the crane payload of issue 22: its values checked by their [payload] keys, at most one,
+   * and refused by every engine that does not apply it (cfg_check_vehicle: mbd/, mujoco/) */
+  v.load[0] = (cfg_ext_load){.kind = CFG_LOAD_CRANE_PAYLOAD, .x_m = 2.0, .z_m = 1.5};
+  v.load[0].u.crane.mass_kg = 500.0;
+  v.load[0].u.crane.cable_m = 2.0;
+  v.load[0].u.crane.damping_Nms = 50.0;
+  assert_int_equal(cfg_check_vehicle_shape("t", &v, &e), PX_OK);
+  assert_ptr_equal(cfg_vehicle_payload(&v), &v.load[0]);
+  assert_null(cfg_vehicle_payload(&c.vehicle));
+  assert_int_equal(cfg_check_vehicle_loads("analytic", &v, CFG_LOADS_CRANE, &e), PX_OK);
+  assert_int_equal(cfg_check_vehicle_loads("ode", &v, CFG_LOADS_NONE, &e), PX_EINPUT);
+  assert_string_equal(e.msg, "ode: vehicle load 1: read a crane payload ([payload]); accepted: "
+                             "no external load (ode does not apply one yet)");
+  assert_int_equal(cfg_check_vehicle("mbd", &v, &e), PX_EINPUT);
+  assert_non_null(strstr(e.msg, "mbd: vehicle load 1: read a crane payload ([payload])"));
+  v.load[0].u.crane.cable_m = 0.0;
   assert_int_equal(cfg_check_vehicle_shape("t", &v, &e), PX_EINPUT);
-  assert_non_null(strstr(e.msg, "read a crane payload"));
+  assert_string_equal(e.msg, "t: [payload] cable_length_m: read 0; accepted: a finite number in "
+                             "[0.01, 100] (m)");
+  v.load[0].u.crane.cable_m = 2.0;
+  v.load[0].u.crane.damping_Nms = NAN;
+  assert_int_equal(cfg_check_vehicle_shape("t", &v, &e), PX_EINPUT);
+  assert_non_null(strstr(e.msg, "t: [payload] damping_Nms_per_rad: read nan;"));
+  v.load[0].u.crane.damping_Nms = 50.0;
+  v.nload = 2;
+  v.load[1] = v.load[0];
+  assert_int_equal(cfg_check_vehicle_shape("t", &v, &e), PX_EINPUT);
+  assert_non_null(strstr(e.msg, "t: vehicle load 2: read a second crane payload; accepted: at "
+                                "most one"));
   v.nload = 5;
   assert_int_equal(cfg_check_vehicle_shape("t", &v, &e), PX_EINPUT);
-  assert_non_null(strstr(e.msg, "read 5 external loads; accepted: 0"));
+  assert_non_null(strstr(e.msg, "read 5 external loads; accepted: 0 to 4"));
   v.nload = -1;
   assert_int_equal(cfg_check_vehicle_shape("t", &v, &e), PX_EINPUT);
 }
