@@ -147,6 +147,49 @@ typedef struct analytic_modes {
 int analytic_modes_compute(const cfg_vehicle *v, const analytic_equilibrium *eq, analytic_modes *md,
                            px_err *err);
 
+/* ---------------------------------------------------------------- n degrees of freedom (payload.c) */
+
+/* The station with the loads that add degrees of freedom: q = (theta, phi) for the paper's
+ * station, q = (theta, phi, psi) with a crane payload ([payload]; psi, rad, the cable's
+ * absolute angle from the downward vertical). The same equations as above plus the payload's
+ * (docs/model.md, "The crane payload"); arrays of analytic_ndof(v) entries, matrices n x n
+ * row-major. The integrators and the equilibrium above stay the paper's two degrees of
+ * freedom; these are the payload's model, statics and modes. */
+#define ANALYTIC_NDOF_MAX 3
+
+/* 2, or 3 with a crane payload. */
+int analytic_ndof(const cfg_vehicle *v);
+
+/* M(q), n x n: the station's 2x2 of analytic_mass_matrix plus the payload's terms. */
+void analytic_mass_matrix_n(const cfg_vehicle *v, const double q[], double M[]);
+
+/* f(q, q', Y), n entries: analytic_forces plus the payload's inertia, weight and sheave terms. */
+void analytic_forces_n(const cfg_vehicle *v, const double q[], const double qd[], double Y,
+                       double f[]);
+
+/* q'' = M^-1 f by LAPACK dgesv: 0, or LAPACK's info (> 0: M singular). */
+int analytic_accel_n(const cfg_vehicle *v, const double q[], const double qd[], double Y,
+                     double qdd[]);
+
+/* T + V of analytic_energy plus the payload's mp |v_p|^2 / 2 and mp g z_p (T, V may be NULL). */
+double analytic_energy_n(const cfg_vehicle *v, const double q[], const double qd[], double Y,
+                         double *T, double *V);
+
+/* d(T+V)/dt: analytic_power minus the sheave's c_psi (psi' - theta')^2. */
+double analytic_power_n(const cfg_vehicle *v, const double q[], const double qd[], double Y,
+                        double Ydot);
+
+/* The static point f(q, 0, Y0) = 0 by Newton from rebound (q = 0, the cable hanging), checked
+ * stable (the stiffness -df/dq positive definite). PX_OK, PX_EINPUT (a vehicle of another
+ * shape), PX_ERUN (no convergence, or not stable). *iterations may be NULL. */
+int analytic_statics_n(const cfg_vehicle *v, double Y0, double q[], int *iterations, px_err *err);
+
+/* The modes of the n-DOF station linearized at the static point q: eigenvalues of the 2n x 2n
+ * state matrix [0 I; -M^-1 K  -M^-1 C] (K = -df/dq, C = -df/dq'), a pair counted once, sorted
+ * by fn_hz, into mode[0..*nmode) (at most 2 ANALYTIC_NDOF_MAX entries; shape left 0). */
+int analytic_modes_n(const cfg_vehicle *v, const double q[], double Y0, analytic_mode mode[],
+                     int *nmode, px_err *err);
+
 /* ---------------------------------------------------------------- integration */
 
 /* Integrates from x0 = (theta, phi, th', phi') at t = 0 over [0, run.duration_s] with the
