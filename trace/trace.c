@@ -41,9 +41,14 @@ static const char *element_column(cfg_element e) {
   return NULL;
 }
 
+/* the crane payload's columns, after every other (issue 22): its cable's absolute angle */
+static const char *const payload_columns[TRACE_PAYLOAD_COLS] = {"psi_rad", "psi_dot_rad_s",
+                                                                "psi_ddot_rad_s2"};
+
 int trace_column_count(const cfg_vehicle *v) {
   if (!v || v->nstation < 1 || v->nstation > CFG_STATION_MAX) return 0;
-  return TRACE_HULL_COLS + TRACE_STATION_COLS * v->nstation;
+  return TRACE_HULL_COLS + TRACE_STATION_COLS * v->nstation +
+         (cfg_vehicle_payload(v) ? TRACE_PAYLOAD_COLS : 0);
 }
 
 int trace_column_name(const cfg_vehicle *v, int j, char *buf, size_t n) {
@@ -51,6 +56,12 @@ int trace_column_name(const cfg_vehicle *v, int j, char *buf, size_t n) {
   int ncol = trace_column_count(v);
   if (!buf || n == 0 || j < 0 || j >= ncol) return PX_EINPUT;
   int ns = v->nstation, k = 0;
+  int base = TRACE_HULL_COLS + TRACE_STATION_COLS * ns; /* the payload's columns follow */
+  if (j >= base) {
+    int w = snprintf(buf, n, "%s", payload_columns[j - base]);
+    if (w < 0 || (size_t)w >= n) buf[0] = '\0';
+    return w < 0 || (size_t)w >= n ? PX_EINPUT : PX_OK;
+  }
   for (int i = 0; i < TR_NCOL; i++) {
     int span = order[i].station ? ns : 1; /* columns this entry takes */
     if (j >= k + span) {

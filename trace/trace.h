@@ -28,10 +28,14 @@ extern "C" {
  * of the hull: t_s, theta_rad, theta_dot_rad_s, theta_ddot_rad_s2, az_m_s2. */
 #define TRACE_STATION_COLS 8
 #define TRACE_HULL_COLS 5
+/* With a crane payload ([payload]), after all others: psi_rad, psi_dot_rad_s, psi_ddot_rad_s2
+ * (the cable's absolute angle from the downward vertical and its rates). */
+#define TRACE_PAYLOAD_COLS 3
 #define TRACE_NAME_MAX 64 /* bytes a column name takes, its NUL included */
 
 /* The number of columns of v's trace, TRACE_HULL_COLS + TRACE_STATION_COLS nstation (13 for
- * the paper's vehicle); 0 when nstation is outside [1, CFG_STATION_MAX]. */
+ * the paper's vehicle), + TRACE_PAYLOAD_COLS with a crane payload; 0 when nstation is outside
+ * [1, CFG_STATION_MAX]. */
 int trace_column_count(const cfg_vehicle *v);
 
 /* The name of column j of v's trace into buf (n bytes): PX_OK, or PX_EINPUT for j outside

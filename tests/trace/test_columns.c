@@ -103,8 +103,34 @@ static void refusals(void **state) {
   assert_string_equal(name, "tire_force_N");
 }
 
+/* a crane payload (issue 22) adds its cable's angle and rates after today's 13 columns */
+static void payload_adds_psi(void **state) {
+  (void)state;
+  static const char *const want[] = {"t_s",
+                                     "terrain_m",
+                                     "theta_rad",
+                                     "phi_rad",
+                                     "theta_dot_rad_s",
+                                     "phi_dot_rad_s",
+                                     "theta_ddot_rad_s2",
+                                     "phi_ddot_rad_s2",
+                                     "x1_m",
+                                     "z1_m",
+                                     "tire_force_N",
+                                     "torsion_torque_Nm",
+                                     "az_m_s2",
+                                     "psi_rad",
+                                     "psi_dot_rad_s",
+                                     "psi_ddot_rad_s2"};
+  cfg_vehicle v = paper();
+  v.nload = 1;
+  v.load[0] = (cfg_ext_load){.kind = CFG_LOAD_CRANE_PAYLOAD, .x_m = 2.0, .z_m = 1.5};
+  check_names(&v, want, 16);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
+      cmocka_unit_test(payload_adds_psi),
       cmocka_unit_test(one_station_has_todays_names),
       cmocka_unit_test(two_stations_prefix_each_stations_columns),
       cmocka_unit_test(refusals),
