@@ -381,12 +381,43 @@ static void test_one_station_only(void **state) {
   }
 }
 
+/* A crane payload filled by hand (issue 22; a config file's [payload] is refused at load while
+ * no engine simulates it): no built-in engine runs without it. Each refuses it with one line
+ * naming the load, at create or at settle, before any work, and, where settling is reached,
+ * at simulate too (the analytic integrators hold the paper's two degrees of freedom). */
+static void test_payload_refused(void **state) {
+  (void)state;
+  cfg_config p = cfg;
+  p.vehicle.nload = 1;
+  p.vehicle.load[0] = (cfg_ext_load){.kind = CFG_LOAD_CRANE_PAYLOAD, .x_m = 2.0, .z_m = 1.5};
+  p.vehicle.load[0].u.crane.mass_kg = 500.0;
+  p.vehicle.load[0].u.crane.cable_m = 2.0;
+  p.vehicle.load[0].u.crane.damping_Nms = 50.0;
+  const char *names[] = {"analytic", "ode", "mujoco"};
+  for (size_t i = 0; i < sizeof names / sizeof names[0]; i++) {
+    const model_ops *ops = model_find(names[i]);
+    assert_non_null(ops);
+    px_err err = {0};
+    void *m = NULL;
+    model_eq eq;
+    int rc = ops->create(&p, &road, &m, &err);
+    if (rc == PX_OK) rc = ops->settle(m, &eq, &err);
+    if (m) ops->free(m);
+    assert_int_equal(rc, PX_EINPUT);
+    if (!strstr(err.msg, "vehicle load 1: read a crane payload ([payload]); accepted: no "
+                         "external load"))
+      fail_msg("%s: %s", names[i], err.msg);
+    assert_null(strchr(err.msg, '\n'));
+  }
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_builtin),        cmocka_unit_test(test_register),
-      cmocka_unit_test(test_report_ops),     cmocka_unit_test(test_analytic_table),
-      cmocka_unit_test(test_ode_table),      cmocka_unit_test(test_mujoco_table),
-      cmocka_unit_test(test_analytic_modes), cmocka_unit_test(test_one_station_only),
+      cmocka_unit_test(test_payload_refused),  cmocka_unit_test(test_builtin),
+      cmocka_unit_test(test_register),         cmocka_unit_test(test_report_ops),
+      cmocka_unit_test(test_analytic_table),   cmocka_unit_test(test_ode_table),
+      cmocka_unit_test(test_mujoco_table),     cmocka_unit_test(test_analytic_modes),
+      cmocka_unit_test(test_one_station_only),
   };
   return cmocka_run_group_tests(tests, setup, teardown);
 }
