@@ -353,6 +353,10 @@ const cfg_ext_load *cfg_vehicle_payload(const cfg_vehicle *v);
  * keys: the hull's inertia about its centre of mass must be positive, I > m (L/2)^2. For an
  * engine that checks a cfg_config filled by hand; the first value out of range is PX_EINPUT. */
 int cfg_check_vehicle(const char *who, const cfg_vehicle *v, px_err *err);
+/* cfg_check_vehicle for an engine that applies the loads of the mask `applies`
+ * (cfg_check_vehicle_loads): the ODE station builder, which has the crane payload's body. */
+int cfg_check_vehicle_applying(const char *who, const cfg_vehicle *v, unsigned applies,
+                               px_err *err);
 
 /* The number of [mbd] step_s steps in one output interval 1/output_hz when that is a whole
  * number, within 1e-9 relative; 0 when it is not (or either value is not positive and finite).

@@ -413,8 +413,13 @@ const cfg_ext_load *cfg_vehicle_payload(const cfg_vehicle *v) {
 }
 
 int cfg_check_vehicle(const char *who, const cfg_vehicle *v, px_err *err) {
+  return cfg_check_vehicle_applying(who, v, CFG_LOADS_NONE, err);
+}
+
+int cfg_check_vehicle_applying(const char *who, const cfg_vehicle *v, unsigned applies,
+                               px_err *err) {
   int rc = cfg_check_vehicle_shape(who, v, err);
-  if (rc == PX_OK) rc = cfg_check_vehicle_loads(who, v, CFG_LOADS_NONE, err);
+  if (rc == PX_OK) rc = cfg_check_vehicle_loads(who, v, applies, err);
   if (rc != PX_OK) return rc;
   static const char *const keys[] = {"sprung_mass_kg",
                                      "unsprung_mass_kg",

@@ -470,8 +470,9 @@ static int payload_from_keys(loader *L, px_err *err) {
 
 /* While no engine simulates the crane payload, a config that gives one is refused here, at
  * its first [payload] line, before any work: no engine may run it without the payload. The
- * analytic model has the payload's equations, statics and modes (analytic/, tests that build
- * the vehicle by hand); remove this when every registered engine applies it. */
+ * analytic model has the payload's equations, statics and modes (analytic/payload.c), the ODE
+ * station builder its body (mbd/), both tested on vehicles built by hand; remove this when
+ * every registered engine simulates it and the trace carries psi. */
 static int payload_not_simulated_yet(loader *L, px_err *err) {
   if (!cfg_vehicle_payload(&L->c->vehicle)) return PX_OK;
   int first = -1;
@@ -480,7 +481,8 @@ static int payload_not_simulated_yet(loader *L, px_err *err) {
   return key_fail(L, first, err,
                   "[payload] %s: read '%s'; accepted: no [payload] section yet (no engine "
                   "simulates the crane payload: the analytic model has its equations, statics "
-                  "and modes, the ODE and MuJoCo models do not; issue 22)",
+                  "and modes, ODE its body, MuJoCo none; no trace has its psi columns; issue "
+                  "22)",
                   cfg_keys[first].key, L->text[first]);
 }
 

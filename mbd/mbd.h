@@ -103,6 +103,16 @@ void mbd_bodies(const mbd_station *s, mbd_body b[2]);
  * arm by theta + phi about the moved pivot) and sets the time. PX_EINPUT when not finite. */
 int mbd_set_state(mbd_station *s, double t, const double x[4], px_err *err);
 
+/* The crane payload (issue 22), when the vehicle has one (mbd_create builds it as a third body
+ * hinged to the hull at the boom tip): 1 and its absolute angle psi, rad, its rate, rad/s, and
+ * its body's state (each may be NULL); 0 without a payload. */
+int mbd_payload(const mbd_station *s, double *psi, double *psid, mbd_body *b);
+
+/* Places the payload body at the cable angle psi (rad, absolute) turning at psid (rad/s), hung
+ * from the boom tip where the hull is now (after mbd_set_state). PX_EINPUT without a payload
+ * or for a value not finite. */
+int mbd_set_payload(mbd_station *s, double psi, double psid, px_err *err);
+
 /* The checks mbd_run and mbd_simulate make of c's output grid before any work: PX_EINPUT when
  * step_s does not divide 1 / output_hz or the run's length is not positive. */
 int mbd_check_run(const cfg_config *c, px_err *err);

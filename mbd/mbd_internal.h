@@ -7,6 +7,8 @@
 #include <ode/ode.h>
 #include <setjmp.h>
 
+#define MBD_NBODY_MAX 3 /* hull, arm and, with a crane payload, the payload */
+
 struct mbd_station {
   cfg_vehicle v;     /* the vehicle as given (one station: cfg_check_vehicle) */
   cfg_mbd e;         /* engine settings */
@@ -23,16 +25,22 @@ struct mbd_station {
   /* 1 (an adaptive run): the damper sees the hinge rate at the step's start time, the engine's
      rate plus half the previous step's acceleration (docs/mbd.md, "the damper's rate") */
   int centred;
-  double last_a[2], last_h;  /* the previous step's theta'', phi'' and size */
-  double last_ab[2][6];      /* and both bodies' linear and angular accelerations */
-  double theta, phi;         /* unwrapped hinge angles */
-  double raw_theta, raw_phi; /* last wrapped readings */
-  int hold_y;                /* 1: Y held at Y0 (settling) */
+  double last_a[2], last_h;         /* the previous step's theta'', phi'' and size */
+  double last_ab[MBD_NBODY_MAX][6]; /* and each body's linear and angular accelerations */
+  double theta, phi;                /* unwrapped hinge angles */
+  double raw_theta, raw_phi;        /* last wrapped readings */
+  int hold_y;                       /* 1: Y held at Y0 (settling) */
   double y0;
-  int failed;       /* an engine error left the world unusable */
-  int stepping;     /* 1 inside dWorldStep/dWorldQuickStep */
-  int torn;         /* an engine error jumped out of a step: the world cannot be destroyed */
-  char odemsg[512]; /* last ODE message */
+  /* the crane payload (issue 22), when the vehicle has one: a third body, a point mass on a
+     rigid cable, hinged to the hull at the boom tip B (mbd/station.c, payload_assemble) */
+  int nbody;           /* bodies: 2, or 3 with the payload */
+  dBodyID load;        /* the payload's body, 0 without */
+  dJointID hinge_b;    /* payload to hull at B; its angle is psi - theta */
+  double psi, raw_psi; /* the cable's absolute angle from the downward vertical, unwrapped */
+  int failed;          /* an engine error left the world unusable */
+  int stepping;        /* 1 inside dWorldStep/dWorldQuickStep */
+  int torn;            /* an engine error jumped out of a step: the world cannot be destroyed */
+  char odemsg[512];    /* last ODE message */
 };
 
 /* Runs fn(s, arg) with ODE's error and debug handlers returning here: when ODE reports an
@@ -51,12 +59,12 @@ int mbd__step_h(mbd_station *s, double t, double h, px_err *err);
  * the force accumulators are empty between steps), the unwrapped angles, the time and the
  * terrain cache. */
 typedef struct mbd_snap {
-  double p[2][3], q[2][4], v[2][3], w[2][3];
-  double theta, phi, raw_theta, raw_phi, t;
+  double p[MBD_NBODY_MAX][3], q[MBD_NBODY_MAX][4], v[MBD_NBODY_MAX][3], w[MBD_NBODY_MAX][3];
+  double theta, phi, raw_theta, raw_phi, t, psi, raw_psi;
   size_t hint;
-  double last_a[2], last_h, last_ab[2][6];
+  double last_a[2], last_h, last_ab[MBD_NBODY_MAX][6];
 } mbd_snap;
-void mbd__restagger(mbd_station *s, double h, double vb[2][6]);
+void mbd__restagger(mbd_station *s, double h, double vb[MBD_NBODY_MAX][6]);
 void mbd__save(const mbd_station *s, mbd_snap *o);
 void mbd__restore(mbd_station *s, const mbd_snap *o);
 
@@ -67,7 +75,10 @@ int mbd__run_adaptive(mbd_station *s, const cfg_config *c, trace_sink sink, run_
 /* Reads the hinge angles and unwraps them against the previous readings. */
 void mbd__update_angles(mbd_station *s);
 
-/* Kinetic energy of both bodies, J. */
+/* The station's bodies in order (hull, arm, payload when present) into b; returns nbody. */
+int mbd__body_ids(const mbd_station *s, dBodyID b[MBD_NBODY_MAX]);
+
+/* Kinetic energy of every body, J. */
 double mbd__kinetic(const mbd_station *s);
 
 void mbd__zero_velocities(mbd_station *s);

@@ -39,6 +39,7 @@ static int settle_fn(mbd_station *s, void *argp) {
   mbd__zero_velocities(s);
   double ke_prev = 0.0;
   double th_rel = s->theta, ph_rel = s->phi; /* pose at the last release */
+  double ps_rel = s->psi;                    /* and the payload's cable, when there is one */
   long cycle_len = 0, n = 0;
   int converged = 0;
   for (n = 0; n < max_steps && !converged; n++) {
@@ -54,6 +55,8 @@ static int settle_fn(mbd_station *s, void *argp) {
     mbd__zero_velocities(s);
     eq->resets++;
     double move = fmax(fabs(s->theta - th_rel), fabs(s->phi - ph_rel));
+    if (s->load) move = fmax(move, fabs(s->psi - ps_rel));
+    ps_rel = s->psi;
     if (cycle_len >= 2 && move < tol) converged = 1;
     last_move = move;
     th_rel = s->theta;
@@ -76,14 +79,16 @@ static int settle_fn(mbd_station *s, void *argp) {
 
   /* probe: one step released from rest, then back to the settled pose */
   mbd__zero_velocities(s);
-  dVector3 p[2];
-  dQuaternion q[2];
-  dBodyID b[2] = {s->hull, s->arm};
-  for (int i = 0; i < 2; i++) {
+  dVector3 p[MBD_NBODY_MAX];
+  dQuaternion q[MBD_NBODY_MAX];
+  dBodyID b[MBD_NBODY_MAX];
+  int nb = mbd__body_ids(s, b);
+  for (int i = 0; i < nb; i++) {
     memcpy(p[i], dBodyGetPosition(b[i]), sizeof p[i]);
     memcpy(q[i], dBodyGetQuaternion(b[i]), sizeof q[i]);
   }
   double th = s->theta, ph = s->phi, rth = s->raw_theta, rph = s->raw_phi;
+  double ps = s->psi, rps = s->raw_psi;
   long n0 = s->n;
   int rc = mbd__step(s, a->err);
   if (rc != PX_OK) return rc;
@@ -91,7 +96,7 @@ static int settle_fn(mbd_station *s, void *argp) {
   mbd_coords(s, x);
   eq->residual_rad = fmax(fabs(s->theta - th), fabs(s->phi - ph));
   eq->residual_rad_s2 = fmax(fabs(x[2]), fabs(x[3])) / h;
-  for (int i = 0; i < 2; i++) {
+  for (int i = 0; i < nb; i++) {
     dBodySetPosition(b[i], p[i][0], p[i][1], p[i][2]);
     dBodySetQuaternion(b[i], q[i]);
   }
@@ -100,6 +105,8 @@ static int settle_fn(mbd_station *s, void *argp) {
   s->phi = ph;
   s->raw_theta = rth;
   s->raw_phi = rph;
+  s->psi = ps;
+  s->raw_psi = rps;
   s->n = n0;
 
   eq->theta = th;

@@ -8,6 +8,13 @@
  *     tyre force at W   kt (Y(t_n) - z1_n) e_z, z1 = W_z - W_z,rebound (max(0, .) if unilateral)
  *     gravity           (0, 0, -g) per unit mass            (dWorldSetGravity)
  *
+ * With a crane payload ([payload], issue 22) a third body:
+ *   payload: mass m_p, inertia MBD_PAYLOAD_INERTIA about its centre, at B + (0, 0, -l) in the
+ *         rebound pose (B = (b_x, 0, b_z) the boom tip), hinged to the hull at B, axis -y: a
+ *         rigid cable; its absolute angle is psi, the hinge's angle psi - theta
+ *     sheave torque   -c_psi (psi' - theta') on the payload, its reaction on the hull
+ *                     (dJointAddHingeTorque on the payload's hinge: a torque pair)
+ *
  * ODE's dError exits and its dDebug aborts after calling the installed handler, so the
  * handlers installed here never return: they record ODE's message and siglongjmp back into
  * mbd__guard, which marks the station failed and returns PX_ERUN.
@@ -83,7 +90,8 @@ int mbd__guard(mbd_station *s, int (*fn)(mbd_station *, void *), void *arg, px_e
  * for them), for a caller that fills a cfg_config by hand; plus the one bound that joins two
  * keys: the hull's inertia about its centre of mass must be positive. */
 static int check_input(const cfg_config *c, px_err *err) {
-  int rc0 = cfg_check_vehicle("mbd", &c->vehicle, err); /* [station]: config's own check */
+  /* [station] and the loads this engine applies (the crane payload): config's own check */
+  int rc0 = cfg_check_vehicle_applying("mbd", &c->vehicle, CFG_LOADS_CRANE, err);
   if (rc0 != PX_OK) return rc0;
   const cfg_mbd *e = &c->mbd;
   static const char *const mbd_keys[] = {
@@ -97,6 +105,30 @@ static int check_input(const cfg_config *c, px_err *err) {
     if (rc != PX_OK) return rc;
   }
   return PX_OK;
+}
+
+/* The payload's rotary inertia about its own centre, kg m^2: a near point mass (the analytic
+ * model's is 0). It adds J psi'^2 / 2 to the energy, 1e-3 / (m_p l^2) of the payload's own
+ * (5e-7 for paper-payload): far below the gates. */
+#define MBD_PAYLOAD_INERTIA 1e-3
+
+/* the crane payload, when the vehicle has one: its body at B + (0, 0, -l) in the rebound pose
+ * (the cable hanging, psi = 0) and its hinge to the hull at B */
+static void payload_assemble(mbd_station *s) {
+  const cfg_ext_load *pl = cfg_vehicle_payload(&s->v);
+  if (!pl) return;
+  dMass mp;
+  double j = MBD_PAYLOAD_INERTIA;
+  dMassSetParameters(&mp, pl->u.crane.mass_kg, 0, 0, 0, j, j, j, 0, 0, 0);
+  s->load = dBodyCreate(s->world);
+  dBodySetMass(s->load, &mp);
+  dBodySetPosition(s->load, pl->x_m, 0, pl->z_m - pl->u.crane.cable_m);
+  s->hinge_b = dJointCreateHinge(s->world, 0);
+  dJointAttach(s->hinge_b, s->load, s->hull); /* angle and torque: payload relative to hull */
+  dJointSetHingeAnchor(s->hinge_b, pl->x_m, 0, pl->z_m);
+  dJointSetHingeAxis(s->hinge_b, 0, -1, 0);
+  s->psi = s->raw_psi = 0.0;
+  s->nbody = 3;
 }
 
 static int assemble(mbd_station *s, void *arg) {
@@ -141,6 +173,8 @@ static int assemble(mbd_station *s, void *arg) {
   dJointSetHingeAxis(s->hinge_p, 0, -1, 0);
 
   s->theta = s->phi = s->raw_theta = s->raw_phi = 0.0;
+  s->nbody = 2;
+  payload_assemble(s);
   return PX_OK;
 }
 
@@ -219,6 +253,18 @@ void mbd__update_angles(mbd_station *s) {
   s->phi += wrap_pi(b - s->raw_phi);
   s->raw_theta = a;
   s->raw_phi = b;
+  if (s->load) { /* psi is absolute: the payload body's own planar angle */
+    double c = planar_angle(s->load);
+    s->psi += wrap_pi(c - s->raw_psi);
+    s->raw_psi = c;
+  }
+}
+
+int mbd__body_ids(const mbd_station *s, dBodyID b[MBD_NBODY_MAX]) {
+  b[0] = s->hull;
+  b[1] = s->arm;
+  b[2] = s->load;
+  return s->nbody;
 }
 
 static int runaway(const mbd_station *s) {
@@ -256,7 +302,7 @@ int mbd__step_h(mbd_station *s, double t, double h, px_err *err) {
     terrain_eval(s->tr, t, &Y, NULL, &s->hint);
 
   /* torsion bar and damper on the arm (reaction on the hull), from the state at t */
-  double vb[2][6];
+  double vb[MBD_NBODY_MAX][6];
   if (s->centred) mbd__restagger(s, h, vb);
   double phid = dJointGetHingeAngleRate(s->hinge_p), thd = 0.0;
   double phic = phid; /* the rate the damper sees */
@@ -270,6 +316,11 @@ int mbd__step_h(mbd_station *s, double t, double h, px_err *err) {
   double z1 = dBodyGetPosition(s->arm)[2] - s->w_reb[2];
   double F = vehicle_tire_force(p->kt, p->tire, Y - z1);
   dBodyAddForce(s->arm, 0, 0, F);
+
+  /* the sheave: -c_psi (psi' - theta') on the payload, its reaction on the hull */
+  if (s->load)
+    dJointAddHingeTorque(s->hinge_b, -cfg_vehicle_payload(&s->v)->u.crane.damping_Nms *
+                                         dJointGetHingeAngleRate(s->hinge_b));
 
   s->stepping = 1;
   int ok =
@@ -286,8 +337,9 @@ int mbd__step_h(mbd_station *s, double t, double h, px_err *err) {
     s->last_a[0] = (dJointGetHingeAngleRate(s->hinge_o) - thd) / h;
     s->last_a[1] = (dJointGetHingeAngleRate(s->hinge_p) - phid) / h;
     s->last_h = h;
-    dBodyID b[2] = {s->hull, s->arm};
-    for (int i = 0; i < 2; i++) {
+    dBodyID b[MBD_NBODY_MAX];
+    int nb = mbd__body_ids(s, b);
+    for (int i = 0; i < nb; i++) {
       const dReal *v = dBodyGetLinearVel(b[i]), *w = dBodyGetAngularVel(b[i]);
       for (int j = 0; j < 3; j++) {
         s->last_ab[i][j] = (v[j] - vb[i][j]) / h;
@@ -312,10 +364,11 @@ int mbd__step_h(mbd_station *s, double t, double h, px_err *err) {
  * a step of another size h they are moved to half of h before it, v += (h_p - h) / 2 a_p with
  * the previous step's body accelerations, so that the next positions stay centred. vb gets the
  * velocities the step starts from. */
-void mbd__restagger(mbd_station *s, double h, double vb[2][6]) {
-  dBodyID b[2] = {s->hull, s->arm};
+void mbd__restagger(mbd_station *s, double h, double vb[MBD_NBODY_MAX][6]) {
+  dBodyID b[MBD_NBODY_MAX];
+  int nb = mbd__body_ids(s, b);
   double d = s->last_h > 0 && h != s->last_h ? 0.5 * (s->last_h - h) : 0.0;
-  for (int i = 0; i < 2; i++) {
+  for (int i = 0; i < nb; i++) {
     const dReal *v = dBodyGetLinearVel(b[i]), *w = dBodyGetAngularVel(b[i]);
     for (int j = 0; j < 3; j++) {
       vb[i][j] = v[j] + d * s->last_ab[i][j];
@@ -335,8 +388,9 @@ int mbd__step(mbd_station *s, px_err *err) {
 }
 
 void mbd__save(const mbd_station *s, mbd_snap *o) {
-  dBodyID b[2] = {s->hull, s->arm};
-  for (int i = 0; i < 2; i++) {
+  dBodyID b[MBD_NBODY_MAX];
+  int nb = mbd__body_ids(s, b);
+  for (int i = 0; i < nb; i++) {
     memcpy(o->p[i], dBodyGetPosition(b[i]), sizeof o->p[i]);
     memcpy(o->q[i], dBodyGetQuaternion(b[i]), sizeof o->q[i]);
     memcpy(o->v[i], dBodyGetLinearVel(b[i]), sizeof o->v[i]);
@@ -346,6 +400,8 @@ void mbd__save(const mbd_station *s, mbd_snap *o) {
   o->phi = s->phi;
   o->raw_theta = s->raw_theta;
   o->raw_phi = s->raw_phi;
+  o->psi = s->psi;
+  o->raw_psi = s->raw_psi;
   o->t = s->t;
   o->hint = s->hint;
   o->last_a[0] = s->last_a[0];
@@ -355,8 +411,9 @@ void mbd__save(const mbd_station *s, mbd_snap *o) {
 }
 
 void mbd__restore(mbd_station *s, const mbd_snap *o) {
-  dBodyID b[2] = {s->hull, s->arm};
-  for (int i = 0; i < 2; i++) {
+  dBodyID b[MBD_NBODY_MAX];
+  int nb = mbd__body_ids(s, b);
+  for (int i = 0; i < nb; i++) {
     dBodySetPosition(b[i], o->p[i][0], o->p[i][1], o->p[i][2]);
     dBodySetQuaternion(b[i], o->q[i]);
     dBodySetLinearVel(b[i], o->v[i][0], o->v[i][1], o->v[i][2]);
@@ -366,6 +423,8 @@ void mbd__restore(mbd_station *s, const mbd_snap *o) {
   s->phi = o->phi;
   s->raw_theta = o->raw_theta;
   s->raw_phi = o->raw_phi;
+  s->psi = o->psi;
+  s->raw_psi = o->raw_psi;
   s->t = o->t;
   s->hint = o->hint;
   s->last_a[0] = o->last_a[0];
@@ -444,10 +503,11 @@ void mbd_bodies(const mbd_station *s, mbd_body b[2]) {
 }
 
 double mbd__kinetic(const mbd_station *s) {
-  mbd_body b[2];
+  mbd_body b[MBD_NBODY_MAX];
   mbd_bodies(s, b);
+  if (s->load) body_state(s->load, &b[2]);
   double T = 0.0;
-  for (int k = 0; k < 2; k++) {
+  for (int k = 0; k < s->nbody; k++) {
     const double *v = b[k].vel_m_s, *w = b[k].omega_rad_s, *I = b[k].inertia_kgm2;
     T += 0.5 * b[k].mass_kg * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
     for (int i = 0; i < 3; i++)
@@ -462,6 +522,10 @@ void mbd__zero_velocities(mbd_station *s) {
   dBodySetAngularVel(s->hull, 0, 0, 0);
   dBodySetLinearVel(s->arm, 0, 0, 0);
   dBodySetAngularVel(s->arm, 0, 0, 0);
+  if (s->load) {
+    dBodySetLinearVel(s->load, 0, 0, 0);
+    dBodySetAngularVel(s->load, 0, 0, 0);
+  }
 }
 
 /* rotation by a counter-clockwise in x-z (about -y) of the point (x, z) */
@@ -507,5 +571,37 @@ int mbd_set_state(mbd_station *s, double t, const double x[4], px_err *err) {
   s->t = t;
   s->n = 0;
   s->hint = 0;
+  return PX_OK;
+}
+
+/* ---------------------------------------------------------------- the crane payload */
+
+int mbd_payload(const mbd_station *s, double *psi, double *psid, mbd_body *b) {
+  if (!s || !s->load) return 0;
+  if (psi) *psi = s->psi;
+  if (psid) *psid = -dBodyGetAngularVel(s->load)[1]; /* about -y, as the hinges */
+  if (b) body_state(s->load, b);
+  return 1;
+}
+
+int mbd_set_payload(mbd_station *s, double psi, double psid, px_err *err) {
+  if (!s || !s->load) return px_errorf(err, PX_EINPUT, "mbd_set_payload: no payload body");
+  if (!isfinite(psi) || !isfinite(psid))
+    return px_errorf(err, PX_EINPUT, "mbd_set_payload: psi %g rad, psi' %g rad/s; accepted: finite",
+                     psi, psid);
+  const cfg_ext_load *pl = cfg_vehicle_payload(&s->v);
+  double l = pl->u.crane.cable_m, wt = dJointGetHingeAngleRate(s->hinge_o);
+  double bx, bz;
+  rot_xz(s->theta, pl->x_m, pl->z_m, &bx, &bz); /* B moves with the hull */
+  double px = bx + l * sin(psi), pz = bz - l * cos(psi);
+  dMatrix3 R;
+  dRFromAxisAndAngle(R, 0, -1, 0, psi);
+  dBodySetRotation(s->load, R);
+  dBodySetPosition(s->load, px, 0, pz);
+  /* B's velocity (-w bz, w bx) plus the cable's turn about B */
+  dBodySetLinearVel(s->load, -wt * bz + psid * l * cos(psi), 0, wt * bx + psid * l * sin(psi));
+  dBodySetAngularVel(s->load, 0, -psid, 0);
+  s->raw_psi = planar_angle(s->load);
+  s->psi = psi;
   return PX_OK;
 }

@@ -40,6 +40,9 @@ static int create(const cfg_config *c, const terrain *tr, void **out, px_err *er
   double w0 = px_now();
   if (!c || !tr) return px_errorf(err, PX_EINPUT, "mbd_simulate: config or terrain is NULL");
   int rc = mbd_check_run(c, err);
+  /* mbd/ builds the crane payload's body, but the run's trace holds no psi columns yet and
+     the other engines do not simulate it: the model refuses it before any work */
+  if (!rc) rc = cfg_check_vehicle_loads("ode", &c->vehicle, CFG_LOADS_NONE, err);
   if (rc) return rc;
   instance *m = calloc(1, sizeof *m);
   if (!m) return px_errorf(err, PX_ERUN, "ode: out of memory for the model");
