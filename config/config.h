@@ -338,7 +338,6 @@ double cfg_ride_point_x(const cfg_config *c);
 int cfg_check_number(const char *who, const char *section, const char *key, double v, px_err *err);
 
 /* The shape of the vehicle today's engines can run: one station (nstation = 1), the hull on
-/* The shape of the vehicle today's engines can run: one station (nstation = 1), the hull on
  * its hinge at O, a torsion bar with damper, external loads of known kinds with their values
  * within their keys' ranges (a recoil pulse against [recoil], cfg_check_recoil; at most one
  * crane payload against [payload]; each engine checks the tyre law it knows, and the loads it
