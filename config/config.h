@@ -59,8 +59,28 @@ typedef struct cfg_hull {
 } cfg_hull;
 
 typedef enum cfg_element {
-  CFG_ELEMENT_TORSION_BAR = 0 /* torsion bar with a viscous damper: T = -(k phi + ct phi') */
+  CFG_ELEMENT_TORSION_BAR = 0, /* torsion bar with a viscous damper: T = -(k phi + ct phi') */
+  CFG_ELEMENT_HYDROGAS = 1     /* hydro-gas strut between a hull and an arm anchor (issue 22) */
 } cfg_element;
+
+/* The hydro-gas suspension unit ([hydrogas], docs/config.md; the law in vehicle/vehicle.h, the
+ * geometry in docs/model.md, "The hydro-gas strut"): a polytropic gas spring with an orifice
+ * and bleed damper, as a strut between the arm anchor R = P + r (sin(alpha + phi + delta),
+ * -cos(alpha + phi + delta)) and the hull anchor C = P + (cx, cz), both in the hull frame. */
+typedef struct cfg_hydrogas {
+  double A;       /* piston area, m^2, > 0 */
+  double V0;      /* gas volume at full rebound (phi = 0), m^3, > 0 */
+  double p0;      /* gas charge pressure at V0, absolute, Pa, > 0 */
+  double n;       /* polytropic index, in [1, 2] */
+  double patm;    /* atmospheric pressure, Pa, >= 0 */
+  double c_lin;   /* linear bleed damping, N s/m, >= 0 */
+  double K_comp;  /* quadratic orifice coefficient in compression (l' < 0), N s^2/m^2, >= 0 */
+  double K_reb;   /* and in rebound (l' >= 0), N s^2/m^2, >= 0 */
+  double r;       /* arm anchor radius from the pivot, m, > 0 */
+  double delta;   /* arm anchor angle ahead of the arm, rad */
+  double cx, cz;  /* hull anchor from the pivot, C - P, in the hull frame, m */
+  double phi_max; /* the arm's range 0 <= phi <= phi_max the load-time checks cover, rad */
+} cfg_hydrogas;
 
 typedef struct cfg_station {
   /* position on the hull */
@@ -75,9 +95,10 @@ typedef struct cfg_station {
   double kt;     /* tyre vertical stiffness, N/m, > 0 */
   cfg_tire tire; /* tyre contact law (default bilateral) */
   /* suspension element between hull and arm */
-  cfg_element element; /* its kind (default CFG_ELEMENT_TORSION_BAR) */
-  double k;            /* torsion bar stiffness, N m/rad, > 0 */
-  double ct;           /* torsion bar damping, N m s/rad, >= 0 */
+  cfg_element element; /* its kind ([station] suspension; default CFG_ELEMENT_TORSION_BAR) */
+  double k;            /* torsion bar stiffness, N m/rad, > 0 (read, unused by a strut) */
+  double ct;           /* torsion bar damping, N m s/rad, >= 0 (read, unused by a strut) */
+  cfg_hydrogas hg;     /* element = CFG_ELEMENT_HYDROGAS: the strut ([hydrogas]) */
 } cfg_station;
 
 /* An external load on the hull. No engine applies one yet: cfg_check_vehicle refuses every
@@ -116,6 +137,26 @@ typedef struct cfg_vehicle {
   int nload; /* external loads, load[0..nload); 0 */
   cfg_ext_load load[CFG_LOAD_MAX];
 } cfg_vehicle;
+
+/* hydrogas.c: the strut as cfg_load checks it, from its own small geometry (the engines have
+ * their own): over the arm's range 0 <= phi <= phi_max, the strut's length l(phi) = |R - C|,
+ * its shortest, the gas volume V = V0 - A (l0 - l) at its smallest, and the static point as the
+ * first phi where the gas holds the wheel load's moment about the pivot, m g (L/2) Lt sin(beta)
+ * / (L + Lt sin(beta)) with beta = alpha + phi (the hinged hull at theta = 0; docs/config.md,
+ * "[hydrogas]"). */
+typedef struct cfg_hg_scan {
+  double l0;           /* strut length at phi = 0, m */
+  double l_min;        /* shortest over the range, m, at phi_l_min */
+  double phi_l_min;    /* rad */
+  double V_min;        /* smallest gas volume over the range, m^3 (V0 - A (l0 - l_min)) */
+  double x_max;        /* the compression at the end of the range, l0 - l(phi_max), m */
+  double phi_static;   /* the static point (NaN when the gas cannot hold the load in range) */
+  double x_static;     /* its compression, m (NaN likewise) */
+  double M_end, M_req; /* at phi_max: the gas's moment about the pivot and the load's, N m */
+} cfg_hg_scan;
+void cfg_hydrogas_scan(const cfg_vehicle *v, cfg_hg_scan *out);
+/* The strut's length at phi from the [hydrogas] geometry, m. */
+double cfg_hydrogas_length(const cfg_hydrogas *hg, double alpha, double phi);
 
 /* ---------------------------------------------------------------- run settings */
 
@@ -278,7 +319,7 @@ typedef struct cfg_mujoco {
 extern const char *const cfg_mj_integrator_names[3];
 
 /* Slots in cfg_config.given: at least the number of config keys. */
-#define CFG_MAX_KEYS 96
+#define CFG_MAX_KEYS 112
 
 /* The whole resolved configuration. */
 typedef struct cfg_config {
@@ -297,7 +338,13 @@ typedef struct cfg_config {
   char warnings[16][512]; /* notes every output repeats (assumed inertia, printed k, ...) */
   unsigned char given[CFG_MAX_KEYS]; /* per key of the key table (cfg_visit order): 1 when the
                                         source or a --set gave it, 0 for a default */
+  int given_at[CFG_MAX_KEYS]; /* where: the file's line (> 0), -N for --set #N, 0 a default */
 } cfg_config;
+
+/* Where [section] key of c was given, for a message that engines write after cfg_load: "FILE:LINE"
+ * (the source, "preset NAME" for a preset, and the line), "--set #N", or the source alone for a
+ * default. Into buf of n bytes; returns buf. */
+char *cfg_key_where(const cfg_config *c, const char *section, const char *key, char *buf, size_t n);
 
 /* Fills every field with its documented default; station fields that are required are
  * set to NaN so that validation can tell they were never given. */

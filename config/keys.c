@@ -17,11 +17,12 @@ static const char *const tire_names[] = {"bilateral", "unilateral"};
 static const char *const stepper_names[] = {"world", "quick"};
 static const char *const mbd_step_names[] = {"adaptive", "fixed"};
 static const char *const onoff_names[] = {"off", "on"};
+static const char *const suspension_names[] = {"torsion", "hydrogas"}; /* by cfg_element */
 const char *const cfg_mj_integrator_names[3] = {"rk4", "euler", "implicit"};
 static const char *const mj_integrator_names[] = {"rk4", "euler", "implicit"};
 
-const char *const cfg_sections[] = {"station", "run",     "analytic", "mbd",
-                                    "terrain", "compare", "ride",     "mujoco"};
+const char *const cfg_sections[] = {"station", "run",  "analytic", "mbd",     "terrain",
+                                    "compare", "ride", "mujoco",   "hydrogas"};
 const int cfg_nsections = (int)(sizeof cfg_sections / sizeof cfg_sections[0]);
 
 /* number with bounds: lo, hi, lo_open, hi_open */
@@ -37,6 +38,41 @@ const int cfg_nsections = (int)(sizeof cfg_sections / sizeof cfg_sections[0]);
   {                                                                                                \
     sec, key, CFG_K_ENUM, OFF(field), "", NONE_LO, NONE_HI, 0, 0, 0, names,                        \
         (int)(sizeof names / sizeof names[0]), def, doc                                            \
+  }
+
+/* the [hydrogas] section's keys, apart so that the station's other elements stay apart */
+#define HG(key, field, unit, lo, hi, lo_open, def, doc)                                            \
+  NUM("hydrogas", key, vehicle.station[0].hg.field, unit, lo, hi, lo_open, 0, 0, def, doc)
+#define HYDROGAS_KEYS                                                                                \
+  HG("piston_area_m2", A, "m^2", 0, 1, 1, "1.9635e-3", "piston area A (1.9635e-3: a 50 mm bore)"),   \
+      HG("gas_volume_m3", V0, "m^3", 0, 1, 1, "3.0e-4",                                              \
+         "gas volume V0 at full rebound (phi = 0)"),                                                 \
+      HG("charge_pressure_Pa", p0, "Pa", 0, 1e9, 1, "2.5e6", "gas pressure p0 at V0, absolute"),     \
+      HG("polytropic_index", n, "", 1, 2, 0, "1.4",                                                  \
+         "polytropic index n of p V^n = const (1: isothermal, 1.4: adiabatic air or nitrogen)"),     \
+      HG("atmospheric_pressure_Pa", patm, "Pa", 0, 2e5, 0, "101325",                                 \
+         "pressure on the rod side of the piston, p_atm"),                                           \
+      HG("bleed_damping_Ns_per_m", c_lin, "N s/m", 0, 1e8, 0, "4000",                                \
+         "linear bleed damping c_lin of the strut's rate"),                                          \
+      HG("orifice_compression_Ns2_per_m2", K_comp, "N s^2/m^2", 0, 1e10, 0, "5e4",                   \
+         "quadratic orifice coefficient K while the strut shortens"),                                \
+      HG("orifice_rebound_Ns2_per_m2", K_reb, "N s^2/m^2", 0, 1e10, 0, "1.5e5",                      \
+         "quadratic orifice coefficient K while the strut lengthens (check valve closed)"),          \
+      HG("arm_anchor_radius_m", r, "m", 0, 10, 1, "0.25", "arm anchor radius r from the pivot P"),   \
+      {"hydrogas", "arm_anchor_offset_deg",                                                          \
+       CFG_K_DEG,  OFF(vehicle.station[0].hg.delta),                                                 \
+       "deg",      -360,                                                                             \
+       360,        0,                                                                                \
+       0,          0,                                                                                \
+       NULL,       0,                                                                                \
+       "120",      "arm anchor angle delta from the arm, towards its rotation (stored in radians)"}, \
+      HG("hull_anchor_x_m", cx, "m", -10, 10, 0, "-0.55",                                            \
+         "hull anchor C - P along the hull, c_x"),                                                   \
+      HG("hull_anchor_z_m", cz, "m", -10, 10, 0, "0.35", "hull anchor C - P up the hull, c_z"), {    \
+    "hydrogas", "arm_travel_deg", CFG_K_DEG, OFF(vehicle.station[0].hg.phi_max), "deg", 0, 180, 1,   \
+        0, 0, NULL, 0, "30",                                                                         \
+        "the arm's range from full rebound, 0 <= phi <= arm_travel_deg, over which the strut is "    \
+        "checked (gas volume, length, the static point)"                                             \
   }
 
 const cfg_key cfg_keys[] = {
@@ -65,6 +101,9 @@ const cfg_key cfg_keys[] = {
         "gravity g"),
     ENUM("station", "tire_contact", vehicle.station[0].tire, tire_names, "bilateral",
          "bilateral: the paper's linear spring; unilateral: the tyre only pushes"),
+    ENUM("station", "suspension", vehicle.station[0].element, suspension_names, "torsion",
+         "torsion: the torsion bar and its damper (the paper's); hydrogas: the [hydrogas] strut "
+         "in its place (the torsion keys are still read, and unused)"),
 
     /* [run] */
     NUM("run", "duration_s", run.duration_s, "s", 0, 1e6, 1, 0, 0, "30",
@@ -199,7 +238,10 @@ const cfg_key cfg_keys[] = {
         "rotary inertia of the arm+wheel body about the wheel centre; at least 1e-15 kg m^2 "
         "(MuJoCo's mjMINVAL): the paper's point mass as nearly as MuJoCo permits; at most "
         "1e3 kg m^2, a 1 t ring of 1 m radius (no road wheel; 1e9 does not settle in 60 s)"),
-};
+
+    /* [hydrogas]: the strut of station.suspension = hydrogas (docs/config.md, "[hydrogas]");
+       the defaults are issue 22's unit, the paper-hsu preset's */
+    HYDROGAS_KEYS};
 const int cfg_nkeys = (int)(sizeof cfg_keys / sizeof cfg_keys[0]);
 
 _Static_assert(sizeof cfg_keys / sizeof cfg_keys[0] <= CFG_MAX_KEYS,
@@ -327,11 +369,11 @@ int cfg_check_vehicle_shape(const char *who, const cfg_vehicle *v, px_err *err) 
                      "%s: vehicle hull: read support kind %d; accepted: %d (the hinge at O)", who,
                      (int)v->hull.support, (int)CFG_SUPPORT_HINGE_O);
   const cfg_station *s = &v->station[0];
-  if (s->element != CFG_ELEMENT_TORSION_BAR)
+  if (s->element != CFG_ELEMENT_TORSION_BAR && s->element != CFG_ELEMENT_HYDROGAS)
     return px_errorf(err, PX_EINPUT,
                      "%s: vehicle station 1: read suspension element kind %d; accepted: %d (the "
-                     "torsion bar with damper)",
-                     who, (int)s->element, (int)CFG_ELEMENT_TORSION_BAR);
+                     "torsion bar with damper), %d (the hydro-gas strut)",
+                     who, (int)s->element, (int)CFG_ELEMENT_TORSION_BAR, (int)CFG_ELEMENT_HYDROGAS);
   if (v->nload < 0 || v->nload > CFG_LOAD_MAX)
     return px_errorf(err, PX_EINPUT, "%s: vehicle: read %d external loads; accepted: 0", who,
                      v->nload);
@@ -347,6 +389,30 @@ int cfg_check_vehicle_shape(const char *who, const cfg_vehicle *v, px_err *err) 
                      "%s: vehicle load %d: read a %s; accepted: no external load (no engine "
                      "applies one yet)",
                      who, i + 1, kind == CFG_LOAD_RECOIL_PULSE ? "recoil pulse" : "crane payload");
+  }
+  return PX_OK;
+}
+
+/* the [hydrogas] values against the key table's ranges */
+static int check_hydrogas_numbers(const char *who, const cfg_hydrogas *g, px_err *err) {
+  static const char *const keys[] = {"piston_area_m2",
+                                     "gas_volume_m3",
+                                     "charge_pressure_Pa",
+                                     "polytropic_index",
+                                     "atmospheric_pressure_Pa",
+                                     "bleed_damping_Ns_per_m",
+                                     "orifice_compression_Ns2_per_m2",
+                                     "orifice_rebound_Ns2_per_m2",
+                                     "arm_anchor_radius_m",
+                                     "arm_anchor_offset_deg",
+                                     "hull_anchor_x_m",
+                                     "hull_anchor_z_m",
+                                     "arm_travel_deg"};
+  const double vals[] = {g->A,     g->V0, g->p0,    g->n,  g->patm, g->c_lin,  g->K_comp,
+                         g->K_reb, g->r,  g->delta, g->cx, g->cz,   g->phi_max};
+  for (size_t i = 0; i < sizeof keys / sizeof keys[0]; i++) {
+    int rc = cfg_check_number(who, "hydrogas", keys[i], vals[i], err);
+    if (rc != PX_OK) return rc;
   }
   return PX_OK;
 }
@@ -377,7 +443,8 @@ int cfg_check_vehicle(const char *who, const cfg_vehicle *v, px_err *err) {
                      "%s: [station] pitch_inertia_kgm2: read %.17g; accepted: > m (L/2)^2 = "
                      "%.17g kg m^2 (the hull needs a positive inertia about its centre of mass)",
                      who, h->I, h->m * 0.25 * p->L * p->L);
-  return PX_OK;
+  if (p->element == CFG_ELEMENT_HYDROGAS) rc = check_hydrogas_numbers(who, &p->hg, err);
+  return rc;
 }
 
 int cfg_key_set(const cfg_key *k, const char *text, const char *dir, cfg_config *c, char *why,

@@ -164,6 +164,7 @@ static int set_key(loader *L, int from, int at, const char *section, const char 
   L->at[i] = at;
   px_shorten(L->text[i], sizeof L->text[i], value);
   L->c->given[i] = 1;
+  L->c->given_at[i] = from == FROM_FILE ? at : -at;
   return PX_OK;
 }
 
@@ -186,7 +187,8 @@ static int on_pair(void *user, const char *key, const char *value, int line, px_
     px_shorten(shown, sizeof shown, key);
     return px_errorf(err, PX_EINPUT,
                      "%s:%d: %s: key before any section header; accepted: a [section] line "
-                     "first (station, run, analytic, mbd, terrain, compare, ride, mujoco)",
+                     "first (station, run, analytic, mbd, terrain, compare, ride, mujoco, "
+                     "hydrogas)",
                      L->name, line, shown);
   }
   return set_key(L, FROM_FILE, line, cfg_sections[L->section], key, value, err);
@@ -425,6 +427,84 @@ static int run_length(loader *L, px_err *err) {
   return PX_OK;
 }
 
+/* ---------------------------------------------------------------- the hydro-gas strut */
+
+/* the [hydrogas] key to blame: the first of keys that a --set gave, else the first the file
+ * gave, else station.suspension */
+static int hydrogas_blame(const loader *L, const char *const *keys, int n) {
+  for (int from = FROM_SET; from >= FROM_FILE; from--)
+    for (int j = 0; j < n; j++) {
+      int i = key_index("hydrogas", keys[j]);
+      if (L->from[i] == from) return i;
+    }
+  return key_index("station", "suspension");
+}
+
+/* station.suspension = hydrogas: over the arm's range 0 <= phi <= arm_travel_deg the gas keeps
+ * a volume (V > 0), the strut a length, and the gas holds the static wheel load
+ * (cfg_hydrogas_scan; docs/config.md, "[hydrogas]") */
+static int check_hydrogas(loader *L, px_err *err) {
+  const cfg_config *c = L->c;
+  const cfg_station *s = &c->vehicle.station[0];
+  const cfg_hydrogas *hg = &s->hg;
+  if (s->element != CFG_ELEMENT_HYDROGAS) return PX_OK;
+  cfg_hg_scan sc;
+  cfg_hydrogas_scan(&c->vehicle, &sc);
+  double range_deg = hg->phi_max * 180.0 / M_PI;
+  if (!(sc.l_min > 1e-3 * sc.l0)) {
+    static const char *const k[] = {"hull_anchor_x_m", "hull_anchor_z_m", "arm_anchor_radius_m",
+                                    "arm_anchor_offset_deg", "arm_travel_deg"};
+    int i = hydrogas_blame(L, k, 5);
+    return key_fail(L, i, err,
+                    "[%s] %s: read '%s': the strut passes through zero length in the arm's range "
+                    "(l = %.4g m at phi = %.4g rad, l0 = %.4g m, phi from 0 to %.4g deg); "
+                    "accepted: anchors r = %.4g m from the pivot and |C - P| = %.4g m that keep "
+                    "the strut longer than 0.1 %% of l0 over the range",
+                    cfg_keys[i].section, cfg_keys[i].key, L->text[i][0] ? L->text[i] : "(default)",
+                    sc.l_min, sc.phi_l_min, sc.l0, range_deg, hg->r, hypot(hg->cx, hg->cz));
+  }
+  if (!(sc.V_min > 0.0)) {
+    static const char *const k[] = {"gas_volume_m3", "piston_area_m2", "arm_travel_deg",
+                                    "hull_anchor_x_m", "hull_anchor_z_m"};
+    int i = hydrogas_blame(L, k, 5);
+    return key_fail(L, i, err,
+                    "[%s] %s: read '%s': the gas volume reaches V = V0 - A x = %.4g m^3 <= 0 in "
+                    "the arm's range (compression x = %.4g m at phi = %.4g rad, phi from 0 to "
+                    "%.4g deg); accepted: V0 > A x_max = %.4g m^3 (A = %.6g m^2), or a shorter "
+                    "arm_travel_deg",
+                    cfg_keys[i].section, cfg_keys[i].key, L->text[i][0] ? L->text[i] : "(default)",
+                    sc.V_min, sc.l0 - sc.l_min, sc.phi_l_min, range_deg, hg->A * (sc.l0 - sc.l_min),
+                    hg->A);
+  }
+  if (isnan(sc.phi_static)) {
+    static const char *const k[] = {"charge_pressure_Pa", "gas_volume_m3", "piston_area_m2",
+                                    "arm_travel_deg"};
+    int i = hydrogas_blame(L, k, 4);
+    return key_fail(L, i, err,
+                    "[%s] %s: read '%s': the static point needs more stroke than the unit has: "
+                    "at the end of the arm's range (phi = %.4g rad, compression %.4g m) the gas "
+                    "holds %.4g N m of the %.4g N m the wheel load asks about the pivot; "
+                    "accepted: a charge, volume or area whose gas holds the load within the "
+                    "range (a higher charge_pressure_Pa), or a longer arm_travel_deg",
+                    cfg_keys[i].section, cfg_keys[i].key, L->text[i][0] ? L->text[i] : "(default)",
+                    hg->phi_max, sc.x_max, sc.M_end, sc.M_req);
+  }
+  return PX_OK;
+}
+
+/* [hydrogas] keys given while station.suspension = torsion: read and unused, said so */
+static void warn_unused_hydrogas(loader *L) {
+  if (L->c->vehicle.station[0].element == CFG_ELEMENT_HYDROGAS) return;
+  for (int i = 0; i < cfg_nkeys; i++)
+    if (L->from[i] != FROM_NONE && strcmp(cfg_keys[i].section, "hydrogas") == 0) {
+      cfg_warn(L->c,
+               "[hydrogas] %s given with station.suspension = torsion: the strut is not used "
+               "(suspension = hydrogas uses it)",
+               cfg_keys[i].key);
+      return;
+    }
+}
+
 static int finish(loader *L, px_err *err) {
   cfg_config *c = L->c;
   cfg_hull *h = &c->vehicle.hull;
@@ -549,6 +629,8 @@ static int finish(loader *L, px_err *err) {
   /* the [station] section fills the hull and station[0], so this holds for every config
    * read; checked so that a vehicle of another shape is refused here, not run as station 0 */
   if (cfg_check_vehicle_shape(L->name, &c->vehicle, err) != PX_OK) return PX_EINPUT;
+  if (check_hydrogas(L, err) != PX_OK) return PX_EINPUT;
+  warn_unused_hydrogas(L);
 
   if (h->I_assumed)
     cfg_warn(c,
@@ -707,7 +789,7 @@ int cfg_load_preset(const char *name, const char *const *sets, int nsets, cfg_co
     cfg_defaults(c);
     return px_errorf(err, PX_EINPUT,
                      "config '%s': no such preset and not a file (a file path contains '/' or "
-                     "ends in '.ini'); accepted presets: paper, paper-knm",
+                     "ends in '.ini'); accepted presets: paper, paper-knm, paper-hsu",
                      name);
   }
   char label[300];
@@ -724,9 +806,10 @@ int cfg_load(const char *arg, const char *const *sets, int nsets, cfg_config *c,
   if (!c) return px_errorf(err, PX_EINPUT, "cfg_load: no config to fill");
   if (!arg || !arg[0]) {
     cfg_defaults(c);
-    return px_errorf(err, PX_EINPUT,
-                     "config: empty argument; accepted: a preset (paper, paper-knm) or an INI "
-                     "file path");
+    return px_errorf(
+        err, PX_EINPUT,
+        "config: empty argument; accepted: a preset (paper, paper-knm, paper-hsu) or an INI "
+        "file path");
   }
   if (nsets < 0) nsets = 0;
   if (!is_file_arg(arg)) return cfg_load_preset(arg, sets, nsets, c, err);
@@ -741,10 +824,35 @@ int cfg_load(const char *arg, const char *const *sets, int nsets, cfg_config *c,
   return rc;
 }
 
+/* The keys of a suspension element not in use are left out of cfg_visit while at their
+ * defaults: station.suspension and [hydrogas] for a torsion bar that gave neither, so that a
+ * torsion-bar config lists what it listed before the strut (scripts/same-output). */
+static int cfg_key_in_use(const cfg_config *c, int i) {
+  if (c->given[i] || c->vehicle.station[0].element == CFG_ELEMENT_HYDROGAS) return 1;
+  const cfg_key *k = &cfg_keys[i];
+  if (strcmp(k->section, "hydrogas") == 0) return 0;
+  return !(strcmp(k->section, "station") == 0 && strcmp(k->key, "suspension") == 0);
+}
+
+char *cfg_key_where(const cfg_config *c, const char *section, const char *key, char *buf,
+                    size_t n) {
+  int i = c && section && key ? cfg_key_find(section, key) : -1;
+  int at = i >= 0 ? c->given_at[i] : 0;
+  const char *src = c ? c->source : "";
+  if (at > 0)
+    snprintf(buf, n, "%s:%d", src, at);
+  else if (at < 0)
+    snprintf(buf, n, "--set #%d", -at);
+  else
+    snprintf(buf, n, "%s", src);
+  return buf;
+}
+
 void cfg_visit(const cfg_config *c, cfg_visit_fn fn, void *user) {
   if (!c || !fn) return;
   char value[4200];
   for (int i = 0; i < cfg_nkeys && i < CFG_MAX_KEYS; i++) {
+    if (!cfg_key_in_use(c, i)) continue;
     cfg_key_format(&cfg_keys[i], c, value, sizeof value);
     fn(user, cfg_keys[i].section, cfg_keys[i].key, value, !c->given[i]);
   }

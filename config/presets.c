@@ -25,6 +25,19 @@ void cfg_defaults(cfg_config *c) {
   s->L = s->Lt = s->alpha = s->d = NAN;
   s->tire = CFG_TIRE_BILATERAL;
   s->element = CFG_ELEMENT_TORSION_BAR;
+  s->hg = (cfg_hydrogas){.A = 1.9635e-3, /* [hydrogas]: issue 22's unit (paper-hsu) */
+                         .V0 = 3.0e-4,
+                         .p0 = 2.5e6,
+                         .n = 1.4,
+                         .patm = 101325.0,
+                         .c_lin = 4000.0,
+                         .K_comp = 5e4,
+                         .K_reb = 1.5e5,
+                         .r = 0.25,
+                         .delta = 120.0 * M_PI / 180.0,
+                         .cx = -0.55,
+                         .cz = 0.35,
+                         .phi_max = 30.0 * M_PI / 180.0};
 
   c->run.duration_s = 30.0;
   c->run.output_hz = 1000.0;
@@ -115,12 +128,32 @@ void cfg_defaults(cfg_config *c) {
   "profile = apg\n"                                                                                \
   "speed_kmh = 20\n"
 
+/* paper-knm with issue 22's hydro-gas unit in place of the torsion bar (the bar's keys stay,
+ * unused): a 50 mm bore (A = pi 0.025^2 = 1.9635e-3 m^2), 0.3 L of gas charged to 2.5 MPa */
+#define PAPER_HSU                                                                                  \
+  "[station]\n"                                                                                    \
+  "suspension = hydrogas\n"                                                                        \
+  "[hydrogas]\n"                                                                                   \
+  "piston_area_m2 = 1.9635e-3\n"                                                                   \
+  "gas_volume_m3 = 3.0e-4\n"                                                                       \
+  "charge_pressure_Pa = 2.5e6\n"                                                                   \
+  "polytropic_index = 1.4\n"                                                                       \
+  "atmospheric_pressure_Pa = 101325\n"                                                             \
+  "bleed_damping_Ns_per_m = 4000\n"                                                                \
+  "orifice_compression_Ns2_per_m2 = 5e4\n"                                                         \
+  "orifice_rebound_Ns2_per_m2 = 1.5e5\n"                                                           \
+  "arm_anchor_radius_m = 0.25\n"                                                                   \
+  "arm_anchor_offset_deg = 120\n"                                                                  \
+  "hull_anchor_x_m = -0.55\n"                                                                      \
+  "hull_anchor_z_m = 0.35\n"
+
 static const struct {
   const char *name;
   const char *ini;
 } presets[] = {
     {"paper", PAPER_STATION("10.05") "# as printed in the paper: N m/rad\n"},
     {"paper-knm", PAPER_STATION("10.05e3") "# the likely reading: kN m/rad\n"},
+    {"paper-hsu", PAPER_STATION("10.05e3") PAPER_HSU},
 };
 
 const char *cfg_preset_ini(const char *name) {

@@ -32,7 +32,7 @@ extern "C" {
  * for in its first field; fields are only ever added at the end, and a caller reads a field of
  * version v only from tables whose version >= v. model_register refuses a table of a newer
  * version than this build knows, or an older one than 1. */
-#define MODEL_OPS_VERSION 3
+#define MODEL_OPS_VERSION 4
 
 /* The engine's own equilibrium record, kept whole for the engine's reports: at most this many
  * bytes (analytic: analytic_equilibrium; ode: mbd_equilibrium). */
@@ -172,12 +172,24 @@ typedef struct model_ops {
    * PX_EINPUT when the engine has no such setting (the analytic model: its accuracy is its
    * integrator's, which the study varies itself). The study halves ACCURACY for its ladder. */
   int (*knob)(cfg_config *c, int what, model_knob *out);
+
+  /* ---- version 4: optional, NULL-able; read only from tables of version >= 4 */
+  /* Refuses, before any work, a config whose vehicle the engine does not build (a suspension
+   * element it does not implement): PX_EINPUT with one line "NAME: [station] suspension: read
+   * ...; accepted: ...". create refuses the same. NULL: every config cfg_load accepts. */
+  int (*check)(const cfg_config *c, px_err *err);
 } model_ops;
 
 /* The version-2 operation op of table m, or NULL when m predates it. */
 #define MODEL_OP2(m, op) ((m)->version >= 2 ? (m)->op : NULL)
 /* The version-3 operation op of table m, or NULL when m predates it. */
 #define MODEL_OP3(m, op) ((m)->version >= 3 ? (m)->op : NULL)
+/* The version-4 operation op of table m, or NULL when m predates it. */
+#define MODEL_OP4(m, op) ((m)->version >= 4 ? (m)->op : NULL)
+
+/* Every registered engine's check (version 4) of c, in registration order: the first refusal,
+ * PX_EINPUT, or PX_OK. For a command that runs every engine, before any work. */
+int model_check_all(const cfg_config *c, px_err *err);
 
 /* The engines built in (models/registry.c lists them, one line each). */
 extern const model_ops model_analytic_ops;

@@ -67,6 +67,15 @@ int model_register(const model_ops *ops, px_err *err) {
   return PX_OK;
 }
 
+int model_check_all(const cfg_config *c, px_err *err) {
+  for (size_t i = 0; i < model_count(); i++) {
+    int (*check)(const cfg_config *, px_err *) = MODEL_OP4(model_at(i), check);
+    int rc = check ? check(c, err) : PX_OK;
+    if (rc != PX_OK) return rc;
+  }
+  return PX_OK;
+}
+
 char *model_names(char *buf, size_t n, const char *sep) {
   size_t used = 0;
   if (!n) return buf;

@@ -14,12 +14,17 @@ const char *const run_criteria_header[RUN_CRIT_COLS] = {
 
 /* a channel's symbol for people: "θ̈" for theta_ddot_rad_s2; NULL when it has none */
 static const char *symbol_of(const char *channel) {
-  static const char *const map[][2] = {
-      {"theta_ddot_rad_s2", "θ̈"}, {"theta_dot_rad_s", "θ̇"},
-      {"theta_rad", "θ"},         {"phi_ddot_rad_s2", "φ̈"},
-      {"phi_dot_rad_s", "φ̇"},     {"phi_rad", "φ"},
-      {"az_m_s2", "a_z"},         {"tire_force_N", "tyre force"},
-      {"terrain_m", "terrain Y"}, {"torsion_torque_Nm", "torsion torque"}};
+  static const char *const map[][2] = {{"theta_ddot_rad_s2", "θ̈"},
+                                       {"theta_dot_rad_s", "θ̇"},
+                                       {"theta_rad", "θ"},
+                                       {"phi_ddot_rad_s2", "φ̈"},
+                                       {"phi_dot_rad_s", "φ̇"},
+                                       {"phi_rad", "φ"},
+                                       {"az_m_s2", "a_z"},
+                                       {"tire_force_N", "tyre force"},
+                                       {"terrain_m", "terrain Y"},
+                                       {"torsion_torque_Nm", "torsion torque"},
+                                       {"strut_torque_Nm", "strut torque"}};
   for (size_t i = 0; i < sizeof map / sizeof map[0]; i++)
     if (!strcmp(channel, map[i][0])) return map[i][1];
   return NULL;

@@ -173,7 +173,9 @@ int run_begin(const cfg_config *c, run_result *r, px_err *err) {
   }
   make_pairs(r);
   double t0 = px_now();
-  int rc = terrain_build(&r->cfg.terrain, r->cfg.run.duration_s, &r->tr, err);
+  int rc = model_check_all(&r->cfg, err); /* an element an engine does not build: before work */
+  if (rc) return rc;
+  rc = terrain_build(&r->cfg.terrain, r->cfg.run.duration_s, &r->tr, err);
   if (!rc) rc = run_terrain_plausible(&r->cfg, &r->tr, err);
   if (!rc) rc = start_models(r, err);
   r->t_settle_s = px_now() - t0;

@@ -813,9 +813,9 @@ int study_run(const cfg_config *c, const study_plan *plan, study_progress_fn pro
   res->split_order = NAN;
 
   find_engines(&x);
-  if ((rc = stage_start(&x, &tr, err)) || (rc = stage_reference(&x, err)) ||
-      (rc = stage_tolerances(&x, err)) || (rc = stage_rk4(&x, err)) ||
-      (rc = stage_engines(&x, err)))
+  if ((rc = model_check_all(c, err)) || (rc = stage_start(&x, &tr, err)) ||
+      (rc = stage_reference(&x, err)) || (rc = stage_tolerances(&x, err)) ||
+      (rc = stage_rk4(&x, err)) || (rc = stage_engines(&x, err)))
     goto cleanup;
   stage_orders(&x);
   for (int e = 0; e < res->nengines; e++) {

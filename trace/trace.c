@@ -37,6 +37,8 @@ static const char *element_column(cfg_element e) {
   switch (e) {
   case CFG_ELEMENT_TORSION_BAR:
     return "torsion_torque_Nm";
+  case CFG_ELEMENT_HYDROGAS: /* the strut's moment on the arm about its pivot, F dl/dphi */
+    return "strut_torque_Nm";
   }
   return NULL;
 }

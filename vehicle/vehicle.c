@@ -9,3 +9,8 @@ extern inline double vehicle_torsion_torque(double k, double c, double phi, doub
 extern inline double vehicle_torsion_spring(double k, double phi);
 extern inline double vehicle_torsion_damper(double c, double phid);
 extern inline double vehicle_torsion_energy(double k, double phi);
+extern inline double vehicle_hydrogas_gas_force(const cfg_hydrogas *g, double x);
+extern inline double vehicle_hydrogas_gas_stiffness(const cfg_hydrogas *g, double x);
+extern inline double vehicle_hydrogas_damper_force(const cfg_hydrogas *g, double ldot);
+extern inline double vehicle_hydrogas_force(const cfg_hydrogas *g, double x, double ldot);
+extern inline double vehicle_hydrogas_energy(const cfg_hydrogas *g, double x);

@@ -16,6 +16,8 @@
 
 #include "config.h"
 
+#include <math.h>
+
 /* ---------------------------------------------------------------- tyre */
 
 /* The tyre: a linear radial spring between the wheel centre and the ground under it, the
@@ -69,6 +71,48 @@ inline double vehicle_torsion_damper(double c, double phid) {
 /* The bar's potential energy, J: V = k phi^2 / 2. */
 inline double vehicle_torsion_energy(double k, double phi) {
   return 0.5 * k * phi * phi;
+}
+
+/* ---------------------------------------------------------------- hydro-gas strut */
+
+/* The hydro-gas suspension unit (issue 22; docs/model.md, "The hydro-gas strut"): a strut
+ * between an arm anchor and a hull anchor whose force F pushes them apart along the strut,
+ * F = F_gas(x) + F_d(l'), x = l0 - l its compression from full rebound (m), l' its rate of
+ * lengthening (m/s). The engines give x and l' from their own kinematics.
+ *
+ * The gas, polytropic: V = V0 - A x, p = p0 (V0 / V)^n, F_gas = A (p - p_atm), N. */
+inline double vehicle_hydrogas_gas_force(const cfg_hydrogas *g, double x) {
+  double V = g->V0 - g->A * x;
+  return g->A * (g->p0 * pow(g->V0 / V, g->n) - g->patm);
+}
+
+/* dF_gas/dx = n p A^2 / V, N/m: the gas's stiffness against compression. */
+inline double vehicle_hydrogas_gas_stiffness(const cfg_hydrogas *g, double x) {
+  double V = g->V0 - g->A * x;
+  return g->n * g->p0 * pow(g->V0 / V, g->n) * g->A * g->A / V;
+}
+
+/* The damper, a bleed in parallel with an orifice behind a check valve:
+ *   F_d = -(c_lin l' + K l' |l'|),  K = K_comp while the strut shortens (l' < 0), else K_reb,
+ * N, so that F_d l' <= 0 (it only takes power). dF_d/dl' at l' = 0 is -c_lin. */
+inline double vehicle_hydrogas_damper_force(const cfg_hydrogas *g, double ldot) {
+  double K = ldot < 0.0 ? g->K_comp : g->K_reb;
+  return -(g->c_lin * ldot + K * ldot * fabs(ldot));
+}
+
+/* The strut's force, N: F_gas(x) + F_d(l'), positive pushing the anchors apart. */
+inline double vehicle_hydrogas_force(const cfg_hydrogas *g, double x, double ldot) {
+  return vehicle_hydrogas_gas_force(g, x) + vehicle_hydrogas_damper_force(g, ldot);
+}
+
+/* The gas's potential energy from full rebound, J, with dE/dx = F_gas:
+ *   E = p0 V0^n / (n - 1) (V^(1-n) - V0^(1-n)) - p_atm A x   (n != 1)
+ *   E = p0 V0 ln(V0 / V) - p_atm A x                           (n = 1, the isothermal limit) */
+inline double vehicle_hydrogas_energy(const cfg_hydrogas *g, double x) {
+  double V = g->V0 - g->A * x;
+  if (g->n == 1.0) return g->p0 * g->V0 * log(g->V0 / V) - g->patm * g->A * x;
+  return g->p0 * pow(g->V0, g->n) / (g->n - 1.0) * (pow(V, 1.0 - g->n) - pow(g->V0, 1.0 - g->n)) -
+         g->patm * g->A * x;
 }
 
 #endif

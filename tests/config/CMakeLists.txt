@@ -6,3 +6,4 @@ pitchx_test(config_fuzz_regress SOURCES test_fuzz_regress.c
 pitchx_test(config_keytable SOURCES test_keytable.c LIBS pitchx_config)
 pitchx_test(config_rules SOURCES test_rules.c LIBS pitchx_config)
 pitchx_test(config_ranges SOURCES test_ranges.c LIBS pitchx_config)
+pitchx_test(config_hydrogas SOURCES test_hydrogas.c LIBS pitchx_config)

@@ -57,6 +57,12 @@ static void ini_without(const char *key, char *ini, size_t n) {
     size_t used = strlen(ini);
     snprintf(ini + used, n - used, "%s\n", STATION[i]);
   }
+  /* the strut chosen, so that cfg_visit lists the [hydrogas] keys too (a torsion bar leaves
+     them out while at their defaults) */
+  if (strcmp(key, "suspension") != 0) {
+    size_t used = strlen(ini);
+    snprintf(ini + used, n - used, "suspension = hydrogas\n");
+  }
 }
 
 /* a value as text equals a default as text: numerically for numbers, else as text */
@@ -87,6 +93,11 @@ static void table_default_is_the_readers(void **state) {
       if (!strstr(e.msg, r->key))
         fail_msg("[%s] %s: refused without naming it: %s", r->section, r->key, e.msg);
       r->required = 1;
+      continue;
+    }
+    if (!strcmp(r->key, "suspension")) { /* left out: a torsion bar, which lists no strut */
+      assert_string_equal(def, "torsion");
+      assert_int_equal(c.vehicle.station[0].element, CFG_ELEMENT_TORSION_BAR);
       continue;
     }
     got.n = 0;

@@ -52,7 +52,7 @@ static void test_builtin(void **state) {
   assert_null(model_at(model_count()));
   for (size_t i = 0; i < model_count(); i++) {
     const model_ops *m = model_at(i);
-    assert_int_equal(m->version, 3);
+    assert_int_equal(m->version, 4);
     assert_true(strlen(m->summary) > 5);
     const char *v = m->engine_version(); /* "7.1.1", "0.16.2": digits and dots */
     assert_true(v[0] >= '0' && v[0] <= '9' && strchr(v, '.'));
@@ -163,8 +163,8 @@ static void test_register(void **state) {
   t.name = "twin";
   t.version = 0;
   assert_int_equal(model_register(&t, &err), PX_EINPUT);
-  assert_non_null(strstr(err.msg, "version: read 0; accepted: 1 to 3"));
-  t.version = 4; /* a table of a newer interface than this build's */
+  assert_non_null(strstr(err.msg, "version: read 0; accepted: 1 to 4"));
+  t.version = 5; /* a table of a newer interface than this build's */
   assert_int_equal(model_register(&t, &err), PX_EINPUT);
   t.version = 1; /* a version-1 table: its version-2 fields are never read */
   assert_null(MODEL_OP2(&t, method));
@@ -381,12 +381,49 @@ static void test_one_station_only(void **state) {
   }
 }
 
+/* an engine that does not build the hydro-gas strut refuses it before any work, located at the
+ * line that chose it (never a torsion bar run in its place): check and create both */
+static void test_strut_refused_where_not_built(void **state) {
+  (void)state;
+  static const char ini[] = "[station]\nsprung_mass_kg = 2000\nunsprung_mass_kg = 250\n"
+                            "tire_stiffness_N_per_m = 8e6\ntorsion_stiffness_Nm_per_rad = 1e4\n"
+                            "torsion_damping_Nms_per_rad = 1000\nhinge_to_station_m = 3\n"
+                            "arm_length_m = 0.35\nrebound_angle_deg = 42\npivot_drop_m = 0.25\n"
+                            "suspension = hydrogas\n";
+  cfg_config c;
+  px_err err = {0};
+  assert_int_equal(cfg_load_buffer("s.ini", ini, strlen(ini), NULL, 0, &c, &err), PX_OK);
+  const char *names[] = {"analytic", "ode", "mujoco"};
+  for (int i = 0; i < 3; i++) {
+    const model_ops *m = model_find(names[i]);
+    assert_non_null(MODEL_OP4(m, check));
+    assert_int_equal(m->check(&c, &err), PX_EINPUT);
+    assert_non_null(strstr(err.msg, "s.ini:11: [station] suspension: read 'hydrogas'; accepted: "
+                                    "torsion"));
+    void *inst = NULL;
+    terrain tr = {0};
+    assert_int_equal(m->create(&c, &tr, &inst, &err), PX_EINPUT);
+    assert_null(inst);
+  }
+  assert_int_equal(model_check_all(&c, &err), PX_EINPUT);
+  /* a torsion bar passes every engine's check */
+  assert_int_equal(cfg_load_buffer("t.ini", ini, strlen(ini) - strlen("suspension = hydrogas\n"),
+                                   NULL, 0, &c, &err),
+                   PX_OK);
+  assert_int_equal(model_check_all(&c, &err), PX_OK);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_builtin),        cmocka_unit_test(test_register),
-      cmocka_unit_test(test_report_ops),     cmocka_unit_test(test_analytic_table),
-      cmocka_unit_test(test_ode_table),      cmocka_unit_test(test_mujoco_table),
-      cmocka_unit_test(test_analytic_modes), cmocka_unit_test(test_one_station_only),
+      cmocka_unit_test(test_builtin),
+      cmocka_unit_test(test_register),
+      cmocka_unit_test(test_report_ops),
+      cmocka_unit_test(test_analytic_table),
+      cmocka_unit_test(test_ode_table),
+      cmocka_unit_test(test_mujoco_table),
+      cmocka_unit_test(test_analytic_modes),
+      cmocka_unit_test(test_one_station_only),
+      cmocka_unit_test(test_strut_refused_where_not_built),
   };
   return cmocka_run_group_tests(tests, setup, teardown);
 }

@@ -84,12 +84,78 @@ static void torsion_bar_and_damper(void **state) {
     fail_msg("dV/dphi %.9g, -T %.9g", dv, -vehicle_torsion_torque(KB, CB, 0.3, 0.0));
 }
 
+/* issue 22's unit (paper-hsu), typed here: A = 1.9635e-3 m^2, V0 = 3e-4 m^3, p0 = 2.5 MPa,
+ * n = 1.4, p_atm = 101325 Pa, c_lin = 4000 N s/m, K = 5e4 / 1.5e5 N s^2/m^2 */
+static cfg_hydrogas hsu(void) {
+  cfg_hydrogas g = {0};
+  g.A = 1.9635e-3;
+  g.V0 = 3.0e-4;
+  g.p0 = 2.5e6;
+  g.n = 1.4;
+  g.patm = 101325.0;
+  g.c_lin = 4000.0;
+  g.K_comp = 5e4;
+  g.K_reb = 1.5e5;
+  return g;
+}
+
+static void hydrogas_gas_force_polytropic(void **state) {
+  (void)state;
+  cfg_hydrogas g = hsu();
+  /* at full rebound: A (p0 - p_atm) = 1.9635e-3 * (2.5e6 - 101325) = 4709.698... N */
+  near(vehicle_hydrogas_gas_force(&g, 0.0), 1.9635e-3 * 2398675.0);
+  near(vehicle_hydrogas_gas_force(&g, 0.0), 4709.7983625);
+  /* 50 mm in: V = 3e-4 - 1.9635e-3 * 0.05 = 2.01825e-4 m^3, p = 2.5e6 (3e-4 / 2.01825e-4)^1.4 */
+  double p = 2.5e6 * pow(3.0e-4 / 2.01825e-4, 1.4);
+  near(vehicle_hydrogas_gas_force(&g, 0.05), 1.9635e-3 * (p - 101325.0));
+  /* its stiffness n p A^2 / V */
+  near(vehicle_hydrogas_gas_stiffness(&g, 0.05), 1.4 * p * 1.9635e-3 * 1.9635e-3 / 2.01825e-4);
+  /* isothermal (n = 1), 0.1 L left of 0.3 L: p = 3 p0 = 7.5 MPa */
+  g.n = 1.0;
+  near(vehicle_hydrogas_gas_force(&g, 2.0e-4 / 1.9635e-3), 1.9635e-3 * (7.5e6 - 101325.0));
+}
+
+static void hydrogas_damper_asymmetric(void **state) {
+  (void)state;
+  cfg_hydrogas g = hsu();
+  /* shortening at 0.2 m/s: -(4000 (-0.2) + 5e4 (-0.2) 0.2) = 800 + 2000 = 2800 N (apart) */
+  near(vehicle_hydrogas_damper_force(&g, -0.2), 2800.0);
+  /* lengthening at 0.2 m/s: -(800 + 1.5e5 0.04) = -6800 N (the check valve closed) */
+  near(vehicle_hydrogas_damper_force(&g, 0.2), -6800.0);
+  assert_true(vehicle_hydrogas_damper_force(&g, 0.0) == 0.0);
+  /* the strut: gas plus damper */
+  near(vehicle_hydrogas_force(&g, 0.0, 0.2), 4709.7983625 - 6800.0);
+}
+
+static void hydrogas_energy_is_the_gas_potential(void **state) {
+  (void)state;
+  cfg_hydrogas g = hsu();
+  assert_true(vehicle_hydrogas_energy(&g, 0.0) == 0.0);
+  /* 50 mm in: p0 V0^n / (n - 1) (V^(1-n) - V0^(1-n)) - p_atm A x */
+  double e = 2.5e6 * pow(3.0e-4, 1.4) / 0.4 * (pow(2.01825e-4, -0.4) - pow(3.0e-4, -0.4)) -
+             101325.0 * 1.9635e-3 * 0.05;
+  near(vehicle_hydrogas_energy(&g, 0.05), e);
+  /* dE/dx = F_gas: a central difference at 80 mm, to 1e-7 relative */
+  double h = 1e-6,
+         de = (vehicle_hydrogas_energy(&g, 0.08 + h) - vehicle_hydrogas_energy(&g, 0.08 - h)) /
+              (2 * h);
+  double f = vehicle_hydrogas_gas_force(&g, 0.08);
+  if (!(fabs(de - f) <= 1e-7 * f)) fail_msg("dE/dx %.17g, F_gas %.17g", de, f);
+  /* isothermal: p0 V0 ln(V0 / V) - p_atm A x, 0.1 L left of 0.3 L */
+  g.n = 1.0;
+  double x = 2.0e-4 / 1.9635e-3;
+  near(vehicle_hydrogas_energy(&g, x), 2.5e6 * 3.0e-4 * log(3.0) - 101325.0 * 2.0e-4);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(tire_force_bilateral_and_unilateral),
       cmocka_unit_test(tire_stiffness_is_zero_only_while_lifted_off),
       cmocka_unit_test(tire_energy_is_the_force_potential),
       cmocka_unit_test(torsion_bar_and_damper),
+      cmocka_unit_test(hydrogas_gas_force_polytropic),
+      cmocka_unit_test(hydrogas_damper_asymmetric),
+      cmocka_unit_test(hydrogas_energy_is_the_gas_potential),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
