@@ -66,6 +66,21 @@ double analytic_energy(const cfg_vehicle *v, const double q[2], const double qd[
 double analytic_power(const cfg_vehicle *v, const double q[2], const double qd[2], double Y,
                       double Ydot);
 
+/* The suspension element's moment on the arm about its pivot, N m (the trace's element column,
+ * TR_TQ): the torsion bar's -(k phi + ct phi'), or the hydro-gas strut's generalized force
+ * F dl/dphi (F = F_gas + F_d, docs/model.md). With the strut, analytic_energy's k phi^2/2 is the
+ * gas potential and analytic_power's -ct phi'^2 the damper's F_d l'. */
+double analytic_element_moment(const cfg_station *s, double phi, double phid);
+
+/* The hydro-gas strut of station s (element CFG_ELEMENT_HYDROGAS) at phi, phid: its length l
+ * and l0 at phi = 0, m; dl/dphi, m/rad; compression x = l0 - l, m; force F = F_gas + F_d
+ * (pushing the anchors apart), N; generalized force on phi Q = F dl/dphi, N m; and at rest its
+ * stiffness on phi -dQ/dphi and damping c_lin (dl/dphi)^2 (N m/rad, N m s/rad). */
+typedef struct analytic_strut_state {
+  double l, l0, dl, x, F, Q, k_arm, c_arm;
+} analytic_strut_state;
+void analytic_strut(const cfg_station *s, double phi, double phid, analytic_strut_state *o);
+
 /* One output row (trace_columns) from time, terrain and state x = (theta, phi, th', phi'). */
 void analytic_row(const cfg_vehicle *v, double t, double Y, const double x[4], double row[TR_NCOL]);
 
@@ -81,6 +96,9 @@ typedef struct analytic_fused {
   double mgL2;                              /* m g L/2, N m */
   double z1c;                               /* Lt cos(alpha) + d, m: the constant part of z1 */
   int unilateral;                           /* 1: F = max(0, kt (Y - z1)) */
+  int strut;                                /* 1: station.suspension = hydrogas, not k, ct */
+  cfg_hydrogas hg;                          /* the strut, when strut */
+  double l0;                                /* its length at phi = 0, m */
 } analytic_fused;
 
 /* Fills p from the vehicle's hull and station[0] (alpha in radians, as cfg_station holds it). */

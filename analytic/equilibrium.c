@@ -19,6 +19,7 @@
  * the release comes to rest, that state is returned as it is.
  */
 #include "linearize_internal.h"
+#include "strut_internal.h"
 
 #include <kinsol/kinsol.h>
 #include <math.h>
@@ -192,10 +193,11 @@ static void relax_rhs(const cfg_vehicle *v, double Y0, double c, const double x[
  * pitch by the gravity and tyre moments over I; the damping adds ct/(m1 Lt^2) and c. */
 static double relax_step(const cfg_vehicle *v, double c) {
   const cfg_station *s = &v->station[0];
-  double arm = s->L + s->Lt + s->d;
-  double w2 = s->kt / s->m1 + s->k / (s->m1 * s->Lt * s->Lt) + v->g / s->Lt +
+  double arm = s->L + s->Lt + s->d, ke, ce;
+  element_k_c_max(s, &ke, &ce); /* the bar's k and ct, or the strut's largest */
+  double w2 = s->kt / s->m1 + ke / (s->m1 * s->Lt * s->Lt) + v->g / s->Lt +
               (force_ref(v) + s->kt * arm * arm) / v->hull.I;
-  double rate = sqrt(w2) + s->ct / (s->m1 * s->Lt * s->Lt) + c;
+  double rate = sqrt(w2) + ce / (s->m1 * s->Lt * s->Lt) + c;
   return fmin(2e-3, 0.5 / rate);
 }
 

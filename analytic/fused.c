@@ -16,6 +16,9 @@ void analytic_fused_init(analytic_fused *p, const cfg_vehicle *v) {
   p->mgL2 = v->hull.m * v->g * 0.5 * s->L;
   p->z1c = s->Lt * cos(s->alpha) + s->d;
   p->unilateral = s->tire == CFG_TIRE_UNILATERAL;
+  p->strut = s->element == CFG_ELEMENT_HYDROGAS;
+  p->hg = s->hg;
+  p->l0 = p->strut ? strut_l0(&s->hg, s->alpha) : 0.0;
 }
 
 double analytic_fused_z1(const analytic_fused *p, const double x[2]) {

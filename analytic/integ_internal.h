@@ -14,6 +14,7 @@
 #define PITCHX_ANALYTIC_INTEG_INTERNAL_H
 
 #include "analytic.h"
+#include "strut_internal.h"
 #include "vehicle.h"
 
 #include <math.h>
@@ -46,8 +47,11 @@ static inline void integ_accel(const analytic_fused *p, const double x[4], doubl
   double M01 = m1Lt * (A * sb + B * cb);
   double M11 = m1Lt * p->Lt;
   double f0 = -p->m1 * (bz * A + bx * B) + (F - p->m1g) * A - p->mgL2 * ct;
-  double f1 = -m1Lt * (bz * sb + bx * cb) + (F - p->m1g) * p->Lt * sb -
-              vehicle_torsion_spring(p->k, x[1]) - vehicle_torsion_damper(p->ct, phd);
+  double f1 = p->strut
+                  ? -m1Lt * (bz * sb + bx * cb) + (F - p->m1g) * p->Lt * sb +
+                        strut_moment(&p->hg, p->alpha, p->l0, x[1], phd)
+                  : -m1Lt * (bz * sb + bx * cb) + (F - p->m1g) * p->Lt * sb -
+                        vehicle_torsion_spring(p->k, x[1]) - vehicle_torsion_damper(p->ct, phd);
   double det = M00 * M11 - M01 * M01;
   qdd[0] = (M11 * f0 - M01 * f1) / det;
   qdd[1] = (M00 * f1 - M01 * f0) / det;

@@ -35,8 +35,13 @@
  *        - k phi - ct phi'
  *
  * where F = kt (Y - z1) is the tyre force (0 when unilateral and tensile).
+ *
+ * With station.suspension = hydrogas the strut takes the bar's place: f2's - k phi - ct phi'
+ * becomes + F_s dl/dphi, the strut's generalized force (strut_internal.h), and its gas
+ * potential the bar's k phi^2 / 2 (docs/model.md, "The hydro-gas strut").
  */
 #include "analytic.h"
+#include "strut_internal.h"
 #include "vehicle.h"
 
 #include <math.h>
@@ -95,9 +100,51 @@ static void forces(const cfg_vehicle *v, const kin *k, const double q[2], const 
   f[0] = -s->m1 * (k->bz * k->A + k->bx * k->B) + F * k->A - s->m1 * v->g * k->A -
          v->hull.m * v->g * 0.5 * s->L * k->ct;
   /* eq. (4): the same about the arm pivot, plus the torsion bar and its damper */
+  if (s->element == CFG_ELEMENT_HYDROGAS) { /* or the strut in its place */
+    f[1] = -s->m1 * s->Lt * (k->bz * k->sb + k->bx * k->cb) + F * s->Lt * k->sb -
+           s->m1 * v->g * s->Lt * k->sb +
+           strut_moment(&s->hg, s->alpha, strut_l0(&s->hg, s->alpha), q[1], qd[1]);
+    return;
+  }
   f[1] = -s->m1 * s->Lt * (k->bz * k->sb + k->bx * k->cb) + F * s->Lt * k->sb -
          s->m1 * v->g * s->Lt * k->sb - vehicle_torsion_spring(s->k, q[1]) -
          vehicle_torsion_damper(s->ct, qd[1]);
+}
+
+/* the suspension element's potential energy, J: the bar's k phi^2 / 2 or the strut's gas */
+static double element_energy(const cfg_station *s, double phi) {
+  if (s->element != CFG_ELEMENT_HYDROGAS) return vehicle_torsion_energy(s->k, phi);
+  strut_kin sk;
+  strut_kinematics(&s->hg, s->alpha, phi, &sk);
+  return vehicle_hydrogas_energy(&s->hg, strut_l0(&s->hg, s->alpha) - sk.l);
+}
+
+/* the power the element's damper takes, W (<= 0): -ct phi'^2, or the strut's F_d l' */
+static double element_damper_power(const cfg_station *s, double phi, double phid) {
+  if (s->element != CFG_ELEMENT_HYDROGAS) return -vehicle_torsion_damper(s->ct, phid) * phid;
+  strut_kin sk;
+  strut_kinematics(&s->hg, s->alpha, phi, &sk);
+  double ld = sk.dl * phid;
+  return vehicle_hydrogas_damper_force(&s->hg, ld) * ld;
+}
+
+void analytic_strut(const cfg_station *s, double phi, double phid, analytic_strut_state *o) {
+  strut_kin sk;
+  strut_kinematics(&s->hg, s->alpha, phi, &sk);
+  o->l0 = strut_l0(&s->hg, s->alpha);
+  o->l = sk.l;
+  o->dl = sk.dl;
+  o->x = o->l0 - sk.l;
+  o->F = vehicle_hydrogas_force(&s->hg, o->x, sk.dl * phid);
+  o->Q = o->F * sk.dl;
+  strut_linear(&s->hg, s->alpha, o->l0, phi, &o->k_arm, &o->c_arm);
+}
+
+/* the element's moment on the arm, N m (the trace's element column): the bar's
+ * -(k phi + ct phi') or the strut's F dl/dphi */
+double analytic_element_moment(const cfg_station *s, double phi, double phid) {
+  if (s->element != CFG_ELEMENT_HYDROGAS) return vehicle_torsion_torque(s->k, s->ct, phi, phid);
+  return strut_moment(&s->hg, s->alpha, strut_l0(&s->hg, s->alpha), phi, phid);
 }
 
 /* q'' = M^-1 f, the 2x2 system by Cramer's rule */
@@ -150,8 +197,8 @@ double analytic_energy(const cfg_vehicle *v, const double q[2], const double qd[
   double x1d = k.B * qd[0] + s->Lt * k.cb * qd[1];
   double z1d = k.A * qd[0] + s->Lt * k.sb * qd[1];
   double t = 0.5 * v->hull.I * qd[0] * qd[0] + 0.5 * s->m1 * (x1d * x1d + z1d * z1d);
-  double u = v->hull.m * v->g * 0.5 * s->L * k.st + s->m1 * v->g * k.z1 +
-             vehicle_torsion_energy(s->k, q[1]) + vehicle_tire_energy(s->kt, s->tire, Y - k.z1);
+  double u = v->hull.m * v->g * 0.5 * s->L * k.st + s->m1 * v->g * k.z1 + element_energy(s, q[1]) +
+             vehicle_tire_energy(s->kt, s->tire, Y - k.z1);
   if (T) *T = t;
   if (V) *V = u;
   return t + u;
@@ -162,7 +209,7 @@ double analytic_power(const cfg_vehicle *v, const double q[2], const double qd[2
   const cfg_station *s = &v->station[0];
   double z1;
   analytic_wheel(v, q, NULL, &z1);
-  return -vehicle_torsion_damper(s->ct, qd[1]) * qd[1] + analytic_tire_force(v, z1, Y) * Ydot;
+  return element_damper_power(s, q[1], qd[1]) + analytic_tire_force(v, z1, Y) * Ydot;
 }
 
 void analytic_row(const cfg_vehicle *v, double t, double Y, const double x[4],
@@ -185,7 +232,7 @@ void analytic_row(const cfg_vehicle *v, double t, double Y, const double x[4],
   row[TR_X1] = k.x1;
   row[TR_Z1] = k.z1;
   row[TR_FT] = analytic_tire_force(v, k.z1, Y);
-  row[TR_TQ] = vehicle_torsion_torque(s->k, s->ct, x[1], x[3]);
+  row[TR_TQ] = analytic_element_moment(s, x[1], x[3]);
   /* the station's point on the hull, x_p = L: z_p = x_p sin(theta), so
      a_z = x_p (theta'' cos(theta) - theta'^2 sin(theta)) (integ_emit scales it to [ride]) */
   row[TR_AZ] = s->L * (qdd[0] * cos(x[0]) - x[2] * x[2] * sin(x[0]));

@@ -10,6 +10,7 @@
  * fd = im/2pi; a real eigenvalue is an overdamped (non-oscillatory) motion with tau = -1/re.
  */
 #include "linearize_internal.h"
+#include "strut_internal.h"
 #include "vehicle.h"
 
 #include <lapacke.h>
@@ -35,7 +36,21 @@ void analytic_static_stiffness(const cfg_vehicle *v, const double q[2], double Y
   K[0] = kt * A * A - w * B - v->hull.m * v->g * 0.5 * s->L * sin(th);
   K[1] = kt * A * s->Lt * sb - w * s->Lt * cb;
   K[2] = K[1];
+  if (s->element == CFG_ELEMENT_HYDROGAS) { /* the strut's -dQ/dphi in the bar's place */
+    double k_arm, c_arm;
+    strut_linear(&s->hg, s->alpha, strut_l0(&s->hg, s->alpha), q[1], &k_arm, &c_arm);
+    K[3] = kt * s->Lt * s->Lt * sb * sb - w * s->Lt * cb + k_arm;
+    return;
+  }
   K[3] = kt * s->Lt * s->Lt * sb * sb - w * s->Lt * cb + s->k;
+}
+
+/* the element's linear damping on phi' at rest, N m s/rad: ct, or the strut's c_lin (dl/dphi)^2 */
+static double element_damping(const cfg_station *s, double phi) {
+  if (s->element != CFG_ELEMENT_HYDROGAS) return s->ct;
+  double k_arm, c_arm;
+  strut_linear(&s->hg, s->alpha, strut_l0(&s->hg, s->alpha), phi, &k_arm, &c_arm);
+  return c_arm;
 }
 
 void analytic_static_state_matrix(const cfg_vehicle *v, const double q[2], double Y, double c_extra,
@@ -46,6 +61,7 @@ void analytic_static_state_matrix(const cfg_vehicle *v, const double q[2], doubl
   analytic_static_stiffness(v, q, Y, K);
   double det = M[0] * M[3] - M[1] * M[2];
   double Mi[4] = {M[3] / det, -M[1] / det, -M[2] / det, M[0] / det};
+  double ct = element_damping(s, q[1]);
   memset(A, 0, 16 * sizeof *A);
   A[0 * 4 + 2] = 1.0;
   A[1 * 4 + 3] = 1.0;
@@ -54,7 +70,7 @@ void analytic_static_state_matrix(const cfg_vehicle *v, const double q[2], doubl
       A[(2 + i) * 4 + j] = -(Mi[i * 2 + 0] * K[0 * 2 + j] + Mi[i * 2 + 1] * K[1 * 2 + j]);
     }
     /* damping: C = diag(0, ct), so only the phi' column */
-    A[(2 + i) * 4 + 3] = -Mi[i * 2 + 1] * s->ct;
+    A[(2 + i) * 4 + 3] = -Mi[i * 2 + 1] * ct;
     A[(2 + i) * 4 + 2 + i] -= c_extra;
   }
 }

@@ -22,6 +22,7 @@
  * residual in N m (eps kt |z1| Lt).
  */
 #include "linearize_internal.h"
+#include "strut_internal.h"
 
 #include <cvode/cvode.h>
 #include <float.h>
@@ -56,7 +57,13 @@ static void spring_damping(const cfg_vehicle *v, const double q[2], const double
   double det = M[0] * M[3] - M[1] * M[2];
   double JMJ = (M[3] * J[0] * J[0] - 2.0 * M[1] * J[0] * J[1] + M[0] * J[1] * J[1]) / det;
   double cz = JMJ > 0.0 ? 2.0 * sqrt(s->kt / JMJ) : 0.0;
-  double cb = 2.0 * sqrt(s->k * det / M[0]);
+  double kb = s->k; /* the bar's, or the strut's stiffness on phi here */
+  if (s->element == CFG_ELEMENT_HYDROGAS) {
+    double c_arm;
+    strut_linear(&s->hg, s->alpha, strut_l0(&s->hg, s->alpha), q[1], &kb, &c_arm);
+    kb = fabs(kb);
+  }
+  double cb = 2.0 * sqrt(kb * det / M[0]);
   C[0] = cz * J[0] * J[0];
   C[1] = C[2] = cz * J[0] * J[1];
   C[3] = cz * J[1] * J[1] + cb;
@@ -92,10 +99,11 @@ static void rel_err(int code, const char *module, const char *function, char *ms
  * tolerances are kept above it: 1e-3 s of it on the rates, 1e-5 s^2 on the angles. */
 static double accel_noise(const cfg_vehicle *v, const double q[2]) {
   const cfg_station *s = &v->station[0];
-  double M[4], arm = s->L + s->Lt + s->d;
+  double M[4], arm = s->L + s->Lt + s->d, ke, ce;
+  element_k_c_max(s, &ke, &ce);
   analytic_mass_matrix(v, q, M);
   double mmin = (M[0] * M[3] - M[1] * M[2]) / (M[0] + M[3]);
-  return 10.0 * DBL_EPSILON * (s->kt * arm * arm + s->k) / mmin;
+  return 10.0 * DBL_EPSILON * (s->kt * arm * arm + ke) / mmin;
 }
 
 /* Newton distance to rest, max |K^-1 f| in rad; INFINITY where K is not positive definite */

@@ -24,21 +24,8 @@ static const char *engine_version(void) {
   return SUNDIALS_VERSION;
 }
 
-/* the suspension elements this engine builds: the torsion bar (the hydro-gas strut, issue 22,
- * not yet) */
-static int check(const cfg_config *c, px_err *err) {
-  char at[4200];
-  if (c && c->vehicle.station[0].element == CFG_ELEMENT_HYDROGAS)
-    return px_errorf(err, PX_EINPUT,
-                     "%s: [station] suspension: read 'hydrogas'; accepted: torsion (the analytic "
-                     "engine does not build the hydro-gas strut yet)",
-                     cfg_key_where(c, "station", "suspension", at, sizeof at));
-  return PX_OK;
-}
-
 static int create(const cfg_config *c, const terrain *tr, void **out, px_err *err) {
   *out = NULL;
-  if (c && check(c, err)) return PX_EINPUT;
   if (!c || !tr) return px_errorf(err, PX_EINPUT, "analytic: config or terrain is NULL");
   instance *m = calloc(1, sizeof *m);
   if (!m) return px_errorf(err, PX_ERUN, "analytic: out of memory for the model");
@@ -173,5 +160,4 @@ const model_ops model_analytic_ops = {
     .library = "SUNDIALS",
     .cost = cost,
     .linear_modes = linear_modes,
-    .check = check,
 };
