@@ -113,7 +113,7 @@ static int take(actx *x, pend *P, double t, long kn, long k, double hprop, int w
   row[TR_X1] = x1;
   row[TR_Z1] = z1;
   row[TR_FT] = vehicle_tire_force(p->kt, p->tire, Y - z1);
-  row[TR_TQ] = vehicle_torsion_torque(p->k, p->ct, c0[1], c0[3]);
+  row[TR_TQ] = s->strut ? s->strut_Q : vehicle_torsion_torque(p->k, p->ct, c0[1], c0[3]);
   row[TR_AZ] = P->az;
   P->F = vehicle_tire_force(p->kt, CFG_TIRE_BILATERAL, Y - z1);
   return PX_OK;

@@ -33,7 +33,19 @@ struct mbd_station {
   int stepping;     /* 1 inside dWorldStep/dWorldQuickStep */
   int torn;         /* an engine error jumped out of a step: the world cannot be destroyed */
   char odemsg[512]; /* last ODE message */
+  /* station.suspension = hydrogas (strut.c): the strut's anchors in the hull's and the arm's
+     body frames, its length at rebound, and the moment about the pivot it put on the arm in the
+     last step, from the state at the step's start (the row's element column) */
+  int strut;
+  double strut_c[3], strut_r[3], strut_l0, strut_Q;
 };
+
+/* strut.c: the hydro-gas strut as a force between its two anchor points, from the bodies' own
+ * positions and velocities. mbd__strut_build records the anchors (the bodies at rebound);
+ * mbd__strut_apply adds F u/l at the arm anchor and -F u/l at the hull anchor
+ * (dBodyAddForceAtPos), the rates centred like the torsion damper's in a centred run. */
+void mbd__strut_build(mbd_station *s);
+void mbd__strut_apply(mbd_station *s);
 
 /* Runs fn(s, arg) with ODE's error and debug handlers returning here: when ODE reports an
  * error, fn is abandoned, s->failed is set and PX_ERUN is returned with ODE's message. */

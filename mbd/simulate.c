@@ -53,7 +53,7 @@ static int run_fn(mbd_station *s, void *argp) {
     row[TR_X1] = x1;
     row[TR_Z1] = z1;
     row[TR_FT] = vehicle_tire_force(p->kt, p->tire, Y - z1);
-    row[TR_TQ] = vehicle_torsion_torque(p->k, p->ct, x[1], x[3]);
+    row[TR_TQ] = s->strut ? s->strut_Q : vehicle_torsion_torque(p->k, p->ct, x[1], x[3]);
     row[TR_AZ] = (mbd_point_vz(s, xp) - vz0) / h;
     if (a->st) tire_summary_add(&a->st->tire, F);
     if (a->sink.fn) {

@@ -140,6 +140,8 @@ static int assemble(mbd_station *s, void *arg) {
   dJointSetHingeAnchor(s->hinge_p, p->L, 0, -p->d);
   dJointSetHingeAxis(s->hinge_p, 0, -1, 0);
 
+  mbd__strut_build(s); /* station.suspension = hydrogas: the strut's anchors (strut.c) */
+
   s->theta = s->phi = s->raw_theta = s->raw_phi = 0.0;
   return PX_OK;
 }
@@ -264,7 +266,10 @@ int mbd__step_h(mbd_station *s, double t, double h, px_err *err) {
     thd = dJointGetHingeAngleRate(s->hinge_o);
     phic = phid + 0.5 * s->last_h * s->last_a[1];
   }
-  dJointAddHingeTorque(s->hinge_p, vehicle_torsion_torque(p->k, p->ct, s->phi, phic));
+  if (s->strut) /* or the hydro-gas strut in the bar's place, between its anchors */
+    mbd__strut_apply(s);
+  else
+    dJointAddHingeTorque(s->hinge_p, vehicle_torsion_torque(p->k, p->ct, s->phi, phic));
 
   /* tyre: vertical spring between the wheel centre and the ground under it */
   double z1 = dBodyGetPosition(s->arm)[2] - s->w_reb[2];

@@ -35,21 +35,8 @@ static void model_free(void *mp) {
   free(m);
 }
 
-/* the suspension elements this engine builds: the torsion bar (the hydro-gas strut, issue 22,
- * not yet) */
-static int check(const cfg_config *c, px_err *err) {
-  char at[4200];
-  if (c && c->vehicle.station[0].element == CFG_ELEMENT_HYDROGAS)
-    return px_errorf(err, PX_EINPUT,
-                     "%s: [station] suspension: read 'hydrogas'; accepted: torsion (the "
-                     "ode engine does not build the hydro-gas strut yet; --model analytic runs it)",
-                     cfg_key_where(c, "station", "suspension", at, sizeof at));
-  return PX_OK;
-}
-
 static int create(const cfg_config *c, const terrain *tr, void **out, px_err *err) {
   *out = NULL;
-  if (c && check(c, err)) return PX_EINPUT;
   double w0 = px_now();
   if (!c || !tr) return px_errorf(err, PX_EINPUT, "mbd_simulate: config or terrain is NULL");
   int rc = mbd_check_run(c, err);
@@ -196,5 +183,4 @@ const model_ops model_ode_ops = {
     .cost = cost,
     .assumption = assumption,
     .knob = knob,
-    .check = check,
 };

@@ -393,8 +393,8 @@ static void test_strut_refused_where_not_built(void **state) {
   cfg_config c;
   px_err err = {0};
   assert_int_equal(cfg_load_buffer("s.ini", ini, strlen(ini), NULL, 0, &c, &err), PX_OK);
-  const char *names[] = {"ode", "mujoco"};
-  for (int i = 0; i < 2; i++) {
+  const char *names[] = {"mujoco"};
+  for (int i = 0; i < 1; i++) {
     const model_ops *m = model_find(names[i]);
     assert_non_null(MODEL_OP4(m, check));
     assert_int_equal(m->check(&c, &err), PX_EINPUT);
