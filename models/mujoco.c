@@ -28,22 +28,8 @@ static void model_free(void *mp) {
   free(m);
 }
 
-/* the suspension elements this engine builds: the torsion bar (the hydro-gas strut, issue 22,
- * not yet) */
-static int check(const cfg_config *c, px_err *err) {
-  char at[4200];
-  if (c && c->vehicle.station[0].element == CFG_ELEMENT_HYDROGAS)
-    return px_errorf(
-        err, PX_EINPUT,
-        "%s: [station] suspension: read 'hydrogas'; accepted: torsion (the "
-        "mujoco engine does not build the hydro-gas strut yet; --model analytic runs it)",
-        cfg_key_where(c, "station", "suspension", at, sizeof at));
-  return PX_OK;
-}
-
 static int create(const cfg_config *c, const terrain *tr, void **out, px_err *err) {
   *out = NULL;
-  if (c && check(c, err)) return PX_EINPUT;
   double w0 = px_now();
   if (!c || !tr) return px_errorf(err, PX_EINPUT, "mujoco: config or terrain is NULL");
   instance *m = calloc(1, sizeof *m);
@@ -178,5 +164,4 @@ const model_ops model_mujoco_ops = {
     .assumption = assumption,
     .cost = cost,
     .knob = knob,
-    .check = check,
 };

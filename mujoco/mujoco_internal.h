@@ -26,7 +26,20 @@ struct mujoco_station {
   double y0;
   int failed;          /* an engine error left the data unusable */
   char enginemsg[512]; /* the engine's last error or warning */
+  /* station.suspension = hydrogas (strut.c): the strut's anchors in the hull's and the arm's
+     body frames, its length at rebound, and the moment about the pivot it put on the arm in
+     the last passive call (the row's element column) */
+  int strut;
+  double strut_c[3], strut_r[3], strut_l0, strut_Q;
 };
+
+/* strut.c: the hydro-gas strut as a force between its two anchor points, from MuJoCo's own
+ * kinematics: mujoco__strut_build records the anchors in the bodies' frames (the MJCF's rebound
+ * pose, qpos = 0); mujoco__strut_passive, inside mjcb_passive, reads them back from xpos and
+ * xmat, their velocities from mj_jac, and adds F u/l at the arm anchor and -F u/l at the hull
+ * anchor with mj_applyFT into qfrc_passive. */
+void mujoco__strut_build(mujoco_station *s);
+void mujoco__strut_passive(mujoco_station *s, const mjModel *m, mjData *d);
 
 /* Runs fn(s, arg) with MuJoCo's error and warning handlers returning here: an error jumps
  * out of fn (the station is then marked failed) and a warning is reported when fn returns;

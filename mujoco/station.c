@@ -73,8 +73,11 @@ static void passive(const mjModel *m, mjData *d) {
     Y = s->y0;
   else
     terrain_eval(s->tr, d->time, &Y, NULL, &s->hint);
-  d->qfrc_passive[s->v_ph] +=
-      vehicle_torsion_torque(p->k, p->ct, d->qpos[s->q_ph], d->qvel[s->v_ph]);
+  if (s->strut) /* or the hydro-gas strut in the bar's place, between its anchors */
+    mujoco__strut_passive(s, m, d);
+  else
+    d->qfrc_passive[s->v_ph] +=
+        vehicle_torsion_torque(p->k, p->ct, d->qpos[s->q_ph], d->qvel[s->v_ph]);
   mjtNum *w = d->xipos + 3 * s->arm;
   double z1 = w[2] - s->w_reb[2];
   mjtNum f[3] = {0.0, 0.0, vehicle_tire_force(p->kt, p->tire, Y - z1)}, tq[3] = {0.0, 0.0, 0.0};
@@ -258,6 +261,7 @@ static int compile(mujoco_station *s, void *arg) {
   s->v_th = s->m->jnt_dofadr[jt];
   s->v_ph = s->m->jnt_dofadr[jp];
   s->s_acc = s->m->sensor_adr[sn];
+  mujoco__strut_build(s); /* station.suspension = hydrogas: the strut's anchors (strut.c) */
   mj_forward(s->m, s->d);
   for (int i = 0; i < 3; i++)
     s->w_reb[i] = s->d->xipos[3 * s->arm + i];
@@ -385,7 +389,7 @@ void mujoco__row(mujoco_station *s, double t, const double x[4], double row[TR_N
   row[TR_X1] = x1;
   row[TR_Z1] = z1;
   row[TR_FT] = vehicle_tire_force(p->kt, p->tire, Y - z1);
-  row[TR_TQ] = vehicle_torsion_torque(p->k, p->ct, x[1], x[3]);
+  row[TR_TQ] = s->strut ? s->strut_Q : vehicle_torsion_torque(p->k, p->ct, x[1], x[3]);
   /* framelinacc reads a - g in world axes (MuJoCo's cacc starts from -gravity) */
   row[TR_AZ] = d->sensordata[s->s_acc + 2] + s->m->opt.gravity[2];
 }

@@ -381,49 +381,38 @@ static void test_one_station_only(void **state) {
   }
 }
 
-/* an engine that does not build the hydro-gas strut refuses it before any work, located at the
- * line that chose it (never a torsion bar run in its place): check and create both */
-static void test_strut_refused_where_not_built(void **state) {
+/* every built-in engine builds the hydro-gas strut (model_check_all passes it); an engine whose
+ * check refuses it stops model_check_all before any work, with its own line */
+static int refuses_strut(const cfg_config *c, px_err *err) {
+  return c->vehicle.station[0].element == CFG_ELEMENT_HYDROGAS
+             ? px_errorf(err, PX_EINPUT, "nostrut: [station] suspension: read 'hydrogas'")
+             : PX_OK;
+}
+
+static void test_strut_check(void **state) {
   (void)state;
-  static const char ini[] = "[station]\nsprung_mass_kg = 2000\nunsprung_mass_kg = 250\n"
-                            "tire_stiffness_N_per_m = 8e6\ntorsion_stiffness_Nm_per_rad = 1e4\n"
-                            "torsion_damping_Nms_per_rad = 1000\nhinge_to_station_m = 3\n"
-                            "arm_length_m = 0.35\nrebound_angle_deg = 42\npivot_drop_m = 0.25\n"
-                            "suspension = hydrogas\n";
   cfg_config c;
   px_err err = {0};
-  assert_int_equal(cfg_load_buffer("s.ini", ini, strlen(ini), NULL, 0, &c, &err), PX_OK);
-  const char *names[] = {"mujoco"};
-  for (int i = 0; i < 1; i++) {
-    const model_ops *m = model_find(names[i]);
-    assert_non_null(MODEL_OP4(m, check));
-    assert_int_equal(m->check(&c, &err), PX_EINPUT);
-    assert_non_null(strstr(err.msg, "s.ini:11: [station] suspension: read 'hydrogas'; accepted: "
-                                    "torsion"));
-    void *inst = NULL;
-    terrain tr = {0};
-    assert_int_equal(m->create(&c, &tr, &inst, &err), PX_EINPUT);
-    assert_null(inst);
-  }
+  assert_int_equal(cfg_preset("paper-hsu", &c, &err), PX_OK);
+  assert_int_equal(model_check_all(&c, &err), PX_OK);
+  static model_ops t;
+  t = model_analytic_ops;
+  t.name = "nostrut";
+  t.check = refuses_strut;
+  assert_int_equal(model_register(&t, &err), PX_OK);
   assert_int_equal(model_check_all(&c, &err), PX_EINPUT);
-  /* a torsion bar passes every engine's check */
-  assert_int_equal(cfg_load_buffer("t.ini", ini, strlen(ini) - strlen("suspension = hydrogas\n"),
-                                   NULL, 0, &c, &err),
-                   PX_OK);
+  assert_string_equal(err.msg, "nostrut: [station] suspension: read 'hydrogas'");
+  assert_int_equal(cfg_preset("paper-knm", &c, &err), PX_OK);
   assert_int_equal(model_check_all(&c, &err), PX_OK);
 }
 
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_builtin),
-      cmocka_unit_test(test_register),
-      cmocka_unit_test(test_report_ops),
-      cmocka_unit_test(test_analytic_table),
-      cmocka_unit_test(test_ode_table),
-      cmocka_unit_test(test_mujoco_table),
-      cmocka_unit_test(test_analytic_modes),
-      cmocka_unit_test(test_one_station_only),
-      cmocka_unit_test(test_strut_refused_where_not_built),
+      cmocka_unit_test(test_builtin),        cmocka_unit_test(test_register),
+      cmocka_unit_test(test_report_ops),     cmocka_unit_test(test_analytic_table),
+      cmocka_unit_test(test_ode_table),      cmocka_unit_test(test_mujoco_table),
+      cmocka_unit_test(test_analytic_modes), cmocka_unit_test(test_one_station_only),
+      cmocka_unit_test(test_strut_check),
   };
   return cmocka_run_group_tests(tests, setup, teardown);
 }
