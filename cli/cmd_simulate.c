@@ -92,9 +92,9 @@ int cmd_simulate(int argc, char **argv) {
   if (!rc && eq.note[0]) px_eprintf("pitchx: warning: %s\n", eq.note);
   if (rc) goto cleanup;
   if (a.out && strcmp(a.out, "-") != 0)
-    rc = report_csv_sink_open(&cs, a.out, &sink, &err);
+    rc = report_csv_sink_open_for(&cs, a.out, &c.vehicle, &sink, &err);
   else
-    rc = report_csv_sink_stream(&cs, stdout, "stdout", &sink, &err);
+    rc = report_csv_sink_stream_for(&cs, stdout, "stdout", &c.vehicle, &sink, &err);
   if (rc) goto cleanup;
   open = 1;
   sink = run_progress_sink(&pr, sink, ops->name, c.run.duration_s);

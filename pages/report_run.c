@@ -446,6 +446,24 @@ void run_json_more_comparisons(report_json *j, const run_result *r) {
   report_json_end_array(j);
 }
 
+/* the suspension element in words when it is not the paper's torsion bar: 0 (nothing said) for
+ * a torsion bar, so that its reports stay as they were */
+static int suspension_sentence(const cfg_config *c, char *buf, size_t n) {
+  const cfg_station *s = &c->vehicle.station[0];
+  if (s->element != CFG_ELEMENT_HYDROGAS) return 0;
+  const cfg_hydrogas *g = &s->hg;
+  snprintf(buf, n,
+           "Suspension: the hydro-gas strut of [hydrogas] in place of the torsion bar "
+           "(station.suspension = hydrogas; docs/model.md, \"The hydro-gas strut\"): piston "
+           "%.6g m^2, gas %.6g m^3 charged to %.6g MPa (absolute), polytropic index %.3g, bleed "
+           "%.6g N s/m, orifice %.6g / %.6g N s^2/m^2 (compression / rebound), anchors r = %.6g "
+           "m at %.6g deg and C - P = (%.6g, %.6g) m, l0 = %.4f m; the element column is "
+           "strut_torque_Nm, its moment on the arm.",
+           g->A, g->V0, g->p0 * 1e-6, g->n, g->c_lin, g->K_comp, g->K_reb, g->r,
+           g->delta * 180.0 / M_PI, g->cx, g->cz, cfg_hydrogas_length(g, s->alpha, 0.0));
+  return 1;
+}
+
 /* the members of one reading's report, inside an open object */
 void run_json_run_members(report_json *j, const run_result *r, int det) {
   const cfg_config *c = &r->cfg;
@@ -472,6 +490,8 @@ void run_json_run_members(report_json *j, const run_result *r, int det) {
   report_json_string(j, c->vehicle.station[0].tire == CFG_TIRE_BILATERAL
                             ? "tyre: bilateral linear spring as in the paper (it can pull)"
                             : "tyre: unilateral spring (it only pushes)");
+  char susp[1024];
+  if (suspension_sentence(c, susp, sizeof susp)) report_json_string(j, susp);
   if (c->terrain.profile == CFG_PROF_APG)
     report_json_string(j, "the paper's APG profile is not published: apg is a stand-in, the "
                           "measured KRC 1.5-inch RMS course");
@@ -732,6 +752,8 @@ static int write_md(const run_result *r, const char *path, px_err *err) {
           r->model[0].ops->summary, r->cfg.run.duration_s, r->cfg.run.distance_m,
           r->cfg.terrain.speed_kmh, px_version(), run_versions_words(ver, sizeof ver),
           r->cfg.source);
+  char susp[1024];
+  if (suspension_sentence(&r->cfg, susp, sizeof susp)) fprintf(f, "%s\n\n", susp);
   if (r->nmodel > 2) {
     char line[1024];
     models_sentence(r, line, sizeof line);
@@ -848,6 +870,7 @@ void run_html_reading(report_html *h, const run_result *r, const run_figs *figs,
     report_html_paragraph(h, words);
     run_html_triangle(h, r);
   }
+  if (suspension_sentence(c, words, sizeof words)) report_html_paragraph(h, words);
   for (int i = 0; i < c->nwarnings; i++)
     report_html_paragraph(h, c->warnings[i]);
   if (r->model[0].eq.note[0]) report_html_paragraph(h, r->model[0].eq.note);
@@ -998,7 +1021,7 @@ int run_write_reports(const run_result *r, const char *dir, int det, px_err *err
     char name[96];
     snprintf(name, sizeof name, "%s.csv", r->model[k].ops->name);
     PATH(name);
-    if ((rc = report_write_trace_csv(path, &r->model[k].out, err))) return rc;
+    if ((rc = report_write_trace_csv_for(path, &r->model[k].out, &r->cfg.vehicle, err))) return rc;
   }
   PATH("terrain.csv");
   if ((rc = run_write_terrain_csv(r, path, err))) return rc;

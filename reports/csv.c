@@ -10,9 +10,19 @@
 
 /* ---------------------------------------------------------------- rows */
 
+/* the header: trace_columns, or the vehicle's own names (trace_column_name: the element's
+ * column is strut_torque_Nm for a hydro-gas strut) when v is given */
+static _Thread_local const cfg_vehicle
+    *g_header_vehicle; /* set for one write by the _for functions */
+
 static int put_header(FILE *f) {
-  for (int j = 0; j < TR_NCOL; j++)
-    if (fputs(trace_columns[j], f) < 0 || fputc(j + 1 < TR_NCOL ? ',' : '\n', f) == EOF) return -1;
+  for (int j = 0; j < TR_NCOL; j++) {
+    char name[64];
+    const char *h = trace_columns[j];
+    if (g_header_vehicle && trace_column_name(g_header_vehicle, j, name, sizeof name) == PX_OK)
+      h = name;
+    if (fputs(h, f) < 0 || fputc(j + 1 < TR_NCOL ? ',' : '\n', f) == EOF) return -1;
+  }
   return 0;
 }
 
@@ -124,4 +134,30 @@ int report_csv_sink_close(report_csv_sink *s, int commit, px_err *err) {
   }
   s->f = NULL;
   return status;
+}
+
+/* ---------------------------------------------------------------- the vehicle's names */
+
+int report_write_trace_csv_for(const char *path, const trace *tr, const cfg_vehicle *v,
+                               px_err *err) {
+  g_header_vehicle = v;
+  int rc = report_write_trace_csv(path, tr, err);
+  g_header_vehicle = NULL;
+  return rc;
+}
+
+int report_csv_sink_open_for(report_csv_sink *s, const char *path, const cfg_vehicle *v,
+                             trace_sink *sink, px_err *err) {
+  g_header_vehicle = v;
+  int rc = report_csv_sink_open(s, path, sink, err);
+  g_header_vehicle = NULL;
+  return rc;
+}
+
+int report_csv_sink_stream_for(report_csv_sink *s, FILE *f, const char *name, const cfg_vehicle *v,
+                               trace_sink *sink, px_err *err) {
+  g_header_vehicle = v;
+  int rc = report_csv_sink_stream(s, f, name, sink, err);
+  g_header_vehicle = NULL;
+  return rc;
 }

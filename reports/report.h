@@ -328,6 +328,16 @@ int report_csv_sink_stream(report_csv_sink *s, FILE *f, const char *name, trace_
  * commit = 0: abort, the temporary is removed. */
 int report_csv_sink_close(report_csv_sink *s, int commit, px_err *err);
 
+/* The same three with the header of vehicle v (trace_column_name): its element's column is
+ * torsion_torque_Nm for a torsion bar (the header above, byte for byte) and strut_torque_Nm for
+ * a hydro-gas strut. Not thread-safe (the header is chosen for the one call). */
+int report_write_trace_csv_for(const char *path, const trace *tr, const cfg_vehicle *v,
+                               px_err *err);
+int report_csv_sink_open_for(report_csv_sink *s, const char *path, const cfg_vehicle *v,
+                             trace_sink *sink, px_err *err);
+int report_csv_sink_stream_for(report_csv_sink *s, FILE *f, const char *name, const cfg_vehicle *v,
+                               trace_sink *sink, px_err *err);
+
 #ifdef __cplusplus
 }
 #endif

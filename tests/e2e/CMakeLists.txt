@@ -14,6 +14,10 @@ if(TARGET pitchx)
   add_test(NAME e2e_extremes COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/extremes.sh
     $<TARGET_FILE:pitchx>)
   set_tests_properties(e2e_extremes PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+  # issue 22's hydro-gas strut in every model: paper-hsu passes, its reports say so
+  add_test(NAME e2e_hydrogas COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/hydrogas.sh
+    $<TARGET_FILE:pitchx>)
+  set_tests_properties(e2e_hydrogas PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()
 # Every figure of every page legible as headless Chromium lays it out (issue 24): at least three
 # tick labels per numeric axis, no two text boxes overlapping, no text cut at the figure's edge,

@@ -1,0 +1,38 @@
+#!/bin/sh
+# pitchx run paper-hsu (issue 22's hydro-gas strut) through the built binary: every model runs
+# the strut and passes the default gates against the reference (exit 0); the reports say the
+# suspension (report.md, report.html, report.json's assumptions) and every trace names its
+# element column strut_torque_Nm; a strut whose gas empties in the arm's range is refused
+# before any work (exit 2, one located line, nothing written).
+# usage: hydrogas.sh PITCHX
+px=$1
+[ -x "$px" ] || { echo "skip: no pitchx at '$px'"; exit 77; }
+T=$(mktemp -d) || exit 1
+trap 'rm -rf "$T"' EXIT
+cd "$T" || exit 1
+fails=0
+fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
+
+"$px" run paper-hsu --set run.duration_s=10 --out o >out.txt 2>err.txt
+rc=$?
+grep -E "PASS|FAIL" err.txt
+[ $rc -eq 0 ] || fail "run paper-hsu: exit $rc"
+for pair in "ode vs analytic (gated): PASS" "mujoco vs analytic (gated): PASS"; do
+  grep -qF "$pair" err.txt || fail "no '$pair'"
+done
+for f in report.md report.html report.json; do
+  grep -q "Suspension: the hydro-gas strut" "o/$f" || fail "$f does not say the suspension"
+done
+for m in analytic ode mujoco; do
+  head -1 "o/$m.csv" | grep -q ",strut_torque_Nm," || fail "$m.csv: no strut_torque_Nm column"
+done
+
+"$px" run paper-hsu --set hydrogas.gas_volume_m3=2e-4 --out r >out.txt 2>err.txt
+rc=$?
+[ $rc -eq 2 ] || fail "empty gas: exit $rc, expected 2"
+grep -v "^pitchx: note:" err.txt >e1.txt
+[ "$(wc -l <e1.txt)" -eq 1 ] || fail "empty gas: not one line: $(cat err.txt)"
+grep -qF -- "--set #1: [hydrogas] gas_volume_m3: read '2e-4'" e1.txt || fail "not located: $(cat e1.txt)"
+[ -e r ] && fail "empty gas: wrote r"
+[ $fails -eq 0 ] && echo "hydrogas: all checks pass"
+exit $((fails > 0))
