@@ -155,6 +155,10 @@ typedef struct cfg_hg_scan {
   double M_end, M_req; /* at phi_max: the gas's moment about the pivot and the load's, N m */
 } cfg_hg_scan;
 void cfg_hydrogas_scan(const cfg_vehicle *v, cfg_hg_scan *out);
+/* The strut's largest stiffness on the arm, |d(F_gas dl/dphi)/dphi| (N m/rad), and linear
+ * damping c_lin (dl/dphi)^2 (N m s/rad) over the arm's range: cfg_hop_estimate's k and ct for a
+ * strut. */
+void cfg_hydrogas_arm_max(const cfg_vehicle *v, double *k, double *c);
 /* The strut's length at phi from the [hydrogas] geometry, m. */
 double cfg_hydrogas_length(const cfg_hydrogas *hg, double alpha, double phi);
 
@@ -401,7 +405,7 @@ int cfg_plausible_verdict(const cfg_config *c, px_err *err);
 /* plausible.c: the fixed steps against the station's fastest motion, from the config alone
  * (docs/config.md, "Steps the station can run at"). The wheel hop as one mass on two springs
  * and a damper: m_e = m1 (the analytic model's point mass; ODE adds the arm body's J / Lt^2,
- * J = [mbd] arm_inertia_kgm2), k_e = kt + k / Lt^2, c_e = ct / Lt^2, omega = sqrt(k_e / m_e),
+ * J = [mbd] arm_inertia_kgm2), k_e = kt + k / Lt^2, c_e = ct / Lt^2 (a hydro-gas strut: cfg_hydrogas_arm_max for k, ct), omega = sqrt(k_e / m_e),
  * zeta = c_e / (2 sqrt(k_e m_e)): an upper bound on the hop's rate (the arm's angle only
  * lowers the tyre's share). The largest step each fixed-step integrator is stable at on it:
  * ODE's semi-implicit Euler (the tyre and the bar are explicit forces)

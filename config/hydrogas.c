@@ -80,3 +80,20 @@ void cfg_hydrogas_scan(const cfg_vehicle *v, cfg_hg_scan *o) {
   }
   if (!isnan(o->phi_static)) o->x_static = o->l0 - cfg_hydrogas_length(hg, s->alpha, o->phi_static);
 }
+
+void cfg_hydrogas_arm_max(const cfg_vehicle *v, double *k, double *c) {
+  const cfg_station *s = &v->station[0];
+  const cfg_hydrogas *hg = &s->hg;
+  double l0 = cfg_hydrogas_length(hg, s->alpha, 0.0), h = 1e-6;
+  *k = *c = 0.0;
+  for (int i = 0; i <= 32; i++) { /* the gas's moment's slope and c_lin dl^2 over the range */
+    double ph = hg->phi_max * i / 32.0;
+    double kk =
+        (gas_moment(hg, s->alpha, l0, ph + h) - gas_moment(hg, s->alpha, l0, ph - h)) / (2.0 * h);
+    double dl =
+        (cfg_hydrogas_length(hg, s->alpha, ph + h) - cfg_hydrogas_length(hg, s->alpha, ph - h)) /
+        (2.0 * h);
+    if (isfinite(kk)) *k = fmax(*k, fabs(kk));
+    *c = fmax(*c, hg->c_lin * dl * dl);
+  }
+}

@@ -53,6 +53,12 @@ static void hop(double m, double k, double c, double *omega, double *zeta) {
 void cfg_hop_estimate(const cfg_config *c, cfg_hop *h) {
   const cfg_station *s = &c->vehicle.station[0];
   double lt2 = s->Lt * s->Lt, k = s->kt + s->k / lt2, d = s->ct / lt2;
+  if (s->element == CFG_ELEMENT_HYDROGAS) { /* the strut's largest over the arm's range */
+    double ka, ca;
+    cfg_hydrogas_arm_max(&c->vehicle, &ka, &ca);
+    k = s->kt + ka / lt2;
+    d = ca / lt2;
+  }
   hop(s->m1 + c->mbd.arm_inertia_kgm2 / lt2, k, d, &h->omega_ode, &h->zeta_ode);
   h->bound_ode = 2.0 / (h->omega_ode * (h->zeta_ode + sqrt(h->zeta_ode * h->zeta_ode + 1.0)));
   hop(s->m1, k, d, &h->omega, &h->zeta);

@@ -34,5 +34,19 @@ grep -v "^pitchx: note:" err.txt >e1.txt
 [ "$(wc -l <e1.txt)" -eq 1 ] || fail "empty gas: not one line: $(cat err.txt)"
 grep -qF -- "--set #1: [hydrogas] gas_volume_m3: read '2e-4'" e1.txt || fail "not located: $(cat e1.txt)"
 [ -e r ] && fail "empty gas: wrote r"
+# the sweep varies the word-valued station.suspension (examples/sweep-suspension.ini's factor)
+cat >s.ini <<'INI'
+[sweep]
+base = paper-knm
+station.suspension = torsion, hydrogas
+terrain.speed_kmh = 20
+INI
+"$px" sweep s.ini --set run.duration_s=2 --set terrain.profile=krc-1in --out sw --jobs 1 \
+  --deterministic >out.txt 2>err.txt
+rc=$?
+[ $rc -eq 0 ] || fail "sweep of both suspensions: exit $rc: $(tail -2 err.txt)"
+grep -q "^0,torsion,20," sw/sweep.csv || fail "sweep.csv: no torsion case"
+grep -q "^1,hydrogas,20," sw/sweep.csv || fail "sweep.csv: no hydrogas case"
+
 [ $fails -eq 0 ] && echo "hydrogas: all checks pass"
 exit $((fails > 0))
