@@ -604,6 +604,8 @@ static int finish(loader *L, px_err *err) {
                     "start_s = %.17g (s)",
                     L->text[iend], c->compare.start_s);
 
+  /* the strut before the steps: the hop estimate takes its stiffness over the arm's range */
+  if (check_hydrogas(L, err) != PX_OK) return PX_EINPUT;
   if ((c->mbd.step == CFG_MBD_FIXED && check_step(L, err)) || check_stable(L, err) ||
       check_stable_mujoco(L, err))
     return PX_EINPUT;
@@ -629,7 +631,6 @@ static int finish(loader *L, px_err *err) {
   /* the [station] section fills the hull and station[0], so this holds for every config
    * read; checked so that a vehicle of another shape is refused here, not run as station 0 */
   if (cfg_check_vehicle_shape(L->name, &c->vehicle, err) != PX_OK) return PX_EINPUT;
-  if (check_hydrogas(L, err) != PX_OK) return PX_EINPUT;
   warn_unused_hydrogas(L);
 
   if (h->I_assumed)
