@@ -14,6 +14,7 @@
 #define PITCHX_ANALYTIC_INTEG_INTERNAL_H
 
 #include "analytic.h"
+#include "strut_internal.h"
 #include "vehicle.h"
 
 #include <math.h>
@@ -48,8 +49,11 @@ static inline void integ_accel_q(const analytic_fused *p, const double x[4], dou
   double M11 = m1Lt * p->Lt;
   double f0 = -p->m1 * (bz * A + bx * B) + (F - p->m1g) * A - p->mgL2 * ct;
   if (Qth != 0.0) f0 += Qth;
-  double f1 = -m1Lt * (bz * sb + bx * cb) + (F - p->m1g) * p->Lt * sb -
-              vehicle_torsion_spring(p->k, x[1]) - vehicle_torsion_damper(p->ct, phd);
+  double f1 = p->strut
+                  ? -m1Lt * (bz * sb + bx * cb) + (F - p->m1g) * p->Lt * sb +
+                        strut_moment(&p->hg, p->alpha, p->l0, x[1], phd)
+                  : -m1Lt * (bz * sb + bx * cb) + (F - p->m1g) * p->Lt * sb -
+                        vehicle_torsion_spring(p->k, x[1]) - vehicle_torsion_damper(p->ct, phd);
   double det = M00 * M11 - M01 * M01;
   qdd[0] = (M11 * f0 - M01 * f1) / det;
   qdd[1] = (M00 * f1 - M01 * f0) / det;

@@ -16,3 +16,8 @@ extern inline double vehicle_recoil_force(const cfg_ext_load *l, double t);
 extern inline double vehicle_recoil_impulse(const cfg_ext_load *l);
 extern inline double vehicle_recoil_next_corner(const cfg_ext_load *l, double t, double eps_s);
 extern inline double vehicle_recoil_impulse_to(const cfg_ext_load *l, double t);
+extern inline double vehicle_hydrogas_gas_force(const cfg_hydrogas *g, double x);
+extern inline double vehicle_hydrogas_gas_stiffness(const cfg_hydrogas *g, double x);
+extern inline double vehicle_hydrogas_damper_force(const cfg_hydrogas *g, double ldot);
+extern inline double vehicle_hydrogas_force(const cfg_hydrogas *g, double x, double ldot);
+extern inline double vehicle_hydrogas_energy(const cfg_hydrogas *g, double x);

@@ -52,7 +52,7 @@ static void test_builtin(void **state) {
   assert_null(model_at(model_count()));
   for (size_t i = 0; i < model_count(); i++) {
     const model_ops *m = model_at(i);
-    assert_int_equal(m->version, 3);
+    assert_int_equal(m->version, 4);
     assert_true(strlen(m->summary) > 5);
     const char *v = m->engine_version(); /* "7.1.1", "0.16.2": digits and dots */
     assert_true(v[0] >= '0' && v[0] <= '9' && strchr(v, '.'));
@@ -175,8 +175,8 @@ static void test_register(void **state) {
   t.name = "twin";
   t.version = 0;
   assert_int_equal(model_register(&t, &err), PX_EINPUT);
-  assert_non_null(strstr(err.msg, "version: read 0; accepted: 1 to 3"));
-  t.version = 4; /* a table of a newer interface than this build's */
+  assert_non_null(strstr(err.msg, "version: read 0; accepted: 1 to 4"));
+  t.version = 5; /* a table of a newer interface than this build's */
   assert_int_equal(model_register(&t, &err), PX_EINPUT);
   t.version = 1; /* a version-1 table: its version-2 fields are never read */
   assert_null(MODEL_OP2(&t, method));
@@ -423,13 +423,38 @@ static void test_payload_refused(void **state) {
   }
 }
 
+/* every built-in engine builds the hydro-gas strut (model_check_all passes it); an engine whose
+ * check refuses it stops model_check_all before any work, with its own line */
+static int refuses_strut(const cfg_config *c, px_err *err) {
+  return c->vehicle.station[0].element == CFG_ELEMENT_HYDROGAS
+             ? px_errorf(err, PX_EINPUT, "nostrut: [station] suspension: read 'hydrogas'")
+             : PX_OK;
+}
+
+static void test_strut_check(void **state) {
+  (void)state;
+  cfg_config c;
+  px_err err = {0};
+  assert_int_equal(cfg_preset("paper-hsu", &c, &err), PX_OK);
+  assert_int_equal(model_check_all(&c, &err), PX_OK);
+  static model_ops t;
+  t = model_analytic_ops;
+  t.name = "nostrut";
+  t.check = refuses_strut;
+  assert_int_equal(model_register(&t, &err), PX_OK);
+  assert_int_equal(model_check_all(&c, &err), PX_EINPUT);
+  assert_string_equal(err.msg, "nostrut: [station] suspension: read 'hydrogas'");
+  assert_int_equal(cfg_preset("paper-knm", &c, &err), PX_OK);
+  assert_int_equal(model_check_all(&c, &err), PX_OK);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_payload_refused),  cmocka_unit_test(test_builtin),
       cmocka_unit_test(test_register),         cmocka_unit_test(test_report_ops),
       cmocka_unit_test(test_analytic_table),   cmocka_unit_test(test_ode_table),
       cmocka_unit_test(test_mujoco_table),     cmocka_unit_test(test_analytic_modes),
-      cmocka_unit_test(test_one_station_only),
+      cmocka_unit_test(test_one_station_only), cmocka_unit_test(test_strut_check),
   };
   return cmocka_run_group_tests(tests, setup, teardown);
 }
