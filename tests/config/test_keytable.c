@@ -64,17 +64,16 @@ static void ini_without(const char *section, const char *key, char *ini, size_t 
   for (size_t i = 0; i < NSTATION + NRECOIL; i++) {
     const char *line = i < NSTATION ? STATION[i] : RECOIL[i - NSTATION];
     size_t used = strlen(ini);
+    /* the strut chosen, so that cfg_visit lists the [hydrogas] keys too (a torsion bar leaves
+       them out while at their defaults); in [station], before the [recoil] section */
+    if (i == NSTATION && strcmp(key, "suspension") != 0)
+      snprintf(ini + used, n - used, "suspension = hydrogas\n");
+    used = strlen(ini);
     if (i == NSTATION) snprintf(ini + used, n - used, "[recoil]\n");
     int in = !strcmp(section, i < NSTATION ? "station" : "recoil");
     if (in && !strncmp(line, key, klen) && line[klen] == ' ') continue;
     used = strlen(ini);
     snprintf(ini + used, n - used, "%s\n", line);
-  }
-  /* the strut chosen, so that cfg_visit lists the [hydrogas] keys too (a torsion bar leaves
-     them out while at their defaults) */
-  if (strcmp(key, "suspension") != 0) {
-    size_t used = strlen(ini);
-    snprintf(ini + used, n - used, "suspension = hydrogas\n");
   }
 }
 
