@@ -137,14 +137,39 @@ static int emit(const arun *a, const pend *A) {
   return PX_OK;
 }
 
+/* The second step of a recoil corner's interval, from t_k + h, taken twice. The dampers read the
+ * rate at a step's start as v + h a_p / 2 with the previous step's accelerations a_p (station.c,
+ * strut.c), and the previous step here is the corner's, whose kick is the pulse's mean across
+ * the corner: half the force before it, half after. So the rate is off by h/4 of the jump in
+ * the accelerations and the step's damper force with it; the strut's damper is stiff enough
+ * that this shifted a_1, and the row's 2 a_1 - a_2, by 0.29 rad/s^2 (0.5 %) at h = 1e-4 s (the
+ * torsion damper's share is small). The first take gives the accelerations of the step itself,
+ * right of the corner; the step is taken again from its saved state with those as a_p, so the
+ * rate is second order again. */
+static int retake(actx *x, pend *P, double t, long kn, double h, int want_az) {
+  mbd_station *s = x->s;
+  mbd_snap S;
+  mbd__save(s, &S);
+  int rc = take(x, P, t, kn, -1, h, want_az);
+  if (rc != PX_OK) return rc;
+  double la[2] = {s->last_a[0], s->last_a[1]}, lab[MBD_NBODY_MAX][6];
+  memcpy(lab, s->last_ab, sizeof lab);
+  mbd__restore(s, &S);
+  s->last_a[0] = la[0];
+  s->last_a[1] = la[1];
+  memcpy(s->last_ab, lab, sizeof lab);
+  return take(x, P, t, kn, -1, h, want_az);
+}
+
 /* one output interval [t_k, t_k+1) in n equal steps from the station's state at t_k; *e gets
  * the error estimate over the consecutive pairs of steps in the interval's second half (the
  * first steps after a change of size carry the joints' correction transient, docs/mbd.md);
  * the row of t_k into *R. When the step size changed at t_k (changed), the first step's
  * accelerations carry the previous size's constraint drift (J v / h_prev-scaled, an O(1)
  * error), so the row's accelerations are the linear extrapolation to t_k of the next two
- * steps' (2 a_1 - a_2), which are free of it. */
-static int interval(actx *x, long k, long n, int changed, pend *R, double *e) {
+ * steps' (2 a_1 - a_2), which are free of it. At a recoil corner (corner) the same, with the
+ * second step taken twice (retake). */
+static int interval(actx *x, long k, long n, int changed, int corner, pend *R, double *e) {
   mbd_station *s = x->s;
   double tk = (double)k / x->hz, h = (1.0 / x->hz) / (double)n, aprev[2] = {0, 0};
   double a1[3] = {0, 0, 0};
@@ -153,7 +178,8 @@ static int interval(actx *x, long k, long n, int changed, pend *R, double *e) {
     pend P;
     double t = tk + (double)j * h;
     int want = changed && (j == 1 || j == 2);
-    int rc = take(x, j == 0 ? R : &P, t, k + 1, j == 0 ? k : -1, h, want);
+    int rc = corner && j == 1 ? retake(x, &P, t, k + 1, h, want)
+                              : take(x, j == 0 ? R : &P, t, k + 1, j == 0 ? k : -1, h, want);
     if (rc != PX_OK) return rc;
     const double *a = j == 0 ? R->a : P.a;
     if (j >= 2 && 2 * j >= n)
@@ -221,7 +247,7 @@ static int adaptive_fn(mbd_station *s, void *argp) {
     long n0 = s->n;
     for (;;) {
       int corner = s->v.nload > 0 && at_corner(s, k, x.hz);
-      rc = interval(&x, k, n, (k > 0 && n != nlast) || corner, &R, &e);
+      rc = interval(&x, k, n, (k > 0 && n != nlast) || corner, corner, &R, &e);
       if (rc != PX_OK || e <= x.tol || 2 * n > nmax) break;
       rejected += s->n - n0;
       n0 = s->n;

@@ -21,6 +21,7 @@ if(TARGET pitchx)
 endif()
 # pitchx run paper-recoil: the three engines agree at the default gates, report.json gives each
 # model's peak pitch after firing, a pulse off the output grid is refused (exit 2, located)
+# and with the hydro-gas strut the ODE row at the drop corner within 0.06 % of the analytic one
 if(TARGET pitchx)
   add_test(NAME e2e_recoil COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/recoil.sh $<TARGET_FILE:pitchx>)
   set_tests_properties(e2e_recoil PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
