@@ -711,6 +711,13 @@ static int finish(loader *L, px_err *err) {
    * 1.88 %), at 0.25 ms it passes all 19 (docs/mujoco.md, "Step") */
   int imj = key_index("mujoco", "step_s");
   if (L->from[imj] == FROM_NONE && s->tire == CFG_TIRE_UNILATERAL) c->mujoco.step_s = 2.5e-4;
+  /* and at most 0.5 ms with the hydro-gas strut: its quadratic orifice is an explicit force in
+   * MuJoCo (mjcb_passive), and at 60 km/h on krc-1in its theta'' peak is +0.74 % off the
+   * analytic model's at 1 ms (NRMSE 0.877 %), +0.053 % at 0.5 ms (NRMSE 0.0119 %); all 30 strut
+   * cases of examples/sweep-suspension.ini pass at 0.5 ms, the smallest peak margin 8.6
+   * (docs/mujoco.md, "The hydro-gas strut") */
+  if (L->from[imj] == FROM_NONE && s->element == CFG_ELEMENT_HYDROGAS && c->mujoco.step_s > 5e-4)
+    c->mujoco.step_s = 5e-4;
 
   /* [mbd] step_s without a value: 1e-4 s, the largest step of the adaptive default; 5e-5 s with
    * step = fixed, the first-order step of before [mbd] step, bit for bit (docs/mbd.md,

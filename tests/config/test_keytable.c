@@ -122,6 +122,10 @@ static void table_default_is_the_readers(void **state) {
       assert_string_equal(def, "");
       assert_true(strtod(g->value, NULL) ==
                   c.vehicle.hull.m * c.vehicle.station[0].L * c.vehicle.station[0].L / 3.0);
+    } else if (!strcmp(r->section, "mujoco") && !strcmp(r->key, "step_s")) {
+      /* derived: the table's 1 ms, at most 0.5 ms with the strut this ini chooses */
+      assert_string_equal(def, "1e-3");
+      assert_true(strtod(g->value, NULL) == 5e-4);
     } else if (!strcmp(r->key, "distance_m")) { /* derived: v duration_s, until the course */
       assert_string_equal(def, "0");            /* decides (0: the whole measured course) */
       assert_true(strtod(g->value, NULL) == c.terrain.speed_kmh / 3.6 * c.run.duration_s);

@@ -27,6 +27,20 @@ for m in analytic ode mujoco; do
   head -1 "o/$m.csv" | grep -q ",strut_torque_Nm," || fail "$m.csv: no strut_torque_Nm column"
 done
 
+# MuJoCo's step with the strut: 0.5 ms unless step_s is given (at 1 ms its explicit orifice
+# force misses krc-1in at 60 km/h: theta'' peak +0.74 %); the whole course at 60 km/h (18 s)
+"$px" run paper-hsu --set terrain.profile=krc-1in --set terrain.speed_kmh=60 --set run.duration_s=18 \
+  --out k >out.txt 2>err.txt
+rc=$?
+[ $rc -eq 0 ] || fail "paper-hsu on krc-1in at 60 km/h: exit $rc: $(grep -E 'FAIL' err.txt | head -3)"
+grep -q '"step_s": 0.0005' k/report.json || grep -q 'step_s.*5e-4\|step_s.*0.0005' k/report.json ||
+  fail "report.json: no MuJoCo step_s of 0.5 ms"
+"$px" run paper-hsu --set terrain.profile=krc-1in --set terrain.speed_kmh=60 --set run.duration_s=18 \
+  --set mujoco.step_s=1e-3 --out k1 >out.txt 2>err.txt
+rc=$?
+[ $rc -eq 1 ] || fail "the strut at 1 ms given: exit $rc, expected 1 (MuJoCo's peak off)"
+grep -qF "mujoco vs analytic (gated): FAIL" err.txt || fail "the strut at 1 ms: no MuJoCo FAIL"
+
 "$px" run paper-hsu --set hydrogas.gas_volume_m3=2e-4 --out r >out.txt 2>err.txt
 rc=$?
 [ $rc -eq 2 ] || fail "empty gas: exit $rc, expected 2"
